@@ -299,7 +299,7 @@ pub unsafe fn get_real<M: Model>(
     with_instance::<M>(c, "fmi2GetReal", Function::Fmi2GetReal, |inst| {
         // SAFETY: importer arrays hold nvr elements.
         let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_out(value, nvr, "value[]")?) };
-        inst.get_each(vrs, |i, v: f64| out[i] = v)?;
+        inst.get_into(vrs, out)?;
         Ok(Status::Ok)
     })
 }
@@ -314,7 +314,7 @@ pub unsafe fn get_integer<M: Model>(
     with_instance::<M>(c, "fmi2GetInteger", Function::Fmi2GetInteger, |inst| {
         // SAFETY: importer arrays hold nvr elements.
         let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_out(value, nvr, "value[]")?) };
-        inst.get_each(vrs, |i, v: i32| out[i] = v)?;
+        inst.get_into(vrs, out)?;
         Ok(Status::Ok)
     })
 }
@@ -363,7 +363,7 @@ pub unsafe fn set_real<M: Model>(
         // SAFETY: importer arrays hold nvr elements.
         let (vrs, values) =
             unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
-        inst.set_each(vrs, values.len(), |i| values[i])
+        inst.set_from(vrs, values)
     })
 }
 
@@ -378,7 +378,7 @@ pub unsafe fn set_integer<M: Model>(
         // SAFETY: importer arrays hold nvr elements.
         let (vrs, values) =
             unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
-        inst.set_each(vrs, values.len(), |i| values[i])
+        inst.set_from(vrs, values)
     })
 }
 

@@ -281,30 +281,21 @@ pub unsafe fn reset<M: Model>(instance: Fmi3Instance) -> Fmi3Status {
     with_instance::<M>(instance, "fmi3Reset", Function::Fmi3Reset, |inst| inst.reset())
 }
 
-/// Reads `n_values` elements of type `T` into `values`, converted by `convert`.
-#[allow(clippy::too_many_arguments)]
-unsafe fn get_values<M: Model, T: Scalar, C>(
+/// Reads `n_values` elements of type `T` into `values`.
+unsafe fn get_values<M: Model, T: Scalar>(
     instance: Fmi3Instance,
     name: &str,
     function: Function,
     vrs: *const Fmi3ValueReference,
     n_vrs: usize,
-    values: *mut C,
+    values: *mut T,
     n_values: usize,
-    convert: impl Fn(T) -> C,
 ) -> Fmi3Status {
     with_instance::<M>(instance, name, function, |inst| {
-        // SAFETY: importer arrays hold n_vrs elements.
-        let vrs = unsafe { slice_in(vrs, n_vrs, "valueReferences[]") }?;
-        let count = inst.element_count(vrs, T::TYPE)?;
-        if count != n_values {
-            return Err(Failure::error(format!(
-                "nValues = {n_values}, but the value references have {count} elements"
-            )));
-        }
-        // SAFETY: the importer's array holds n_values elements.
-        let out = unsafe { slice_out(values, n_values, "values[]") }?;
-        inst.get_each(vrs, |i, v: T| out[i] = convert(v))?;
+        // SAFETY: importer arrays hold n_vrs and n_values elements.
+        let (vrs, out) =
+            unsafe { (slice_in(vrs, n_vrs, "valueReferences[]")?, slice_out(values, n_values, "values[]")?) };
+        inst.get_into(vrs, out)?;
         Ok(Status::Ok)
     })
 }
@@ -319,7 +310,7 @@ pub unsafe fn get_float64<M: Model>(
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
     unsafe {
-        get_values::<M, f64, f64>(
+        get_values::<M, f64>(
             instance,
             "fmi3GetFloat64",
             Function::Fmi3GetFloat64,
@@ -327,7 +318,6 @@ pub unsafe fn get_float64<M: Model>(
             n_vrs,
             values,
             n_values,
-            |v| v,
         )
     }
 }
@@ -342,7 +332,7 @@ pub unsafe fn get_int32<M: Model>(
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
     unsafe {
-        get_values::<M, i32, i32>(
+        get_values::<M, i32>(
             instance,
             "fmi3GetInt32",
             Function::Fmi3GetInt32,
@@ -350,7 +340,6 @@ pub unsafe fn get_int32<M: Model>(
             n_vrs,
             values,
             n_values,
-            |v| v,
         )
     }
 }
@@ -365,7 +354,7 @@ pub unsafe fn get_boolean<M: Model>(
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
     unsafe {
-        get_values::<M, bool, Fmi3Boolean>(
+        get_values::<M, bool>(
             instance,
             "fmi3GetBoolean",
             Function::Fmi3GetBoolean,
@@ -373,7 +362,6 @@ pub unsafe fn get_boolean<M: Model>(
             n_vrs,
             values,
             n_values,
-            |v| v,
         )
     }
 }
@@ -401,6 +389,24 @@ pub unsafe fn get_string<M: Model>(
             *o = s.as_ptr();
         }
         Ok(Status::Ok)
+    })
+}
+
+/// Writes `n_values` elements of type `T` taken as they are.
+unsafe fn set_slice<M: Model, T: Scalar>(
+    instance: Fmi3Instance,
+    name: &str,
+    function: Function,
+    vrs: *const Fmi3ValueReference,
+    n_vrs: usize,
+    values: *const T,
+    n_values: usize,
+) -> Fmi3Status {
+    with_instance::<M>(instance, name, function, |inst| {
+        // SAFETY: importer arrays hold n_vrs / n_values elements.
+        let (vrs, values) =
+            unsafe { (slice_in(vrs, n_vrs, "valueReferences[]")?, slice_in(values, n_values, "values[]")?) };
+        inst.set_from(vrs, values)
     })
 }
 
@@ -435,7 +441,7 @@ pub unsafe fn set_float64<M: Model>(
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
     unsafe {
-        set_values::<M, f64, f64>(
+        set_slice::<M, f64>(
             instance,
             "fmi3SetFloat64",
             Function::Fmi3SetFloat64,
@@ -443,7 +449,6 @@ pub unsafe fn set_float64<M: Model>(
             n_vrs,
             values,
             n_values,
-            |v| v,
         )
     }
 }
@@ -458,7 +463,7 @@ pub unsafe fn set_int32<M: Model>(
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
     unsafe {
-        set_values::<M, i32, i32>(
+        set_slice::<M, i32>(
             instance,
             "fmi3SetInt32",
             Function::Fmi3SetInt32,
@@ -466,7 +471,6 @@ pub unsafe fn set_int32<M: Model>(
             n_vrs,
             values,
             n_values,
-            |v| v,
         )
     }
 }
@@ -715,9 +719,9 @@ pub unsafe fn do_step<M: Model>(
 ) -> Fmi3Status {
     // The flags are false whatever happens; null pointers are skipped.
     for flag in [event_handling_needed, terminate_simulation, early_return] {
-        // SAFETY: the importer passes writable pointers.
-        if let Ok(flag) = unsafe { out(flag, "flag") } {
-            *flag = false;
+        if !flag.is_null() {
+            // SAFETY: a non-null flag is writable by the importer's promise (bool has alignment 1).
+            unsafe { flag.write(false) };
         }
     }
     // SAFETY: as above.

@@ -132,6 +132,20 @@ pub trait Scalar: Sized + Clone + std::fmt::Debug {
     fn get<M: Model>(model: &mut M, var: M::Var, index: usize) -> ModelResult<Self>;
     /// Writes one element to the model.
     fn set<M: Model>(model: &mut M, var: M::Var, index: usize, value: Self) -> ModelResult<()>;
+    /// Reads elements `first..first + out.len()` of one variable.
+    fn get_span<M: Model>(model: &mut M, var: M::Var, first: usize, out: &mut [Self]) -> ModelResult<()> {
+        for (k, slot) in out.iter_mut().enumerate() {
+            *slot = Self::get(model, var, first + k)?;
+        }
+        Ok(())
+    }
+    /// Writes elements `first..first + values.len()` of one input variable.
+    fn set_span<M: Model>(model: &mut M, var: M::Var, first: usize, values: &[Self]) -> ModelResult<()> {
+        for (k, value) in values.iter().enumerate() {
+            Self::set(model, var, first + k, value.clone())?;
+        }
+        Ok(())
+    }
     /// The value of `time` (only Float64 has one).
     fn from_time(_time: f64) -> Option<Self> {
         None
@@ -144,16 +158,27 @@ pub trait Scalar: Sized + Clone + std::fmt::Debug {
     fn previous(buffers: &mut Previous) -> &mut Vec<Self>;
 }
 
+#[inline]
 fn check_range<V>(var: &Variable<V>, value: f64) -> Result<(), String> {
     if var.min.is_some_and(|min| value < min) || var.max.is_some_and(|max| value > max) {
-        return Err(format!(
-            "'{}' = {value} is outside [{}, {}]",
-            var.name,
-            var.min.unwrap_or(f64::NEG_INFINITY),
-            var.max.unwrap_or(f64::INFINITY)
-        ));
+        return Err(out_of_range(var, value));
     }
     Ok(())
+}
+
+#[cold]
+fn out_of_range<V>(var: &Variable<V>, value: f64) -> String {
+    format!(
+        "'{}' = {value} is outside [{}, {}]",
+        var.name,
+        var.min.unwrap_or(f64::NEG_INFINITY),
+        var.max.unwrap_or(f64::INFINITY)
+    )
+}
+
+#[cold]
+fn not_finite<V>(var: &Variable<V>, value: f64) -> String {
+    format!("'{}' = {value} is not a finite number", var.name)
 }
 
 impl Scalar for f64 {
@@ -167,12 +192,19 @@ impl Scalar for f64 {
     fn set<M: Model>(model: &mut M, var: M::Var, index: usize, value: Self) -> ModelResult<()> {
         model.set_f64(var, index, value)
     }
+    fn get_span<M: Model>(model: &mut M, var: M::Var, first: usize, out: &mut [Self]) -> ModelResult<()> {
+        model.get_f64s(var, first, out)
+    }
+    fn set_span<M: Model>(model: &mut M, var: M::Var, first: usize, values: &[Self]) -> ModelResult<()> {
+        model.set_f64s(var, first, values)
+    }
     fn from_time(time: f64) -> Option<Self> {
         Some(time)
     }
+    #[inline]
     fn check<V>(&self, var: &Variable<V>) -> Result<(), String> {
         if !self.is_finite() {
-            return Err(format!("'{}' = {self} is not a finite number", var.name));
+            return Err(not_finite(var, *self));
         }
         check_range(var, *self)
     }
@@ -220,6 +252,21 @@ impl Scalar for String {
     }
 }
 
+#[cold]
+fn invalid_value<V: Copy>(var: &Variable<V>, element: usize, why: String) -> Failure {
+    Failure::error(format!("{} ({why})", element_name(var, element)))
+}
+
+/// The name of elements `first..first + count` of `var`: the element's name for one, the
+/// variable's for several.
+fn span_name<V: Copy>(var: &Variable<V>, first: usize, count: usize) -> String {
+    if count == 1 {
+        element_name(var, first)
+    } else {
+        var.name.to_string()
+    }
+}
+
 /// The elements one value reference stands for.
 #[derive(Clone, Copy, Debug)]
 enum Span {
@@ -230,35 +277,47 @@ enum Span {
 }
 
 /// What `vr` stands for in an instance of `M` created through `version`, checked to be of
-/// type `ty`.
+/// type `ty`. Runs for every value reference of every get and set: the failures are built
+/// out of line.
+#[inline]
 fn span_of<M: Model>(refs: &ValueRefs, version: Version, vr: u32, ty: VarType) -> CallResult<Span> {
     let variables = M::variables();
     let target = match version {
         Version::Fmi2 => refs.fmi2(vr),
         Version::Fmi3 => refs.fmi3(vr),
-    }
-    .ok_or_else(|| Failure::error(format!("unknown value reference {vr}")))?;
+    };
     let (actual, span) = match target {
-        Target::Time => (VarType::Float64, Span::Time),
-        Target::Element { var, element } => {
+        None => return Err(unknown_reference(vr)),
+        Some(Target::Time) => (VarType::Float64, Span::Time),
+        Some(Target::Element { var, element }) => {
             (variables[var].ty, Span::Elements { var, first: element, count: 1 })
         }
-        Target::Whole { var } => {
+        Some(Target::Whole { var }) => {
             (variables[var].ty, Span::Elements { var, first: 0, count: refs.len(var) })
         }
     };
     if actual != ty {
-        let name = match span {
-            Span::Time => "time",
-            Span::Elements { var, .. } => variables[var].name,
-        };
-        return Err(Failure::error(format!(
-            "value reference {vr} ('{name}') is of type {}, not {}",
-            type_name(version, actual),
-            type_name(version, ty)
-        )));
+        return Err(wrong_type::<M>(version, vr, span, actual, ty));
     }
     Ok(span)
+}
+
+#[cold]
+fn unknown_reference(vr: u32) -> Failure {
+    Failure::error(format!("unknown value reference {vr}"))
+}
+
+#[cold]
+fn wrong_type<M: Model>(version: Version, vr: u32, span: Span, actual: VarType, ty: VarType) -> Failure {
+    let name = match span {
+        Span::Time => "time",
+        Span::Elements { var, .. } => M::variables()[var].name,
+    };
+    Failure::error(format!(
+        "value reference {vr} ('{name}') is of type {}, not {}",
+        type_name(version, actual),
+        type_name(version, ty)
+    ))
 }
 
 /// The standard's name of a value type.
@@ -388,24 +447,28 @@ impl<M: Model> Instance<M> {
     }
 
     /// Applies a call's result to the state machine and logs a failure.
+    #[inline]
     pub fn finish(&mut self, name: &str, result: CallResult<Status>) -> Status {
         match result {
             Ok(status) => status,
-            Err(failure) => {
-                match failure.status {
-                    Status::Error if self.core.state != State::Fatal => {
-                        self.core.state = State::Error
-                    }
-                    Status::Fatal => self.core.state = State::Fatal,
-                    _ => {}
-                }
-                let logger = &self.logger;
-                let message = format!("{name}: {}", failure.message);
-                // A panicking callback must not unwind into the importer either.
-                let _ = catch_unwind(AssertUnwindSafe(|| logger.status(failure.status, &message)));
-                failure.status
-            }
+            Err(failure) => self.fail(name, failure),
         }
+    }
+
+    /// The failure half of [`Instance::finish`], kept out of every call's fast path.
+    #[cold]
+    #[inline(never)]
+    fn fail(&mut self, name: &str, failure: Failure) -> Status {
+        match failure.status {
+            Status::Error if self.core.state != State::Fatal => self.core.state = State::Error,
+            Status::Fatal => self.core.state = State::Fatal,
+            _ => {}
+        }
+        let logger = &self.logger;
+        let message = format!("{name}: {}", failure.message);
+        // A panicking callback must not unwind into the importer either.
+        let _ = catch_unwind(AssertUnwindSafe(|| logger.status(failure.status, &message)));
+        failure.status
     }
 
     /// Logs an informational message in category `logEvents`.
@@ -488,6 +551,50 @@ impl<M: Model> Instance<M> {
         Ok(position)
     }
 
+    /// Reads every element behind `vrs` into `out`, which must hold exactly that many (FMI 3.0
+    /// `nValues`); an array is read with one model call. Allocates nothing.
+    pub fn get_into<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult<()> {
+        let variables = M::variables();
+        let mut position = 0;
+        for &vr in vrs {
+            let span = self.span(vr, T::TYPE)?;
+            let n = match span {
+                Span::Time => 1,
+                Span::Elements { count, .. } => count,
+            };
+            let Some(slots) = out.get_mut(position..position + n) else {
+                return Err(self.count_mismatch(vrs, out.len(), T::TYPE));
+            };
+            match span {
+                Span::Time => {
+                    slots[0] = T::from_time(self.core.time)
+                        .ok_or_else(|| Failure::error("time is a Float64 variable"))?;
+                }
+                Span::Elements { var, first, .. } => {
+                    let variable = &variables[var];
+                    T::get_span(&mut self.core.model, variable.id, first, slots).map_err(|e| {
+                        Failure::error(format!("reading '{}': {e}", span_name(variable, first, n)))
+                    })?;
+                }
+            }
+            position += n;
+        }
+        if position != out.len() {
+            return Err(self.count_mismatch(vrs, out.len(), T::TYPE));
+        }
+        Ok(())
+    }
+
+    /// The error of a call whose `nValues` does not match its value references.
+    fn count_mismatch(&self, vrs: &[u32], n_values: usize, ty: VarType) -> Failure {
+        match self.element_count(vrs, ty) {
+            Ok(count) => Failure::error(format!(
+                "nValues = {n_values}, but the value references have {count} elements"
+            )),
+            Err(failure) => failure,
+        }
+    }
+
     /// Reads every element behind `vrs` into a new vector.
     pub fn get<T: Scalar>(&mut self, vrs: &[u32]) -> CallResult<Vec<T>> {
         let mut values = Vec::with_capacity(vrs.len());
@@ -525,11 +632,42 @@ impl<M: Model> Instance<M> {
         n_values: usize,
         value: impl Fn(usize) -> T,
     ) -> CallResult<Status> {
+        self.set_with(vrs, n_values, &value, |model, id, first, position, count| {
+            (0..count).try_for_each(|k| T::set(model, id, first + k, value(position + k)))
+        })
+    }
+
+    /// [`Instance::set_each`] for values that need no conversion: a call that sets only
+    /// inputs writes each array with one model call.
+    pub fn set_from<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> CallResult<Status> {
+        self.set_with(vrs, values.len(), &|i| values[i].clone(), |model, id, first, position, count| {
+            T::set_span(model, id, first, &values[position..position + count])
+        })
+    }
+
+    /// Checks a set call, then applies it: a call that sets only inputs through
+    /// `write_inputs(model, variable, first element, position of its first value, count)`,
+    /// any other one element by element, undone if the model refuses a value.
+    fn set_with<T: Scalar>(
+        &mut self,
+        vrs: &[u32],
+        n_values: usize,
+        value: &impl Fn(usize) -> T,
+        write_inputs: impl FnMut(&mut M, M::Var, usize, usize, usize) -> ModelResult<()>,
+    ) -> CallResult<Status> {
         let mut spans = std::mem::take(&mut self.spans);
         spans.clear();
-        let outcome = self
-            .check_set(vrs, n_values, &value, &mut spans)
-            .and_then(|(inputs_only, count)| self.apply(&spans, inputs_only, n_values, count, &value));
+        let outcome = self.check_set(vrs, n_values, value, &mut spans).and_then(|(inputs_only, count)| {
+            if count != n_values {
+                Err(Failure::error(format!(
+                    "{n_values} values given for value references with {count} elements"
+                )))
+            } else if inputs_only {
+                self.apply_inputs(&spans, write_inputs)
+            } else {
+                self.apply(&spans, value)
+            }
+        });
         self.spans = spans;
         outcome
     }
@@ -569,11 +707,10 @@ impl<M: Model> Instance<M> {
                     element_name(variable, first)
                 )));
             }
-            for element in first..first + n {
-                if count + element - first < n_values {
-                    value(count + element - first).check(variable).map_err(|why| {
-                        Failure::error(format!("{} ({why})", element_name(variable, element)))
-                    })?;
+            // Values missing from a short call are reported as a count mismatch later.
+            for position in count..(count + n).min(n_values) {
+                if let Err(why) = value(position).check(variable) {
+                    return Err(invalid_value(variable, first + position - count, why));
                 }
             }
             spans.push((var, first, n));
@@ -587,20 +724,9 @@ impl<M: Model> Instance<M> {
     fn apply<T: Scalar>(
         &mut self,
         spans: &[(usize, usize, usize)],
-        inputs_only: bool,
-        n_values: usize,
-        count: usize,
         value: impl Fn(usize) -> T,
     ) -> CallResult<Status> {
         let variables = M::variables();
-        if count != n_values {
-            return Err(Failure::error(format!(
-                "{n_values} values given for value references with {count} elements"
-            )));
-        }
-        if inputs_only {
-            return self.apply_inputs(spans, value);
-        }
         // Apply, remembering each element's previous value to write it back if the model
         // refuses a later one (a model that cannot say what is there is copied whole instead).
         let mut previous = std::mem::take(T::previous(&mut self.previous));
@@ -646,24 +772,22 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// Writes the checked values of a call that sets only inputs, without reading the
-    /// previous values first.
-    fn apply_inputs<T: Scalar>(
+    /// Writes the checked values of a call that sets only inputs, span by span, without
+    /// reading the previous values first.
+    fn apply_inputs(
         &mut self,
         spans: &[(usize, usize, usize)],
-        value: impl Fn(usize) -> T,
+        mut write: impl FnMut(&mut M, M::Var, usize, usize, usize) -> ModelResult<()>,
     ) -> CallResult<Status> {
         let variables = M::variables();
         let mut position = 0;
         for &(var, first, count) in spans {
             let variable = &variables[var];
-            for element in first..first + count {
-                T::set(&mut self.core.model, variable.id, element, value(position)).map_err(|e| Failure {
-                    status: if e.discard { Status::Discard } else { Status::Error },
-                    message: format!("setting '{}': {e}", element_name(variable, element)),
-                })?;
-                position += 1;
-            }
+            write(&mut self.core.model, variable.id, first, position, count).map_err(|e| Failure {
+                status: if e.discard { Status::Discard } else { Status::Error },
+                message: format!("setting '{}': {e}", span_name(variable, first, count)),
+            })?;
+            position += count;
         }
         Ok(Status::Ok)
     }

@@ -103,6 +103,24 @@ pub trait Model: Clone + Send + serde::Serialize + serde::de::DeserializeOwned +
     /// range: the layer writes a call that sets only inputs without keeping the previous
     /// values, so only parameters may be refused (and a refused call is then undone).
     fn set_f64(&mut self, var: Self::Var, index: usize, value: f64) -> ModelResult<()>;
+    /// Reads Float64 elements `first..first + values.len()` of `var` (the layer reads an FMI 3.0
+    /// array with one call). The default reads element by element; a model overrides it where
+    /// that costs more than it should, e.g. to find a variable's storage once per array.
+    fn get_f64s(&mut self, var: Self::Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
+        for (k, value) in values.iter_mut().enumerate() {
+            *value = self.get_f64(var, first + k)?;
+        }
+        Ok(())
+    }
+    /// Writes Float64 elements `first..first + values.len()` of the input `var` (the layer calls
+    /// it for set calls that set only inputs, whose values cannot be refused). The default
+    /// writes element by element.
+    fn set_f64s(&mut self, var: Self::Var, first: usize, values: &[f64]) -> ModelResult<()> {
+        for (k, &value) in values.iter().enumerate() {
+            self.set_f64(var, first + k, value)?;
+        }
+        Ok(())
+    }
 
     /// Reads one Int32 element. Models without Int32 variables keep the default.
     fn get_i32(&mut self, var: Self::Var, _index: usize) -> ModelResult<i32> {

@@ -288,6 +288,7 @@ impl Function {
 }
 
 /// Whether the standard allows calling `function` in `state`.
+#[inline]
 pub const fn allowed(function: Function, state: State) -> bool {
     function.mask().contains(state)
 }

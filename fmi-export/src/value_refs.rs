@@ -70,6 +70,7 @@ impl ValueRefs {
     }
 
     /// Number of elements of variable `var`.
+    #[inline]
     pub fn len(&self, var: usize) -> usize {
         match (self.fmi2_first.get(var), self.fmi2_first.get(var + 1)) {
             (Some(first), Some(end)) => (end - first) as usize,
@@ -88,6 +89,7 @@ impl ValueRefs {
     }
 
     /// Resolves an FMI 2.0 VR.
+    #[inline]
     pub fn fmi2(&self, vr: u32) -> Option<Target> {
         if vr == TIME_VR {
             return Some(Target::Time);
@@ -97,6 +99,7 @@ impl ValueRefs {
     }
 
     /// Resolves an FMI 3.0 VR of either flavour: a whole variable, or one element.
+    #[inline]
     pub fn fmi3(&self, vr: u32) -> Option<Target> {
         if vr == TIME_VR {
             return Some(Target::Time);

@@ -45,19 +45,11 @@ pub struct PlantFmu {
     outputs: Option<PlantOutputs>,
 }
 
-fn element<const N: usize>(v: &nalgebra::SVector<f64, N>, i: usize) -> ModelResult<f64> {
-    v.get(i).copied().ok_or_else(|| ModelError::error(format!("element {i} out of range")))
-}
-
 fn element_mut<const N: usize>(v: &mut nalgebra::SVector<f64, N>, i: usize) -> ModelResult<&mut f64> {
     v.get_mut(i).ok_or_else(|| ModelError::error(format!("element {i} out of range")))
 }
 
 /// Row-major element `i` of a 3×3 matrix.
-fn matrix_element(m: &Matrix3<f64>, i: usize) -> ModelResult<f64> {
-    m.get((i / 3, i % 3)).copied().ok_or_else(|| ModelError::error(format!("element {i} out of range")))
-}
-
 fn matrix_element_mut(m: &mut Matrix3<f64>, i: usize) -> ModelResult<&mut f64> {
     m.get_mut((i / 3, i % 3)).ok_or_else(|| ModelError::error(format!("element {i} out of range")))
 }
@@ -66,29 +58,43 @@ fn not_of_type(var: Var, ty: &str) -> ModelError {
     ModelError::error(format!("{var:?} is not a {ty} variable"))
 }
 
-/// The value of output `var`, element `i`; `None` if `var` is not an output.
-fn output_value(o: &PlantOutputs, var: Var, i: usize) -> Option<ModelResult<f64>> {
+/// Where output `var` is stored (nalgebra's column-major order for the 3×3 matrices, flagged
+/// by `true`); `None` if `var` is not an output.
+fn output_storage(o: &PlantOutputs, var: Var) -> Option<(&[f64], bool)> {
     use Var::*;
     let m = &o.measured;
     Some(match var {
-        X => element(&o.x, i),
-        V => element(&o.v, i),
-        R => matrix_element(&o.r, i),
-        Q => element(&o.q, i),
-        Rpy => element(&o.rpy, i),
-        Omega => element(&o.omega, i),
-        RotorSpeed => element(&o.rotor_speed, i),
-        RotorThrust => element(&o.rotor_thrust, i),
-        Thrust => Ok(o.thrust),
-        Wind => element(&o.wind, i),
-        WindForce => element(&o.wind_force, i),
-        XMeas => element(&m.x, i),
-        VMeas => element(&m.v, i),
-        RMeas => matrix_element(&m.r, i),
-        RpyMeas => element(&m.rpy, i),
-        OmegaMeas => element(&m.omega, i),
+        X => (o.x.as_slice(), false),
+        V => (o.v.as_slice(), false),
+        R => (o.r.as_slice(), true),
+        Q => (o.q.as_slice(), false),
+        Rpy => (o.rpy.as_slice(), false),
+        Omega => (o.omega.as_slice(), false),
+        RotorSpeed => (o.rotor_speed.as_slice(), false),
+        RotorThrust => (o.rotor_thrust.as_slice(), false),
+        Thrust => (std::slice::from_ref(&o.thrust), false),
+        Wind => (o.wind.as_slice(), false),
+        WindForce => (o.wind_force.as_slice(), false),
+        XMeas => (m.x.as_slice(), false),
+        VMeas => (m.v.as_slice(), false),
+        RMeas => (m.r.as_slice(), true),
+        RpyMeas => (m.rpy.as_slice(), false),
+        OmegaMeas => (m.omega.as_slice(), false),
         _ => return None,
     })
+}
+
+/// Reads elements `first..first + values.len()` (row-major for matrices) of output `var`.
+fn read_output(o: &PlantOutputs, var: Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
+    let (storage, matrix) = output_storage(o, var).ok_or_else(|| not_of_type(var, "Float64"))?;
+    for (k, value) in values.iter_mut().enumerate() {
+        let i = first + k;
+        let at = if matrix { (i < 9).then(|| (i % 3) * 3 + i / 3) } else { Some(i) };
+        *value = *at
+            .and_then(|at| storage.get(at))
+            .ok_or_else(|| ModelError::error(format!("element {i} out of range")))?;
+    }
+    Ok(())
 }
 
 /// The Float64 parameter or input `var` as a mutable scalar, element `i`.
@@ -222,8 +228,9 @@ impl Model for PlantFmu {
             return Err(not_of_type(var, "Float64"));
         }
         if is_output(var) {
-            let o = self.outputs()?;
-            return output_value(o, var, index).unwrap_or_else(|| Err(not_of_type(var, "Float64")));
+            let mut value = 0.0;
+            read_output(self.outputs()?, var, index, std::slice::from_mut(&mut value))?;
+            return Ok(value);
         }
         float_slot(&mut self.params, &mut self.inputs, var, index).map(|v| *v)
     }
@@ -237,6 +244,25 @@ impl Model for PlantFmu {
             *float_slot(&mut self.params, &mut self.inputs, var, index)? = old;
         }
         result
+    }
+
+    fn get_f64s(&mut self, var: Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
+        if !is_output(var) {
+            for (k, value) in values.iter_mut().enumerate() {
+                *value = self.get_f64(var, first + k)?;
+            }
+            return Ok(());
+        }
+        // One look at the cached outputs for the whole array.
+        read_output(self.outputs()?, var, first, values)
+    }
+
+    fn set_f64s(&mut self, var: Var, first: usize, values: &[f64]) -> ModelResult<()> {
+        // Inputs only (the layer's contract): write every element, then pass them on once.
+        for (k, &value) in values.iter().enumerate() {
+            *float_slot(&mut self.params, &mut self.inputs, var, first + k)? = value;
+        }
+        self.changed(var)
     }
 
     fn get_i32(&mut self, var: Var, _index: usize) -> ModelResult<i32> {

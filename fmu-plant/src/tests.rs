@@ -212,3 +212,45 @@ fn seeds_select_the_noise_and_state_round_trips_through_serialisation() {
     steps(&mut restored, 0.01, 5);
     assert_eq!(get(&mut a, Var::XMeas, 0).to_bits(), get(&mut restored, Var::XMeas, 0).to_bits());
 }
+
+#[test]
+fn array_reads_and_writes_agree_with_element_access() {
+    use fmi_export::Causality;
+    let mut m = fresh();
+    set(&mut m, Var::Rpy0, 0, 0.3);
+    set(&mut m, Var::Rpy0, 1, -0.2);
+    set(&mut m, Var::Rpy0, 2, 1.1);
+    initialise(&mut m);
+    let speeds = [0.9, 1.0, 1.1, 1.05].map(|f| f * hover_speed());
+    if let Err(e) = m.set_f64s(Var::RotorSpeedCmd, 0, &speeds) {
+        panic!("set rotor_speed_cmd: {e}");
+    }
+    steps(&mut m, 1e-3, 50);
+    for i in 0..4 {
+        assert_eq!(get(&mut m, Var::RotorSpeedCmd, i), speeds[i]);
+    }
+    // Every Float64 output read whole equals the same output read element by element (row-major
+    // for the rotation matrices, which are not symmetric here).
+    for v in crate::variables::VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+        if v.ty != fmi_export::VarType::Float64 {
+            continue;
+        }
+        let mut whole = vec![0.0; v.len()];
+        if let Err(e) = m.get_f64s(v.id, 0, &mut whole) {
+            panic!("get {:?}: {e}", v.id);
+        }
+        let single: Vec<f64> = (0..v.len()).map(|i| get(&mut m, v.id, i)).collect();
+        assert_eq!(whole, single, "{:?}", v.id);
+        if v.len() > 1 {
+            let mut tail = vec![0.0; v.len() - 1];
+            assert!(m.get_f64s(v.id, 1, &mut tail).is_ok());
+            assert_eq!(tail, single[1..], "{:?}", v.id);
+        }
+    }
+    // Element 2 of R (row-major) is row 1, column 2 of R(q); R is not symmetric here.
+    let q = nalgebra::Vector4::from_fn(|i, _| get(&mut m, Var::Q, i));
+    let r = quadrotor::plant::rigid_body::rotation(&q);
+    assert!((get(&mut m, Var::R, 1) - r[(0, 1)]).abs() < 1e-15);
+    assert!((r[(0, 1)] - r[(1, 0)]).abs() > 1e-3);
+    assert!(m.get_f64(Var::R, 9).is_err());
+}

@@ -85,6 +85,35 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
         Ok(())
     }
 
+    fn get_f64s(&mut self, var: Self::Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
+        if var == ControllerVar::RotorSpeedCmd {
+            // One look at the sample grid for the whole command.
+            let command = self.sampled.output().rotor_speed_cmd();
+            for (k, value) in values.iter_mut().enumerate() {
+                *value = command[(first + k).min(3)];
+            }
+            return Ok(());
+        }
+        for (k, value) in values.iter_mut().enumerate() {
+            *value = self.get_f64(var, first + k)?;
+        }
+        Ok(())
+    }
+
+    fn set_f64s(&mut self, var: Self::Var, first: usize, values: &[f64]) -> ModelResult<()> {
+        if let ControllerVar::Input(signal) = var {
+            let input = self.sampled.input_mut();
+            for (k, &value) in values.iter().enumerate() {
+                signal.set(input, first + k, value);
+            }
+            return Ok(());
+        }
+        for (k, &value) in values.iter().enumerate() {
+            self.set_f64(var, first + k, value)?;
+        }
+        Ok(())
+    }
+
     fn get_i32(&mut self, var: Self::Var, _i: usize) -> ModelResult<i32> {
         match var {
             ControllerVar::Layout => Ok(self.layout),

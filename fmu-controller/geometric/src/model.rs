@@ -250,6 +250,29 @@ mod tests {
     }
 
     #[test]
+    fn array_writes_and_reads_agree_with_element_access() {
+        use quadrotor::control::InputSignal as In;
+        let rotation = quadrotor::so3::from_euler_zyx(&nalgebra::Vector3::new(0.2, -0.1, 0.7));
+        let row_major: Vec<f64> = (0..9).map(|i| rotation[(i / 3, i % 3)]).collect();
+        let (mut whole, mut single) = (initialised(), initialised());
+        for fmu in [&mut whole, &mut single] {
+            reference_inputs(fmu, &Helix.at(0.3));
+        }
+        whole.set_f64s(Var::Input(In::R), 0, &row_major).unwrap();
+        whole.set_f64s(Var::Input(In::X), 1, &[-0.1, 0.2]).unwrap();
+        set_vector(&mut single, Var::Input(In::R), &row_major);
+        set_vector(&mut single, Var::Input(In::X), &[0.0, -0.1, 0.2]);
+        let mut speeds = [0.0; 4];
+        whole.get_f64s(Var::RotorSpeedCmd, 0, &mut speeds).unwrap();
+        let expected: Vec<f64> = (0..4).map(|i| single.get_f64(Var::RotorSpeedCmd, i).unwrap()).collect();
+        assert_eq!(speeds.as_slice(), expected.as_slice());
+        assert_eq!(whole.get_f64(Var::Input(In::R), 1).unwrap(), rotation[(0, 1)]);
+        // A hover command would mean the rotation had not arrived.
+        let hover = quadrotor::vehicle::Vehicle::default().hover_speed();
+        assert!(speeds.iter().any(|w| (w - hover).abs() > 1.0), "{speeds:?}");
+    }
+
+    #[test]
     fn hover_commands_the_hover_speed() {
         let mut fmu = initialised();
         let hover = quadrotor::vehicle::Vehicle::default().hover_speed();

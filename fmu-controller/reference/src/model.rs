@@ -202,17 +202,27 @@ impl Model for ReferenceFmu {
             Var::LissajousPhase => self.lissajous_phase[k],
             Var::Yaw => self.yaw,
             Var::YawRate => self.yaw_rate,
-            Var::Xd => self.flat()?.x[k],
-            Var::Vd => self.flat()?.v[k],
-            Var::Ad => self.flat()?.a[k],
-            Var::Jd => self.flat()?.j[k],
-            Var::Sd => self.flat()?.s[k],
-            Var::B1d => self.flat()?.b1[k],
-            Var::Db1d => self.flat()?.db1[k],
-            Var::D2b1d => self.flat()?.d2b1[k],
-            Var::Yawd => self.flat()?.yaw,
+            Var::Xd | Var::Vd | Var::Ad | Var::Jd | Var::Sd | Var::B1d | Var::Db1d | Var::D2b1d | Var::Yawd => {
+                flat_element(self.flat()?, var, k)
+            }
             other => return Err(ModelError::error(format!("{other:?} is not a Float64 variable"))),
         })
+    }
+
+    fn get_f64s(&mut self, var: Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
+        if matches!(var, Var::Xd | Var::Vd | Var::Ad | Var::Jd | Var::Sd | Var::B1d | Var::Db1d | Var::D2b1d) {
+            // The flat outputs are looked up once per array.
+            let flat = self.flat()?;
+            let vector = flat_vector(flat, var).ok_or_else(|| ModelError::error(format!("{var:?} is not a vector")))?;
+            for (k, value) in values.iter_mut().enumerate() {
+                *value = vector[(first + k).min(2)];
+            }
+            return Ok(());
+        }
+        for (k, value) in values.iter_mut().enumerate() {
+            *value = self.get_f64(var, first + k)?;
+        }
+        Ok(())
     }
 
     fn set_f64(&mut self, var: Var, i: usize, value: f64) -> ModelResult<()> {
@@ -273,6 +283,29 @@ impl Model for ReferenceFmu {
     }
 }
 
+/// The flat output `var` reads, if it is one of the vectors.
+fn flat_vector(flat: &FlatOutput, var: Var) -> Option<&Vector3<f64>> {
+    Some(match var {
+        Var::Xd => &flat.x,
+        Var::Vd => &flat.v,
+        Var::Ad => &flat.a,
+        Var::Jd => &flat.j,
+        Var::Sd => &flat.s,
+        Var::B1d => &flat.b1,
+        Var::Db1d => &flat.db1,
+        Var::D2b1d => &flat.d2b1,
+        _ => return None,
+    })
+}
+
+/// Element `k` (< 3) of the flat output `var` (NaN for a variable that is not one).
+fn flat_element(flat: &FlatOutput, var: Var, k: usize) -> f64 {
+    match var {
+        Var::Yawd => flat.yaw,
+        _ => flat_vector(flat, var).map_or(f64::NAN, |v| v[k]),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -301,6 +334,25 @@ mod tests {
         assert!((vector(&mut fmu, Var::Xd) - Vector3::new(1.0, 1.0, -1.0)).norm() < 1e-12);
         assert_eq!(vector(&mut fmu, Var::Jd), smooth.at(5.0).j);
         assert_eq!(fmu.get_f64(Var::Yawd, 0).unwrap(), 0.0);
+    }
+
+    #[test]
+    fn array_reads_agree_with_element_reads() {
+        let mut fmu = ReferenceFmu::new(&InstanceContext::default()).unwrap();
+        fmu.enter_initialization(0.0, None).unwrap();
+        fmu.exit_initialization().unwrap();
+        fmu.do_step(0.0, 6.3).unwrap();
+        for var in [Var::Xd, Var::Vd, Var::Ad, Var::Jd, Var::Sd, Var::B1d, Var::Db1d, Var::D2b1d, Var::Position] {
+            let mut whole = [0.0; 3];
+            fmu.get_f64s(var, 0, &mut whole).unwrap();
+            assert_eq!(Vector3::from(whole), vector(&mut fmu, var), "{var:?}");
+            let mut tail = [0.0; 2];
+            fmu.get_f64s(var, 1, &mut tail).unwrap();
+            assert_eq!(tail, whole[1..], "{var:?}");
+        }
+        let mut yaw = [1.0];
+        fmu.get_f64s(Var::Yawd, 0, &mut yaw).unwrap();
+        assert_eq!(yaw[0], fmu.get_f64(Var::Yawd, 0).unwrap());
     }
 
     #[test]
@@ -369,3 +421,4 @@ mod tests {
         assert!(fmu.get_f64(Var::Xd, 0).is_err());
     }
 }
+

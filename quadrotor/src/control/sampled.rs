@@ -48,12 +48,13 @@ impl SampleClock {
     /// The index of the sample at `t`, if `t` is on the grid.
     pub fn index_at(&self, t: f64) -> Option<u64> {
         let x = (t - self.start) / self.period;
-        let k = x.round();
-        if k >= 0.0 && (x - k).abs() <= GRID_TOLERANCE * x.abs().max(1.0) {
-            Some(k as u64)
-        } else {
-            None
+        if !(x > -0.5) {
+            return None;
         }
+        // The nearest index by a truncating conversion (one instruction, where `round` is a
+        // library call); ties cannot matter, as they are half a sample off the grid.
+        let k = (x + 0.5) as u64;
+        ((x - k as f64).abs() <= GRID_TOLERANCE * x.abs().max(1.0)).then_some(k)
     }
 
     /// Number of samples strictly before `t` (index of the first sample at or after `t`).
@@ -87,7 +88,7 @@ pub struct Sampled<C: DiscreteController> {
     next_sample: u64,
     /// Output of the last committed sample; `None` before the first commit.
     held: Option<C::Output>,
-    /// Cached g(state, input) at the current sample instant.
+    /// Cached g(state, input) for the current state and inputs (cleared when either changes).
     live: Option<C::Output>,
 }
 
@@ -158,7 +159,8 @@ impl<C: DiscreteController> Sampled<C> {
         let end = self.now + h;
         let stop = self.clock.samples_before(end);
         while self.next_sample < stop {
-            let u = self.controller.output(&self.input);
+            // The cached output, if any, is g of this very state and input.
+            let u = self.live.take().unwrap_or_else(|| self.controller.output(&self.input));
             self.controller.commit(&self.input);
             self.held = Some(u);
             self.next_sample += 1;
