@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model, ModelResult};
+use crate::resolved::{Resolved, Span};
 use crate::rules::{settable, SetPhase};
 use crate::state::{allowed, Function, State};
 use crate::value_refs::{element_name, Target, ValueRefs};
@@ -99,9 +100,9 @@ pub struct Instance<M: Model> {
     /// Previous values of the elements a set call writes, kept to write them back if the
     /// model refuses one (reused, so setting values does not allocate).
     previous: Previous,
-    /// The spans `(variable, first element, count)` of the set call being applied, found
-    /// once while checking (reused, so setting values does not allocate).
-    spans: Vec<(usize, usize, usize)>,
+    /// What the value references of the last get and of the last set stood for.
+    last_get: Resolved,
+    last_set: Resolved,
     /// Per variable, the set phases in which the importer may set it (bits of [`phase_bit`]).
     settable_in: Vec<u8>,
 }
@@ -152,6 +153,13 @@ pub trait Scalar: Sized + Clone + std::fmt::Debug {
     }
     /// Checks a value before any value of the call is applied.
     fn check<V>(&self, _var: &Variable<V>) -> Result<(), String> {
+        Ok(())
+    }
+    /// Checks values of one variable: the index of the first refused one and why.
+    fn check_all<V>(values: &[Self], var: &Variable<V>) -> Result<(), (usize, String)> {
+        for (k, value) in values.iter().enumerate() {
+            value.check(var).map_err(|why| (k, why))?;
+        }
         Ok(())
     }
     /// The buffer of previous values of this type.
@@ -207,6 +215,17 @@ impl Scalar for f64 {
             return Err(not_finite(var, *self));
         }
         check_range(var, *self)
+    }
+    fn check_all<V>(values: &[Self], var: &Variable<V>) -> Result<(), (usize, String)> {
+        // The common case in one pass without branches: all finite, no declared range.
+        let finite = values.iter().fold(true, |all, v| all & v.is_finite());
+        if finite && var.min.is_none() && var.max.is_none() {
+            return Ok(());
+        }
+        for (k, value) in values.iter().enumerate() {
+            value.check(var).map_err(|why| (k, why))?;
+        }
+        Ok(())
     }
 }
 
@@ -265,15 +284,6 @@ fn span_name<V: Copy>(var: &Variable<V>, first: usize, count: usize) -> String {
     } else {
         var.name.to_string()
     }
-}
-
-/// The elements one value reference stands for.
-#[derive(Clone, Copy, Debug)]
-enum Span {
-    /// The independent variable.
-    Time,
-    /// Elements `first..first + count` of table entry `var`.
-    Elements { var: usize, first: usize, count: usize },
 }
 
 /// What `vr` stands for in an instance of `M` created through `version`, checked to be of
@@ -361,7 +371,8 @@ impl<M: Model> Instance<M> {
             refs: ValueRefs::new(M::variables()),
             strings: Vec::new(),
             previous: Previous::default(),
-            spans: Vec::new(),
+            last_get: Resolved::default(),
+            last_set: Resolved::default(),
             settable_in: M::variables()
                 .iter()
                 .map(|var| {
@@ -552,47 +563,44 @@ impl<M: Model> Instance<M> {
     }
 
     /// Reads every element behind `vrs` into `out`, which must hold exactly that many (FMI 3.0
-    /// `nValues`); an array is read with one model call. Allocates nothing.
+    /// `nValues`); an array is read with one model call. Allocates nothing once the same
+    /// references have been read before.
     pub fn get_into<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult<()> {
+        let mut resolved = std::mem::take(&mut self.last_get);
+        let outcome = resolved
+            .resolve(vrs, T::TYPE, |vr| self.span(vr, T::TYPE))
+            .and_then(|()| self.read(resolved.spans(), resolved.count(), out));
+        self.last_get = resolved;
+        outcome
+    }
+
+    /// Reads the elements `spans` stand for (`count` in all) into `out`.
+    fn read<T: Scalar>(&mut self, spans: &[Span], count: usize, out: &mut [T]) -> CallResult<()> {
+        if count != out.len() {
+            return Err(Failure::error(format!(
+                "nValues = {}, but the value references have {count} elements",
+                out.len()
+            )));
+        }
         let variables = M::variables();
         let mut position = 0;
-        for &vr in vrs {
-            let span = self.span(vr, T::TYPE)?;
-            let n = match span {
-                Span::Time => 1,
-                Span::Elements { count, .. } => count,
-            };
-            let Some(slots) = out.get_mut(position..position + n) else {
-                return Err(self.count_mismatch(vrs, out.len(), T::TYPE));
-            };
-            match span {
+        for span in spans {
+            let slots = &mut out[position..position + span.len()];
+            match *span {
                 Span::Time => {
                     slots[0] = T::from_time(self.core.time)
                         .ok_or_else(|| Failure::error("time is a Float64 variable"))?;
                 }
-                Span::Elements { var, first, .. } => {
+                Span::Elements { var, first, count } => {
                     let variable = &variables[var];
                     T::get_span(&mut self.core.model, variable.id, first, slots).map_err(|e| {
-                        Failure::error(format!("reading '{}': {e}", span_name(variable, first, n)))
+                        Failure::error(format!("reading '{}': {e}", span_name(variable, first, count)))
                     })?;
                 }
             }
-            position += n;
-        }
-        if position != out.len() {
-            return Err(self.count_mismatch(vrs, out.len(), T::TYPE));
+            position += span.len();
         }
         Ok(())
-    }
-
-    /// The error of a call whose `nValues` does not match its value references.
-    fn count_mismatch(&self, vrs: &[u32], n_values: usize, ty: VarType) -> Failure {
-        match self.element_count(vrs, ty) {
-            Ok(count) => Failure::error(format!(
-                "nValues = {n_values}, but the value references have {count} elements"
-            )),
-            Err(failure) => failure,
-        }
     }
 
     /// Reads every element behind `vrs` into a new vector.
@@ -632,71 +640,76 @@ impl<M: Model> Instance<M> {
         n_values: usize,
         value: impl Fn(usize) -> T,
     ) -> CallResult<Status> {
-        self.set_with(vrs, n_values, &value, |model, id, first, position, count| {
+        let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
+            (position..end).try_for_each(|i| value(i).check(variable).map_err(|why| (i - position, why)))
+        };
+        self.set_with(vrs, n_values, check, &value, |model, id, first, position, count| {
             (0..count).try_for_each(|k| T::set(model, id, first + k, value(position + k)))
         })
     }
 
-    /// [`Instance::set_each`] for values that need no conversion: a call that sets only
-    /// inputs writes each array with one model call.
+    /// [`Instance::set_each`] for values that need no conversion: they are checked a
+    /// variable at a time, and a call that sets only inputs writes each array with one model
+    /// call.
     pub fn set_from<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> CallResult<Status> {
-        self.set_with(vrs, values.len(), &|i| values[i].clone(), |model, id, first, position, count| {
+        let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
+            T::check_all(&values[position..end], variable)
+        };
+        self.set_with(vrs, values.len(), check, &|i| values[i].clone(), |model, id, first, position, count| {
             T::set_span(model, id, first, &values[position..position + count])
         })
     }
 
-    /// Checks a set call, then applies it: a call that sets only inputs through
-    /// `write_inputs(model, variable, first element, position of its first value, count)`,
-    /// any other one element by element, undone if the model refuses a value.
+    /// Checks a set call, then applies it: the values of positions `position..end`, which
+    /// belong to one variable, through `check(variable, position, end)`; a call that sets only
+    /// inputs through `write_inputs(model, variable, first element, position of its first
+    /// value, count)`, any other one element by element, undone if the model refuses a value.
     fn set_with<T: Scalar>(
         &mut self,
         vrs: &[u32],
         n_values: usize,
+        check: impl Fn(&Variable<M::Var>, usize, usize) -> Result<(), (usize, String)>,
         value: &impl Fn(usize) -> T,
         write_inputs: impl FnMut(&mut M, M::Var, usize, usize, usize) -> ModelResult<()>,
     ) -> CallResult<Status> {
-        let mut spans = std::mem::take(&mut self.spans);
-        spans.clear();
-        let outcome = self.check_set(vrs, n_values, value, &mut spans).and_then(|(inputs_only, count)| {
+        let mut resolved = std::mem::take(&mut self.last_set);
+        let outcome = resolved.resolve(vrs, T::TYPE, |vr| self.span(vr, T::TYPE)).and_then(|()| {
+            let spans = resolved.spans();
+            let inputs_only = self.check_set(spans, n_values, check)?;
+            let count = resolved.count();
             if count != n_values {
                 Err(Failure::error(format!(
                     "{n_values} values given for value references with {count} elements"
                 )))
             } else if inputs_only {
-                self.apply_inputs(&spans, write_inputs)
+                self.apply_inputs(spans, write_inputs)
             } else {
-                self.apply(&spans, value)
+                self.apply(spans, value)
             }
         });
-        self.spans = spans;
+        self.last_set = resolved;
         outcome
     }
 
-    /// Checks a set call without touching the model: types, settability and values; pushes
-    /// the span of each value reference and returns whether all are inputs and the number of
-    /// elements.
-    fn check_set<T: Scalar>(
+    /// Checks a set call without touching the model: settability in the current state and
+    /// the values (those missing from a short call are reported as a count mismatch later).
+    /// Returns whether all the variables are inputs.
+    fn check_set(
         &self,
-        vrs: &[u32],
+        spans: &[Span],
         n_values: usize,
-        value: &impl Fn(usize) -> T,
-        spans: &mut Vec<(usize, usize, usize)>,
-    ) -> CallResult<(bool, usize)> {
+        check: impl Fn(&Variable<M::Var>, usize, usize) -> Result<(), (usize, String)>,
+    ) -> CallResult<bool> {
         let phase = self.set_phase()?;
         let phase_bit = phase_bit(phase);
         let variables = M::variables();
-        let mut count = 0;
+        let mut position = 0;
         // Inputs accept every checked value (see [`Model::set_f64`]), so a call that sets only
         // inputs cannot be refused halfway and needs no previous values.
         let mut inputs_only = true;
-        for &vr in vrs {
-            let (var, first, n) = match self.span(vr, T::TYPE)? {
-                Span::Time => {
-                    return Err(Failure::error(
-                        "'time' is the independent variable and cannot be set",
-                    ))
-                }
-                Span::Elements { var, first, count } => (var, first, count),
+        for span in spans {
+            let Span::Elements { var, first, count } = *span else {
+                return Err(Failure::error("'time' is the independent variable and cannot be set"));
             };
             let variable = &variables[var];
             inputs_only &= variable.causality == Causality::Input;
@@ -707,23 +720,20 @@ impl<M: Model> Instance<M> {
                     element_name(variable, first)
                 )));
             }
-            // Values missing from a short call are reported as a count mismatch later.
-            for position in count..(count + n).min(n_values) {
-                if let Err(why) = value(position).check(variable) {
-                    return Err(invalid_value(variable, first + position - count, why));
-                }
+            let end = (position + count).min(n_values);
+            if position < end {
+                check(variable, position, end).map_err(|(k, why)| invalid_value(variable, first + k, why))?;
             }
-            spans.push((var, first, n));
-            count += n;
+            position += count;
         }
-        Ok((inputs_only, count))
+        Ok(inputs_only)
     }
 
     /// Writes the checked values of a set call to the elements `spans` stand for (see
     /// [`Instance::set_each`]).
     fn apply<T: Scalar>(
         &mut self,
-        spans: &[(usize, usize, usize)],
+        spans: &[Span],
         value: impl Fn(usize) -> T,
     ) -> CallResult<Status> {
         let variables = M::variables();
@@ -734,7 +744,8 @@ impl<M: Model> Instance<M> {
         let mut backup = None;
         let mut position = 0;
         let mut refused = None;
-        'vrs: for &(var, first, count) in spans {
+        'vrs: for span in spans {
+            let Span::Elements { var, first, count } = *span else { continue };
             let variable = &variables[var];
             for element in first..first + count {
                 let model = &mut self.core.model;
@@ -776,12 +787,13 @@ impl<M: Model> Instance<M> {
     /// reading the previous values first.
     fn apply_inputs(
         &mut self,
-        spans: &[(usize, usize, usize)],
+        spans: &[Span],
         mut write: impl FnMut(&mut M, M::Var, usize, usize, usize) -> ModelResult<()>,
     ) -> CallResult<Status> {
         let variables = M::variables();
         let mut position = 0;
-        for &(var, first, count) in spans {
+        for span in spans {
+            let Span::Elements { var, first, count } = *span else { continue };
             let variable = &variables[var];
             write(&mut self.core.model, variable.id, first, position, count).map_err(|e| Failure {
                 status: if e.discard { Status::Discard } else { Status::Error },
@@ -794,10 +806,11 @@ impl<M: Model> Instance<M> {
 
     /// Writes `previous[i]` back into element `i` of `spans`, for `i <= up_to` (the elements a
     /// refused set call wrote, the refused one included), ignoring further refusals.
-    fn write_back<T: Scalar>(&mut self, spans: &[(usize, usize, usize)], previous: &[T], up_to: usize) {
+    fn write_back<T: Scalar>(&mut self, spans: &[Span], previous: &[T], up_to: usize) {
         let variables = M::variables();
         let mut position = 0;
-        for &(var, first, count) in spans {
+        for span in spans {
+            let Span::Elements { var, first, count } = *span else { continue };
             for element in first..first + count {
                 if position > up_to {
                     return;

@@ -8,7 +8,8 @@
 //! Layout, after the Modelica Reference FMUs: one version-neutral core ([`instance`]: model,
 //! state machine, time, logger, status handling) under thin per-version C-ABI files
 //! ([`fmi2`], [`fmi3`]); the legal call order is data ([`state`]); value references are
-//! derived from the table ([`value_refs`]); FMU state is a clone of the core ([`fmu_state`]).
+//! derived from the table ([`value_refs`]) and resolved once per list ([`resolved`]); FMU
+//! state is a clone of the core ([`fmu_state`]).
 #![deny(missing_docs)]
 
 pub mod c_args;
@@ -20,6 +21,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod resolved;
 pub mod resource;
 pub mod rules;
 pub mod state;

@@ -102,10 +102,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
 
     fn set_f64s(&mut self, var: Self::Var, first: usize, values: &[f64]) -> ModelResult<()> {
         if let ControllerVar::Input(signal) = var {
-            let input = self.sampled.input_mut();
-            for (k, &value) in values.iter().enumerate() {
-                signal.set(input, first + k, value);
-            }
+            signal.set_elements(self.sampled.input_mut(), first, values);
             return Ok(());
         }
         for (k, &value) in values.iter().enumerate() {

@@ -59,6 +59,35 @@ impl InputSignal {
         }
     }
 
+    /// Sets elements `first..first + values.len()` of this signal in `input` (a vector's with
+    /// one copy).
+    pub fn set_elements(self, input: &mut ControllerInput, first: usize, values: &[f64]) {
+        let r = &mut input.reference;
+        let vector = match self {
+            InputSignal::X => &mut input.x,
+            InputSignal::V => &mut input.v,
+            InputSignal::Omega => &mut input.omega,
+            InputSignal::Xd => &mut r.x,
+            InputSignal::Vd => &mut r.v,
+            InputSignal::Ad => &mut r.a,
+            InputSignal::Jd => &mut r.j,
+            InputSignal::Sd => &mut r.s,
+            InputSignal::B1d => &mut r.b1,
+            InputSignal::Db1d => &mut r.db1,
+            InputSignal::D2b1d => &mut r.d2b1,
+            InputSignal::R | InputSignal::Yawd => {
+                for (k, &value) in values.iter().enumerate() {
+                    self.set(input, first + k, value);
+                }
+                return;
+            }
+        };
+        let end = (first + values.len()).min(3);
+        if first < end {
+            vector.as_mut_slice()[first..end].copy_from_slice(&values[..end - first]);
+        }
+    }
+
     /// Sets element `index` of this signal in `input`.
     pub fn set(self, input: &mut ControllerInput, index: usize, value: f64) {
         let i = index.min(2);
@@ -174,5 +203,32 @@ mod tests {
         VehicleParameter::Inertia.set(&mut v, 5, 0.01);
         assert_eq!(v.inertia[(1, 2)], 0.01);
         assert_eq!(VehicleParameter::Inertia.get(&v, 8), 0.149);
+    }
+
+    #[test]
+    fn setting_elements_equals_setting_each() {
+        let signals = [
+            InputSignal::X, InputSignal::V, InputSignal::R, InputSignal::Omega, InputSignal::Xd, InputSignal::Vd,
+            InputSignal::Ad, InputSignal::Jd, InputSignal::Sd, InputSignal::B1d, InputSignal::Db1d, InputSignal::D2b1d,
+            InputSignal::Yawd,
+        ];
+        let values: Vec<f64> = (1..=9).map(f64::from).collect();
+        for signal in signals {
+            let len = match signal {
+                InputSignal::R => 9,
+                InputSignal::Yawd => 1,
+                _ => 3,
+            };
+            for first in 0..len.min(3) {
+                let n = len - first;
+                let (mut whole, mut each) = (ControllerInput::default(), ControllerInput::default());
+                signal.set_elements(&mut whole, first, &values[..n]);
+                for k in 0..n {
+                    signal.set(&mut each, first + k, values[k]);
+                }
+                assert_eq!(format!("{whole:?}"), format!("{each:?}"), "{signal:?} from {first}");
+                assert_eq!(signal.get(&whole, first), values[0], "{signal:?}");
+            }
+        }
     }
 }
