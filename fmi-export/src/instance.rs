@@ -891,10 +891,11 @@ impl<M: Model> Instance<M> {
     /// time, `h <= 0` and stepping past the stop time; a model failure leaves the model as it
     /// was and returns Discard or Error.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<Status> {
-        if !t.is_finite() {
+        // Comparisons rather than `is_finite`, which compiles to a classification here.
+        if !(t.abs() < f64::INFINITY) {
             return Err(Failure::error(format!("communication point {t} is not finite")));
         }
-        if !(h > 0.0 && h.is_finite()) {
+        if !(h > 0.0 && h < f64::INFINITY) {
             return Err(Failure::error(format!("communication step size must be > 0, got {h}")));
         }
         let now = self.core.time;

@@ -237,6 +237,7 @@ pub enum Function {
 
 impl Function {
     /// The states in which the standard allows this function.
+    #[inline]
     pub const fn mask(self) -> Mask {
         use Function::*;
         match self {
