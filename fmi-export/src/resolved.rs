@@ -63,7 +63,15 @@ impl Resolved {
         for &vr in vrs {
             let s = span(vr)?;
             self.count += s.len();
-            self.spans.push(s);
+            // Consecutive elements of one variable (FMI 2.0 numbers every element) become one
+            // span, read or written with one model call.
+            match (self.spans.last_mut(), s) {
+                (
+                    Some(Span::Elements { var, first, count }),
+                    Span::Elements { var: next_var, first: next_first, count: next_count },
+                ) if *var == next_var && *first + *count == next_first => *count += next_count,
+                _ => self.spans.push(s),
+            }
         }
         self.vrs.clear();
         self.vrs.extend_from_slice(vrs);
@@ -71,7 +79,7 @@ impl Resolved {
         Ok(())
     }
 
-    /// One span per value reference of the last [`Resolved::resolve`].
+    /// The spans of the last [`Resolved::resolve`], in the order of its value references.
     pub fn spans(&self) -> &[Span] {
         &self.spans
     }
@@ -109,6 +117,12 @@ mod tests {
         r.resolve(&[0, 2, 4], VarType::Int32, span).unwrap();
         r.resolve(&[2], VarType::Int32, span).unwrap();
         assert_eq!((lookups.get(), r.count()), (7, 3));
+        // Consecutive elements of one variable are one span; others stay apart.
+        let element = |vr: u32| Ok(Span::Elements { var: (vr / 10) as usize, first: (vr % 10) as usize, count: 1 });
+        r.resolve(&[10, 11, 12, 14, 20, 21, 11], VarType::Float64, element).unwrap();
+        let expected = [(1, 0, 3), (1, 4, 1), (2, 0, 2), (1, 1, 1)]
+            .map(|(var, first, count)| Span::Elements { var, first, count });
+        assert_eq!((r.spans(), r.count()), (&expected[..], 7));
         // A failure leaves nothing behind to reuse.
         assert!(r.resolve(&[2, 9], VarType::Int32, span).is_err());
         assert!(r.resolve(&[2, 9], VarType::Int32, span).is_err());
