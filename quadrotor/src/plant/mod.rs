@@ -2,7 +2,7 @@
 //!
 //! [`Plant`] composes the parts, each in its own module:
 //! - [`rigid_body`]: thesis eq. (2.14), RK4 on (x, v, q, Ω) with the quaternion renormalised;
-//! - rotors: T_i = cT ω_i², reaction torque −s_i cQ ω_i² b3, both through
+//! - [`rotors`]: T_i = cT ω_i², reaction torque −s_i cQ ω_i² b3, both through
 //!   [`Vehicle::mixer`](crate::vehicle::Vehicle::mixer); gyroscopic torque (thesis eq. 2.12
 //!   with the spin directions) τ_G = −Jr (Ω × e3) Σ s_i ω_i, the rotors' angular momentum
 //!   Jr s_i ω_i b3 carried by the rotating body (the torque of rotor acceleration, Jr s_i
@@ -35,6 +35,7 @@ pub mod motors;
 pub mod params;
 pub mod rigid_body;
 pub mod rng;
+pub mod rotors;
 pub mod sensors;
 
 use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
@@ -46,10 +47,10 @@ use dryden::{Dryden, DrydenScales};
 use motors::Motors;
 use rigid_body::{BodyState, RigidBody, Stage, Wrench};
 use rng::Rng;
+use rotors::RotorLoad;
 use sensors::{Measurement, Sensors};
 
 use crate::so3;
-use crate::vehicle::SPIN;
 
 /// Random stream of the wind.
 const WIND_STREAM: u64 = 1;
@@ -271,38 +272,48 @@ impl Plant {
         }
     }
 
-    /// Non-gravitational force and torque on a state with rotor speeds `w`.
-    fn wrench(&self, s: &BodyState, w: &Vector4<f64>, wind: &Vector3<f64>) -> Wrench {
-        let thrusts = w.component_mul(w) * self.params.vehicle.c_t;
-        let ft = self.mixer * thrusts;
-        let r = s.rotation();
-        let b3 = r.column(2).into_owned();
-        let force = -ft[0] * b3 + r * self.drag_body(s, &r, wind) + self.inputs.force_ext;
-        let mut torque = Vector3::new(ft[1], ft[2], ft[3]) + self.params.torque_dist + self.inputs.torque_ext;
-        let j_r = self.params.rotor_inertia;
-        if j_r > 0.0 {
-            let spin: f64 = (0..4).map(|i| SPIN[i] * w[i]).sum();
-            // Ω × e3 = (Ω_y, −Ω_x, 0)
-            torque -= j_r * spin * Vector3::new(s.omega.y, -s.omega.x, 0.0);
-        }
-        Wrench { force, torque }
+    /// The rotors' load at speeds `w`, with the disturbance and input torques.
+    fn rotor_load(&self, w: &Vector4<f64>) -> RotorLoad {
+        let p = &self.params;
+        RotorLoad::new(&self.mixer, p.vehicle.c_t, p.rotor_inertia, w, &p.torque_dist, &self.inputs.torque_ext)
+    }
+
+    /// Non-gravitational force and torque on a state under a rotor load.
+    // Always inlined into the RK4 stages, like `RigidBody::derivative`.
+    #[inline(always)]
+    fn wrench(&self, s: &BodyState, load: &RotorLoad, wind: &Vector3<f64>) -> Wrench {
+        let force = if self.params.wind.enable {
+            let r = s.rotation();
+            -load.thrust * r.column(2) + r * self.drag_body(s, &r, wind) + self.inputs.force_ext
+        } else {
+            // No drag: of R(q) only the thrust axis b3 is needed.
+            -load.thrust * rigid_body::body_z_axis(&s.q) + self.inputs.force_ext
+        };
+        Wrench { force, torque: load.torque(&s.omega) }
     }
 
     /// One internal step of length `dt`, with motor decays (`dt`/2, `dt`), ending at `t_end`.
     fn internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
         let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
-        let w0 = self.rotor_speed();
-        let w_mid = self.motors.advance(&w0, &target, decay.0);
-        let w_end = self.motors.advance(&w0, &target, decay.1);
+        // Ideal motors turn at the command throughout: one speed set, one rotor load.
+        let (w_end, loads) = if self.motors.time_constant > 0.0 {
+            let w0 = self.dynamic.rotor_speed;
+            let w_mid = self.motors.advance(&w0, &target, decay.0);
+            let w_end = self.motors.advance(&w0, &target, decay.1);
+            (w_end, [self.rotor_load(&w0), self.rotor_load(&w_mid), self.rotor_load(&w_end)])
+        } else {
+            (target, [self.rotor_load(&target); 3])
+        };
         let wind = self.wind();
-        let start = self.dynamic.body;
-        let next = self.body.rk4_step(&start, dt, |s, stage| {
-            let w = match stage {
-                Stage::Start => &w0,
-                Stage::Middle => &w_mid,
-                Stage::End => &w_end,
+        let start = &self.dynamic.body;
+        // Inlined into the stages like the wrench itself.
+        let next = self.body.rk4_step(start, dt, #[inline(always)] |s, stage| {
+            let load = match stage {
+                Stage::Start => &loads[0],
+                Stage::Middle => &loads[1],
+                Stage::End => &loads[2],
             };
-            self.wrench(s, w, &wind)
+            self.wrench(s, load, &wind)
         });
         // Nothing is written before the new state is known to be finite, so a failed internal
         // step leaves the plant as it was.
@@ -320,7 +331,7 @@ impl Plant {
                 (self.dynamic.dryden, self.dynamic.wind_rng) = before;
                 return Err(failed());
             }
-        } else if !self.wind().iter().all(|e| e.is_finite()) {
+        } else if wp.enable && !self.wind().iter().all(|e| e.is_finite()) {
             return Err(failed());
         }
         let d = &mut self.dynamic;
@@ -334,13 +345,26 @@ impl Plant {
     /// Advances by `h` > 0 seconds: whole internal steps, then one shorter step so that the
     /// plant lands exactly on t + h. On error the plant is left as before the call.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(StepError { time: self.dynamic.time, message: format!("step size {h} must be > 0") });
+        let dt = self.params.dt;
+        // The usual step, one internal step up to rounding (so h is valid), needs neither the
+        // check of h nor `round` and `floor`.
+        if (h / dt - 1.0).abs() <= 1e-9 {
+            return self.internal_step(dt, self.decay, self.dynamic.time + h);
         }
+        self.step_in_parts(h)
+    }
+
+    /// [`Plant::step`] for any `h`, split into internal steps.
+    // Kept out of line so that the usual step needs no stack frame of its own.
+    #[inline(never)]
+    fn step_in_parts(&mut self, h: f64) -> Result<(), StepError> {
         let t0 = self.dynamic.time;
         let t_end = t0 + h;
         let dt = self.params.dt;
         let ratio = h / dt;
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(StepError { time: t0, message: format!("step size {h} must be > 0") });
+        }
         let nearest = ratio.round();
         // A step that is a whole number of internal steps up to rounding takes no sliver.
         let (whole, rest) = if nearest >= 1.0 && (ratio - nearest).abs() <= 1e-9 * nearest {

@@ -38,7 +38,10 @@ impl BodyState {
 
     /// True when every component is finite.
     pub fn is_finite(&self) -> bool {
-        self.x.iter().chain(&self.v).chain(&self.q).chain(&self.omega).all(|e| e.is_finite())
+        // 0 e is 0 for a finite e and NaN otherwise, so one sum checks all thirteen
+        // without a branch per component.
+        let zeros = self.x * 0.0 + self.v * 0.0 + self.omega * 0.0;
+        zeros.sum() + (self.q * 0.0).sum() == 0.0
     }
 
     /// The rotation matrix body → inertial.
@@ -59,6 +62,17 @@ pub fn rotation(q: &Vector4<f64>) -> Matrix3<f64> {
         xy + wz, 1.0 - xx - zz, yz - wx,
         xz - wy, yz + wx, 1.0 - xx - yy,
     )
+}
+
+/// The third column b3 of [`rotation`]`(q)`, the body z axis in inertial axes, computed the
+/// same way (bit for bit) without the other six entries.
+pub fn body_z_axis(q: &Vector4<f64>) -> Vector3<f64> {
+    let (w, x, y, z) = (q[0], q[1], q[2], q[3]);
+    let s = 2.0 / (w * w + x * x + y * y + z * z);
+    let (xx, yy) = (s * x * x, s * y * y);
+    let (xz, yz) = (s * x * z, s * y * z);
+    let (wx, wy) = (s * w * x, s * w * y);
+    Vector3::new(xz + wy, yz - wx, 1.0 - xx - yy)
 }
 
 /// The quaternion (w, x, y, z) of ZYX roll, pitch, yaw (same convention as [`crate::so3`]).
@@ -93,6 +107,9 @@ pub struct RigidBody {
     mass: f64,
     inertia: Matrix3<f64>,
     inertia_inv: Matrix3<f64>,
+    /// With the body axes along the principal axes: the diagonals of `inertia` and of
+    /// `inertia_inv`, all that is left of the two matrices.
+    principal: Option<(Vector3<f64>, Vector3<f64>)>,
     gravity: f64,
 }
 
@@ -102,7 +119,9 @@ impl RigidBody {
     pub fn new(mass: f64, inertia: Matrix3<f64>, gravity: f64) -> Option<RigidBody> {
         let inertia = (inertia + inertia.transpose()) * 0.5;
         let inertia_inv = inertia.try_inverse()?;
-        Some(RigidBody { mass, inertia, inertia_inv, gravity })
+        let diagonal = (0..3).all(|i| (0..3).all(|j| i == j || inertia[(i, j)] == 0.0));
+        let principal = diagonal.then(|| (inertia.diagonal(), inertia_inv.diagonal()));
+        Some(RigidBody { mass, inertia, inertia_inv, principal, gravity })
     }
 
     /// The symmetrised inertia used.
@@ -111,6 +130,9 @@ impl RigidBody {
     }
 
     /// Time derivative of the state under a wrench.
+    // Always inlined into the RK4 stages: a call would make every live vector register be
+    // saved around it (x86-64 has no callee-saved XMM registers).
+    #[inline(always)]
     pub fn derivative(&self, s: &BodyState, wrench: &Wrench) -> BodyState {
         let (w, x, y, z) = (s.q[0], s.q[1], s.q[2], s.q[3]);
         let (p, q, r) = (s.omega.x, s.omega.y, s.omega.z);
@@ -121,17 +143,20 @@ impl RigidBody {
             w * q + z * p - x * r,
             w * r + x * q - y * p,
         );
-        let j_omega = self.inertia * s.omega;
-        BodyState {
-            x: s.v,
-            v: Vector3::new(0.0, 0.0, self.gravity) + wrench.force / self.mass,
-            q: dq,
-            omega: self.inertia_inv * (wrench.torque - s.omega.cross(&j_omega)),
-        }
+        // J⁻¹ (τ − Ω × JΩ); on principal axes the diagonal products alone, which are what
+        // the full products add up to when the rest of the matrices are zeros.
+        let omega_dot = match &self.principal {
+            Some((j, j_inv)) => j_inv.component_mul(&(wrench.torque - s.omega.cross(&j.component_mul(&s.omega)))),
+            None => self.inertia_inv * (wrench.torque - s.omega.cross(&(self.inertia * s.omega))),
+        };
+        // g e3 + F/m, adding g only to the one component it changes.
+        let mut v_dot = wrench.force / self.mass;
+        v_dot.z += self.gravity;
+        BodyState { x: s.v, v: v_dot, q: dq, omega: omega_dot }
     }
 
     /// One RK4 step of length `dt`. `wrench(state, stage)` gives the wrench on a stage state
-    /// at the stage's time.
+    /// at the stage's time (best an `#[inline(always)]` closure, as for [`Self::derivative`]).
     pub fn rk4_step(
         &self,
         s: &BodyState,
@@ -174,6 +199,48 @@ mod tests {
         assert!((rotation(&q) - so3::from_euler_zyx(&rpy)).norm() < 1e-15);
         // Scaling the quaternion does not change the rotation.
         assert!((rotation(&(q * 3.0)) - rotation(&q)).norm() < 1e-15);
+        // The body z axis alone is the third column, bit for bit, also off the unit sphere.
+        for q in [q, q * 0.7] {
+            assert_eq!(body_z_axis(&q), rotation(&q).column(2).into_owned());
+        }
+    }
+
+    #[test]
+    fn principal_axes_give_the_full_products_bit_for_bit() {
+        let body = RigidBody::new(1.5, Matrix3::from_diagonal(&Vector3::new(0.082, 0.0845, 0.1377)), 9.81).expect("invertible");
+        assert!(body.principal.is_some());
+        let full = RigidBody { principal: None, ..body };
+        let s = BodyState {
+            x: Vector3::new(1.0, -2.0, 3.0),
+            v: Vector3::new(0.3, 0.1, -0.2),
+            q: quaternion_from_rpy(&Vector3::new(0.1, -0.2, 0.3)),
+            omega: Vector3::new(1.2, -0.8, 1.5),
+        };
+        let wrench = Wrench { force: Vector3::new(0.5, -0.2, -14.0), torque: Vector3::new(0.01, -0.03, 0.002) };
+        assert_eq!(body.derivative(&s, &wrench), full.derivative(&s, &wrench));
+        // A full inertia is not taken for principal axes.
+        let j = Matrix3::new(0.082, 0.004, -0.002, 0.004, 0.11, 0.003, -0.002, 0.003, 0.149);
+        assert!(RigidBody::new(1.5, j, 9.81).expect("invertible").principal.is_none());
+    }
+
+    #[test]
+    fn finiteness_looks_at_every_component() {
+        assert!(at_rest().is_finite());
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for i in 0..13 {
+                let mut s = at_rest();
+                match i {
+                    0..=2 => s.x[i] = bad,
+                    3..=5 => s.v[i - 3] = bad,
+                    6..=9 => s.q[i - 6] = bad,
+                    _ => s.omega[i - 10] = bad,
+                }
+                assert!(!s.is_finite(), "component {i} = {bad}");
+            }
+        }
+        // The largest finite values are finite: nothing in the check overflows.
+        let big = Vector3::repeat(f64::MAX);
+        assert!(BodyState { x: big, v: -big, q: Vector4::repeat(f64::MAX), omega: big }.is_finite());
     }
 
     #[test]

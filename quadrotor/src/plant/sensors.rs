@@ -44,7 +44,9 @@ pub struct Measurement {
 pub struct Sensors {
     params: SensorParams,
     start_time: f64,
-    next_index: u64,
+    /// When the next sample is due, in periods since the start: its index less the
+    /// tolerance (kept as a float so the per-step test is a single comparison).
+    next_due: f64,
     rng: Rng,
     held: Sample,
 }
@@ -90,17 +92,17 @@ impl Sensors {
     /// Sensors that take their first sample of `state` at `start_time`.
     pub fn new(params: &SensorParams, mut rng: Rng, start_time: f64, state: &BodyState) -> Sensors {
         let held = sample(params, &mut rng, state);
-        Sensors { params: params.clone(), start_time, next_index: 1, rng, held }
+        Sensors { params: params.clone(), start_time, next_due: 1.0 - DUE_TOLERANCE, rng, held }
     }
 
     /// Offers the state reached at time `t`; samples it if a sample is due.
     pub fn update(&mut self, t: f64, state: &BodyState) {
         if self.params.period > 0.0 {
             let periods = (t - self.start_time) / self.params.period;
-            if periods < self.next_index as f64 - DUE_TOLERANCE {
+            if periods < self.next_due {
                 return;
             }
-            self.next_index = (periods + DUE_TOLERANCE).floor() as u64 + 1;
+            self.next_due = (periods + DUE_TOLERANCE).floor() + 1.0 - DUE_TOLERANCE;
         }
         self.held = sample(&self.params, &mut self.rng, state);
     }

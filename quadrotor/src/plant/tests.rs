@@ -75,6 +75,7 @@ fn communication_steps_land_exactly_and_do_not_change_the_result() {
     a.step(0.0037).expect("a short step");
     assert_eq!(a.time(), t + 0.0037);
     assert!(a.step(0.0).is_err() && a.step(f64::NAN).is_err());
+    assert!(a.step(f64::INFINITY).is_err() && a.step(-0.001).is_err());
     assert_eq!(a.time(), t + 0.0037);
 }
 
@@ -200,10 +201,10 @@ fn gyroscopic_torque_has_the_sign_of_the_rotor_momentum() {
     let mut s = *p.state();
     s.omega = Vector3::new(2.0, 0.0, 0.0);
     let w = p.rotor_speed();
-    let with = p.wrench(&s, &w, &Vector3::zeros()).torque;
+    let with = p.wrench(&s, &p.rotor_load(&w), &Vector3::zeros()).torque;
     let mut no_gyro = p.clone();
     no_gyro.params.rotor_inertia = 0.0;
-    let without = no_gyro.wrench(&s, &w, &Vector3::zeros()).torque;
+    let without = no_gyro.wrench(&s, &no_gyro.rotor_load(&w), &Vector3::zeros()).torque;
     let expected = Vector3::new(0.0, 2.0 * 6e-5 * 400.0, 0.0);
     assert!((with - without - expected).norm() < 1e-15, "{}", with - without);
 }
