@@ -353,6 +353,17 @@ pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
+/// A step the model refused (Discard if it may be retried) or panicked in.
+#[cold]
+fn step_failed(t: f64, h: f64, why: &str, discard: bool) -> Failure {
+    let message = format!("step from t = {t} by h = {h}: {why}");
+    if discard {
+        Failure::discard(message)
+    } else {
+        Failure::error(message)
+    }
+}
+
 /// Relative tolerance for comparing the importer's time with the instance's.
 fn time_tolerance(time: f64) -> f64 {
     1e-9 * time.abs().max(1.0)
@@ -891,26 +902,13 @@ impl<M: Model> Instance<M> {
     /// time, `h <= 0` and stepping past the stop time; a model failure leaves the model as it
     /// was and returns Discard or Error.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<Status> {
-        // Comparisons rather than `is_finite`, which compiles to a classification here.
-        if !(t.abs() < f64::INFINITY) {
-            return Err(Failure::error(format!("communication point {t} is not finite")));
-        }
-        if !(h > 0.0 && h < f64::INFINITY) {
-            return Err(Failure::error(format!("communication step size must be > 0, got {h}")));
-        }
         let now = self.core.time;
-        if (t - now).abs() > time_tolerance(now) {
-            return Err(Failure::error(format!(
-                "communication point {t} differs from the FMU's time: expected {now}, got {t}"
-            )));
-        }
         let end = t + h;
-        if let Some(stop) = self.core.stop_time {
-            if end > stop + time_tolerance(stop) {
-                return Err(Failure::error(format!(
-                    "a step from {t} by {h} ends at {end}, past the stop time {stop}"
-                )));
-            }
+        let limit = self.core.stop_time.map_or(f64::INFINITY, |stop| stop + time_tolerance(stop));
+        // One test passes every acceptable step (NaN and infinities fail it); a refused step is
+        // explained out of line.
+        if !(h > 0.0 && h < f64::INFINITY && (t - now).abs() <= time_tolerance(now) && end <= limit) {
+            return Err(self.refused_step(t, h));
         }
         // No copy of the model: `Model::do_step` leaves the model as it was when it fails, and
         // a panic puts the instance in the Error state, from which only a restored FMU state,
@@ -918,24 +916,32 @@ impl<M: Model> Instance<M> {
         let model = &mut self.core.model;
         match catch_unwind(AssertUnwindSafe(|| model.do_step(t, h))) {
             Ok(Ok(())) => {}
-            Ok(Err(e)) => {
-                let message = format!("step from t = {t} by h = {h}: {e}");
-                return Err(if e.discard {
-                    Failure::discard(message)
-                } else {
-                    Failure::error(message)
-                });
-            }
+            Ok(Err(e)) => return Err(step_failed(t, h, &e.message, e.discard)),
             Err(payload) => {
-                return Err(Failure::error(format!(
-                    "step from t = {t} by h = {h}: internal error (panic): {}",
-                    panic_message(payload.as_ref())
-                )))
+                let why = format!("internal error (panic): {}", panic_message(payload.as_ref()));
+                return Err(step_failed(t, h, &why, false));
             }
         }
         // Exactly what the importer computes for the next communication point.
         self.core.time = end;
         Ok(Status::Ok)
+    }
+
+    /// Why `do_step(t, h)` is refused.
+    #[cold]
+    fn refused_step(&self, t: f64, h: f64) -> Failure {
+        let now = self.core.time;
+        let end = t + h;
+        if !t.is_finite() {
+            Failure::error(format!("communication point {t} is not finite"))
+        } else if !(h > 0.0 && h.is_finite()) {
+            Failure::error(format!("communication step size must be > 0, got {h}"))
+        } else if (t - now).abs() > time_tolerance(now) {
+            Failure::error(format!("communication point {t} differs from the FMU's time: expected {now}, got {t}"))
+        } else {
+            let stop = self.core.stop_time.unwrap_or(f64::INFINITY);
+            Failure::error(format!("a step from {t} by {h} ends at {end}, past the stop time {stop}"))
+        }
     }
 
     /// Terminates the simulation.
