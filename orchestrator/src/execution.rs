@@ -8,7 +8,8 @@
 //! itself only copies numbers and calls each unit once per type and phase, and only when the
 //! call matters: outputs are read when something will use them before they change again (a
 //! due consumer or a recorded row), inputs are set when a value differs from the one last set.
-//! It does not allocate (except for String values).
+//! Between the ticks where anything but stepping can happen (see `EventTicks`) the units due
+//! at every tick just step. It does not allocate (except for String values).
 
 use std::collections::{BTreeSet, HashMap};
 use std::time::{Duration, Instant};
@@ -36,7 +37,7 @@ pub struct Timing {
     pub tolerance: Option<f64>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 enum Ty {
     F64,
     I32,
@@ -80,8 +81,18 @@ impl Ports {
         self.f.vrs.is_empty() && self.i.vrs.is_empty() && self.b.vrs.is_empty() && self.s.vrs.is_empty()
     }
 
-    fn has_feedthrough(&self) -> bool {
-        self.f.ft_vrs + self.i.ft_vrs + self.b.ft_vrs + self.s.ft_vrs > 0
+    /// Whether `part` of the buffers holds anything.
+    fn has(&self, part: Part) -> bool {
+        match part {
+            Part::All => !self.is_empty(),
+            Part::Feedthrough => self.f.ft_vrs + self.i.ft_vrs + self.b.ft_vrs + self.s.ft_vrs > 0,
+            Part::Rest => {
+                self.f.vrs.len() > self.f.ft_vrs
+                    || self.i.vrs.len() > self.i.ft_vrs
+                    || self.b.vrs.len() > self.b.ft_vrs
+                    || self.s.vrs.len() > self.s.ft_vrs
+            }
+        }
     }
 
     /// Adds variable `var` (all its elements) with its initial values; returns nothing if present.
@@ -133,15 +144,6 @@ impl Ports {
             }
         }
     }
-
-    fn numeric(&self, slot: (Ty, usize)) -> f64 {
-        match slot.0 {
-            Ty::F64 => self.f.values[slot.1],
-            Ty::I32 => f64::from(self.i.values[slot.1]),
-            Ty::Bool => f64::from(u8::from(self.b.values[slot.1])),
-            Ty::Str => f64::NAN,
-        }
-    }
 }
 
 fn set_all(slave: &mut dyn Slave, p: &Ports) -> Result<()> {
@@ -175,13 +177,15 @@ fn get_all(slave: &mut dyn Slave, p: &mut Ports, part: Part) -> Result<()> {
     macro_rules! get {
         ($typed:expr, $call:ident) => {{
             let t = &mut $typed;
-            let (vrs, values) = match part {
-                Part::All => (0..t.vrs.len(), 0..t.values.len()),
-                Part::Feedthrough => (0..t.ft_vrs, 0..t.ft_values),
-                Part::Rest => (t.ft_vrs..t.vrs.len(), t.ft_values..t.values.len()),
-            };
-            if !vrs.is_empty() {
-                slave.$call(&t.vrs[vrs], &mut t.values[values])?;
+            if !t.vrs.is_empty() {
+                let (vrs, values) = match part {
+                    Part::All => (0..t.vrs.len(), 0..t.values.len()),
+                    Part::Feedthrough => (0..t.ft_vrs, 0..t.ft_values),
+                    Part::Rest => (t.ft_vrs..t.vrs.len(), t.ft_values..t.values.len()),
+                };
+                if !vrs.is_empty() {
+                    slave.$call(&t.vrs[vrs], &mut t.values[values])?;
+                }
             }
         }};
     }
@@ -192,28 +196,85 @@ fn get_all(slave: &mut dyn Slave, p: &mut Ports, part: Part) -> Result<()> {
     Ok(())
 }
 
-/// An element-wise copy from a source unit's output buffer to a target unit's input buffer.
+/// A copy of `len` consecutive values from a source unit's output buffer to a target unit's
+/// input buffer: the element connections between two units that are consecutive on both
+/// sides (a vector, or variables laid out in the same order) make one link.
 #[derive(Debug, Clone, Copy)]
 struct Link {
     src: usize,
     ty: Ty,
     from: usize,
     to: usize,
+    len: usize,
     lcm: u64,
 }
 
-#[derive(Debug, Clone, Copy)]
+impl Link {
+    /// Extends this link by `next` if `next` continues it on both sides.
+    fn absorb(&mut self, next: &Link) -> bool {
+        let continues = next.src == self.src
+            && next.ty == self.ty
+            && next.lcm == self.lcm
+            && next.from == self.from + self.len
+            && next.to == self.to + self.len;
+        if continues {
+            self.len += next.len;
+        }
+        continues
+    }
+}
+
+/// Element links merged into as few runs as possible. Every input element has one source, so
+/// the order of the copies does not matter.
+fn merge_links(mut links: Vec<Link>) -> Vec<Link> {
+    links.sort_by_key(|l| (l.src, l.ty, l.from));
+    let mut merged: Vec<Link> = Vec::with_capacity(links.len());
+    for l in links {
+        if !merged.last_mut().is_some_and(|last| last.absorb(&l)) {
+            merged.push(l);
+        }
+    }
+    merged
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Where {
     Out,
     In,
     Extra,
 }
 
+/// Recorded columns: `len` consecutive values of one of a unit's buffers, in consecutive
+/// columns of the row (columns that continue each other on both sides make one).
 #[derive(Debug, Clone, Copy)]
-struct Column {
+struct Columns {
     unit: usize,
     place: Where,
-    slot: (Ty, usize),
+    ty: Ty,
+    from: usize,
+    len: usize,
+}
+
+impl Columns {
+    /// Extends these columns by the value at `next` if it is the next one of the same buffer.
+    fn absorb(&mut self, unit: usize, place: Where, (ty, at): (Ty, usize)) -> bool {
+        let continues = unit == self.unit && place == self.place && ty == self.ty && at == self.from + self.len;
+        if continues {
+            self.len += 1;
+        }
+        continues
+    }
+
+    /// Writes the recorded values into `row` (as long as the columns), as numbers.
+    fn write(&self, ports: &Ports, row: &mut [f64]) {
+        let values = self.from..self.from + self.len;
+        match self.ty {
+            Ty::F64 => row.copy_from_slice(&ports.f.values[values]),
+            Ty::I32 => row.iter_mut().zip(&ports.i.values[values]).for_each(|(v, x)| *v = f64::from(*x)),
+            Ty::Bool => row.iter_mut().zip(&ports.b.values[values]).for_each(|(v, x)| *v = f64::from(u8::from(*x))),
+            Ty::Str => row.fill(f64::NAN),
+        }
+    }
 }
 
 struct Unit {
@@ -230,11 +291,9 @@ struct Unit {
     wanted_at_stop: bool,
     /// Whether an input value changed since the inputs were last set.
     inputs_changed: bool,
-    /// How many times its outputs were read: a target whose sources were not read again
-    /// since its last transfer has nothing new to copy.
-    reads: u64,
-    /// Per source unit of its connected inputs: the source's `reads` at the last transfer.
-    sources_seen: Vec<(usize, u64)>,
+    /// Whether a source of its connected inputs was read since they were last copied: if
+    /// none was, there is nothing new to copy.
+    sources_read: bool,
 }
 
 impl Unit {
@@ -254,8 +313,8 @@ impl Unit {
         let end = (k + self.factor).min(stop);
         for (&c, next) in self.wanted_every.iter().zip(&mut self.wanted_next) {
             // The first multiple of c at or after k.
-            while *next < k {
-                *next += c;
+            if *next < k {
+                *next = k.div_ceil(c) * c;
             }
             if *next < end {
                 return true;
@@ -264,6 +323,46 @@ impl Unit {
         false
     }
 }
+
+/// The ticks at which more happens than the stepping of the units due at every tick: the
+/// multiples of the other units' periods, of the record interval and of every period at which
+/// an every-tick unit's outputs are wanted (the stop tick is handled apart).
+///
+/// On any other tick the loop only steps: no unit with a longer period is due, no row is
+/// recorded, no outputs are wanted, hence none are read; and since nothing was read since the
+/// every-tick units last took their inputs (a unit's inputs come from sources read before it
+/// in the same tick), copying them again would change nothing, so nothing is set either.
+#[derive(Debug, Clone)]
+struct EventTicks {
+    periods: Vec<u64>,
+    /// The units due at every tick, which are the only ones stepping between events.
+    every_tick: Vec<usize>,
+}
+
+impl EventTicks {
+    /// The event ticks of `units` recording every `record_factor` ticks.
+    fn new(units: &[Unit], record_factor: u64) -> Self {
+        let mut periods = BTreeSet::from([record_factor]);
+        let mut every_tick = Vec::new();
+        for (i, u) in units.iter().enumerate() {
+            if u.factor == 1 {
+                periods.extend(&u.wanted_every);
+                every_tick.push(i);
+            } else {
+                periods.insert(u.factor);
+            }
+        }
+        EventTicks { periods: periods.into_iter().collect(), every_tick }
+    }
+
+    /// The first event tick after `k`.
+    fn next_after(&self, k: u64) -> u64 {
+        self.periods.iter().map(|&p| (k / p + 1) * p).min().unwrap_or(k + 1)
+    }
+}
+
+/// How many progress reports a run makes (besides the one at its end).
+const PROGRESS_REPORTS: u64 = 100;
 
 /// Collects units, start values, connections and recorded variables, then validates them into an
 /// [`Execution`]. Every method fails with a message naming the culprit.
@@ -617,7 +716,7 @@ impl ExecutionBuilder {
         for c in &self.connections {
             inputs[c.2].add(self.units[c.2].0.description(), c.3.var, false)?;
         }
-        let mut columns = Vec::new();
+        let mut columns: Vec<Columns> = Vec::new();
         let mut column_names = Vec::new();
         for (u, e) in &self.records {
             let md = self.units[*u].0.description();
@@ -629,7 +728,9 @@ impl ExecutionBuilder {
                 extras[*u].add(md, e.var, false)?;
                 (Where::Extra, extras[*u].slot(e).ok_or_else(|| config("internal: extra slot"))?)
             };
-            columns.push(Column { unit: *u, place, slot });
+            if !columns.last_mut().is_some_and(|c| c.absorb(*u, place, slot)) {
+                columns.push(Columns { unit: *u, place, ty: slot.0, from: slot.1, len: 1 });
+            }
             column_names.push(format!("{}.{}", self.units[*u].0.name(), e.name));
         }
         let mut links: Vec<Vec<Link>> = vec![Vec::new(); n];
@@ -637,8 +738,9 @@ impl ExecutionBuilder {
             let (ty, from) = outputs[c.0].slot(&c.1).ok_or_else(|| config("internal: output slot"))?;
             let (_, to) = inputs[c.2].slot(&c.3).ok_or_else(|| config("internal: input slot"))?;
             let lcm = algorithm::lcm(self.units[c.0].1, self.units[c.2].1);
-            links[c.2].push(Link { src: c.0, ty, from, to, lcm });
+            links[c.2].push(Link { src: c.0, ty, from, to, len: 1, lcm });
         }
+        let links: Vec<Vec<Link>> = links.into_iter().map(merge_links).collect();
         // Start values: whole variables (FMI 3.0 arrays are set as a whole) with the user's
         // elements overriding the description's start values.
         let mut starts = vec![Ports::default(); n];
@@ -671,25 +773,27 @@ impl ExecutionBuilder {
                 wanted[c.unit].1 = true;
             }
         }
-        let units = self
+        let mut targets: Vec<BTreeSet<usize>> = vec![BTreeSet::new(); n];
+        for (target, links_in) in links.iter().enumerate() {
+            for l in links_in {
+                targets[l.src].insert(target);
+            }
+        }
+        let units: Vec<Unit> = self
             .units
             .into_iter()
             .zip(wanted)
             .zip(&links)
-            .map(|(((slave, factor), (every, at_stop)), links_in)| {
-                let sources: BTreeSet<usize> = links_in.iter().map(|l| l.src).collect();
-                Unit {
-                    slave,
-                    factor,
-                    steps: 0,
-                    next_due: 0,
-                    wanted_next: vec![0; every.len()],
-                    wanted_every: every.into_iter().collect(),
-                    wanted_at_stop: at_stop,
-                    inputs_changed: true,
-                    reads: 0,
-                    sources_seen: sources.into_iter().map(|src| (src, u64::MAX)).collect(),
-                }
+            .map(|(((slave, factor), (every, at_stop)), links_in)| Unit {
+                slave,
+                factor,
+                steps: 0,
+                next_due: 0,
+                wanted_next: vec![0; every.len()],
+                wanted_every: every.into_iter().collect(),
+                wanted_at_stop: at_stop,
+                inputs_changed: true,
+                sources_read: !links_in.is_empty(),
             })
             .collect();
         Ok(Execution {
@@ -698,6 +802,7 @@ impl ExecutionBuilder {
             clock: self.clock,
             stop_tick,
             record_factor,
+            events: EventTicks::new(&units, record_factor),
             units,
             order,
             inputs,
@@ -705,15 +810,27 @@ impl ExecutionBuilder {
             extras,
             starts,
             links,
+            targets: targets.into_iter().map(|t| t.into_iter().collect()).collect(),
+            row: vec![0.0; column_names.len()],
             columns,
             column_names,
-            row: Vec::new(),
         })
     }
 }
 
 /// Time reached, rows recorded, and the unit that ended the run early (with its time).
 type LoopOutcome = (f64, u64, Option<(String, f64)>);
+
+/// The first unit that asked to end the run, and the time it reached.
+type EndedBy = Option<(usize, f64)>;
+
+/// What the steps of one tick tell the loop.
+#[derive(Debug, Default)]
+struct TickEnd {
+    /// The time of the next tick, if a step ended there (so it need not be computed again).
+    next_time: Option<f64>,
+    ended_by: EndedBy,
+}
 
 /// A validated run, ready to go.
 pub struct Execution {
@@ -722,6 +839,7 @@ pub struct Execution {
     clock: Clock,
     stop_tick: u64,
     record_factor: u64,
+    events: EventTicks,
     units: Vec<Unit>,
     order: Vec<usize>,
     inputs: Vec<Ports>,
@@ -729,7 +847,9 @@ pub struct Execution {
     extras: Vec<Ports>,
     starts: Vec<Ports>,
     links: Vec<Vec<Link>>,
-    columns: Vec<Column>,
+    /// Per unit, the units its outputs feed.
+    targets: Vec<Vec<usize>>,
+    columns: Vec<Columns>,
     column_names: Vec<String>,
     row: Vec<f64>,
 }
@@ -745,29 +865,42 @@ fn transfer(links: &[Link], outputs: &[Ports], inputs: &mut Ports, tick: Option<
             }
         }
         let src = &outputs[l.src];
-        match l.ty {
-            Ty::F64 => {
-                let (from, to) = (src.f.values[l.from], &mut inputs.f.values[l.to]);
-                changed |= from.to_bits() != to.to_bits();
-                *to = from;
-            }
-            Ty::I32 => {
-                let (from, to) = (src.i.values[l.from], &mut inputs.i.values[l.to]);
-                changed |= from != *to;
-                *to = from;
-            }
-            Ty::Bool => {
-                let (from, to) = (src.b.values[l.from], &mut inputs.b.values[l.to]);
-                changed |= from != *to;
-                *to = from;
-            }
-            Ty::Str => {
-                let (from, to) = (&src.s.values[l.from], &mut inputs.s.values[l.to]);
-                if from != to {
-                    changed = true;
-                    to.clone_from(from);
-                }
-            }
+        let (from, to) = (l.from..l.from + l.len, l.to..l.to + l.len);
+        changed |= match l.ty {
+            Ty::F64 => copy_bits(&src.f.values[from], &mut inputs.f.values[to]),
+            Ty::I32 => copy_changed(&src.i.values[from], &mut inputs.i.values[to]),
+            Ty::Bool => copy_changed(&src.b.values[from], &mut inputs.b.values[to]),
+            Ty::Str => copy_strings(&src.s.values[from], &mut inputs.s.values[to]),
+        };
+    }
+    changed
+}
+
+/// Copies `from` into `to` if they differ bit for bit; whether they did.
+fn copy_bits(from: &[f64], to: &mut [f64]) -> bool {
+    let changed = from.iter().zip(&*to).any(|(a, b)| a.to_bits() != b.to_bits());
+    if changed {
+        to.copy_from_slice(from);
+    }
+    changed
+}
+
+/// Copies `from` into `to` if they differ; whether they did.
+fn copy_changed<T: Copy + PartialEq>(from: &[T], to: &mut [T]) -> bool {
+    let changed = from != to;
+    if changed {
+        to.copy_from_slice(from);
+    }
+    changed
+}
+
+/// Copies the strings of `from` that differ into `to` (reusing its buffers); whether any did.
+fn copy_strings(from: &[String], to: &mut [String]) -> bool {
+    let mut changed = false;
+    for (a, b) in from.iter().zip(to) {
+        if a != b {
+            changed = true;
+            b.clone_from(a);
         }
     }
     changed
@@ -893,7 +1026,7 @@ impl Execution {
     /// holds its inputs, so setting the same values again would change nothing).
     fn set_inputs(&mut self, u: usize, t: f64) -> Result<()> {
         let unit = &mut self.units[u];
-        if self.inputs[u].is_empty() || !unit.inputs_changed {
+        if !unit.inputs_changed || self.inputs[u].is_empty() {
             return Ok(());
         }
         set_all(unit.slave.as_mut(), &self.inputs[u]).map_err(|e| e.with_instance(unit.slave.name()).at_time(t))?;
@@ -901,24 +1034,25 @@ impl Execution {
         Ok(())
     }
 
+    /// Reads `part` of unit `u`'s outputs (nothing, and no call, when that part is empty).
     fn read_outputs(&mut self, u: usize, part: Part, t: f64) -> Result<()> {
+        if !self.outputs[u].has(part) {
+            return Ok(());
+        }
         let unit = &mut self.units[u];
-        unit.reads += 1;
-        get_all(unit.slave.as_mut(), &mut self.outputs[u], part).map_err(|e| e.with_instance(unit.slave.name()).at_time(t))
+        get_all(unit.slave.as_mut(), &mut self.outputs[u], part).map_err(|e| e.with_instance(unit.slave.name()).at_time(t))?;
+        for &target in &self.targets[u] {
+            self.units[target].sources_read = true;
+        }
+        Ok(())
     }
 
     /// Copies every connected input of unit `u` from its sources, unless no source was read
     /// since the last copy.
     fn transfer_all_into(&mut self, u: usize) {
-        let (before, rest) = self.units.split_at_mut(u);
-        let Some((unit, after)) = rest.split_first_mut() else { return };
-        let mut fresh = false;
-        for (src, seen) in &mut unit.sources_seen {
-            let reads = if *src < u { before[*src].reads } else if *src > u { after[*src - u - 1].reads } else { unit.reads };
-            fresh |= reads != *seen;
-            *seen = reads;
-        }
-        if fresh {
+        let unit = &mut self.units[u];
+        if unit.sources_read {
+            unit.sources_read = false;
             unit.inputs_changed |= transfer(&self.links[u], &self.outputs, &mut self.inputs[u], None);
         }
     }
@@ -931,7 +1065,7 @@ impl Execution {
         self.transfer_all_into(u);
         self.set_inputs(u, t)?;
         if let Some((k, _)) = tick {
-            if self.outputs[u].has_feedthrough() && self.units[u].outputs_wanted(k, self.stop_tick) {
+            if self.outputs[u].has(Part::Feedthrough) && self.units[u].outputs_wanted(k, self.stop_tick) {
                 self.read_outputs(u, Part::Feedthrough, t)?;
             }
         }
@@ -945,14 +1079,15 @@ impl Execution {
                     .map_err(|e| e.with_instance(self.units[u].slave.name()).at_time(t))?;
             }
         }
-        self.row.clear();
+        let mut at = 0;
         for c in &self.columns {
             let ports = match c.place {
                 Where::Out => &self.outputs[c.unit],
                 Where::In => &self.inputs[c.unit],
                 Where::Extra => &self.extras[c.unit],
             };
-            self.row.push(ports.numeric(c.slot));
+            c.write(ports, &mut self.row[at..at + c.len]);
+            at += c.len;
         }
         for o in observers.iter_mut() {
             o.record(t, &self.row)?;
@@ -960,88 +1095,146 @@ impl Execution {
         Ok(())
     }
 
+    /// Steps 1 and 2 of tick `k` (time `t`): read the outputs of the units whose step ended,
+    /// then move values along the connections.
+    fn exchange(&mut self, k: u64, t: f64, last: bool) -> Result<()> {
+        // 1. Outputs of units whose step ended now, if anything uses them. The default
+        // algorithm reads feedthrough outputs in step 2, once the unit's inputs are set.
+        if k > 0 {
+            let part = if self.algorithm == Algorithm::Default { Part::Rest } else { Part::All };
+            for u in 0..self.units.len() {
+                if self.units[u].is_due(k, last) && self.units[u].outputs_wanted(k, self.stop_tick) {
+                    self.read_outputs(u, part, t)?;
+                }
+            }
+        }
+        // 2. Exchange.
+        match self.algorithm {
+            Algorithm::Default => {
+                for i in 0..self.order.len() {
+                    let u = self.order[i];
+                    if self.units[u].is_due(k, last) {
+                        self.exchange_into(u, Some((k, t)))?;
+                    }
+                }
+            }
+            Algorithm::Jacobi => {
+                for u in 0..self.units.len() {
+                    self.units[u].inputs_changed |= transfer(&self.links[u], &self.outputs, &mut self.inputs[u], Some(k));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Step 4 for unit `u` at tick `k` (time `t`): it steps to the end of its period (cut at
+    /// the stop time), and `tick` learns when that is and whether it asked to end the run.
+    fn step(&mut self, u: usize, k: u64, t: f64, tick: &mut TickEnd) -> Result<()> {
+        if self.algorithm == Algorithm::Jacobi {
+            self.set_inputs(u, t)?;
+        }
+        let unit = &mut self.units[u];
+        let end = (k + unit.factor).min(self.stop_tick);
+        let t_end = self.clock.time(end);
+        if end == k + 1 {
+            tick.next_time = Some(t_end);
+        }
+        let outcome = unit.slave.do_step(t, t_end - t).map_err(|e| e.with_instance(unit.slave.name()).at_time(t))?;
+        unit.steps += 1;
+        unit.next_due = k + unit.factor;
+        if let StepOutcome::Terminated { reached } = outcome {
+            tick.ended_by.get_or_insert((u, reached));
+        }
+        Ok(())
+    }
+
+    /// Ticks `from..to` (time `t` at `from`), none of them an event tick: the every-tick units
+    /// step, tick after tick, until `to` or until one asks to end the run. Returns the tick
+    /// and time reached, and who asked to end the run and the time it reached.
+    fn step_between_events(&mut self, from: u64, to: u64, mut t: f64) -> Result<(u64, f64, EndedBy)> {
+        let mut k = from;
+        let mut ended_by = None;
+        while k < to && ended_by.is_none() {
+            let t_end = self.clock.time(k + 1);
+            for &u in &self.events.every_tick {
+                let unit = &mut self.units[u];
+                // Nothing changed an input since the last event tick (see `EventTicks`).
+                debug_assert!(!unit.inputs_changed || self.inputs[u].is_empty());
+                let outcome = unit.slave.do_step(t, t_end - t).map_err(|e| e.with_instance(unit.slave.name()).at_time(t))?;
+                if let StepOutcome::Terminated { reached } = outcome {
+                    ended_by.get_or_insert((u, reached));
+                }
+            }
+            t = t_end;
+            k += 1;
+        }
+        // Counted once for the stretch (a failed step ends the run, and the counts with it).
+        for &u in &self.events.every_tick {
+            self.units[u].steps += k - from;
+            self.units[u].next_due = k;
+        }
+        Ok((k, t, ended_by))
+    }
+
     /// The loop; returns the time reached, the rows recorded and who ended the run early.
     fn run_loop(&mut self, observers: &mut [&mut dyn Observer]) -> Result<LoopOutcome> {
         self.initialize()?;
         let n = self.stop_tick;
         let mut rows = 0u64;
-        // Due ticks are kept as counters (the next due tick of each unit, the next row) rather
-        // than tested by division at every tick.
+        // Due ticks are kept as counters (the next due tick of each unit, the next row, the
+        // next event, the next progress report) rather than tested by division at every tick.
         let mut next_row = 0u64;
-        let mut t_next = None;
-        for k in 0..=n {
-            let t = t_next.take().unwrap_or_else(|| self.clock.time(k));
-            let last = k == n;
-            // 1. Outputs of units whose step ended now, if anything uses them. The default
-            // algorithm reads feedthrough outputs in step 2, once the unit's inputs are set.
-            if k > 0 {
-                let part = if self.algorithm == Algorithm::Default { Part::Rest } else { Part::All };
+        let mut next_event = 0u64;
+        let progress_every = (n / PROGRESS_REPORTS).max(1);
+        let mut next_progress = progress_every.min(n);
+        // The tick to do next and its time.
+        let mut k = 0u64;
+        let mut t = self.clock.time(0);
+        loop {
+            let ended_by;
+            if k == next_event || k == n {
+                let last = k == n;
+                self.exchange(k, t, last)?;
+                // 3. Record the values at t_k.
+                if k == next_row || last {
+                    self.record(t, observers)?;
+                    rows += 1;
+                    next_row += self.record_factor;
+                }
+                if last {
+                    break;
+                }
+                next_event = self.events.next_after(k).min(n);
+                // 4. Every due unit steps.
+                let mut tick = TickEnd::default();
                 for u in 0..self.units.len() {
-                    if self.units[u].is_due(k, last) && self.units[u].outputs_wanted(k, n) {
-                        self.read_outputs(u, part, t)?;
+                    if self.units[u].next_due == k {
+                        self.step(u, k, t, &mut tick)?;
                     }
                 }
+                ended_by = tick.ended_by;
+                k += 1;
+                t = tick.next_time.unwrap_or_else(|| self.clock.time(k));
+            } else {
+                // Up to the next event (or progress report) only the every-tick units step.
+                (k, t, ended_by) = self.step_between_events(k, next_event.min(next_progress), t)?;
             }
-            // 2. Exchange.
-            match self.algorithm {
-                Algorithm::Default => {
-                    for i in 0..self.order.len() {
-                        let u = self.order[i];
-                        if self.units[u].is_due(k, last) {
-                            self.exchange_into(u, Some((k, t)))?;
-                        }
-                    }
+            if k == next_progress || ended_by.is_some() {
+                for o in observers.iter_mut() {
+                    o.progress(k, n);
                 }
-                Algorithm::Jacobi => {
-                    for u in 0..self.units.len() {
-                        self.units[u].inputs_changed |= transfer(&self.links[u], &self.outputs, &mut self.inputs[u], Some(k));
-                    }
-                }
+                next_progress = (next_progress + progress_every).min(n);
             }
-            // 3. Record the values at t_k.
-            if k == next_row || last {
-                self.record(t, observers)?;
-                rows += 1;
-                next_row += self.record_factor;
-            }
-            if last {
-                break;
-            }
-            // 4. Every due unit steps.
-            let mut terminated = None;
-            for u in 0..self.units.len() {
-                if self.units[u].next_due != k {
-                    continue;
-                }
-                if self.algorithm == Algorithm::Jacobi {
-                    self.set_inputs(u, t)?;
-                }
-                let factor = self.units[u].factor;
-                let end = (k + factor).min(n);
-                let t_end = self.clock.time(end);
-                if end == k + 1 {
-                    t_next = Some(t_end);
-                }
-                let unit = &mut self.units[u];
-                let outcome = unit.slave.do_step(t, t_end - t).map_err(|e| e.with_instance(unit.slave.name()).at_time(t))?;
-                unit.steps += 1;
-                unit.next_due = k + factor;
-                if let StepOutcome::Terminated { reached } = outcome {
-                    terminated.get_or_insert((unit.slave.name().to_string(), reached));
-                }
-            }
-            for o in observers.iter_mut() {
-                o.progress(k + 1, n);
-            }
-            if let Some((name, reached)) = terminated {
+            if let Some((u, reached)) = ended_by {
                 // Keep the values the units reached: read the outputs of those that stepped.
-                for u in 0..self.units.len() {
-                    if self.units[u].next_due == k + self.units[u].factor {
-                        self.read_outputs(u, Part::All, reached)?;
+                let stepped = k - 1;
+                for v in 0..self.units.len() {
+                    if self.units[v].next_due == stepped + self.units[v].factor {
+                        self.read_outputs(v, Part::All, reached)?;
                     }
                 }
                 self.record(reached, observers)?;
-                return Ok((reached, rows + 1, Some((name, reached))));
+                return Ok((reached, rows + 1, Some((self.name(u), reached))));
             }
         }
         Ok((self.clock.time(n), rows, None))

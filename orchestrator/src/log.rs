@@ -108,11 +108,18 @@ impl InstanceLog {
             .unwrap_or_default()
     }
 
-    /// Forgets recent lines (after a successful call they explain nothing).
+    /// Forgets recent lines (after a successful call they explain nothing). Inlined: after
+    /// nearly every call there is nothing to forget, and finding that out is one load.
+    #[inline]
     pub fn clear(&self) {
-        if !self.has_recent.load(Ordering::Acquire) {
-            return;
+        if self.has_recent.load(Ordering::Acquire) {
+            self.clear_lines();
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn clear_lines(&self) {
         if let Ok(mut r) = self.recent.lock() {
             r.clear();
             self.has_recent.store(false, Ordering::Release);

@@ -14,7 +14,8 @@ pub trait Observer {
     /// Called once at the end, also when the run failed, so that what was recorded is kept.
     fn finish(&mut self) -> Result<()>;
 
-    /// Progress: `tick` of `total` base steps done. Called every base step; keep it cheap.
+    /// Progress: `tick` of `total` base steps done. Called about every hundredth of the run,
+    /// after its last step and after a step that ended it early; keep it cheap.
     fn progress(&mut self, _tick: u64, _total: u64) {}
 }
 

@@ -144,17 +144,26 @@ impl Fmi2Slave {
         })
     }
 
+    /// Ok for OK and Warning (forgetting the log lines of the call), otherwise an error naming
+    /// the instance and the call and quoting the FMU's recent log lines. Inlined, as it follows
+    /// every call; the error is built out of line.
+    #[inline]
     fn check(&self, call: &str, status: Fmi2Status) -> Result<()> {
-        match status {
-            FMI2_OK | FMI2_WARNING => {
-                self.log.clear();
-                Ok(())
-            }
-            other => Err(Error::new(ErrorKind::Fmu, format!("returned {}", LogStatus::from_code(other).as_str()))
-                .with_instance(&self.name)
-                .in_call(call)
-                .with_log(self.log.take_recent())),
+        if matches!(status, FMI2_OK | FMI2_WARNING) {
+            self.log.clear();
+            Ok(())
+        } else {
+            Err(self.failure(call, status))
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn failure(&self, call: &str, status: Fmi2Status) -> Error {
+        Error::new(ErrorKind::Fmu, format!("returned {}", LogStatus::from_code(status).as_str()))
+            .with_instance(&self.name)
+            .in_call(call)
+            .with_log(self.log.take_recent())
     }
 }
 

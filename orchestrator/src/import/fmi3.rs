@@ -69,6 +69,13 @@ pub struct Fmi3Slave {
 // not concurrent; `&mut self` on every call guarantees that.
 unsafe impl Send for Fmi3Slave {}
 
+/// What one fmi3DoStep call reported.
+struct Attempt {
+    terminate: bool,
+    early: bool,
+    last_successful_time: f64,
+}
+
 fn c_string(s: &str) -> Result<CString> {
     CString::new(s).map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {s:?}")))
 }
@@ -123,16 +130,73 @@ impl Fmi3Slave {
         })
     }
 
+    /// Ok for OK and Warning (forgetting the log lines of the call), otherwise an error naming
+    /// the instance and the call and quoting the FMU's recent log lines. Inlined, as it follows
+    /// every call; the error is built out of line.
+    #[inline]
     fn check(&self, call: &str, status: Fmi3Status) -> Result<()> {
-        match status {
-            FMI3_OK | FMI3_WARNING => {
-                self.log.clear();
-                Ok(())
+        if matches!(status, FMI3_OK | FMI3_WARNING) {
+            self.log.clear();
+            Ok(())
+        } else {
+            Err(self.failure(call, status))
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn failure(&self, call: &str, status: Fmi3Status) -> Error {
+        Error::new(ErrorKind::Fmu, format!("returned {}", LogStatus::from_code(status).as_str()))
+            .with_instance(&self.name)
+            .in_call(call)
+            .with_log(self.log.take_recent())
+    }
+
+    /// One fmi3DoStep call from `t` by `h`.
+    #[inline]
+    fn attempt_step(&mut self, t: f64, h: f64) -> Result<Attempt> {
+        let mut event = false;
+        let mut terminate = false;
+        let mut early = false;
+        let mut last = t;
+        let status = unsafe { (self.api.do_step)(self.instance, t, h, true, &mut event, &mut terminate, &mut early, &mut last) };
+        self.check("fmi3DoStep", status)?;
+        Ok(Attempt { terminate, early, last_successful_time: last })
+    }
+
+    /// The rest of a step from `t` by `h` whose first attempt returned early or asked to end
+    /// the simulation: resumes the step after each early return, as often as allowed.
+    #[cold]
+    #[inline(never)]
+    fn conclude_step(&mut self, t: f64, h: f64, mut attempt: Attempt) -> Result<StepOutcome> {
+        let end = t + h;
+        let mut current = t;
+        let mut step = h;
+        let mut attempts = 1;
+        loop {
+            let last = attempt.last_successful_time;
+            if attempt.terminate {
+                return Ok(StepOutcome::Terminated { reached: if attempt.early { last } else { current + step } });
             }
-            other => Err(Error::new(ErrorKind::Fmu, format!("returned {}", LogStatus::from_code(other).as_str()))
-                .with_instance(&self.name)
-                .in_call(call)
-                .with_log(self.log.take_recent())),
+            // lastSuccessfulTime means something only on an early return; otherwise the FMU may
+            // report its internal solver time, and the step reached its end.
+            if !attempt.early || last >= end {
+                return Ok(StepOutcome::Complete);
+            }
+            if !self.can_handle_variable_step_size || last <= current {
+                return Err(Error::new(ErrorKind::Fmu, format!("returned early at t = {last} and cannot finish the step to {end}"))
+                    .with_instance(&self.name)
+                    .in_call("fmi3DoStep"));
+            }
+            if attempts == MAX_EARLY_RETURNS {
+                return Err(Error::new(ErrorKind::Fmu, format!("returned early {MAX_EARLY_RETURNS} times in one step"))
+                    .with_instance(&self.name)
+                    .in_call("fmi3DoStep"));
+            }
+            current = last;
+            step = end - last;
+            attempt = self.attempt_step(current, step)?;
+            attempts += 1;
         }
     }
 }
@@ -160,33 +224,11 @@ impl Slave for Fmi3Slave {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
-        let end = t + h;
-        let mut current = t;
-        let mut step = h;
-        for _ in 0..MAX_EARLY_RETURNS {
-            let mut event = false;
-            let mut terminate = false;
-            let mut early = false;
-            let mut last = current;
-            let status = unsafe { (self.api.do_step)(self.instance, current, step, true, &mut event, &mut terminate, &mut early, &mut last) };
-            self.check("fmi3DoStep", status)?;
-            if terminate {
-                return Ok(StepOutcome::Terminated { reached: if early { last } else { current + step } });
-            }
-            // lastSuccessfulTime means something only on an early return; otherwise the FMU may
-            // report its internal solver time, and the step reached its end.
-            if !early || last >= end {
-                return Ok(StepOutcome::Complete);
-            }
-            if !self.can_handle_variable_step_size || last <= current {
-                return Err(Error::new(ErrorKind::Fmu, format!("returned early at t = {last} and cannot finish the step to {end}"))
-                    .with_instance(&self.name)
-                    .in_call("fmi3DoStep"));
-            }
-            current = last;
-            step = end - last;
+        let attempt = self.attempt_step(t, h)?;
+        if !attempt.terminate && !attempt.early {
+            return Ok(StepOutcome::Complete);
         }
-        Err(Error::new(ErrorKind::Fmu, format!("returned early {MAX_EARLY_RETURNS} times in one step")).with_instance(&self.name).in_call("fmi3DoStep"))
+        self.conclude_step(t, h, attempt)
     }
 
     fn terminate(&mut self) -> Result<()> {

@@ -198,3 +198,122 @@ fn a_failing_unit_stops_the_run_and_the_rows_so_far_are_kept() {
     // Rows at 0, 0.01, ..., 0.1 were recorded before the failing step.
     assert_eq!(memory.times.len(), 11);
 }
+
+#[test]
+fn between_events_the_fast_unit_only_steps() {
+    // Plant every tick, controller every 4, a row every 3, stop at tick 10: the plant's
+    // output is read only where a row or the controller needs it (ticks 3, 4, 6, 8, 9 and the
+    // stop), its input set only where the controller's output changed (ticks 4, 8 and the
+    // stop, where every unit is due), and on every other tick it just steps.
+    let p = plant();
+    let c = controller();
+    let (pc, cc) = (p.calls.clone(), c.calls.clone());
+    let t = Timing { start: 0.0, stop: 10.0 * H, base_step: H, record_interval: Some(3.0 * H), tolerance: None };
+    let mut b = ExecutionBuilder::new(t, Algorithm::Default).expect("builder");
+    b.add_slave(Box::new(p), H).expect("plant");
+    b.add_slave(Box::new(c), 4.0 * H).expect("ctrl");
+    b.connect("plant.y", "ctrl.x").expect("connect");
+    b.connect("ctrl.u", "plant.u").expect("connect");
+    b.record("plant.y").expect("record");
+    let mut memory = MemoryObserver::default();
+    {
+        let mut observers: [&mut dyn Observer; 1] = [&mut memory];
+        b.build().expect("build").run(&mut observers).expect("run");
+    }
+    let pc = pc.lock().expect("lock").clone();
+    let cc = cc.lock().expect("lock").clone();
+    let p_after: Vec<&str> = pc.iter().skip_while(|s| *s != "exit").skip(2).map(String::as_str).collect();
+    #[rustfmt::skip]
+    let expected_plant = [
+        "step 0", "step 0.01", "step 0.02",
+        "get y", "step 0.03",
+        "get y", "set u", "step 0.04",
+        "step 0.05",
+        "get y", "step 0.06",
+        "step 0.07",
+        "get y", "set u", "step 0.08",
+        "get y", "step 0.09",
+        "get y", "set u",
+    ];
+    assert_eq!(p_after, expected_plant);
+    // The controller steps at 0, 4 and 8, its last step cut at the stop time.
+    let c_steps: Vec<&str> = cc.iter().filter(|s| s.starts_with("step")).map(String::as_str).collect();
+    assert_eq!(c_steps, ["step 0", "step 0.04", "step 0.08"]);
+    assert_eq!(memory.times, [0.0, 0.03, 0.06, 0.09, 0.1]);
+}
+
+/// Counts progress reports.
+#[derive(Default)]
+struct Progress(Vec<(u64, u64)>);
+
+impl Observer for Progress {
+    fn start(&mut self, _: &[String]) -> orchestrator::Result<()> {
+        Ok(())
+    }
+    fn record(&mut self, _: f64, _: &[f64]) -> orchestrator::Result<()> {
+        Ok(())
+    }
+    fn finish(&mut self) -> orchestrator::Result<()> {
+        Ok(())
+    }
+    fn progress(&mut self, tick: u64, total: u64) {
+        self.0.push((tick, total));
+    }
+}
+
+#[test]
+fn progress_is_reported_about_every_hundredth_of_the_run_and_at_its_end() {
+    let ticks = 1234;
+    let t = Timing { start: 0.0, stop: ticks as f64 * H, base_step: H, record_interval: Some(10.0 * H), tolerance: None };
+    let mut b = ExecutionBuilder::new(t, Algorithm::Default).expect("builder");
+    b.add_slave(Box::new(plant().without_call_log()), H).expect("plant");
+    b.add_slave(Box::new(controller().without_call_log()), 3.0 * H).expect("ctrl");
+    b.connect("plant.y", "ctrl.x").expect("connect");
+    b.connect("ctrl.u", "plant.u").expect("connect");
+    let mut progress = Progress::default();
+    {
+        let mut observers: [&mut dyn Observer; 1] = [&mut progress];
+        b.build().expect("build").run(&mut observers).expect("run");
+    }
+    let reported: Vec<u64> = progress.0.iter().map(|&(tick, _)| tick).collect();
+    let expected: Vec<u64> = (12..ticks).step_by(12).chain([ticks]).collect();
+    assert_eq!(reported, expected);
+    assert!(progress.0.iter().all(|&(_, total)| total == ticks));
+}
+
+#[test]
+fn crossed_connections_copy_each_value_to_its_own_input() {
+    // Outputs a, b, c feed inputs y, x, z: the copies cannot be merged into one run.
+    for algorithm in [Algorithm::Default, Algorithm::Jacobi] {
+        let source = MockSlave::new(
+            "src",
+            &[output("a", &[]), output("b", &[]), output("c", &[])],
+            Box::new(|t, h, v| {
+                v[0] = 1.0 + t + h;
+                v[1] = 2.0 + t + h;
+                v[2] = 3.0 + t + h;
+                Ok(())
+            }),
+            Box::new(|_| {}),
+        );
+        let sink = MockSlave::new("sink", &[input("x"), input("y"), input("z")], Box::new(|_, _, _| Ok(())), Box::new(|_| {}));
+        let mut b = ExecutionBuilder::new(timing(), algorithm).expect("builder");
+        b.add_slave(Box::new(source), H).expect("src");
+        b.add_slave(Box::new(sink), H).expect("sink");
+        b.connect("src.a", "sink.y").expect("connect");
+        b.connect("src.b", "sink.x").expect("connect");
+        b.connect("src.c", "sink.z").expect("connect");
+        for v in ["sink.x", "sink.y", "sink.z", "src.a", "src.b", "src.c"] {
+            b.record(v).expect("record");
+        }
+        let mut memory = MemoryObserver::default();
+        {
+            let mut observers: [&mut dyn Observer; 1] = [&mut memory];
+            b.build().expect("build").run(&mut observers).expect("run");
+        }
+        assert_eq!(memory.series("sink.x"), memory.series("src.b"), "{algorithm:?}");
+        assert_eq!(memory.series("sink.y"), memory.series("src.a"), "{algorithm:?}");
+        assert_eq!(memory.series("sink.z"), memory.series("src.c"), "{algorithm:?}");
+        assert_eq!(memory.last("sink.y"), Some(1.0 + tk(TICKS)), "{algorithm:?}");
+    }
+}
