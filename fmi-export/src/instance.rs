@@ -407,6 +407,7 @@ impl<M: Model> Instance<M> {
     /// # Safety
     /// `ptr` must be null or point to readable memory of at least the instance's size; a pointer
     /// from [`Instance::into_raw`] that was not freed is always fine.
+    #[inline]
     pub unsafe fn from_raw<'a>(ptr: *mut c_void, version: Version) -> Option<&'a mut Self> {
         let instance = ptr.cast::<Self>();
         if instance.is_null() || !instance.is_aligned() {
@@ -447,6 +448,7 @@ impl<M: Model> Instance<M> {
 
     /// Runs the body of exported function `name` if the state machine allows it, catching
     /// panics, then applies and logs the result.
+    #[inline]
     pub fn run(
         &mut self,
         name: &str,
@@ -901,13 +903,14 @@ impl<M: Model> Instance<M> {
     /// Advances from `t` to `t + h`. Refuses a communication point other than the instance's
     /// time, `h <= 0` and stepping past the stop time; a model failure leaves the model as it
     /// was and returns Discard or Error.
+    #[inline(always)]
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<Status> {
         let now = self.core.time;
         let end = t + h;
-        let limit = self.core.stop_time.map_or(f64::INFINITY, |stop| stop + time_tolerance(stop));
-        // One test passes every acceptable step (NaN and infinities fail it); a refused step is
-        // explained out of line.
-        if !(h > 0.0 && h < f64::INFINITY && (t - now).abs() <= time_tolerance(now) && end <= limit) {
+        let limit = self.core.stop_time.map_or(f64::MAX, |stop| stop + time_tolerance(stop));
+        // One test passes every acceptable step: h > 0, t at the instance's time, a finite end
+        // not past the stop time (NaN and infinities fail it). A refused one is explained apart.
+        if !(h > 0.0 && (t - now).abs() <= time_tolerance(now) && end <= limit) {
             return Err(self.refused_step(t, h));
         }
         // No copy of the model: `Model::do_step` leaves the model as it was when it fails, and

@@ -87,9 +87,15 @@ fn output_storage(o: &PlantOutputs, var: Var) -> Option<(&[f64], bool)> {
 /// Reads elements `first..first + values.len()` (row-major for matrices) of output `var`.
 fn read_output(o: &PlantOutputs, var: Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
     let (storage, matrix) = output_storage(o, var).ok_or_else(|| not_of_type(var, "Float64"))?;
+    if !matrix {
+        let slice = storage.get(first..first + values.len());
+        let slice = slice.ok_or_else(|| ModelError::error(format!("elements from {first} out of range")))?;
+        values.copy_from_slice(slice);
+        return Ok(());
+    }
     for (k, value) in values.iter_mut().enumerate() {
         let i = first + k;
-        let at = if matrix { (i < 9).then(|| (i % 3) * 3 + i / 3) } else { Some(i) };
+        let at = (i < 9).then(|| (i % 3) * 3 + i / 3);
         *value = *at
             .and_then(|at| storage.get(at))
             .ok_or_else(|| ModelError::error(format!("element {i} out of range")))?;
