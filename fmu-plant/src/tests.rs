@@ -226,8 +226,8 @@ fn array_reads_and_writes_agree_with_element_access() {
         panic!("set rotor_speed_cmd: {e}");
     }
     steps(&mut m, 1e-3, 50);
-    for i in 0..4 {
-        assert_eq!(get(&mut m, Var::RotorSpeedCmd, i), speeds[i]);
+    for (i, &speed) in speeds.iter().enumerate() {
+        assert_eq!(get(&mut m, Var::RotorSpeedCmd, i), speed);
     }
     // Every Float64 output read whole equals the same output read element by element (row-major
     // for the rotation matrices, which are not symmetric here).

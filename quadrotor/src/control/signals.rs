@@ -223,8 +223,8 @@ mod tests {
                 let n = len - first;
                 let (mut whole, mut each) = (ControllerInput::default(), ControllerInput::default());
                 signal.set_elements(&mut whole, first, &values[..n]);
-                for k in 0..n {
-                    signal.set(&mut each, first + k, values[k]);
+                for (k, &value) in values[..n].iter().enumerate() {
+                    signal.set(&mut each, first + k, value);
                 }
                 assert_eq!(format!("{whole:?}"), format!("{each:?}"), "{signal:?} from {first}");
                 assert_eq!(signal.get(&whole, first), values[0], "{signal:?}");
