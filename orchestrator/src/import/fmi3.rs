@@ -7,6 +7,7 @@ use std::sync::Arc;
 use crate::error::{Error, ErrorKind, Result};
 use crate::import::description::ModelDescription;
 use crate::import::{Fmu, InstanceOptions};
+use crate::import::early_return::{finish_step, Attempt};
 use crate::import::library::{fmi_api, forward_log, SavedStates};
 use crate::log::{InstanceLog, LogStatus};
 use crate::slave::{Slave, StateId, StepOutcome};
@@ -17,9 +18,6 @@ type FmuState = *mut c_void;
 
 const FMI3_OK: Fmi3Status = 0;
 const FMI3_WARNING: Fmi3Status = 1;
-
-/// How often one communication step may be resumed after an early return before giving up.
-const MAX_EARLY_RETURNS: usize = 10_000;
 
 type LogMessage = unsafe extern "C" fn(*mut c_void, Fmi3Status, *const c_char, *const c_char);
 type IntermediateUpdate = unsafe extern "C" fn(*mut c_void, f64, bool, bool, bool, bool, *mut bool, *mut f64);
@@ -68,13 +66,6 @@ pub struct Fmi3Slave {
 // SAFETY: the FMI 3.0 standard allows an instance to be used from any thread as long as calls are
 // not concurrent; `&mut self` on every call guarantees that.
 unsafe impl Send for Fmi3Slave {}
-
-/// What one fmi3DoStep call reported.
-struct Attempt {
-    terminate: bool,
-    early: bool,
-    last_successful_time: f64,
-}
 
 fn c_string(s: &str) -> Result<CString> {
     CString::new(s).map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {s:?}")))
@@ -165,39 +156,13 @@ impl Fmi3Slave {
     }
 
     /// The rest of a step from `t` by `h` whose first attempt returned early or asked to end
-    /// the simulation: resumes the step after each early return, as often as allowed.
+    /// the simulation (see [`early_return`](super::early_return)).
     #[cold]
     #[inline(never)]
-    fn conclude_step(&mut self, t: f64, h: f64, mut attempt: Attempt) -> Result<StepOutcome> {
-        let end = t + h;
-        let mut current = t;
-        let mut step = h;
-        let mut attempts = 1;
-        loop {
-            let last = attempt.last_successful_time;
-            if attempt.terminate {
-                return Ok(StepOutcome::Terminated { reached: if attempt.early { last } else { current + step } });
-            }
-            // lastSuccessfulTime means something only on an early return; otherwise the FMU may
-            // report its internal solver time, and the step reached its end.
-            if !attempt.early || last >= end {
-                return Ok(StepOutcome::Complete);
-            }
-            if !self.can_handle_variable_step_size || last <= current {
-                return Err(Error::new(ErrorKind::Fmu, format!("returned early at t = {last} and cannot finish the step to {end}"))
-                    .with_instance(&self.name)
-                    .in_call("fmi3DoStep"));
-            }
-            if attempts == MAX_EARLY_RETURNS {
-                return Err(Error::new(ErrorKind::Fmu, format!("returned early {MAX_EARLY_RETURNS} times in one step"))
-                    .with_instance(&self.name)
-                    .in_call("fmi3DoStep"));
-            }
-            current = last;
-            step = end - last;
-            attempt = self.attempt_step(current, step)?;
-            attempts += 1;
-        }
+    fn conclude_step(&mut self, t: f64, h: f64, attempt: Attempt) -> Result<StepOutcome> {
+        let variable_step_size = self.can_handle_variable_step_size;
+        finish_step(t, h, attempt, variable_step_size, |from, step| self.attempt_step(from, step))
+            .map_err(|e| e.with_instance(&self.name))
     }
 }
 

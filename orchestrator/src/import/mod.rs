@@ -5,6 +5,7 @@
 //! its shared library is loaded on the first instantiation and shared by all instances.
 
 pub mod description;
+mod early_return;
 pub mod extract;
 mod fmi2;
 mod fmi3;
