@@ -1,14 +1,14 @@
 //! Thin FMI 2.0 co-simulation binding over `libloading`: the C ABI types, the function table and
 //! a [`Slave`] for one instance.
 
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void};
 use std::sync::Arc;
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::import::description::ModelDescription;
 use crate::import::{Fmu, InstanceOptions};
-use crate::import::library::{fmi_api, forward_log, SavedStates};
-use crate::log::{InstanceLog, LogStatus};
+use crate::import::library::{call_failed, c_string, fmi_api, forward_log, SavedStates, StringExchange};
+use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
 type Component = *mut c_void;
@@ -89,8 +89,7 @@ pub struct Fmi2Slave {
     log: Box<InstanceLog>,
     states: SavedStates,
     bool_buffer: Vec<Fmi2Boolean>,
-    string_buffer: Vec<CString>,
-    string_pointers: Vec<*const c_char>,
+    strings: StringExchange,
 }
 
 // SAFETY: the FMI 2.0 standard allows an instance to be used from any thread as long as calls are
@@ -139,8 +138,7 @@ impl Fmi2Slave {
             log,
             states: SavedStates::default(),
             bool_buffer: Vec::new(),
-            string_buffer: Vec::new(),
-            string_pointers: Vec::new(),
+            strings: StringExchange::default(),
         })
     }
 
@@ -153,22 +151,9 @@ impl Fmi2Slave {
             self.log.clear();
             Ok(())
         } else {
-            Err(self.failure(call, status))
+            Err(call_failed(&self.name, &self.log, call, status))
         }
     }
-
-    #[cold]
-    #[inline(never)]
-    fn failure(&self, call: &str, status: Fmi2Status) -> Error {
-        Error::new(ErrorKind::Fmu, format!("returned {}", LogStatus::from_code(status).as_str()))
-            .with_instance(&self.name)
-            .in_call(call)
-            .with_log(self.log.take_recent())
-    }
-}
-
-fn c_string(s: &str) -> Result<CString> {
-    CString::new(s).map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {s:?}")))
 }
 
 /// `file://` URI of a folder, with a trailing slash, percent-encoding what a URI path cannot hold.
@@ -294,26 +279,18 @@ impl Slave for Fmi2Slave {
 
     fn get_string(&mut self, vrs: &[u32], values: &mut [String]) -> Result<()> {
         check_len("fmi2GetString", vrs.len(), values.len())?;
-        self.string_pointers.clear();
-        self.string_pointers.resize(vrs.len(), std::ptr::null());
-        let status = unsafe { (self.api.get_string)(self.component, vrs.as_ptr(), vrs.len(), self.string_pointers.as_mut_ptr()) };
+        let slots = self.strings.slots(vrs.len());
+        let status = unsafe { (self.api.get_string)(self.component, vrs.as_ptr(), vrs.len(), slots) };
         self.check("fmi2GetString", status)?;
-        for (v, p) in values.iter_mut().zip(&self.string_pointers) {
-            v.clear();
-            if !p.is_null() {
-                // SAFETY: the FMU returns NUL-terminated strings valid until its next call.
-                v.push_str(&unsafe { CStr::from_ptr(*p) }.to_string_lossy());
-            }
-        }
+        // SAFETY: the FMU returns NUL-terminated strings valid until its next call.
+        unsafe { self.strings.read(values) };
         Ok(())
     }
 
     fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Result<()> {
         check_len("fmi2SetString", vrs.len(), values.len())?;
-        self.string_buffer = values.iter().map(|s| c_string(s)).collect::<Result<_>>()?;
-        self.string_pointers.clear();
-        self.string_pointers.extend(self.string_buffer.iter().map(|s| s.as_ptr()));
-        let status = unsafe { (self.api.set_string)(self.component, vrs.as_ptr(), vrs.len(), self.string_pointers.as_ptr()) };
+        let strings = self.strings.write(values)?;
+        let status = unsafe { (self.api.set_string)(self.component, vrs.as_ptr(), vrs.len(), strings) };
         self.check("fmi2SetString", status)
     }
 

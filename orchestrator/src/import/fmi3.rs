@@ -1,15 +1,15 @@
 //! Thin FMI 3.0 co-simulation binding over `libloading`: the C ABI types, the function table and
 //! a [`Slave`] for one instance.
 
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void};
 use std::sync::Arc;
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::import::description::ModelDescription;
 use crate::import::{Fmu, InstanceOptions};
 use crate::import::early_return::{finish_step, Attempt};
-use crate::import::library::{fmi_api, forward_log, SavedStates};
-use crate::log::{InstanceLog, LogStatus};
+use crate::import::library::{call_failed, c_string, fmi_api, forward_log, SavedStates, StringExchange};
+use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
 type Instance = *mut c_void;
@@ -59,17 +59,12 @@ pub struct Fmi3Slave {
     log: Box<InstanceLog>,
     states: SavedStates,
     can_handle_variable_step_size: bool,
-    string_buffer: Vec<CString>,
-    string_pointers: Vec<*const c_char>,
+    strings: StringExchange,
 }
 
 // SAFETY: the FMI 3.0 standard allows an instance to be used from any thread as long as calls are
 // not concurrent; `&mut self` on every call guarantees that.
 unsafe impl Send for Fmi3Slave {}
-
-fn c_string(s: &str) -> Result<CString> {
-    CString::new(s).map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {s:?}")))
-}
 
 impl Fmi3Slave {
     pub(crate) fn instantiate(fmu: Arc<Fmu>, api: Arc<Api>, name: &str, options: &InstanceOptions) -> Result<Fmi3Slave> {
@@ -116,8 +111,7 @@ impl Fmi3Slave {
             log,
             states: SavedStates::default(),
             can_handle_variable_step_size,
-            string_buffer: Vec::new(),
-            string_pointers: Vec::new(),
+            strings: StringExchange::default(),
         })
     }
 
@@ -130,17 +124,8 @@ impl Fmi3Slave {
             self.log.clear();
             Ok(())
         } else {
-            Err(self.failure(call, status))
+            Err(call_failed(&self.name, &self.log, call, status))
         }
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn failure(&self, call: &str, status: Fmi3Status) -> Error {
-        Error::new(ErrorKind::Fmu, format!("returned {}", LogStatus::from_code(status).as_str()))
-            .with_instance(&self.name)
-            .in_call(call)
-            .with_log(self.log.take_recent())
     }
 
     /// One fmi3DoStep call from `t` by `h`.
@@ -232,25 +217,17 @@ impl Slave for Fmi3Slave {
     }
 
     fn get_string(&mut self, vrs: &[u32], values: &mut [String]) -> Result<()> {
-        self.string_pointers.clear();
-        self.string_pointers.resize(values.len(), std::ptr::null());
-        let status = unsafe { (self.api.get_string)(self.instance, vrs.as_ptr(), vrs.len(), self.string_pointers.as_mut_ptr(), values.len()) };
+        let slots = self.strings.slots(values.len());
+        let status = unsafe { (self.api.get_string)(self.instance, vrs.as_ptr(), vrs.len(), slots, values.len()) };
         self.check("fmi3GetString", status)?;
-        for (v, p) in values.iter_mut().zip(&self.string_pointers) {
-            v.clear();
-            if !p.is_null() {
-                // SAFETY: the FMU returns NUL-terminated strings valid until its next call.
-                v.push_str(&unsafe { CStr::from_ptr(*p) }.to_string_lossy());
-            }
-        }
+        // SAFETY: the FMU returns NUL-terminated strings valid until its next call.
+        unsafe { self.strings.read(values) };
         Ok(())
     }
 
     fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Result<()> {
-        self.string_buffer = values.iter().map(|s| c_string(s)).collect::<Result<_>>()?;
-        self.string_pointers.clear();
-        self.string_pointers.extend(self.string_buffer.iter().map(|s| s.as_ptr()));
-        let status = unsafe { (self.api.set_string)(self.instance, vrs.as_ptr(), vrs.len(), self.string_pointers.as_ptr(), values.len()) };
+        let strings = self.strings.write(values)?;
+        let status = unsafe { (self.api.set_string)(self.instance, vrs.as_ptr(), vrs.len(), strings, values.len()) };
         self.check("fmi3SetString", status)
     }
 

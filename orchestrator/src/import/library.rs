@@ -1,7 +1,7 @@
 //! What the FMI 2.0 and FMI 3.0 bindings share: loading a library's functions into a table
 //! of function pointers, and handing an FMU's log message to its instance's log.
 
-use std::ffi::{c_char, c_void, CStr};
+use std::ffi::{c_char, c_void, CStr, CString};
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::log::{InstanceLog, LogStatus};
@@ -93,5 +93,60 @@ impl SavedStates {
     /// Removes every state still held, for the FMU to free before the instance goes.
     pub(crate) fn drain(&mut self) -> impl Iterator<Item = *mut c_void> + '_ {
         self.0.iter_mut().filter_map(Option::take)
+    }
+}
+
+/// A C copy of `s`, refused if it holds a NUL byte.
+pub(crate) fn c_string(s: &str) -> Result<CString> {
+    CString::new(s).map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {s:?}")))
+}
+
+/// The error of call `call` on instance `instance` that returned `status` (neither OK nor
+/// Warning), with the FMU's recent log lines.
+#[cold]
+#[inline(never)]
+pub(crate) fn call_failed(instance: &str, log: &InstanceLog, call: &str, status: i32) -> Error {
+    Error::new(ErrorKind::Fmu, format!("returned {}", LogStatus::from_code(status).as_str()))
+        .with_instance(instance)
+        .in_call(call)
+        .with_log(log.take_recent())
+}
+
+/// The C strings of an instance's last string get or set, kept alive until its next call (the
+/// same in both FMI versions; only the call in between differs).
+#[derive(Default)]
+pub(crate) struct StringExchange {
+    owned: Vec<CString>,
+    pointers: Vec<*const c_char>,
+}
+
+impl StringExchange {
+    /// `n` null pointers for the FMU to fill in a get call.
+    pub(crate) fn slots(&mut self, n: usize) -> *mut *const c_char {
+        self.pointers.clear();
+        self.pointers.resize(n, std::ptr::null());
+        self.pointers.as_mut_ptr()
+    }
+
+    /// Copies the strings the FMU put in the slots into `values` (a null one as empty).
+    ///
+    /// # Safety
+    /// The slots hold null or NUL-terminated strings the FMU keeps valid until its next call.
+    pub(crate) unsafe fn read(&self, values: &mut [String]) {
+        for (v, p) in values.iter_mut().zip(&self.pointers) {
+            v.clear();
+            if !p.is_null() {
+                // SAFETY: as the function's contract says.
+                v.push_str(&unsafe { CStr::from_ptr(*p) }.to_string_lossy());
+            }
+        }
+    }
+
+    /// C copies of `values` for a set call, refused if one holds a NUL byte.
+    pub(crate) fn write(&mut self, values: &[String]) -> Result<*const *const c_char> {
+        self.owned = values.iter().map(|s| c_string(s)).collect::<Result<_>>()?;
+        self.pointers.clear();
+        self.pointers.extend(self.owned.iter().map(|s| s.as_ptr()));
+        Ok(self.pointers.as_ptr())
     }
 }
