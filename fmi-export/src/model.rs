@@ -104,22 +104,17 @@ pub trait Model: Clone + Send + serde::Serialize + serde::de::DeserializeOwned +
     /// values, so only parameters may be refused (and a refused call is then undone).
     fn set_f64(&mut self, var: Self::Var, index: usize, value: f64) -> ModelResult<()>;
     /// Reads Float64 elements `first..first + values.len()` of `var` (the layer reads an FMI 3.0
-    /// array with one call). The default reads element by element; a model overrides it where
-    /// that costs more than it should, e.g. to find a variable's storage once per array.
+    /// array with one call). The default reads element by element ([`get_f64_each`]); a model
+    /// overrides it where that costs more than it should, e.g. to find a variable's storage once
+    /// per array.
     fn get_f64s(&mut self, var: Self::Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
-        for (k, value) in values.iter_mut().enumerate() {
-            *value = self.get_f64(var, first + k)?;
-        }
-        Ok(())
+        get_f64_each(self, var, first, values)
     }
     /// Writes Float64 elements `first..first + values.len()` of the input `var` (the layer calls
     /// it for set calls that set only inputs, whose values cannot be refused). The default
-    /// writes element by element.
+    /// writes element by element ([`set_f64_each`]).
     fn set_f64s(&mut self, var: Self::Var, first: usize, values: &[f64]) -> ModelResult<()> {
-        for (k, &value) in values.iter().enumerate() {
-            self.set_f64(var, first + k, value)?;
-        }
-        Ok(())
+        set_f64_each(self, var, first, values)
     }
 
     /// Reads one Int32 element. Models without Int32 variables keep the default.
@@ -158,4 +153,21 @@ pub trait Model: Clone + Send + serde::Serialize + serde::de::DeserializeOwned +
     /// Advances from `t` to exactly `t + h` (the layer has checked `t` against the model's
     /// time and `h > 0`). On error the model must be left as it was before the call.
     fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()>;
+}
+
+/// [`Model::get_f64s`] element by element with [`Model::get_f64`]: the default, and what an
+/// override falls back on for the variables it does not treat itself.
+pub fn get_f64_each<M: Model>(model: &mut M, var: M::Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
+    for (k, value) in values.iter_mut().enumerate() {
+        *value = model.get_f64(var, first + k)?;
+    }
+    Ok(())
+}
+
+/// [`Model::set_f64s`] element by element with [`Model::set_f64`] (see [`get_f64_each`]).
+pub fn set_f64_each<M: Model>(model: &mut M, var: M::Var, first: usize, values: &[f64]) -> ModelResult<()> {
+    for (k, &value) in values.iter().enumerate() {
+        model.set_f64(var, first + k, value)?;
+    }
+    Ok(())
 }

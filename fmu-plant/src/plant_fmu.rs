@@ -254,10 +254,7 @@ impl Model for PlantFmu {
 
     fn get_f64s(&mut self, var: Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
         if !is_output(var) {
-            for (k, value) in values.iter_mut().enumerate() {
-                *value = self.get_f64(var, first + k)?;
-            }
-            return Ok(());
+            return fmi_export::model::get_f64_each(self, var, first, values);
         }
         // One look at the cached outputs for the whole array.
         read_output(self.outputs()?, var, first, values)

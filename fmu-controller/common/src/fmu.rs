@@ -94,10 +94,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
             }
             return Ok(());
         }
-        for (k, value) in values.iter_mut().enumerate() {
-            *value = self.get_f64(var, first + k)?;
-        }
-        Ok(())
+        fmi_export::model::get_f64_each(self, var, first, values)
     }
 
     fn set_f64s(&mut self, var: Self::Var, first: usize, values: &[f64]) -> ModelResult<()> {
@@ -105,10 +102,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
             signal.set_elements(self.sampled.input_mut(), first, values);
             return Ok(());
         }
-        for (k, &value) in values.iter().enumerate() {
-            self.set_f64(var, first + k, value)?;
-        }
-        Ok(())
+        fmi_export::model::set_f64_each(self, var, first, values)
     }
 
     fn get_i32(&mut self, var: Self::Var, _i: usize) -> ModelResult<i32> {

@@ -219,10 +219,7 @@ impl Model for ReferenceFmu {
             }
             return Ok(());
         }
-        for (k, value) in values.iter_mut().enumerate() {
-            *value = self.get_f64(var, first + k)?;
-        }
-        Ok(())
+        fmi_export::model::get_f64_each(self, var, first, values)
     }
 
     fn set_f64(&mut self, var: Var, i: usize, value: f64) -> ModelResult<()> {
