@@ -12,12 +12,12 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use serde::{Deserialize, Serialize};
 
 use crate::logger::{Logger, Status};
-use crate::model::{InstanceContext, Model, ModelResult};
+use crate::model::{Elements, InstanceContext, Model, ModelResult};
 use crate::resolved::{Resolved, Span};
 use crate::rules::{settable, SetPhase};
 use crate::state::{allowed, Function, State};
 use crate::value_refs::{element_name, Target, ValueRefs};
-use crate::variable::{Causality, VarType, Variable};
+use crate::variable::{VarType, Variable};
 
 /// Which standard an instance was created through.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -101,8 +101,8 @@ pub struct Instance<M: Model> {
     /// model refuses one (reused, so setting values does not allocate).
     previous: Previous,
     /// What the value references of the last get and of the last set stood for.
-    last_get: Resolved,
-    last_set: Resolved,
+    last_get: Resolved<M::Var>,
+    last_set: Resolved<M::Var>,
     /// Per variable, the set phases in which the importer may set it (bits of [`phase_bit`]).
     settable_in: Vec<u8>,
 }
@@ -133,23 +133,37 @@ pub trait Scalar: Sized + Clone + std::fmt::Debug {
     fn get<M: Model>(model: &mut M, var: M::Var, index: usize) -> ModelResult<Self>;
     /// Writes one element to the model.
     fn set<M: Model>(model: &mut M, var: M::Var, index: usize, value: Self) -> ModelResult<()>;
-    /// Reads elements `first..first + out.len()` of one variable.
-    fn get_span<M: Model>(model: &mut M, var: M::Var, first: usize, out: &mut [Self]) -> ModelResult<()> {
-        for (k, slot) in out.iter_mut().enumerate() {
-            *slot = Self::get(model, var, first + k)?;
+    /// Reads the elements of a whole get call, variable by variable (see [`Model::get_f64s`]).
+    fn get_list<M: Model>(model: &mut M, list: &[Elements<M::Var>], out: &mut [Self]) -> ModelResult<()> {
+        let mut slots = out.iter_mut();
+        for e in list {
+            for (element, slot) in (e.first..e.first + e.len).zip(slots.by_ref()) {
+                *slot = Self::get(model, e.var, element)?;
+            }
         }
         Ok(())
     }
-    /// Writes elements `first..first + values.len()` of one input variable.
-    fn set_span<M: Model>(model: &mut M, var: M::Var, first: usize, values: &[Self]) -> ModelResult<()> {
-        for (k, value) in values.iter().enumerate() {
-            Self::set(model, var, first + k, value.clone())?;
+    /// Writes the elements of a whole set call of inputs (see [`Model::set_f64s`]).
+    fn set_list<M: Model>(model: &mut M, list: &[Elements<M::Var>], values: &[Self]) -> ModelResult<()> {
+        let mut values = values.iter();
+        for e in list {
+            for (element, value) in (e.first..e.first + e.len).zip(values.by_ref()) {
+                Self::set(model, e.var, element, value.clone())?;
+            }
         }
         Ok(())
     }
     /// The value of `time` (only Float64 has one).
     fn from_time(_time: f64) -> Option<Self> {
         None
+    }
+    /// Whether a value passes every check that does not depend on its variable.
+    fn is_plain(&self) -> bool {
+        true
+    }
+    /// Whether all of `values` do (see [`Scalar::is_plain`]).
+    fn all_plain(values: &[Self]) -> bool {
+        values.iter().all(Self::is_plain)
     }
     /// Checks a value before any value of the call is applied.
     fn check<V>(&self, _var: &Variable<V>) -> Result<(), String> {
@@ -200,32 +214,36 @@ impl Scalar for f64 {
     fn set<M: Model>(model: &mut M, var: M::Var, index: usize, value: Self) -> ModelResult<()> {
         model.set_f64(var, index, value)
     }
-    fn get_span<M: Model>(model: &mut M, var: M::Var, first: usize, out: &mut [Self]) -> ModelResult<()> {
-        model.get_f64s(var, first, out)
+    fn get_list<M: Model>(model: &mut M, list: &[Elements<M::Var>], out: &mut [Self]) -> ModelResult<()> {
+        model.get_f64s(list, out)
     }
-    fn set_span<M: Model>(model: &mut M, var: M::Var, first: usize, values: &[Self]) -> ModelResult<()> {
-        model.set_f64s(var, first, values)
+    fn set_list<M: Model>(model: &mut M, list: &[Elements<M::Var>], values: &[Self]) -> ModelResult<()> {
+        model.set_f64s(list, values)
     }
     fn from_time(time: f64) -> Option<Self> {
         Some(time)
     }
-    #[inline]
+    fn is_plain(&self) -> bool {
+        self.is_finite()
+    }
+    fn all_plain(values: &[Self]) -> bool {
+        // x * 0 is ±0 for a finite x and NaN otherwise; summed in four independent lanes, the
+        // common call (all finite) is checked in one branch-free, vectorised pass.
+        let mut lanes = [0.0; 4];
+        let chunks = values.chunks_exact(4);
+        let tail: f64 = chunks.remainder().iter().map(|v| v * 0.0).sum();
+        for chunk in chunks {
+            for (lane, v) in lanes.iter_mut().zip(chunk) {
+                *lane += v * 0.0;
+            }
+        }
+        lanes.iter().sum::<f64>() + tail == 0.0
+    }
     fn check<V>(&self, var: &Variable<V>) -> Result<(), String> {
         if !self.is_finite() {
             return Err(not_finite(var, *self));
         }
         check_range(var, *self)
-    }
-    fn check_all<V>(values: &[Self], var: &Variable<V>) -> Result<(), (usize, String)> {
-        // The common case in one pass without branches: all finite, no declared range.
-        let finite = values.iter().fold(true, |all, v| all & v.is_finite());
-        if finite && var.min.is_none() && var.max.is_none() {
-            return Ok(());
-        }
-        for (k, value) in values.iter().enumerate() {
-            value.check(var).map_err(|why| (k, why))?;
-        }
-        Ok(())
     }
 }
 
@@ -284,6 +302,20 @@ fn span_name<V: Copy>(var: &Variable<V>, first: usize, count: usize) -> String {
     } else {
         var.name.to_string()
     }
+}
+
+/// A model call for a whole get or set (`what`: "reading" or "setting") that failed.
+#[cold]
+fn list_failed<M: Model>(what: &str, spans: &[Span], e: crate::model::ModelError) -> Failure {
+    let variables = M::variables();
+    let names: Vec<String> = spans
+        .iter()
+        .filter_map(|span| match *span {
+            Span::Time => None,
+            Span::Elements { var, first, count } => Some(format!("'{}'", span_name(&variables[var], first, count))),
+        })
+        .collect();
+    Failure { status: if e.discard { Status::Discard } else { Status::Error }, message: format!("{what} {}: {e}", names.join(", ")) }
 }
 
 /// What `vr` stands for in an instance of `M` created through `version`, checked to be of
@@ -579,25 +611,28 @@ impl<M: Model> Instance<M> {
     /// `nValues`); an array is read with one model call. Allocates nothing once the same
     /// references have been read before.
     pub fn get_into<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult<()> {
-        let mut resolved = std::mem::take(&mut self.last_get);
-        let outcome = resolved
-            .resolve(vrs, T::TYPE, |vr| self.span(vr, T::TYPE))
-            .and_then(|()| self.read(resolved.spans(), resolved.count(), out));
-        self.last_get = resolved;
-        outcome
-    }
-
-    /// Reads the elements `spans` stand for (`count` in all) into `out`.
-    fn read<T: Scalar>(&mut self, spans: &[Span], count: usize, out: &mut [T]) -> CallResult<()> {
+        let (refs, version) = (&self.refs, self.version);
+        let span = |vr| span_of::<M>(refs, version, vr, T::TYPE);
+        self.last_get.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in)?;
+        let count = self.last_get.count();
         if count != out.len() {
             return Err(Failure::error(format!(
                 "nValues = {}, but the value references have {count} elements",
                 out.len()
             )));
         }
+        match self.last_get.elements() {
+            Some(list) => T::get_list(&mut self.core.model, list, out)
+                .map_err(|e| list_failed::<M>("reading", self.last_get.spans(), e)),
+            None => self.read_with_time(out),
+        }
+    }
+
+    /// [`Instance::get_into`] for references that include `time`: span by span.
+    fn read_with_time<T: Scalar>(&mut self, out: &mut [T]) -> CallResult<()> {
         let variables = M::variables();
         let mut position = 0;
-        for span in spans {
+        for span in self.last_get.spans() {
             let slots = &mut out[position..position + span.len()];
             match *span {
                 Span::Time => {
@@ -606,9 +641,9 @@ impl<M: Model> Instance<M> {
                 }
                 Span::Elements { var, first, count } => {
                     let variable = &variables[var];
-                    T::get_span(&mut self.core.model, variable.id, first, slots).map_err(|e| {
-                        Failure::error(format!("reading '{}': {e}", span_name(variable, first, count)))
-                    })?;
+                    let list = [Elements { var: variable.id, first, len: count }];
+                    T::get_list(&mut self.core.model, &list, slots)
+                        .map_err(|e| list_failed::<M>("reading", std::slice::from_ref(span), e))?;
                 }
             }
             position += span.len();
@@ -653,80 +688,92 @@ impl<M: Model> Instance<M> {
         n_values: usize,
         value: impl Fn(usize) -> T,
     ) -> CallResult<Status> {
+        let plain = || (0..n_values).all(|i| value(i).is_plain());
         let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
             (position..end).try_for_each(|i| value(i).check(variable).map_err(|why| (i - position, why)))
         };
-        self.set_with(vrs, n_values, check, &value, |model, id, first, position, count| {
-            (0..count).try_for_each(|k| T::set(model, id, first + k, value(position + k)))
+        self.set_with(vrs, n_values, plain, check, &value, |model, list| {
+            let mut position = 0;
+            for e in list {
+                for element in e.first..e.first + e.len {
+                    T::set(model, e.var, element, value(position))?;
+                    position += 1;
+                }
+            }
+            Ok(())
         })
     }
 
-    /// [`Instance::set_each`] for values that need no conversion: they are checked a
-    /// variable at a time, and a call that sets only inputs writes each array with one model
-    /// call.
+    /// [`Instance::set_each`] for values that need no conversion: a call that sets only inputs
+    /// writes them with one model call.
     pub fn set_from<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> CallResult<Status> {
         let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
             T::check_all(&values[position..end], variable)
         };
-        self.set_with(vrs, values.len(), check, &|i| values[i].clone(), |model, id, first, position, count| {
-            T::set_span(model, id, first, &values[position..position + count])
+        self.set_with(vrs, values.len(), || T::all_plain(values), check, &|i| values[i].clone(), |model, list| {
+            T::set_list(model, list, values)
         })
     }
 
-    /// Checks a set call, then applies it: the values of positions `position..end`, which
-    /// belong to one variable, through `check(variable, position, end)`; a call that sets only
-    /// inputs through `write_inputs(model, variable, first element, position of its first
-    /// value, count)`, any other one element by element, undone if the model refuses a value.
+    /// Checks a set call, then applies it. `plain()` says whether every value passes the checks
+    /// that do not depend on its variable; otherwise, or if a variable declares a range, the
+    /// values of positions `position..end`, which belong to one variable, go through
+    /// `check(variable, position, end)`. A call that sets only inputs goes to the model through
+    /// `write_inputs(model, elements)`, any other one element by element, undone if the model
+    /// refuses a value.
     fn set_with<T: Scalar>(
         &mut self,
         vrs: &[u32],
         n_values: usize,
+        plain: impl FnOnce() -> bool,
         check: impl Fn(&Variable<M::Var>, usize, usize) -> Result<(), (usize, String)>,
         value: &impl Fn(usize) -> T,
-        write_inputs: impl FnMut(&mut M, M::Var, usize, usize, usize) -> ModelResult<()>,
+        write_inputs: impl FnOnce(&mut M, &[Elements<M::Var>]) -> ModelResult<()>,
     ) -> CallResult<Status> {
-        let mut resolved = std::mem::take(&mut self.last_set);
-        let outcome = resolved.resolve(vrs, T::TYPE, |vr| self.span(vr, T::TYPE)).and_then(|()| {
-            let spans = resolved.spans();
-            let inputs_only = self.check_set(spans, n_values, check)?;
-            let count = resolved.count();
-            if count != n_values {
-                Err(Failure::error(format!(
-                    "{n_values} values given for value references with {count} elements"
-                )))
-            } else if inputs_only {
-                self.apply_inputs(spans, write_inputs)
-            } else {
-                self.apply(spans, value)
-            }
-        });
+        let (refs, version) = (&self.refs, self.version);
+        let span = |vr| span_of::<M>(refs, version, vr, T::TYPE);
+        self.last_set.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in)?;
+        let phase = self.set_phase()?;
+        let set = &self.last_set;
+        // The usual call (variables settable now, no ranges, finite values) needs no check
+        // per variable; any other one is checked variable by variable, naming the culprit.
+        if !(set.settable_in(phase_bit(phase)) && !set.ranged() && plain()) {
+            self.check_set(set.spans(), phase, n_values, check)?;
+        }
+        let count = set.count();
+        if count != n_values {
+            return Err(Failure::error(format!(
+                "{n_values} values given for value references with {count} elements"
+            )));
+        }
+        if let (true, Some(list)) = (set.inputs_only(), set.elements()) {
+            write_inputs(&mut self.core.model, list).map_err(|e| list_failed::<M>("setting", set.spans(), e))?;
+            return Ok(Status::Ok);
+        }
+        let resolved = std::mem::take(&mut self.last_set);
+        let outcome = self.apply(resolved.spans(), value);
         self.last_set = resolved;
         outcome
     }
 
-    /// Checks a set call without touching the model: settability in the current state and
-    /// the values (those missing from a short call are reported as a count mismatch later).
-    /// Returns whether all the variables are inputs.
+    /// Checks a set call in `phase` without touching the model, variable by variable:
+    /// settability and the values (those missing from a short call are reported as a count
+    /// mismatch later).
     fn check_set(
         &self,
         spans: &[Span],
+        phase: SetPhase,
         n_values: usize,
         check: impl Fn(&Variable<M::Var>, usize, usize) -> Result<(), (usize, String)>,
-    ) -> CallResult<bool> {
-        let phase = self.set_phase()?;
-        let phase_bit = phase_bit(phase);
+    ) -> CallResult<()> {
         let variables = M::variables();
         let mut position = 0;
-        // Inputs accept every checked value (see [`Model::set_f64`]), so a call that sets only
-        // inputs cannot be refused halfway and needs no previous values.
-        let mut inputs_only = true;
         for span in spans {
             let Span::Elements { var, first, count } = *span else {
                 return Err(Failure::error("'time' is the independent variable and cannot be set"));
             };
             let variable = &variables[var];
-            inputs_only &= variable.causality == Causality::Input;
-            if self.settable_in[var] & phase_bit == 0 {
+            if self.settable_in[var] & phase_bit(phase) == 0 {
                 let why = settable(variable, phase).err().unwrap_or("not settable");
                 return Err(Failure::error(format!(
                     "variable '{}' cannot be set: {why}",
@@ -739,7 +786,7 @@ impl<M: Model> Instance<M> {
             }
             position += count;
         }
-        Ok(inputs_only)
+        Ok(())
     }
 
     /// Writes the checked values of a set call to the elements `spans` stand for (see
@@ -793,27 +840,6 @@ impl<M: Model> Instance<M> {
             return Err(failure);
         }
         *T::previous(&mut self.previous) = previous;
-        Ok(Status::Ok)
-    }
-
-    /// Writes the checked values of a call that sets only inputs, span by span, without
-    /// reading the previous values first.
-    fn apply_inputs(
-        &mut self,
-        spans: &[Span],
-        mut write: impl FnMut(&mut M, M::Var, usize, usize, usize) -> ModelResult<()>,
-    ) -> CallResult<Status> {
-        let variables = M::variables();
-        let mut position = 0;
-        for span in spans {
-            let Span::Elements { var, first, count } = *span else { continue };
-            let variable = &variables[var];
-            write(&mut self.core.model, variable.id, first, position, count).map_err(|e| Failure {
-                status: if e.discard { Status::Discard } else { Status::Error },
-                message: format!("setting '{}': {e}", span_name(variable, first, count)),
-            })?;
-            position += count;
-        }
         Ok(Status::Ok)
     }
 
@@ -966,5 +992,25 @@ impl<M: Model> Instance<M> {
         self.strings.clear();
         self.event("reset");
         Ok(Status::Ok)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Scalar;
+
+    #[test]
+    fn a_value_that_is_not_finite_is_found_wherever_it_is() {
+        for len in 0..11 {
+            let values: Vec<f64> = (0..len).map(|i| [1.0, -0.0, -f64::MAX, 1e-310][i % 4]).collect();
+            assert!(f64::all_plain(&values), "{values:?}");
+            for at in 0..len {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut v = values.clone();
+                    v[at] = bad;
+                    assert!(!f64::all_plain(&v), "{v:?}");
+                }
+            }
+        }
     }
 }

@@ -30,5 +30,5 @@ pub mod value_refs;
 pub mod variable;
 pub mod xml;
 
-pub use model::{InstanceContext, Model, ModelError, ModelInfo, ModelResult};
+pub use model::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult};
 pub use variable::{Causality, Initial, VarType, Variability, Variable};

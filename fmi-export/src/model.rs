@@ -103,18 +103,19 @@ pub trait Model: Clone + Send + serde::Serialize + serde::de::DeserializeOwned +
     /// range: the layer writes a call that sets only inputs without keeping the previous
     /// values, so only parameters may be refused (and a refused call is then undone).
     fn set_f64(&mut self, var: Self::Var, index: usize, value: f64) -> ModelResult<()>;
-    /// Reads Float64 elements `first..first + values.len()` of `var` (the layer reads an FMI 3.0
-    /// array with one call). The default reads element by element ([`get_f64_each`]); a model
-    /// overrides it where that costs more than it should, e.g. to find a variable's storage once
-    /// per array.
-    fn get_f64s(&mut self, var: Self::Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
-        get_f64_each(self, var, first, values)
+    /// Reads the Float64 values of a whole get call: `values` holds the elements of `list[0]`,
+    /// then those of `list[1]`, and so on ([`each_mut`] walks them). The layer makes one such
+    /// call per FMI call. The default reads element by element ([`get_f64_each`]); a model
+    /// overrides it where that costs more than it should, e.g. to look its outputs up once per
+    /// call and copy arrays whole.
+    fn get_f64s(&mut self, list: &[Elements<Self::Var>], values: &mut [f64]) -> ModelResult<()> {
+        each_mut(list, values).try_for_each(|(elements, values)| get_f64_each(self, elements, values))
     }
-    /// Writes Float64 elements `first..first + values.len()` of the input `var` (the layer calls
-    /// it for set calls that set only inputs, whose values cannot be refused). The default
+    /// Writes the Float64 values of a whole set call that sets only inputs (values cannot be
+    /// refused there, see [`Model::set_f64`]), laid out as in [`Model::get_f64s`]. The default
     /// writes element by element ([`set_f64_each`]).
-    fn set_f64s(&mut self, var: Self::Var, first: usize, values: &[f64]) -> ModelResult<()> {
-        set_f64_each(self, var, first, values)
+    fn set_f64s(&mut self, list: &[Elements<Self::Var>], values: &[f64]) -> ModelResult<()> {
+        each(list, values).try_for_each(|(elements, values)| set_f64_each(self, elements, values))
     }
 
     /// Reads one Int32 element. Models without Int32 variables keep the default.
@@ -155,19 +156,100 @@ pub trait Model: Clone + Send + serde::Serialize + serde::de::DeserializeOwned +
     fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()>;
 }
 
-/// [`Model::get_f64s`] element by element with [`Model::get_f64`]: the default, and what an
-/// override falls back on for the variables it does not treat itself.
-pub fn get_f64_each<M: Model>(model: &mut M, var: M::Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
-    for (k, value) in values.iter_mut().enumerate() {
-        *value = model.get_f64(var, first + k)?;
+/// Elements `first..first + len` of one variable (row-major): what a get or set call asks of
+/// one of its variables.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Elements<V> {
+    /// The variable.
+    pub var: V,
+    /// Its first element.
+    pub first: usize,
+    /// How many elements.
+    pub len: usize,
+}
+
+impl<V: Copy> Elements<V> {
+    /// The whole of a variable with `len` elements.
+    pub fn whole(var: V, len: usize) -> Self {
+        Elements { var, first: 0, len }
+    }
+}
+
+/// The values of a call variable by variable: each entry of `list` with its slice of `values`
+/// (which holds exactly their elements, in order).
+pub fn each_mut<'a, V: Copy>(
+    list: &'a [Elements<V>],
+    values: &'a mut [f64],
+) -> impl Iterator<Item = (Elements<V>, &'a mut [f64])> + 'a {
+    let mut rest = values;
+    list.iter().map(move |&elements| {
+        let (values, tail) = std::mem::take(&mut rest).split_at_mut(elements.len);
+        rest = tail;
+        (elements, values)
+    })
+}
+
+/// [`each_mut`] for values to write.
+pub fn each<'a, V: Copy>(list: &'a [Elements<V>], values: &'a [f64]) -> impl Iterator<Item = (Elements<V>, &'a [f64])> + 'a {
+    let mut rest = values;
+    list.iter().map(move |&elements| {
+        let (values, tail) = rest.split_at(elements.len);
+        rest = tail;
+        (elements, values)
+    })
+}
+
+/// Copies elements `first..first + values.len()` of `source`, a variable's storage, into
+/// `values` (for [`Model::get_f64s`]); an error if `source` has fewer.
+#[inline]
+pub fn copy_elements(source: &[f64], first: usize, values: &mut [f64]) -> ModelResult<()> {
+    let Some(from) = source.get(first..first + values.len()) else {
+        return Err(elements_out_of_range(first, values.len(), source.len()));
+    };
+    // Element by element: a variable has a few elements, fewer than a library copy's set-up.
+    for (value, from) in values.iter_mut().zip(from) {
+        *value = *from;
     }
     Ok(())
 }
 
-/// [`Model::set_f64s`] element by element with [`Model::set_f64`] (see [`get_f64_each`]).
-pub fn set_f64_each<M: Model>(model: &mut M, var: M::Var, first: usize, values: &[f64]) -> ModelResult<()> {
-    for (k, &value) in values.iter().enumerate() {
-        model.set_f64(var, first + k, value)?;
+#[cold]
+fn elements_out_of_range(first: usize, len: usize, available: usize) -> ModelError {
+    ModelError::error(format!("elements {first}..{} asked of a variable with {available}", first + len))
+}
+
+/// The elements of one variable read one at a time with [`Model::get_f64`]: the default of
+/// [`Model::get_f64s`], and what an override falls back on for the variables it does not
+/// treat itself.
+pub fn get_f64_each<M: Model>(model: &mut M, elements: Elements<M::Var>, values: &mut [f64]) -> ModelResult<()> {
+    for (k, value) in values.iter_mut().enumerate() {
+        *value = model.get_f64(elements.var, elements.first + k)?;
     }
     Ok(())
+}
+
+/// The elements of one variable written one at a time with [`Model::set_f64`] (see
+/// [`get_f64_each`]).
+pub fn set_f64_each<M: Model>(model: &mut M, elements: Elements<M::Var>, values: &[f64]) -> ModelResult<()> {
+    for (k, &value) in values.iter().enumerate() {
+        model.set_f64(elements.var, elements.first + k, value)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_splits_the_values_variable_by_variable() {
+        let list = [Elements { var: 'a', first: 1, len: 2 }, Elements::whole('b', 0), Elements::whole('c', 3)];
+        let mut values = [1.0, 2.0, 3.0, 4.0, 5.0];
+        let lens: Vec<(char, usize)> = each(&list, &values).map(|(e, v)| (e.var, v.len())).collect();
+        assert_eq!(lens, [('a', 2), ('b', 0), ('c', 3)]);
+        for (e, v) in each_mut(&list, &mut values) {
+            v.iter_mut().for_each(|x| *x += e.first as f64 * 10.0);
+        }
+        assert_eq!(values, [11.0, 12.0, 3.0, 4.0, 5.0]);
+    }
 }

@@ -3,7 +3,8 @@
 //! looks them up again only when they change.
 
 use crate::instance::CallResult;
-use crate::variable::VarType;
+use crate::model::Elements;
+use crate::variable::{Causality, VarType, Variable};
 
 /// The elements one value reference stands for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -36,23 +37,52 @@ impl Span {
     }
 }
 
-/// What a list of value references of one type stands for.
-#[derive(Clone, Debug, Default)]
-pub struct Resolved {
+/// What a list of value references of one type stands for, with what a get or set of it
+/// needs to know, worked out once per list.
+#[derive(Clone, Debug)]
+pub struct Resolved<V> {
     vrs: Vec<u32>,
     ty: Option<VarType>,
     spans: Vec<Span>,
+    /// The spans as the model sees them, if `time` is not among them.
+    elements: Vec<Elements<V>>,
+    has_time: bool,
     count: usize,
+    /// The set phases (bits of the instance's settability table) in which every variable may
+    /// be set.
+    settable_in: u8,
+    inputs_only: bool,
+    /// Whether a variable declares a range its values must be checked against.
+    ranged: bool,
 }
 
-impl Resolved {
+impl<V> Default for Resolved<V> {
+    fn default() -> Self {
+        Resolved {
+            vrs: Vec::new(),
+            ty: None,
+            spans: Vec::new(),
+            elements: Vec::new(),
+            has_time: false,
+            count: 0,
+            settable_in: 0,
+            inputs_only: false,
+            ranged: false,
+        }
+    }
+}
+
+impl<V: Copy + 'static> Resolved<V> {
     /// Resolves `vrs` of type `ty`, one value reference at a time with `span`, unless they are
-    /// the ones resolved last. Allocates only while the lists grow.
+    /// the ones resolved last; `variables` is the model's table and `settable_in` its
+    /// settability per variable. Allocates only while the lists grow.
     pub fn resolve(
         &mut self,
         vrs: &[u32],
         ty: VarType,
         span: impl Fn(u32) -> CallResult<Span>,
+        variables: &[Variable<V>],
+        settable_in: &[u8],
     ) -> CallResult<()> {
         if self.ty == Some(ty) && self.vrs == vrs {
             return Ok(());
@@ -73,6 +103,27 @@ impl Resolved {
                 _ => self.spans.push(s),
             }
         }
+        self.elements.clear();
+        self.has_time = false;
+        self.settable_in = u8::MAX;
+        self.inputs_only = true;
+        self.ranged = false;
+        for span in &self.spans {
+            match *span {
+                Span::Time => {
+                    self.has_time = true;
+                    self.settable_in = 0;
+                    self.inputs_only = false;
+                }
+                Span::Elements { var, first, count } => {
+                    let variable = &variables[var];
+                    self.elements.push(Elements { var: variable.id, first, len: count });
+                    self.settable_in &= settable_in[var];
+                    self.inputs_only &= variable.causality == Causality::Input;
+                    self.ranged |= variable.min.is_some() || variable.max.is_some();
+                }
+            }
+        }
         self.vrs.clear();
         self.vrs.extend_from_slice(vrs);
         self.ty = Some(ty);
@@ -84,9 +135,29 @@ impl Resolved {
         &self.spans
     }
 
+    /// The same as the model sees them, unless `time` is among them.
+    pub fn elements(&self) -> Option<&[Elements<V>]> {
+        (!self.has_time).then_some(&self.elements)
+    }
+
     /// Number of values behind all of them.
     pub fn count(&self) -> usize {
         self.count
+    }
+
+    /// Whether every variable may be set in the set phase with bit `phase_bit`.
+    pub fn settable_in(&self, phase_bit: u8) -> bool {
+        self.settable_in & phase_bit != 0
+    }
+
+    /// Whether every variable is an input.
+    pub fn inputs_only(&self) -> bool {
+        self.inputs_only
+    }
+
+    /// Whether some variable declares a range.
+    pub fn ranged(&self) -> bool {
+        self.ranged
     }
 }
 
@@ -95,6 +166,15 @@ mod tests {
     use super::*;
     use crate::instance::Failure;
     use std::cell::Cell;
+
+    const TABLE: &[Variable<char>] = &[
+        Variable::float64('a', "a", Causality::Output),
+        Variable::float64('b', "b", Causality::Input).shape(&[5]),
+        Variable::float64('c', "c", Causality::Input).shape(&[3]),
+        Variable::float64('d', "d", Causality::Output),
+        Variable::float64('e', "e", Causality::Parameter).shape(&[3]).range(0.0, 1.0),
+    ];
+    const SETTABLE_IN: [u8; 5] = [0, 0b110, 0b111, 0, 0b011];
 
     #[test]
     fn repeated_references_are_resolved_once() {
@@ -108,24 +188,42 @@ mod tests {
             }
         };
         let mut r = Resolved::default();
-        r.resolve(&[0, 2, 4], VarType::Float64, span).unwrap();
+        r.resolve(&[0, 2, 4], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
         assert_eq!(r.count(), 7);
         assert_eq!(r.spans()[1], Span::Elements { var: 2, first: 0, count: 3 });
-        r.resolve(&[0, 2, 4], VarType::Float64, span).unwrap();
+        assert_eq!(r.elements(), None, "time is not a model variable");
+        r.resolve(&[0, 2, 4], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
         assert_eq!(lookups.get(), 3);
         // Other references, or the same ones as another type, are looked up again.
-        r.resolve(&[0, 2, 4], VarType::Int32, span).unwrap();
-        r.resolve(&[2], VarType::Int32, span).unwrap();
+        r.resolve(&[0, 2, 4], VarType::Int32, span, TABLE, &SETTABLE_IN).unwrap();
+        r.resolve(&[2], VarType::Int32, span, TABLE, &SETTABLE_IN).unwrap();
         assert_eq!((lookups.get(), r.count()), (7, 3));
         // Consecutive elements of one variable are one span; others stay apart.
         let element = |vr: u32| Ok(Span::Elements { var: (vr / 10) as usize, first: (vr % 10) as usize, count: 1 });
-        r.resolve(&[10, 11, 12, 14, 20, 21, 11], VarType::Float64, element).unwrap();
+        r.resolve(&[10, 11, 12, 14, 20, 21, 11], VarType::Float64, element, TABLE, &SETTABLE_IN).unwrap();
         let expected = [(1, 0, 3), (1, 4, 1), (2, 0, 2), (1, 1, 1)]
             .map(|(var, first, count)| Span::Elements { var, first, count });
         assert_eq!((r.spans(), r.count()), (&expected[..], 7));
+        let model_sees = [('b', 0, 3), ('b', 4, 1), ('c', 0, 2), ('b', 1, 1)].map(|(var, first, len)| Elements { var, first, len });
+        assert_eq!(r.elements(), Some(&model_sees[..]));
         // A failure leaves nothing behind to reuse.
-        assert!(r.resolve(&[2, 9], VarType::Int32, span).is_err());
-        assert!(r.resolve(&[2, 9], VarType::Int32, span).is_err());
+        assert!(r.resolve(&[2, 9], VarType::Int32, span, TABLE, &SETTABLE_IN).is_err());
+        assert!(r.resolve(&[2, 9], VarType::Int32, span, TABLE, &SETTABLE_IN).is_err());
         assert_eq!(lookups.get(), 11);
+    }
+
+    #[test]
+    fn what_a_set_needs_is_worked_out_for_the_whole_list() {
+        let span = |vr: u32| Ok(if vr == 0 { Span::Time } else { Span::Elements { var: vr as usize, first: 0, count: 1 } });
+        let mut r = Resolved::default();
+        r.resolve(&[1, 2], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
+        assert!(r.inputs_only() && !r.ranged());
+        assert_eq!([0b001, 0b010, 0b100].map(|bit| r.settable_in(bit)), [false, true, true]);
+        r.resolve(&[2, 4], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
+        assert!(!r.inputs_only() && r.ranged());
+        assert_eq!([0b001, 0b010, 0b100].map(|bit| r.settable_in(bit)), [true, true, false]);
+        r.resolve(&[2, 0], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
+        assert!(!r.inputs_only());
+        assert_eq!([0b001, 0b010, 0b100].map(|bit| r.settable_in(bit)), [false; 3]);
     }
 }

@@ -7,7 +7,8 @@
 //! it for good, which validates every parameter. Outputs are computed once per state and
 //! input set and cached until the next set or step.
 
-use fmi_export::{InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use fmi_export::model::{copy_elements, each, each_mut, get_f64_each};
+use fmi_export::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::Matrix3;
 use quadrotor::plant::dryden::TurbulenceSpec;
 use quadrotor::plant::{Plant, PlantInputs, PlantOutputs, PlantParams};
@@ -88,10 +89,7 @@ fn output_storage(o: &PlantOutputs, var: Var) -> Option<(&[f64], bool)> {
 fn read_output(o: &PlantOutputs, var: Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
     let (storage, matrix) = output_storage(o, var).ok_or_else(|| not_of_type(var, "Float64"))?;
     if !matrix {
-        let slice = storage.get(first..first + values.len());
-        let slice = slice.ok_or_else(|| ModelError::error(format!("elements from {first} out of range")))?;
-        values.copy_from_slice(slice);
-        return Ok(());
+        return copy_elements(storage, first, values);
     }
     for (k, value) in values.iter_mut().enumerate() {
         let i = first + k;
@@ -252,20 +250,27 @@ impl Model for PlantFmu {
         result
     }
 
-    fn get_f64s(&mut self, var: Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
-        if !is_output(var) {
-            return fmi_export::model::get_f64_each(self, var, first, values);
+    fn get_f64s(&mut self, list: &[Elements<Var>], values: &mut [f64]) -> ModelResult<()> {
+        for (e, values) in each_mut(list, values) {
+            if is_output(e.var) {
+                // One look at the cached outputs for the whole array.
+                read_output(self.outputs()?, e.var, e.first, values)?;
+            } else {
+                get_f64_each(self, e, values)?;
+            }
         }
-        // One look at the cached outputs for the whole array.
-        read_output(self.outputs()?, var, first, values)
+        Ok(())
     }
 
-    fn set_f64s(&mut self, var: Var, first: usize, values: &[f64]) -> ModelResult<()> {
-        // Inputs only (the layer's contract): write every element, then pass them on once.
-        for (k, &value) in values.iter().enumerate() {
-            *float_slot(&mut self.params, &mut self.inputs, var, first + k)? = value;
+    fn set_f64s(&mut self, list: &[Elements<Var>], values: &[f64]) -> ModelResult<()> {
+        // Inputs only (the layer's contract): write every element, then pass each array on once.
+        for (e, values) in each(list, values) {
+            for (k, &value) in values.iter().enumerate() {
+                *float_slot(&mut self.params, &mut self.inputs, e.var, e.first + k)? = value;
+            }
+            self.changed(e.var)?;
         }
-        self.changed(var)
+        Ok(())
     }
 
     fn get_i32(&mut self, var: Var, _index: usize) -> ModelResult<i32> {

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use fmi_export::{InstanceContext, Model};
+use fmi_export::{Elements, InstanceContext, Model};
 use quadrotor::vehicle::{Vehicle, RPM, THESIS_CT};
 
 use crate::variables::Var;
@@ -222,7 +222,7 @@ fn array_reads_and_writes_agree_with_element_access() {
     set(&mut m, Var::Rpy0, 2, 1.1);
     initialise(&mut m);
     let speeds = [0.9, 1.0, 1.1, 1.05].map(|f| f * hover_speed());
-    if let Err(e) = m.set_f64s(Var::RotorSpeedCmd, 0, &speeds) {
+    if let Err(e) = m.set_f64s(&[Elements::whole(Var::RotorSpeedCmd, 4)], &speeds) {
         panic!("set rotor_speed_cmd: {e}");
     }
     steps(&mut m, 1e-3, 50);
@@ -236,17 +236,29 @@ fn array_reads_and_writes_agree_with_element_access() {
             continue;
         }
         let mut whole = vec![0.0; v.len()];
-        if let Err(e) = m.get_f64s(v.id, 0, &mut whole) {
+        if let Err(e) = m.get_f64s(&[Elements::whole(v.id, v.len())], &mut whole) {
             panic!("get {:?}: {e}", v.id);
         }
         let single: Vec<f64> = (0..v.len()).map(|i| get(&mut m, v.id, i)).collect();
         assert_eq!(whole, single, "{:?}", v.id);
         if v.len() > 1 {
             let mut tail = vec![0.0; v.len() - 1];
-            assert!(m.get_f64s(v.id, 1, &mut tail).is_ok());
+            assert!(m.get_f64s(&[Elements { var: v.id, first: 1, len: v.len() - 1 }], &mut tail).is_ok());
             assert_eq!(tail, single[1..], "{:?}", v.id);
         }
     }
+    // All of them in one call, as a master reads them, equal the same read one by one.
+    let outputs: Vec<_> = crate::variables::VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.ty == fmi_export::VarType::Float64)
+        .collect();
+    let list: Vec<_> = outputs.iter().map(|v| Elements::whole(v.id, v.len())).collect();
+    let mut together = vec![0.0; list.iter().map(|e| e.len).sum()];
+    if let Err(e) = m.get_f64s(&list, &mut together) {
+        panic!("get all outputs: {e}");
+    }
+    let one_by_one: Vec<f64> = outputs.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
+    assert_eq!(together, one_by_one);
     // Element 2 of R (row-major) is row 1, column 2 of R(q); R is not symmetric here.
     let q = nalgebra::Vector4::from_fn(|i, _| get(&mut m, Var::Q, i));
     let r = quadrotor::plant::rigid_body::rotation(&q);

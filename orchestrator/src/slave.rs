@@ -45,6 +45,20 @@ pub trait Slave: Send {
     /// Advances from `t` by `h` seconds.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome>;
 
+    /// Steps from `times[0]` to `times[1]`, on to `times[2]` and so on, with nothing exchanged
+    /// in between; a step that does not complete ends the stretch (an error names the time
+    /// it started at). Returns the steps taken and how the last one ended. One call for a
+    /// stretch of steps saves the master a dynamic call and its bookkeeping per step.
+    fn do_steps(&mut self, times: &[f64]) -> Result<(usize, StepOutcome)> {
+        for (i, step) in times.windows(2).enumerate() {
+            let outcome = self.do_step(step[0], step[1] - step[0]).map_err(|e| e.at_time(step[0]))?;
+            if outcome != StepOutcome::Complete {
+                return Ok((i + 1, outcome));
+            }
+        }
+        Ok((times.len().saturating_sub(1), StepOutcome::Complete))
+    }
+
     /// Ends the simulation of this instance.
     fn terminate(&mut self) -> Result<()>;
 

@@ -4,7 +4,8 @@
 //! the inputs at a sample instant, and are held between samples.
 
 use crate::{ControllerSpec, ControllerVar};
-use fmi_export::{InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use fmi_export::model::{each, each_mut, get_f64_each, set_f64_each};
+use fmi_export::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use quadrotor::control::signals::RotorCommand;
 use quadrotor::control::{ControllerInput, SampleClock, Sampled};
 use quadrotor::vehicle::Layout;
@@ -85,24 +86,29 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
         Ok(())
     }
 
-    fn get_f64s(&mut self, var: Self::Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
-        if var == ControllerVar::RotorSpeedCmd {
-            // One look at the sample grid for the whole command.
-            let command = self.sampled.output().rotor_speed_cmd();
-            for (k, value) in values.iter_mut().enumerate() {
-                *value = command[(first + k).min(3)];
+    fn get_f64s(&mut self, list: &[Elements<Self::Var>], values: &mut [f64]) -> ModelResult<()> {
+        for (e, values) in each_mut(list, values) {
+            if e.var == ControllerVar::RotorSpeedCmd {
+                // One look at the sample grid for the whole command.
+                let command = self.sampled.output().rotor_speed_cmd();
+                for (k, value) in values.iter_mut().enumerate() {
+                    *value = command[(e.first + k).min(3)];
+                }
+            } else {
+                get_f64_each(self, e, values)?;
             }
-            return Ok(());
         }
-        fmi_export::model::get_f64_each(self, var, first, values)
+        Ok(())
     }
 
-    fn set_f64s(&mut self, var: Self::Var, first: usize, values: &[f64]) -> ModelResult<()> {
-        if let ControllerVar::Input(signal) = var {
-            signal.set_elements(self.sampled.input_mut(), first, values);
-            return Ok(());
+    fn set_f64s(&mut self, list: &[Elements<Self::Var>], values: &[f64]) -> ModelResult<()> {
+        for (e, values) in each(list, values) {
+            match e.var {
+                ControllerVar::Input(signal) => signal.set_elements(self.sampled.input_mut(), e.first, values),
+                _ => set_f64_each(self, e, values)?,
+            }
         }
-        fmi_export::model::set_f64_each(self, var, first, values)
+        Ok(())
     }
 
     fn get_i32(&mut self, var: Self::Var, _i: usize) -> ModelResult<i32> {

@@ -178,7 +178,7 @@ impl ControllerSpec for GeometricSettings {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_export::{InstanceContext, Model};
+    use fmi_export::{Elements, InstanceContext, Model};
     use quadrotor::control::{ControllerInput, DiscreteController};
     use quadrotor::reference::{analytic::Helix, FlatOutput};
     use std::path::Path;
@@ -258,12 +258,12 @@ mod tests {
         for fmu in [&mut whole, &mut single] {
             reference_inputs(fmu, &Helix.at(0.3));
         }
-        whole.set_f64s(Var::Input(In::R), 0, &row_major).unwrap();
-        whole.set_f64s(Var::Input(In::X), 1, &[-0.1, 0.2]).unwrap();
+        let list = [Elements::whole(Var::Input(In::R), 9), Elements { var: Var::Input(In::X), first: 1, len: 2 }];
+        whole.set_f64s(&list, &[row_major.as_slice(), &[-0.1, 0.2]].concat()).unwrap();
         set_vector(&mut single, Var::Input(In::R), &row_major);
         set_vector(&mut single, Var::Input(In::X), &[0.0, -0.1, 0.2]);
         let mut speeds = [0.0; 4];
-        whole.get_f64s(Var::RotorSpeedCmd, 0, &mut speeds).unwrap();
+        whole.get_f64s(&[Elements::whole(Var::RotorSpeedCmd, 4)], &mut speeds).unwrap();
         let expected: Vec<f64> = (0..4).map(|i| single.get_f64(Var::RotorSpeedCmd, i).unwrap()).collect();
         assert_eq!(speeds.as_slice(), expected.as_slice());
         assert_eq!(whole.get_f64(Var::Input(In::R), 1).unwrap(), rotation[(0, 1)]);

@@ -3,7 +3,8 @@
 //! name) and evaluated at the FMU's current time.
 
 use crate::table::{Var, VARIABLES};
-use fmi_export::{InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use fmi_export::model::{copy_elements, each_mut, get_f64_each};
+use fmi_export::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::Vector3;
 use quadrotor::reference::waypoints::TABLE_5_1_ROWS;
 use quadrotor::reference::{
@@ -203,23 +204,24 @@ impl Model for ReferenceFmu {
             Var::Yaw => self.yaw,
             Var::YawRate => self.yaw_rate,
             Var::Xd | Var::Vd | Var::Ad | Var::Jd | Var::Sd | Var::B1d | Var::Db1d | Var::D2b1d | Var::Yawd => {
-                flat_element(self.flat()?, var, k)
+                let mut value = [0.0];
+                self.get_f64s(&[Elements { var, first: i, len: 1 }], &mut value)?;
+                value[0]
             }
             other => return Err(ModelError::error(format!("{other:?} is not a Float64 variable"))),
         })
     }
 
-    fn get_f64s(&mut self, var: Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
-        if matches!(var, Var::Xd | Var::Vd | Var::Ad | Var::Jd | Var::Sd | Var::B1d | Var::Db1d | Var::D2b1d) {
-            // The flat outputs are looked up once per array.
-            let flat = self.flat()?;
-            let vector = flat_vector(flat, var).ok_or_else(|| ModelError::error(format!("{var:?} is not a vector")))?;
-            for (k, value) in values.iter_mut().enumerate() {
-                *value = vector[(first + k).min(2)];
+    fn get_f64s(&mut self, list: &[Elements<Var>], values: &mut [f64]) -> ModelResult<()> {
+        for (e, values) in each_mut(list, values) {
+            if let Some(of) = flat_part(e.var) {
+                // The flat outputs, evaluated once per time, copied array by array.
+                copy_elements(of(self.flat()?), e.first, values)?;
+            } else {
+                get_f64_each(self, e, values)?;
             }
-            return Ok(());
         }
-        fmi_export::model::get_f64_each(self, var, first, values)
+        Ok(())
     }
 
     fn set_f64(&mut self, var: Var, i: usize, value: f64) -> ModelResult<()> {
@@ -280,27 +282,20 @@ impl Model for ReferenceFmu {
     }
 }
 
-/// The flat output `var` reads, if it is one of the vectors.
-fn flat_vector(flat: &FlatOutput, var: Var) -> Option<&Vector3<f64>> {
+/// The part of the flat output that `var` reads, if it is one of the outputs.
+fn flat_part(var: Var) -> Option<fn(&FlatOutput) -> &[f64]> {
     Some(match var {
-        Var::Xd => &flat.x,
-        Var::Vd => &flat.v,
-        Var::Ad => &flat.a,
-        Var::Jd => &flat.j,
-        Var::Sd => &flat.s,
-        Var::B1d => &flat.b1,
-        Var::Db1d => &flat.db1,
-        Var::D2b1d => &flat.d2b1,
+        Var::Xd => |f| f.x.as_slice(),
+        Var::Vd => |f| f.v.as_slice(),
+        Var::Ad => |f| f.a.as_slice(),
+        Var::Jd => |f| f.j.as_slice(),
+        Var::Sd => |f| f.s.as_slice(),
+        Var::B1d => |f| f.b1.as_slice(),
+        Var::Db1d => |f| f.db1.as_slice(),
+        Var::D2b1d => |f| f.d2b1.as_slice(),
+        Var::Yawd => |f| std::slice::from_ref(&f.yaw),
         _ => return None,
     })
-}
-
-/// Element `k` (< 3) of the flat output `var` (NaN for a variable that is not one).
-fn flat_element(flat: &FlatOutput, var: Var, k: usize) -> f64 {
-    match var {
-        Var::Yawd => flat.yaw,
-        _ => flat_vector(flat, var).map_or(f64::NAN, |v| v[k]),
-    }
 }
 
 #[cfg(test)]
@@ -341,14 +336,14 @@ mod tests {
         fmu.do_step(0.0, 6.3).unwrap();
         for var in [Var::Xd, Var::Vd, Var::Ad, Var::Jd, Var::Sd, Var::B1d, Var::Db1d, Var::D2b1d, Var::Position] {
             let mut whole = [0.0; 3];
-            fmu.get_f64s(var, 0, &mut whole).unwrap();
+            fmu.get_f64s(&[Elements::whole(var, 3)], &mut whole).unwrap();
             assert_eq!(Vector3::from(whole), vector(&mut fmu, var), "{var:?}");
             let mut tail = [0.0; 2];
-            fmu.get_f64s(var, 1, &mut tail).unwrap();
+            fmu.get_f64s(&[Elements { var, first: 1, len: 2 }], &mut tail).unwrap();
             assert_eq!(tail, whole[1..], "{var:?}");
         }
         let mut yaw = [1.0];
-        fmu.get_f64s(Var::Yawd, 0, &mut yaw).unwrap();
+        fmu.get_f64s(&[Elements::whole(Var::Yawd, 1)], &mut yaw).unwrap();
         assert_eq!(yaw[0], fmu.get_f64(Var::Yawd, 0).unwrap());
     }
 

@@ -209,6 +209,7 @@ impl Slave for Fmi2Slave {
         self.check("fmi2ExitInitializationMode", status)
     }
 
+    #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
         let status = unsafe { (self.api.do_step)(self.component, t, h, 1) };
         if status == FMI2_DISCARD {

@@ -173,6 +173,7 @@ impl Slave for Fmi3Slave {
         self.check("fmi3ExitInitializationMode", status)
     }
 
+    #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
         let attempt = self.attempt_step(t, h)?;
         if !attempt.terminate && !attempt.early {

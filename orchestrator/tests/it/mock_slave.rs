@@ -18,6 +18,7 @@ pub struct MockSlave {
     on_get: GetFn,
     pub calls: Arc<Mutex<Vec<String>>>,
     log_calls: bool,
+    ends_run_at: Option<f64>,
 }
 
 /// One variable of a mock: name, causality and, for outputs, the inputs it depends on directly.
@@ -74,12 +75,25 @@ impl MockSlave {
             outputs,
         };
         let values = vars.iter().map(|v| v.start).collect();
-        MockSlave { name: name.to_string(), md, values, on_step, on_get, calls: Arc::new(Mutex::new(Vec::new())), log_calls: true }
+        MockSlave { name: name.to_string(), md, values, on_step, on_get, calls: Arc::new(Mutex::new(Vec::new())), log_calls: true, ends_run_at: None }
     }
 
     /// The same mock without its call log (which allocates on every call).
     pub fn without_call_log(mut self) -> MockSlave {
         self.log_calls = false;
+        self
+    }
+
+    /// The same mock under another instance name.
+    pub fn renamed(mut self, name: &str) -> MockSlave {
+        self.name = name.to_string();
+        self
+    }
+
+    /// The same mock asking to end the run (FMI terminateSimulation) with the step that
+    /// reaches `t`.
+    pub fn ending_the_run_at(mut self, t: f64) -> MockSlave {
+        self.ends_run_at = Some(t);
         self
     }
 
@@ -118,7 +132,10 @@ impl Slave for MockSlave {
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
         self.log(|| format!("step {t}"));
         (self.on_step)(t, h, &mut self.values)?;
-        Ok(StepOutcome::Complete)
+        match self.ends_run_at {
+            Some(end) if t + h >= end - 1e-12 => Ok(StepOutcome::Terminated { reached: t + h }),
+            _ => Ok(StepOutcome::Complete),
+        }
     }
     fn terminate(&mut self) -> Result<()> {
         Ok(())

@@ -242,6 +242,40 @@ fn between_events_the_fast_unit_only_steps() {
     assert_eq!(memory.times, [0.0, 0.03, 0.06, 0.09, 0.1]);
 }
 
+#[test]
+fn a_unit_ending_the_run_between_events_ends_it_where_it_stopped() {
+    // The plant asks to end the run with the step reaching tick 6, between the controller's
+    // samples at 4 and 8. Alone or beside a second every-tick unit (which steps up to the
+    // same tick), it ends the run at tick 6 with the values reached there recorded.
+    for with_second_fast_unit in [false, true] {
+        let t = Timing { start: 0.0, stop: 10.0 * H, base_step: H, record_interval: Some(5.0 * H), tolerance: None };
+        let mut b = ExecutionBuilder::new(t, Algorithm::Default).expect("builder");
+        b.add_slave(Box::new(plant().ending_the_run_at(tk(6)).without_call_log()), H).expect("plant");
+        b.add_slave(Box::new(controller()), 4.0 * H).expect("ctrl");
+        if with_second_fast_unit {
+            b.add_slave(Box::new(controller().renamed("fast")), H).expect("fast");
+        }
+        b.connect("plant.y", "ctrl.x").expect("connect");
+        b.connect("ctrl.u", "plant.u").expect("connect");
+        b.record("plant.y").expect("record");
+        let mut memory = MemoryObserver::default();
+        let summary = {
+            let mut observers: [&mut dyn Observer; 1] = [&mut memory];
+            b.build().expect("build").run(&mut observers).expect("run")
+        };
+        assert_eq!(summary.terminated_by, Some(("plant".to_string(), tk(6))));
+        assert_eq!(summary.end_time, tk(6));
+        let steps: Vec<u64> = summary.units.iter().map(|u| u.steps).collect();
+        let expected: &[u64] = if with_second_fast_unit { &[6, 2, 6] } else { &[6, 2] };
+        assert_eq!(steps, expected);
+        assert_eq!(memory.times, [0.0, tk(5), tk(6)]);
+        // x' = -K x held per sample: x(6h) = x(4h) (1 - 2hK).
+        let x4 = X0 * (1.0 - 4.0 * H * K);
+        let x6 = x4 - 2.0 * H * K * x4;
+        assert!((memory.rows.last().expect("row")[0] - x6).abs() < 1e-12, "{:?}", memory.rows);
+    }
+}
+
 /// Counts progress reports.
 #[derive(Default)]
 struct Progress(Vec<(u64, u64)>);

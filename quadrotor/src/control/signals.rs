@@ -59,8 +59,8 @@ impl InputSignal {
         }
     }
 
-    /// Sets elements `first..first + values.len()` of this signal in `input` (a vector's with
-    /// one copy).
+    /// Sets elements `first..first + values.len()` of this signal in `input`; a whole signal,
+    /// as a master sets it, with one copy of fixed size.
     pub fn set_elements(self, input: &mut ControllerInput, first: usize, values: &[f64]) {
         let r = &mut input.reference;
         let vector = match self {
@@ -75,6 +75,10 @@ impl InputSignal {
             InputSignal::B1d => &mut r.b1,
             InputSignal::Db1d => &mut r.db1,
             InputSignal::D2b1d => &mut r.d2b1,
+            InputSignal::R if first == 0 && values.len() == 9 => {
+                input.r = nalgebra::Matrix3::from_row_slice(values);
+                return;
+            }
             InputSignal::R | InputSignal::Yawd => {
                 for (k, &value) in values.iter().enumerate() {
                     self.set(input, first + k, value);
@@ -82,9 +86,12 @@ impl InputSignal {
                 return;
             }
         };
-        let end = (first + values.len()).min(3);
-        if first < end {
-            vector.as_mut_slice()[first..end].copy_from_slice(&values[..end - first]);
+        if let (0, Ok(whole)) = (first, <[f64; 3]>::try_from(values)) {
+            *vector = whole.into();
+            return;
+        }
+        for (k, &value) in values.iter().enumerate().take(3usize.saturating_sub(first)) {
+            vector[first + k] = value;
         }
     }
 
@@ -219,8 +226,7 @@ mod tests {
                 InputSignal::Yawd => 1,
                 _ => 3,
             };
-            for first in 0..len.min(3) {
-                let n = len - first;
+            for (first, n) in (0..len).flat_map(|first| (1..=len - first).map(move |n| (first, n))) {
                 let (mut whole, mut each) = (ControllerInput::default(), ControllerInput::default());
                 signal.set_elements(&mut whole, first, &values[..n]);
                 for (k, &value) in values[..n].iter().enumerate() {
