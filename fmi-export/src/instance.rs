@@ -75,11 +75,13 @@ pub struct Core<M> {
     pub start_time: f64,
     /// Stop time, if the importer defined one.
     pub stop_time: Option<f64>,
+    /// The latest end a step may have: the stop time within the time tolerance, if defined.
+    step_end_limit: f64,
 }
 
 impl<M: Model> Core<M> {
     fn fresh(model: M) -> Self {
-        Core { model, state: State::Instantiated, time: 0.0, start_time: 0.0, stop_time: None }
+        Core { model, state: State::Instantiated, time: 0.0, start_time: 0.0, stop_time: None, step_end_limit: f64::MAX }
     }
 }
 
@@ -905,6 +907,7 @@ impl<M: Model> Instance<M> {
         self.core.start_time = start;
         self.core.time = start;
         self.core.stop_time = stop;
+        self.core.step_end_limit = stop.map_or(f64::MAX, |stop| stop + time_tolerance(stop));
         Ok(Status::Ok)
     }
 
@@ -933,7 +936,7 @@ impl<M: Model> Instance<M> {
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<Status> {
         let now = self.core.time;
         let end = t + h;
-        let limit = self.core.stop_time.map_or(f64::MAX, |stop| stop + time_tolerance(stop));
+        let limit = self.core.step_end_limit;
         // One test passes every acceptable step: h > 0, t at the instance's time, a finite end
         // not past the stop time (NaN and infinities fail it). A refused one is explained apart.
         if !(h > 0.0 && (t - now).abs() <= time_tolerance(now) && end <= limit) {

@@ -337,9 +337,6 @@ struct EventTicks {
     periods: Vec<u64>,
     /// The units due at every tick, which are the only ones stepping between events.
     every_tick: Vec<usize>,
-    /// The communication points of the stretch between two events a lone every-tick unit is
-    /// stepping through (reused; room for the longest stretch is made before the loop).
-    stretch: Vec<f64>,
 }
 
 impl EventTicks {
@@ -355,7 +352,7 @@ impl EventTicks {
                 periods.insert(u.factor);
             }
         }
-        EventTicks { periods: periods.into_iter().collect(), every_tick, stretch: Vec::new() }
+        EventTicks { periods: periods.into_iter().collect(), every_tick }
     }
 
     /// The first event tick after `k`.
@@ -1157,21 +1154,15 @@ impl Execution {
     fn step_between_events(&mut self, from: u64, to: u64, mut t: f64) -> Result<(u64, f64, EndedBy)> {
         if let [u] = self.events.every_tick[..] {
             // A lone every-tick unit steps the whole stretch with one call.
-            let clock = self.clock;
-            let times = &mut self.events.stretch;
-            times.clear();
-            times.push(t);
-            times.extend((from + 1..=to).map(|k| clock.time(k)));
             let unit = &mut self.units[u];
-            let (steps, outcome) = unit.slave.do_steps(times).map_err(|e| e.with_instance(unit.slave.name()))?;
-            let k = from + steps as u64;
-            unit.steps += steps as u64;
+            let (k, outcome) = unit.slave.do_steps(self.clock, from..to).map_err(|e| e.with_instance(unit.slave.name()))?;
+            unit.steps += k - from;
             unit.next_due = k;
             let ended_by = match outcome {
                 StepOutcome::Complete => None,
                 StepOutcome::Terminated { reached } => Some((u, reached)),
             };
-            return Ok((k, times[steps], ended_by));
+            return Ok((k, self.clock.time(k), ended_by));
         }
         let mut k = from;
         let mut ended_by = None;
@@ -1208,10 +1199,6 @@ impl Execution {
         let mut next_event = 0u64;
         let progress_every = (n / PROGRESS_REPORTS).max(1);
         let mut next_progress = progress_every.min(n);
-        // Events are at least as close as the shortest period (the record interval included)
-        // and progress reports.
-        let longest_stretch = self.events.periods.first().map_or(1, |&p| p.min(progress_every));
-        self.events.stretch.reserve(longest_stretch as usize + 1);
         // The tick to do next and its time.
         let mut k = 0u64;
         let mut t = self.clock.time(0);

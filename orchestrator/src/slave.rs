@@ -7,8 +7,11 @@
 //! an FMI 3.0 array variable one value reference covers several consecutive values, so `values`
 //! may be longer than `vrs`.
 
+use std::ops::Range;
+
 use crate::error::Result;
 use crate::import::description::ModelDescription;
+use crate::time::Clock;
 
 /// How a communication step ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,18 +48,22 @@ pub trait Slave: Send {
     /// Advances from `t` by `h` seconds.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome>;
 
-    /// Steps from `times[0]` to `times[1]`, on to `times[2]` and so on, with nothing exchanged
-    /// in between; a step that does not complete ends the stretch (an error names the time
-    /// it started at). Returns the steps taken and how the last one ended. One call for a
-    /// stretch of steps saves the master a dynamic call and its bookkeeping per step.
-    fn do_steps(&mut self, times: &[f64]) -> Result<(usize, StepOutcome)> {
-        for (i, step) in times.windows(2).enumerate() {
-            let outcome = self.do_step(step[0], step[1] - step[0]).map_err(|e| e.at_time(step[0]))?;
+    /// Steps from tick `ticks.start` of `clock` to tick `ticks.end`, one tick at a time, with
+    /// nothing exchanged in between; a step that does not complete ends the stretch (an error
+    /// names the time it started at). Returns the tick reached and how the last step ended.
+    /// One call for a stretch of steps saves the master a dynamic call and its bookkeeping
+    /// per step.
+    fn do_steps(&mut self, clock: Clock, ticks: Range<u64>) -> Result<(u64, StepOutcome)> {
+        let mut t = clock.time(ticks.start);
+        for k in ticks.clone() {
+            let t_end = clock.time(k + 1);
+            let outcome = self.do_step(t, t_end - t).map_err(|e| e.at_time(t))?;
             if outcome != StepOutcome::Complete {
-                return Ok((i + 1, outcome));
+                return Ok((k + 1, outcome));
             }
+            t = t_end;
         }
-        Ok((times.len().saturating_sub(1), StepOutcome::Complete))
+        Ok((ticks.end.max(ticks.start), StepOutcome::Complete))
     }
 
     /// Ends the simulation of this instance.
