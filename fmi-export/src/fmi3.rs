@@ -724,8 +724,9 @@ pub unsafe fn do_step<M: Model>(
             unsafe { flag.write(false) };
         }
     }
-    // SAFETY: as above.
-    let last_successful_time = unsafe { out(last_successful_time, "lastSuccessfulTime") }.ok();
+    // Skipped as well when null (or misaligned). SAFETY: writable by the importer's promise.
+    let last_successful_time =
+        if last_successful_time.is_aligned() { unsafe { last_successful_time.as_mut() } } else { None };
     with_instance::<M>(instance, "fmi3DoStep", Function::Fmi3DoStep, |inst| {
         let result = inst.do_step(current_communication_point, communication_step_size);
         if let Some(time) = last_successful_time {

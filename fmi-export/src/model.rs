@@ -206,9 +206,11 @@ pub fn copy_elements(source: &[f64], first: usize, values: &mut [f64]) -> ModelR
     let Some(from) = source.get(first..first + values.len()) else {
         return Err(elements_out_of_range(first, values.len(), source.len()));
     };
-    // Element by element: a variable has a few elements, fewer than a library copy's set-up.
-    for (value, from) in values.iter_mut().zip(from) {
-        *value = *from;
+    // Vectors of three are the usual array here: copied in place, where a library copy's
+    // set-up would cost more than the copy.
+    match (<&mut [f64; 3]>::try_from(&mut *values), <&[f64; 3]>::try_from(from)) {
+        (Ok(to), Ok(from)) => *to = *from,
+        _ => values.copy_from_slice(from),
     }
     Ok(())
 }
@@ -240,6 +242,18 @@ pub fn set_f64_each<M: Model>(model: &mut M, elements: Elements<M::Var>, values:
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn copied_elements_are_the_ones_asked_for() {
+        let source = [1.0, 2.0, 3.0, 4.0];
+        for (first, len) in [(0, 1), (0, 3), (1, 3), (0, 4), (2, 2), (3, 1), (4, 0)] {
+            let mut values = vec![0.0; len];
+            copy_elements(&source, first, &mut values).unwrap();
+            assert_eq!(values, source[first..first + len], "{first} {len}");
+        }
+        let error = copy_elements(&source, 2, &mut [0.0; 3]).unwrap_err();
+        assert_eq!(error.message, "elements 2..5 asked of a variable with 4");
+    }
 
     #[test]
     fn each_splits_the_values_variable_by_variable() {

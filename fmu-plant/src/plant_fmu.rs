@@ -91,6 +91,14 @@ fn read_output(o: &PlantOutputs, var: Var, first: usize, values: &mut [f64]) -> 
     if !matrix {
         return copy_elements(storage, first, values);
     }
+    // Row-major from nalgebra's column-major storage; the whole matrix, as a master reads it,
+    // in one unrolled pass.
+    if let (0, Ok(whole), Ok(columns)) = (first, <&mut [f64; 9]>::try_from(&mut *values), <&[f64; 9]>::try_from(storage)) {
+        for (k, value) in whole.iter_mut().enumerate() {
+            *value = columns[(k % 3) * 3 + k / 3];
+        }
+        return Ok(());
+    }
     for (k, value) in values.iter_mut().enumerate() {
         let i = first + k;
         let at = (i < 9).then(|| (i % 3) * 3 + i / 3);

@@ -344,6 +344,7 @@ impl Plant {
 
     /// Advances by `h` > 0 seconds: whole internal steps, then one shorter step so that the
     /// plant lands exactly on t + h. On error the plant is left as before the call.
+    #[inline]
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
         let dt = self.params.dt;
         // The usual step, one internal step up to rounding (so h is valid), needs neither the
