@@ -61,6 +61,7 @@ impl InputSignal {
 
     /// Sets elements `first..first + values.len()` of this signal in `input`; a whole signal,
     /// as a master sets it, with one copy of fixed size.
+    #[inline]
     pub fn set_elements(self, input: &mut ControllerInput, first: usize, values: &[f64]) {
         let r = &mut input.reference;
         let vector = match self {
