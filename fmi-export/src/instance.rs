@@ -12,12 +12,12 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use serde::{Deserialize, Serialize};
 
 use crate::logger::{Logger, Status};
-use crate::model::{Elements, InstanceContext, Model, ModelResult};
-use crate::resolved::{Resolved, Span};
+use crate::model::{copy_elements, Elements, InstanceContext, Model, ModelResult};
+use crate::resolved::{Resolved, Run, Span};
 use crate::rules::{settable, SetPhase};
 use crate::state::{allowed, Function, State};
 use crate::value_refs::{element_name, Target, ValueRefs};
-use crate::variable::{VarType, Variable};
+use crate::variable::{Causality, VarType, Variable};
 
 /// Which standard an instance was created through.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -107,6 +107,24 @@ pub struct Instance<M: Model> {
     last_set: Resolved<M::Var>,
     /// Per variable, the set phases in which the importer may set it (bits of [`phase_bit`]).
     settable_in: Vec<u8>,
+    /// Per variable, where its values start in the model's block of Float64 outputs (see
+    /// [`Model::f64_outputs`]), for the Float64 outputs, and in that of inputs likewise.
+    output_offsets: Vec<Option<usize>>,
+    input_offsets: Vec<Option<usize>>,
+}
+
+/// Per variable of `M`, where its values start in a block of the Float64 variables of
+/// `causality`, one after another in table order.
+fn block_offsets<M: Model>(causality: Causality) -> Vec<Option<usize>> {
+    M::variables()
+        .iter()
+        .scan(0, |next, var| {
+            let in_block = var.ty == VarType::Float64 && var.causality == causality;
+            let offset = in_block.then_some(*next);
+            *next += if in_block { var.len() } else { 0 };
+            Some(offset)
+        })
+        .collect()
 }
 
 /// The bit of a set phase in [`Instance`]'s settability table.
@@ -159,6 +177,16 @@ pub trait Scalar: Sized + Clone + std::fmt::Debug {
     fn from_time(_time: f64) -> Option<Self> {
         None
     }
+    /// Reads `runs` of the model's block of outputs of this type into `out`; false if the model
+    /// keeps no such block (see [`Model::f64_outputs`]).
+    fn read_block<M: Model>(_model: &mut M, _runs: &[Run], _out: &mut [Self]) -> ModelResult<bool> {
+        Ok(false)
+    }
+    /// Writes `values` into `runs` of the model's block of inputs of this type; false if the
+    /// model lends no such block (see [`Model::f64_inputs`]).
+    fn write_block<M: Model>(_model: &mut M, _runs: &[Run], _values: &[Self]) -> ModelResult<bool> {
+        Ok(false)
+    }
     /// Whether a value passes every check that does not depend on its variable.
     fn is_plain(&self) -> bool {
         true
@@ -201,6 +229,14 @@ fn out_of_range<V>(var: &Variable<V>, value: f64) -> String {
 }
 
 #[cold]
+fn short_block(what: &str, len: usize, run: &Run) -> crate::model::ModelError {
+    crate::model::ModelError::error(format!(
+        "the model's block of Float64 {what} has {len} values, fewer than the {} of its variable table",
+        run.from + run.len
+    ))
+}
+
+#[cold]
 fn not_finite<V>(var: &Variable<V>, value: f64) -> String {
     format!("'{}' = {value} is not a finite number", var.name)
 }
@@ -224,6 +260,35 @@ impl Scalar for f64 {
     }
     fn from_time(time: f64) -> Option<Self> {
         Some(time)
+    }
+    fn read_block<M: Model>(model: &mut M, runs: &[Run], out: &mut [Self]) -> ModelResult<bool> {
+        let Some(block) = model.f64_outputs()? else {
+            return Ok(false);
+        };
+        let mut at = 0;
+        for run in runs {
+            let Some(from) = block.get(run.from..run.from + run.len) else {
+                return Err(short_block("outputs", block.len(), run));
+            };
+            copy_elements(from, 0, &mut out[at..at + run.len])?;
+            at += run.len;
+        }
+        Ok(true)
+    }
+    fn write_block<M: Model>(model: &mut M, runs: &[Run], values: &[Self]) -> ModelResult<bool> {
+        let Some(block) = model.f64_inputs() else {
+            return Ok(false);
+        };
+        let mut at = 0;
+        for run in runs {
+            let Some(to) = block.get_mut(run.from..run.from + run.len) else {
+                return Err(short_block("inputs", block.len(), run));
+            };
+            to.copy_from_slice(&values[at..at + run.len]);
+            at += run.len;
+        }
+        model.f64_inputs_written()?;
+        Ok(true)
     }
     fn is_plain(&self) -> bool {
         self.is_finite()
@@ -428,6 +493,8 @@ impl<M: Model> Instance<M> {
                         .sum()
                 })
                 .collect(),
+            output_offsets: block_offsets::<M>(Causality::Output),
+            input_offsets: block_offsets::<M>(Causality::Input),
         })
     }
 
@@ -615,13 +682,19 @@ impl<M: Model> Instance<M> {
     pub fn get_into<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult<()> {
         let (refs, version) = (&self.refs, self.version);
         let span = |vr| span_of::<M>(refs, version, vr, T::TYPE);
-        self.last_get.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in)?;
+        self.last_get.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in, &self.output_offsets)?;
         let count = self.last_get.count();
         if count != out.len() {
             return Err(Failure::error(format!(
                 "nValues = {}, but the value references have {count} elements",
                 out.len()
             )));
+        }
+        if let Some(runs) = self.last_get.runs() {
+            let read = T::read_block(&mut self.core.model, runs, out);
+            if read.map_err(|e| list_failed::<M>("reading", self.last_get.spans(), e))? {
+                return Ok(());
+            }
         }
         match self.last_get.elements() {
             Some(list) => T::get_list(&mut self.core.model, list, out)
@@ -694,7 +767,7 @@ impl<M: Model> Instance<M> {
         let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
             (position..end).try_for_each(|i| value(i).check(variable).map_err(|why| (i - position, why)))
         };
-        self.set_with(vrs, n_values, plain, check, &value, |model, list| {
+        self.set_with(vrs, n_values, plain, check, &value, |model, list, _| {
             let mut position = 0;
             for e in list {
                 for element in e.first..e.first + e.len {
@@ -707,13 +780,16 @@ impl<M: Model> Instance<M> {
     }
 
     /// [`Instance::set_each`] for values that need no conversion: a call that sets only inputs
-    /// writes them with one model call.
+    /// writes them with one model call, or into the model's block of inputs.
     pub fn set_from<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> CallResult<Status> {
         let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
             T::check_all(&values[position..end], variable)
         };
-        self.set_with(vrs, values.len(), || T::all_plain(values), check, &|i| values[i].clone(), |model, list| {
-            T::set_list(model, list, values)
+        self.set_with(vrs, values.len(), || T::all_plain(values), check, &|i| values[i].clone(), |model, list, runs| {
+            match runs {
+                Some(runs) if T::write_block(model, runs, values)? => Ok(()),
+                _ => T::set_list(model, list, values),
+            }
         })
     }
 
@@ -721,8 +797,8 @@ impl<M: Model> Instance<M> {
     /// that do not depend on its variable; otherwise, or if a variable declares a range, the
     /// values of positions `position..end`, which belong to one variable, go through
     /// `check(variable, position, end)`. A call that sets only inputs goes to the model through
-    /// `write_inputs(model, elements)`, any other one element by element, undone if the model
-    /// refuses a value.
+    /// `write_inputs(model, elements, runs of the model's block of inputs if all are in it)`,
+    /// any other one element by element, undone if the model refuses a value.
     fn set_with<T: Scalar>(
         &mut self,
         vrs: &[u32],
@@ -730,11 +806,11 @@ impl<M: Model> Instance<M> {
         plain: impl FnOnce() -> bool,
         check: impl Fn(&Variable<M::Var>, usize, usize) -> Result<(), (usize, String)>,
         value: &impl Fn(usize) -> T,
-        write_inputs: impl FnOnce(&mut M, &[Elements<M::Var>]) -> ModelResult<()>,
+        write_inputs: impl FnOnce(&mut M, &[Elements<M::Var>], Option<&[Run]>) -> ModelResult<()>,
     ) -> CallResult<Status> {
         let (refs, version) = (&self.refs, self.version);
         let span = |vr| span_of::<M>(refs, version, vr, T::TYPE);
-        self.last_set.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in)?;
+        self.last_set.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in, &self.input_offsets)?;
         let phase = self.set_phase()?;
         let set = &self.last_set;
         // The usual call (variables settable now, no ranges, finite values) needs no check
@@ -749,7 +825,7 @@ impl<M: Model> Instance<M> {
             )));
         }
         if let (true, Some(list)) = (set.inputs_only(), set.elements()) {
-            write_inputs(&mut self.core.model, list).map_err(|e| list_failed::<M>("setting", set.spans(), e))?;
+            write_inputs(&mut self.core.model, list, set.runs()).map_err(|e| list_failed::<M>("setting", set.spans(), e))?;
             return Ok(Status::Ok);
         }
         let resolved = std::mem::take(&mut self.last_set);

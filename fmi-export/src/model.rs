@@ -117,6 +117,26 @@ pub trait Model: Clone + Send + serde::Serialize + serde::de::DeserializeOwned +
     fn set_f64s(&mut self, list: &[Elements<Self::Var>], values: &[f64]) -> ModelResult<()> {
         each(list, values).try_for_each(|(elements, values)| set_f64_each(self, elements, values))
     }
+    /// All the Float64 outputs in one array, brought up to date, if the model keeps them so:
+    /// in table order, each variable's elements row-major. The layer then reads a get call of
+    /// Float64 outputs alone as one copy per run of variables that follow each other both in
+    /// the call and in the table (a master usually asks in table order), without
+    /// [`Model::get_f64s`]. The default keeps them elsewhere (`None`).
+    fn f64_outputs(&mut self) -> ModelResult<Option<&[f64]>> {
+        Ok(None)
+    }
+    /// All the Float64 inputs in one array holding their current values, if the model can
+    /// lend one: in table order, each variable's elements row-major. The layer writes a set
+    /// call of Float64 inputs alone into it, one copy per run as for [`Model::f64_outputs`],
+    /// and hands it back with [`Model::f64_inputs_written`]. The default has none (`None`).
+    fn f64_inputs(&mut self) -> Option<&mut [f64]> {
+        None
+    }
+    /// Takes over the values the layer wrote into [`Model::f64_inputs`] (inputs, so they
+    /// cannot be refused, see [`Model::set_f64`]).
+    fn f64_inputs_written(&mut self) -> ModelResult<()> {
+        Ok(())
+    }
 
     /// Reads one Int32 element. Models without Int32 variables keep the default.
     fn get_i32(&mut self, var: Self::Var, _index: usize) -> ModelResult<i32> {

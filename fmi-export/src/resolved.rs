@@ -37,6 +37,16 @@ impl Span {
     }
 }
 
+/// Values `from..from + len` of a model's block of Float64 outputs or inputs (see
+/// [`crate::Model::f64_outputs`]), the next `len` values of a call.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Run {
+    /// First value in the block.
+    pub from: usize,
+    /// Number of values.
+    pub len: usize,
+}
+
 /// What a list of value references of one type stands for, with what a get or set of it
 /// needs to know, worked out once per list.
 #[derive(Clone, Debug)]
@@ -54,6 +64,9 @@ pub struct Resolved<V> {
     inputs_only: bool,
     /// Whether a variable declares a range its values must be checked against.
     ranged: bool,
+    /// The spans as runs of the model's block, if every one is in it.
+    runs: Vec<Run>,
+    in_block: bool,
 }
 
 impl<V> Default for Resolved<V> {
@@ -68,6 +81,8 @@ impl<V> Default for Resolved<V> {
             settable_in: 0,
             inputs_only: false,
             ranged: false,
+            runs: Vec::new(),
+            in_block: false,
         }
     }
 }
@@ -75,7 +90,9 @@ impl<V> Default for Resolved<V> {
 impl<V: Copy + 'static> Resolved<V> {
     /// Resolves `vrs` of type `ty`, one value reference at a time with `span`, unless they are
     /// the ones resolved last; `variables` is the model's table and `settable_in` its
-    /// settability per variable. Allocates only while the lists grow.
+    /// settability per variable and `block_offset` where each variable starts in the model's
+    /// block of values (`None`, or no entry, if it is not in it). Allocates only while the
+    /// lists grow.
     pub fn resolve(
         &mut self,
         vrs: &[u32],
@@ -83,6 +100,7 @@ impl<V: Copy + 'static> Resolved<V> {
         span: impl Fn(u32) -> CallResult<Span>,
         variables: &[Variable<V>],
         settable_in: &[u8],
+        block_offset: &[Option<usize>],
     ) -> CallResult<()> {
         if self.ty == Some(ty) && self.vrs == vrs {
             return Ok(());
@@ -108,12 +126,15 @@ impl<V: Copy + 'static> Resolved<V> {
         self.settable_in = u8::MAX;
         self.inputs_only = true;
         self.ranged = false;
+        self.runs.clear();
+        self.in_block = true;
         for span in &self.spans {
             match *span {
                 Span::Time => {
                     self.has_time = true;
                     self.settable_in = 0;
                     self.inputs_only = false;
+                    self.in_block = false;
                 }
                 Span::Elements { var, first, count } => {
                     let variable = &variables[var];
@@ -121,6 +142,12 @@ impl<V: Copy + 'static> Resolved<V> {
                     self.settable_in &= settable_in[var];
                     self.inputs_only &= variable.causality == Causality::Input;
                     self.ranged |= variable.min.is_some() || variable.max.is_some();
+                    match (block_offset.get(var).copied().flatten(), self.runs.last_mut()) {
+                        (None, _) => self.in_block = false,
+                        // Variables that follow each other in the call and in the block make one run.
+                        (Some(offset), Some(run)) if run.from + run.len == offset + first => run.len += count,
+                        (Some(offset), _) => self.runs.push(Run { from: offset + first, len: count }),
+                    }
                 }
             }
         }
@@ -138,6 +165,11 @@ impl<V: Copy + 'static> Resolved<V> {
     /// The same as the model sees them, unless `time` is among them.
     pub fn elements(&self) -> Option<&[Elements<V>]> {
         (!self.has_time).then_some(&self.elements)
+    }
+
+    /// The same as runs of the model's block, if every one is in it.
+    pub fn runs(&self) -> Option<&[Run]> {
+        self.in_block.then_some(&self.runs)
     }
 
     /// Number of values behind all of them.
@@ -175,6 +207,7 @@ mod tests {
         Variable::float64('e', "e", Causality::Parameter).shape(&[3]).range(0.0, 1.0),
     ];
     const SETTABLE_IN: [u8; 5] = [0, 0b110, 0b111, 0, 0b011];
+    const NOT_IN_A_BLOCK: [Option<usize>; 5] = [None; 5];
 
     #[test]
     fn repeated_references_are_resolved_once() {
@@ -188,41 +221,65 @@ mod tests {
             }
         };
         let mut r = Resolved::default();
-        r.resolve(&[0, 2, 4], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
+        r.resolve(&[0, 2, 4], VarType::Float64, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
         assert_eq!(r.count(), 7);
         assert_eq!(r.spans()[1], Span::Elements { var: 2, first: 0, count: 3 });
         assert_eq!(r.elements(), None, "time is not a model variable");
-        r.resolve(&[0, 2, 4], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
+        r.resolve(&[0, 2, 4], VarType::Float64, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
         assert_eq!(lookups.get(), 3);
         // Other references, or the same ones as another type, are looked up again.
-        r.resolve(&[0, 2, 4], VarType::Int32, span, TABLE, &SETTABLE_IN).unwrap();
-        r.resolve(&[2], VarType::Int32, span, TABLE, &SETTABLE_IN).unwrap();
+        r.resolve(&[0, 2, 4], VarType::Int32, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
+        r.resolve(&[2], VarType::Int32, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
         assert_eq!((lookups.get(), r.count()), (7, 3));
         // Consecutive elements of one variable are one span; others stay apart.
         let element = |vr: u32| Ok(Span::Elements { var: (vr / 10) as usize, first: (vr % 10) as usize, count: 1 });
-        r.resolve(&[10, 11, 12, 14, 20, 21, 11], VarType::Float64, element, TABLE, &SETTABLE_IN).unwrap();
+        r.resolve(&[10, 11, 12, 14, 20, 21, 11], VarType::Float64, element, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
         let expected = [(1, 0, 3), (1, 4, 1), (2, 0, 2), (1, 1, 1)]
             .map(|(var, first, count)| Span::Elements { var, first, count });
         assert_eq!((r.spans(), r.count()), (&expected[..], 7));
         let model_sees = [('b', 0, 3), ('b', 4, 1), ('c', 0, 2), ('b', 1, 1)].map(|(var, first, len)| Elements { var, first, len });
         assert_eq!(r.elements(), Some(&model_sees[..]));
         // A failure leaves nothing behind to reuse.
-        assert!(r.resolve(&[2, 9], VarType::Int32, span, TABLE, &SETTABLE_IN).is_err());
-        assert!(r.resolve(&[2, 9], VarType::Int32, span, TABLE, &SETTABLE_IN).is_err());
+        assert!(r.resolve(&[2, 9], VarType::Int32, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
+        assert!(r.resolve(&[2, 9], VarType::Int32, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
         assert_eq!(lookups.get(), 11);
+    }
+
+    #[test]
+    fn variables_that_follow_each_other_in_the_block_are_one_run() {
+        // a (1 element) at 0, d (1) at 1, b (5) at 2; c and e are elsewhere.
+        let offsets = [Some(0), Some(2), None, Some(1), None];
+        let span = |vr: u32| Ok(Span::Elements { var: vr as usize, first: 0, count: TABLE[vr as usize].len() });
+        let mut r = Resolved::default();
+        r.resolve(&[0, 3, 1], VarType::Float64, span, TABLE, &SETTABLE_IN, &offsets).unwrap();
+        assert_eq!(r.runs(), Some(&[Run { from: 0, len: 7 }][..]));
+        r.resolve(&[1, 0], VarType::Float64, span, TABLE, &SETTABLE_IN, &offsets).unwrap();
+        assert_eq!(r.runs(), Some(&[Run { from: 2, len: 5 }, Run { from: 0, len: 1 }][..]));
+        // Elements of a variable continue a run only where they continue it in the block.
+        let element = |vr: u32| Ok(Span::Elements { var: (vr / 10) as usize, first: (vr % 10) as usize, count: 1 });
+        r.resolve(&[30, 11, 12, 14], VarType::Float64, element, TABLE, &SETTABLE_IN, &offsets).unwrap();
+        assert_eq!(r.runs(), Some(&[Run { from: 1, len: 1 }, Run { from: 3, len: 2 }, Run { from: 6, len: 1 }][..]));
+        r.resolve(&[30, 10], VarType::Float64, element, TABLE, &SETTABLE_IN, &offsets).unwrap();
+        assert_eq!(r.runs(), Some(&[Run { from: 1, len: 2 }][..]));
+        // One variable elsewhere (or time) and the call is not read from the block.
+        r.resolve(&[0, 2], VarType::Float64, span, TABLE, &SETTABLE_IN, &offsets).unwrap();
+        assert_eq!(r.runs(), None);
+        let time = |vr: u32| if vr == 9 { Ok(Span::Time) } else { span(vr) };
+        r.resolve(&[0, 9], VarType::Float64, time, TABLE, &SETTABLE_IN, &offsets).unwrap();
+        assert_eq!(r.runs(), None);
     }
 
     #[test]
     fn what_a_set_needs_is_worked_out_for_the_whole_list() {
         let span = |vr: u32| Ok(if vr == 0 { Span::Time } else { Span::Elements { var: vr as usize, first: 0, count: 1 } });
         let mut r = Resolved::default();
-        r.resolve(&[1, 2], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
+        r.resolve(&[1, 2], VarType::Float64, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
         assert!(r.inputs_only() && !r.ranged());
         assert_eq!([0b001, 0b010, 0b100].map(|bit| r.settable_in(bit)), [false, true, true]);
-        r.resolve(&[2, 4], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
+        r.resolve(&[2, 4], VarType::Float64, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
         assert!(!r.inputs_only() && r.ranged());
         assert_eq!([0b001, 0b010, 0b100].map(|bit| r.settable_in(bit)), [true, true, false]);
-        r.resolve(&[2, 0], VarType::Float64, span, TABLE, &SETTABLE_IN).unwrap();
+        r.resolve(&[2, 0], VarType::Float64, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
         assert!(!r.inputs_only());
         assert_eq!([0b001, 0b010, 0b100].map(|bit| r.settable_in(bit)), [false; 3]);
     }

@@ -43,7 +43,51 @@ pub struct PlantFmu {
     plant: Option<Plant>,
     initialized: bool,
     #[serde(skip)]
-    outputs: Option<PlantOutputs>,
+    outputs: Option<Outputs>,
+}
+
+/// How many values the Float64 outputs have together (a test checks it against the table).
+const OUTPUT_VALUES: usize = 61;
+
+/// The outputs of the current state and inputs, as the plant gives them and as one block in
+/// table order, matrices row-major ([`Model::f64_outputs`]).
+#[derive(Clone, Debug)]
+struct Outputs {
+    values: PlantOutputs,
+    block: [f64; OUTPUT_VALUES],
+}
+
+impl Outputs {
+    fn new(values: PlantOutputs) -> Self {
+        let m = &values.measured;
+        // nalgebra stores matrices column-major: the transposes are row-major.
+        let (r, r_meas) = (values.r.transpose(), m.r.transpose());
+        let parts: [&[f64]; 16] = [
+            values.x.as_slice(),
+            values.v.as_slice(),
+            r.as_slice(),
+            values.q.as_slice(),
+            values.rpy.as_slice(),
+            values.omega.as_slice(),
+            values.rotor_speed.as_slice(),
+            values.rotor_thrust.as_slice(),
+            std::slice::from_ref(&values.thrust),
+            values.wind.as_slice(),
+            values.wind_force.as_slice(),
+            m.x.as_slice(),
+            m.v.as_slice(),
+            r_meas.as_slice(),
+            m.rpy.as_slice(),
+            m.omega.as_slice(),
+        ];
+        let mut block = [0.0; OUTPUT_VALUES];
+        let mut at = 0;
+        for part in parts {
+            block[at..at + part.len()].copy_from_slice(part);
+            at += part.len();
+        }
+        Outputs { values, block }
+    }
 }
 
 fn element_mut<const N: usize>(v: &mut nalgebra::SVector<f64, N>, i: usize) -> ModelResult<&mut f64> {
@@ -177,10 +221,10 @@ impl PlantFmu {
     }
 
     /// The outputs of the current state and inputs (cached).
-    fn outputs(&mut self) -> ModelResult<&PlantOutputs> {
+    fn outputs(&mut self) -> ModelResult<&Outputs> {
         if self.outputs.is_none() {
             let outputs = self.plant()?.outputs();
-            self.outputs = Some(outputs);
+            self.outputs = Some(Outputs::new(outputs));
         }
         self.outputs.as_ref().ok_or_else(|| ModelError::error("the outputs could not be computed"))
     }
@@ -241,7 +285,7 @@ impl Model for PlantFmu {
         }
         if is_output(var) {
             let mut value = 0.0;
-            read_output(self.outputs()?, var, index, std::slice::from_mut(&mut value))?;
+            read_output(&self.outputs()?.values, var, index, std::slice::from_mut(&mut value))?;
             return Ok(value);
         }
         float_slot(&mut self.params, &mut self.inputs, var, index).map(|v| *v)
@@ -262,7 +306,7 @@ impl Model for PlantFmu {
         for (e, values) in each_mut(list, values) {
             if is_output(e.var) {
                 // One look at the cached outputs for the whole array.
-                read_output(self.outputs()?, e.var, e.first, values)?;
+                read_output(&self.outputs()?.values, e.var, e.first, values)?;
             } else {
                 get_f64_each(self, e, values)?;
             }
@@ -279,6 +323,10 @@ impl Model for PlantFmu {
             self.changed(e.var)?;
         }
         Ok(())
+    }
+
+    fn f64_outputs(&mut self) -> ModelResult<Option<&[f64]>> {
+        Ok(Some(&self.outputs()?.block))
     }
 
     fn get_i32(&mut self, var: Var, _index: usize) -> ModelResult<i32> {

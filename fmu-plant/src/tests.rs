@@ -259,6 +259,11 @@ fn array_reads_and_writes_agree_with_element_access() {
     }
     let one_by_one: Vec<f64> = outputs.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
     assert_eq!(together, one_by_one);
+    // The block of outputs is all of them in table order.
+    match m.f64_outputs() {
+        Ok(Some(block)) => assert_eq!(block, one_by_one.as_slice()),
+        other => panic!("no block of outputs: {other:?}"),
+    }
     // Element 2 of R (row-major) is row 1, column 2 of R(q); R is not symmetric here.
     let q = nalgebra::Vector4::from_fn(|i, _| get(&mut m, Var::Q, i));
     let r = quadrotor::plant::rigid_body::rotation(&q);

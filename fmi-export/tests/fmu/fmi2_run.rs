@@ -50,6 +50,11 @@ fn run_matches_the_analytic_solution() {
         let y_vrs = [refs["y[1]"], refs["y[2]"], refs["y[3]"]];
         assert_eq!(fmi2GetReal(c, y_vrs.as_ptr(), 3, y.as_mut_ptr()), Fmi2Status::Ok);
         assert_eq!(y, [x, 2.0 * x, x + u]);
+        // Elements of the block of outputs in any order, some of them consecutive there.
+        let vrs = [refs["mat[2,2]"], refs["y[3]"], refs["mat[1,1]"], refs["mat[1,2]"], refs["x"], refs["y[1]"]];
+        let mut some = [0.0; 6];
+        assert_eq!(fmi2GetReal(c, vrs.as_ptr(), 6, some.as_mut_ptr()), Fmi2Status::Ok);
+        assert_eq!(some, [2.0, x + u, x, k, x, x]);
         let mut time = 0.0;
         assert_eq!(fmi2GetReal(c, &0, 1, &mut time), Fmi2Status::Ok);
         assert_eq!(time, t);

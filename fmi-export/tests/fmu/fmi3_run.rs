@@ -36,6 +36,16 @@ fn run_matches_the_analytic_solution() {
         let mut all = [0.0; 5];
         assert_eq!(fmi3GetFloat64(instance, vrs.as_ptr(), 3, all.as_mut_ptr(), 5), Fmi3Status::Ok);
         assert_eq!(all, [t, x, 2.0 * x, x + u, x]);
+        // Outputs alone come from the model's block, in any order, whole or element-wise.
+        let vrs = [refs["mat"], refs["x"], refs["y"]];
+        let mut outputs = [0.0; 8];
+        assert_eq!(fmi3GetFloat64(instance, vrs.as_ptr(), 3, outputs.as_mut_ptr(), 8), Fmi3Status::Ok);
+        assert_eq!(outputs, [x, k, u, 2.0, x, x, 2.0 * x, x + u]);
+        // Inputs alone go into the block the model lends, in any order.
+        let vrs = [refs["hold"], refs["u"]];
+        assert_eq!(fmi3SetFloat64(instance, vrs.as_ptr(), 2, [7.0, 8.0, 3.0 * u].as_ptr(), 3), Fmi3Status::Ok);
+        assert_eq!(fmi3_reals(instance, refs["hold"], 2), [7.0, 8.0]);
+        assert_eq!(fmi3_reals(instance, refs["y"], 3), [x, 2.0 * x, x + 3.0 * u]);
         let mut steps = 0;
         assert_eq!(fmi3GetInt32(instance, &refs["steps"], 1, &mut steps, 1), Fmi3Status::Ok);
         assert_eq!(steps, 8);

@@ -1,7 +1,9 @@
 //! The test model: Dahlquist's equation with an input, dx/dt = -k x + u, advanced with the
 //! exact solution for a constant input (or explicit Euler in `substeps` substeps when
-//! `exact` is false). It has one variable of every kind the layer handles, and two
-//! switches that make `do_step` fail (`max_step`, a Discard) or panic (`panic_after`).
+//! `exact` is false). It has one variable of every kind the layer handles, keeps its Float64
+//! outputs in one block and lends one for its inputs ([`Model::f64_outputs`],
+//! [`Model::f64_inputs`]), and has two switches that make `do_step` fail (`max_step`, a
+//! Discard) or panic (`panic_after`).
 
 use fmi_export::{
     Causality, InstanceContext, Model, ModelError, ModelInfo, ModelResult, VarType, Variability,
@@ -97,6 +99,10 @@ pub struct Dahlquist {
     x: f64,
     steps: i32,
     hold: [f64; 2],
+    /// x, y[3], mat[2,2]: the Float64 outputs in table order, refreshed when read.
+    outputs: [f64; 8],
+    /// u, hold[2]: the Float64 inputs in table order, lent to the layer.
+    inputs: [f64; 3],
 }
 
 impl Dahlquist {
@@ -137,6 +143,8 @@ impl Model for Dahlquist {
             x: 1.0,
             steps: 0,
             hold: [0.5, -0.5],
+            outputs: [0.0; 8],
+            inputs: [0.0; 3],
         })
     }
 
@@ -155,6 +163,22 @@ impl Model for Dahlquist {
             Var::Hold => self.hold[index],
             other => return Err(ModelError::error(format!("{other:?} is not Float64"))),
         })
+    }
+
+    fn f64_outputs(&mut self) -> ModelResult<Option<&[f64]>> {
+        let (x, k, u, gain) = (self.x, self.k, self.u, self.gain);
+        self.outputs = [x, x, gain * x, x + u, x, k, u, gain];
+        Ok(Some(&self.outputs))
+    }
+
+    fn f64_inputs(&mut self) -> Option<&mut [f64]> {
+        self.inputs = [self.u, self.hold[0], self.hold[1]];
+        Some(&mut self.inputs)
+    }
+
+    fn f64_inputs_written(&mut self) -> ModelResult<()> {
+        [self.u, self.hold[0], self.hold[1]] = self.inputs;
+        Ok(())
     }
 
     fn set_f64(&mut self, var: Var, index: usize, value: f64) -> ModelResult<()> {

@@ -6,8 +6,8 @@
 use crate::{ControllerSpec, ControllerVar};
 use fmi_export::model::{each, each_mut, get_f64_each, set_f64_each};
 use fmi_export::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
-use quadrotor::control::signals::RotorCommand;
-use quadrotor::control::{ControllerInput, SampleClock, Sampled};
+use quadrotor::control::signals::{RotorCommand, INPUT_VALUES};
+use quadrotor::control::{ControllerInput, InputSignal, SampleClock, Sampled};
 use quadrotor::vehicle::Layout;
 use serde::{Deserialize, Serialize};
 
@@ -22,6 +22,13 @@ pub struct SampledControllerFmu<S: ControllerSpec> {
     computation_delay: bool,
     start_time: f64,
     sampled: Sampled<S::Law>,
+    /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]).
+    #[serde(skip, default = "no_inputs")]
+    input_block: [f64; INPUT_VALUES],
+}
+
+fn no_inputs() -> [f64; INPUT_VALUES] {
+    [0.0; INPUT_VALUES]
 }
 
 impl<S: ControllerSpec> SampledControllerFmu<S> {
@@ -56,7 +63,14 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
         let layout = settings.vehicle_mut().layout;
         let clock = SampleClock { start: 0.0, period: *settings.sample_period_mut() };
         let sampled = Sampled::new(settings.law(layout)?, ControllerInput::default(), clock, false);
-        Ok(SampledControllerFmu { settings, layout: layout.code(), computation_delay: false, start_time: 0.0, sampled })
+        Ok(SampledControllerFmu {
+            settings,
+            layout: layout.code(),
+            computation_delay: false,
+            start_time: 0.0,
+            sampled,
+            input_block: no_inputs(),
+        })
     }
 
     fn get_f64(&mut self, var: Self::Var, i: usize) -> ModelResult<f64> {
@@ -108,6 +122,17 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
                 _ => set_f64_each(self, e, values)?,
             }
         }
+        Ok(())
+    }
+
+    fn f64_inputs(&mut self) -> Option<&mut [f64]> {
+        // The inputs are the signals, in the order of the shared table (a test checks it).
+        InputSignal::read_all(self.sampled.input(), &mut self.input_block);
+        Some(&mut self.input_block)
+    }
+
+    fn f64_inputs_written(&mut self) -> ModelResult<()> {
+        InputSignal::write_all(self.sampled.input_mut(), &self.input_block);
         Ok(())
     }
 

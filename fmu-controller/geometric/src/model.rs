@@ -219,6 +219,34 @@ mod tests {
     }
 
     #[test]
+    fn the_block_of_inputs_is_the_inputs_of_the_table_in_order() {
+        let inputs: Vec<_> = table::variables().iter().filter(|v| v.causality == fmi_export::Causality::Input).collect();
+        // Distinct values written element by element appear in the block in table order...
+        let mut fmu = initialised();
+        let mut expected = Vec::new();
+        for v in &inputs {
+            for i in 0..v.len() {
+                let value = expected.len() as f64 + 0.5;
+                fmu.set_f64(v.id, i, value).unwrap();
+                expected.push(value);
+            }
+        }
+        assert_eq!(fmu.f64_inputs().map(|block| block.to_vec()), Some(expected.clone()));
+        // ... and values written into it reach the same elements.
+        let mut lent = initialised();
+        let block = lent.f64_inputs().unwrap();
+        block.copy_from_slice(&expected);
+        lent.f64_inputs_written().unwrap();
+        for v in &inputs {
+            for i in 0..v.len() {
+                assert_eq!(lent.get_f64(v.id, i).unwrap(), fmu.get_f64(v.id, i).unwrap(), "{} [{i}]", v.name);
+            }
+        }
+        let speeds = |f: &mut GeometricControllerFmu| (0..4).map(|i| f.get_f64(Var::RotorSpeedCmd, i).unwrap()).collect::<Vec<_>>();
+        assert_eq!(speeds(&mut lent), speeds(&mut fmu));
+    }
+
+    #[test]
     fn outputs_read_before_do_step_are_the_control_of_the_inputs_just_set() {
         use quadrotor::control::InputSignal as In;
         let mut fmu = initialised();

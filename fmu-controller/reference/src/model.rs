@@ -47,8 +47,30 @@ pub struct ReferenceFmu {
     now: f64,
     /// The trajectory the parameters describe, once built.
     built: Option<Trajectory>,
-    /// Flat outputs at `now`, once evaluated.
-    cache: Option<(f64, FlatOutput)>,
+    /// The outputs at `now`, once evaluated.
+    cache: Option<Evaluated>,
+}
+
+/// How many values the outputs have together (a test checks it against the table).
+const OUTPUT_VALUES: usize = 25;
+
+/// The flat outputs at time `at`, also as one block in table order ([`Model::f64_outputs`]).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Evaluated {
+    at: f64,
+    flat: FlatOutput,
+    block: [f64; OUTPUT_VALUES],
+}
+
+impl Evaluated {
+    fn new(at: f64, flat: FlatOutput) -> Self {
+        let parts = [&flat.x, &flat.v, &flat.a, &flat.j, &flat.s, &flat.b1, &flat.db1, &flat.d2b1];
+        let mut block = [flat.yaw; OUTPUT_VALUES];
+        for (k, part) in parts.into_iter().enumerate() {
+            block[3 * k..3 * k + 3].copy_from_slice(part.as_slice());
+        }
+        Evaluated { at, flat, block }
+    }
 }
 
 impl ReferenceFmu {
@@ -138,20 +160,22 @@ impl ReferenceFmu {
 
     /// The flat outputs at the current time.
     fn flat(&mut self) -> ModelResult<&FlatOutput> {
+        self.evaluated().map(|e| &e.flat)
+    }
+
+    /// The outputs at the current time (evaluated once per time).
+    fn evaluated(&mut self) -> ModelResult<&Evaluated> {
         if self.built.is_none() {
             self.built = Some(self.build()?);
         }
         let now = self.now;
-        let fresh = matches!(&self.cache, Some((t, _)) if *t == now);
+        let fresh = matches!(&self.cache, Some(e) if e.at == now);
         if !fresh {
             if let Some(trajectory) = &self.built {
-                self.cache = Some((now, trajectory.at(now)));
+                self.cache = Some(Evaluated::new(now, trajectory.at(now)));
             }
         }
-        match &self.cache {
-            Some((_, flat)) => Ok(flat),
-            None => Err(ModelError::error("the trajectory could not be evaluated")),
-        }
+        self.cache.as_ref().ok_or_else(|| ModelError::error("the trajectory could not be evaluated"))
     }
 }
 
@@ -222,6 +246,10 @@ impl Model for ReferenceFmu {
             }
         }
         Ok(())
+    }
+
+    fn f64_outputs(&mut self) -> ModelResult<Option<&[f64]>> {
+        Ok(Some(&self.evaluated()?.block))
     }
 
     fn set_f64(&mut self, var: Var, i: usize, value: f64) -> ModelResult<()> {
@@ -345,6 +373,13 @@ mod tests {
         let mut yaw = [1.0];
         fmu.get_f64s(&[Elements::whole(Var::Yawd, 1)], &mut yaw).unwrap();
         assert_eq!(yaw[0], fmu.get_f64(Var::Yawd, 0).unwrap());
+        // The block of outputs is every output of the table in order.
+        let one_by_one: Vec<f64> = VARIABLES
+            .iter()
+            .filter(|v| v.causality == fmi_export::Causality::Output)
+            .flat_map(|v| (0..v.len()).map(|i| fmu.get_f64(v.id, i).unwrap()).collect::<Vec<_>>())
+            .collect();
+        assert_eq!(fmu.f64_outputs().unwrap(), Some(one_by_one.as_slice()));
     }
 
     #[test]
