@@ -44,6 +44,9 @@ pub struct PlantFmu {
     initialized: bool,
     #[serde(skip)]
     outputs: Option<Outputs>,
+    /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]).
+    #[serde(skip)]
+    input_block: [f64; 10],
 }
 
 /// How many values the Float64 outputs have together (a test checks it against the table).
@@ -276,6 +279,7 @@ impl Model for PlantFmu {
             plant: None,
             initialized: false,
             outputs: None,
+            input_block: [0.0; 10],
         })
     }
 
@@ -327,6 +331,25 @@ impl Model for PlantFmu {
 
     fn f64_outputs(&mut self) -> ModelResult<Option<&[f64]>> {
         Ok(Some(&self.outputs()?.block))
+    }
+
+    fn f64_inputs(&mut self) -> Option<&mut [f64]> {
+        // rotor_speed_cmd[4], force_ext[3], torque_ext[3]: the inputs in table order (a test
+        // checks it).
+        let i = &self.inputs;
+        let parts = [i.rotor_speed_cmd.as_slice(), i.force_ext.as_slice(), i.torque_ext.as_slice()];
+        for (at, part) in [0, 4, 7].into_iter().zip(parts) {
+            self.input_block[at..at + part.len()].copy_from_slice(part);
+        }
+        Some(&mut self.input_block)
+    }
+
+    fn f64_inputs_written(&mut self) -> ModelResult<()> {
+        let (i, b) = (&mut self.inputs, &self.input_block);
+        i.rotor_speed_cmd = nalgebra::Vector4::new(b[0], b[1], b[2], b[3]);
+        i.force_ext = nalgebra::Vector3::new(b[4], b[5], b[6]);
+        i.torque_ext = nalgebra::Vector3::new(b[7], b[8], b[9]);
+        self.changed(Var::RotorSpeedCmd)
     }
 
     fn get_i32(&mut self, var: Var, _index: usize) -> ModelResult<i32> {

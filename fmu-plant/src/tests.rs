@@ -264,6 +264,18 @@ fn array_reads_and_writes_agree_with_element_access() {
         Ok(Some(block)) => assert_eq!(block, one_by_one.as_slice()),
         other => panic!("no block of outputs: {other:?}"),
     }
+    // The block of inputs is all of them in table order, and what is written into it arrives.
+    let inputs: Vec<_> = crate::variables::VARIABLES.iter().filter(|v| v.causality == Causality::Input).collect();
+    let current: Vec<f64> = inputs.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
+    let lent = m.f64_inputs().map(|block| block.to_vec());
+    assert_eq!(lent.as_deref(), Some(current.as_slice()));
+    let written: Vec<f64> = (0..current.len()).map(|k| k as f64 + 100.0).collect();
+    m.f64_inputs().expect("a block").copy_from_slice(&written);
+    if let Err(e) = m.f64_inputs_written() {
+        panic!("written inputs: {e}");
+    }
+    let now: Vec<f64> = inputs.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
+    assert_eq!(now, written);
     // Element 2 of R (row-major) is row 1, column 2 of R(q); R is not symmetric here.
     let q = nalgebra::Vector4::from_fn(|i, _| get(&mut m, Var::Q, i));
     let r = quadrotor::plant::rigid_body::rotation(&q);
