@@ -95,8 +95,7 @@ fn bench() -> Result<(), String> {
         if difference > 1e-9 {
             return Err(format!("FMI {version}.0: FMU and native trajectories differ by {difference:e}"));
         }
-        let fmu = flight_bench::time_runs(WARMUP, REPEAT, |rows| fmus.fly(rows)).map_err(|e| e.to_string())?;
-        let native = flight_bench::time_runs(WARMUP, REPEAT, flight_bench::fly_native)?;
+        let (fmu, native) = flight_bench::time_both(&fmus, WARMUP, REPEAT)?;
         println!("FMI {version}.0 (trajectories agree: largest difference {difference:e})");
         report("FMU", &fmu);
         report("native", &native);

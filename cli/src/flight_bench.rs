@@ -194,19 +194,29 @@ impl Stats {
     }
 }
 
-/// Times `run` `repeat` times after `warmup` untimed runs; each run gets fresh rows.
-pub fn time_runs<E>(warmup: usize, repeat: usize, mut run: impl FnMut(&mut Rows) -> Result<(), E>) -> Result<Stats, E> {
+/// Times the flight through the FMUs and natively, `repeat` times each after `warmup`
+/// untimed runs of each, taking turns so that both see the same conditions of the machine
+/// (clock, caches, other load); each run gets fresh rows. Returns the FMU's and the native
+/// statistics.
+pub fn time_both(fmus: &FlightFmus, warmup: usize, repeat: usize) -> Result<(Stats, Stats), String> {
+    let via_fmus = |rows: &mut Rows| fmus.fly(rows).map_err(|e| e.to_string());
+    let runs: [&dyn Fn(&mut Rows) -> Result<(), String>; 2] = [&via_fmus, &fly_native];
     for _ in 0..warmup {
-        run(&mut Rows::for_flight())?;
+        for run in runs {
+            run(&mut Rows::for_flight())?;
+        }
     }
-    let mut samples = Vec::with_capacity(repeat);
+    let mut samples = [Vec::with_capacity(repeat), Vec::with_capacity(repeat)];
     for _ in 0..repeat.max(1) {
-        let mut rows = Rows::for_flight();
-        let started = Instant::now();
-        run(&mut rows)?;
-        samples.push(started.elapsed());
+        for (run, samples) in runs.iter().zip(&mut samples) {
+            let mut rows = Rows::for_flight();
+            let started = Instant::now();
+            run(&mut rows)?;
+            samples.push(started.elapsed());
+        }
     }
-    Ok(Stats::of(&mut samples))
+    let [fmu, native] = &mut samples;
+    Ok((Stats::of(fmu), Stats::of(native)))
 }
 
 /// Wall time of `runs` independent FMU flights spread over `threads` threads.

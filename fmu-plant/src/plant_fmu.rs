@@ -61,7 +61,9 @@ struct Outputs {
 }
 
 impl Outputs {
-    fn new(values: PlantOutputs) -> Self {
+    /// Lays the values out in the block.
+    fn fill_block(&mut self) {
+        let (values, block) = (&self.values, &mut self.block);
         let m = &values.measured;
         // nalgebra stores matrices column-major: the transposes are row-major.
         let (r, r_meas) = (values.r.transpose(), m.r.transpose());
@@ -83,13 +85,11 @@ impl Outputs {
             m.rpy.as_slice(),
             m.omega.as_slice(),
         ];
-        let mut block = [0.0; OUTPUT_VALUES];
         let mut at = 0;
         for part in parts {
             block[at..at + part.len()].copy_from_slice(part);
             at += part.len();
         }
-        Outputs { values, block }
     }
 }
 
@@ -226,8 +226,9 @@ impl PlantFmu {
     /// The outputs of the current state and inputs (cached).
     fn outputs(&mut self) -> ModelResult<&Outputs> {
         if self.outputs.is_none() {
-            let outputs = self.plant()?.outputs();
-            self.outputs = Some(Outputs::new(outputs));
+            let values = self.plant()?.outputs();
+            // Built where it is kept: the outputs are large.
+            self.outputs.insert(Outputs { values, block: [0.0; OUTPUT_VALUES] }).fill_block();
         }
         self.outputs.as_ref().ok_or_else(|| ModelError::error("the outputs could not be computed"))
     }

@@ -13,7 +13,8 @@ use crate::flight_bench::{self, FlightFmus, Rows, Stats};
 #[command(after_help = "\
 The flight: Table 5.1 over 30 s on the `linear` waypoint reference, plant at 1 kHz, geometric
 controller and reference at 50 Hz, default algorithm; plant position and velocity recorded at
-50 Hz into memory (no file). Each timed run includes instantiation and initialisation.
+50 Hz into memory (no file). Each timed run includes instantiation and initialisation; FMU
+and native runs take turns, so that both meet the same state of the machine.
 
 Examples:
   cosim bench                         FMI 3.0 FMUs from dist/, 20 timed runs each way
@@ -79,8 +80,7 @@ pub fn run(args: &Args) -> CommandResult {
             return Ok(ExitCode::FAILURE);
         }
     }
-    let fmu = flight_bench::time_runs(args.warmup, args.repeat, |rows| fmus.fly(rows))?;
-    let native = flight_bench::time_runs(args.warmup, args.repeat, flight_bench::fly_native)?;
+    let (fmu, native) = flight_bench::time_both(&fmus, args.warmup, args.repeat)?;
     line("FMU", &fmu);
     line("native", &native);
     println!(
