@@ -154,6 +154,29 @@ impl Fmi2Slave {
             Err(call_failed(&self.name, &self.log, call, status))
         }
     }
+
+    /// The rest of [`Slave::do_step`] for a step that did not return OK: Discard with
+    /// fmi2Terminated asks to end the simulation; anything else is checked as any call is.
+    #[cold]
+    #[inline(never)]
+    fn step_not_ok(&mut self, t: f64, status: Fmi2Status) -> Result<StepOutcome> {
+        if status == FMI2_DISCARD {
+            // Discard with fmi2Terminated means the FMU wants to end the simulation.
+            let mut terminated: Fmi2Boolean = 0;
+            let s = unsafe { (self.api.get_boolean_status)(self.component, FMI2_TERMINATED, &mut terminated) };
+            if s == FMI2_OK && terminated != 0 {
+                let mut reached = t;
+                let s = unsafe { (self.api.get_real_status)(self.component, FMI2_LAST_SUCCESSFUL_TIME, &mut reached) };
+                if s != FMI2_OK {
+                    reached = t;
+                }
+                self.log.clear();
+                return Ok(StepOutcome::Terminated { reached });
+            }
+        }
+        self.check("fmi2DoStep", status)?;
+        Ok(StepOutcome::Complete)
+    }
 }
 
 /// `file://` URI of a folder, with a trailing slash, percent-encoding what a URI path cannot hold.
@@ -212,22 +235,11 @@ impl Slave for Fmi2Slave {
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
         let status = unsafe { (self.api.do_step)(self.component, t, h, 1) };
-        if status == FMI2_DISCARD {
-            // Discard with fmi2Terminated means the FMU wants to end the simulation.
-            let mut terminated: Fmi2Boolean = 0;
-            let s = unsafe { (self.api.get_boolean_status)(self.component, FMI2_TERMINATED, &mut terminated) };
-            if s == FMI2_OK && terminated != 0 {
-                let mut reached = t;
-                let s = unsafe { (self.api.get_real_status)(self.component, FMI2_LAST_SUCCESSFUL_TIME, &mut reached) };
-                if s != FMI2_OK {
-                    reached = t;
-                }
-                self.log.clear();
-                return Ok(StepOutcome::Terminated { reached });
-            }
+        if status == FMI2_OK {
+            self.log.clear();
+            return Ok(StepOutcome::Complete);
         }
-        self.check("fmi2DoStep", status)?;
-        Ok(StepOutcome::Complete)
+        self.step_not_ok(t, status)
     }
 
     fn terminate(&mut self) -> Result<()> {
