@@ -63,13 +63,14 @@ struct Evaluated {
 }
 
 impl Evaluated {
-    fn new(at: f64, flat: FlatOutput) -> Self {
+    /// Lays the flat outputs out in the block.
+    fn fill_block(&mut self) {
+        let (flat, block) = (&self.flat, &mut self.block);
         let parts = [&flat.x, &flat.v, &flat.a, &flat.j, &flat.s, &flat.b1, &flat.db1, &flat.d2b1];
-        let mut block = [flat.yaw; OUTPUT_VALUES];
         for (k, part) in parts.into_iter().enumerate() {
             block[3 * k..3 * k + 3].copy_from_slice(part.as_slice());
         }
-        Evaluated { at, flat, block }
+        block[3 * parts.len()] = flat.yaw;
     }
 }
 
@@ -172,7 +173,9 @@ impl ReferenceFmu {
         let fresh = matches!(&self.cache, Some(e) if e.at == now);
         if !fresh {
             if let Some(trajectory) = &self.built {
-                self.cache = Some(Evaluated::new(now, trajectory.at(now)));
+                // Built where it is kept.
+                let evaluated = Evaluated { at: now, flat: trajectory.at(now), block: [0.0; OUTPUT_VALUES] };
+                self.cache.insert(evaluated).fill_block();
             }
         }
         self.cache.as_ref().ok_or_else(|| ModelError::error("the trajectory could not be evaluated"))
