@@ -146,6 +146,9 @@ impl Ports {
     }
 }
 
+// Inlined, as are `get_all`, `transfer` and the `Execution` methods that use them: they run for
+// every unit at every event tick, where a call would cost about as much as their work.
+#[inline(always)]
 fn set_all(slave: &mut dyn Slave, p: &Ports) -> Result<()> {
     if !p.f.vrs.is_empty() {
         slave.set_f64(&p.f.vrs, &p.f.values)?;
@@ -173,6 +176,7 @@ enum Part {
     Rest,
 }
 
+#[inline(always)]
 fn get_all(slave: &mut dyn Slave, p: &mut Ports, part: Part) -> Result<()> {
     macro_rules! get {
         ($typed:expr, $call:ident) => {{
@@ -856,6 +860,7 @@ pub struct Execution {
 
 /// Copies the values of `links` into `inputs`; with `tick`, only links due at that tick.
 /// Returns whether any value changed (bit for bit, so that -0.0 and NaN payloads count).
+#[inline(always)]
 fn transfer(links: &[Link], outputs: &[Ports], inputs: &mut Ports, tick: Option<u64>) -> bool {
     let mut changed = false;
     for l in links {
@@ -1024,6 +1029,7 @@ impl Execution {
 
     /// Sets unit `u`'s connected inputs, unless none changed since they were last set (an FMU
     /// holds its inputs, so setting the same values again would change nothing).
+    #[inline(always)]
     fn set_inputs(&mut self, u: usize, t: f64) -> Result<()> {
         let unit = &mut self.units[u];
         if !unit.inputs_changed || self.inputs[u].is_empty() {
@@ -1035,6 +1041,7 @@ impl Execution {
     }
 
     /// Reads `part` of unit `u`'s outputs (nothing, and no call, when that part is empty).
+    #[inline(always)]
     fn read_outputs(&mut self, u: usize, part: Part, t: f64) -> Result<()> {
         if !self.outputs[u].has(part) {
             return Ok(());
@@ -1060,6 +1067,7 @@ impl Execution {
     /// Default algorithm, one unit: copy its connected inputs, set them, read feedthrough
     /// outputs (if anything uses them before the unit's next step ends).
     /// `tick` is the tick and its time while stepping, `None` in initialisation.
+    #[inline(always)]
     fn exchange_into(&mut self, u: usize, tick: Option<(u64, f64)>) -> Result<()> {
         let t = tick.map_or(self.timing.start, |(_, t)| t);
         self.transfer_all_into(u);
