@@ -7,7 +7,7 @@ use std::sync::Arc;
 use crate::error::{Error, ErrorKind, Result};
 use crate::import::description::ModelDescription;
 use crate::import::{Fmu, InstanceOptions};
-use crate::import::library::{call_failed, c_string, fmi_api, forward_log, SavedStates, StringExchange};
+use crate::import::library::{c_string, check_status, fmi_api, forward_log, SavedStates, StringExchange};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
@@ -17,7 +17,6 @@ type Fmi2Boolean = c_int;
 type FmuState = *mut c_void;
 
 const FMI2_OK: Fmi2Status = 0;
-const FMI2_WARNING: Fmi2Status = 1;
 const FMI2_DISCARD: Fmi2Status = 2;
 const FMI2_COSIMULATION: c_int = 1;
 const FMI2_TERMINATED: c_int = 3;
@@ -142,39 +141,29 @@ impl Fmi2Slave {
         })
     }
 
-    /// Ok for OK and Warning (forgetting the log lines of the call), otherwise an error naming
-    /// the instance and the call and quoting the FMU's recent log lines. Inlined, as it follows
-    /// every call; the error is built out of line.
+    /// [`check_status`] of a call on this instance.
     #[inline]
     fn check(&self, call: &str, status: Fmi2Status) -> Result<()> {
-        if matches!(status, FMI2_OK | FMI2_WARNING) {
-            self.log.clear();
-            Ok(())
-        } else {
-            Err(call_failed(&self.name, &self.log, call, status))
-        }
+        check_status(&self.name, &self.log, call, status)
     }
 
-    /// The rest of [`Slave::do_step`] for a step that did not return OK: Discard with
-    /// fmi2Terminated asks to end the simulation; anything else is checked as any call is.
+    /// [`Slave::do_step`] for a step that returned Discard: with fmi2Terminated the FMU asks to
+    /// end the simulation; otherwise it is checked as any call is.
     #[cold]
     #[inline(never)]
-    fn step_not_ok(&mut self, t: f64, status: Fmi2Status) -> Result<StepOutcome> {
-        if status == FMI2_DISCARD {
-            // Discard with fmi2Terminated means the FMU wants to end the simulation.
-            let mut terminated: Fmi2Boolean = 0;
-            let s = unsafe { (self.api.get_boolean_status)(self.component, FMI2_TERMINATED, &mut terminated) };
-            if s == FMI2_OK && terminated != 0 {
-                let mut reached = t;
-                let s = unsafe { (self.api.get_real_status)(self.component, FMI2_LAST_SUCCESSFUL_TIME, &mut reached) };
-                if s != FMI2_OK {
-                    reached = t;
-                }
-                self.log.clear();
-                return Ok(StepOutcome::Terminated { reached });
+    fn discarded_step(&mut self, t: f64) -> Result<StepOutcome> {
+        let mut terminated: Fmi2Boolean = 0;
+        let s = unsafe { (self.api.get_boolean_status)(self.component, FMI2_TERMINATED, &mut terminated) };
+        if s == FMI2_OK && terminated != 0 {
+            let mut reached = t;
+            let s = unsafe { (self.api.get_real_status)(self.component, FMI2_LAST_SUCCESSFUL_TIME, &mut reached) };
+            if s != FMI2_OK {
+                reached = t;
             }
+            self.log.clear();
+            return Ok(StepOutcome::Terminated { reached });
         }
-        self.check("fmi2DoStep", status)?;
+        self.check("fmi2DoStep", FMI2_DISCARD)?;
         Ok(StepOutcome::Complete)
     }
 }
@@ -235,11 +224,11 @@ impl Slave for Fmi2Slave {
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
         let status = unsafe { (self.api.do_step)(self.component, t, h, 1) };
-        if status == FMI2_OK {
-            self.log.clear();
-            return Ok(StepOutcome::Complete);
+        if status == FMI2_DISCARD {
+            return self.discarded_step(t);
         }
-        self.step_not_ok(t, status)
+        self.check("fmi2DoStep", status)?;
+        Ok(StepOutcome::Complete)
     }
 
     fn terminate(&mut self) -> Result<()> {

@@ -8,16 +8,13 @@ use crate::error::{Error, ErrorKind, Result};
 use crate::import::description::ModelDescription;
 use crate::import::{Fmu, InstanceOptions};
 use crate::import::early_return::{finish_step, Attempt};
-use crate::import::library::{call_failed, c_string, fmi_api, forward_log, SavedStates, StringExchange};
+use crate::import::library::{c_string, check_status, fmi_api, forward_log, SavedStates, StringExchange};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
 type Instance = *mut c_void;
 type Fmi3Status = c_int;
 type FmuState = *mut c_void;
-
-const FMI3_OK: Fmi3Status = 0;
-const FMI3_WARNING: Fmi3Status = 1;
 
 type LogMessage = unsafe extern "C" fn(*mut c_void, Fmi3Status, *const c_char, *const c_char);
 type IntermediateUpdate = unsafe extern "C" fn(*mut c_void, f64, bool, bool, bool, bool, *mut bool, *mut f64);
@@ -115,17 +112,10 @@ impl Fmi3Slave {
         })
     }
 
-    /// Ok for OK and Warning (forgetting the log lines of the call), otherwise an error naming
-    /// the instance and the call and quoting the FMU's recent log lines. Inlined, as it follows
-    /// every call; the error is built out of line.
+    /// [`check_status`] of a call on this instance.
     #[inline]
     fn check(&self, call: &str, status: Fmi3Status) -> Result<()> {
-        if matches!(status, FMI3_OK | FMI3_WARNING) {
-            self.log.clear();
-            Ok(())
-        } else {
-            Err(call_failed(&self.name, &self.log, call, status))
-        }
+        check_status(&self.name, &self.log, call, status)
     }
 
     /// One fmi3DoStep call from `t` by `h`.

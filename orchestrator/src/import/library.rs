@@ -101,6 +101,19 @@ pub(crate) fn c_string(s: &str) -> Result<CString> {
     CString::new(s).map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {s:?}")))
 }
 
+/// Ok for OK and Warning (0 and 1 in both FMI versions), forgetting the log lines of the call;
+/// otherwise the error of [`call_failed`]. Inlined, as it follows every call; the error is built
+/// out of line.
+#[inline]
+pub(crate) fn check_status(instance: &str, log: &InstanceLog, call: &str, status: i32) -> Result<()> {
+    if matches!(status, 0 | 1) {
+        log.clear();
+        Ok(())
+    } else {
+        Err(call_failed(instance, log, call, status))
+    }
+}
+
 /// The error of call `call` on instance `instance` that returned `status` (neither OK nor
 /// Warning), with the FMU's recent log lines.
 #[cold]
