@@ -1,8 +1,11 @@
 //! Importing FMUs: safe extraction, modelDescription parsing, and thin FMI 2.0 / 3.0 bindings
 //! behind the version-neutral [`Slave`](crate::slave::Slave) trait.
 //!
-//! An [`Fmu`] is unpacked once and can be instantiated many times, also from several threads;
-//! its shared library is loaded on the first instantiation and shared by all instances.
+//! An [`Fmu`] is a value and instances come from it: an archive is unpacked once per process,
+//! however often it is loaded (while one [`Fmu`] of it lives, [`Fmu::load`] hands out that
+//! one), and its shared library is loaded on the first instantiation and shared by all
+//! instances, also from several threads. The unpacked folder goes with the last user (the
+//! last `Arc<Fmu>`, instances included).
 
 pub mod description;
 mod early_return;
@@ -12,8 +15,10 @@ mod fmi3;
 mod library;
 pub mod temp_dir;
 
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, Weak};
+use std::time::SystemTime;
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::log::LogSink;
@@ -77,8 +82,16 @@ fn library_extension() -> &'static str {
     }
 }
 
+/// An archive as the process has it unpacked: the file, its length and modification time (an
+/// archive rewritten in place is a new archive) and the size limit it was unpacked under.
+type ArchiveKey = (PathBuf, u64, Option<SystemTime>, u64);
+
+/// The FMUs unpacked in this process, by archive; an entry lives as long as its `Fmu`.
+static UNPACKED: Mutex<Option<HashMap<ArchiveKey, Weak<Fmu>>>> = Mutex::new(None);
+
 impl Fmu {
-    /// Unpacks the FMU at `path` into a temporary folder and reads its description.
+    /// The FMU at `path`: unpacked into a temporary folder and its description read, unless
+    /// this process holds it unpacked already.
     pub fn load(path: &Path) -> Result<Arc<Fmu>> {
         Fmu::load_with_limit(path, extract::DEFAULT_SIZE_LIMIT)
     }
@@ -88,6 +101,22 @@ impl Fmu {
         if !path.is_file() {
             return Err(Error::new(ErrorKind::Io, format!("FMU not found: {}", path.display())));
         }
+        let canonical = path.canonicalize().map_err(|e| Error::io(path, "cannot resolve", e))?;
+        let meta = std::fs::metadata(&canonical).map_err(|e| Error::io(path, "cannot read", e))?;
+        let key = (canonical, meta.len(), meta.modified().ok(), size_limit);
+        // Held while unpacking, so that two threads loading one archive unpack it once.
+        let mut unpacked = UNPACKED.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        let unpacked = unpacked.get_or_insert_with(HashMap::new);
+        if let Some(fmu) = unpacked.get(&key).and_then(Weak::upgrade) {
+            return Ok(fmu);
+        }
+        unpacked.retain(|_, fmu| fmu.strong_count() > 0);
+        let fmu = Fmu::unpack(path, size_limit)?;
+        unpacked.insert(key, Arc::downgrade(&fmu));
+        Ok(fmu)
+    }
+
+    fn unpack(path: &Path, size_limit: u64) -> Result<Arc<Fmu>> {
         let dir = extract::extract(path, size_limit)?;
         let md_path = dir.path().join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_path).map_err(|e| {
@@ -138,9 +167,26 @@ impl Fmu {
         })
     }
 
-    /// Creates an instance called `name`.
+    /// Creates an instance called `name`. An FMU that can be instantiated only once per
+    /// process refuses a second instance while the first lives.
     pub fn instantiate(self: &Arc<Self>, name: &str, options: &InstanceOptions) -> Result<Box<dyn Slave>> {
         let mut guard = self.api.lock().map_err(|_| Error::new(ErrorKind::Library, "library lock poisoned"))?;
+        // Every live instance holds the library's `Api`, the loaded library holds one more.
+        let live_instances = match guard.as_ref() {
+            Some(LoadedApi::V2(api)) => Arc::strong_count(api) - 1,
+            Some(LoadedApi::V3(api)) => Arc::strong_count(api) - 1,
+            None => 0,
+        };
+        if live_instances > 0 && self.cs()?.only_one_instance_per_process {
+            return Err(Error::new(
+                ErrorKind::Usage,
+                format!(
+                    "{}: the FMU can be instantiated only once per process (canBeInstantiatedOnlyOncePerProcess), and an instance of it exists; cannot create '{name}'",
+                    self.source.display()
+                ),
+            )
+            .with_instance(name));
+        }
         if guard.is_none() {
             let path = self.library_path()?;
             *guard = Some(match self.description.fmi_version {

@@ -5,6 +5,7 @@ mod util;
 
 mod config_errors;
 mod fmu_errors;
+mod fmu_sharing;
 mod import;
 mod multirate;
 mod no_alloc;
