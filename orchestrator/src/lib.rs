@@ -2,11 +2,14 @@
 //!
 //! The library knows FMI and nothing about any particular model. Its parts have narrow roles:
 //!
-//! - [`import`]: unpacks an FMU safely, reads its `modelDescription.xml` leniently and binds its
-//!   shared library (thin `libloading` bindings, C ABI types written by hand);
+//! - [`import`]: an [`Fmu`] is a value, unpacked safely once per process, its
+//!   `modelDescription.xml` read leniently and its shared library loaded once (thin
+//!   `libloading` bindings, C ABI types written by hand); instances come from it;
 //! - [`slave`]: the one object-safe [`Slave`] trait the scheduler sees, whatever the FMI version;
 //! - [`system`]: the TOML system description and its validation (errors carry file and line);
-//! - [`algorithm`]: what steps when; [`execution`]: owns time and drives the algorithm;
+//! - [`algorithm`]: which master algorithm; [`execution`]: the builder (validation and
+//!   layout), the plan (feedthrough graph, order, loops), the value layout, what differs
+//!   between the algorithms (`execution::scheme`) and the run loop, one module each;
 //! - [`observer`] / [`recorder`]: rows pushed to observers, CSV streamed to disk;
 //! - [`signal`]: CSV columns as input signals; [`sweep`]: independent runs in parallel threads.
 //!
@@ -78,7 +81,7 @@ pub mod variables;
 
 pub use algorithm::Algorithm;
 pub use error::{Error, ErrorKind, Result};
-pub use execution::{Execution, ExecutionBuilder, RunSummary, Timing};
+pub use execution::{AlgebraicLoop, Execution, ExecutionBuilder, RunSummary, Timing, UnitId};
 pub use import::{Fmu, InstanceOptions};
 pub use observer::{MemoryObserver, Observer};
 pub use recorder::CsvRecorder;

@@ -12,7 +12,7 @@ use toml::Spanned;
 
 use crate::algorithm::{gcd, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
-use crate::execution::{Execution, ExecutionBuilder, Timing};
+use crate::execution::{AlgebraicLoop, Execution, ExecutionBuilder, Timing};
 use crate::import::{Fmu, InstanceOptions};
 use crate::log::LogSink;
 use crate::signal::{CsvSignal, Interpolation};
@@ -23,7 +23,9 @@ use crate::variables::Value;
 #[serde(deny_unknown_fields)]
 struct RawSystem {
     #[serde(default)]
-    connections: Vec<Spanned<(Spanned<String>, Spanned<String>)>>,
+    /// `[output, input]` pairs; read as lists so that a pair of another length is an error,
+    /// not silently cut to two.
+    connections: Vec<Spanned<Vec<Spanned<String>>>>,
     #[serde(default)]
     connection: Vec<Spanned<RawConnection>>,
     record: Option<Vec<Spanned<String>>>,
@@ -132,13 +134,13 @@ impl System {
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         let mut fmus = BTreeMap::new();
         for (name, inst) in &raw.instances {
-            let at = Some(line_of(&text, inst.get_ref().fmu.span().start));
+            let at = || Some(line_of(&text, inst.get_ref().fmu.span().start));
             if name.is_empty() || name.contains('.') {
-                return Err(Error::config(path, at, format!("instance name '{name}' must be non-empty and contain no '.'")));
+                return Err(Error::config(path, at(), format!("instance name '{name}' must be non-empty and contain no '.'")));
             }
             let fmu_path = dir.join(inst.get_ref().fmu.get_ref());
             let fmu = Fmu::load(&fmu_path).map_err(|e| {
-                Error::config(path, at, format!("instance '{name}': {e}")).with_source(e)
+                Error::config(path, at(), format!("instance '{name}': {e}")).with_source(e)
             })?;
             fmus.insert(name.clone(), fmu);
         }
@@ -162,7 +164,7 @@ impl System {
         }
         let system = System { path: path.to_path_buf(), text, raw, fmus, signals };
         // Validate the whole wiring once, without instantiating, so errors surface at load time.
-        system.builder(&BuildOptions::default(), true)?.build().map_err(|e| system.timing_error(e))?;
+        system.builder(&BuildOptions::default(), true)?.validate().map_err(|e| system.timing_error(e))?;
         Ok(system)
     }
 
@@ -186,9 +188,10 @@ impl System {
         Err(Error::config(&self.path, Some(line_of(&self.text, span.start)), message))
     }
 
+    /// Adds the file and the line of `span` to an error; the line is counted only when there
+    /// is an error, so that set-up stays linear in the length of the file.
     fn at(&self, span: std::ops::Range<usize>) -> impl Fn(Error) -> Error + '_ {
-        let line = line_of(&self.text, span.start);
-        move |e: Error| e.at_file(&self.path, Some(line))
+        move |e: Error| e.at_file(&self.path, Some(line_of(&self.text, span.start)))
     }
 
     /// Creates fresh instances and builds an execution.
@@ -258,16 +261,16 @@ impl System {
         let mut b = ExecutionBuilder::new(timing, algorithm).map_err(self.at(base_span.clone()))?;
         let instance_options = InstanceOptions { debug_logging: options.debug_logging, log_sink: options.log_sink.clone() };
         for (name, inst) in &self.raw.instances {
-            let slave: Box<dyn crate::slave::Slave> = if dry_run {
-                Box::new(DescriptionOnly { name: name.clone(), fmu: self.fmus[name].clone() })
+            let (period, span) = periods[name.as_str()].clone();
+            if dry_run {
+                b.add_described(name, self.fmus[name].clone(), period).map_err(self.at(span))?;
             } else {
-                self.fmus[name].instantiate(name, &instance_options).map_err(|e| {
+                let slave = self.fmus[name].instantiate(name, &instance_options).map_err(|e| {
                     let line = line_of(&self.text, inst.get_ref().fmu.span().start);
                     e.at_file(&self.path, Some(line))
-                })?
-            };
-            let (period, span) = periods[name.as_str()].clone();
-            b.add_slave(slave, period).map_err(self.at(span))?;
+                })?;
+                b.add_slave(slave, period).map_err(self.at(span))?;
+            }
         }
         for (name, sig) in &self.raw.signals {
             let s = sig.get_ref();
@@ -286,20 +289,24 @@ impl System {
         for (path, values) in &options.starts {
             b.set_start(path, values).map_err(|e| e.at_file(&self.path, None))?;
         }
-        // Connections, in file order: the pair form first, then [[connection]] tables.
+        // Connections, in file order: the pair form first, then [[connection]] tables; the
+        // span of each element connection, so that a loop names the lines of its connections.
         let mut spans = Vec::new();
         for c in &self.raw.connections {
-            let (from, to) = c.get_ref();
-            b.connect(from.get_ref(), to.get_ref()).map_err(self.at(c.span()))?;
-            spans.push(c.span());
+            let [from, to] = c.get_ref().as_slice() else {
+                let names: Vec<&str> = c.get_ref().iter().map(|n| n.get_ref().as_str()).collect();
+                return self.err(c.span(), format!("a connection is [output, input], but {:?} has {} names", names, names.len()));
+            };
+            let made = b.connect(from.get_ref(), to.get_ref()).map_err(self.at(c.span()))?;
+            spans.extend(std::iter::repeat_n(c.span(), made));
         }
         for c in &self.raw.connection {
             let c2 = c.get_ref();
-            b.connect(c2.from.get_ref(), c2.to.get_ref()).map_err(self.at(c.span()))?;
-            spans.push(c.span());
+            let made = b.connect(c2.from.get_ref(), c2.to.get_ref()).map_err(self.at(c.span()))?;
+            spans.extend(std::iter::repeat_n(c.span(), made));
         }
         if algorithm == Algorithm::Default {
-            if let Some((involved, message)) = b.algebraic_loop() {
+            if let Some(AlgebraicLoop { connections: involved, message }) = b.algebraic_loop() {
                 let line = involved.first().and_then(|&i| builder_span_line(&self.text, &spans, i));
                 let mut lines: Vec<usize> = involved.iter().filter_map(|&i| builder_span_line(&self.text, &spans, i)).collect();
                 lines.sort_unstable();
@@ -323,69 +330,4 @@ impl System {
 
 fn builder_span_line(text: &str, spans: &[std::ops::Range<usize>], i: usize) -> Option<usize> {
     spans.get(i).map(|s| line_of(text, s.start))
-}
-
-/// A stand-in unit that only has an FMU's description, for validating a system without
-/// instantiating anything.
-struct DescriptionOnly {
-    name: String,
-    fmu: Arc<Fmu>,
-}
-
-fn dry() -> Error {
-    Error::new(ErrorKind::Usage, "a description-only unit cannot simulate")
-}
-
-impl crate::slave::Slave for DescriptionOnly {
-    fn name(&self) -> &str {
-        &self.name
-    }
-    fn description(&self) -> &crate::import::description::ModelDescription {
-        self.fmu.description()
-    }
-    fn enter_initialization(&mut self, _: f64, _: Option<f64>, _: Option<f64>) -> Result<()> {
-        Err(dry())
-    }
-    fn exit_initialization(&mut self) -> Result<()> {
-        Err(dry())
-    }
-    fn do_step(&mut self, _: f64, _: f64) -> Result<crate::slave::StepOutcome> {
-        Err(dry())
-    }
-    fn terminate(&mut self) -> Result<()> {
-        Err(dry())
-    }
-    fn get_f64(&mut self, _: &[u32], _: &mut [f64]) -> Result<()> {
-        Err(dry())
-    }
-    fn set_f64(&mut self, _: &[u32], _: &[f64]) -> Result<()> {
-        Err(dry())
-    }
-    fn get_i32(&mut self, _: &[u32], _: &mut [i32]) -> Result<()> {
-        Err(dry())
-    }
-    fn set_i32(&mut self, _: &[u32], _: &[i32]) -> Result<()> {
-        Err(dry())
-    }
-    fn get_bool(&mut self, _: &[u32], _: &mut [bool]) -> Result<()> {
-        Err(dry())
-    }
-    fn set_bool(&mut self, _: &[u32], _: &[bool]) -> Result<()> {
-        Err(dry())
-    }
-    fn get_string(&mut self, _: &[u32], _: &mut [String]) -> Result<()> {
-        Err(dry())
-    }
-    fn set_string(&mut self, _: &[u32], _: &[String]) -> Result<()> {
-        Err(dry())
-    }
-    fn save_state(&mut self) -> Result<crate::slave::StateId> {
-        Err(dry())
-    }
-    fn restore_state(&mut self, _: crate::slave::StateId) -> Result<()> {
-        Err(dry())
-    }
-    fn release_state(&mut self, _: crate::slave::StateId) -> Result<()> {
-        Err(dry())
-    }
 }

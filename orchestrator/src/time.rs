@@ -11,11 +11,11 @@ const NS: f64 = 1e9;
 pub fn to_nanoseconds(seconds: f64, what: &str) -> Result<i64> {
     let ns = seconds * NS;
     if !ns.is_finite() || ns.abs() > 9.0e18 {
-        return Err(Error::new(ErrorKind::Config, format!("{what} = {seconds} s is out of range")));
+        return Err(Error::new(ErrorKind::Config, format!("{what} = {seconds:?} s is out of range")));
     }
     let rounded = ns.round();
     if (ns - rounded).abs() > 1e-6 * rounded.abs().max(1.0) {
-        return Err(Error::new(ErrorKind::Config, format!("{what} = {seconds} s is not a whole number of nanoseconds")));
+        return Err(Error::new(ErrorKind::Config, format!("{what} = {seconds:?} s is not a whole number of nanoseconds")));
     }
     Ok(rounded as i64)
 }

@@ -147,14 +147,39 @@ impl Value {
         }
     }
 
-    /// Whether the value can be given to a variable of type `ty`.
-    pub fn fits(&self, ty: VarType) -> bool {
-        match ty {
+    /// Why the value cannot be given to a variable of type `ty`, if it cannot: the value as a
+    /// message shows it and what is wrong with it.
+    pub fn misfit(&self, ty: VarType) -> Option<String> {
+        let fits = match ty {
             VarType::Float64 => self.as_f64().is_some_and(f64::is_finite),
             VarType::Int32 => self.as_i32().is_some(),
             VarType::Boolean => matches!(self, Value::Bool(_)),
-            VarType::String => matches!(self, Value::Str(_)),
+            VarType::String => matches!(self, Value::Str(s) if !s.contains('\0')),
             VarType::Unsupported(_) => false,
+        };
+        if fits {
+            return None;
+        }
+        Some(match (self, ty) {
+            (Value::Float(x), VarType::Float64) => format!("the value {x} is not finite"),
+            (Value::Int(i), VarType::Int32) => format!("the value {i} is outside the Int32 range"),
+            (Value::Str(_), VarType::String) => format!("the value {} contains a NUL character", self.brief()),
+            _ => format!("the value {} is a {}", self.brief(), self.type_name()),
+        })
+    }
+
+    /// The value as a message shows it: a long string cut, with its length.
+    pub fn brief(&self) -> String {
+        const SHOWN: usize = 40;
+        match self {
+            Value::Float(x) => format!("{x:e}"),
+            Value::Int(i) => i.to_string(),
+            Value::Bool(b) => b.to_string(),
+            Value::Str(s) if s.len() <= SHOWN => format!("{s:?}"),
+            Value::Str(s) => {
+                let cut = (0..=SHOWN).rev().find(|&i| s.is_char_boundary(i)).unwrap_or(0);
+                format!("{:?}... ({} bytes)", &s[..cut], s.len())
+            }
         }
     }
 }

@@ -115,11 +115,64 @@ fn unknown_key_and_bad_toml() {
 fn start_value_of_the_wrong_type() {
     let text = BALL_AND_CHASSIS.replace("CONNECTIONS", "").replace("fmi3-reference/BouncingBall.fmu\"", "fmi3-reference/BouncingBall.fmu\"\nstart = { e = \"high\" }");
     let e = system_error(&text);
-    assert_names(&e, 8, "type mismatch: 'ball.e' is Float64 but the value is a string");
+    assert_names(&e, 8, "type mismatch: 'ball.e' is Float64 but the value \"high\" is a string");
+}
+
+fn start_error(value: &str) -> orchestrator::Error {
+    let start = format!("fmi3-reference/BouncingBall.fmu\"\nstart = {{ e = {value} }}");
+    system_error(&BALL_AND_CHASSIS.replace("CONNECTIONS", "").replace("fmi3-reference/BouncingBall.fmu\"", &start))
+}
+
+#[test]
+fn a_start_value_that_is_not_finite_is_called_so() {
+    assert_names(&start_error("nan"), 8, "type mismatch: 'ball.e' is Float64 but the value NaN is not finite");
+}
+
+#[test]
+fn a_long_string_start_value_is_shown_cut_once() {
+    let long = "x".repeat(1_000_000);
+    let e = start_error(&format!("\"{long}\""));
+    let text = e.to_string();
+    assert_names(&e, 8, "is a string");
+    assert!(text.contains("(1000000 bytes)"), "{}", &text[..text.len().min(300)]);
+    assert!(text.len() < 1_000, "the message echoes the value: {} bytes", text.len());
 }
 
 #[test]
 fn connecting_an_input_twice() {
     let e = system_error(&with_connections("connections = [[\"ball.h\", \"chassis.force\"],\n [\"ball.v\", \"chassis.force\"]]"));
     assert_names(&e, 2, "already connected");
+}
+
+#[test]
+fn a_connection_of_three_names_is_refused_not_cut() {
+    let e = system_error(&with_connections("connections = [\n  [\"ball.h\", \"chassis.force\", \"ball.v\"],\n]"));
+    assert_names(&e, 2, "a connection is [output, input], but [\"ball.h\", \"chassis.force\", \"ball.v\"] has 3 names");
+}
+
+#[test]
+fn tiny_and_huge_times_are_reported_in_a_few_digits() {
+    let e = system_error(&with_connections("").replace("base_step = 1e-3", "base_step = 1e-308"));
+    let text = e.to_string();
+    assert!(text.contains("base step must be at least 1 ns, got 1e-308 s"), "{text}");
+    let e = system_error(&with_connections("").replace("stop = 1.0", "stop = 1e308"));
+    let text = e.to_string();
+    assert!(text.contains("1e308 s is out of range") && text.len() < 200, "{text}");
+}
+
+#[test]
+fn a_self_loop_names_the_line_of_its_connection() {
+    let text = r#"connections = [
+  ["chassis.velocity", "chassis.force"],
+]
+[master]
+stop = 1.0
+base_step = 1e-4
+[instances.chassis]
+fmu = "{fmus}/fmi2-quarter-truck/Chassis.fmu"
+"#;
+    let e = system_error(text);
+    assert_eq!(e.kind(), ErrorKind::AlgebraicLoop);
+    assert_names(&e, 2, "chassis.velocity -> chassis.force -> chassis.velocity");
+    assert!(e.to_string().contains("(connections on lines 2)"), "{e}");
 }

@@ -161,7 +161,7 @@ fn algebraic_loop_is_reported_not_delayed() {
     b.add_slave(Box::new(b2), H).expect("b");
     b.connect("a.y", "b.u").expect("connect");
     b.connect("b.y", "a.u").expect("connect");
-    let (involved, message) = b.algebraic_loop().expect("loop");
+    let orchestrator::AlgebraicLoop { connections: involved, message } = b.algebraic_loop().expect("loop");
     assert_eq!(involved.len(), 2);
     assert!(message.contains("a.y") && message.contains("b.y"), "{message}");
     let e = b.build().err().expect("loop error");

@@ -1,0 +1,481 @@
+//! The builder: units, start values, connections and recorded variables, each checked as it is
+//! added, then validated and laid out into an [`Execution`] (or only validated, for a system
+//! whose FMUs are described but not instantiated).
+
+use std::collections::{BTreeSet, HashMap};
+use std::sync::Arc;
+
+use super::layout::{merge_links, ty_of, Columns, Link, Place, Ports};
+use super::plan::{self, AlgebraicLoop};
+use super::run::Execution;
+use super::scheme::{DefaultAlgorithm, Jacobi, Scheme};
+use super::unit::{EventTicks, Unit};
+use super::{Connection, Recorded, StartValue, Timing, UnitId};
+use crate::algorithm::{self, Algorithm};
+use crate::error::{Error, ErrorKind, Result};
+use crate::import::description::{Causality, ModelDescription, VarType, Variability};
+use crate::import::Fmu;
+use crate::slave::Slave;
+use crate::time::{to_nanoseconds, Clock};
+use crate::variables::{self, ElementRef, Value};
+
+/// What a unit of the builder is: an instance, or only the description of one (enough to
+/// validate a system without instantiating anything).
+enum Instance {
+    Live(Box<dyn Slave>),
+    Described(Arc<Fmu>),
+}
+
+/// A unit as the builder knows it.
+pub(super) struct Member {
+    name: String,
+    factor: u64,
+    instance: Instance,
+}
+
+impl Member {
+    pub(super) fn name(&self) -> &str {
+        &self.name
+    }
+
+    pub(super) fn description(&self) -> &ModelDescription {
+        match &self.instance {
+            Instance::Live(slave) => slave.description(),
+            Instance::Described(fmu) => fmu.description(),
+        }
+    }
+}
+
+/// Collects units, start values, connections and recorded variables, then validates them into an
+/// [`Execution`]. Every method fails with a message naming the culprit.
+pub struct ExecutionBuilder {
+    timing: Timing,
+    algorithm: Algorithm,
+    units: Vec<Member>,
+    names: HashMap<String, UnitId>,
+    starts: Vec<StartValue>,
+    connections: Vec<Connection>,
+    /// The inputs already connected, so a second connection to one is refused.
+    connected: BTreeSet<(UnitId, usize, usize)>,
+    records: Vec<Recorded>,
+    /// The recorded elements by column name, so each is recorded once and no two columns
+    /// have one name.
+    recorded: HashMap<String, (UnitId, usize, usize)>,
+    clock: Clock,
+}
+
+/// Everything decided before a run, the units' instances apart.
+struct Layout {
+    stop_tick: u64,
+    record_factor: u64,
+    order: Vec<usize>,
+    inputs: Vec<Ports>,
+    outputs: Vec<Ports>,
+    extras: Vec<Ports>,
+    starts: Vec<Ports>,
+    links: Vec<Vec<Link>>,
+    /// Per unit: the periods at which its outputs are used, and whether at the stop tick.
+    wanted: Vec<(BTreeSet<u64>, bool)>,
+    targets: Vec<Vec<usize>>,
+    columns: Vec<Columns>,
+    column_names: Vec<String>,
+}
+
+fn config(message: impl Into<String>) -> Error {
+    Error::new(ErrorKind::Config, message)
+}
+
+impl ExecutionBuilder {
+    /// A builder for a run with `timing` and `algorithm`.
+    pub fn new(timing: Timing, algorithm: Algorithm) -> Result<Self> {
+        let base_ns = to_nanoseconds(timing.base_step, "base step")?;
+        if base_ns <= 0 {
+            return Err(config(format!("base step must be at least 1 ns, got {:?} s", timing.base_step)));
+        }
+        let start_ns = to_nanoseconds(timing.start, "start time")?;
+        Ok(ExecutionBuilder {
+            timing,
+            algorithm,
+            units: Vec::new(),
+            names: HashMap::new(),
+            starts: Vec::new(),
+            connections: Vec::new(),
+            connected: BTreeSet::new(),
+            records: Vec::new(),
+            recorded: HashMap::new(),
+            clock: Clock { start_ns, base_ns },
+        })
+    }
+
+    /// The decimation factor of `period`: an error if it is not a positive multiple of the base step.
+    fn factor(&self, what: &str, period: f64) -> Result<u64> {
+        let ns = to_nanoseconds(period, what)?;
+        if ns <= 0 || ns % self.clock.base_ns != 0 {
+            return Err(config(format!("{what} {period:?} s is not a positive multiple of the base step {:?} s", self.timing.base_step)));
+        }
+        Ok((ns / self.clock.base_ns) as u64)
+    }
+
+    /// Adds a unit stepping every `period` seconds.
+    pub fn add_slave(&mut self, slave: Box<dyn Slave>, period: f64) -> Result<UnitId> {
+        let name = slave.name().to_string();
+        self.add(name, Instance::Live(slave), period)
+    }
+
+    /// Adds an instance of `fmu` called `name` by its description only: enough for
+    /// [`ExecutionBuilder::validate`], not for [`ExecutionBuilder::build`].
+    pub fn add_described(&mut self, name: &str, fmu: Arc<Fmu>, period: f64) -> Result<UnitId> {
+        self.add(name.to_string(), Instance::Described(fmu), period)
+    }
+
+    fn add(&mut self, name: String, instance: Instance, period: f64) -> Result<UnitId> {
+        if name.is_empty() || name.contains('.') {
+            return Err(config(format!("instance name '{name}' must be non-empty and contain no '.'")));
+        }
+        if self.names.contains_key(&name) {
+            return Err(config(format!("instance '{name}' is defined twice")));
+        }
+        let factor = self.factor(&format!("period of instance '{name}'"), period)?;
+        let member = Member { name, factor, instance };
+        if let Some(fixed) = member.description().co_simulation.as_ref().and_then(|c| c.fixed_internal_step_size) {
+            let ratio = period / fixed;
+            if ratio.round() < 1.0 || (ratio - ratio.round()).abs() > 1e-9 * ratio {
+                return Err(config(format!(
+                    "period {period} s of instance '{}' is not a multiple of the FMU's fixedInternalStepSize {fixed} s",
+                    member.name
+                )));
+            }
+        }
+        let id = UnitId(self.units.len());
+        self.names.insert(member.name.clone(), id);
+        self.units.push(member);
+        Ok(id)
+    }
+
+    /// Splits `inst.var` and resolves the variable's elements.
+    fn lookup(&self, path: &str) -> Result<(UnitId, Vec<ElementRef>)> {
+        let (inst, var) = path.split_once('.').ok_or_else(|| config(format!("'{path}' must be written instance.variable")))?;
+        let &u = self.names.get(inst).ok_or_else(|| config(format!("unknown instance '{inst}' in '{path}'")))?;
+        let md = self.units[u.0].description();
+        let elements = variables::resolve(md, var).map_err(|m| config(format!("{m} in instance '{inst}'")))?;
+        Ok((u, elements))
+    }
+
+    /// Gives `path` (one variable or element, or a vector) a start or parameter value; a list
+    /// gives one value per element.
+    pub fn set_start(&mut self, path: &str, values: &[Value]) -> Result<()> {
+        let (unit, elements) = self.lookup(path)?;
+        if values.len() != elements.len() {
+            return Err(config(format!("'{path}' has {} elements but {} values are given", elements.len(), values.len())));
+        }
+        let md = self.units[unit.0].description();
+        for (e, value) in elements.iter().zip(values) {
+            let var = &md.variables[e.var];
+            if let Some(why) = value.misfit(var.ty) {
+                return Err(config(format!("type mismatch: '{path}' is {} but {why}", var.ty)));
+            }
+            if matches!(var.causality, Causality::Output | Causality::Independent | Causality::CalculatedParameter)
+                || var.variability == Variability::Constant
+            {
+                return Err(config(format!("'{path}' is a {} {} and cannot be given a value", var.variability.as_str(), var.causality.as_str())));
+            }
+        }
+        for (element, value) in elements.into_iter().zip(values) {
+            self.starts.push(StartValue { unit, element, value: value.clone() });
+        }
+        Ok(())
+    }
+
+    /// Connects output `from` to input `to`, element by element (`plant.x` -> `ctrl.x` connects
+    /// every element); returns the number of element connections made.
+    pub fn connect(&mut self, from: &str, to: &str) -> Result<usize> {
+        let (source, outputs) = self.lookup(from)?;
+        let (target, inputs) = self.lookup(to)?;
+        if outputs.len() != inputs.len() {
+            return Err(config(format!("'{from}' has {} elements but '{to}' has {}", outputs.len(), inputs.len())));
+        }
+        let smd = self.units[source.0].description();
+        let dmd = self.units[target.0].description();
+        for (s, d) in outputs.iter().zip(&inputs) {
+            let sv = &smd.variables[s.var];
+            let dv = &dmd.variables[d.var];
+            if sv.causality != Causality::Output {
+                let hint = if sv.causality == Causality::Input && dv.causality == Causality::Output { " (write [output, input])" } else { "" };
+                return Err(config(format!("cannot connect '{from}': '{}' is an {}, not an output{hint}", s.name, sv.causality.as_str())));
+            }
+            if dv.causality != Causality::Input {
+                return Err(config(format!("cannot connect to '{to}': '{}' is an {}, not an input", d.name, dv.causality.as_str())));
+            }
+            if sv.ty != dv.ty {
+                return Err(config(format!("type mismatch: '{from}' is {} but '{to}' is {}", sv.ty, dv.ty)));
+            }
+            if ty_of(sv.ty).is_none() {
+                return Err(config(format!("'{from}' has type {}, which the master does not exchange", sv.ty)));
+            }
+            if let (Some(a), Some(b)) = (&sv.unit, &dv.unit) {
+                if a != b {
+                    return Err(config(format!("unit mismatch: '{from}' is in {a} but '{to}' is in {b}")));
+                }
+            }
+            if self.connected.contains(&(target, d.var, d.element)) {
+                return Err(config(format!("input '{}' of '{to}' is already connected", d.name)));
+            }
+        }
+        let made = outputs.len();
+        for (output, input) in outputs.into_iter().zip(inputs) {
+            self.connected.insert((target, input.var, input.element));
+            self.connections.push(Connection { source, output, target, input });
+        }
+        Ok(made)
+    }
+
+    /// Records `path` (all its elements) as CSV columns named `instance.element`.
+    pub fn record(&mut self, path: &str) -> Result<()> {
+        let (unit, elements) = self.lookup(path)?;
+        let md = self.units[unit.0].description();
+        for e in &elements {
+            let ty = md.variables[e.var].ty;
+            if !matches!(ty, VarType::Float64 | VarType::Int32 | VarType::Boolean) {
+                return Err(config(format!("'{path}' has type {ty}, which cannot be recorded as a number")));
+            }
+        }
+        for element in elements {
+            self.add_record(unit, element)?;
+        }
+        Ok(())
+    }
+
+    /// Records `element` of `unit` unless it is recorded already; an error if another
+    /// variable has its column name.
+    fn add_record(&mut self, unit: UnitId, element: ElementRef) -> Result<()> {
+        let column = format!("{}.{}", self.units[unit.0].name, element.name);
+        let key = (unit, element.var, element.element);
+        match self.recorded.get(&column) {
+            Some(&known) if known == key => Ok(()),
+            Some(&(_, other, _)) => {
+                let md = self.units[unit.0].description();
+                Err(config(format!(
+                    "column '{column}' would be recorded twice: variables '{}' and '{}' both give it",
+                    md.variables[other].name, md.variables[element.var].name
+                )))
+            }
+            None => {
+                self.recorded.insert(column, key);
+                self.records.push(Recorded { unit, element });
+                Ok(())
+            }
+        }
+    }
+
+    /// Records every numeric output of every unit.
+    pub fn record_all_outputs(&mut self) -> Result<()> {
+        for u in 0..self.units.len() {
+            let md = self.units[u].description();
+            let mut wanted = Vec::new();
+            for (i, v) in md.variables.iter().enumerate() {
+                if v.causality == Causality::Output && matches!(v.ty, VarType::Float64 | VarType::Int32 | VarType::Boolean) {
+                    wanted.extend(variables::elements_of(md, i).map_err(config)?);
+                }
+            }
+            for element in wanted {
+                self.add_record(UnitId(u), element)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The algebraic loop of the connections, if there is one (its connections are element
+    /// connections, by the order they were made). Only the default algorithm cares.
+    pub fn algebraic_loop(&self) -> Option<AlgebraicLoop> {
+        plan::evaluation_order(&self.units, &self.connections).err()
+    }
+
+    /// Validates everything without building: the checks of [`ExecutionBuilder::build`], also
+    /// for units added by description only.
+    pub fn validate(&self) -> Result<()> {
+        match self.algorithm {
+            Algorithm::Default => self.lay_out::<DefaultAlgorithm>().map(drop),
+            Algorithm::Jacobi => self.lay_out::<Jacobi>().map(drop),
+        }
+    }
+
+    /// Validates everything and lays out the buffers.
+    pub fn build(self) -> Result<Execution> {
+        let layout = match self.algorithm {
+            Algorithm::Default => self.lay_out::<DefaultAlgorithm>()?,
+            Algorithm::Jacobi => self.lay_out::<Jacobi>()?,
+        };
+        let mut slaves = Vec::with_capacity(self.units.len());
+        for member in self.units {
+            match member.instance {
+                Instance::Live(slave) => slaves.push((slave, member.factor)),
+                Instance::Described(_) => {
+                    return Err(Error::new(ErrorKind::Usage, format!("instance '{}' has a description but no instance to run", member.name)))
+                }
+            }
+        }
+        let units: Vec<Unit> = slaves
+            .into_iter()
+            .zip(layout.wanted)
+            .zip(&layout.links)
+            .map(|(((slave, factor), (every, at_stop)), links_in)| Unit {
+                slave,
+                factor,
+                steps: 0,
+                next_due: 0,
+                wanted_next: vec![0; every.len()],
+                wanted_every: every.into_iter().collect(),
+                wanted_at_stop: at_stop,
+                inputs_changed: true,
+                sources_read: !links_in.is_empty(),
+            })
+            .collect();
+        Ok(Execution {
+            timing: self.timing,
+            algorithm: self.algorithm,
+            clock: self.clock,
+            stop_tick: layout.stop_tick,
+            record_factor: layout.record_factor,
+            events: EventTicks::new(&units, layout.record_factor),
+            units,
+            order: layout.order,
+            inputs: layout.inputs,
+            outputs: layout.outputs,
+            extras: layout.extras,
+            starts: layout.starts,
+            links: layout.links,
+            targets: layout.targets,
+            row: vec![0.0; layout.column_names.len()],
+            columns: layout.columns,
+            column_names: layout.column_names,
+        })
+    }
+
+    /// Validates everything and decides the layout for algorithm `S`.
+    fn lay_out<S: Scheme>(&self) -> Result<Layout> {
+        let t = self.timing;
+        let span_ns = to_nanoseconds(t.stop, "stop time")? - self.clock.start_ns;
+        if span_ns <= 0 {
+            return Err(config(format!("stop time {} must be after start time {}", t.stop, t.start)));
+        }
+        if span_ns % self.clock.base_ns != 0 {
+            return Err(config(format!("the span from start {} to stop {} is not a multiple of the base step {}", t.start, t.stop, t.base_step)));
+        }
+        let stop_tick = (span_ns / self.clock.base_ns) as u64;
+        let record_factor = match t.record_interval {
+            None => 1,
+            Some(r) => self.factor("record interval", r)?,
+        };
+        for member in &self.units {
+            let variable_ok = member.description().co_simulation.as_ref().is_none_or(|c| c.can_handle_variable_step_size);
+            if stop_tick % member.factor != 0 && !variable_ok {
+                return Err(config(format!(
+                    "instance '{}' cannot handle a variable step size, but its last step would be shorter: the run is not a whole number of its periods",
+                    member.name
+                )));
+            }
+        }
+        let order = S::order(&self.units, &self.connections)?;
+
+        let n = self.units.len();
+        let into = plan::connections_into(n, &self.connections);
+        let mut inputs = vec![Ports::default(); n];
+        let mut outputs = vec![Ports::default(); n];
+        let mut extras = vec![Ports::default(); n];
+        // Outputs: feedthrough ones first so that reading them is one call on a prefix.
+        let mut wanted: Vec<(usize, usize)> = self.connections.iter().map(|c| (c.source.0, c.output.var)).collect();
+        wanted.extend(
+            self.records
+                .iter()
+                .filter(|r| self.units[r.unit.0].description().variables[r.element.var].causality == Causality::Output)
+                .map(|r| (r.unit.0, r.element.var)),
+        );
+        let feedthrough: Vec<bool> =
+            wanted.iter().map(|&(u, var)| S::FEEDTHROUGH_APART && plan::is_feedthrough(&self.units, &into, &self.connections, u, var)).collect();
+        for pass_ft in [true, false] {
+            for (&(u, var), &ft) in wanted.iter().zip(&feedthrough) {
+                if ft == pass_ft {
+                    outputs[u].add(self.units[u].description(), var, ft)?;
+                }
+            }
+        }
+        for c in &self.connections {
+            inputs[c.target.0].add(self.units[c.target.0].description(), c.input.var, false)?;
+        }
+        let mut columns: Vec<Columns> = Vec::new();
+        let mut column_names = Vec::new();
+        for Recorded { unit, element: e } in &self.records {
+            let u = unit.0;
+            let md = self.units[u].description();
+            let (place, slot) = if let Some(s) = outputs[u].slot(e) {
+                (Place::Out, s)
+            } else if let Some(s) = inputs[u].slot(e) {
+                (Place::In, s)
+            } else {
+                extras[u].add(md, e.var, false)?;
+                (Place::Extra, extras[u].slot(e).ok_or_else(|| config("internal: extra slot"))?)
+            };
+            if !columns.last_mut().is_some_and(|c| c.absorb(u, place, slot)) {
+                columns.push(Columns { unit: u, place, ty: slot.0, from: slot.1, len: 1 });
+            }
+            column_names.push(format!("{}.{}", self.units[u].name, e.name));
+        }
+        let mut links: Vec<Vec<Link>> = vec![Vec::new(); n];
+        for c in &self.connections {
+            let (ty, from) = outputs[c.source.0].slot(&c.output).ok_or_else(|| config("internal: output slot"))?;
+            let (_, to) = inputs[c.target.0].slot(&c.input).ok_or_else(|| config("internal: input slot"))?;
+            let lcm = algorithm::lcm(self.units[c.source.0].factor, self.units[c.target.0].factor);
+            links[c.target.0].push(Link { src: c.source.0, ty, from, to, len: 1, lcm });
+        }
+        let links: Vec<Vec<Link>> = links.into_iter().map(merge_links).collect();
+        // Start values: whole variables (FMI 3.0 arrays are set as a whole) with the user's
+        // elements overriding the description's start values.
+        let mut starts = vec![Ports::default(); n];
+        for StartValue { unit, element: e, value } in &self.starts {
+            let u = unit.0;
+            starts[u].add(self.units[u].description(), e.var, false)?;
+            if let Some(slot) = starts[u].slot(e) {
+                starts[u].set_value(slot, value);
+            }
+            if let Some(slot) = inputs[u].slot(e) {
+                inputs[u].set_value(slot, value);
+            }
+        }
+        // Who uses each unit's outputs when: a connection's target (as the algorithm says);
+        // recorded outputs at every row, the last included.
+        let mut wanted: Vec<(BTreeSet<u64>, bool)> = vec![(BTreeSet::new(), false); n];
+        for (target, links_in) in links.iter().enumerate() {
+            for l in links_in {
+                let (every, at_stop) = S::use_of(l, self.units[target].factor);
+                wanted[l.src].0.insert(every);
+                wanted[l.src].1 |= at_stop;
+            }
+        }
+        for c in &columns {
+            if c.place == Place::Out {
+                wanted[c.unit].0.insert(record_factor);
+                wanted[c.unit].1 = true;
+            }
+        }
+        let mut targets: Vec<BTreeSet<usize>> = vec![BTreeSet::new(); n];
+        for (target, links_in) in links.iter().enumerate() {
+            for l in links_in {
+                targets[l.src].insert(target);
+            }
+        }
+        Ok(Layout {
+            stop_tick,
+            record_factor,
+            order,
+            inputs,
+            outputs,
+            extras,
+            starts,
+            links,
+            wanted,
+            targets: targets.into_iter().map(|t| t.into_iter().collect()).collect(),
+            columns,
+            column_names,
+        })
+    }
+}
