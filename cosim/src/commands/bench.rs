@@ -1,12 +1,15 @@
 //! `cosim bench`: the thesis flight through the FMUs against the same models called natively,
-//! in the same process; optionally the trajectories' equality and a 1- versus 2-thread sweep.
+//! in the same process; optionally the trajectories' equality, a 1- versus 2-thread sweep and
+//! a fleet of independent closed loops in one system.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Duration;
 
+use cosim::fleet_bench::{self, FleetRun};
+use cosim::flight_bench::{self, FlightFmus, FmiVersion, Rows, Stats};
+
 use super::CommandResult;
-use crate::flight_bench::{self, FlightFmus, Rows, Stats};
 
 /// Arguments of `cosim bench`.
 #[derive(clap::Args)]
@@ -20,14 +23,16 @@ Examples:
   cosim bench                         FMI 3.0 FMUs from dist/, 20 timed runs each way
   cosim bench --fmi 2 --repeat 50
   cosim bench --check                 also require both trajectories to agree to 1e-9
-  cosim bench --sweep                 also time 8 flights on 1 and on 2 threads")]
+  cosim bench --sweep                 also time 8 flights on 1 and on 2 threads
+  cosim bench --fleet                 also 64 closed loops in one system (192 instances):
+                                      set-up per instance, cost per vehicle-second")]
 pub struct Args {
     /// Folder with the packed FMUs (`fmu-package` output).
     #[arg(long, default_value = "dist")]
     fmus: PathBuf,
     /// FMI version of the FMUs to use.
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(2..=3))]
-    fmi: u8,
+    #[arg(long, value_enum, default_value = "3")]
+    fmi: FmiVersion,
     /// Timed runs of each kind (minimum and median are reported).
     #[arg(long, default_value_t = 20)]
     repeat: usize,
@@ -43,6 +48,10 @@ pub struct Args {
     /// Flights in the sweep.
     #[arg(long, default_value_t = 8)]
     sweep_runs: usize,
+    /// Also fly this many closed loops in one system (set-up and cost per vehicle-second
+    /// against one closed loop in a system of its own).
+    #[arg(long, num_args = 0..=1, default_missing_value = "64", value_parser = clap::value_parser!(u32).range(2..))]
+    fleet: Option<u32>,
 }
 
 fn line(label: &str, s: &Stats) {
@@ -61,7 +70,7 @@ pub fn run(args: &Args) -> CommandResult {
     let fmus = FlightFmus::load(&args.fmus, args.fmi)?;
     let schedule = flight_bench::schedule();
     println!(
-        "thesis flight: {} s, plant {} Hz, controller and reference {} Hz, FMI {}.0, {} timed runs after {} warm-up runs",
+        "thesis flight: {} s, plant {} Hz, controller and reference {} Hz, FMI {}, {} timed runs after {} warm-up runs",
         schedule.duration(),
         1e9 / schedule.base_ns as f64,
         1e9 / (schedule.base_ns as f64 * schedule.control_factor as f64),
@@ -103,5 +112,55 @@ pub fn run(args: &Args) -> CommandResult {
             best[0].as_secs_f64() / best[1].as_secs_f64()
         );
     }
+    if let Some(vehicles) = args.fleet {
+        return fleet(args, vehicles as usize);
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The fleet: `vehicles` closed loops in one system against one in a system of its own, the
+/// best of three runs each. Every vehicle must end where the lone one does, bit for bit.
+fn fleet(args: &Args, vehicles: usize) -> CommandResult {
+    let scratch = orchestrator::import::temp_dir::TempDir::new("cosim-fleet")?;
+    let best = |n: usize| -> Result<(FleetRun, Duration, Duration), Box<dyn std::error::Error>> {
+        let mut runs = Vec::new();
+        for _ in 0..3 {
+            runs.push(fleet_bench::fly_fleet(&args.fmus, args.fmi, n, scratch.path())?);
+        }
+        let set_up = runs.iter().map(|r| r.set_up).min().unwrap_or_default();
+        let flight = runs.iter().map(|r| r.flight).min().unwrap_or_default();
+        Ok((runs.swap_remove(0), set_up, flight))
+    };
+    let (one, one_set_up, one_flight) = best(1)?;
+    let (many, many_set_up, many_flight) = best(vehicles)?;
+    let lone = &one.last.0;
+    if let Some(v) = many.last.0.chunks(lone.len()).position(|vehicle| vehicle.iter().zip(lone).any(|(a, b)| a.to_bits() != b.to_bits())) {
+        eprintln!("error: vehicle {v} of the fleet ends elsewhere than the lone vehicle");
+        return Ok(ExitCode::FAILURE);
+    }
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let added = 3 * (vehicles - 1);
+    let per_instance = (many_set_up.saturating_sub(one_set_up)).as_secs_f64() / added as f64;
+    let duration = flight_bench::schedule().duration();
+    let cost_one = one_flight.as_secs_f64() / duration;
+    let cost_many = many_flight.as_secs_f64() / (vehicles as f64 * duration);
+    println!(
+        "fleet of {vehicles} closed loops ({} instances, best of 3; every vehicle ends where the lone one does):",
+        3 * vehicles
+    );
+    println!("  set-up    1 vehicle {:>9.3} ms, {vehicles} vehicles {:>9.3} ms: {:.3} ms per added instance", ms(one_set_up), ms(many_set_up), per_instance * 1e3);
+    println!(
+        "  flight    1 vehicle {:>9.3} ms, {vehicles} vehicles {:>9.3} ms: {:.3} ms against {:.3} ms per vehicle-second, ratio {:.3}",
+        ms(one_flight),
+        ms(many_flight),
+        cost_many * 1e3,
+        cost_one * 1e3,
+        cost_many / cost_one
+    );
+    println!(
+        "  memory    set-up adds {:.1} MB resident for 1 vehicle, {:.1} MB for {vehicles} (first run)",
+        one.set_up_memory as f64 / 1e6,
+        many.set_up_memory as f64 / 1e6
+    );
     Ok(ExitCode::SUCCESS)
 }

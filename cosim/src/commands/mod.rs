@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod bench;
+mod scenario_args;
 pub mod inspect;
 pub mod run;
 pub mod sweep;

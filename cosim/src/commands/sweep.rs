@@ -8,10 +8,9 @@ use std::process::ExitCode;
 use std::sync::Mutex;
 
 use experiment::sweep::{run_sweep, sr_scenarios, to_csv, to_markdown, SweepPlan};
-use experiment::Setup;
 use orchestrator::Observer;
 
-use super::thesis::{fmi_version, threads};
+use super::scenario_args::ScenarioArgs;
 use super::CommandResult;
 use crate::progress::ProgressBar;
 
@@ -32,45 +31,58 @@ pub struct Args {
     /// Controller mass and inertia scale as LOW:HIGH:COUNT (default: the scenarios' 1.2).
     #[arg(long, value_parser = parse_range)]
     model_scale: Option<(f64, f64, usize)>,
-    /// Duration of each run in seconds (default: the scenarios' 30 s).
-    #[arg(long)]
-    duration: Option<f64>,
-    /// Worker threads (default: available cores).
-    #[arg(long)]
-    threads: Option<usize>,
     /// Folder for sweep.md and sweep.csv.
     #[arg(long, default_value = "report")]
     out: PathBuf,
-    /// Folder with the scenario system files (default: scenarios/ of the repository).
-    #[arg(long)]
-    scenarios: Option<PathBuf>,
-    /// Folder with the packed FMUs (default: dist/ next to the scenarios folder).
-    #[arg(long)]
-    dist: Option<PathBuf>,
-    /// FMI version of the FMUs to run.
-    #[arg(long, default_value = "3", value_parser = ["2", "3"])]
-    fmi: String,
+    #[command(flatten)]
+    scenario: ScenarioArgs,
     /// No progress bar.
     #[arg(short, long)]
     quiet: bool,
 }
 
+/// Why a `LOW:HIGH:COUNT` range is refused.
+#[derive(Debug, PartialEq)]
+enum RangeError {
+    /// Not three parts separated by `:`.
+    Shape,
+    /// A bound is not a number.
+    Bound(String),
+    /// The count is not a whole number.
+    Count(String),
+    /// The numbers are out of order, not positive, or the count is zero.
+    Values,
+}
+
+impl std::fmt::Display for RangeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RangeError::Shape => write!(f, "expected LOW:HIGH:COUNT, e.g. 1.0:1.6:4"),
+            RangeError::Bound(text) => write!(f, "'{text}' is not a number"),
+            RangeError::Count(text) => write!(f, "'{text}' is not a count"),
+            RangeError::Values => write!(f, "need 0 < LOW <= HIGH and COUNT >= 1"),
+        }
+    }
+}
+
+impl std::error::Error for RangeError {}
+
 /// Parses `LOW:HIGH:COUNT`.
-fn parse_range(text: &str) -> Result<(f64, f64, usize), String> {
+fn parse_range(text: &str) -> Result<(f64, f64, usize), RangeError> {
     let parts: Vec<&str> = text.split(':').collect();
-    let [lo, hi, n] = parts.as_slice() else { return Err("expected LOW:HIGH:COUNT, e.g. 1.0:1.6:4".into()) };
-    let lo: f64 = lo.trim().parse().map_err(|_| format!("'{lo}' is not a number"))?;
-    let hi: f64 = hi.trim().parse().map_err(|_| format!("'{hi}' is not a number"))?;
-    let n: usize = n.trim().parse().map_err(|_| format!("'{n}' is not a count"))?;
+    let [lo, hi, n] = parts.as_slice() else { return Err(RangeError::Shape) };
+    let lo: f64 = lo.trim().parse().map_err(|_| RangeError::Bound(lo.to_string()))?;
+    let hi: f64 = hi.trim().parse().map_err(|_| RangeError::Bound(hi.to_string()))?;
+    let n: usize = n.trim().parse().map_err(|_| RangeError::Count(n.to_string()))?;
     if n == 0 || !(lo > 0.0 && hi >= lo && hi.is_finite()) {
-        return Err("need 0 < LOW <= HIGH and COUNT >= 1".into());
+        return Err(RangeError::Values);
     }
     Ok((lo, hi, n))
 }
 
 /// Runs the command.
 pub fn run(args: &Args) -> CommandResult {
-    let setup = Setup::locate(args.scenarios.clone(), args.dist.clone(), fmi_version(&args.fmi))?;
+    let setup = args.scenario.setup()?;
     let systems = sr_scenarios().iter().map(|s| setup.load(s).map(|sys| (*s, sys))).collect::<Result<Vec<_>, _>>()?;
     let model_scales = match args.model_scale {
         None => Vec::new(),
@@ -80,8 +92,8 @@ pub fn run(args: &Args) -> CommandResult {
     let plan = SweepPlan {
         seeds: (0..args.seeds as i64).map(|i| args.first_seed + i).collect(),
         model_scales,
-        stop: args.duration,
-        threads: threads(args.threads),
+        stop: args.scenario.duration,
+        threads: args.scenario.threads(),
     };
     let bar = Mutex::new(ProgressBar::new(!args.quiet && std::io::stderr().is_terminal()));
     let progress = |done: usize, total: usize| {
@@ -125,9 +137,10 @@ mod tests {
     #[test]
     fn ranges_parse_and_bad_ones_are_refused() {
         assert_eq!(parse_range("1.0:1.6:4"), Ok((1.0, 1.6, 4)));
-        assert!(parse_range("1.0:1.6").is_err());
-        assert!(parse_range("1.6:1.0:3").is_err());
-        assert!(parse_range("1:2:0").is_err());
-        assert!(parse_range("a:2:3").is_err());
+        assert_eq!(parse_range("1.0:1.6"), Err(RangeError::Shape));
+        assert_eq!(parse_range("1.6:1.0:3"), Err(RangeError::Values));
+        assert_eq!(parse_range("1:2:0"), Err(RangeError::Values));
+        assert_eq!(parse_range("a:2:3"), Err(RangeError::Bound("a".into())));
+        assert_eq!(parse_range("1:2:x"), Err(RangeError::Count("x".into())));
     }
 }

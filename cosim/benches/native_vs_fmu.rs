@@ -11,17 +11,13 @@
 //! The FMUs are read from `dist/` at the repository root (`cargo run --release -p
 //! fmu-package` writes them), or from the folder in `FMU_DIST`.
 
-#[path = "../src/flight_bench.rs"]
-#[allow(dead_code)]
-mod flight_bench;
-
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
-use flight_bench::{FlightFmus, Rows, Stats};
+use cosim::flight_bench::{self, BenchError, FlightFmus, FmiVersion, Rows, Stats};
 
 /// The system allocator, counting allocations.
 struct CountingAllocator;
@@ -68,13 +64,13 @@ fn report(label: &str, s: &Stats) {
 }
 
 /// Allocations made by `run`.
-fn allocations_of(run: impl FnOnce() -> Result<(), String>) -> Result<u64, String> {
+fn allocations_of(run: impl FnOnce() -> Result<(), BenchError>) -> Result<u64, BenchError> {
     let before = ALLOCATIONS.load(Ordering::Relaxed);
     run()?;
     Ok(ALLOCATIONS.load(Ordering::Relaxed) - before)
 }
 
-fn bench() -> Result<(), String> {
+fn bench() -> Result<(), Box<dyn std::error::Error>> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
     let dist = std::env::var_os("FMU_DIST").map_or_else(|| root.join("dist"), PathBuf::from);
     let schedule = flight_bench::schedule();
@@ -85,18 +81,18 @@ fn bench() -> Result<(), String> {
         1e9 / (schedule.base_ns as f64 * schedule.control_factor as f64),
     );
     let mut fmi3 = None;
-    for version in [3u8, 2] {
+    for version in [FmiVersion::Fmi3, FmiVersion::Fmi2] {
         let fmus = FlightFmus::load(&dist, version)
             .map_err(|e| format!("{e} (build the FMUs with `cargo run --release -p fmu-package`)"))?;
         let (mut via_fmus, mut native) = (Rows::for_flight(), Rows::for_flight());
-        fmus.fly(&mut via_fmus).map_err(|e| e.to_string())?;
+        fmus.fly(&mut via_fmus)?;
         flight_bench::fly_native(&mut native)?;
         let difference = flight_bench::max_difference(&via_fmus, &native)?;
         if difference > 1e-9 {
-            return Err(format!("FMI {version}.0: FMU and native trajectories differ by {difference:e}"));
+            return Err(format!("FMI {version}: FMU and native trajectories differ by {difference:e}").into());
         }
         let (fmu, native) = flight_bench::time_both(&fmus, WARMUP, REPEAT)?;
-        println!("FMI {version}.0 (trajectories agree: largest difference {difference:e})");
+        println!("FMI {version} (trajectories agree: largest difference {difference:e})");
         report("FMU", &fmu);
         report("native", &native);
         println!(
@@ -104,7 +100,7 @@ fn bench() -> Result<(), String> {
             fmu.min.as_secs_f64() / native.min.as_secs_f64(),
             fmu.median.as_secs_f64() / native.median.as_secs_f64()
         );
-        if version == 3 {
+        if version == FmiVersion::Fmi3 {
             fmi3 = Some(fmus);
         }
     }
@@ -112,7 +108,7 @@ fn bench() -> Result<(), String> {
     let mut best = [Duration::MAX; 2];
     for _ in 0..3 {
         for (i, threads) in [1, 2].into_iter().enumerate() {
-            best[i] = best[i].min(flight_bench::time_sweep(&fmus, SWEEP_RUNS, threads).map_err(|e| e.to_string())?);
+            best[i] = best[i].min(flight_bench::time_sweep(&fmus, SWEEP_RUNS, threads)?);
         }
     }
     println!(
@@ -128,7 +124,7 @@ fn bench() -> Result<(), String> {
             if native {
                 flight_bench::fly_native_for(&mut rows, 1_000)
             } else {
-                fmus.fly_for(&mut rows, 1_000).map_err(|e| e.to_string())
+                fmus.fly_for(&mut rows, 1_000).map_err(BenchError::Master)
             }
         })
     };
@@ -138,7 +134,7 @@ fn bench() -> Result<(), String> {
             if native {
                 flight_bench::fly_native(&mut rows)
             } else {
-                fmus.fly(&mut rows).map_err(|e| e.to_string())
+                fmus.fly(&mut rows).map_err(BenchError::Master)
             }
         })
     };
@@ -146,7 +142,7 @@ fn bench() -> Result<(), String> {
         let (a, b) = (short(native)?, long(native)?);
         println!("allocations, {label:<6}: {a} for a 1 s flight, {b} for the 30 s flight");
         if a != b {
-            return Err(format!("{label}: the stepping loop allocates ({a} against {b})"));
+            return Err(format!("{label}: the stepping loop allocates ({a} against {b})").into());
         }
     }
     Ok(())

@@ -3,7 +3,6 @@
 #![deny(missing_docs)]
 
 mod commands;
-mod flight_bench;
 mod progress;
 
 use std::process::ExitCode;

@@ -1,6 +1,6 @@
 //! The thesis flight timed two ways in one process: through the packed FMUs under the
 //! co-simulation master, and with the same models called natively in one Rust loop
-//! ([`quadrotor::simulation`]). Shared by `cosim bench` and the `cargo bench` target.
+//! ([`quadrotor::simulation`]). Used by `cosim bench` and the `cargo bench` target.
 //!
 //! The flight is [`ClosedLoopSetup::thesis_ideal`]: Table 5.1 over 30 s on the `linear`
 //! reference, plant at 1 kHz (noise-free sensors at its default 50 Hz), geometric controller
@@ -14,7 +14,66 @@ use std::time::{Duration, Instant};
 
 use orchestrator::variables::Value;
 use orchestrator::{Algorithm, ExecutionBuilder, Fmu, InstanceOptions, Observer, Timing};
-use quadrotor::simulation::{ClosedLoop, ClosedLoopSetup, Schedule};
+use quadrotor::plant::StepError;
+use quadrotor::simulation::{ClosedLoop, ClosedLoopSetup, Schedule, SetupError};
+
+pub use crate::fmi_version::FmiVersion;
+
+/// Why a benchmarked flight failed or two flights cannot be compared.
+#[derive(Debug)]
+pub enum BenchError {
+    /// The master or an FMU failed.
+    Master(orchestrator::Error),
+    /// The native closed loop refused its setup.
+    NativeSetup(SetupError),
+    /// A native step failed.
+    NativeStep(StepError),
+    /// Two recordings have different numbers of rows.
+    RowCounts(usize, usize),
+    /// Two recordings have a row at different times.
+    RowTimes(f64, f64),
+    /// A recording holds a non-finite value at this time.
+    NonFinite(f64),
+}
+
+impl std::fmt::Display for BenchError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BenchError::Master(e) => write!(f, "{e}"),
+            BenchError::NativeSetup(e) => write!(f, "native closed loop: {e}"),
+            BenchError::NativeStep(e) => write!(f, "native closed loop: step ending at t = {}: {}", e.time, e.message),
+            BenchError::RowCounts(a, b) => write!(f, "{a} rows against {b}"),
+            BenchError::RowTimes(a, b) => write!(f, "row times differ: {a} against {b}"),
+            BenchError::NonFinite(t) => write!(f, "non-finite values at t = {t}"),
+        }
+    }
+}
+
+impl std::error::Error for BenchError {}
+
+impl From<orchestrator::Error> for BenchError {
+    fn from(e: orchestrator::Error) -> Self {
+        BenchError::Master(e)
+    }
+}
+
+/// The connections of the flight, `instance.variable` pairs (instances `plant`, `ctrl`, `ref`).
+pub const CONNECTIONS: [(&str, &str); 14] = [
+    ("plant.x_meas", "ctrl.x"),
+    ("plant.v_meas", "ctrl.v"),
+    ("plant.R_meas", "ctrl.R"),
+    ("plant.Omega_meas", "ctrl.Omega"),
+    ("ref.xd", "ctrl.xd"),
+    ("ref.vd", "ctrl.vd"),
+    ("ref.ad", "ctrl.ad"),
+    ("ref.jd", "ctrl.jd"),
+    ("ref.sd", "ctrl.sd"),
+    ("ref.b1d", "ctrl.b1d"),
+    ("ref.db1d", "ctrl.db1d"),
+    ("ref.d2b1d", "ctrl.d2b1d"),
+    ("ref.yawd", "ctrl.yawd"),
+    ("ctrl.rotor_speed_cmd", "plant.rotor_speed_cmd"),
+];
 
 /// Recorded rows: time, then position x[3] and velocity v[3].
 pub type Row = [f64; 7];
@@ -67,10 +126,10 @@ pub struct FlightFmus {
 }
 
 impl FlightFmus {
-    /// Loads `QuadrotorPlant`, `GeometricController` and `Reference` for FMI `version` (2 or
-    /// 3) from `dir` (as `fmu-package` names them).
-    pub fn load(dir: &Path, version: u8) -> orchestrator::Result<Self> {
-        let path = |model: &str| -> PathBuf { dir.join(format!("{model}-fmi{version}.fmu")) };
+    /// Loads `QuadrotorPlant`, `GeometricController` and `Reference` for FMI `version` from
+    /// `dir` (as `fmu-package` names them).
+    pub fn load(dir: &Path, version: FmiVersion) -> orchestrator::Result<Self> {
+        let path = |model: &str| -> PathBuf { dir.join(version.file_name(model)) };
         Ok(FlightFmus {
             plant: Fmu::load(&path("QuadrotorPlant"))?,
             controller: Fmu::load(&path("GeometricController"))?,
@@ -103,22 +162,7 @@ impl FlightFmus {
         // The setup of ClosedLoopSetup::thesis_ideal; everything else is the FMUs' defaults.
         b.set_start("ctrl.sample_period", &[Value::Float(control)])?;
         b.set_start("ref.trajectory", &[Value::Str("linear".into())])?;
-        for (from, to) in [
-            ("plant.x_meas", "ctrl.x"),
-            ("plant.v_meas", "ctrl.v"),
-            ("plant.R_meas", "ctrl.R"),
-            ("plant.Omega_meas", "ctrl.Omega"),
-            ("ref.xd", "ctrl.xd"),
-            ("ref.vd", "ctrl.vd"),
-            ("ref.ad", "ctrl.ad"),
-            ("ref.jd", "ctrl.jd"),
-            ("ref.sd", "ctrl.sd"),
-            ("ref.b1d", "ctrl.b1d"),
-            ("ref.db1d", "ctrl.db1d"),
-            ("ref.d2b1d", "ctrl.d2b1d"),
-            ("ref.yawd", "ctrl.yawd"),
-            ("ctrl.rotor_speed_cmd", "plant.rotor_speed_cmd"),
-        ] {
+        for (from, to) in CONNECTIONS {
             b.connect(from, to)?;
         }
         b.record("plant.x")?;
@@ -130,38 +174,38 @@ impl FlightFmus {
 }
 
 /// Flies once natively, recording into `rows`.
-pub fn fly_native(rows: &mut Rows) -> Result<(), String> {
+pub fn fly_native(rows: &mut Rows) -> Result<(), BenchError> {
     fly_native_for(rows, schedule().ticks)
 }
 
 /// Flies the first `ticks` plant steps of the flight natively.
-pub fn fly_native_for(rows: &mut Rows, ticks: u64) -> Result<(), String> {
+pub fn fly_native_for(rows: &mut Rows, ticks: u64) -> Result<(), BenchError> {
     let setup = ClosedLoopSetup::thesis_ideal();
     let setup = ClosedLoopSetup { schedule: Schedule { ticks, ..setup.schedule }, ..setup };
-    let closed_loop = ClosedLoop::new(setup).map_err(|e| e.to_string())?;
+    let closed_loop = ClosedLoop::new(setup).map_err(BenchError::NativeSetup)?;
     closed_loop
         .run(Some(RECORD_EVERY), |t, plant| {
             let s = plant.state();
             rows.0.push([t, s.x.x, s.x.y, s.x.z, s.v.x, s.v.y, s.v.z]);
         })
-        .map_err(|e| e.to_string())?;
+        .map_err(BenchError::NativeStep)?;
     Ok(())
 }
 
 /// The largest absolute difference between two recordings, or why they cannot be compared.
-pub fn max_difference(a: &Rows, b: &Rows) -> Result<f64, String> {
+pub fn max_difference(a: &Rows, b: &Rows) -> Result<f64, BenchError> {
     if a.0.len() != b.0.len() {
-        return Err(format!("{} rows against {}", a.0.len(), b.0.len()));
+        return Err(BenchError::RowCounts(a.0.len(), b.0.len()));
     }
     let mut worst: f64 = 0.0;
     for (ra, rb) in a.0.iter().zip(&b.0) {
         if ra[0] != rb[0] {
-            return Err(format!("row times differ: {} against {}", ra[0], rb[0]));
+            return Err(BenchError::RowTimes(ra[0], rb[0]));
         }
         for (x, y) in ra[1..].iter().zip(&rb[1..]) {
             let d = (x - y).abs();
             if d.is_nan() {
-                return Err(format!("non-finite values at t = {}", ra[0]));
+                return Err(BenchError::NonFinite(ra[0]));
             }
             worst = worst.max(d);
         }
@@ -198,9 +242,9 @@ impl Stats {
 /// untimed runs of each, taking turns so that both see the same conditions of the machine
 /// (clock, caches, other load); each run gets fresh rows. Returns the FMU's and the native
 /// statistics.
-pub fn time_both(fmus: &FlightFmus, warmup: usize, repeat: usize) -> Result<(Stats, Stats), String> {
-    let via_fmus = |rows: &mut Rows| fmus.fly(rows).map_err(|e| e.to_string());
-    let runs: [&dyn Fn(&mut Rows) -> Result<(), String>; 2] = [&via_fmus, &fly_native];
+pub fn time_both(fmus: &FlightFmus, warmup: usize, repeat: usize) -> Result<(Stats, Stats), BenchError> {
+    let via_fmus = |rows: &mut Rows| fmus.fly(rows).map_err(BenchError::Master);
+    let runs: [&dyn Fn(&mut Rows) -> Result<(), BenchError>; 2] = [&via_fmus, &fly_native];
     for _ in 0..warmup {
         for run in runs {
             run(&mut Rows::for_flight())?;

@@ -8,8 +8,9 @@ use std::time::Instant;
 
 use experiment::report::{write_report, ReportContext};
 use experiment::reproduction::{load_all, reproduce, shape};
-use experiment::{questions, FmiVersion, Setup};
+use experiment::questions;
 
+use super::scenario_args::ScenarioArgs;
 use super::CommandResult;
 
 /// Arguments of `cosim thesis`.
@@ -23,58 +24,30 @@ pub struct Args {
     /// Report folder.
     #[arg(long, default_value = "report")]
     out: PathBuf,
-    /// Duration of each run in seconds (default: the scenarios' 30 s).
-    #[arg(long)]
-    duration: Option<f64>,
-    /// Folder with the scenario system files (default: scenarios/ of the repository).
-    #[arg(long)]
-    scenarios: Option<PathBuf>,
-    /// Folder with the packed FMUs (default: dist/ next to the scenarios folder).
-    #[arg(long)]
-    dist: Option<PathBuf>,
-    /// FMI version of the FMUs to run.
-    #[arg(long, default_value = "3", value_parser = ["2", "3"])]
-    fmi: String,
-    /// Also measure the thesis' open questions (about 40 more runs).
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Also measure the thesis' open questions (about 40 more runs, on the worker threads).
     #[arg(long)]
     questions: bool,
-    /// Worker threads for the questions (default: available cores).
-    #[arg(long)]
-    threads: Option<usize>,
     /// Print only the table.
     #[arg(short, long)]
     quiet: bool,
 }
 
-/// The FMI version chosen on the command line.
-pub fn fmi_version(text: &str) -> FmiVersion {
-    if text == "2" {
-        FmiVersion::Fmi2
-    } else {
-        FmiVersion::Fmi3
-    }
-}
-
-/// Worker threads: the given number, else the available cores.
-pub fn threads(given: Option<usize>) -> usize {
-    given.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).max(1)
-}
-
 /// Runs the command.
 pub fn run(args: &Args) -> CommandResult {
     let started = Instant::now();
-    let fmi = fmi_version(&args.fmi);
-    let setup = Setup::locate(args.scenarios.clone(), args.dist.clone(), fmi)?;
+    let setup = args.scenario.setup()?;
     let systems = load_all(&setup)?;
-    let rep = reproduce(&systems, args.duration)?;
+    let rep = reproduce(&systems, args.scenario.duration)?;
     let duration = rep.runs.first().and_then(|(_, f, _)| f.t.last().copied()).unwrap_or(0.0);
-    println!("Table 5.2 (ours | thesis | ratio ours/thesis), {duration} s runs, FMI {}.0:\n", args.fmi);
+    println!("Table 5.2 (ours | thesis | ratio ours/thesis), {duration} s runs, FMI {}:\n", args.scenario.fmi);
     print!("{}", rep.comparison.to_text());
     let answers = if args.questions {
         if !args.quiet && std::io::stderr().is_terminal() {
             eprintln!("measuring the open questions...");
         }
-        Some(questions::answer(&systems, questions::variants(args.duration), threads(args.threads))?)
+        Some(questions::answer(&systems, questions::variants(args.scenario.duration), args.scenario.threads())?)
     } else {
         None
     };
@@ -83,7 +56,7 @@ pub fn run(args: &Args) -> CommandResult {
         .chain(std::env::args().skip(1))
         .map(|a| if a.contains(' ') { format!("'{a}'") } else { a })
         .collect();
-    let context = ReportContext { command: words.join(" "), fmi: format!("{}.0", args.fmi), duration };
+    let context = ReportContext { command: words.join(" "), fmi: args.scenario.fmi.to_string(), duration };
     let readme = write_report(&args.out, &rep, &context, answers.as_deref())?;
     if !args.quiet {
         let rows: Vec<_> = rep.runs.iter().map(|(s, _, r)| (*s, *r)).collect();
