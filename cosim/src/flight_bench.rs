@@ -137,7 +137,9 @@ impl FlightFmus {
         })
     }
 
-    /// Flies once through the FMUs, recording into `rows`.
+    /// Flies once through the FMUs, recording into `rows`. Kept out of line, so that an
+    /// instruction count can name the flight.
+    #[inline(never)]
     pub fn fly(&self, rows: &mut Rows) -> orchestrator::Result<()> {
         self.fly_for(rows, schedule().ticks)
     }
@@ -173,7 +175,8 @@ impl FlightFmus {
     }
 }
 
-/// Flies once natively, recording into `rows`.
+/// Flies once natively, recording into `rows` (out of line, as [`FlightFmus::fly`]).
+#[inline(never)]
 pub fn fly_native(rows: &mut Rows) -> Result<(), BenchError> {
     fly_native_for(rows, schedule().ticks)
 }
@@ -243,8 +246,9 @@ impl Stats {
 /// (clock, caches, other load); each run gets fresh rows. Returns the FMU's and the native
 /// statistics.
 pub fn time_both(fmus: &FlightFmus, warmup: usize, repeat: usize) -> Result<(Stats, Stats), BenchError> {
+    type Flight<'a> = &'a dyn Fn(&mut Rows) -> Result<(), BenchError>;
     let via_fmus = |rows: &mut Rows| fmus.fly(rows).map_err(BenchError::Master);
-    let runs: [&dyn Fn(&mut Rows) -> Result<(), BenchError>; 2] = [&via_fmus, &fly_native];
+    let runs: [Flight; 2] = [&via_fmus, &fly_native];
     for _ in 0..warmup {
         for run in runs {
             run(&mut Rows::for_flight())?;
