@@ -66,6 +66,7 @@ pub mod algorithm;
 pub mod error;
 pub mod execution;
 pub mod import;
+pub mod isolation;
 pub mod log;
 pub mod observer;
 pub mod recorder;

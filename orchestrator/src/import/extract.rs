@@ -9,6 +9,9 @@ use crate::import::temp_dir::TempDir;
 /// Largest total unpacked size accepted by default (2 GiB).
 pub const DEFAULT_SIZE_LIMIT: u64 = 2 << 30;
 
+/// The prefix of the folders FMUs are unpacked into; the owning process id follows it.
+pub const FOLDER_PREFIX: &str = "orchestrator-fmu";
+
 fn archive_error(path: &Path, message: impl std::fmt::Display) -> Error {
     Error::new(ErrorKind::Archive, format!("{}: {message}", path.display()))
 }
@@ -36,7 +39,7 @@ pub fn extract(archive: &Path, size_limit: u64) -> Result<TempDir> {
     let file = std::fs::File::open(archive).map_err(|e| Error::io(archive, "cannot open FMU", e))?;
     let mut zip = zip::ZipArchive::new(file)
         .map_err(|e| archive_error(archive, format!("not a valid zip archive ({e})")))?;
-    let dir = TempDir::new("orchestrator-fmu")?;
+    let dir = TempDir::new(FOLDER_PREFIX)?;
     let mut total: u64 = 0;
     for index in 0..zip.len() {
         let mut entry = zip

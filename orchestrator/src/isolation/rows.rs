@@ -1,0 +1,186 @@
+//! The messages of a run: the names of its units, the recorded columns and every row, sent by
+//! the child through the ring ([`RingObserver`]) and handed by the parent to its own observer
+//! ([`RowReader`]). Tags below [`FIRST_USER_TAG`] are these; callers may send their own above.
+
+use crate::error::{Error, ErrorKind, Result};
+use crate::observer::Observer;
+
+use super::channel::Channel;
+use super::ring::Producer;
+
+/// The units' instance names, in the order the breadcrumb numbers them.
+pub const UNITS: u32 = 1;
+/// The recorded columns' names.
+pub const COLUMNS: u32 = 2;
+/// One row: the time, then one value per column, as little-endian f64.
+pub const ROW: u32 = 3;
+/// The first tag free for a caller's own messages.
+pub const FIRST_USER_TAG: u32 = 16;
+
+/// Encodes a list of names: each as its length (u32) and its UTF-8 bytes.
+pub fn encode_names(names: &[String]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(names.iter().map(|n| n.len() + 4).sum());
+    for name in names {
+        out.extend_from_slice(&(name.len() as u32).to_le_bytes());
+        out.extend_from_slice(name.as_bytes());
+    }
+    out
+}
+
+/// Decodes [`encode_names`]; an error for anything malformed.
+pub fn decode_names(mut bytes: &[u8]) -> Result<Vec<String>> {
+    let malformed = || Error::new(ErrorKind::Usage, "a malformed list of names came from the child process");
+    let mut names = Vec::new();
+    while !bytes.is_empty() {
+        let (len, rest) = bytes.split_first_chunk::<4>().ok_or_else(malformed)?;
+        let len = u32::from_le_bytes(*len) as usize;
+        let (name, rest) = rest.split_at_checked(len).ok_or_else(malformed)?;
+        names.push(String::from_utf8(name.to_vec()).map_err(|_| malformed())?);
+        bytes = rest;
+    }
+    Ok(names)
+}
+
+fn f64_bytes(values: &[f64]) -> &[u8] {
+    // SAFETY: f64 has no padding and every byte pattern is a valid u8; the slice covers
+    // exactly the values' memory and borrows it for as long as `values`.
+    unsafe { std::slice::from_raw_parts(values.as_ptr().cast(), std::mem::size_of_val(values)) }
+}
+
+/// The child's observer: every row goes into the shared ring before the run goes on, so a
+/// crash in the next FMU call cannot lose it.
+pub struct RingObserver<'a> {
+    producer: Producer<'a>,
+}
+
+impl<'a> RingObserver<'a> {
+    /// An observer sending through `channel`.
+    pub fn new(channel: &'a Channel) -> Self {
+        RingObserver { producer: Producer::new(channel) }
+    }
+
+    /// Announces the units' instance names (breadcrumb numbering).
+    pub fn announce_units(&mut self, names: &[String]) -> Result<()> {
+        self.producer.push(UNITS, &[&encode_names(names)])
+    }
+
+    /// Sends a caller's own message (`tag` ≥ [`FIRST_USER_TAG`]).
+    pub fn send(&mut self, tag: u32, payload: &[u8]) -> Result<()> {
+        debug_assert!(tag >= FIRST_USER_TAG);
+        self.producer.push(tag, &[payload])
+    }
+}
+
+impl Observer for RingObserver<'_> {
+    fn start(&mut self, columns: &[String]) -> Result<()> {
+        self.producer.push(COLUMNS, &[&encode_names(columns)])
+    }
+
+    fn record(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.producer.push(ROW, &[&time.to_le_bytes(), f64_bytes(values)])
+    }
+
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// The parent's side: hands units, columns and rows to an observer, remembering what it
+/// needs to describe a run that ended badly.
+pub struct RowReader<'o> {
+    observer: &'o mut dyn Observer,
+    values: Vec<f64>,
+    columns: Option<usize>,
+    /// The units' names, once announced.
+    pub units: Vec<String>,
+    /// Rows handed on.
+    pub rows: u64,
+    /// Time of the last row.
+    pub last_time: Option<f64>,
+}
+
+impl<'o> RowReader<'o> {
+    /// A reader handing rows to `observer`.
+    pub fn new(observer: &'o mut dyn Observer) -> Self {
+        RowReader { observer, values: Vec::new(), columns: None, units: Vec::new(), rows: 0, last_time: None }
+    }
+
+    /// Takes one message; `false` if the tag is not one of this module's.
+    pub fn take(&mut self, tag: u32, payload: &[u8]) -> Result<bool> {
+        match tag {
+            UNITS => self.units = decode_names(payload)?,
+            COLUMNS => {
+                let names = decode_names(payload)?;
+                self.columns = Some(names.len());
+                self.observer.start(&names)?;
+            }
+            ROW => {
+                let width = self.columns.ok_or_else(|| Error::new(ErrorKind::Usage, "a row came from the child process before its columns"))?;
+                if payload.len() != 8 * (width + 1) {
+                    return Err(Error::new(
+                        ErrorKind::Usage,
+                        format!("a row of {} bytes came from the child process for {width} columns", payload.len()),
+                    ));
+                }
+                let mut numbers = payload.chunks_exact(8).map(|b| f64::from_le_bytes(b.try_into().expect("chunks of 8")));
+                let time = numbers.next().expect("width + 1 numbers");
+                self.values.clear();
+                self.values.extend(numbers);
+                self.observer.record(time, &self.values)?;
+                self.rows += 1;
+                self.last_time = Some(time);
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::import::temp_dir::TempDir;
+    use crate::isolation::ring::Consumer;
+    use crate::observer::MemoryObserver;
+
+    #[test]
+    fn rows_cross_the_ring_bit_for_bit() {
+        let dir = TempDir::new("rows-test").unwrap();
+        let channel = Channel::create(&dir.path().join("ch"), 1 << 16).unwrap();
+        let columns = vec!["a.x".to_string(), "b,\"y\"".to_string(), "ü".to_string()];
+        let rows = [(0.0, [1.0 / 3.0, -0.0, f64::MIN_POSITIVE]), (0.001, [f64::MAX, 1e-310, 2.5])];
+        let mut sent = RingObserver::new(&channel);
+        sent.announce_units(&["plant".into(), "ctrl".into()]).unwrap();
+        sent.start(&columns).unwrap();
+        for (t, v) in &rows {
+            sent.record(*t, v).unwrap();
+        }
+        let mut memory = MemoryObserver::default();
+        let mut reader = RowReader::new(&mut memory);
+        let mut consumer = Consumer::new(&channel);
+        let mut buf = Vec::new();
+        while let Some(tag) = consumer.pop(&mut buf).unwrap() {
+            assert!(reader.take(tag, &buf).unwrap());
+        }
+        assert_eq!((reader.rows, reader.last_time, reader.units.clone()), (2, Some(0.001), vec!["plant".into(), "ctrl".into()]));
+        assert_eq!(memory.columns, columns);
+        for (k, (t, v)) in rows.iter().enumerate() {
+            assert_eq!(memory.times[k].to_bits(), t.to_bits());
+            let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&memory.rows[k]), bits(v));
+        }
+    }
+
+    #[test]
+    fn malformed_messages_are_errors() {
+        assert!(decode_names(&[5, 0, 0, 0, b'a']).is_err());
+        assert!(decode_names(&[1, 0, 0]).is_err());
+        assert!(decode_names(&[1, 0, 0, 0, 0xff]).is_err());
+        let mut memory = MemoryObserver::default();
+        let mut reader = RowReader::new(&mut memory);
+        assert!(reader.take(ROW, &[0; 8]).is_err(), "a row before the columns");
+        reader.take(COLUMNS, &encode_names(&["a".into()])).unwrap();
+        assert!(reader.take(ROW, &[0; 8]).is_err(), "a row of the wrong width");
+        assert!(!reader.take(FIRST_USER_TAG, &[]).unwrap());
+    }
+}

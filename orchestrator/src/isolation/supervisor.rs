@@ -1,0 +1,393 @@
+//! The parent's side: start the child, drain its messages while it runs, watch its calls
+//! against the time limits, and say how it ended — naming the instance, the call and the
+//! simulation time when it did not end on its own.
+
+use std::os::unix::process::{CommandExt, ExitStatusExt};
+use std::path::Path;
+use std::process::{Child, Command, ExitStatus};
+use std::sync::atomic::{AtomicI32, Ordering};
+use std::time::{Duration, Instant};
+
+use crate::error::{Error, ErrorKind, Result};
+use crate::import::temp_dir::TempDir;
+
+use super::breadcrumb::{Call, Crumb};
+use super::channel::Channel;
+use super::ring::Consumer;
+
+/// Time limits on the child; `None` means none.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Limits {
+    /// The whole run, set-up included.
+    pub run: Option<Duration>,
+    /// Any one call into a unit.
+    pub call: Option<Duration>,
+}
+
+/// How the child ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ending {
+    /// It ended on its own with this exit code (0: success; otherwise it reported its error).
+    Finished {
+        /// The exit code.
+        code: i32,
+    },
+    /// It exited from inside a call (an FMU called `exit`), without finishing.
+    Exited {
+        /// The exit code.
+        code: i32,
+    },
+    /// A signal killed it: a crash (SIGSEGV, SIGABRT...) or an interruption (SIGINT, SIGTERM).
+    Signaled {
+        /// The signal.
+        signal: i32,
+    },
+    /// The whole run exceeded [`Limits::run`]; it was killed.
+    RunTimedOut {
+        /// The limit.
+        limit: Duration,
+    },
+    /// One call exceeded [`Limits::call`]; it was killed.
+    CallTimedOut {
+        /// The limit.
+        limit: Duration,
+    },
+}
+
+/// What the supervisor saw.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Report {
+    /// How the child ended.
+    pub ending: Ending,
+    /// The call in progress (or the last one) when it ended.
+    pub crumb: Crumb,
+}
+
+impl Report {
+    /// Whether the child ended on its own (successfully or with an error it reported).
+    pub fn finished(&self) -> bool {
+        matches!(self.ending, Ending::Finished { .. })
+    }
+
+    /// The process exit code that stands for this ending: the child's own when it finished,
+    /// 124 for a time limit (as `timeout(1)`), 128 + signal for a signal, 3 for an FMU that
+    /// ended the process.
+    pub fn exit_code(&self) -> i32 {
+        match self.ending {
+            Ending::Finished { code } => code,
+            Ending::Exited { .. } => 3,
+            Ending::Signaled { signal } => 128 + signal,
+            Ending::RunTimedOut { .. } | Ending::CallTimedOut { .. } => 124,
+        }
+    }
+
+    /// A sentence for the user when the child did not end on its own, naming the instance
+    /// (from `units`, the names the child announced), the call and the simulation time.
+    pub fn describe(&self, units: &[String]) -> Option<String> {
+        let c = &self.crumb;
+        let instance = c.unit.map(|u| units.get(u as usize).map_or_else(|| format!("unit #{u}"), |n| format!("instance '{n}'")));
+        let call = c.call.fmi_name(c.version);
+        let place = match (&instance, c.inside) {
+            _ if c.call == Call::SetUp => "while loading and instantiating the FMUs".to_string(),
+            (Some(i), true) => format!("{i} in {call} at t = {}", c.time),
+            (Some(i), false) => format!("after {i} returned from {call} at t = {}", c.time),
+            (None, _) => "before the run started".to_string(),
+        };
+        Some(match self.ending {
+            Ending::Finished { .. } => return None,
+            Ending::Exited { code } => format!("{place}: the FMU ended the process (exit status {code})"),
+            Ending::Signaled { signal } if signal == libc::SIGINT || signal == libc::SIGTERM => {
+                format!("interrupted ({}) {place}", signal_name(signal))
+            }
+            Ending::Signaled { signal } => format!("{place}: the process crashed ({})", signal_name(signal)),
+            Ending::CallTimedOut { limit } => format!("{place}: the call did not return within {} s (stopped)", limit.as_secs_f64()),
+            Ending::RunTimedOut { limit } => format!("the run did not finish within {} s (stopped {place})", limit.as_secs_f64()),
+        })
+    }
+}
+
+/// The usual name of a signal.
+pub fn signal_name(signal: i32) -> String {
+    let name = match signal {
+        libc::SIGSEGV => "SIGSEGV, invalid memory access",
+        libc::SIGABRT => "SIGABRT, aborted",
+        libc::SIGBUS => "SIGBUS, bus error",
+        libc::SIGFPE => "SIGFPE, arithmetic exception",
+        libc::SIGILL => "SIGILL, illegal instruction",
+        libc::SIGKILL => "SIGKILL, killed",
+        libc::SIGTERM => "SIGTERM",
+        libc::SIGINT => "SIGINT, Ctrl-C",
+        _ => return format!("signal {signal}"),
+    };
+    format!("signal {signal}, {name}")
+}
+
+/// The prefix of the supervisor's temporary folders (see [`super::stale`]).
+pub const FOLDER_PREFIX: &str = "cosim-run";
+
+/// Owns the child's temporary folder (its `TMPDIR`: the FMUs it unpacks land there) and the
+/// channel file in it; both go when the supervisor is dropped, however the child ended.
+pub struct Supervisor {
+    channel: Channel,
+    folder: TempDir,
+}
+
+/// The signal the parent received while supervising (0: none); forwarded to the child.
+static RECEIVED: AtomicI32 = AtomicI32::new(0);
+
+extern "C" fn note_signal(signal: libc::c_int) {
+    RECEIVED.store(signal, Ordering::Relaxed);
+}
+
+impl Supervisor {
+    /// A fresh folder and a channel with a ring of `capacity` bytes (a power of two). Removes
+    /// the folders of earlier runs whose process no longer exists.
+    pub fn new(capacity: usize) -> Result<Supervisor> {
+        super::stale::remove_stale(&std::env::temp_dir(), &[FOLDER_PREFIX, crate::import::extract::FOLDER_PREFIX]);
+        let folder = TempDir::new(FOLDER_PREFIX)?;
+        let channel = Channel::create(&folder.path().join("channel"), capacity)?;
+        Ok(Supervisor { channel, folder })
+    }
+
+    /// The channel file the child must open ([`Channel::open`]).
+    pub fn channel_path(&self) -> &Path {
+        self.channel.path()
+    }
+
+    /// Runs `command` as the child and hands each message it sends to `on_message` (in order,
+    /// as they come) until it ends; a failing `on_message` stops the child. SIGINT and
+    /// SIGTERM received meanwhile are passed on to the child, whose ending then says so.
+    pub fn run(&self, command: &mut Command, limits: Limits, on_message: &mut dyn FnMut(u32, &[u8]) -> Result<()>) -> Result<Report> {
+        command.env("TMPDIR", self.folder.path());
+        // SAFETY: the closure runs in the forked child before exec and only calls prctl, which
+        // is async-signal-safe; it makes the child die with the parent instead of running on
+        // with nobody draining its channel.
+        #[cfg(target_os = "linux")]
+        unsafe {
+            command.pre_exec(|| {
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
+                Ok(())
+            });
+        }
+        let _signals = ForwardSignals::install();
+        let mut child = command.spawn().map_err(|e| Error::new(ErrorKind::Io, format!("cannot start the simulation process: {e}")))?;
+        let outcome = self.watch(&mut child, limits, on_message);
+        if outcome.is_err() {
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+        outcome
+    }
+
+    fn watch(&self, child: &mut Child, limits: Limits, on_message: &mut dyn FnMut(u32, &[u8]) -> Result<()>) -> Result<Report> {
+        let started = Instant::now();
+        let mut consumer = Consumer::new(&self.channel);
+        let mut payload = Vec::new();
+        let mut drain = |consumer: &mut Consumer| -> Result<bool> {
+            let mut any = false;
+            while let Some(tag) = consumer.pop(&mut payload)? {
+                on_message(tag, &payload)?;
+                any = true;
+            }
+            Ok(any)
+        };
+        let mut last_seq = self.channel.crumb().seq;
+        let mut call_since = Instant::now();
+        loop {
+            let busy = drain(&mut consumer)?;
+            if let Some(status) = child.try_wait().map_err(|e| Error::new(ErrorKind::Io, format!("cannot watch the simulation process: {e}")))? {
+                drain(&mut consumer)?;
+                return Ok(Report { ending: self.ending(status), crumb: self.channel.crumb() });
+            }
+            let forwarded = RECEIVED.swap(0, Ordering::Relaxed);
+            if forwarded != 0 {
+                // SAFETY: signalling our own child, whose pid stays reserved until we reap it.
+                unsafe { libc::kill(child.id() as libc::pid_t, forwarded) };
+            }
+            let crumb = self.channel.crumb();
+            if crumb.seq != last_seq {
+                last_seq = crumb.seq;
+                call_since = Instant::now();
+            }
+            let timed_out = match (limits.run, limits.call) {
+                (Some(limit), _) if started.elapsed() > limit => Some(Ending::RunTimedOut { limit }),
+                (_, Some(limit)) if crumb.inside && call_since.elapsed() > limit => Some(Ending::CallTimedOut { limit }),
+                _ => None,
+            };
+            if let Some(ending) = timed_out {
+                let _ = child.kill();
+                let _ = child.wait();
+                drain(&mut consumer)?;
+                return Ok(Report { ending, crumb });
+            }
+            if !busy {
+                std::thread::sleep(Duration::from_micros(500));
+            }
+        }
+    }
+
+    fn ending(&self, status: ExitStatus) -> Ending {
+        match (status.code(), status.signal()) {
+            (Some(code), _) if self.channel.finished() => Ending::Finished { code },
+            (Some(code), _) => Ending::Exited { code },
+            (None, Some(signal)) => Ending::Signaled { signal },
+            (None, None) => Ending::Exited { code: -1 },
+        }
+    }
+}
+
+/// SIGINT and SIGTERM noted (for forwarding) instead of ending the parent, while it lives.
+struct ForwardSignals {
+    previous: [libc::sigaction; 2],
+}
+
+const FORWARDED: [libc::c_int; 2] = [libc::SIGINT, libc::SIGTERM];
+
+impl ForwardSignals {
+    fn install() -> ForwardSignals {
+        // SAFETY: sigaction with a handler that only stores to an atomic (async-signal-safe);
+        // the previous actions are kept and restored on drop. Zeroed sigaction structs are valid.
+        unsafe {
+            let mut previous: [libc::sigaction; 2] = std::mem::zeroed();
+            for (signal, old) in FORWARDED.iter().zip(previous.iter_mut()) {
+                let mut action: libc::sigaction = std::mem::zeroed();
+                action.sa_sigaction = note_signal as usize;
+                libc::sigemptyset(&mut action.sa_mask);
+                libc::sigaction(*signal, &action, old);
+            }
+            ForwardSignals { previous }
+        }
+    }
+}
+
+impl Drop for ForwardSignals {
+    fn drop(&mut self) {
+        // SAFETY: restores the actions saved in `install`.
+        unsafe {
+            for (signal, old) in FORWARDED.iter().zip(self.previous.iter()) {
+                libc::sigaction(*signal, old, std::ptr::null_mut());
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The child is this test binary itself, started with `ISOLATION_TEST_ROLE` set so that
+    //! the `child_role` test plays the part asked for.
+    use super::*;
+    use crate::isolation::rows::{RingObserver, RowReader};
+    use crate::observer::{MemoryObserver, Observer};
+
+    const ROLE: &str = "ISOLATION_TEST_ROLE";
+    const CHANNEL: &str = "ISOLATION_TEST_CHANNEL";
+
+    #[test]
+    fn child_role() {
+        let Ok(role) = std::env::var(ROLE) else { return };
+        let channel = Channel::open(Path::new(&std::env::var(CHANNEL).unwrap())).unwrap();
+        let mut rows = RingObserver::new(&channel);
+        rows.announce_units(&["plant".into(), "ctrl".into()]).unwrap();
+        rows.start(&["y".into()]).unwrap();
+        for k in 0..10 {
+            channel.enter(Some(1), 3, Call::DoStep, k as f64 * 0.1);
+            channel.leave();
+            rows.record(k as f64 * 0.1, &[k as f64]).unwrap();
+        }
+        channel.enter(Some(1), 3, Call::DoStep, 1.0);
+        match role.as_str() {
+            // SAFETY: the test's own process ends by the signal, as a crashing FMU would (the
+            // default action first: Rust's own handler only reports stack overflows).
+            "segv" => unsafe {
+                libc::signal(libc::SIGSEGV, libc::SIG_DFL);
+                libc::raise(libc::SIGSEGV);
+            },
+            "exit0" => std::process::exit(0),
+            "hang" => loop {
+                std::thread::sleep(Duration::from_secs(1));
+            },
+            "busy" => {
+                channel.leave();
+                loop {
+                    std::thread::sleep(Duration::from_secs(1));
+                }
+            }
+            "error" => {
+                channel.leave();
+                channel.mark_finished();
+                std::process::exit(1);
+            }
+            _ => {
+                channel.leave();
+                channel.mark_finished();
+                std::process::exit(0);
+            }
+        }
+    }
+
+    fn supervise(role: &str, limits: Limits) -> (Report, MemoryObserver, Vec<String>) {
+        let supervisor = Supervisor::new(1 << 16).unwrap();
+        let mut command = Command::new(std::env::current_exe().unwrap());
+        command
+            .args(["--exact", "isolation::supervisor::tests::child_role", "--test-threads=1", "--quiet"])
+            .env(ROLE, role)
+            .env(CHANNEL, supervisor.channel_path())
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null());
+        let mut memory = MemoryObserver::default();
+        let mut reader = RowReader::new(&mut memory);
+        let report = supervisor.run(&mut command, limits, &mut |tag, payload| reader.take(tag, payload).map(|_| ())).unwrap();
+        let units = reader.units.clone();
+        let folder = supervisor.folder.path().to_path_buf();
+        drop(supervisor);
+        assert!(!folder.exists(), "the child's folder is removed");
+        (report, memory, units)
+    }
+
+    #[test]
+    fn a_crash_keeps_every_row_and_names_instance_call_and_time() {
+        let (report, rows, units) = supervise("segv", Limits::default());
+        assert_eq!(report.ending, Ending::Signaled { signal: libc::SIGSEGV });
+        assert_eq!(rows.times.len(), 10);
+        assert_eq!(rows.last("y"), Some(9.0));
+        assert_eq!(
+            report.describe(&units).unwrap(),
+            "instance 'ctrl' in fmi3DoStep at t = 1: the process crashed (signal 11, SIGSEGV, invalid memory access)"
+        );
+        assert_eq!(report.exit_code(), 139);
+    }
+
+    #[test]
+    fn an_fmu_that_exits_is_not_a_success() {
+        let (report, rows, units) = supervise("exit0", Limits::default());
+        assert_eq!(report.ending, Ending::Exited { code: 0 });
+        assert_ne!(report.exit_code(), 0);
+        assert_eq!(rows.times.len(), 10);
+        assert!(report.describe(&units).unwrap().contains("ended the process (exit status 0)"));
+    }
+
+    #[test]
+    fn a_hung_call_is_stopped_at_its_limit_and_named() {
+        let limits = Limits { run: Some(Duration::from_secs(60)), call: Some(Duration::from_millis(300)) };
+        let (report, rows, units) = supervise("hang", limits);
+        assert_eq!(report.ending, Ending::CallTimedOut { limit: Duration::from_millis(300) });
+        assert_eq!((rows.times.len(), report.exit_code()), (10, 124));
+        assert_eq!(report.describe(&units).unwrap(), "instance 'ctrl' in fmi3DoStep at t = 1: the call did not return within 0.3 s (stopped)");
+    }
+
+    #[test]
+    fn a_run_past_its_limit_is_stopped_even_between_calls() {
+        let limits = Limits { run: Some(Duration::from_millis(300)), call: Some(Duration::from_millis(100)) };
+        let (report, _, units) = supervise("busy", limits);
+        assert_eq!(report.ending, Ending::RunTimedOut { limit: Duration::from_millis(300) });
+        assert!(report.describe(&units).unwrap().starts_with("the run did not finish within 0.3 s"));
+    }
+
+    #[test]
+    fn a_child_that_ends_on_its_own_keeps_its_exit_code() {
+        let (ok, rows, units) = supervise("finish", Limits::default());
+        assert_eq!((ok.ending, ok.describe(&units), rows.times.len()), (Ending::Finished { code: 0 }, None, 10));
+        let (failed, _, _) = supervise("error", Limits::default());
+        assert_eq!((failed.ending, failed.exit_code()), (Ending::Finished { code: 1 }, 1));
+    }
+}
