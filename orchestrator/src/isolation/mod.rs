@@ -31,6 +31,7 @@
 
 pub mod breadcrumb;
 pub mod channel;
+pub mod pool;
 pub mod ring;
 pub mod rows;
 pub mod stale;
@@ -39,5 +40,5 @@ pub mod watched;
 
 pub use breadcrumb::{Call, Crumb};
 pub use channel::Channel;
-pub use supervisor::{Ending, Limits, Report, Supervisor};
+pub use supervisor::{Ending, Flow, Input, Limits, Report, Supervisor};
 pub use watched::Watched;

@@ -18,16 +18,21 @@ fn frame_len(payload: usize) -> usize {
     FRAME_HEADER + payload.div_ceil(8) * 8
 }
 
-/// The child's end of the ring.
+/// The child's end of the ring. Several may exist one after the other, or side by side in
+/// the one thread that writes (the head is read back at every push), never in two threads.
 pub struct Producer<'a> {
     channel: &'a Channel,
-    head: u64,
 }
 
 impl<'a> Producer<'a> {
-    /// The producer of `channel`; there must be only one.
+    /// A producer of `channel`.
     pub fn new(channel: &'a Channel) -> Self {
-        Producer { channel, head: channel.header().head.load(Ordering::Relaxed) }
+        Producer { channel }
+    }
+
+    /// The channel it writes to.
+    pub fn channel(&self) -> &'a Channel {
+        self.channel
     }
 
     /// Sends one message made of `parts` (concatenated), waiting while the ring is full.
@@ -42,12 +47,13 @@ impl<'a> Producer<'a> {
             ));
         }
         let header = self.channel.header();
-        while self.head - header.tail.load(Ordering::Acquire) + total as u64 > capacity as u64 {
+        let head = header.head.load(Ordering::Relaxed);
+        while head - header.tail.load(Ordering::Acquire) + total as u64 > capacity as u64 {
             // The consumer formats and writes what it took; a short sleep costs less than
             // spinning on the other core it needs.
             std::thread::sleep(Duration::from_micros(20));
         }
-        let mut at = self.head;
+        let mut at = head;
         self.write(at, &(payload as u32).to_le_bytes());
         self.write(at + 4, &tag.to_le_bytes());
         at += FRAME_HEADER as u64;
@@ -55,8 +61,7 @@ impl<'a> Producer<'a> {
             self.write(at, part);
             at += part.len() as u64;
         }
-        self.head += total as u64;
-        header.head.store(self.head, Ordering::Release);
+        header.head.store(head + total as u64, Ordering::Release);
         Ok(())
     }
 

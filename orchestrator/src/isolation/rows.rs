@@ -1,6 +1,7 @@
 //! The messages of a run: the names of its units, the recorded columns and every row, sent by
 //! the child through the ring ([`RingObserver`]) and handed by the parent to its own observer
-//! ([`RowReader`]). Tags below [`FIRST_USER_TAG`] are these; callers may send their own above.
+//! ([`RowReader`]). Tags below [`FIRST_USER_TAG`] are this module's and the worker pool's
+//! ([`super::pool`]); callers may send their own from it on.
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::observer::Observer;
@@ -41,6 +42,12 @@ pub fn decode_names(mut bytes: &[u8]) -> Result<Vec<String>> {
     Ok(names)
 }
 
+/// Announces the units' instance names through `channel`, in the order the breadcrumb
+/// numbers them (see [`super::Watched`]).
+pub fn announce_units(channel: &Channel, names: &[String]) -> Result<()> {
+    Producer::new(channel).push(UNITS, &[&encode_names(names)])
+}
+
 fn f64_bytes(values: &[f64]) -> &[u8] {
     // SAFETY: f64 has no padding and every byte pattern is a valid u8; the slice covers
     // exactly the values' memory and borrows it for as long as `values`.
@@ -61,7 +68,7 @@ impl<'a> RingObserver<'a> {
 
     /// Announces the units' instance names (breadcrumb numbering).
     pub fn announce_units(&mut self, names: &[String]) -> Result<()> {
-        self.producer.push(UNITS, &[&encode_names(names)])
+        announce_units(self.producer.channel(), names)
     }
 
     /// Sends a caller's own message (`tag` ≥ [`FIRST_USER_TAG`]).

@@ -4,7 +4,7 @@
 
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::Path;
-use std::process::{Child, Command, ExitStatus};
+use std::process::{Child, ChildStdin, Command, ExitStatus};
 use std::sync::atomic::{AtomicI32, Ordering};
 use std::time::{Duration, Instant};
 
@@ -122,6 +122,40 @@ pub fn signal_name(signal: i32) -> String {
     format!("signal {signal}, {name}")
 }
 
+/// What a message handler tells the supervisor.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flow {
+    /// Go on.
+    Continue,
+    /// A new piece of work started: [`Limits::run`] counts from now.
+    RestartClock,
+}
+
+/// Handles one message (tag, payload) from the child, with the child's standard input.
+pub type OnMessage<'a> = dyn FnMut(u32, &[u8], &mut Input) -> Result<Flow> + 'a;
+
+/// The child's standard input, if the command piped it.
+pub struct Input(Option<ChildStdin>);
+
+impl Input {
+    /// Writes `bytes` to the child (nothing if its input is not piped or already closed).
+    pub fn send(&mut self, bytes: &[u8]) -> Result<()> {
+        use std::io::Write;
+        match &mut self.0 {
+            Some(stdin) if !bytes.is_empty() => stdin
+                .write_all(bytes)
+                .and_then(|()| stdin.flush())
+                .map_err(|e| Error::new(ErrorKind::Io, format!("cannot write to the simulation process: {e}"))),
+            _ => Ok(()),
+        }
+    }
+
+    /// Closes the child's input: it reads end of file.
+    pub fn close(&mut self) {
+        self.0 = None;
+    }
+}
+
 /// The prefix of the supervisor's temporary folders (see [`super::stale`]).
 pub const FOLDER_PREFIX: &str = "cosim-run";
 
@@ -155,9 +189,11 @@ impl Supervisor {
     }
 
     /// Runs `command` as the child and hands each message it sends to `on_message` (in order,
-    /// as they come) until it ends; a failing `on_message` stops the child. SIGINT and
-    /// SIGTERM received meanwhile are passed on to the child, whose ending then says so.
-    pub fn run(&self, command: &mut Command, limits: Limits, on_message: &mut dyn FnMut(u32, &[u8]) -> Result<()>) -> Result<Report> {
+    /// as they come) until it ends; a failing `on_message` stops the child. If `command` pipes
+    /// the child's standard input, `input` is written to it first and `on_message` may send
+    /// more (or close it). SIGINT and SIGTERM received meanwhile are passed on to the child,
+    /// whose ending then says so.
+    pub fn run(&self, command: &mut Command, limits: Limits, input: &[u8], on_message: &mut OnMessage<'_>) -> Result<Report> {
         command.env("TMPDIR", self.folder.path());
         // SAFETY: the closure runs in the forked child before exec and only calls prctl, which
         // is async-signal-safe; it makes the child die with the parent instead of running on
@@ -171,7 +207,8 @@ impl Supervisor {
         }
         let _signals = ForwardSignals::install();
         let mut child = command.spawn().map_err(|e| Error::new(ErrorKind::Io, format!("cannot start the simulation process: {e}")))?;
-        let outcome = self.watch(&mut child, limits, on_message);
+        let mut stdin = Input(child.stdin.take());
+        let outcome = stdin.send(input).and_then(|()| self.watch(&mut child, limits, &mut stdin, on_message));
         if outcome.is_err() {
             let _ = child.kill();
             let _ = child.wait();
@@ -179,14 +216,16 @@ impl Supervisor {
         outcome
     }
 
-    fn watch(&self, child: &mut Child, limits: Limits, on_message: &mut dyn FnMut(u32, &[u8]) -> Result<()>) -> Result<Report> {
-        let started = Instant::now();
+    fn watch(&self, child: &mut Child, limits: Limits, input: &mut Input, on_message: &mut OnMessage<'_>) -> Result<Report> {
+        let mut started = Instant::now();
         let mut consumer = Consumer::new(&self.channel);
         let mut payload = Vec::new();
-        let mut drain = |consumer: &mut Consumer| -> Result<bool> {
+        let mut drain = |consumer: &mut Consumer, started: &mut Instant| -> Result<bool> {
             let mut any = false;
             while let Some(tag) = consumer.pop(&mut payload)? {
-                on_message(tag, &payload)?;
+                if on_message(tag, &payload, input)? == Flow::RestartClock {
+                    *started = Instant::now();
+                }
                 any = true;
             }
             Ok(any)
@@ -194,9 +233,9 @@ impl Supervisor {
         let mut last_seq = self.channel.crumb().seq;
         let mut call_since = Instant::now();
         loop {
-            let busy = drain(&mut consumer)?;
+            let busy = drain(&mut consumer, &mut started)?;
             if let Some(status) = child.try_wait().map_err(|e| Error::new(ErrorKind::Io, format!("cannot watch the simulation process: {e}")))? {
-                drain(&mut consumer)?;
+                drain(&mut consumer, &mut started)?;
                 return Ok(Report { ending: self.ending(status), crumb: self.channel.crumb() });
             }
             let forwarded = RECEIVED.swap(0, Ordering::Relaxed);
@@ -217,7 +256,7 @@ impl Supervisor {
             if let Some(ending) = timed_out {
                 let _ = child.kill();
                 let _ = child.wait();
-                drain(&mut consumer)?;
+                drain(&mut consumer, &mut started)?;
                 return Ok(Report { ending, crumb });
             }
             if !busy {
@@ -251,7 +290,7 @@ impl ForwardSignals {
             let mut previous: [libc::sigaction; 2] = std::mem::zeroed();
             for (signal, old) in FORWARDED.iter().zip(previous.iter_mut()) {
                 let mut action: libc::sigaction = std::mem::zeroed();
-                action.sa_sigaction = note_signal as usize;
+                action.sa_sigaction = note_signal as extern "C" fn(libc::c_int) as usize;
                 libc::sigemptyset(&mut action.sa_mask);
                 libc::sigaction(*signal, &action, old);
             }
@@ -336,7 +375,7 @@ mod tests {
             .stderr(std::process::Stdio::null());
         let mut memory = MemoryObserver::default();
         let mut reader = RowReader::new(&mut memory);
-        let report = supervisor.run(&mut command, limits, &mut |tag, payload| reader.take(tag, payload).map(|_| ())).unwrap();
+        let report = supervisor.run(&mut command, limits, &[], &mut |tag, payload, _| reader.take(tag, payload).map(|_| Flow::Continue)).unwrap();
         let units = reader.units.clone();
         let folder = supervisor.folder.path().to_path_buf();
         drop(supervisor);
