@@ -92,10 +92,10 @@ impl Observer for RingObserver<'_> {
     }
 }
 
-/// The parent's side: hands units, columns and rows to an observer, remembering what it
-/// needs to describe a run that ended badly.
-pub struct RowReader<'o> {
-    observer: &'o mut dyn Observer,
+/// The parent's side: hands columns and rows to an observer, remembering what it needs to
+/// describe a run that ended badly.
+pub struct RowReader<O: Observer> {
+    observer: O,
     values: Vec<f64>,
     columns: Option<usize>,
     /// The units' names, once announced.
@@ -106,10 +106,20 @@ pub struct RowReader<'o> {
     pub last_time: Option<f64>,
 }
 
-impl<'o> RowReader<'o> {
+impl<O: Observer> RowReader<O> {
     /// A reader handing rows to `observer`.
-    pub fn new(observer: &'o mut dyn Observer) -> Self {
+    pub fn new(observer: O) -> Self {
         RowReader { observer, values: Vec::new(), columns: None, units: Vec::new(), rows: 0, last_time: None }
+    }
+
+    /// The observer.
+    pub fn observer(&mut self) -> &mut O {
+        &mut self.observer
+    }
+
+    /// The observer, when the run is over.
+    pub fn into_observer(self) -> O {
+        self.observer
     }
 
     /// Takes one message; `false` if the tag is not one of this module's.
@@ -162,14 +172,14 @@ mod tests {
         for (t, v) in &rows {
             sent.record(*t, v).unwrap();
         }
-        let mut memory = MemoryObserver::default();
-        let mut reader = RowReader::new(&mut memory);
+        let mut reader = RowReader::new(MemoryObserver::default());
         let mut consumer = Consumer::new(&channel);
         let mut buf = Vec::new();
         while let Some(tag) = consumer.pop(&mut buf).unwrap() {
             assert!(reader.take(tag, &buf).unwrap());
         }
         assert_eq!((reader.rows, reader.last_time, reader.units.clone()), (2, Some(0.001), vec!["plant".into(), "ctrl".into()]));
+        let memory = reader.into_observer();
         assert_eq!(memory.columns, columns);
         for (k, (t, v)) in rows.iter().enumerate() {
             assert_eq!(memory.times[k].to_bits(), t.to_bits());
@@ -183,8 +193,7 @@ mod tests {
         assert!(decode_names(&[5, 0, 0, 0, b'a']).is_err());
         assert!(decode_names(&[1, 0, 0]).is_err());
         assert!(decode_names(&[1, 0, 0, 0, 0xff]).is_err());
-        let mut memory = MemoryObserver::default();
-        let mut reader = RowReader::new(&mut memory);
+        let mut reader = RowReader::new(MemoryObserver::default());
         assert!(reader.take(ROW, &[0; 8]).is_err(), "a row before the columns");
         reader.take(COLUMNS, &encode_names(&["a".into()])).unwrap();
         assert!(reader.take(ROW, &[0; 8]).is_err(), "a row of the wrong width");

@@ -373,10 +373,10 @@ mod tests {
             .env(CHANNEL, supervisor.channel_path())
             .stdout(std::process::Stdio::null())
             .stderr(std::process::Stdio::null());
-        let mut memory = MemoryObserver::default();
-        let mut reader = RowReader::new(&mut memory);
+        let mut reader = RowReader::new(MemoryObserver::default());
         let report = supervisor.run(&mut command, limits, &[], &mut |tag, payload, _| reader.take(tag, payload).map(|_| Flow::Continue)).unwrap();
         let units = reader.units.clone();
+        let memory = reader.into_observer();
         let folder = supervisor.folder.path().to_path_buf();
         drop(supervisor);
         assert!(!folder.exists(), "the child's folder is removed");
