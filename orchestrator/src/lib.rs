@@ -69,6 +69,7 @@ pub mod algorithm;
 pub mod error;
 pub mod execution;
 pub mod import;
+pub mod isolation;
 pub mod log;
 pub mod observer;
 pub mod recorder;
