@@ -4,6 +4,7 @@
 
 mod commands;
 mod progress;
+mod supervised;
 
 use std::process::ExitCode;
 

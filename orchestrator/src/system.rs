@@ -14,6 +14,7 @@ use crate::algorithm::{gcd, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
 use crate::execution::{AlgebraicLoop, Execution, ExecutionBuilder, Timing};
 use crate::import::{Fmu, InstanceOptions};
+use crate::isolation::{Channel, Watched};
 use crate::log::LogSink;
 use crate::signal::{CsvSignal, Interpolation};
 use crate::time::to_nanoseconds;
@@ -86,6 +87,9 @@ pub struct BuildOptions {
     pub log_sink: Option<LogSink>,
     /// Ask FMUs for debug logging.
     pub debug_logging: bool,
+    /// Note every call into a unit in this channel's breadcrumb (a supervised run, see
+    /// [`crate::isolation`]); units are numbered in the order of [`Execution::unit_names`].
+    pub watch: Option<Arc<Channel>>,
 }
 
 /// A parsed system description with its FMUs unpacked; build any number of executions from it.
@@ -259,6 +263,7 @@ impl System {
         let timing = Timing { start, stop, base_step, record_interval, tolerance };
         let base_span = master.base_step.as_ref().map_or(master_spanned.span(), |b| b.span());
         let mut b = ExecutionBuilder::new(timing, algorithm).map_err(self.at(base_span.clone()))?;
+        let mut units = 0;
         let instance_options = InstanceOptions { debug_logging: options.debug_logging, log_sink: options.log_sink.clone() };
         for (name, inst) in &self.raw.instances {
             let (period, span) = periods[name.as_str()].clone();
@@ -269,13 +274,14 @@ impl System {
                     let line = line_of(&self.text, inst.get_ref().fmu.span().start);
                     e.at_file(&self.path, Some(line))
                 })?;
-                b.add_slave(slave, period).map_err(self.at(span))?;
+                b.add_slave(watched(slave, &options.watch, &mut units), period).map_err(self.at(span))?;
             }
         }
         for (name, sig) in &self.raw.signals {
             let s = sig.get_ref();
             let (period, span) = s.period.as_ref().map_or((base_step, s.file.span()), |p| (*p.get_ref(), p.span()));
-            b.add_slave(Box::new(self.signals[name].clone()), period).map_err(self.at(span))?;
+            let signal = watched(Box::new(self.signals[name].clone()), &options.watch, &mut units);
+            b.add_slave(signal, period).map_err(self.at(span))?;
         }
         for (name, inst) in &self.raw.instances {
             for (var, value) in &inst.get_ref().start {
@@ -330,4 +336,11 @@ impl System {
 
 fn builder_span_line(text: &str, spans: &[std::ops::Range<usize>], i: usize) -> Option<usize> {
     spans.get(i).map(|s| line_of(text, s.start))
+}
+
+/// `slave`, noting its calls in `watch`'s breadcrumb as unit number `*units`, if there is one.
+fn watched(slave: Box<dyn crate::slave::Slave>, watch: &Option<Arc<Channel>>, units: &mut u32) -> Box<dyn crate::slave::Slave> {
+    let Some(channel) = watch else { return slave };
+    *units += 1;
+    Box::new(Watched::new(slave, *units - 1, channel.clone()))
 }

@@ -1,15 +1,21 @@
-//! `cosim run`: load a system, run it, stream the CSV, print a summary.
+//! `cosim run`: load a system, run it, stream the CSV, print a summary. By default the run
+//! happens in a supervised child process (see `crate::supervised`), so that an FMU that
+//! crashes or hangs costs no recorded row; `--in-process` runs it here.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
 
+use orchestrator::isolation::rows::{announce_units, RingObserver};
+use orchestrator::isolation::{Call, Channel};
 use orchestrator::log::{stderr_sink, LogStatus};
 use orchestrator::system::{BuildOptions, System};
 use orchestrator::{Algorithm, CsvRecorder, Observer};
 
 use super::CommandResult;
 use crate::progress::ProgressBar;
+use crate::supervised;
 
 /// Arguments of `cosim run`.
 #[derive(clap::Args)]
@@ -17,7 +23,7 @@ use crate::progress::ProgressBar;
 Examples:
   cosim run examples/bouncing_ball.toml
   cosim run truck.toml --algorithm jacobi --output truck.csv
-  cosim run system.toml --stop 10 --quiet")]
+  cosim run system.toml --stop 10 --quiet --timeout 60")]
 pub struct Args {
     /// The system description (TOML).
     system: PathBuf,
@@ -36,10 +42,46 @@ pub struct Args {
     /// Ask FMUs for debug logging and print all their messages.
     #[arg(short, long)]
     verbose: bool,
+    /// Stop the run after this many seconds of wall time (set-up included).
+    #[arg(long, value_name = "SECONDS", value_parser = positive_seconds)]
+    timeout: Option<f64>,
+    /// Take an FMU call that has not returned after this many seconds as hung and stop.
+    #[arg(long, value_name = "SECONDS", default_value_t = 300.0, value_parser = positive_seconds)]
+    call_timeout: f64,
+    /// Run in this process instead of a supervised child: a crashing FMU then ends `cosim`
+    /// without a word and loses the rows not yet written; no time limits.
+    #[arg(long, conflicts_with = "timeout")]
+    in_process: bool,
+}
+
+/// A time limit in seconds: finite and positive.
+pub fn positive_seconds(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(s) if s > 0.0 && s.is_finite() && s < 1e9 => Ok(s),
+        _ => Err(format!("'{text}' is not a time limit in seconds (a number > 0)")),
+    }
 }
 
 /// Runs the command.
 pub fn run(args: &Args) -> CommandResult {
+    match supervised::child_channel() {
+        Some(channel) => {
+            let channel = channel?;
+            let result = run_here(args, Some(&channel));
+            channel.mark_finished();
+            result
+        }
+        None if args.in_process => run_here(args, None),
+        None => supervised::supervise(supervised::limits(args.timeout, Some(args.call_timeout))),
+    }
+}
+
+/// Runs the system in this process; in a supervised child, rows go to the parent through
+/// `channel` and every call into a unit is noted there.
+fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
+    if let Some(channel) = channel {
+        channel.enter(None, 0, Call::SetUp, 0.0);
+    }
     let system = System::load(&args.system)?;
     let output = match (&args.output, system.output()) {
         (Some(o), _) => o.clone(),
@@ -55,13 +97,22 @@ pub fn run(args: &Args) -> CommandResult {
         starts: Vec::new(),
         log_sink: Some(stderr_sink(if args.verbose { LogStatus::Ok } else { LogStatus::Warning })),
         debug_logging: args.verbose,
+        watch: channel.cloned(),
     };
     let execution = system.instantiate(&options)?;
-    let mut csv = CsvRecorder::create(&output)?;
+    let mut results: Box<dyn Observer> = match channel {
+        Some(channel) => {
+            channel.leave();
+            supervised::announce_output(channel, &output)?;
+            announce_units(channel, &execution.unit_names())?;
+            Box::new(RingObserver::new(channel))
+        }
+        None => Box::new(CsvRecorder::create(&output)?),
+    };
     let show_progress = !args.quiet && std::io::stderr().is_terminal();
     let mut bar = ProgressBar::new(show_progress);
     let result = {
-        let mut observers: Vec<&mut dyn Observer> = vec![&mut csv];
+        let mut observers: Vec<&mut dyn Observer> = vec![results.as_mut()];
         if show_progress {
             observers.push(&mut bar);
         }

@@ -60,6 +60,11 @@ pub struct Execution {
 
 
 impl Execution {
+    /// The units' instance names, in the order they were added.
+    pub fn unit_names(&self) -> Vec<String> {
+        self.units.iter().map(|u| u.slave.name().to_string()).collect()
+    }
+
     /// Names of the recorded columns, in order.
     pub fn column_names(&self) -> &[String] {
         &self.column_names

@@ -1,7 +1,7 @@
 /* An FMI 2.0 co-simulation FMU that misbehaves on purpose, for testing how the master
  * survives it. Its output y is the time; when a step reaches the time `at` it does what
  * `mode` says: 0 nothing, 1 dereferences a bad pointer (SIGSEGV), 2 abort(), 3 exit(0),
- * 4 never returns, 5 logs a format with conversions but no arguments. */
+ * 4 never returns, 5 logs a format with a %n conversion and no argument for it. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,7 +43,7 @@ static void misbehave(Instance *m) {
     case 2: abort();
     case 3: exit(0);
     case 4: for (;;) sleep(1);
-    case 5: m->cb.logger(m->cb.componentEnvironment, m->name, fmi2OK, "log", "%s%s%n"); break;
+    case 5: m->cb.logger(m->cb.componentEnvironment, m->name, fmi2OK, "log", "done%n"); break;
     default: break;
     }
 }

@@ -1,0 +1,103 @@
+//! A command run in a supervised child process: the same `cosim` with the same arguments,
+//! told by [`CHANNEL_ENV`] that it is the child. The parent keeps the results file and, when
+//! the child dies in an FMU call (a crash, `exit`, a hang past its limit, Ctrl-C), says which
+//! instance, call and time, keeps every row recorded before it and exits non-zero. See
+//! `orchestrator::isolation` for the design and its cost.
+
+use std::ffi::OsStr;
+use std::os::unix::ffi::OsStrExt;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+use std::sync::Arc;
+use std::time::Duration;
+
+use orchestrator::isolation::rows::{RowReader, FIRST_USER_TAG};
+use orchestrator::isolation::{Channel, Flow, Limits, Supervisor};
+use orchestrator::{CsvRecorder, Observer};
+
+use crate::commands::CommandResult;
+
+/// Set in the child's environment: the channel file it reports through.
+pub const CHANNEL_ENV: &str = "COSIM_SUPERVISED_CHANNEL";
+
+/// The child's first message: the results file it chose (its system's `output` or the
+/// command line's), which the parent creates when the columns arrive.
+const OUTPUT: u32 = FIRST_USER_TAG;
+
+/// Room for recorded rows between the two processes: 4 MiB, a few thousand wide rows.
+const RING_BYTES: usize = 1 << 22;
+
+/// The channel, when this process is the supervised child.
+pub fn child_channel() -> Option<std::result::Result<Arc<Channel>, orchestrator::Error>> {
+    let path = std::env::var_os(CHANNEL_ENV)?;
+    Some(Channel::open(Path::new(&path)).map(Arc::new))
+}
+
+/// Time limits from the command line, in seconds (`None`: no limit).
+pub fn limits(run: Option<f64>, call: Option<f64>) -> Limits {
+    Limits { run: run.map(Duration::from_secs_f64), call: call.map(Duration::from_secs_f64) }
+}
+
+/// Tells the parent which results file to write.
+pub fn announce_output(channel: &Channel, path: &Path) -> orchestrator::Result<()> {
+    orchestrator::isolation::ring::Producer::new(channel).push(OUTPUT, &[path.as_os_str().as_bytes()])
+}
+
+/// The results file, created when the child announces its columns.
+#[derive(Default)]
+struct ResultsFile {
+    path: Option<PathBuf>,
+    csv: Option<CsvRecorder>,
+}
+
+impl Observer for ResultsFile {
+    fn start(&mut self, columns: &[String]) -> orchestrator::Result<()> {
+        let path = self.path.clone().unwrap_or_else(|| PathBuf::from("results.csv"));
+        let mut csv = CsvRecorder::create(&path)?;
+        csv.start(columns)?;
+        self.csv = Some(csv);
+        Ok(())
+    }
+
+    fn record(&mut self, time: f64, values: &[f64]) -> orchestrator::Result<()> {
+        match &mut self.csv {
+            Some(csv) => csv.record(time, values),
+            None => Ok(()),
+        }
+    }
+
+    fn finish(&mut self) -> orchestrator::Result<()> {
+        self.csv.as_mut().map_or(Ok(()), |csv| csv.finish())
+    }
+}
+
+/// Runs this very command again as a supervised child and waits for it.
+pub fn supervise(limits: Limits) -> CommandResult {
+    let supervisor = Supervisor::new(RING_BYTES)?;
+    let mut command = Command::new(std::env::current_exe()?);
+    command.args(std::env::args_os().skip(1)).env(CHANNEL_ENV, supervisor.channel_path());
+    let mut reader = RowReader::new(ResultsFile::default());
+    let report = supervisor.run(&mut command, limits, &[], &mut |tag, payload, _| {
+        if tag == OUTPUT {
+            reader.observer().path = Some(PathBuf::from(OsStr::from_bytes(payload)));
+        } else {
+            reader.take(tag, payload)?;
+        }
+        Ok(Flow::Continue)
+    });
+    let (rows, last_time, units) = (reader.rows, reader.last_time, reader.units.clone());
+    let mut results = reader.into_observer();
+    let flushed = results.finish();
+    let report = report?;
+    flushed?;
+    if let Some(problem) = report.describe(&units) {
+        eprintln!("error: {problem}");
+        if let Some(path) = &results.path {
+            match last_time {
+                Some(t) => eprintln!("results so far: {} ({rows} rows, up to t = {t})", path.display()),
+                None => eprintln!("results so far: none ({} was not started)", path.display()),
+            }
+        }
+    }
+    Ok(ExitCode::from(report.exit_code().clamp(0, 255) as u8))
+}
