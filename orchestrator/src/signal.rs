@@ -2,9 +2,11 @@
 //! interpolated linearly or held, at the unit's current time. Before the first row and after the
 //! last one the end values are held.
 //!
-//! The file has a header line of column names; the time column is the first one unless named
-//! otherwise. Lines starting with `#` and empty lines are skipped. Times must not decrease; two
-//! rows with the same time make a jump (the later row holds from that time on).
+//! The file has a header line of distinct column names; the time column is the first one unless
+//! named otherwise. Lines starting with `#` and empty lines are skipped, and so is a UTF-8 byte
+//! order mark at the start. A cell may be quoted as in RFC 4180 (`"speed, m/s"`, `""` for a
+//! quote inside), but not span lines. Times must not decrease; two rows with the same time make
+//! a jump (the later row holds from that time on).
 
 use std::path::Path;
 
@@ -48,8 +50,45 @@ fn signal_error(path: &Path, line: usize, message: impl std::fmt::Display) -> Er
     Error::new(ErrorKind::Signal, format!("{}:{line}: {message}", path.display()))
 }
 
-fn split(line: &str) -> Vec<String> {
-    line.split(',').map(|s| s.trim().trim_matches('"').to_string()).collect()
+/// The cells of one CSV line, unquoted; unquoted cells are trimmed. None for an unterminated
+/// quote or text after a closing quote.
+fn split(line: &str) -> Option<Vec<String>> {
+    let mut cells = Vec::new();
+    let mut rest = line;
+    loop {
+        let trimmed = rest.trim_start();
+        if let Some(quoted) = trimmed.strip_prefix('"') {
+            let mut cell = String::new();
+            let mut chars = quoted.char_indices();
+            let after = loop {
+                match chars.next()? {
+                    (i, '"') if quoted[i + 1..].starts_with('"') => {
+                        cell.push('"');
+                        chars.next();
+                    }
+                    (i, '"') => break &quoted[i + 1..],
+                    (_, c) => cell.push(c),
+                }
+            };
+            cells.push(cell);
+            let after = after.trim_start();
+            if after.is_empty() {
+                return Some(cells);
+            }
+            rest = after.strip_prefix(',')?;
+        } else {
+            match rest.split_once(',') {
+                Some((cell, tail)) => {
+                    cells.push(cell.trim().to_string());
+                    rest = tail;
+                }
+                None => {
+                    cells.push(rest.trim().to_string());
+                    return Some(cells);
+                }
+            }
+        }
+    }
 }
 
 impl CsvSignal {
@@ -61,9 +100,16 @@ impl CsvSignal {
 
     /// Parses CSV text; `path` is only used in messages.
     pub fn parse(name: &str, path: &Path, text: &str, time_column: Option<&str>, interpolation: Interpolation) -> Result<CsvSignal> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
         let (header_line, header) = lines.next().ok_or_else(|| signal_error(path, 1, "no header line"))?;
-        let header = split(header);
+        let cells = |n: usize, line: &str| split(line).ok_or_else(|| signal_error(path, n + 1, "unterminated quote"));
+        let header = cells(header_line, header)?;
+        for (i, h) in header.iter().enumerate() {
+            if let Some(first) = header[..i].iter().position(|g| g == h) {
+                return Err(signal_error(path, header_line + 1, format!("column '{h}' appears twice (columns {} and {})", first + 1, i + 1)));
+            }
+        }
         let time_index = match time_column {
             None => 0,
             Some(t) => header.iter().position(|h| h == t).ok_or_else(|| signal_error(path, header_line + 1, format!("no column '{t}'")))?,
@@ -75,7 +121,7 @@ impl CsvSignal {
         let mut times = Vec::new();
         let mut columns = vec![Vec::new(); names.len()];
         for (n, line) in lines {
-            let cells = split(line);
+            let cells = cells(n, line)?;
             if cells.len() != header.len() {
                 return Err(signal_error(path, n + 1, format!("{} values, but the header has {} columns", cells.len(), header.len())));
             }

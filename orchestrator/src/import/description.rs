@@ -176,6 +176,13 @@ pub enum Dimension {
     Parameter(u32),
 }
 
+/// Most elements one array variable may have (2^24, 128 MiB of Float64): far above any model
+/// a master exchanges values with, far below what exhausts memory.
+pub const MAX_ELEMENTS_PER_VARIABLE: usize = 1 << 24;
+
+/// Most elements the fixed-size arrays of one FMU may have together (2^26, 512 MiB of Float64).
+pub const MAX_ELEMENTS_PER_FMU: usize = 1 << 26;
+
 /// The co-simulation capabilities.
 #[derive(Debug, Clone, Default)]
 pub struct CoSimulation {
@@ -257,7 +264,8 @@ impl ModelDescription {
         }
     }
 
-    /// Number of elements of variable `index` (product of its dimensions; 1 for a scalar).
+    /// Number of elements of variable `index` (product of its dimensions; 1 for a scalar),
+    /// refused above [`MAX_ELEMENTS_PER_VARIABLE`].
     pub fn element_count(&self, index: usize) -> Result<usize> {
         let var = &self.variables[index];
         let mut n = 1usize;
@@ -268,13 +276,21 @@ impl ModelDescription {
                     let p = self.variables.iter().find(|v| v.vr == vr).ok_or_else(|| {
                         md_error(format!("dimension of '{}' refers to unknown value reference {vr}", var.name))
                     })?;
-                    p.start
+                    let size = p
+                        .start
                         .first()
-                        .and_then(|s| s.parse::<usize>().ok())
-                        .ok_or_else(|| md_error(format!("structural parameter '{}' has no usable start value", p.name)))?
+                        .and_then(|s| s.parse::<u64>().ok())
+                        .ok_or_else(|| md_error(format!("structural parameter '{}' has no usable start value", p.name)))?;
+                    if size > MAX_ELEMENTS_PER_VARIABLE as u64 {
+                        return Err(too_many_elements(&var.name, &format!("its dimension '{}' is {size}", p.name)));
+                    }
+                    size as usize
                 }
             };
             n = n.saturating_mul(size);
+        }
+        if n > MAX_ELEMENTS_PER_VARIABLE {
+            return Err(too_many_elements(&var.name, &format!("it has {n} elements")));
         }
         Ok(n)
     }
@@ -287,6 +303,20 @@ impl ModelDescription {
 
 fn md_error(message: impl Into<String>) -> Error {
     Error::new(ErrorKind::ModelDescription, message)
+}
+
+fn too_many_elements(variable: &str, why: &str) -> Error {
+    md_error(format!(
+        "variable '{variable}' is too large: {why}, more than the limit of {MAX_ELEMENTS_PER_VARIABLE} elements"
+    ))
+}
+
+/// Whether `s` is a C identifier, as the FMI standard requires of a `modelIdentifier`: then it
+/// is also a plain file name, so the library it names lies in the FMU's `binaries/` folder.
+fn is_c_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
 fn attributes(e: &BytesStart<'_>) -> Result<HashMap<String, String>> {
@@ -373,6 +403,8 @@ struct Parser {
     open_fmi2: Option<HashMap<String, String>>,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
+    // Elements of the fixed-size variables read so far, bounded by MAX_ELEMENTS_PER_FMU.
+    fixed_elements: usize,
     current_type: Option<String>,
 }
 
@@ -432,8 +464,14 @@ impl Parser {
         match (depth, name) {
             (1, "CoSimulation") => {
                 let a = attributes(e)?;
+                let model_identifier = a.get("modelIdentifier").cloned().unwrap_or_default();
+                if !is_c_identifier(&model_identifier) {
+                    return Err(md_error(format!(
+                        "modelIdentifier \"{model_identifier}\" is not a C identifier (letters, digits and _), as the FMI standard requires"
+                    )));
+                }
                 self.co_simulation = Some(CoSimulation {
-                    model_identifier: a.get("modelIdentifier").cloned().unwrap_or_default(),
+                    model_identifier,
                     can_handle_variable_step_size: flag(&a, "canHandleVariableCommunicationStepSize"),
                     fixed_internal_step_size: number(&a, "fixedInternalStepSize")?,
                     can_get_and_set_state: flag(&a, "canGetAndSetFMUstate") || flag(&a, "canGetAndSetFMUState"),
@@ -494,16 +532,9 @@ impl Parser {
                     self.open_fmi3 = Some(self.variables.len() - 1);
                 }
             }
-            (3, "Dimension") if self.open_fmi3.is_some() => {
-                let a = attributes(e)?;
-                let dim = if let Some(s) = a.get("start") {
-                    Dimension::Fixed(s.trim().parse().map_err(|_| md_error(format!("bad Dimension start \"{s}\"")))?)
-                } else if let Some(vr) = a.get("valueReference") {
-                    Dimension::Parameter(vr.trim().parse().map_err(|_| md_error(format!("bad Dimension valueReference \"{vr}\"")))?)
-                } else {
-                    return Err(md_error("<Dimension> without start or valueReference"));
-                };
+            (3, "Dimension") => {
                 if let Some(i) = self.open_fmi3 {
+                    let dim = dimension(&attributes(e)?, &self.variables[i].name)?;
                     self.variables[i].dimensions.push(dim);
                 }
             }
@@ -536,11 +567,38 @@ impl Parser {
                     return Err(md_error(format!("variable '{n}' has no type element")));
                 }
             }
-            _ if fmi3_type(name).is_some() && self.stack.len() == 2 => self.open_fmi3 = None,
+            _ if fmi3_type(name).is_some() && self.stack.len() == 2 => {
+                if let Some(i) = self.open_fmi3.take() {
+                    self.count_fixed_elements(i)?;
+                }
+            }
             _ => {}
         }
         if self.stack.len() == 2 && self.stack.get(1).map(String::as_str) == Some("TypeDefinitions") {
             self.current_type = None;
+        }
+        Ok(())
+    }
+
+    /// Adds the fixed-size elements of variable `i` to the FMU's total, refusing a variable or
+    /// a total over the limits.
+    fn count_fixed_elements(&mut self, i: usize) -> Result<()> {
+        let var = &self.variables[i];
+        let mut n = 1usize;
+        for d in &var.dimensions {
+            if let Dimension::Fixed(size) = *d {
+                n = n.saturating_mul(size);
+            }
+        }
+        if n > MAX_ELEMENTS_PER_VARIABLE {
+            return Err(too_many_elements(&var.name, &format!("it has {n} elements")));
+        }
+        self.fixed_elements += n;
+        if self.fixed_elements > MAX_ELEMENTS_PER_FMU {
+            return Err(md_error(format!(
+                "variable '{}' brings the arrays to {} elements in total, more than the limit of {MAX_ELEMENTS_PER_FMU}",
+                var.name, self.fixed_elements
+            )));
         }
         Ok(())
     }
@@ -612,6 +670,29 @@ impl Parser {
             variables: self.variables,
             outputs,
         })
+    }
+}
+
+/// One `<Dimension>` of variable `variable`: a fixed size up to [`MAX_ELEMENTS_PER_VARIABLE`],
+/// or the value reference of a structural parameter.
+fn dimension(a: &HashMap<String, String>, variable: &str) -> Result<Dimension> {
+    if let Some(s) = a.get("start") {
+        let size: u64 = s
+            .trim()
+            .parse()
+            .map_err(|_| md_error(format!("variable '{variable}': Dimension start \"{s}\" is not a non-negative integer")))?;
+        if size > MAX_ELEMENTS_PER_VARIABLE as u64 {
+            return Err(too_many_elements(variable, &format!("a dimension has {size} elements")));
+        }
+        Ok(Dimension::Fixed(size as usize))
+    } else if let Some(vr) = a.get("valueReference") {
+        let vr = vr
+            .trim()
+            .parse()
+            .map_err(|_| md_error(format!("variable '{variable}': Dimension valueReference \"{vr}\" is not a value reference")))?;
+        Ok(Dimension::Parameter(vr))
+    } else {
+        Err(md_error(format!("variable '{variable}': <Dimension> without start or valueReference")))
     }
 }
 

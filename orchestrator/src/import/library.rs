@@ -2,14 +2,17 @@
 //! of function pointers, and handing an FMU's log message to its instance's log.
 
 use std::ffi::{c_char, c_void, CStr, CString};
+use std::path::{Path, PathBuf};
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::import::Fmu;
 use crate::log::{InstanceLog, LogStatus};
 use crate::slave::StateId;
 
 /// Declares `Api`, the table of the named functions of one FMU library, with `Api::load`,
-/// which fails with the library path and the first missing symbol. The library stays loaded
-/// as long as the table lives.
+/// which loads the library at `path` inside `fmu` (see [`open_library`]) and fails with the
+/// library's place in the FMU and the first missing symbol. The library stays loaded as long
+/// as the table lives.
 macro_rules! fmi_api {
     ($doc:literal, $($field:ident : $sym:literal => $ty:ty),* $(,)?) => {
         #[doc = $doc]
@@ -19,16 +22,14 @@ macro_rules! fmi_api {
         }
 
         impl Api {
-            pub(crate) fn load(path: &std::path::Path) -> Result<Api> {
-                // SAFETY: loading a library runs its initialisers; an FMU's library is trusted code
-                // by the nature of co-simulation.
-                let library = unsafe { libloading::Library::new(path) }
-                    .map_err(|e| Error::new(ErrorKind::Library, format!("cannot load {}: {e}", path.display())))?;
+            pub(crate) fn load(fmu: &Fmu, path: &std::path::Path) -> Result<Api> {
+                let (library, shown) = $crate::import::library::open_library(fmu, path)?;
                 $(
-                    // SAFETY: the symbol has the signature the FMI standard gives it.
+                    // SAFETY: the symbol has the signature the FMI standard gives it, and the
+                    // pointer copied out of it is used only while `_library` keeps it loaded.
                     let $field: $ty = unsafe {
                         *library.get::<$ty>(concat!($sym, "\0").as_bytes()).map_err(|e| {
-                            Error::new(ErrorKind::Library, format!("{} lacks {}: {e}", path.display(), $sym))
+                            Error::new(ErrorKind::Library, format!("{shown} lacks {}: {}", $sym, $crate::import::library::reason(&e)))
                         })?
                     };
                 )*
@@ -38,6 +39,42 @@ macro_rules! fmi_api {
     };
 }
 pub(crate) use fmi_api;
+
+/// The library error with its cause (libloading says only "dlopen failed" and keeps the
+/// system's reason as the source), the unpacked FMU's temporary folder replaced by the FMU.
+pub(crate) fn reason(e: &libloading::Error) -> String {
+    match std::error::Error::source(e) {
+        Some(cause) => format!("{e}: {cause}"),
+        None => e.to_string(),
+    }
+}
+
+/// The library at `path`, which must lie inside the unpacked `fmu` also once links are resolved,
+/// with the name to show for it: `<archive>: binaries/<platform>/<file>`.
+pub(crate) fn open_library(fmu: &Fmu, path: &Path) -> Result<(libloading::Library, String)> {
+    let root = fmu.dir.path();
+    let inside = path.strip_prefix(root).unwrap_or(path);
+    let shown = format!("{}: {}", fmu.source().display(), inside.display());
+    let real = contained(root, path).map_err(|why| Error::new(ErrorKind::Library, format!("refusing to load {shown}: {why}")))?;
+    // SAFETY: loading a library runs its initialisers: the FMU's own code, which the user chose
+    // to run; `real` lies inside the unpacked FMU, so nothing else is loaded.
+    let library = unsafe { libloading::Library::new(&real) }.map_err(|e| {
+        let text = reason(&e).replace(&real.to_string_lossy().into_owned(), &inside.to_string_lossy());
+        Error::new(ErrorKind::Library, format!("cannot load {shown}: {text}"))
+    })?;
+    Ok((library, shown))
+}
+
+/// The canonical form of `path`, if it lies inside folder `root` once every link is resolved.
+fn contained(root: &Path, path: &Path) -> std::result::Result<PathBuf, String> {
+    let real_root = root.canonicalize().map_err(|e| format!("the FMU folder is unreadable ({e})"))?;
+    let real = path.canonicalize().map_err(|e| format!("{e}"))?;
+    if real.starts_with(&real_root) {
+        Ok(real)
+    } else {
+        Err(format!("it resolves to {}, outside the FMU", real.display()))
+    }
+}
 
 /// Appends one FMU log message to the [`InstanceLog`] behind `env`; ignores a null `env` and
 /// never unwinds into the FMU.
@@ -56,6 +93,7 @@ pub(crate) unsafe fn forward_log(env: *mut c_void, status: i32, category: *const
             if p.is_null() {
                 String::new()
             } else {
+                // SAFETY: a non-null `category` or `message` is NUL-terminated (the contract).
                 unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
             }
         };
@@ -161,5 +199,26 @@ impl StringExchange {
         self.pointers.clear();
         self.pointers.extend(self.owned.iter().map(|s| s.as_ptr()));
         Ok(self.pointers.as_ptr())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::import::temp_dir::TempDir;
+
+    #[cfg(unix)]
+    #[test]
+    fn a_library_reached_through_a_link_out_of_the_fmu_is_refused() {
+        let outside = TempDir::new("library-outside").expect("dir");
+        std::fs::write(outside.path().join("m.so"), b"x").expect("write");
+        let fmu = TempDir::new("library-fmu").expect("dir");
+        std::fs::create_dir(fmu.path().join("binaries")).expect("mkdir");
+        std::os::unix::fs::symlink(outside.path(), fmu.path().join("binaries").join("x86_64-linux")).expect("link");
+        std::fs::write(fmu.path().join("binaries").join("own.so"), b"x").expect("write");
+        let why = contained(fmu.path(), &fmu.path().join("binaries/x86_64-linux/m.so")).expect_err("outside");
+        assert!(why.contains("outside the FMU"), "{why}");
+        assert!(contained(fmu.path(), &fmu.path().join("binaries/own.so")).is_ok());
+        assert!(contained(fmu.path(), &fmu.path().join("binaries/../../m.so")).is_err());
     }
 }

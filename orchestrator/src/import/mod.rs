@@ -144,8 +144,8 @@ impl Fmu {
         if guard.is_none() {
             let path = self.library_path()?;
             *guard = Some(match self.description.fmi_version {
-                FmiVersion::V2 => LoadedApi::V2(Arc::new(fmi2::Api::load(&path)?)),
-                FmiVersion::V3 => LoadedApi::V3(Arc::new(fmi3::Api::load(&path)?)),
+                FmiVersion::V2 => LoadedApi::V2(Arc::new(fmi2::Api::load(self, &path)?)),
+                FmiVersion::V3 => LoadedApi::V3(Arc::new(fmi3::Api::load(self, &path)?)),
             });
         }
         let slave: Box<dyn Slave> = match guard.as_ref() {

@@ -4,7 +4,9 @@ mod mock_slave;
 mod util;
 
 mod config_errors;
+mod csv_signals;
 mod fmu_errors;
+mod hostile_fmus;
 mod import;
 mod multirate;
 mod no_alloc;
