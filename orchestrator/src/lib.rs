@@ -61,6 +61,7 @@
 //! initialisation, get outputs, transfer. The default algorithm instead sweeps once in
 //! dependency order (repeating while outputs still change, at most N times).
 #![deny(missing_docs)]
+#![deny(clippy::undocumented_unsafe_blocks)]
 
 pub mod algorithm;
 pub mod error;

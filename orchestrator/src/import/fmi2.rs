@@ -153,9 +153,11 @@ impl Fmi2Slave {
     #[inline(never)]
     fn discarded_step(&mut self, t: f64) -> Result<StepOutcome> {
         let mut terminated: Fmi2Boolean = 0;
+        // SAFETY: `self.component` is live (freed only on drop); the out pointer is a local of the type the call writes.
         let s = unsafe { (self.api.get_boolean_status)(self.component, FMI2_TERMINATED, &mut terminated) };
         if s == FMI2_OK && terminated != 0 {
             let mut reached = t;
+            // SAFETY: `self.component` is live (freed only on drop); the out pointer is a local of the type the call writes.
             let s = unsafe { (self.api.get_real_status)(self.component, FMI2_LAST_SUCCESSFUL_TIME, &mut reached) };
             if s != FMI2_OK {
                 reached = t;
@@ -212,17 +214,20 @@ impl Slave for Fmi2Slave {
             )
         };
         self.check("fmi2SetupExperiment", status)?;
+        // SAFETY: `self.component` is live (freed only on drop); the call takes no pointer.
         let status = unsafe { (self.api.enter_initialization_mode)(self.component) };
         self.check("fmi2EnterInitializationMode", status)
     }
 
     fn exit_initialization(&mut self) -> Result<()> {
+        // SAFETY: `self.component` is live (freed only on drop); the call takes no pointer.
         let status = unsafe { (self.api.exit_initialization_mode)(self.component) };
         self.check("fmi2ExitInitializationMode", status)
     }
 
     #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
+        // SAFETY: `self.component` is live (freed only on drop); the arguments are plain values.
         let status = unsafe { (self.api.do_step)(self.component, t, h, 1) };
         if status == FMI2_DISCARD {
             return self.discarded_step(t);
@@ -232,30 +237,35 @@ impl Slave for Fmi2Slave {
     }
 
     fn terminate(&mut self) -> Result<()> {
+        // SAFETY: `self.component` is live (freed only on drop); the call takes no pointer.
         let status = unsafe { (self.api.terminate)(self.component) };
         self.check("fmi2Terminate", status)
     }
 
     fn get_f64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
         check_len("fmi2GetReal", vrs.len(), values.len())?;
+        // SAFETY: `self.component` is live (freed only on drop); check_len made `vrs` and `values` equally long, the length passed.
         let status = unsafe { (self.api.get_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
         self.check("fmi2GetReal", status)
     }
 
     fn set_f64(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         check_len("fmi2SetReal", vrs.len(), values.len())?;
+        // SAFETY: `self.component` is live (freed only on drop); check_len made `vrs` and `values` equally long, the length passed.
         let status = unsafe { (self.api.set_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         self.check("fmi2SetReal", status)
     }
 
     fn get_i32(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<()> {
         check_len("fmi2GetInteger", vrs.len(), values.len())?;
+        // SAFETY: `self.component` is live (freed only on drop); check_len made `vrs` and `values` equally long, the length passed.
         let status = unsafe { (self.api.get_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
         self.check("fmi2GetInteger", status)
     }
 
     fn set_i32(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         check_len("fmi2SetInteger", vrs.len(), values.len())?;
+        // SAFETY: `self.component` is live (freed only on drop); check_len made `vrs` and `values` equally long, the length passed.
         let status = unsafe { (self.api.set_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         self.check("fmi2SetInteger", status)
     }
@@ -263,6 +273,7 @@ impl Slave for Fmi2Slave {
     fn get_bool(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<()> {
         check_len("fmi2GetBoolean", vrs.len(), values.len())?;
         self.bool_buffer.resize(vrs.len(), 0);
+        // SAFETY: `self.component` is live (freed only on drop); `vrs` and `bool_buffer` both hold vrs.len() elements (check_len, resize/extend).
         let status = unsafe { (self.api.get_boolean)(self.component, vrs.as_ptr(), vrs.len(), self.bool_buffer.as_mut_ptr()) };
         self.check("fmi2GetBoolean", status)?;
         for (v, b) in values.iter_mut().zip(&self.bool_buffer) {
@@ -275,6 +286,7 @@ impl Slave for Fmi2Slave {
         check_len("fmi2SetBoolean", vrs.len(), values.len())?;
         self.bool_buffer.clear();
         self.bool_buffer.extend(values.iter().map(|&b| Fmi2Boolean::from(b)));
+        // SAFETY: `self.component` is live (freed only on drop); `vrs` and `bool_buffer` both hold vrs.len() elements (check_len, resize/extend).
         let status = unsafe { (self.api.set_boolean)(self.component, vrs.as_ptr(), vrs.len(), self.bool_buffer.as_ptr()) };
         self.check("fmi2SetBoolean", status)
     }
@@ -282,6 +294,7 @@ impl Slave for Fmi2Slave {
     fn get_string(&mut self, vrs: &[u32], values: &mut [String]) -> Result<()> {
         check_len("fmi2GetString", vrs.len(), values.len())?;
         let slots = self.strings.slots(vrs.len());
+        // SAFETY: `self.component` is live (freed only on drop); `vrs` and the vrs.len() slots from StringExchange::slots are valid for their lengths.
         let status = unsafe { (self.api.get_string)(self.component, vrs.as_ptr(), vrs.len(), slots) };
         self.check("fmi2GetString", status)?;
         // SAFETY: the FMU returns NUL-terminated strings valid until its next call.
@@ -292,12 +305,14 @@ impl Slave for Fmi2Slave {
     fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Result<()> {
         check_len("fmi2SetString", vrs.len(), values.len())?;
         let strings = self.strings.write(values)?;
+        // SAFETY: `self.component` is live (freed only on drop); `vrs` and the C strings from StringExchange::write stay valid during the call.
         let status = unsafe { (self.api.set_string)(self.component, vrs.as_ptr(), vrs.len(), strings) };
         self.check("fmi2SetString", status)
     }
 
     fn save_state(&mut self) -> Result<StateId> {
         let mut state: FmuState = std::ptr::null_mut();
+        // SAFETY: `self.component` is live (freed only on drop); `state` is a local the call writes the new state into.
         let status = unsafe { (self.api.get_fmu_state)(self.component, &mut state) };
         self.check("fmi2GetFMUstate", status)?;
         Ok(self.states.add(state))
@@ -305,12 +320,14 @@ impl Slave for Fmi2Slave {
 
     fn restore_state(&mut self, id: StateId) -> Result<()> {
         let state = self.states.get(id, &self.name)?;
+        // SAFETY: `self.component` is live (freed only on drop); `state` came from this instance and is still held (a released one leaves SavedStates).
         let status = unsafe { (self.api.set_fmu_state)(self.component, state) };
         self.check("fmi2SetFMUstate", status)
     }
 
     fn release_state(&mut self, id: StateId) -> Result<()> {
         if let Some(mut state) = self.states.take(id)? {
+            // SAFETY: `self.component` is live (freed only on drop); `state` came from this instance and was taken out of SavedStates, so it is freed once.
             let status = unsafe { (self.api.free_fmu_state)(self.component, &mut state) };
             self.check("fmi2FreeFMUstate", status)?;
         }

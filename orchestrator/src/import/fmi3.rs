@@ -125,6 +125,7 @@ impl Fmi3Slave {
         let mut terminate = false;
         let mut early = false;
         let mut last = t;
+        // SAFETY: `self.instance` is live (freed only on drop); the out pointers are locals of the types the call writes.
         let status = unsafe { (self.api.do_step)(self.instance, t, h, true, &mut event, &mut terminate, &mut early, &mut last) };
         self.check("fmi3DoStep", status)?;
         Ok(Attempt { terminate, early, last_successful_time: last })
@@ -159,6 +160,7 @@ impl Slave for Fmi3Slave {
     }
 
     fn exit_initialization(&mut self) -> Result<()> {
+        // SAFETY: `self.instance` is live (freed only on drop); the call takes no pointer.
         let status = unsafe { (self.api.exit_initialization_mode)(self.instance) };
         self.check("fmi3ExitInitializationMode", status)
     }
@@ -173,42 +175,50 @@ impl Slave for Fmi3Slave {
     }
 
     fn terminate(&mut self) -> Result<()> {
+        // SAFETY: `self.instance` is live (freed only on drop); the call takes no pointer.
         let status = unsafe { (self.api.terminate)(self.instance) };
         self.check("fmi3Terminate", status)
     }
 
     fn get_f64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
+        // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
         let status = unsafe { (self.api.get_float64)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) };
         self.check("fmi3GetFloat64", status)
     }
 
     fn set_f64(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
         let status = unsafe { (self.api.set_float64)(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) };
         self.check("fmi3SetFloat64", status)
     }
 
     fn get_i32(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<()> {
+        // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
         let status = unsafe { (self.api.get_int32)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) };
         self.check("fmi3GetInt32", status)
     }
 
     fn set_i32(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
         let status = unsafe { (self.api.set_int32)(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) };
         self.check("fmi3SetInt32", status)
     }
 
     fn get_bool(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<()> {
+        // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
         let status = unsafe { (self.api.get_boolean)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) };
         self.check("fmi3GetBoolean", status)
     }
 
     fn set_bool(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
+        // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
         let status = unsafe { (self.api.set_boolean)(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) };
         self.check("fmi3SetBoolean", status)
     }
 
     fn get_string(&mut self, vrs: &[u32], values: &mut [String]) -> Result<()> {
         let slots = self.strings.slots(values.len());
+        // SAFETY: `self.instance` is live (freed only on drop); `vrs` and the values.len() slots from StringExchange::slots are valid for their lengths.
         let status = unsafe { (self.api.get_string)(self.instance, vrs.as_ptr(), vrs.len(), slots, values.len()) };
         self.check("fmi3GetString", status)?;
         // SAFETY: the FMU returns NUL-terminated strings valid until its next call.
@@ -218,12 +228,14 @@ impl Slave for Fmi3Slave {
 
     fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Result<()> {
         let strings = self.strings.write(values)?;
+        // SAFETY: `self.instance` is live (freed only on drop); `vrs` and the C strings from StringExchange::write stay valid during the call.
         let status = unsafe { (self.api.set_string)(self.instance, vrs.as_ptr(), vrs.len(), strings, values.len()) };
         self.check("fmi3SetString", status)
     }
 
     fn save_state(&mut self) -> Result<StateId> {
         let mut state: FmuState = std::ptr::null_mut();
+        // SAFETY: `self.instance` is live (freed only on drop); `state` is a local the call writes the new state into.
         let status = unsafe { (self.api.get_fmu_state)(self.instance, &mut state) };
         self.check("fmi3GetFMUState", status)?;
         Ok(self.states.add(state))
@@ -231,12 +243,14 @@ impl Slave for Fmi3Slave {
 
     fn restore_state(&mut self, id: StateId) -> Result<()> {
         let state = self.states.get(id, &self.name)?;
+        // SAFETY: `self.instance` is live (freed only on drop); `state` came from this instance and is still held (a released one leaves SavedStates).
         let status = unsafe { (self.api.set_fmu_state)(self.instance, state) };
         self.check("fmi3SetFMUState", status)
     }
 
     fn release_state(&mut self, id: StateId) -> Result<()> {
         if let Some(mut state) = self.states.take(id)? {
+            // SAFETY: `self.instance` is live (freed only on drop); `state` came from this instance and was taken out of SavedStates, so it is freed once.
             let status = unsafe { (self.api.free_fmu_state)(self.instance, &mut state) };
             self.check("fmi3FreeFMUState", status)?;
         }
