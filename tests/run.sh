@@ -10,12 +10,21 @@ python=${PYTHON:-.venv/bin/python}
 echo "== Rust tests"
 cargo test --workspace --quiet
 
+echo "== Every unsafe block of the orchestrator says why it is sound"
+cargo clippy -p orchestrator --all-targets --quiet -- -D clippy::undocumented_unsafe_blocks
+
 echo "== Packing the FMUs into dist/ and building cosim"
 cargo run --release --quiet -p fmu-package -- --out dist
 cargo build --release --quiet -p cosim
 
 echo "== Importing every packed FMU with rust-fmi (its own workspace; needs libclang)"
 FMU_DIST="$PWD/dist" cargo test --quiet --manifest-path tests/rust-fmi/Cargo.toml
+
+echo "== Fuzzing every fuzz target for a bounded time (fuzz/, cargo-fuzz on stable)"
+bash tests/fuzz.sh
+
+echo "== A short closed-loop run and FMI call sequences under valgrind"
+bash tests/valgrind.sh
 
 echo "== Python tests"
 "$python" -m pytest tests/python -q
