@@ -26,9 +26,9 @@ done
 replay=$(ls fuzz/target/*/release/fmi_calls)
 for seed in fuzz/corpus/fmi_calls/*; do
     echo "-- fmi_calls $seed"
-    "${check[@]}" "$replay" -runs=1 "$seed" 2>&1 | grep -v '^INFO:\|^Running:\|^Executed\|^\*\*\*\|^MS:\|^$' \
-        || true
-    "${check[@]}" "$replay" -runs=1 "$seed" >/dev/null 2>&1 || failed+=("$seed")
+    "${check[@]}" "$replay" -runs=1 "$seed" > "$scratch/log" 2>&1 || failed+=("$seed")
+    # libFuzzer's own chatter (and its notes on absent sanitizer hooks) left out.
+    grep -v '^INFO:\|^WARNING: Failed to find\|Running 1 inputs\|^Running:\|^Executed\|^\*\*\*\|^$' "$scratch/log" || true
 done
 
 if [ ${#failed[@]} -gt 0 ]; then
