@@ -15,12 +15,15 @@ cargo fuzz build -s none
 for target in $(cargo fuzz list); do
     echo "-- $target (${seconds} s)"
     mkdir -p "$scratch/$target"
+    status=0
     cargo fuzz run -s none "$target" "$scratch/$target" "corpus/$target" -- \
-        -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 2>&1 \
-        | grep -E '^(stat::number_of_executed_units|stat::peak_rss_mb|==|SUMMARY|thread|Failing input|.*panicked)' || true
-    # cargo fuzz exits non-zero on a crash; check it apart from the filtered output.
-    if ls artifacts/"$target"/crash-* artifacts/"$target"/timeout-* artifacts/"$target"/oom-* >/dev/null 2>&1; then
-        echo "fuzz target $target failed; the input is in fuzz/artifacts/$target/" >&2
+        -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+        > "$scratch/$target.log" 2>&1 || status=$?
+    grep -E '^stat::(number_of_executed_units|peak_rss_mb)' "$scratch/$target.log" || true
+    if [ "$status" -ne 0 ]; then
+        # The panic or signal, and where libFuzzer saved the input (fuzz/artifacts/).
+        grep -v -E '^(INFO|#[0-9]+|MS:|Dictionary|\s+(at |[0-9]+: ))' "$scratch/$target.log" | tail -40 >&2
+        echo "fuzz target $target failed (status $status)" >&2
         exit 1
     fi
 done
