@@ -4,8 +4,10 @@ mod mock_slave;
 mod util;
 
 mod config_errors;
+mod csv_signals;
 mod fmu_errors;
 mod fmu_sharing;
+mod hostile_fmus;
 mod import;
 mod multirate;
 mod no_alloc;
