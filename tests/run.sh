@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Runs every test of the project: the Rust tests, then the Python tests that drive the packed
 # FMUs and the `cosim` binary through third-party FMI tools (fmpy, fmu-manipulation-toolbox,
-# libcosimpy, ecospy). Expects the Python environment in .venv (see .ci/run).
+# libcosimpy, ecospy). Installs what is missing first (tests/setup.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+echo "== Setting up what the tests need"
+bash tests/setup.sh
 
 python=${PYTHON:-.venv/bin/python}
 
