@@ -183,3 +183,15 @@ fn folders_of_killed_runs_are_removed_by_the_next_run() {
     assert!(!stale.exists());
     case.assert_clean();
 }
+
+#[test]
+fn a_log_format_with_a_write_conversion_is_shown_unformatted() {
+    // "%n" with no argument would make the master's formatter write through whatever the
+    // FMU left on its stack; the message is passed on as it is instead.
+    let case = Case::new("log");
+    let out = case.run(5, &["--verbose"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stderr(&out).contains("done%n"), "{}", stderr(&out));
+    assert_eq!(case.rows().len(), 21);
+    case.assert_clean();
+}

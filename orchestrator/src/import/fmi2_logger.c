@@ -3,9 +3,24 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 extern void orchestrator_fmi2_log_message(void *env, const char *instance, int status,
                                           const char *category, const char *message);
+
+/* Whether a printf format holds a %n conversion, which would make vsnprintf write through a
+ * pointer the FMU may not have passed; such a message is shown as it is, unformatted. */
+static int has_n_conversion(const char *format) {
+    for (const char *p = format; *p != '\0'; p++) {
+        if (*p != '%') continue;
+        p++;
+        if (*p == '%') continue;
+        while (*p != '\0' && strchr("-+ #0'123456789.*hlLqjzt", *p) != NULL) p++;
+        if (*p == 'n') return 1;
+        if (*p == '\0') break;
+    }
+    return 0;
+}
 
 void orchestrator_fmi2_logger(void *env, const char *instance, int status, const char *category,
                               const char *message, ...) {
@@ -16,6 +31,10 @@ void orchestrator_fmi2_logger(void *env, const char *instance, int status, const
 
     if (message == NULL) {
         orchestrator_fmi2_log_message(env, instance, status, category, "");
+        return;
+    }
+    if (has_n_conversion(message)) {
+        orchestrator_fmi2_log_message(env, instance, status, category, message);
         return;
     }
     va_start(args, message);

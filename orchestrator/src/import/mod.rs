@@ -132,6 +132,11 @@ impl Fmu {
         &self.description
     }
 
+    /// The archive it was unpacked from.
+    pub fn source(&self) -> &Path {
+        &self.source
+    }
+
     /// The unpacked `resources/` folder (it may not exist when the FMU has no resources).
     pub fn resources_dir(&self) -> PathBuf {
         self.dir.path().join("resources")

@@ -148,7 +148,7 @@ mod tests {
         let channel = Channel::create(&dir.path().join("ch"), 4096).unwrap();
         let reader = Channel::open(channel.path()).unwrap();
         // Sizes that are not multiples of 8 and that wrap around the 4 KiB ring many times.
-        let message = |i: u32| -> Vec<u8> { (0..(i * 37) % 1500).map(|k| (k as u32 ^ i) as u8).collect() };
+        let message = |i: u32| -> Vec<u8> { (0..(i * 37) % 1500).map(|k| (k ^ i) as u8).collect() };
         std::thread::scope(|s| {
             s.spawn(|| {
                 let mut p = Producer::new(&channel);
