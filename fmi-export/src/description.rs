@@ -160,40 +160,12 @@ pub fn validate<M: Model>() -> Result<(), String> {
     Ok(())
 }
 
-fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial_name(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
-}
-
 /// The `initial` attribute to write: only when declared and different from the default.
 fn initial_attr<V>(var: &Variable<V>) -> Option<&'static str> {
     let default = default_initial(var.causality, var.variability);
     match var.initial {
         Some(initial) if Some(initial) != default && default.is_some() => {
-            Some(initial_name(initial))
+            Some(initial.as_str())
         }
         _ => None,
     }
@@ -397,8 +369,8 @@ pub fn fmi2_xml<M: Model>() -> String {
                         "description",
                         (!var.description.is_empty()).then_some(var.description),
                     )
-                    .attr("causality", causality_name(var.causality))
-                    .attr("variability", variability_name(var.variability))
+                    .attr("causality", Causality::as_str(var.causality))
+                    .attr("variability", Variability::as_str(var.variability))
                     .opt_attr("initial", initial_attr(var))
                     .child(typed),
             );
@@ -483,8 +455,8 @@ fn fmi3_variable<V>(
         .attr("name", name)
         .attr("valueReference", vr)
         .opt_attr("description", (!var.description.is_empty()).then_some(var.description))
-        .attr("causality", causality_name(var.causality))
-        .attr("variability", variability_name(var.variability))
+        .attr("causality", Causality::as_str(var.causality))
+        .attr("variability", Variability::as_str(var.variability))
         .opt_attr("initial", initial_attr(var));
     element = match var.ty {
         VarType::Float64 => element

@@ -4,85 +4,22 @@
 //! are exported too and refuse every call with a message.
 #![allow(clippy::missing_safety_doc)] // One contract for all: the FMI 3.0 standard's.
 
-use std::ffi::{c_char, c_void};
+use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
+
+use fmi_types::FmiVersion;
 
 use crate::c_args::{opt_str, out, req_str, slice_in, slice_out, str_array};
 use crate::fmi2::{deserialize_from, free_state_slot, serialize_into, serialized_size};
 use crate::fmu_state::Snapshot;
-use crate::instance::{CallResult, Failure, Instance, Scalar, Version};
-use crate::logger::{Fmi3Logger, Logger, Status};
+use crate::instance::{refuse_freed, CallResult, Failure, Instance, Scalar};
+use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
+pub use fmi_types::fmi3::*;
+
 use crate::state::Function;
-
-/// `fmi3Instance`.
-pub type Fmi3Instance = *mut c_void;
-/// `fmi3InstanceEnvironment`.
-pub type Fmi3InstanceEnvironment = *mut c_void;
-/// `fmi3FMUState`.
-pub type Fmi3FMUState = *mut c_void;
-/// `fmi3ValueReference`.
-pub type Fmi3ValueReference = u32;
-/// `fmi3Boolean` (C `bool`).
-pub type Fmi3Boolean = bool;
-/// `fmi3String`.
-pub type Fmi3String = *const c_char;
-/// `fmi3Byte`.
-pub type Fmi3Byte = u8;
-/// `fmi3Binary`.
-pub type Fmi3Binary = *const u8;
-/// `fmi3Clock` (C `bool`).
-pub type Fmi3Clock = bool;
-/// `fmi3IntervalQualifier` / `fmi3DependencyKind` (C enums).
-pub type Fmi3Enum = std::ffi::c_int;
-
-/// `fmi3Status`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Fmi3Status {
-    /// `fmi3OK`.
-    Ok = 0,
-    /// `fmi3Warning`.
-    Warning = 1,
-    /// `fmi3Discard`.
-    Discard = 2,
-    /// `fmi3Error`.
-    Error = 3,
-    /// `fmi3Fatal`.
-    Fatal = 4,
-}
-
-impl From<Status> for Fmi3Status {
-    fn from(status: Status) -> Self {
-        match status {
-            Status::Ok => Fmi3Status::Ok,
-            Status::Warning => Fmi3Status::Warning,
-            Status::Discard => Fmi3Status::Discard,
-            Status::Error => Fmi3Status::Error,
-            Status::Fatal => Fmi3Status::Fatal,
-        }
-    }
-}
-
-/// `fmi3IntermediateUpdateCallback` (never called: no intermediate updates).
-pub type Fmi3IntermediateUpdateCallback = Option<
-    unsafe extern "C" fn(
-        env: Fmi3InstanceEnvironment,
-        intermediate_update_time: f64,
-        intermediate_variable_set_requested: bool,
-        intermediate_variable_get_allowed: bool,
-        intermediate_step_finished: bool,
-        can_return_early: bool,
-        early_return_requested: *mut bool,
-        early_return_time: *mut f64,
-    ),
->;
-/// `fmi3ClockUpdateCallback`.
-pub type Fmi3ClockUpdateCallback = Option<unsafe extern "C" fn(env: Fmi3InstanceEnvironment)>;
-/// `fmi3LockPreemptionCallback` / `fmi3UnlockPreemptionCallback`.
-pub type Fmi3PreemptionCallback = Option<unsafe extern "C" fn()>;
 
 unsafe fn with_instance<M: Model>(
     instance: Fmi3Instance,
@@ -92,9 +29,12 @@ unsafe fn with_instance<M: Model>(
 ) -> Fmi3Status {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: the importer passes what fmi3InstantiateCoSimulation returned.
-        match unsafe { Instance::<M>::from_raw(instance, Version::Fmi3) } {
+        match unsafe { Instance::<M>::from_raw(instance, FmiVersion::Fmi3) } {
             Some(inst) => inst.run(name, function, body),
-            None => Status::Error,
+            None => {
+                refuse_freed(instance, name);
+                Status::Error
+            }
         }
     }));
     outcome.unwrap_or(Status::Error).into()
@@ -154,7 +94,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
                 .filter(|p| !p.is_empty())
                 .map(resource::from_native_path);
             let ctx = InstanceContext { instance_name: name.to_string(), resource_dir };
-            Instance::<M>::new(Version::Fmi3, ctx, logger.clone())
+            Instance::<M>::new(FmiVersion::Fmi3, ctx, logger.clone())
                 .map(Instance::into_raw)
                 .map_err(|why| Failure::error(format!("creating the model: {why}")))
         })();
@@ -216,7 +156,7 @@ pub unsafe fn instantiate_scheduled_execution(
 /// `fmi3FreeInstance`.
 pub unsafe fn free_instance<M: Model>(instance: Fmi3Instance) {
     // SAFETY: the importer passes what it instantiated; it is not used afterwards.
-    let _ = catch_unwind(|| unsafe { Instance::<M>::free(instance, Version::Fmi3) });
+    let _ = catch_unwind(|| unsafe { Instance::<M>::free(instance, FmiVersion::Fmi3, "fmi3FreeInstance") });
 }
 
 /// `fmi3SetDebugLogging`.

@@ -12,28 +12,20 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use serde::{Deserialize, Serialize};
 
 use crate::logger::{Logger, Status};
+use crate::registry;
 use crate::model::{copy_elements, Elements, InstanceContext, Model, ModelResult};
 use crate::resolved::{Resolved, Run, Span};
 use crate::rules::{settable, SetPhase};
 use crate::state::{allowed, Function, State};
 use crate::value_refs::{element_name, Target, ValueRefs};
 use crate::variable::{Causality, VarType, Variable};
+use fmi_types::FmiVersion;
 
-/// Which standard an instance was created through.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Version {
-    /// FMI 2.0.
-    Fmi2,
-    /// FMI 3.0.
-    Fmi3,
-}
-
-impl Version {
-    const fn magic(self) -> u64 {
-        match self {
-            Version::Fmi2 => 0x4649_4d32_5f49_4e53, // "FIM2_INS"
-            Version::Fmi3 => 0x4649_4d33_5f49_4e53, // "FIM3_INS"
-        }
+/// The first word of every instance, telling its version (and that it is one of this layer's).
+const fn magic(version: FmiVersion) -> u64 {
+    match version {
+        FmiVersion::Fmi2 => 0x4649_4d32_5f49_4e53, // "FIM2_INS"
+        FmiVersion::Fmi3 => 0x4649_4d33_5f49_4e53, // "FIM3_INS"
     }
 }
 
@@ -90,7 +82,7 @@ impl<M: Model> Core<M> {
 #[repr(C)]
 pub struct Instance<M: Model> {
     magic: u64,
-    version: Version,
+    version: FmiVersion,
     /// The importer's callback.
     pub logger: Logger,
     /// Model, state and time.
@@ -389,11 +381,11 @@ fn list_failed<M: Model>(what: &str, spans: &[Span], e: crate::model::ModelError
 /// type `ty`. Runs for every value reference of every get and set: the failures are built
 /// out of line.
 #[inline]
-fn span_of<M: Model>(refs: &ValueRefs, version: Version, vr: u32, ty: VarType) -> CallResult<Span> {
+fn span_of<M: Model>(refs: &ValueRefs, version: FmiVersion, vr: u32, ty: VarType) -> CallResult<Span> {
     let variables = M::variables();
     let target = match version {
-        Version::Fmi2 => refs.fmi2(vr),
-        Version::Fmi3 => refs.fmi3(vr),
+        FmiVersion::Fmi2 => refs.fmi2(vr),
+        FmiVersion::Fmi3 => refs.fmi3(vr),
     };
     let (actual, span) = match target {
         None => return Err(unknown_reference(vr)),
@@ -417,7 +409,7 @@ fn unknown_reference(vr: u32) -> Failure {
 }
 
 #[cold]
-fn wrong_type<M: Model>(version: Version, vr: u32, span: Span, actual: VarType, ty: VarType) -> Failure {
+fn wrong_type<M: Model>(version: FmiVersion, vr: u32, span: Span, actual: VarType, ty: VarType) -> Failure {
     let name = match span {
         Span::Time => "time",
         Span::Elements { var, .. } => M::variables()[var].name,
@@ -430,14 +422,10 @@ fn wrong_type<M: Model>(version: Version, vr: u32, span: Span, actual: VarType, 
 }
 
 /// The standard's name of a value type.
-fn type_name(version: Version, ty: VarType) -> &'static str {
-    match (version, ty) {
-        (Version::Fmi2, VarType::Float64) => "Real",
-        (Version::Fmi2, VarType::Int32) => "Integer",
-        (Version::Fmi3, VarType::Float64) => "Float64",
-        (Version::Fmi3, VarType::Int32) => "Int32",
-        (_, VarType::Boolean) => "Boolean",
-        (_, VarType::String) => "String",
+fn type_name(version: FmiVersion, ty: VarType) -> &'static str {
+    match version {
+        FmiVersion::Fmi2 => ty.fmi2_name(),
+        FmiVersion::Fmi3 => ty.fmi3_name(),
     }
 }
 
@@ -463,6 +451,16 @@ fn step_failed(t: f64, h: f64, why: &str, discard: bool) -> Failure {
     }
 }
 
+/// Logs, through the logger it had, that exported function `name` was called on an instance
+/// that was already freed; any other pointer that is no live instance has no logger to tell.
+#[cold]
+pub fn refuse_freed(ptr: *mut c_void, name: &str) {
+    if let Some(logger) = registry::freed_logger(ptr as usize) {
+        let message = format!("{name}: the instance was already freed; the call is ignored");
+        let _ = catch_unwind(AssertUnwindSafe(|| logger.status(Status::Error, &message)));
+    }
+}
+
 /// Relative tolerance for comparing the importer's time with the instance's.
 fn time_tolerance(time: f64) -> f64 {
     1e-9 * time.abs().max(1.0)
@@ -470,10 +468,10 @@ fn time_tolerance(time: f64) -> f64 {
 
 impl<M: Model> Instance<M> {
     /// Creates an instance with the model at its start values.
-    pub fn new(version: Version, ctx: InstanceContext, logger: Logger) -> Result<Self, String> {
+    pub fn new(version: FmiVersion, ctx: InstanceContext, logger: Logger) -> Result<Self, String> {
         let model = M::new(&ctx).map_err(|e| e.message)?;
         Ok(Instance {
-            magic: version.magic(),
+            magic: magic(version),
             version,
             logger,
             core: Core::fresh(model),
@@ -498,47 +496,52 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// Boxes the instance for the importer.
+    /// Boxes the instance for the importer and records it as live.
     pub fn into_raw(self) -> *mut c_void {
-        Box::into_raw(Box::new(self)).cast()
+        let ptr = Box::into_raw(Box::new(self));
+        registry::register(ptr as usize);
+        ptr.cast()
     }
 
-    /// The instance behind an importer's pointer, if it looks like one of `version`.
+    /// The instance behind an importer's pointer, if it is a live instance of `version`. A
+    /// pointer that is not live (null, freed, foreign) is refused without being read.
     ///
     /// # Safety
-    /// `ptr` must be null or point to readable memory of at least the instance's size; a pointer
-    /// from [`Instance::into_raw`] that was not freed is always fine.
+    /// No other reference to the instance may be in use (FMI: one call per instance at a time).
     #[inline]
-    pub unsafe fn from_raw<'a>(ptr: *mut c_void, version: Version) -> Option<&'a mut Self> {
+    pub unsafe fn from_raw<'a>(ptr: *mut c_void, version: FmiVersion) -> Option<&'a mut Self> {
+        if !registry::is_live(ptr as usize) {
+            return None;
+        }
         let instance = ptr.cast::<Self>();
-        if instance.is_null() || !instance.is_aligned() {
+        // SAFETY: a live instance of this library, made by `into_raw`. Only the magic is read
+        // before it is known to be one of this version.
+        let found = unsafe { std::ptr::addr_of!((*instance).magic).read() };
+        if found != magic(version) {
             return None;
         }
-        // SAFETY: non-null, aligned, and readable by the caller's promise. Only the magic is
-        // read before the memory is known to be an instance of this version.
-        let magic = unsafe { std::ptr::addr_of!((*instance).magic).read() };
-        if magic != version.magic() {
-            return None;
-        }
-        // SAFETY: the magic says this is a live instance made by `into_raw` for `version`.
+        // SAFETY: a live instance made by `into_raw` for `version`.
         Some(unsafe { &mut *instance })
     }
 
-    /// Frees an instance from [`Instance::into_raw`]; ignores null and foreign pointers.
+    /// Frees an instance from [`Instance::into_raw`]; ignores null and foreign pointers, and
+    /// logs a second free of the same pointer through the freed instance's logger.
     ///
     /// # Safety
-    /// As for [`Instance::from_raw`]; the pointer must not be used afterwards.
-    pub unsafe fn free(ptr: *mut c_void, version: Version) {
+    /// As for [`Instance::from_raw`].
+    pub unsafe fn free(ptr: *mut c_void, version: FmiVersion, name: &str) {
         // SAFETY: forwarded.
-        if let Some(instance) = unsafe { Self::from_raw(ptr, version) } {
-            instance.magic = 0; // a later use of the dangling pointer is then likely caught
-                                // SAFETY: the pointer came from Box::into_raw and is freed once (magic is now 0).
-            drop(unsafe { Box::from_raw(ptr.cast::<Self>()) });
+        match unsafe { Self::from_raw(ptr, version) } {
+            Some(instance) if registry::unregister(ptr as usize, &instance.logger) => {
+                // SAFETY: the pointer came from Box::into_raw and is no longer live.
+                drop(unsafe { Box::from_raw(ptr.cast::<Self>()) });
+            }
+            _ => refuse_freed(ptr, name),
         }
     }
 
     /// The FMI version of this instance.
-    pub fn version(&self) -> Version {
+    pub fn version(&self) -> FmiVersion {
         self.version
     }
 
@@ -604,8 +607,8 @@ impl<M: Model> Instance<M> {
 
     fn resolve(&self, vr: u32) -> CallResult<Target> {
         let target = match self.version {
-            Version::Fmi2 => self.refs.fmi2(vr),
-            Version::Fmi3 => self.refs.fmi3(vr),
+            FmiVersion::Fmi2 => self.refs.fmi2(vr),
+            FmiVersion::Fmi3 => self.refs.fmi3(vr),
         };
         target.ok_or_else(|| Failure::error(format!("unknown value reference {vr}")))
     }

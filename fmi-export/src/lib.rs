@@ -22,6 +22,7 @@ pub mod instance;
 pub mod logger;
 pub mod model;
 pub mod resolved;
+mod registry;
 pub mod resource;
 pub mod rules;
 pub mod state;

@@ -1,40 +1,11 @@
 //! The importer's logging callback, for either version, with the log categories this layer
 //! declares in modelDescription.xml and the switches `SetDebugLogging` controls.
 
-use std::ffi::{c_char, c_int, c_void, CString};
+use std::ffi::{c_int, c_void, CString};
 
-/// Status of a call, ordered so that the worst status wins.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    /// All well.
-    Ok,
-    /// Something worth knowing; the call did its job.
-    Warning,
-    /// The call was refused; the instance is still usable.
-    Discard,
-    /// The call failed; the instance is in the error state.
-    Error,
-    /// The instance is beyond use.
-    Fatal,
-}
-
-/// FMI 2.0 logger: `void logger(env, instanceName, status, category, message, ...)`.
-pub type Fmi2Logger = unsafe extern "C" fn(
-    component_environment: *mut c_void,
-    instance_name: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-    ...
-);
-
-/// FMI 3.0 logger: `void logMessage(env, status, category, message)`.
-pub type Fmi3Logger = unsafe extern "C" fn(
-    instance_environment: *mut c_void,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-);
+pub use fmi_types::fmi2::Fmi2Logger;
+pub use fmi_types::fmi3::Fmi3Logger;
+pub use fmi_types::Status;
 
 /// The log categories, in the order of `<LogCategories>`.
 pub const CATEGORIES: [(&str, &str); 5] = [

@@ -23,9 +23,9 @@ pub fn default_initial(causality: Causality, variability: Variability) -> Option
     use Causality::*;
     use Variability::*;
     match (causality, variability) {
-        (Input, _) => None,
+        (Input | Independent, _) => None,
         (_, Constant) => Some(Initial::Exact),
-        (Parameter, _) => Some(Initial::Exact),
+        (Parameter | StructuralParameter, _) => Some(Initial::Exact),
         (CalculatedParameter, _) => Some(Initial::Calculated),
         (Output | Local, _) => Some(Initial::Calculated),
     }
@@ -37,9 +37,9 @@ pub fn allowed_initials(causality: Causality, variability: Variability) -> &'sta
     use Initial::*;
     use Variability::*;
     match (causality, variability) {
-        (Input, _) => &[],
+        (Input | Independent, _) => &[],
         (_, Constant) => &[Exact],
-        (Parameter, _) => &[Exact],
+        (Parameter | StructuralParameter, _) => &[Exact],
         (CalculatedParameter, _) => &[Approx, Calculated],
         (Local, Fixed | Tunable) => &[Approx, Calculated],
         (Output | Local, _) => &[Exact, Approx, Calculated],
@@ -50,6 +50,10 @@ pub fn allowed_initials(causality: Causality, variability: Variability) -> &'sta
 pub fn check_combination<V>(var: &Variable<V>) -> Result<(), String> {
     use Causality::*;
     use Variability::*;
+    if matches!(var.causality, Independent | StructuralParameter) {
+        // The layer declares `time` itself and has no arrays of variable size.
+        return Err(format!("variable '{}': causality {:?} is not exported by this layer", var.name, var.causality));
+    }
     let ok = match (var.causality, var.variability) {
         (Parameter | CalculatedParameter, Fixed | Tunable) => true,
         (Parameter | CalculatedParameter, _) => false,
@@ -58,6 +62,7 @@ pub fn check_combination<V>(var: &Variable<V>) -> Result<(), String> {
         (Output, Constant | Discrete | Continuous) => true,
         (Output, _) => false,
         (Local, _) => true,
+        (Independent | StructuralParameter, _) => false,
     };
     if !ok {
         return Err(format!(

@@ -5,59 +5,7 @@
 //! elements in row-major order). FMI 2.0 sees one scalar variable per element, named with the
 //! structured convention (`R[1,1]`, `x[2]`); FMI 3.0 sees one array variable.
 
-/// The value type of a variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum VarType {
-    /// `Real` in FMI 2.0, `Float64` in FMI 3.0.
-    Float64,
-    /// `Integer` in FMI 2.0, `Int32` in FMI 3.0.
-    Int32,
-    /// `Boolean` in both.
-    Boolean,
-    /// `String` in both.
-    String,
-}
-
-/// FMI causality.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    /// Set by the importer before initialisation (or while stepping, if tunable).
-    Parameter,
-    /// Computed from parameters during initialisation.
-    CalculatedParameter,
-    /// Set by the importer at any time.
-    Input,
-    /// Computed by the model; read by the importer.
-    Output,
-    /// Internal, exposed for inspection only.
-    Local,
-}
-
-/// FMI variability.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    /// Never changes.
-    Constant,
-    /// Fixed after initialisation.
-    Fixed,
-    /// Changes only at communication points when the importer sets it.
-    Tunable,
-    /// Changes only at discrete instants (sampled outputs, integer modes).
-    Discrete,
-    /// Changes continuously with time.
-    Continuous,
-}
-
-/// FMI `initial` attribute.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Initial {
-    /// The start value is used as given.
-    Exact,
-    /// The start value is a guess.
-    Approx,
-    /// Computed by the model; no start value is declared.
-    Calculated,
-}
+pub use fmi_types::{Causality, Initial, VarType, Variability};
 
 /// One entry of a model's variable table. `V` is the model's own identifier type
 /// (usually a fieldless enum), handed back to the model on every get and set.

@@ -48,6 +48,30 @@ fn null_and_foreign_instances_are_refused() {
 }
 
 #[test]
+fn a_freed_instance_is_never_read_again() {
+    let vr = [1u32];
+    let mut value = [0.0];
+    let log = Log::new();
+    let fmi2 = fmi2_new(&log);
+    let fmi3 = fmi3_new(&log);
+    unsafe {
+        fmi2FreeInstance(fmi2);
+        fmi3FreeInstance(fmi3);
+        log.clear();
+        // A second free and any call on a freed pointer touch no memory: they are refused by
+        // name, through the logger the instance had.
+        fmi2FreeInstance(fmi2);
+        assert!(log.has(&["fmi2FreeInstance", "already freed"]), "{:?}", log.entries());
+        assert_eq!(fmi2GetReal(fmi2, vr.as_ptr(), 1, value.as_mut_ptr()), Fmi2Status::Error);
+        assert!(log.has(&["fmi2GetReal", "already freed"]), "{:?}", log.entries());
+        fmi3FreeInstance(fmi3);
+        assert!(log.has(&["fmi3FreeInstance", "already freed"]), "{:?}", log.entries());
+        assert_eq!(fmi3GetFloat64(fmi3, vr.as_ptr(), 1, value.as_mut_ptr(), 1), Fmi3Status::Error);
+        assert!(log.has(&["fmi3GetFloat64", "already freed"]), "{:?}", log.entries());
+    }
+}
+
+#[test]
 fn null_arrays_with_elements_are_refused() {
     let refs = refs2();
     let log = Log::new();
