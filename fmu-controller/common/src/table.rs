@@ -49,6 +49,27 @@ pub const fn output<S: Copy>(id: S, name: &'static str) -> Variable<ControllerVa
     Variable::float64(ControllerVar::Own(id), name, Causality::Output)
 }
 
+/// How many variables the table assembled from `own` has: the shared entries and the own ones.
+pub const fn table_len<S>(own: &OwnVariables<S>) -> usize {
+    SHARED_PARAMETERS + INPUTS + SHARED_OUTPUTS + own.parameters.len() + own.outputs.len()
+}
+
+/// The parameters every controller has: its vehicle model and sampling.
+const SHARED_PARAMETERS: usize = 9 + 2;
+/// The inputs every controller has.
+const INPUTS: usize = 13;
+/// `rotor_speed_cmd` and `saturated`.
+const SHARED_OUTPUTS: usize = 2;
+
+/// The whole table, in modelDescription order, as an array that a `static` keeps: a heap
+/// block that only a static of the library points to would be lost when an importer unloads
+/// the library. `N` is [`table_len`] of `own`.
+pub fn assemble_array<S: Copy + 'static, const N: usize>(own: &OwnVariables<S>) -> [Variable<ControllerVar<S>>; N] {
+    let table = assemble(own);
+    let len = table.len();
+    table.try_into().unwrap_or_else(|_| panic!("the table has {len} variables, table_len says {N}"))
+}
+
 /// The whole table, in modelDescription order.
 pub fn assemble<S: Copy + 'static>(own: &OwnVariables<S>) -> Vec<Variable<ControllerVar<S>>> {
     let mut table = Vec::new();
@@ -116,7 +137,7 @@ fn input<S: Copy>(id: In, name: &'static str) -> Variable<ControllerVar<S>> {
 
 /// The measured state and the reference, named as the plant and the Reference FMU name them,
 /// with the shared wording unless `descriptions` gives another.
-fn inputs<S: Copy>(descriptions: &[(In, &'static str)]) -> [Variable<ControllerVar<S>>; 13] {
+fn inputs<S: Copy>(descriptions: &[(In, &'static str)]) -> [Variable<ControllerVar<S>>; INPUTS] {
     let shared = [
         input(In::X, "x").describe("measured position, inertial, z down").unit("m").shape(&[3]),
         input(In::V, "v").describe("measured inertial velocity").unit("m/s").shape(&[3]),
@@ -183,6 +204,13 @@ mod tests {
         unique.sort();
         unique.dedup();
         assert_eq!(unique.len(), names.len());
+    }
+
+    #[test]
+    fn table_len_counts_the_assembled_table() {
+        assert_eq!(table_len(&OWN), assemble(&OWN).len());
+        let array: [Variable<ControllerVar<Own>>; table_len(&OWN)] = assemble_array(&OWN);
+        assert_eq!(array.map(|v| v.name).to_vec(), assemble(&OWN).iter().map(|v| v.name).collect::<Vec<_>>());
     }
 
     #[test]

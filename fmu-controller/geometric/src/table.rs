@@ -1,7 +1,7 @@
 //! The variable table of the GeometricController FMU: its gains and law choices, and the
 //! commanded attitude and tracking errors it reports besides the shared entries.
 
-use controller_fmu::table::{assemble, inputs_named, output, parameter, parameter_of_type, OwnVariables};
+use controller_fmu::table::{assemble_array, table_len, inputs_named, output, parameter, parameter_of_type, OwnVariables};
 use controller_fmu::ControllerVar;
 use fmi_export::{VarType, Variable};
 use quadrotor::control::InputSignal as In;
@@ -56,11 +56,11 @@ pub enum GeometricVar {
 
 /// The table, in modelDescription order.
 pub fn variables() -> &'static [Variable<Var>] {
-    static TABLE: OnceLock<Vec<Variable<Var>>> = OnceLock::new();
-    TABLE.get_or_init(|| assemble(&OWN))
+    static TABLE: OnceLock<[Variable<Var>; table_len(&OWN)]> = OnceLock::new();
+    TABLE.get_or_init(|| assemble_array(&OWN))
 }
 
-static OWN: OwnVariables<GeometricVar> = OwnVariables {
+const OWN: OwnVariables<GeometricVar> = OwnVariables {
     // Every input but `yawd`: the heading comes from b1d.
     feedthrough: &inputs_named([
         In::X, In::V, In::R, In::Omega, In::Xd, In::Vd, In::Ad, In::Jd, In::Sd, In::B1d, In::Db1d, In::D2b1d,

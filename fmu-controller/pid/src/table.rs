@@ -1,7 +1,7 @@
 //! The variable table of the PidController FMU: its gains and limits, and the attitude
 //! commands it reports besides the shared entries.
 
-use controller_fmu::table::{assemble, inputs_named, output, parameter, OwnVariables};
+use controller_fmu::table::{assemble_array, table_len, inputs_named, output, parameter, OwnVariables};
 use controller_fmu::ControllerVar;
 use fmi_export::Variable;
 use quadrotor::control::InputSignal as In;
@@ -42,11 +42,11 @@ pub enum PidVar {
 
 /// The table, in modelDescription order.
 pub fn variables() -> &'static [Variable<Var>] {
-    static TABLE: OnceLock<Vec<Variable<Var>>> = OnceLock::new();
-    TABLE.get_or_init(|| assemble(&OWN))
+    static TABLE: OnceLock<[Variable<Var>; table_len(&OWN)]> = OnceLock::new();
+    TABLE.get_or_init(|| assemble_array(&OWN))
 }
 
-static OWN: OwnVariables<PidVar> = OwnVariables {
+const OWN: OwnVariables<PidVar> = OwnVariables {
     // The cascade ignores the higher derivatives of the reference.
     feedthrough: &inputs_named([In::X, In::V, In::R, In::Omega, In::Xd, In::Vd, In::B1d, In::Db1d, In::Yawd]),
     parameters: &[
