@@ -297,6 +297,10 @@ pub fn fmi2_xml<M: Model>() -> String {
         .attr("modelName", info.model_name)
         .attr("guid", info.instantiation_token)
         .opt_attr("description", (!info.description.is_empty()).then_some(info.description))
+        .attr("author", info.provenance.author)
+        .attr("version", info.provenance.version)
+        .attr("copyright", info.provenance.copyright)
+        .attr("license", info.provenance.license)
         .attr("generationTool", GENERATION_TOOL)
         .attr("variableNamingConvention", "structured")
         .attr("numberOfEventIndicators", 0);
@@ -495,6 +499,10 @@ pub fn fmi3_flavour_xml<M: Model>(flavour: Fmi3Flavour) -> String {
         .attr("modelName", info.model_name)
         .attr("instantiationToken", info.instantiation_token)
         .opt_attr("description", (!info.description.is_empty()).then_some(info.description))
+        .attr("author", info.provenance.author)
+        .attr("version", info.provenance.version)
+        .attr("copyright", info.provenance.copyright)
+        .attr("license", info.provenance.license)
         .attr("generationTool", GENERATION_TOOL)
         .attr("variableNamingConvention", "structured");
     root.push(

@@ -31,5 +31,5 @@ pub mod value_refs;
 pub mod variable;
 pub mod xml;
 
-pub use model::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult};
+pub use model::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Provenance};
 pub use variable::{Causality, Initial, VarType, Variability, Variable};

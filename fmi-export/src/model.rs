@@ -23,6 +23,35 @@ pub struct ModelInfo {
     /// The model's own fixed internal step, s, if it has one worth declaring
     /// (FMI 3.0 `fixedInternalStepSize`).
     pub fixed_internal_step: Option<f64>,
+    /// Who made the model, its version and its terms (see [`crate::provenance!`]).
+    pub provenance: Provenance,
+}
+
+/// The `version`, `author`, `copyright` and `license` attributes of modelDescription.xml.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Provenance {
+    /// The model's version.
+    pub version: &'static str,
+    /// Its author(s).
+    pub author: &'static str,
+    /// Its copyright notice.
+    pub copyright: &'static str,
+    /// Its licence, as an SPDX expression.
+    pub license: &'static str,
+}
+
+/// The [`Provenance`] of the crate that invokes it, from its package data (`version`,
+/// `authors`, `license` in `Cargo.toml`); the copyright notice names the authors.
+#[macro_export]
+macro_rules! provenance {
+    () => {
+        $crate::model::Provenance {
+            version: env!("CARGO_PKG_VERSION"),
+            author: env!("CARGO_PKG_AUTHORS"),
+            copyright: concat!("Copyright (c) ", env!("CARGO_PKG_AUTHORS")),
+            license: env!("CARGO_PKG_LICENSE"),
+        }
+    };
 }
 
 /// Everything the model may know about the instance it lives in.

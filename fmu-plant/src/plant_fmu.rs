@@ -28,6 +28,7 @@ static INFO: ModelInfo = ModelInfo {
     default_stop: 30.0,
     default_step: 1e-3,
     fixed_internal_step: Some(1e-3),
+    provenance: fmi_export::provenance!(),
 };
 
 /// The QuadrotorPlant model as the FMI export layer sees it.

@@ -41,6 +41,7 @@ static INFO: ModelInfo = ModelInfo {
     default_stop: 1.0,
     default_step: 0.1,
     fixed_internal_step: None,
+    provenance: fmi_export::provenance!(),
 };
 
 static VARIABLES: &[Variable<Var>] = &[

@@ -19,5 +19,6 @@ pub const fn controller_info(
         default_stop: 30.0,
         default_step: 0.02,
         fixed_internal_step: None,
+        provenance: fmi_export::provenance!(),
     }
 }

@@ -23,6 +23,7 @@ static INFO: ModelInfo = ModelInfo {
     default_stop: 30.0,
     default_step: 0.02,
     fixed_internal_step: None,
+    provenance: fmi_export::provenance!(),
 };
 
 /// The Reference FMU instance.

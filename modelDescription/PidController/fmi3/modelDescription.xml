@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PidController" instantiationToken="{c31f7a9e-2b48-4d6a-8e05-9f1b6d3a7c24}" description="QuadSim cascaded PID (position PD, roll/pitch/yaw and altitude PID) with the thesis&apos; gains, sampled with zero-order hold; outputs rotor speed commands" generationTool="fmi-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PidController" instantiationToken="{c31f7a9e-2b48-4d6a-8e05-9f1b6d3a7c24}" description="QuadSim cascaded PID (position PD, roll/pitch/yaw and altitude PID) with the thesis&apos; gains, sampled with zero-order hold; outputs rotor speed commands" author="The quadrotor FMU authors" version="0.1.0" copyright="Copyright (c) The quadrotor FMU authors" license="MIT OR Apache-2.0" generationTool="fmi-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PidController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
