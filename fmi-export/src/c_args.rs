@@ -3,7 +3,7 @@
 
 use std::ffi::{c_char, CStr};
 
-use crate::instance::{CallResult, Failure};
+use crate::failure::{CallResult, Failure};
 
 /// The `n` elements at `ptr`; `ptr` may be null only when `n == 0`.
 ///

@@ -6,15 +6,16 @@
 //! state machine and refuses null arrays with a non-zero length.
 #![allow(clippy::missing_safety_doc)] // One contract for all: the FMI 2.0 standard's.
 
-use std::ffi::{c_char, c_int, c_void};
+use std::ffi::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 
 use fmi_types::FmiVersion;
 
 use crate::c_args::{opt_str, out, req_str, slice_in, slice_out, str_array};
-use crate::fmu_state::{self, Snapshot};
-use crate::instance::{refuse_freed, CallResult, Failure, Instance};
+use crate::fmu_state;
+use crate::failure::{CallResult, Failure};
+use crate::instance::{refuse_freed, Instance};
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
@@ -326,15 +327,8 @@ pub unsafe fn set_string<M: Model>(
 /// `fmi2GetFMUstate`: a new state, or the one at `*state` overwritten.
 pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FMUstate) -> Fmi2Status {
     with_instance::<M>(c, "fmi2GetFMUstate", Function::Fmi2GetFMUstate, |inst| {
-        // SAFETY: the importer passes a writable pointer.
-        let slot = unsafe { out(state, "FMUstate") }?;
-        if slot.is_null() {
-            *slot = Snapshot::new_raw(&inst.core);
-        } else {
-            // SAFETY: a non-null *FMUstate came from this FMU.
-            unsafe { Snapshot::overwrite(*slot, &inst.core) }.map_err(Failure::error)?;
-        }
-        Ok(Status::Ok)
+        // SAFETY: the importer passes a writable pointer to null or a state of this FMU.
+        unsafe { fmu_state::get(&inst.core, state, "FMUstate") }
     })
 }
 
@@ -342,9 +336,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FMUstate
 pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FMUstate) -> Fmi2Status {
     with_instance::<M>(c, "fmi2SetFMUstate", Function::Fmi2SetFMUstate, |inst| {
         // SAFETY: the importer passes a state from fmi2GetFMUstate.
-        let snapshot = unsafe { Snapshot::<M>::from_raw(state) }.map_err(Failure::error)?;
-        inst.core = snapshot.core.clone();
-        Ok(Status::Ok)
+        unsafe { fmu_state::set(&mut inst.core, state) }
     })
 }
 
@@ -352,20 +344,8 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FMUstate) -> 
 pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FMUstate) -> Fmi2Status {
     with_instance::<M>(c, "fmi2FreeFMUstate", Function::Fmi2FreeFMUstate, |_| {
         // SAFETY: the importer passes a writable pointer to a state from this FMU.
-        unsafe { free_state_slot::<M>(state) }
+        unsafe { fmu_state::free_slot::<M>(state, "FMUstate") }
     })
-}
-
-/// Frees the snapshot at `*slot` (if any) and nulls the slot.
-pub(crate) unsafe fn free_state_slot<M: Model>(slot: *mut *mut c_void) -> CallResult<Status> {
-    // SAFETY: forwarded.
-    let slot = unsafe { out(slot, "FMUstate") }?;
-    if !slot.is_null() {
-        // SAFETY: forwarded.
-        unsafe { Snapshot::<M>::free(*slot) }.map_err(Failure::error)?;
-        *slot = null_mut();
-    }
-    Ok(Status::Ok)
 }
 
 /// `fmi2SerializedFMUstateSize`.
@@ -380,21 +360,9 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
         Function::Fmi2SerializedFMUstateSize,
         |_| {
             // SAFETY: the importer passes a state from this FMU and a writable size.
-            unsafe { serialized_size::<M>(state, size) }
+            unsafe { fmu_state::serialized_size::<M>(state, size) }
         },
     )
-}
-
-pub(crate) unsafe fn serialized_size<M: Model>(
-    state: *mut c_void,
-    size: *mut usize,
-) -> CallResult<Status> {
-    // SAFETY: forwarded.
-    let snapshot = unsafe { Snapshot::<M>::from_raw(state) }.map_err(Failure::error)?;
-    let bytes = fmu_state::serialize(&snapshot.core).map_err(Failure::error)?;
-    // SAFETY: forwarded.
-    *unsafe { out(size, "size") }? = bytes.len();
-    Ok(Status::Ok)
 }
 
 /// `fmi2SerializeFMUstate`.
@@ -406,27 +374,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2SerializeFMUstate", Function::Fmi2SerializeFMUstate, |_| {
         // SAFETY: the importer passes a state from this FMU and `size` writable bytes.
-        unsafe { serialize_into::<M>(state, serialized_state.cast(), size) }
+        unsafe { fmu_state::serialize_into::<M>(state, serialized_state.cast(), size) }
     })
-}
-
-pub(crate) unsafe fn serialize_into<M: Model>(
-    state: *mut c_void,
-    buffer: *mut u8,
-    size: usize,
-) -> CallResult<Status> {
-    // SAFETY: forwarded.
-    let snapshot = unsafe { Snapshot::<M>::from_raw(state) }.map_err(Failure::error)?;
-    let bytes = fmu_state::serialize(&snapshot.core).map_err(Failure::error)?;
-    if size != bytes.len() {
-        return Err(Failure::error(format!(
-            "size is {size} but the serialised FMU state has {} bytes",
-            bytes.len()
-        )));
-    }
-    // SAFETY: forwarded.
-    unsafe { slice_out(buffer, size, "serializedState") }?.copy_from_slice(&bytes);
-    Ok(Status::Ok)
 }
 
 /// `fmi2DeSerializeFMUstate`: refuses bytes of another format or another FMU.
@@ -438,27 +387,8 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2DeSerializeFMUstate", Function::Fmi2DeSerializeFMUstate, |_| {
         // SAFETY: the importer passes `size` readable bytes and a writable state slot.
-        unsafe { deserialize_from::<M>(serialized_state.cast(), size, state) }
+        unsafe { fmu_state::deserialize_from::<M>(serialized_state.cast(), size, state) }
     })
-}
-
-pub(crate) unsafe fn deserialize_from<M: Model>(
-    buffer: *const u8,
-    size: usize,
-    state: *mut *mut c_void,
-) -> CallResult<Status> {
-    // SAFETY: forwarded.
-    let bytes = unsafe { slice_in(buffer, size, "serializedState") }?;
-    let core = fmu_state::deserialize::<M>(bytes).map_err(Failure::error)?;
-    // SAFETY: forwarded.
-    let slot = unsafe { out(state, "FMUstate") }?;
-    if slot.is_null() {
-        *slot = Snapshot::from_core_raw(core);
-    } else {
-        // SAFETY: a non-null slot holds a state from this FMU.
-        unsafe { Snapshot::<M>::from_raw(*slot) }.map_err(Failure::error)?.core = core;
-    }
-    Ok(Status::Ok)
 }
 
 /// `fmi2GetDirectionalDerivative`: not provided (`providesDirectionalDerivative="false"`).

@@ -10,10 +10,10 @@ use std::ptr::null_mut;
 
 use fmi_types::FmiVersion;
 
-use crate::c_args::{opt_str, out, req_str, slice_in, slice_out, str_array};
-use crate::fmi2::{deserialize_from, free_state_slot, serialize_into, serialized_size};
-use crate::fmu_state::Snapshot;
-use crate::instance::{refuse_freed, CallResult, Failure, Instance, Scalar};
+use crate::c_args::{opt_str, req_str, slice_in, slice_out, str_array};
+use crate::fmu_state;
+use crate::failure::{CallResult, Failure};
+use crate::instance::{refuse_freed, Instance, Scalar};
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
@@ -498,15 +498,8 @@ pub unsafe fn get_fmu_state<M: Model>(
     state: *mut Fmi3FMUState,
 ) -> Fmi3Status {
     with_instance::<M>(instance, "fmi3GetFMUState", Function::Fmi3GetFMUState, |inst| {
-        // SAFETY: the importer passes a writable pointer.
-        let slot = unsafe { out(state, "FMUState") }?;
-        if slot.is_null() {
-            *slot = Snapshot::new_raw(&inst.core);
-        } else {
-            // SAFETY: a non-null *FMUState came from this FMU.
-            unsafe { Snapshot::overwrite(*slot, &inst.core) }.map_err(Failure::error)?;
-        }
-        Ok(Status::Ok)
+        // SAFETY: the importer passes a writable pointer to null or a state of this FMU.
+        unsafe { fmu_state::get(&inst.core, state, "FMUState") }
     })
 }
 
@@ -514,9 +507,7 @@ pub unsafe fn get_fmu_state<M: Model>(
 pub unsafe fn set_fmu_state<M: Model>(instance: Fmi3Instance, state: Fmi3FMUState) -> Fmi3Status {
     with_instance::<M>(instance, "fmi3SetFMUState", Function::Fmi3SetFMUState, |inst| {
         // SAFETY: the importer passes a state from fmi3GetFMUState.
-        let snapshot = unsafe { Snapshot::<M>::from_raw(state) }.map_err(Failure::error)?;
-        inst.core = snapshot.core.clone();
-        Ok(Status::Ok)
+        unsafe { fmu_state::set(&mut inst.core, state) }
     })
 }
 
@@ -527,7 +518,7 @@ pub unsafe fn free_fmu_state<M: Model>(
 ) -> Fmi3Status {
     with_instance::<M>(instance, "fmi3FreeFMUState", Function::Fmi3FreeFMUState, |_| {
         // SAFETY: the importer passes a writable pointer to a state from this FMU.
-        unsafe { free_state_slot::<M>(state) }
+        unsafe { fmu_state::free_slot::<M>(state, "FMUstate") }
     })
 }
 
@@ -543,7 +534,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
         Function::Fmi3SerializedFMUStateSize,
         |_| {
             // SAFETY: the importer passes a state from this FMU and a writable size.
-            unsafe { serialized_size::<M>(state, size) }
+            unsafe { fmu_state::serialized_size::<M>(state, size) }
         },
     )
 }
@@ -557,7 +548,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> Fmi3Status {
     with_instance::<M>(instance, "fmi3SerializeFMUState", Function::Fmi3SerializeFMUState, |_| {
         // SAFETY: the importer passes a state from this FMU and `size` writable bytes.
-        unsafe { serialize_into::<M>(state, serialized_state, size) }
+        unsafe { fmu_state::serialize_into::<M>(state, serialized_state, size) }
     })
 }
 
@@ -574,7 +565,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
         Function::Fmi3DeserializeFMUState,
         |_| {
             // SAFETY: the importer passes `size` readable bytes and a writable state slot.
-            unsafe { deserialize_from::<M>(serialized_state, size, state) }
+            unsafe { fmu_state::deserialize_from::<M>(serialized_state, size, state) }
         },
     )
 }

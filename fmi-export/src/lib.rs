@@ -15,6 +15,7 @@
 pub mod c_args;
 pub mod description;
 mod export;
+pub mod failure;
 pub mod fmi2;
 pub mod fmi3;
 pub mod fmu_state;

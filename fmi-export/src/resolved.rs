@@ -2,7 +2,7 @@
 //! so an instance keeps what the references of its last get and of its last set stood for, and
 //! looks them up again only when they change.
 
-use crate::instance::CallResult;
+use crate::failure::CallResult;
 use crate::model::Elements;
 use crate::variable::{Causality, VarType, Variable};
 
@@ -196,7 +196,7 @@ impl<V: Copy + 'static> Resolved<V> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::instance::Failure;
+    use crate::failure::Failure;
     use std::cell::Cell;
 
     const TABLE: &[Variable<char>] = &[
