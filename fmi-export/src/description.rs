@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 
 use crate::logger::CATEGORIES;
 use crate::model::{InstanceContext, Model};
-use crate::rules::{check_combination, default_initial, effective_initial, has_start};
+use crate::rules::{check_combination, default_initial, effective_initial, has_start, RuleError};
 use crate::units;
 use crate::value_refs::{element_name, ValueRefs, FMI3_SCALAR_BASE};
 use crate::variable::{Causality, Initial, VarType, Variability, Variable};
@@ -39,10 +39,49 @@ impl Start {
     }
 }
 
+/// Why a model's table or its committed descriptions are refused.
+#[derive(Debug)]
+pub enum DescriptionError {
+    /// The table or info breaks a rule of the standard's XML schema or of this layer (the
+    /// message names the culprit).
+    Invalid(String),
+    /// A causality, variability or `initial` the standard does not allow.
+    Rule(RuleError),
+    /// The default instance cannot give a start value (the message names the element).
+    Start(String),
+    /// A committed description could not be written.
+    Write(std::path::PathBuf, std::io::Error),
+    /// Committed descriptions that differ from the generated ones, or cannot be read.
+    Stale(Vec<String>),
+}
+
+impl std::fmt::Display for DescriptionError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DescriptionError::Invalid(why) | DescriptionError::Start(why) => f.write_str(why),
+            DescriptionError::Rule(e) => write!(f, "{e}"),
+            DescriptionError::Write(path, e) => write!(f, "writing {}: {e}", path.display()),
+            DescriptionError::Stale(files) => write!(
+                f,
+                "{}; run the test again with UPDATE_MODEL_DESCRIPTION=1 to regenerate",
+                files.join("; ")
+            ),
+        }
+    }
+}
+
+impl std::error::Error for DescriptionError {}
+
+impl From<RuleError> for DescriptionError {
+    fn from(e: RuleError) -> Self {
+        DescriptionError::Rule(e)
+    }
+}
+
 /// Start values of every variable that declares one, read from `M::new(default)`.
-fn start_values<M: Model>() -> Result<Vec<Option<Vec<Start>>>, String> {
+fn start_values<M: Model>() -> Result<Vec<Option<Vec<Start>>>, DescriptionError> {
     let mut model = M::new(&InstanceContext::default())
-        .map_err(|e| format!("creating the default instance: {e}"))?;
+        .map_err(|e| DescriptionError::Start(format!("creating the default instance: {e}")))?;
     let mut all = Vec::new();
     for var in M::variables() {
         if !has_start(var) {
@@ -51,7 +90,7 @@ fn start_values<M: Model>() -> Result<Vec<Option<Vec<Start>>>, String> {
         }
         let mut values = Vec::with_capacity(var.len());
         for i in 0..var.len() {
-            let read = |e: crate::ModelError| format!("start of '{}': {e}", element_name(var, i));
+            let read = |e: crate::ModelError| DescriptionError::Start(format!("start of '{}': {e}", element_name(var, i)));
             let value = match var.ty {
                 VarType::Float64 => Start::Float(model.get_f64(var.id, i).map_err(read)?),
                 VarType::Int32 => Start::Int(model.get_i32(var.id, i).map_err(read)?),
@@ -60,7 +99,7 @@ fn start_values<M: Model>() -> Result<Vec<Option<Vec<Start>>>, String> {
             };
             if let Start::Float(x) = value {
                 if !x.is_finite() {
-                    return Err(format!("start of '{}' is {x}", element_name(var, i)));
+                    return Err(DescriptionError::Start(format!("start of '{}' is {x}", element_name(var, i))));
                 }
             }
             values.push(value);
@@ -71,22 +110,23 @@ fn start_values<M: Model>() -> Result<Vec<Option<Vec<Start>>>, String> {
 }
 
 /// Checks the model's table and info against the standard; the message names the culprit.
-pub fn validate<M: Model>() -> Result<(), String> {
+pub fn validate<M: Model>() -> Result<(), DescriptionError> {
+    let invalid = DescriptionError::Invalid;
     let info = M::info();
     if info.model_identifier.is_empty()
         || !info.model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
     {
-        return Err(format!("modelIdentifier '{}' must be a C identifier", info.model_identifier));
+        return Err(invalid(format!("modelIdentifier '{}' must be a C identifier", info.model_identifier)));
     }
     let variables = M::variables();
     let elements: usize = variables.iter().map(|v| v.len()).sum();
     if variables.len() >= FMI3_SCALAR_BASE as usize
         || elements >= (u32::MAX - FMI3_SCALAR_BASE) as usize
     {
-        return Err(format!(
+        return Err(invalid(format!(
             "{} variables with {elements} elements do not fit the value-reference ranges",
             variables.len()
-        ));
+        )));
     }
     let mut names = BTreeSet::from(["time"]);
     for var in variables {
@@ -94,66 +134,66 @@ pub fn validate<M: Model>() -> Result<(), String> {
             var.name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
                 && var.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
         if !valid_name {
-            return Err(format!(
+            return Err(invalid(format!(
                 "variable name '{}' is not a structured-convention identifier",
                 var.name
-            ));
+            )));
         }
         if !names.insert(var.name) {
-            return Err(format!("variable name '{}' is used twice (or is 'time')", var.name));
+            return Err(invalid(format!("variable name '{}' is used twice (or is 'time')", var.name)));
         }
         if var.is_empty() {
-            return Err(format!("variable '{}' has no elements", var.name));
+            return Err(invalid(format!("variable '{}' has no elements", var.name)));
         }
         check_combination(var)?;
         match (var.ty, var.unit, var.display_unit) {
             (VarType::Float64, Some(unit), display) => {
                 let known = units::find(unit).ok_or_else(|| {
-                    format!("variable '{}': unit '{unit}' is not in the catalogue", var.name)
+                    invalid(format!("variable '{}': unit '{unit}' is not in the catalogue", var.name))
                 })?;
                 if let Some(display) = display {
                     if !known.display.iter().any(|d| d.name == display) {
-                        return Err(format!(
+                        return Err(invalid(format!(
                             "variable '{}': '{display}' is not a display unit of '{unit}'",
                             var.name
-                        ));
+                        )));
                     }
                 }
             }
             (_, None, Some(display)) => {
-                return Err(format!(
+                return Err(invalid(format!(
                     "variable '{}': display unit '{display}' without a unit",
                     var.name
-                ))
+                )))
             }
             (VarType::Float64, None, None) => {}
             (_, Some(unit), _) => {
-                return Err(format!(
+                return Err(invalid(format!(
                     "variable '{}': only Float64 variables carry a unit ('{unit}')",
                     var.name
-                ))
+                )))
             }
             (_, None, None) => {}
         }
         for dep in var.depends_on {
             let Some(input) = variables.iter().find(|v| v.id == *dep) else {
-                return Err(format!(
+                return Err(invalid(format!(
                     "variable '{}' depends on {dep:?}, which is not in the table",
                     var.name
-                ));
+                )));
             };
             if input.causality != Causality::Input {
-                return Err(format!(
+                return Err(invalid(format!(
                     "variable '{}' depends on '{}', which is not an input",
                     var.name, input.name
-                ));
+                )));
             }
         }
         if !var.depends_on.is_empty() && var.causality != Causality::Output {
-            return Err(format!(
+            return Err(invalid(format!(
                 "variable '{}' declares dependencies but is not an output",
                 var.name
-            ));
+            )));
         }
     }
     start_values::<M>()?;
@@ -615,7 +655,7 @@ pub fn fmi3_flavour_xml<M: Model>(flavour: Fmi3Flavour) -> String {
 /// `dir/fmi3/modelDescription.xml` (arrays) and `dir/fmi3-scalar/modelDescription.xml` (one
 /// scalar per element); with `UPDATE_MODEL_DESCRIPTION=1` rewrites them instead.
 /// Also validates the table ([`validate`]).
-pub fn check_committed<M: Model>(dir: &Path) -> Result<(), String> {
+pub fn check_committed<M: Model>(dir: &Path) -> Result<(), DescriptionError> {
     validate::<M>()?;
     let update = std::env::var("UPDATE_MODEL_DESCRIPTION").is_ok_and(|v| v == "1");
     let mut stale = Vec::new();
@@ -629,7 +669,7 @@ pub fn check_committed<M: Model>(dir: &Path) -> Result<(), String> {
         if update {
             std::fs::create_dir_all(dir.join(version))
                 .and_then(|()| std::fs::write(&path, &xml))
-                .map_err(|e| format!("writing {}: {e}", path.display()))?;
+                .map_err(|e| DescriptionError::Write(path.clone(), e))?;
             continue;
         }
         match std::fs::read_to_string(&path) {
@@ -641,10 +681,7 @@ pub fn check_committed<M: Model>(dir: &Path) -> Result<(), String> {
     if stale.is_empty() {
         Ok(())
     } else {
-        Err(format!(
-            "{}; run the test again with UPDATE_MODEL_DESCRIPTION=1 to regenerate",
-            stale.join("; ")
-        ))
+        Err(DescriptionError::Stale(stale))
     }
 }
 

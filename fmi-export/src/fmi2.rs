@@ -15,7 +15,7 @@ use fmi_types::FmiVersion;
 use crate::c_args::{opt_str, out, req_str, slice_in, slice_out, str_array};
 use crate::fmu_state;
 use crate::failure::{CallResult, Failure};
-use crate::instance::{refuse_freed, Instance};
+use crate::instance::{refuse_freed, Instance, Scalar};
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
@@ -151,7 +151,7 @@ pub unsafe fn set_debug_logging<M: Model>(
         let categories = unsafe { str_array(categories, n_categories, "categories") }?;
         inst.logger
             .set_debug_logging(logging_on != FMI2_FALSE, &categories)
-            .map_err(Failure::error)?;
+            .map_err(|e| Failure::error(e.to_string()))?;
         Ok(Status::Ok)
     })
 }
@@ -201,6 +201,39 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
     with_instance::<M>(c, "fmi2Reset", Function::Fmi2Reset, |inst| inst.reset())
 }
 
+/// A get of a type the importer and the model share (Real, Integer): one generic body.
+unsafe fn get_values<M: Model, T: Scalar>(
+    c: Fmi2Component,
+    name: &str,
+    function: Function,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+) -> Fmi2Status {
+    with_instance::<M>(c, name, function, |inst| {
+        // SAFETY: importer arrays hold nvr elements.
+        let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_out(value, nvr, "value[]")?) };
+        inst.get_into(vrs, out)?;
+        Ok(Status::Ok)
+    })
+}
+
+/// A set of such a type: one generic body.
+unsafe fn set_values<M: Model, T: Scalar>(
+    c: Fmi2Component,
+    name: &str,
+    function: Function,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+) -> Fmi2Status {
+    with_instance::<M>(c, name, function, |inst| {
+        // SAFETY: importer arrays hold nvr elements.
+        let (vrs, values) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
+        inst.set_from(vrs, values)
+    })
+}
+
 /// `fmi2GetReal`.
 pub unsafe fn get_real<M: Model>(
     c: Fmi2Component,
@@ -208,12 +241,8 @@ pub unsafe fn get_real<M: Model>(
     nvr: usize,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2GetReal", Function::Fmi2GetReal, |inst| {
-        // SAFETY: importer arrays hold nvr elements.
-        let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_out(value, nvr, "value[]")?) };
-        inst.get_into(vrs, out)?;
-        Ok(Status::Ok)
-    })
+    // SAFETY: forwarded.
+    unsafe { get_values::<M, _>(c, "fmi2GetReal", Function::Fmi2GetReal, vr, nvr, value) }
 }
 
 /// `fmi2GetInteger`.
@@ -223,12 +252,8 @@ pub unsafe fn get_integer<M: Model>(
     nvr: usize,
     value: *mut Fmi2Integer,
 ) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2GetInteger", Function::Fmi2GetInteger, |inst| {
-        // SAFETY: importer arrays hold nvr elements.
-        let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_out(value, nvr, "value[]")?) };
-        inst.get_into(vrs, out)?;
-        Ok(Status::Ok)
-    })
+    // SAFETY: forwarded.
+    unsafe { get_values::<M, _>(c, "fmi2GetInteger", Function::Fmi2GetInteger, vr, nvr, value) }
 }
 
 /// `fmi2GetBoolean`.
@@ -271,12 +296,8 @@ pub unsafe fn set_real<M: Model>(
     nvr: usize,
     value: *const Fmi2Real,
 ) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2SetReal", Function::Fmi2SetReal, |inst| {
-        // SAFETY: importer arrays hold nvr elements.
-        let (vrs, values) =
-            unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
-        inst.set_from(vrs, values)
-    })
+    // SAFETY: forwarded.
+    unsafe { set_values::<M, _>(c, "fmi2SetReal", Function::Fmi2SetReal, vr, nvr, value) }
 }
 
 /// `fmi2SetInteger`.
@@ -286,12 +307,8 @@ pub unsafe fn set_integer<M: Model>(
     nvr: usize,
     value: *const Fmi2Integer,
 ) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2SetInteger", Function::Fmi2SetInteger, |inst| {
-        // SAFETY: importer arrays hold nvr elements.
-        let (vrs, values) =
-            unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
-        inst.set_from(vrs, values)
-    })
+    // SAFETY: forwarded.
+    unsafe { set_values::<M, _>(c, "fmi2SetInteger", Function::Fmi2SetInteger, vr, nvr, value) }
 }
 
 /// `fmi2SetBoolean`.

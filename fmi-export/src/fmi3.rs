@@ -169,7 +169,7 @@ pub unsafe fn set_debug_logging<M: Model>(
     with_instance::<M>(instance, "fmi3SetDebugLogging", Function::Fmi3SetDebugLogging, |inst| {
         // SAFETY: importer arrays hold n_categories strings.
         let categories = unsafe { str_array(categories, n_categories, "categories") }?;
-        inst.logger.set_debug_logging(logging_on, &categories).map_err(Failure::error)?;
+        inst.logger.set_debug_logging(logging_on, &categories).map_err(|e| Failure::error(e.to_string()))?;
         Ok(Status::Ok)
     })
 }

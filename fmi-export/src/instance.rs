@@ -20,7 +20,7 @@ use fmi_types::FmiVersion;
 
 use crate::failure::{panic_message, CallResult, Failure};
 use crate::logger::{Logger, Status};
-use crate::model::{InstanceContext, Model, ModelResult};
+use crate::model::{InstanceContext, Model, ModelError, ModelResult};
 use crate::registry;
 use crate::resolved::Resolved;
 use crate::rules::{settable, SetPhase};
@@ -138,8 +138,8 @@ fn time_tolerance(time: f64) -> f64 {
 
 impl<M: Model> Instance<M> {
     /// Creates an instance with the model at its start values.
-    pub fn new(version: FmiVersion, ctx: InstanceContext, logger: Logger) -> Result<Self, String> {
-        let model = M::new(&ctx).map_err(|e| e.message)?;
+    pub fn new(version: FmiVersion, ctx: InstanceContext, logger: Logger) -> Result<Self, ModelError> {
+        let model = M::new(&ctx)?;
         Ok(Instance {
             magic: magic(version),
             version,
@@ -208,16 +208,6 @@ impl<M: Model> Instance<M> {
             }
             _ => refuse_freed(ptr, name),
         }
-    }
-
-    /// The FMI version of this instance.
-    pub fn version(&self) -> FmiVersion {
-        self.version
-    }
-
-    /// The context the model was created with.
-    pub fn context(&self) -> &InstanceContext {
-        &self.ctx
     }
 
     /// Runs the body of exported function `name` if the state machine allows it, catching

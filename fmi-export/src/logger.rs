@@ -16,6 +16,18 @@ pub const CATEGORIES: [(&str, &str); 5] = [
     ("logStatusFatal", "Calls that returned Fatal"),
 ];
 
+/// A log category `SetDebugLogging` named that this layer does not declare.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnknownCategory(pub String);
+
+impl std::fmt::Display for UnknownCategory {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "unknown log category '{}'", self.0)
+    }
+}
+
+impl std::error::Error for UnknownCategory {}
+
 /// The importer's callback and the category switches of one instance.
 #[derive(Clone)]
 pub struct Logger {
@@ -74,7 +86,7 @@ impl Logger {
 
     /// `SetDebugLogging`: with no categories every category follows `on`; otherwise only the
     /// listed ones, which must exist.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), UnknownCategory> {
         if categories.is_empty() {
             self.enabled = [on; CATEGORIES.len()];
             return Ok(());
@@ -83,7 +95,7 @@ impl Logger {
         for category in categories {
             match CATEGORIES.iter().position(|(name, _)| name == category) {
                 Some(index) => indices.push(index),
-                None => return Err(format!("unknown log category '{category}'")),
+                None => return Err(UnknownCategory(category.to_string())),
             }
         }
         for index in indices {

@@ -4,7 +4,39 @@
 //! FMI 2.0 section 2.2.7 and FMI 3.0 section 2.4.7.4 give the same table for the causalities
 //! and variabilities this layer uses.
 
+use std::fmt;
+
 use crate::variable::{Causality, Initial, Variability, Variable};
+
+/// A table entry the standard (or this layer) does not allow; each names the variable.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RuleError {
+    /// A causality this layer does not export (`independent`, `structuralParameter`).
+    Unsupported(&'static str, Causality),
+    /// A causality/variability pair that does not exist in FMI.
+    NoSuchPair(&'static str, Causality, Variability),
+    /// A continuous variable that is not Float64.
+    ContinuousNotFloat(&'static str),
+    /// An `initial` the pair does not allow.
+    InitialNotAllowed(&'static str, Initial, Causality, Variability),
+}
+
+impl fmt::Display for RuleError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RuleError::Unsupported(name, c) => write!(f, "variable '{name}': causality {c:?} is not exported by this layer"),
+            RuleError::NoSuchPair(name, c, v) => {
+                write!(f, "variable '{name}': causality {c:?} with variability {v:?} does not exist in FMI")
+            }
+            RuleError::ContinuousNotFloat(name) => write!(f, "variable '{name}': only Float64 variables can be continuous"),
+            RuleError::InitialNotAllowed(name, i, c, v) => {
+                write!(f, "variable '{name}': initial {i:?} is not allowed for causality {c:?}, variability {v:?}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for RuleError {}
 
 /// The phase of an instance as far as setting values is concerned.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,12 +79,12 @@ pub fn allowed_initials(causality: Causality, variability: Variability) -> &'sta
 }
 
 /// Checks that the pair exists in the standard; the message names the variable.
-pub fn check_combination<V>(var: &Variable<V>) -> Result<(), String> {
+pub fn check_combination<V>(var: &Variable<V>) -> Result<(), RuleError> {
     use Causality::*;
     use Variability::*;
     if matches!(var.causality, Independent | StructuralParameter) {
         // The layer declares `time` itself and has no arrays of variable size.
-        return Err(format!("variable '{}': causality {:?} is not exported by this layer", var.name, var.causality));
+        return Err(RuleError::Unsupported(var.name, var.causality));
     }
     let ok = match (var.causality, var.variability) {
         (Parameter | CalculatedParameter, Fixed | Tunable) => true,
@@ -65,20 +97,14 @@ pub fn check_combination<V>(var: &Variable<V>) -> Result<(), String> {
         (Independent | StructuralParameter, _) => false,
     };
     if !ok {
-        return Err(format!(
-            "variable '{}': causality {:?} with variability {:?} does not exist in FMI",
-            var.name, var.causality, var.variability
-        ));
+        return Err(RuleError::NoSuchPair(var.name, var.causality, var.variability));
     }
     if var.variability == Continuous && var.ty != crate::VarType::Float64 {
-        return Err(format!("variable '{}': only Float64 variables can be continuous", var.name));
+        return Err(RuleError::ContinuousNotFloat(var.name));
     }
     if let Some(initial) = var.initial {
         if !allowed_initials(var.causality, var.variability).contains(&initial) {
-            return Err(format!(
-                "variable '{}': initial {:?} is not allowed for causality {:?}, variability {:?}",
-                var.name, initial, var.causality, var.variability
-            ));
+            return Err(RuleError::InitialNotAllowed(var.name, initial, var.causality, var.variability));
         }
     }
     Ok(())
@@ -93,12 +119,6 @@ pub fn effective_initial<V>(var: &Variable<V>) -> Option<Initial> {
 pub fn has_start<V>(var: &Variable<V>) -> bool {
     var.causality == Causality::Input
         || matches!(effective_initial(var), Some(Initial::Exact | Initial::Approx))
-}
-
-/// Whether the importer may set `var` in `phase`; the error says why not, naming the
-/// variable (or element) as `name`.
-pub fn check_settable<V>(var: &Variable<V>, name: &str, phase: SetPhase) -> Result<(), String> {
-    settable(var, phase).map_err(|why| format!("variable '{name}' cannot be set: {why}"))
 }
 
 /// Whether the importer may set `var` in `phase`, and if not, why (without the variable's
@@ -171,15 +191,15 @@ mod tests {
         let constant = var(Causality::Output).variability(Variability::Constant);
         use SetPhase::*;
         for phase in [Instantiated, Initialization, Stepping] {
-            assert!(check_settable(&input, "v", phase).is_ok());
-            assert!(check_settable(&tunable, "v", phase).is_ok());
-            assert!(check_settable(&output, "v", phase).is_err());
-            assert!(check_settable(&calculated, "v", phase).is_err());
-            assert!(check_settable(&constant, "v", phase).is_err());
+            assert!(settable(&input, phase).is_ok());
+            assert!(settable(&tunable, phase).is_ok());
+            assert!(settable(&output, phase).is_err());
+            assert!(settable(&calculated, phase).is_err());
+            assert!(settable(&constant, phase).is_err());
         }
-        assert!(check_settable(&fixed, "v", Instantiated).is_ok());
-        assert!(check_settable(&fixed, "v", Initialization).is_ok());
-        let err = check_settable(&fixed, "v", Stepping).unwrap_err();
+        assert!(settable(&fixed, Instantiated).is_ok());
+        assert!(settable(&fixed, Initialization).is_ok());
+        let err = settable(&fixed, Stepping).unwrap_err();
         assert!(err.contains("fixed parameter"), "{err}");
     }
 

@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
 use crate::description::Descriptions;
+use crate::error::PackageError;
 
 /// One archive of an FMU: a version and, for FMI 3.0, a flavour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,9 +54,10 @@ pub fn entries<'a>(
     ]
 }
 
-fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
-    let fail = |e: &dyn std::fmt::Display| format!("writing {}: {e}", path.display());
-    let file = File::create(path).map_err(|e| fail(&e))?;
+fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), PackageError> {
+    let zip_failed = |source| PackageError::Zip { path: path.to_path_buf(), source };
+    let io_failed = |source| PackageError::Io { action: "writing", path: path.to_path_buf(), source };
+    let file = File::create(path).map_err(io_failed)?;
     let mut zip = zip::ZipWriter::new(file);
     for (name, contents) in entries {
         let mode = if name.ends_with(".so") { 0o755 } else { 0o644 };
@@ -63,10 +65,10 @@ fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
             .compression_method(zip::CompressionMethod::Deflated)
             .last_modified_time(zip::DateTime::default())
             .unix_permissions(mode);
-        zip.start_file(name.as_str(), options).map_err(|e| fail(&e))?;
-        zip.write_all(contents).map_err(|e| fail(&e))?;
+        zip.start_file(name.as_str(), options).map_err(zip_failed)?;
+        zip.write_all(contents).map_err(io_failed)?;
     }
-    zip.finish().map_err(|e| fail(&e))?;
+    zip.finish().map_err(zip_failed)?;
     Ok(())
 }
 
@@ -76,12 +78,12 @@ pub fn write_all(
     library: &Path,
     descriptions: &Descriptions,
     out: &Path,
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>, PackageError> {
     if !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
-        return Err("only x86_64 Linux binaries can be packed".into());
+        return Err(PackageError::Platform);
     }
-    let binary =
-        std::fs::read(library).map_err(|e| format!("reading {}: {e}", library.display()))?;
+    let binary = std::fs::read(library)
+        .map_err(|source| PackageError::Io { action: "reading", path: library.to_path_buf(), source })?;
     let mut written = Vec::new();
     for flavour in Flavour::ALL {
         let path = out.join(format!("{}-{}.fmu", descriptions.model_name, flavour.suffix()));

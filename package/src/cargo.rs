@@ -3,6 +3,8 @@
 use std::path::PathBuf;
 use std::process::Command;
 
+use crate::error::PackageError;
+
 /// The workspace root and the target directory, as `cargo metadata` reports them (so
 /// `CARGO_TARGET_DIR` and `.cargo/config` are honoured).
 #[derive(Debug, Clone, PartialEq)]
@@ -19,27 +21,23 @@ fn cargo() -> Command {
 
 impl Layout {
     /// Asks `cargo metadata`.
-    pub fn from_metadata() -> Result<Layout, String> {
+    pub fn from_metadata() -> Result<Layout, PackageError> {
         let output = cargo()
             .args(["metadata", "--format-version", "1", "--no-deps"])
             .output()
-            .map_err(|e| format!("running cargo metadata: {e}"))?;
+            .map_err(|e| PackageError::Cargo { command: "cargo metadata", why: e.to_string() })?;
         if !output.status.success() {
-            return Err(format!(
-                "cargo metadata failed: {}",
-                String::from_utf8_lossy(&output.stderr).trim()
-            ));
+            let why = format!("failed: {}", String::from_utf8_lossy(&output.stderr).trim());
+            return Err(PackageError::Cargo { command: "cargo metadata", why });
         }
         let json = String::from_utf8_lossy(&output.stdout);
         Layout::from_json(&json)
     }
 
     /// Reads the two paths from `cargo metadata` JSON.
-    pub fn from_json(json: &str) -> Result<Layout, String> {
-        let field = |key: &str| {
-            json_string(json, key)
-                .map(PathBuf::from)
-                .ok_or_else(|| format!("cargo metadata gave no \"{key}\""))
+    pub fn from_json(json: &str) -> Result<Layout, PackageError> {
+        let field = |key: &'static str| {
+            json_string(json, key).map(PathBuf::from).ok_or(PackageError::MetadataField(key))
         };
         Ok(Layout {
             workspace_root: field("workspace_root")?,
@@ -80,17 +78,19 @@ fn json_string(json: &str, key: &str) -> Option<String> {
 }
 
 /// `cargo build --release -p <crate> ...`, inheriting the environment.
-pub fn build_release(crates: &[&str]) -> Result<(), String> {
+pub fn build_release(crates: &[&str]) -> Result<(), PackageError> {
     let mut command = cargo();
     command.args(["build", "--release"]);
     for name in crates {
         command.args(["-p", name]);
     }
-    let status = command.status().map_err(|e| format!("running cargo build: {e}"))?;
+    let status = command
+        .status()
+        .map_err(|e| PackageError::Cargo { command: "cargo build --release", why: e.to_string() })?;
     if status.success() {
         Ok(())
     } else {
-        Err(format!("cargo build --release failed ({status})"))
+        Err(PackageError::Cargo { command: "cargo build --release", why: format!("failed ({status})") })
     }
 }
 

@@ -4,6 +4,8 @@
 use std::ffi::{c_char, c_int, CStr};
 use std::path::Path;
 
+use crate::error::PackageError;
+
 /// The descriptions of one FMU and the names read from them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Descriptions {
@@ -25,26 +27,27 @@ type DescriptionFn = unsafe extern "C" fn(code: c_int) -> *const c_char;
 const CODES: [(c_int, &str); 3] = [(2, "FMI 2.0"), (3, "FMI 3.0"), (30, "FMI 3.0 scalar")];
 
 /// Loads the library and asks it for its three descriptions.
-pub fn from_library(library: &Path) -> Result<Descriptions, String> {
+pub fn from_library(library: &Path) -> Result<Descriptions, PackageError> {
+    let failed = |why: String| PackageError::Library { path: library.to_path_buf(), why };
     if !library.is_file() {
-        return Err(format!("{} does not exist; build it first", library.display()));
+        return Err(failed("does not exist; build it first".into()));
     }
     // SAFETY: the library is one of this project's FMU crates: loading runs no initialisers
     // beyond Rust's, and the symbol has the signature `export_fmu!` gives it.
     let texts = unsafe {
         let lib = libloading::Library::new(library)
-            .map_err(|e| format!("loading {}: {e}", library.display()))?;
+            .map_err(|e| failed(format!("cannot be loaded: {e}")))?;
         let describe: libloading::Symbol<DescriptionFn> = lib
             .get(b"fmi_export_model_description\0")
-            .map_err(|e| format!("{} exports no model description: {e}", library.display()))?;
+            .map_err(|e| failed(format!("exports no model description: {e}")))?;
         let mut texts = Vec::new();
         for (code, what) in CODES {
             let ptr = describe(code);
             if ptr.is_null() {
-                return Err(format!("{} gave no {what} description", library.display()));
+                return Err(failed(format!("gave no {what} description")));
             }
             let text =
-                CStr::from_ptr(ptr).to_str().map_err(|e| format!("{}: {e}", library.display()))?;
+                CStr::from_ptr(ptr).to_str().map_err(|e| failed(format!("{what} description: {e}")))?;
             texts.push(text.to_owned());
         }
         // The library stays loaded: unloading Rust libraries is not worth the risk here.
@@ -52,28 +55,24 @@ pub fn from_library(library: &Path) -> Result<Descriptions, String> {
         texts
     };
     let [fmi2, fmi3, fmi3_scalar]: [String; 3] =
-        texts.try_into().map_err(|_| "three descriptions".to_string())?;
+        texts.try_into().map_err(|_| failed("did not give three descriptions".into()))?;
     Descriptions::new(fmi2, fmi3, fmi3_scalar)
 }
 
 impl Descriptions {
     /// Reads `modelName` and `modelIdentifier` from the three texts and checks they agree.
-    pub fn new(fmi2: String, fmi3: String, fmi3_scalar: String) -> Result<Descriptions, String> {
-        let (name2, id2) = names(&fmi2).map_err(|e| format!("FMI 2.0 description: {e}"))?;
-        for (what, text) in [("FMI 3.0", &fmi3), ("FMI 3.0 scalar", &fmi3_scalar)] {
-            let (name3, id3) = names(text).map_err(|e| format!("{what} description: {e}"))?;
+    pub fn new(fmi2: String, fmi3: String, fmi3_scalar: String) -> Result<Descriptions, PackageError> {
+        let (name2, id2) = names(&fmi2).map_err(|why| PackageError::Description { flavour: "FMI 2.0", why })?;
+        for (flavour, text) in [("FMI 3.0", &fmi3), ("FMI 3.0 scalar", &fmi3_scalar)] {
+            let (name3, id3) = names(text).map_err(|why| PackageError::Description { flavour, why })?;
             if (&name2, &id2) != (&name3, &id3) {
-                return Err(format!(
-                    "the FMI 2.0 ({name2}, {id2}) and {what} ({name3}, {id3}) descriptions disagree"
-                ));
+                return Err(PackageError::Disagree { flavour, fmi2: (name2, id2), other: (name3, id3) });
             }
         }
         let safe =
             |s: &str| !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
         if !safe(&id2) || !safe(&name2) {
-            return Err(format!(
-                "modelName '{name2}' / modelIdentifier '{id2}' are not file-name safe"
-            ));
+            return Err(PackageError::UnsafeName { model_name: name2, model_identifier: id2 });
         }
         Ok(Descriptions { fmi2, fmi3, fmi3_scalar, model_name: name2, model_identifier: id2 })
     }
@@ -133,7 +132,7 @@ mod tests {
         let d = three(plant, plant, plant).unwrap();
         assert_eq!((d.model_name.as_str(), d.model_identifier.as_str()), plant);
         assert!(three(("A", "A"), ("B", "B"), ("A", "A")).is_err());
-        let err = three(("A", "A"), ("A", "A"), ("A", "B")).unwrap_err();
+        let err = three(("A", "A"), ("A", "A"), ("A", "B")).unwrap_err().to_string();
         assert!(err.contains("FMI 3.0 scalar"), "{err}");
         assert!(three(("../x", "x"), ("../x", "x"), ("../x", "x")).is_err());
         let bad = Descriptions::new("<a>".into(), xml("3.0", "A", "A"), xml("3.0", "A", "A"));

@@ -10,11 +10,14 @@
 mod archive;
 mod cargo;
 mod description;
+mod error;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
+
+use error::PackageError;
 
 /// The FMU crates, built together and packed one by one.
 const FMU_CRATES: [&str; 4] = ["fmu-plant", "fmu-geometric", "fmu-pid", "fmu-reference"];
@@ -33,13 +36,13 @@ struct Args {
     no_build: bool,
 }
 
-fn run(args: Args) -> Result<(), String> {
+fn run(args: Args) -> Result<(), PackageError> {
     let layout = cargo::Layout::from_metadata()?;
     if !args.no_build {
         cargo::build_release(&FMU_CRATES)?;
     }
     let out = args.out.unwrap_or_else(|| layout.workspace_root.join("dist"));
-    std::fs::create_dir_all(&out).map_err(|e| format!("creating {}: {e}", out.display()))?;
+    std::fs::create_dir_all(&out).map_err(|source| PackageError::Io { action: "creating", path: out.clone(), source })?;
     for name in FMU_CRATES {
         let library = layout.release_library(name);
         let descriptions = description::from_library(&library)?;

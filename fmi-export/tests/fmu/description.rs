@@ -224,7 +224,7 @@ fn the_library_hands_out_the_same_xml() {
 fn check_committed_compares_both_files() {
     let dir = std::env::temp_dir().join(format!("fmi-export-check-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let missing = check_committed::<Dahlquist>(&dir).unwrap_err();
+    let missing = check_committed::<Dahlquist>(&dir).unwrap_err().to_string();
     assert!(missing.contains("UPDATE_MODEL_DESCRIPTION=1"), "{missing}");
     let all = [
         ("fmi2", fmi2_xml::<Dahlquist>()),
@@ -235,7 +235,7 @@ fn check_committed_compares_both_files() {
         std::fs::create_dir_all(dir.join(version)).unwrap();
         std::fs::write(dir.join(version).join("modelDescription.xml"), xml).unwrap();
     }
-    let no_scalar = check_committed::<Dahlquist>(&dir).unwrap_err();
+    let no_scalar = check_committed::<Dahlquist>(&dir).unwrap_err().to_string();
     assert!(
         no_scalar.contains("fmi3-scalar") && no_scalar.contains("cannot be read"),
         "{no_scalar}"
@@ -245,7 +245,7 @@ fn check_committed_compares_both_files() {
     std::fs::write(dir.join(version).join("modelDescription.xml"), xml).unwrap();
     check_committed::<Dahlquist>(&dir).unwrap();
     std::fs::write(dir.join("fmi3").join("modelDescription.xml"), "stale").unwrap();
-    let stale = check_committed::<Dahlquist>(&dir).unwrap_err();
+    let stale = check_committed::<Dahlquist>(&dir).unwrap_err().to_string();
     assert!(stale.contains("fmi3") && stale.contains("differs"), "{stale}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
