@@ -28,6 +28,29 @@ impl std::fmt::Display for UnknownCategory {
 
 impl std::error::Error for UnknownCategory {}
 
+/// What a [`Logger`] needs to report a misuse after its instance is gone, kept without heap
+/// memory (the instance name truncated to [`RECALLED_NAME`] bytes): the callback alone.
+#[derive(Clone, Copy)]
+pub struct Recalled {
+    callback: Callback,
+    name: [u8; RECALLED_NAME],
+    name_len: usize,
+}
+
+// As for `Logger`: the environment pointer is only handed back.
+unsafe impl Send for Recalled {}
+
+/// How many bytes of an instance name a [`Recalled`] logger keeps.
+pub const RECALLED_NAME: usize = 64;
+
+impl Recalled {
+    /// A logger of status messages with the recalled callback and name.
+    pub fn logger(&self) -> Logger {
+        let name = String::from_utf8_lossy(&self.name[..self.name_len]);
+        Logger::with(self.callback, &name, false)
+    }
+}
+
 /// The importer's callback and the category switches of one instance.
 #[derive(Clone)]
 pub struct Logger {
@@ -59,6 +82,18 @@ impl Logger {
             // `logEvents` follows `loggingOn`.
             enabled: [logging_on, true, true, true, true],
         }
+    }
+
+    /// The callback and (truncated) name, to report a misuse once the instance is freed.
+    pub fn recall(&self) -> Recalled {
+        let bytes = self.instance_name.as_bytes();
+        let mut end = bytes.len().min(RECALLED_NAME);
+        while std::str::from_utf8(&bytes[..end]).is_err() {
+            end -= 1;
+        }
+        let mut name = [0; RECALLED_NAME];
+        name[..end].copy_from_slice(&bytes[..end]);
+        Recalled { callback: self.callback, name, name_len: end }
     }
 
     /// A logger that drops every message.

@@ -4,35 +4,60 @@
 //! no-op, and any call on a freed instance an Error.
 //!
 //! The loggers of the last few freed instances are kept so that such a call is still reported
-//! to the importer that made the mistake.
+//! to the importer that made the mistake. Once no instance is live the registry holds no heap
+//! memory: a heap block that only a static points to would be lost when the importer unloads
+//! the library.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Mutex, PoisonError};
 
-use crate::logger::Logger;
+use crate::logger::{Logger, Recalled};
 
 /// How many freed instances keep their logger for the message of a later misuse.
-const FREED_KEPT: usize = 64;
+const FREED_KEPT: usize = 16;
 
 struct Registry {
     /// Addresses of live instances.
     live: Vec<usize>,
-    /// Addresses of recently freed instances with their loggers, oldest first.
-    freed: Vec<(usize, Logger)>,
+    /// Addresses of recently freed instances with their loggers, a ring.
+    freed: [Option<(usize, Recalled)>; FREED_KEPT],
+    /// Where the ring is written next.
+    next: usize,
 }
 
-static REGISTRY: Mutex<Registry> = Mutex::new(Registry { live: Vec::new(), freed: Vec::new() });
+static REGISTRY: Mutex<Registry> =
+    Mutex::new(Registry { live: Vec::new(), freed: [const { None }; FREED_KEPT], next: 0 });
+
+/// The live instance found by the last lookup (0 for none); written only under the lock and
+/// cleared there when that instance is freed.
+static LAST_FOUND: AtomicUsize = AtomicUsize::new(0);
 
 /// Records a new instance at `address`.
 pub fn register(address: usize) {
     let mut registry = REGISTRY.lock().unwrap_or_else(PoisonError::into_inner);
-    registry.freed.retain(|(freed, _)| *freed != address);
+    for slot in &mut registry.freed {
+        if slot.is_some_and(|(freed, _)| freed == address) {
+            *slot = None;
+        }
+    }
     registry.live.push(address);
 }
 
 /// Whether `address` is a live instance of this library.
 #[inline]
 pub fn is_live(address: usize) -> bool {
-    REGISTRY.lock().unwrap_or_else(PoisonError::into_inner).live.contains(&address)
+    // Saves the lock on the calls that follow one on the same instance (most of a run).
+    address != 0 && LAST_FOUND.load(Ordering::Acquire) == address || look_up(address)
+}
+
+#[inline(never)]
+fn look_up(address: usize) -> bool {
+    let registry = REGISTRY.lock().unwrap_or_else(PoisonError::into_inner);
+    let live = registry.live.contains(&address);
+    if live {
+        LAST_FOUND.store(address, Ordering::Release);
+    }
+    live
 }
 
 /// Records that the instance at `address`, which logged through `logger`, is being freed;
@@ -43,10 +68,15 @@ pub fn unregister(address: usize, logger: &Logger) -> bool {
         return false;
     };
     registry.live.swap_remove(at);
-    if registry.freed.len() == FREED_KEPT {
-        registry.freed.remove(0);
+    if registry.live.is_empty() {
+        registry.live = Vec::new();
     }
-    registry.freed.push((address, logger.clone()));
+    if LAST_FOUND.load(Ordering::Acquire) == address {
+        LAST_FOUND.store(0, Ordering::Release);
+    }
+    let next = registry.next;
+    registry.freed[next] = Some((address, logger.recall()));
+    registry.next = (next + 1) % FREED_KEPT;
     true
 }
 
@@ -54,5 +84,5 @@ pub fn unregister(address: usize, logger: &Logger) -> bool {
 #[cold]
 pub fn freed_logger(address: usize) -> Option<Logger> {
     let registry = REGISTRY.lock().unwrap_or_else(PoisonError::into_inner);
-    registry.freed.iter().rev().find(|(freed, _)| *freed == address).map(|(_, logger)| logger.clone())
+    registry.freed.iter().flatten().find(|(freed, _)| *freed == address).map(|(_, recalled)| recalled.logger())
 }
