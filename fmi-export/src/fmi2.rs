@@ -6,113 +6,22 @@
 //! state machine and refuses null arrays with a non-zero length.
 #![allow(clippy::missing_safety_doc)] // One contract for all: the FMI 2.0 standard's.
 
-use std::ffi::{c_char, c_int, c_uint, c_void};
+use std::ffi::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 
+use fmi_types::FmiVersion;
+
 use crate::c_args::{opt_str, out, req_str, slice_in, slice_out, str_array};
-use crate::fmu_state::{self, Snapshot};
-use crate::instance::{CallResult, Failure, Instance, Version};
-use crate::logger::{Fmi2Logger, Logger, Status};
+use crate::fmu_state;
+use crate::failure::{CallResult, Failure};
+use crate::instance::{refuse_freed, Instance, Scalar};
+use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
+pub use fmi_types::fmi2::*;
+
 use crate::state::{Function, State};
-
-/// `fmi2Component`.
-pub type Fmi2Component = *mut c_void;
-/// `fmi2ComponentEnvironment`.
-pub type Fmi2ComponentEnvironment = *mut c_void;
-/// `fmi2FMUstate`.
-pub type Fmi2FMUstate = *mut c_void;
-/// `fmi2ValueReference`.
-pub type Fmi2ValueReference = c_uint;
-/// `fmi2Real`.
-pub type Fmi2Real = f64;
-/// `fmi2Integer`.
-pub type Fmi2Integer = c_int;
-/// `fmi2Boolean` (an int: 0 is false).
-pub type Fmi2Boolean = c_int;
-/// `fmi2String`.
-pub type Fmi2String = *const c_char;
-/// `fmi2Byte`.
-pub type Fmi2Byte = c_char;
-/// `fmi2Type` as the importer passes it (an int, so that no value is undefined behaviour).
-pub type Fmi2Type = c_int;
-/// `fmi2StatusKind` as the importer passes it.
-pub type Fmi2StatusKind = c_int;
-
-/// `fmi2CoSimulation`.
-pub const FMI2_CO_SIMULATION: Fmi2Type = 1;
-/// `fmi2True`.
-pub const FMI2_TRUE: Fmi2Boolean = 1;
-/// `fmi2False`.
-pub const FMI2_FALSE: Fmi2Boolean = 0;
-/// `fmi2DoStepStatus`.
-pub const FMI2_DO_STEP_STATUS: Fmi2StatusKind = 0;
-/// `fmi2PendingStatus`.
-pub const FMI2_PENDING_STATUS: Fmi2StatusKind = 1;
-/// `fmi2LastSuccessfulTime`.
-pub const FMI2_LAST_SUCCESSFUL_TIME: Fmi2StatusKind = 2;
-/// `fmi2Terminated`.
-pub const FMI2_TERMINATED: Fmi2StatusKind = 3;
-
-/// `fmi2Status`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Fmi2Status {
-    /// `fmi2OK`.
-    Ok = 0,
-    /// `fmi2Warning`.
-    Warning = 1,
-    /// `fmi2Discard`.
-    Discard = 2,
-    /// `fmi2Error`.
-    Error = 3,
-    /// `fmi2Fatal`.
-    Fatal = 4,
-    /// `fmi2Pending` (never returned: steps are synchronous).
-    Pending = 5,
-}
-
-impl From<Status> for Fmi2Status {
-    fn from(status: Status) -> Self {
-        match status {
-            Status::Ok => Fmi2Status::Ok,
-            Status::Warning => Fmi2Status::Warning,
-            Status::Discard => Fmi2Status::Discard,
-            Status::Error => Fmi2Status::Error,
-            Status::Fatal => Fmi2Status::Fatal,
-        }
-    }
-}
-
-/// `fmi2CallbackFunctions`.
-#[repr(C)]
-#[derive(Clone, Copy)]
-pub struct Fmi2CallbackFunctions {
-    /// `logger` (variadic).
-    pub logger: Option<Fmi2Logger>,
-    /// `allocateMemory` (unused: this layer allocates with Rust's allocator).
-    pub allocate_memory: Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>,
-    /// `freeMemory` (unused).
-    pub free_memory: Option<unsafe extern "C" fn(obj: *mut c_void)>,
-    /// `stepFinished` (unused: steps are synchronous).
-    pub step_finished: Option<unsafe extern "C" fn(env: Fmi2ComponentEnvironment, status: c_int)>,
-    /// `componentEnvironment`, handed back on every log call.
-    pub component_environment: Fmi2ComponentEnvironment,
-}
-
-/// `fmi2EventInfo` (model exchange; present for the signature only).
-#[repr(C)]
-#[allow(missing_docs)]
-pub struct Fmi2EventInfo {
-    pub new_discrete_states_needed: Fmi2Boolean,
-    pub terminate_simulation: Fmi2Boolean,
-    pub nominals_of_continuous_states_changed: Fmi2Boolean,
-    pub values_of_continuous_states_changed: Fmi2Boolean,
-    pub next_event_time_defined: Fmi2Boolean,
-    pub next_event_time: Fmi2Real,
-}
 
 /// Runs `body` on the instance behind `c`: catches panics, validates the pointer, checks the
 /// state machine, logs failures.
@@ -124,9 +33,12 @@ unsafe fn with_instance<M: Model>(
 ) -> Fmi2Status {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: the importer passes what fmi2Instantiate returned, or garbage we try to catch.
-        match unsafe { Instance::<M>::from_raw(c, Version::Fmi2) } {
+        match unsafe { Instance::<M>::from_raw(c, FmiVersion::Fmi2) } {
             Some(instance) => instance.run(name, function, body),
-            None => Status::Error,
+            None => {
+                refuse_freed(c, name);
+                Status::Error
+            }
         }
     }));
     outcome.unwrap_or(Status::Error).into()
@@ -216,7 +128,7 @@ unsafe fn instantiate_checked<M: Model>(
         },
     };
     let ctx = InstanceContext { instance_name: name.to_string(), resource_dir };
-    let instance = Instance::<M>::new(Version::Fmi2, ctx, logger.clone())
+    let instance = Instance::<M>::new(FmiVersion::Fmi2, ctx, logger.clone())
         .map_err(|why| Failure::error(format!("creating the model: {why}")))?;
     Ok(instance.into_raw())
 }
@@ -224,7 +136,7 @@ unsafe fn instantiate_checked<M: Model>(
 /// `fmi2FreeInstance`.
 pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
     // SAFETY: the importer passes what fmi2Instantiate returned; it is not used afterwards.
-    let _ = catch_unwind(|| unsafe { Instance::<M>::free(c, Version::Fmi2) });
+    let _ = catch_unwind(|| unsafe { Instance::<M>::free(c, FmiVersion::Fmi2, "fmi2FreeInstance") });
 }
 
 /// `fmi2SetDebugLogging`.
@@ -239,7 +151,7 @@ pub unsafe fn set_debug_logging<M: Model>(
         let categories = unsafe { str_array(categories, n_categories, "categories") }?;
         inst.logger
             .set_debug_logging(logging_on != FMI2_FALSE, &categories)
-            .map_err(Failure::error)?;
+            .map_err(|e| Failure::error(e.to_string()))?;
         Ok(Status::Ok)
     })
 }
@@ -289,6 +201,39 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
     with_instance::<M>(c, "fmi2Reset", Function::Fmi2Reset, |inst| inst.reset())
 }
 
+/// A get of a type the importer and the model share (Real, Integer): one generic body.
+unsafe fn get_values<M: Model, T: Scalar>(
+    c: Fmi2Component,
+    name: &str,
+    function: Function,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+) -> Fmi2Status {
+    with_instance::<M>(c, name, function, |inst| {
+        // SAFETY: importer arrays hold nvr elements.
+        let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_out(value, nvr, "value[]")?) };
+        inst.get_into(vrs, out)?;
+        Ok(Status::Ok)
+    })
+}
+
+/// A set of such a type: one generic body.
+unsafe fn set_values<M: Model, T: Scalar>(
+    c: Fmi2Component,
+    name: &str,
+    function: Function,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+) -> Fmi2Status {
+    with_instance::<M>(c, name, function, |inst| {
+        // SAFETY: importer arrays hold nvr elements.
+        let (vrs, values) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
+        inst.set_from(vrs, values)
+    })
+}
+
 /// `fmi2GetReal`.
 pub unsafe fn get_real<M: Model>(
     c: Fmi2Component,
@@ -296,12 +241,8 @@ pub unsafe fn get_real<M: Model>(
     nvr: usize,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2GetReal", Function::Fmi2GetReal, |inst| {
-        // SAFETY: importer arrays hold nvr elements.
-        let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_out(value, nvr, "value[]")?) };
-        inst.get_into(vrs, out)?;
-        Ok(Status::Ok)
-    })
+    // SAFETY: forwarded.
+    unsafe { get_values::<M, _>(c, "fmi2GetReal", Function::Fmi2GetReal, vr, nvr, value) }
 }
 
 /// `fmi2GetInteger`.
@@ -311,12 +252,8 @@ pub unsafe fn get_integer<M: Model>(
     nvr: usize,
     value: *mut Fmi2Integer,
 ) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2GetInteger", Function::Fmi2GetInteger, |inst| {
-        // SAFETY: importer arrays hold nvr elements.
-        let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_out(value, nvr, "value[]")?) };
-        inst.get_into(vrs, out)?;
-        Ok(Status::Ok)
-    })
+    // SAFETY: forwarded.
+    unsafe { get_values::<M, _>(c, "fmi2GetInteger", Function::Fmi2GetInteger, vr, nvr, value) }
 }
 
 /// `fmi2GetBoolean`.
@@ -359,12 +296,8 @@ pub unsafe fn set_real<M: Model>(
     nvr: usize,
     value: *const Fmi2Real,
 ) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2SetReal", Function::Fmi2SetReal, |inst| {
-        // SAFETY: importer arrays hold nvr elements.
-        let (vrs, values) =
-            unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
-        inst.set_from(vrs, values)
-    })
+    // SAFETY: forwarded.
+    unsafe { set_values::<M, _>(c, "fmi2SetReal", Function::Fmi2SetReal, vr, nvr, value) }
 }
 
 /// `fmi2SetInteger`.
@@ -374,12 +307,8 @@ pub unsafe fn set_integer<M: Model>(
     nvr: usize,
     value: *const Fmi2Integer,
 ) -> Fmi2Status {
-    with_instance::<M>(c, "fmi2SetInteger", Function::Fmi2SetInteger, |inst| {
-        // SAFETY: importer arrays hold nvr elements.
-        let (vrs, values) =
-            unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
-        inst.set_from(vrs, values)
-    })
+    // SAFETY: forwarded.
+    unsafe { set_values::<M, _>(c, "fmi2SetInteger", Function::Fmi2SetInteger, vr, nvr, value) }
 }
 
 /// `fmi2SetBoolean`.
@@ -415,15 +344,8 @@ pub unsafe fn set_string<M: Model>(
 /// `fmi2GetFMUstate`: a new state, or the one at `*state` overwritten.
 pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FMUstate) -> Fmi2Status {
     with_instance::<M>(c, "fmi2GetFMUstate", Function::Fmi2GetFMUstate, |inst| {
-        // SAFETY: the importer passes a writable pointer.
-        let slot = unsafe { out(state, "FMUstate") }?;
-        if slot.is_null() {
-            *slot = Snapshot::new_raw(&inst.core);
-        } else {
-            // SAFETY: a non-null *FMUstate came from this FMU.
-            unsafe { Snapshot::overwrite(*slot, &inst.core) }.map_err(Failure::error)?;
-        }
-        Ok(Status::Ok)
+        // SAFETY: the importer passes a writable pointer to null or a state of this FMU.
+        unsafe { fmu_state::get(&inst.core, state, "FMUstate") }
     })
 }
 
@@ -431,9 +353,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FMUstate
 pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FMUstate) -> Fmi2Status {
     with_instance::<M>(c, "fmi2SetFMUstate", Function::Fmi2SetFMUstate, |inst| {
         // SAFETY: the importer passes a state from fmi2GetFMUstate.
-        let snapshot = unsafe { Snapshot::<M>::from_raw(state) }.map_err(Failure::error)?;
-        inst.core = snapshot.core.clone();
-        Ok(Status::Ok)
+        unsafe { fmu_state::set(&mut inst.core, state) }
     })
 }
 
@@ -441,20 +361,8 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FMUstate) -> 
 pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FMUstate) -> Fmi2Status {
     with_instance::<M>(c, "fmi2FreeFMUstate", Function::Fmi2FreeFMUstate, |_| {
         // SAFETY: the importer passes a writable pointer to a state from this FMU.
-        unsafe { free_state_slot::<M>(state) }
+        unsafe { fmu_state::free_slot::<M>(state, "FMUstate") }
     })
-}
-
-/// Frees the snapshot at `*slot` (if any) and nulls the slot.
-pub(crate) unsafe fn free_state_slot<M: Model>(slot: *mut *mut c_void) -> CallResult<Status> {
-    // SAFETY: forwarded.
-    let slot = unsafe { out(slot, "FMUstate") }?;
-    if !slot.is_null() {
-        // SAFETY: forwarded.
-        unsafe { Snapshot::<M>::free(*slot) }.map_err(Failure::error)?;
-        *slot = null_mut();
-    }
-    Ok(Status::Ok)
 }
 
 /// `fmi2SerializedFMUstateSize`.
@@ -469,21 +377,9 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
         Function::Fmi2SerializedFMUstateSize,
         |_| {
             // SAFETY: the importer passes a state from this FMU and a writable size.
-            unsafe { serialized_size::<M>(state, size) }
+            unsafe { fmu_state::serialized_size::<M>(state, size) }
         },
     )
-}
-
-pub(crate) unsafe fn serialized_size<M: Model>(
-    state: *mut c_void,
-    size: *mut usize,
-) -> CallResult<Status> {
-    // SAFETY: forwarded.
-    let snapshot = unsafe { Snapshot::<M>::from_raw(state) }.map_err(Failure::error)?;
-    let bytes = fmu_state::serialize(&snapshot.core).map_err(Failure::error)?;
-    // SAFETY: forwarded.
-    *unsafe { out(size, "size") }? = bytes.len();
-    Ok(Status::Ok)
 }
 
 /// `fmi2SerializeFMUstate`.
@@ -495,27 +391,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2SerializeFMUstate", Function::Fmi2SerializeFMUstate, |_| {
         // SAFETY: the importer passes a state from this FMU and `size` writable bytes.
-        unsafe { serialize_into::<M>(state, serialized_state.cast(), size) }
+        unsafe { fmu_state::serialize_into::<M>(state, serialized_state.cast(), size) }
     })
-}
-
-pub(crate) unsafe fn serialize_into<M: Model>(
-    state: *mut c_void,
-    buffer: *mut u8,
-    size: usize,
-) -> CallResult<Status> {
-    // SAFETY: forwarded.
-    let snapshot = unsafe { Snapshot::<M>::from_raw(state) }.map_err(Failure::error)?;
-    let bytes = fmu_state::serialize(&snapshot.core).map_err(Failure::error)?;
-    if size != bytes.len() {
-        return Err(Failure::error(format!(
-            "size is {size} but the serialised FMU state has {} bytes",
-            bytes.len()
-        )));
-    }
-    // SAFETY: forwarded.
-    unsafe { slice_out(buffer, size, "serializedState") }?.copy_from_slice(&bytes);
-    Ok(Status::Ok)
 }
 
 /// `fmi2DeSerializeFMUstate`: refuses bytes of another format or another FMU.
@@ -527,27 +404,8 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2DeSerializeFMUstate", Function::Fmi2DeSerializeFMUstate, |_| {
         // SAFETY: the importer passes `size` readable bytes and a writable state slot.
-        unsafe { deserialize_from::<M>(serialized_state.cast(), size, state) }
+        unsafe { fmu_state::deserialize_from::<M>(serialized_state.cast(), size, state) }
     })
-}
-
-pub(crate) unsafe fn deserialize_from<M: Model>(
-    buffer: *const u8,
-    size: usize,
-    state: *mut *mut c_void,
-) -> CallResult<Status> {
-    // SAFETY: forwarded.
-    let bytes = unsafe { slice_in(buffer, size, "serializedState") }?;
-    let core = fmu_state::deserialize::<M>(bytes).map_err(Failure::error)?;
-    // SAFETY: forwarded.
-    let slot = unsafe { out(state, "FMUstate") }?;
-    if slot.is_null() {
-        *slot = Snapshot::from_core_raw(core);
-    } else {
-        // SAFETY: a non-null slot holds a state from this FMU.
-        unsafe { Snapshot::<M>::from_raw(*slot) }.map_err(Failure::error)?.core = core;
-    }
-    Ok(Status::Ok)
 }
 
 /// `fmi2GetDirectionalDerivative`: not provided (`providesDirectionalDerivative="false"`).

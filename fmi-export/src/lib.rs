@@ -15,6 +15,7 @@
 pub mod c_args;
 pub mod description;
 mod export;
+pub mod failure;
 pub mod fmi2;
 pub mod fmi3;
 pub mod fmu_state;
@@ -22,6 +23,7 @@ pub mod instance;
 pub mod logger;
 pub mod model;
 pub mod resolved;
+mod registry;
 pub mod resource;
 pub mod rules;
 pub mod state;
@@ -30,5 +32,5 @@ pub mod value_refs;
 pub mod variable;
 pub mod xml;
 
-pub use model::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult};
+pub use model::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Provenance};
 pub use variable::{Causality, Initial, VarType, Variability, Variable};

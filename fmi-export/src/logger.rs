@@ -1,40 +1,11 @@
 //! The importer's logging callback, for either version, with the log categories this layer
 //! declares in modelDescription.xml and the switches `SetDebugLogging` controls.
 
-use std::ffi::{c_char, c_int, c_void, CString};
+use std::ffi::{c_int, c_void, CString};
 
-/// Status of a call, ordered so that the worst status wins.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    /// All well.
-    Ok,
-    /// Something worth knowing; the call did its job.
-    Warning,
-    /// The call was refused; the instance is still usable.
-    Discard,
-    /// The call failed; the instance is in the error state.
-    Error,
-    /// The instance is beyond use.
-    Fatal,
-}
-
-/// FMI 2.0 logger: `void logger(env, instanceName, status, category, message, ...)`.
-pub type Fmi2Logger = unsafe extern "C" fn(
-    component_environment: *mut c_void,
-    instance_name: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-    ...
-);
-
-/// FMI 3.0 logger: `void logMessage(env, status, category, message)`.
-pub type Fmi3Logger = unsafe extern "C" fn(
-    instance_environment: *mut c_void,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-);
+pub use fmi_types::fmi2::Fmi2Logger;
+pub use fmi_types::fmi3::Fmi3Logger;
+pub use fmi_types::Status;
 
 /// The log categories, in the order of `<LogCategories>`.
 pub const CATEGORIES: [(&str, &str); 5] = [
@@ -44,6 +15,41 @@ pub const CATEGORIES: [(&str, &str); 5] = [
     ("logStatusError", "Calls that returned Error"),
     ("logStatusFatal", "Calls that returned Fatal"),
 ];
+
+/// A log category `SetDebugLogging` named that this layer does not declare.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnknownCategory(pub String);
+
+impl std::fmt::Display for UnknownCategory {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "unknown log category '{}'", self.0)
+    }
+}
+
+impl std::error::Error for UnknownCategory {}
+
+/// What a [`Logger`] needs to report a misuse after its instance is gone, kept without heap
+/// memory (the instance name truncated to [`RECALLED_NAME`] bytes): the callback alone.
+#[derive(Clone, Copy)]
+pub struct Recalled {
+    callback: Callback,
+    name: [u8; RECALLED_NAME],
+    name_len: usize,
+}
+
+// As for `Logger`: the environment pointer is only handed back.
+unsafe impl Send for Recalled {}
+
+/// How many bytes of an instance name a [`Recalled`] logger keeps.
+pub const RECALLED_NAME: usize = 64;
+
+impl Recalled {
+    /// A logger of status messages with the recalled callback and name.
+    pub fn logger(&self) -> Logger {
+        let name = String::from_utf8_lossy(&self.name[..self.name_len]);
+        Logger::with(self.callback, &name, false)
+    }
+}
 
 /// The importer's callback and the category switches of one instance.
 #[derive(Clone)]
@@ -78,6 +84,18 @@ impl Logger {
         }
     }
 
+    /// The callback and (truncated) name, to report a misuse once the instance is freed.
+    pub fn recall(&self) -> Recalled {
+        let bytes = self.instance_name.as_bytes();
+        let mut end = bytes.len().min(RECALLED_NAME);
+        while std::str::from_utf8(&bytes[..end]).is_err() {
+            end -= 1;
+        }
+        let mut name = [0; RECALLED_NAME];
+        name[..end].copy_from_slice(&bytes[..end]);
+        Recalled { callback: self.callback, name, name_len: end }
+    }
+
     /// A logger that drops every message.
     pub fn none() -> Self {
         Logger::with(Callback::None, "", false)
@@ -103,7 +121,7 @@ impl Logger {
 
     /// `SetDebugLogging`: with no categories every category follows `on`; otherwise only the
     /// listed ones, which must exist.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), UnknownCategory> {
         if categories.is_empty() {
             self.enabled = [on; CATEGORIES.len()];
             return Ok(());
@@ -112,7 +130,7 @@ impl Logger {
         for category in categories {
             match CATEGORIES.iter().position(|(name, _)| name == category) {
                 Some(index) => indices.push(index),
-                None => return Err(format!("unknown log category '{category}'")),
+                None => return Err(UnknownCategory(category.to_string())),
             }
         }
         for index in indices {
