@@ -20,7 +20,7 @@ pub fn fleet_system(dir: &Path, version: FmiVersion, vehicles: usize) -> String 
     let s = schedule();
     let base = s.base_ns as f64 / 1e9;
     let control = s.control_factor as f64 * base;
-    let fmu = |model: &str| dir.join(version.file_name(model)).display().to_string().replace('\\', "/");
+    let fmu = |model: &str| crate::fmi_version::archive(dir, model, version).display().to_string().replace('\\', "/");
     let mut text = String::new();
     let renamed = |path: &str, i: usize| path.replacen('.', &format!("{i}."), 1);
     text.push_str("connections = [\n");
@@ -92,7 +92,7 @@ pub struct FleetRun {
 
 /// Flies `vehicles` closed loops at once, the system file written to `scratch`.
 pub fn fly_fleet(dir: &Path, version: FmiVersion, vehicles: usize, scratch: &Path) -> orchestrator::Result<FleetRun> {
-    let path: PathBuf = scratch.join(format!("fleet-{vehicles}-fmi{}.toml", version.number()));
+    let path: PathBuf = scratch.join(format!("fleet-{vehicles}-fmi{}.toml", version.major()));
     let text = fleet_system(&std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf()), version, vehicles);
     let memory_before = resident_memory();
     let started = Instant::now();

@@ -129,7 +129,7 @@ impl FlightFmus {
     /// Loads `QuadrotorPlant`, `GeometricController` and `Reference` for FMI `version` from
     /// `dir` (as `fmu-package` names them).
     pub fn load(dir: &Path, version: FmiVersion) -> orchestrator::Result<Self> {
-        let path = |model: &str| -> PathBuf { dir.join(version.file_name(model)) };
+        let path = |model: &str| -> PathBuf { crate::fmi_version::archive(dir, model, version) };
         Ok(FlightFmus {
             plant: Fmu::load(&path("QuadrotorPlant"))?,
             controller: Fmu::load(&path("GeometricController"))?,

@@ -7,30 +7,11 @@
 
 use std::path::{Path, PathBuf};
 
+pub use orchestrator::FmiVersion;
 use orchestrator::System;
 
 use crate::error::{ExperimentError, Result};
 use crate::scenario::Scenario;
-
-/// The FMI version of the FMUs to run.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum FmiVersion {
-    /// FMI 2.0.
-    Fmi2,
-    /// FMI 3.0 (the main runs).
-    #[default]
-    Fmi3,
-}
-
-impl FmiVersion {
-    /// The file-name suffix the packager gives the archives: `fmi2` or `fmi3`.
-    pub fn suffix(self) -> &'static str {
-        match self {
-            FmiVersion::Fmi2 => "fmi2",
-            FmiVersion::Fmi3 => "fmi3",
-        }
-    }
-}
 
 /// Where the experiment reads its inputs.
 #[derive(Clone, Debug, PartialEq)]
@@ -129,7 +110,7 @@ fn retarget_line(line: &str, dist: &Path, fmi: FmiVersion) -> Option<(String, Pa
     let (value, after) = (&body[..end], &body[end + 1..]);
     let file = value.rsplit(['/', '\\']).next()?;
     let model = file.strip_suffix("-fmi2.fmu").or_else(|| file.strip_suffix("-fmi3.fmu"))?;
-    let fmu = dist.join(format!("{model}-{}.fmu", fmi.suffix()));
+    let fmu = dist.join(format!("{model}-fmi{}.fmu", fmi.major()));
     let shown = fmu.to_string_lossy();
     if shown.contains('\'') || shown.contains('\n') {
         return None;

@@ -168,7 +168,7 @@ impl CsvSignal {
             .collect();
         let outputs = (0..variables.len()).map(|i| (i, Some(Vec::new()))).collect();
         let description = ModelDescription {
-            fmi_version: FmiVersion::V3,
+            fmi_version: FmiVersion::Fmi3,
             model_name: format!("CSV signal {}", path.display()),
             token: String::new(),
             description: None,

@@ -31,7 +31,7 @@ pub struct Args {
     #[arg(long, default_value = "dist")]
     fmus: PathBuf,
     /// FMI version of the FMUs to use.
-    #[arg(long, value_enum, default_value = "3")]
+    #[arg(long, value_parser = cosim::fmi_version::parser(), default_value = "3")]
     fmi: FmiVersion,
     /// Timed runs of each kind (minimum and median are reported).
     #[arg(long, default_value_t = 20)]

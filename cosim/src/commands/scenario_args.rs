@@ -19,7 +19,7 @@ pub struct ScenarioArgs {
     #[arg(long)]
     pub dist: Option<PathBuf>,
     /// FMI version of the FMUs to run.
-    #[arg(long, value_enum, default_value = "3")]
+    #[arg(long, value_parser = cosim::fmi_version::parser(), default_value = "3")]
     pub fmi: FmiVersion,
     /// Worker threads (default: available cores).
     #[arg(long)]
@@ -29,7 +29,7 @@ pub struct ScenarioArgs {
 impl ScenarioArgs {
     /// The scenario folder and FMUs these options name.
     pub fn setup(&self) -> experiment::Result<Setup> {
-        Setup::locate(self.scenarios.clone(), self.dist.clone(), self.fmi.into())
+        Setup::locate(self.scenarios.clone(), self.dist.clone(), self.fmi)
     }
 
     /// Worker threads: the given number, else the available cores.

@@ -8,23 +8,7 @@ use quick_xml::XmlVersion;
 
 use crate::error::{Error, ErrorKind, Result};
 
-/// The FMI major version of an FMU.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FmiVersion {
-    /// FMI 2.0.
-    V2,
-    /// FMI 3.0.
-    V3,
-}
-
-impl std::fmt::Display for FmiVersion {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            FmiVersion::V2 => "2.0",
-            FmiVersion::V3 => "3.0",
-        })
-    }
-}
+pub use fmi_types::{Causality, FmiVersion, Variability};
 
 /// The data type of a variable, named as in FMI 3.0 (FMI 2.0 `Real` is `Float64`, `Integer` is
 /// `Int32`).
@@ -55,89 +39,6 @@ impl std::fmt::Display for VarType {
     }
 }
 
-/// The causality of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    /// Set before initialisation, fixed or tunable.
-    Parameter,
-    /// Computed from parameters.
-    CalculatedParameter,
-    /// Set by the master.
-    Input,
-    /// Read by the master.
-    Output,
-    /// Internal.
-    Local,
-    /// The independent variable (time).
-    Independent,
-    /// FMI 3.0 structural parameter.
-    StructuralParameter,
-}
-
-impl Causality {
-    fn parse(s: &str) -> Causality {
-        match s {
-            "parameter" => Causality::Parameter,
-            "calculatedParameter" => Causality::CalculatedParameter,
-            "input" => Causality::Input,
-            "output" => Causality::Output,
-            "independent" => Causality::Independent,
-            "structuralParameter" => Causality::StructuralParameter,
-            _ => Causality::Local,
-        }
-    }
-
-    /// The name used in modelDescription.xml.
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-            Causality::Independent => "independent",
-            Causality::StructuralParameter => "structuralParameter",
-        }
-    }
-}
-
-/// The variability of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    /// Never changes.
-    Constant,
-    /// Fixed after initialisation.
-    Fixed,
-    /// Changes only at events, set by the master between steps.
-    Tunable,
-    /// Changes at events.
-    Discrete,
-    /// Changes continuously.
-    Continuous,
-}
-
-impl Variability {
-    fn parse(s: &str) -> Variability {
-        match s {
-            "constant" => Variability::Constant,
-            "fixed" => Variability::Fixed,
-            "tunable" => Variability::Tunable,
-            "discrete" => Variability::Discrete,
-            _ => Variability::Continuous,
-        }
-    }
-
-    /// The name used in modelDescription.xml.
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Variability::Constant => "constant",
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        }
-    }
-}
 
 /// One `ScalarVariable` (FMI 2.0) or typed variable (FMI 3.0).
 #[derive(Debug, Clone)]
@@ -450,9 +351,9 @@ impl Parser {
             let attrs = attributes(e)?;
             let version = attrs.get("fmiVersion").map(String::as_str).unwrap_or("");
             self.version = Some(if version.starts_with("2.") {
-                FmiVersion::V2
+                FmiVersion::Fmi2
             } else if version.starts_with("3.") {
-                FmiVersion::V3
+                FmiVersion::Fmi3
             } else {
                 return Err(md_error(format!("unsupported fmiVersion \"{version}\"")));
             });
@@ -618,10 +519,12 @@ impl Parser {
             name,
             vr,
             ty,
-            causality: Causality::parse(var.get("causality").map(String::as_str).unwrap_or("local")),
-            variability: Variability::parse(var.get("variability").map(String::as_str).unwrap_or(
-                if matches!(ty, VarType::Float64) { "continuous" } else { "discrete" },
-            )),
+            // Lenient: an unknown causality reads as local, an unknown variability as continuous.
+            causality: var.get("causality").map_or(Causality::Local, |c| Causality::from_name(c).unwrap_or(Causality::Local)),
+            variability: var.get("variability").map_or(
+                if matches!(ty, VarType::Float64) { Variability::Continuous } else { Variability::Discrete },
+                |v| Variability::from_name(v).unwrap_or(Variability::Continuous),
+            ),
             initial: var.get("initial").cloned(),
             start,
             unit: ty_attrs.get("unit").cloned().or(declared.unit),
@@ -634,17 +537,17 @@ impl Parser {
 
     fn finish(self) -> Result<ModelDescription> {
         let version = self.version.ok_or_else(|| md_error("no <fmiModelDescription> element"))?;
-        let token_key = if version == FmiVersion::V2 { "guid" } else { "instantiationToken" };
+        let token_key = if version == FmiVersion::Fmi2 { "guid" } else { "instantiationToken" };
         let mut outputs = Vec::new();
         for (key, deps) in &self.raw_outputs {
             let resolve = |k: u64| -> Result<usize> {
                 match version {
-                    FmiVersion::V2 => usize::try_from(k)
+                    FmiVersion::Fmi2 => usize::try_from(k)
                         .ok()
                         .filter(|&i| i >= 1 && i <= self.variables.len())
                         .map(|i| i - 1)
                         .ok_or_else(|| md_error(format!("ModelStructure refers to variable index {k}, which does not exist"))),
-                    FmiVersion::V3 => self
+                    FmiVersion::Fmi3 => self
                         .variables
                         .iter()
                         .position(|v| u64::from(v.vr) == k)
@@ -733,7 +636,7 @@ mod tests {
     #[test]
     fn fmi2_variables_units_and_dependencies() {
         let md = ModelDescription::parse(FMI2).expect("parse");
-        assert_eq!(md.fmi_version, FmiVersion::V2);
+        assert_eq!(md.fmi_version, FmiVersion::Fmi2);
         assert_eq!(md.token, "{g}");
         assert_eq!(md.variables.len(), 4);
         let (_, u) = md.variable("u").expect("u");
@@ -761,7 +664,7 @@ mod tests {
     #[test]
     fn fmi3_arrays_structural_dimensions_and_string_start() {
         let md = ModelDescription::parse(FMI3).expect("parse");
-        assert_eq!(md.fmi_version, FmiVersion::V3);
+        assert_eq!(md.fmi_version, FmiVersion::Fmi3);
         let cs = md.co_simulation.as_ref().expect("cs");
         assert_eq!(cs.fixed_internal_step_size, Some(1e-3));
         assert!(cs.might_return_early);

@@ -11,27 +11,16 @@ use crate::import::library::{c_string, check_status, fmi_api, forward_log, Saved
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
-type Component = *mut c_void;
+use fmi_types::fmi2::{
+    Fmi2Boolean, Fmi2CallbackFunctions, Fmi2Component as Component, Fmi2FMUstate as FmuState, FMI2_CO_SIMULATION,
+    FMI2_LAST_SUCCESSFUL_TIME, FMI2_TERMINATED,
+};
+
+/// A status as the FMU returns it: a C int, checked before it means anything.
 type Fmi2Status = c_int;
-type Fmi2Boolean = c_int;
-type FmuState = *mut c_void;
 
 const FMI2_OK: Fmi2Status = 0;
 const FMI2_DISCARD: Fmi2Status = 2;
-const FMI2_COSIMULATION: c_int = 1;
-const FMI2_TERMINATED: c_int = 3;
-const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2;
-
-type Logger = unsafe extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, ...);
-
-#[repr(C)]
-struct CallbackFunctions {
-    logger: Logger,
-    allocate_memory: unsafe extern "C" fn(usize, usize) -> *mut c_void,
-    free_memory: unsafe extern "C" fn(*mut c_void),
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, Fmi2Status)>,
-    component_environment: *mut c_void,
-}
 
 extern "C" {
     fn orchestrator_fmi2_logger(env: *mut c_void, instance: *const c_char, status: Fmi2Status, category: *const c_char, message: *const c_char, ...);
@@ -55,7 +44,7 @@ extern "C" fn orchestrator_fmi2_log_message(
 
 fmi_api! {
     "The FMI 2.0 functions of one shared library.",
-    instantiate: "fmi2Instantiate" => unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, Fmi2Boolean, Fmi2Boolean) -> Component,
+    instantiate: "fmi2Instantiate" => unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Fmi2CallbackFunctions, Fmi2Boolean, Fmi2Boolean) -> Component,
     free_instance: "fmi2FreeInstance" => unsafe extern "C" fn(Component),
     setup_experiment: "fmi2SetupExperiment" => unsafe extern "C" fn(Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status,
     enter_initialization_mode: "fmi2EnterInitializationMode" => unsafe extern "C" fn(Component) -> Fmi2Status,
@@ -84,7 +73,7 @@ pub struct Fmi2Slave {
     api: Arc<Api>,
     component: Component,
     // Kept alive and at a fixed address for as long as the FMU may call back.
-    _callbacks: Box<CallbackFunctions>,
+    _callbacks: Box<Fmi2CallbackFunctions>,
     log: Box<InstanceLog>,
     states: SavedStates,
     bool_buffer: Vec<Fmi2Boolean>,
@@ -100,10 +89,10 @@ impl Fmi2Slave {
         let md = fmu.description();
         let cs = md.co_simulation.as_ref().ok_or_else(|| Error::new(ErrorKind::ModelDescription, "the FMU has no co-simulation interface"))?;
         let log = Box::new(InstanceLog::new(name, options.log_sink.clone()));
-        let callbacks = Box::new(CallbackFunctions {
-            logger: orchestrator_fmi2_logger,
-            allocate_memory: orchestrator_fmi2_calloc,
-            free_memory: orchestrator_fmi2_free,
+        let callbacks = Box::new(Fmi2CallbackFunctions {
+            logger: Some(orchestrator_fmi2_logger),
+            allocate_memory: Some(orchestrator_fmi2_calloc),
+            free_memory: Some(orchestrator_fmi2_free),
             step_finished: None,
             component_environment: &*log as *const InstanceLog as *mut c_void,
         });
@@ -114,7 +103,7 @@ impl Fmi2Slave {
         let component = unsafe {
             (api.instantiate)(
                 c_name.as_ptr(),
-                FMI2_COSIMULATION,
+                FMI2_CO_SIMULATION,
                 guid.as_ptr(),
                 resources.as_ptr(),
                 &*callbacks,

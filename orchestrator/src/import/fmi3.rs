@@ -12,9 +12,10 @@ use crate::import::library::{c_string, check_status, fmi_api, forward_log, Saved
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
-type Instance = *mut c_void;
+use fmi_types::fmi3::{Fmi3FMUState as FmuState, Fmi3Instance as Instance};
+
+/// A status as the FMU returns it (or passes to the logger): a C int, checked before use.
 type Fmi3Status = c_int;
-type FmuState = *mut c_void;
 
 type LogMessage = unsafe extern "C" fn(*mut c_void, Fmi3Status, *const c_char, *const c_char);
 type IntermediateUpdate = unsafe extern "C" fn(*mut c_void, f64, bool, bool, bool, bool, *mut bool, *mut f64);

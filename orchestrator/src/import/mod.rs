@@ -61,16 +61,16 @@ impl std::fmt::Debug for Fmu {
 /// The platform folder name under `binaries/` for the running platform.
 fn platform_folder(version: FmiVersion) -> &'static str {
     match (version, std::env::consts::OS, std::env::consts::ARCH) {
-        (FmiVersion::V2, "linux", "x86_64") => "linux64",
-        (FmiVersion::V2, "linux", _) => "linux32",
-        (FmiVersion::V2, "macos", _) => "darwin64",
-        (FmiVersion::V2, "windows", "x86_64") => "win64",
-        (FmiVersion::V2, _, _) => "win32",
-        (FmiVersion::V3, "linux", "aarch64") => "aarch64-linux",
-        (FmiVersion::V3, "linux", _) => "x86_64-linux",
-        (FmiVersion::V3, "macos", "aarch64") => "aarch64-darwin",
-        (FmiVersion::V3, "macos", _) => "x86_64-darwin",
-        (FmiVersion::V3, _, _) => "x86_64-windows",
+        (FmiVersion::Fmi2, "linux", "x86_64") => "linux64",
+        (FmiVersion::Fmi2, "linux", _) => "linux32",
+        (FmiVersion::Fmi2, "macos", _) => "darwin64",
+        (FmiVersion::Fmi2, "windows", "x86_64") => "win64",
+        (FmiVersion::Fmi2, _, _) => "win32",
+        (FmiVersion::Fmi3, "linux", "aarch64") => "aarch64-linux",
+        (FmiVersion::Fmi3, "linux", _) => "x86_64-linux",
+        (FmiVersion::Fmi3, "macos", "aarch64") => "aarch64-darwin",
+        (FmiVersion::Fmi3, "macos", _) => "x86_64-darwin",
+        (FmiVersion::Fmi3, _, _) => "x86_64-windows",
     }
 }
 
@@ -190,8 +190,8 @@ impl Fmu {
         if guard.is_none() {
             let path = self.library_path()?;
             *guard = Some(match self.description.fmi_version {
-                FmiVersion::V2 => LoadedApi::V2(Arc::new(fmi2::Api::load(self, &path)?)),
-                FmiVersion::V3 => LoadedApi::V3(Arc::new(fmi3::Api::load(self, &path)?)),
+                FmiVersion::Fmi2 => LoadedApi::V2(Arc::new(fmi2::Api::load(self, &path)?)),
+                FmiVersion::Fmi3 => LoadedApi::V3(Arc::new(fmi3::Api::load(self, &path)?)),
             });
         }
         let slave: Box<dyn Slave> = match guard.as_ref() {

@@ -28,8 +28,8 @@ impl Watched {
     /// Wraps `inner`, the unit numbered `unit` in the names the child announces.
     pub fn new(inner: Box<dyn Slave>, unit: u32, channel: Arc<Channel>) -> Self {
         let version = match inner.description().fmi_version {
-            FmiVersion::V2 => 2,
-            FmiVersion::V3 => 3,
+            FmiVersion::Fmi2 => 2,
+            FmiVersion::Fmi3 => 3,
         };
         Watched { inner: ManuallyDrop::new(inner), unit, version, channel, now: 0.0 }
     }

@@ -63,7 +63,7 @@ impl MockSlave {
             .map(|(i, v)| (i, Some(v.depends_on.iter().map(|d| vars.iter().position(|x| x.name == *d).expect("dependency")).collect())))
             .collect();
         let md = ModelDescription {
-            fmi_version: FmiVersion::V3,
+            fmi_version: FmiVersion::Fmi3,
             model_name: name.to_string(),
             token: String::new(),
             description: None,
