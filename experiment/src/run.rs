@@ -5,6 +5,9 @@
 //! state, or the orchestrator stopped), a recorded value is not finite, or the position error
 //! norm exceeded [`DIVERGENCE_ERROR`] at some sample.
 
+use std::sync::Arc;
+
+use orchestrator::isolation::Channel;
 use orchestrator::system::BuildOptions;
 use orchestrator::variables::Value;
 use orchestrator::{MemoryObserver, Observer, System};
@@ -71,7 +74,12 @@ impl Outcome {
 /// Runs `system` with `options` and returns the record, or the orchestrator's error with the
 /// rows recorded until then.
 pub fn record(system: &System, options: &RunOptions) -> (Record, Option<orchestrator::Error>) {
-    let build = BuildOptions { stop: options.stop, starts: options.starts.clone(), ..BuildOptions::default() };
+    record_with(system, options, None)
+}
+
+/// [`record`], noting every call in `watch`'s breadcrumb (in a supervised worker process).
+pub fn record_with(system: &System, options: &RunOptions, watch: Option<Arc<Channel>>) -> (Record, Option<orchestrator::Error>) {
+    let build = BuildOptions { stop: options.stop, starts: options.starts.clone(), watch, ..BuildOptions::default() };
     let mut memory = MemoryObserver::default();
     let result = system.instantiate(&build).and_then(|execution| {
         let mut observers: [&mut dyn Observer; 1] = [&mut memory];
@@ -84,7 +92,12 @@ pub fn record(system: &System, options: &RunOptions) -> (Record, Option<orchestr
 /// start value the FMU does not have, a record without a needed column) are returned as
 /// errors, not as divergence.
 pub fn fly(system: &System, run: &str, options: &RunOptions) -> Result<Outcome> {
-    let (record, error) = record(system, options);
+    fly_with(system, run, options, None)
+}
+
+/// [`fly`], noting every call in `watch`'s breadcrumb (in a supervised worker process).
+pub fn fly_with(system: &System, run: &str, options: &RunOptions, watch: Option<Arc<Channel>>) -> Result<Outcome> {
+    let (record, error) = record_with(system, options, watch);
     if let Some(e) = error {
         return match e.kind() {
             orchestrator::ErrorKind::Fmu => Ok(Outcome::Diverged { reason: e.to_string(), time: e.time() }),

@@ -3,10 +3,13 @@
 //! Every index of Table 5.2 is summarised over the runs that did not diverge, and the
 //! diverged runs are counted (see [`crate::run`] for the rule).
 
+use std::sync::Arc;
+
+use orchestrator::isolation::Channel;
 use orchestrator::System;
 
 use crate::error::Result;
-use crate::run::{fly, Outcome, RunOptions};
+use crate::run::{fly_with, Outcome, RunOptions};
 use crate::scenario::{Condition, Controller, Scenario};
 use crate::stats::Summary;
 use crate::table::cells;
@@ -65,6 +68,9 @@ pub struct SweepGroup {
     pub runs: usize,
     /// Runs that diverged, with their seeds and reasons.
     pub diverged: Vec<(i64, String)>,
+    /// Runs that failed for another reason than the flight (an FMU crashed, hung or a run
+    /// could not be set up), with their seeds and messages.
+    pub failed: Vec<(i64, String)>,
     /// Per index (Table 5.2 order), its name, unit and summary over the runs that flew.
     pub indices: Vec<(String, &'static str, Summary)>,
 }
@@ -92,8 +98,58 @@ pub fn cases(plan: &SweepPlan) -> Vec<SweepCase> {
     out
 }
 
-/// Summarises the outcomes of `cases` (same order) into groups.
-pub fn summarise(cases: &[SweepCase], outcomes: &[Outcome]) -> Vec<SweepGroup> {
+/// What one case gives the summary.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CaseResult {
+    /// It flew: its indices in Table 5.2 order.
+    Flew(Vec<f64>),
+    /// It diverged (see [`crate::run`]), for this reason.
+    Diverged(String),
+    /// It could not be flown: an FMU crashed or hung, or the run could not be set up.
+    Failed(String),
+}
+
+impl CaseResult {
+    /// Bytes to send from a worker process ([`CaseResult::decode`] reads them).
+    pub fn encode(&self) -> Vec<u8> {
+        match self {
+            CaseResult::Flew(indices) => std::iter::once(0).chain(indices.iter().flat_map(|v| v.to_le_bytes())).collect(),
+            CaseResult::Diverged(reason) => std::iter::once(1).chain(reason.bytes()).collect(),
+            CaseResult::Failed(message) => std::iter::once(2).chain(message.bytes()).collect(),
+        }
+    }
+
+    /// Reads [`CaseResult::encode`]; anything malformed is a failed case saying so.
+    pub fn decode(bytes: &[u8]) -> CaseResult {
+        let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
+        match bytes.split_first() {
+            Some((0, values)) if values.len() % 8 == 0 => {
+                CaseResult::Flew(values.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect())
+            }
+            Some((1, reason)) => CaseResult::Diverged(text(reason)),
+            Some((2, message)) => CaseResult::Failed(text(message)),
+            _ => CaseResult::Failed(format!("a worker sent a malformed result of {} bytes", bytes.len())),
+        }
+    }
+}
+
+/// Flies one case of `plan`; `systems` holds the loaded SR scenarios (geometric, PID), and
+/// `watch`, in a supervised worker, the channel its calls are noted in.
+pub fn fly_case(systems: &[(Scenario, System)], plan: &SweepPlan, case: &SweepCase, watch: Option<Arc<Channel>>) -> CaseResult {
+    let Some((_, system)) = systems.iter().find(|(s, _)| *s == case.scenario) else {
+        return CaseResult::Failed(format!("scenario '{}' was not loaded", case.scenario.name));
+    };
+    match fly_with(system, case.scenario.name, &case.options(plan.stop), watch) {
+        Ok(Outcome::Flew(flight)) => {
+            CaseResult::Flew(cells(&flight.indices(), &thesis_row(&case.scenario)).iter().map(|c| c.ours).collect())
+        }
+        Ok(Outcome::Diverged { reason, .. }) => CaseResult::Diverged(reason),
+        Err(e) => CaseResult::Failed(e.to_string()),
+    }
+}
+
+/// Summarises the results of `cases` (same order) into groups.
+pub fn summarise(cases: &[SweepCase], outcomes: &[CaseResult]) -> Vec<SweepGroup> {
     let mut groups: Vec<SweepGroup> = Vec::new();
     let mut samples: Vec<Vec<Vec<f64>>> = Vec::new();
     for (case, outcome) in cases.iter().zip(outcomes) {
@@ -105,6 +161,7 @@ pub fn summarise(cases: &[SweepCase], outcomes: &[Outcome]) -> Vec<SweepGroup> {
                     model_scale: case.model_scale,
                     runs: 0,
                     diverged: Vec::new(),
+                    failed: Vec::new(),
                     indices: Vec::new(),
                 });
                 samples.push(Vec::new());
@@ -113,10 +170,9 @@ pub fn summarise(cases: &[SweepCase], outcomes: &[Outcome]) -> Vec<SweepGroup> {
         };
         groups[at].runs += 1;
         match outcome {
-            Outcome::Flew(flight) => {
-                samples[at].push(cells(&flight.indices(), &thesis_row(&case.scenario)).iter().map(|c| c.ours).collect())
-            }
-            Outcome::Diverged { reason, .. } => groups[at].diverged.push((case.seed, reason.clone())),
+            CaseResult::Flew(indices) => samples[at].push(indices.clone()),
+            CaseResult::Diverged(reason) => groups[at].diverged.push((case.seed, reason.clone())),
+            CaseResult::Failed(message) => groups[at].failed.push((case.seed, message.clone())),
         }
     }
     let names: Vec<(String, &'static str)> =
@@ -134,8 +190,9 @@ pub fn summarise(cases: &[SweepCase], outcomes: &[Outcome]) -> Vec<SweepGroup> {
     groups
 }
 
-/// Runs the plan: `systems` holds the loaded SR scenarios (geometric, PID); `progress` is
-/// called with (done, total) after each run, from the worker threads.
+/// Runs the plan in threads of this process: `systems` holds the loaded SR scenarios
+/// (geometric, PID); `progress` is called with (done, total) after each case, from the worker
+/// threads. A case that fails is a result, not the end of the sweep.
 pub fn run_sweep(
     systems: &[(Scenario, System)],
     plan: &SweepPlan,
@@ -147,30 +204,18 @@ pub fn run_sweep(
     let jobs: Vec<_> = all
         .iter()
         .map(|case| {
-            let system = systems.iter().find(|(s, _)| *s == case.scenario).map(|(_, sys)| sys);
             let done = &done;
-            let options = case.options(plan.stop);
-            move || -> orchestrator::Result<std::result::Result<Outcome, String>> {
-                let outcome = match system {
-                    Some(system) => fly(system, case.scenario.name, &options).map_err(|e| e.to_string()),
-                    None => Err(format!("scenario '{}' was not loaded", case.scenario.name)),
-                };
-                let finished = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
-                progress(finished, total);
-                Ok(outcome)
+            move || -> orchestrator::Result<CaseResult> {
+                let result = fly_case(systems, plan, case, None);
+                progress(done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1, total);
+                Ok(result)
             }
         })
         .collect();
-    let results = orchestrator::sweep::run_parallel(jobs, plan.threads);
-    let mut outcomes = Vec::with_capacity(total);
-    for r in results {
-        // A panicking job, or a setup error (not the flight's fault), ends the sweep.
-        match r {
-            Ok(Ok(o)) => outcomes.push(o),
-            Ok(Err(message)) => return Err(crate::error::ExperimentError::Sweep { message }),
-            Err(source) => return Err(crate::error::ExperimentError::Simulation { run: "sweep".into(), source }),
-        }
-    }
+    let outcomes: Vec<CaseResult> = orchestrator::sweep::run_parallel(jobs, plan.threads)
+        .into_iter()
+        .map(|r| r.unwrap_or_else(|e| CaseResult::Failed(e.to_string())))
+        .collect();
     Ok(summarise(&all, &outcomes))
 }
 
@@ -181,16 +226,20 @@ pub fn to_markdown(groups: &[SweepGroup]) -> String {
         let scale =
             g.model_scale.map(|k| format!(", controller model at {k:.3}x mass and inertia")).unwrap_or_default();
         s.push_str(&format!(
-            "### {}{scale}\n\n{} runs, {} diverged{}\n\n",
+            "### {}{scale}\n\n{} runs, {} diverged{}, {} failed{}\n\n",
             g.scenario.label(),
             g.runs,
             g.diverged.len(),
-            if g.diverged.is_empty() {
-                String::new()
-            } else {
-                format!(" (seeds {})", g.diverged.iter().map(|(s, _)| s.to_string()).collect::<Vec<_>>().join(", "))
-            }
+            seeds(&g.diverged),
+            g.failed.len(),
+            seeds(&g.failed),
         ));
+        for (seed, message) in &g.failed {
+            s.push_str(&format!("- seed {seed} failed: {}\n", message.lines().next().unwrap_or("")));
+        }
+        if !g.failed.is_empty() {
+            s.push('\n');
+        }
         s.push_str("| index | unit | mean | std | p5 | p50 | p95 |\n|---|---|---:|---:|---:|---:|---:|\n");
         for (name, unit, m) in &g.indices {
             s.push_str(&format!(
@@ -203,17 +252,26 @@ pub fn to_markdown(groups: &[SweepGroup]) -> String {
     s
 }
 
+/// ` (seeds 1, 5)` for a non-empty list of seeds.
+fn seeds(list: &[(i64, String)]) -> String {
+    if list.is_empty() {
+        return String::new();
+    }
+    format!(" (seeds {})", list.iter().map(|(s, _)| s.to_string()).collect::<Vec<_>>().join(", "))
+}
+
 /// The groups as CSV: one line per group and index.
 pub fn to_csv(groups: &[SweepGroup]) -> String {
-    let mut s = String::from("run,model_scale,runs,diverged,index,unit,mean,std,p5,p50,p95\n");
+    let mut s = String::from("run,model_scale,runs,diverged,failed,index,unit,mean,std,p5,p50,p95\n");
     for g in groups {
         let scale = g.model_scale.map(|k| k.to_string()).unwrap_or_default();
         for (name, unit, m) in &g.indices {
             s.push_str(&format!(
-                "{},{scale},{},{},{name},{unit},{},{},{},{},{}\n",
+                "{},{scale},{},{},{},{name},{unit},{},{},{},{},{}\n",
                 g.scenario.name,
                 g.runs,
                 g.diverged.len(),
+                g.failed.len(),
                 m.mean,
                 m.std,
                 m.p5,
@@ -261,30 +319,36 @@ mod tests {
     fn groups_summarise_flights_and_count_divergence() {
         let plan = SweepPlan { seeds: vec![1, 2, 3], model_scales: vec![], stop: None, threads: 1 };
         let c = cases(&plan);
-        let outcomes: Vec<Outcome> = c
+        let outcomes: Vec<CaseResult> = c
             .iter()
             .enumerate()
-            .map(|(i, _)| {
-                if i == 4 {
-                    Outcome::Diverged { reason: "boom".into(), time: Some(1.0) }
-                } else {
-                    Outcome::Flew(Box::new(flight_with_x_error(0.1 * (i % 3 + 1) as f64)))
+            .map(|(i, case)| match i {
+                4 => CaseResult::Diverged("boom".into()),
+                5 => CaseResult::Failed("instance 'plant' in fmi3DoStep at t = 1: the process crashed".into()),
+                _ => {
+                    let flight = flight_with_x_error(0.1 * (i % 3 + 1) as f64);
+                    CaseResult::Flew(cells(&flight.indices(), &thesis_row(&case.scenario)).iter().map(|c| c.ours).collect())
                 }
             })
             .collect();
+        for o in &outcomes {
+            assert_eq!(&CaseResult::decode(&o.encode()), o, "results cross a process boundary unchanged");
+        }
         let g = summarise(&c, &outcomes);
         assert_eq!(g.len(), 2);
-        assert_eq!((g[0].runs, g[0].diverged.len()), (3, 0));
+        assert_eq!((g[0].runs, g[0].diverged.len(), g[0].failed.len()), (3, 0, 0));
         assert_eq!(g[1].diverged, vec![(2, "boom".to_string())]);
+        assert_eq!(g[1].failed.len(), 1);
         // IAE x of the geometric group: 0.1, 0.2, 0.3 m s.
         let (name, _, iae) = &g[0].indices[0];
         assert_eq!(name, "IAE x");
         assert!((iae.mean - 0.2).abs() < 1e-12 && (iae.p50 - 0.2).abs() < 1e-12 && iae.n == 3);
-        // The PID group's statistics use its two flights only.
-        assert_eq!(g[1].indices[0].2.n, 2);
+        // The PID group's statistics use its one flight only.
+        assert_eq!(g[1].indices[0].2.n, 1);
         let tpg1 = g[0].indices.iter().find(|(n, _, _)| n == "TPG 1").expect("TPG 1");
         assert!((tpg1.2.mean - 3.0).abs() < 1e-12);
-        assert!(to_markdown(&g).contains("3 runs, 1 diverged (seeds 2)"));
+        assert!(to_markdown(&g).contains("3 runs, 1 diverged (seeds 2), 1 failed (seeds 3)"), "{}", to_markdown(&g));
+        assert!(to_markdown(&g).contains("- seed 3 failed: instance 'plant' in fmi3DoStep at t = 1: the process crashed"));
         assert_eq!(to_csv(&g).lines().count(), 1 + 2 * 19);
     }
 }

@@ -183,6 +183,12 @@ impl System {
         self.raw.output.as_ref().map(|o| dir.join(o.get_ref()))
     }
 
+    /// The instance names of the units an execution of this system has, in the order the
+    /// breadcrumb of a supervised run numbers them: the FMU instances, then the signals.
+    pub fn unit_names(&self) -> Vec<String> {
+        self.raw.instances.keys().chain(self.raw.signals.keys()).cloned().collect()
+    }
+
     /// The loaded FMUs by instance name.
     pub fn fmus(&self) -> &BTreeMap<String, Arc<Fmu>> {
         &self.fmus

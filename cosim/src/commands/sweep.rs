@@ -1,14 +1,22 @@
 //! `cosim sweep`: the SR runs repeated over wind/noise seeds (and optionally a range of
-//! controller model error) in parallel threads, with mean, standard deviation and
-//! 5/50/95 percentiles of every index and the number of diverged runs.
+//! controller model error), with mean, standard deviation and 5/50/95 percentiles of every
+//! index and the number of diverged and failed runs.
+//!
+//! By default the cases run in worker processes (`orchestrator::isolation::pool`): a case
+//! whose FMU crashes or hangs past `--timeout` is a failed case with its message, and the
+//! others finish. `--in-process` runs them in threads of this process instead (a crash then
+//! ends the sweep).
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Mutex;
 
-use experiment::sweep::{run_sweep, sr_scenarios, to_csv, to_markdown, SweepPlan};
-use orchestrator::Observer;
+use experiment::sweep::{cases, fly_case, run_sweep, sr_scenarios, summarise, to_csv, to_markdown, CaseResult, SweepGroup, SweepPlan};
+use orchestrator::isolation::pool::{self, JobEnd, Pool};
+use orchestrator::isolation::rows::announce_units;
+use orchestrator::{Observer, System};
+use experiment::Scenario;
 
 use super::scenario_args::ScenarioArgs;
 use super::CommandResult;
@@ -39,6 +47,16 @@ pub struct Args {
     /// No progress bar.
     #[arg(short, long)]
     quiet: bool,
+    /// Stop a case after this many seconds of wall time; it then counts as failed.
+    #[arg(long, value_name = "SECONDS", value_parser = super::run::positive_seconds)]
+    timeout: Option<f64>,
+    /// Take an FMU call that has not returned after this many seconds as hung.
+    #[arg(long, value_name = "SECONDS", default_value_t = 300.0, value_parser = super::run::positive_seconds)]
+    call_timeout: f64,
+    /// Run the cases in threads of this process instead of worker processes: a crashing
+    /// FMU then ends the sweep; no time limits.
+    #[arg(long, conflicts_with = "timeout")]
+    in_process: bool,
 }
 
 /// Why a `LOW:HIGH:COUNT` range is refused.
@@ -80,21 +98,14 @@ fn parse_range(text: &str) -> Result<(f64, f64, usize), RangeError> {
     Ok((lo, hi, n))
 }
 
-/// Runs the command.
+/// Runs the command (or, started by the pool of a sweep, serves its cases).
 pub fn run(args: &Args) -> CommandResult {
     let setup = args.scenario.setup()?;
     let systems = sr_scenarios().iter().map(|s| setup.load(s).map(|sys| (*s, sys))).collect::<Result<Vec<_>, _>>()?;
-    let model_scales = match args.model_scale {
-        None => Vec::new(),
-        Some((lo, _, 1)) => vec![lo],
-        Some((lo, hi, n)) => (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64).collect(),
-    };
-    let plan = SweepPlan {
-        seeds: (0..args.seeds as i64).map(|i| args.first_seed + i).collect(),
-        model_scales,
-        stop: args.scenario.duration,
-        threads: args.scenario.threads(),
-    };
+    let plan = plan(args);
+    if std::env::var_os(pool::CHANNEL_ENV).is_some() {
+        return serve_cases(&systems, &plan);
+    }
     let bar = Mutex::new(ProgressBar::new(!args.quiet && std::io::stderr().is_terminal()));
     let progress = |done: usize, total: usize| {
         if let Ok(mut b) = bar.lock() {
@@ -102,7 +113,11 @@ pub fn run(args: &Args) -> CommandResult {
         }
     };
     let started = std::time::Instant::now();
-    let groups = run_sweep(&systems, &plan, &progress)?;
+    let groups = if args.in_process {
+        run_sweep(&systems, &plan, &progress)?
+    } else {
+        run_in_workers(args, &plan, &progress)?
+    };
     if let Ok(mut b) = bar.lock() {
         b.clear();
     }
@@ -110,23 +125,84 @@ pub fn run(args: &Args) -> CommandResult {
     print!("{markdown}");
     std::fs::create_dir_all(&args.out)?;
     let header = format!(
-        "# Robustness sweep\n\nThe SR runs over seeds {}..={} ({} threads, {:.1} s). Divergence: an FMU error (e.g. a non-finite state), a non-finite signal, or a position error above {} m.\n\n",
+        "# Robustness sweep\n\nThe SR runs over seeds {}..={} ({} {}, {:.1} s). Divergence: an FMU error (e.g. a non-finite state), a non-finite signal, or a position error above {} m. Failed: a run that could not be flown (an FMU crashed or hung, or the run could not be set up).\n\n",
         plan.seeds.first().copied().unwrap_or(0),
         plan.seeds.last().copied().unwrap_or(0),
         plan.threads,
+        if args.in_process { "threads" } else { "worker processes" },
         started.elapsed().as_secs_f64(),
         experiment::run::DIVERGENCE_ERROR
     );
     std::fs::write(args.out.join("sweep.md"), header + &markdown)?;
     std::fs::write(args.out.join("sweep.csv"), to_csv(&groups))?;
+    let failed: usize = groups.iter().map(|g| g.failed.len()).sum();
     if !args.quiet {
         eprintln!(
-            "{} runs in {:.1} s; wrote {}",
+            "{} runs in {:.1} s, {failed} failed; wrote {}",
             groups.iter().map(|g| g.runs).sum::<usize>(),
             started.elapsed().as_secs_f64(),
             args.out.join("sweep.md").display()
         );
     }
+    Ok(if failed == 0 { ExitCode::SUCCESS } else { ExitCode::from(2) })
+}
+
+/// The plan the arguments describe.
+fn plan(args: &Args) -> SweepPlan {
+    let model_scales = match args.model_scale {
+        None => Vec::new(),
+        Some((lo, _, 1)) => vec![lo],
+        Some((lo, hi, n)) => (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64).collect(),
+    };
+    SweepPlan {
+        seeds: (0..args.seeds as i64).map(|i| args.first_seed + i).collect(),
+        model_scales,
+        stop: args.scenario.duration,
+        threads: args.scenario.threads(),
+    }
+}
+
+/// The cases in worker processes, each this command again (see [`serve_cases`]).
+fn run_in_workers(args: &Args, plan: &SweepPlan, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Vec<SweepGroup>, Box<dyn std::error::Error>> {
+    let all = cases(plan);
+    let results: Mutex<Vec<Option<CaseResult>>> = Mutex::new(vec![None; all.len()]);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let workers = Pool { workers: plan.threads, limits: crate::supervised::limits(args.timeout, Some(args.call_timeout)), capacity: 1 << 16 };
+    let exe = std::env::current_exe()?;
+    let command = || {
+        let mut c = std::process::Command::new(&exe);
+        c.args(std::env::args_os().skip(1));
+        c
+    };
+    workers.run((0..all.len()).collect(), &command, &|i, end| {
+        let result = match end {
+            JobEnd::Done(bytes) => CaseResult::decode(&bytes),
+            JobEnd::Failed(message) => CaseResult::Failed(message),
+        };
+        if let Ok(mut r) = results.lock() {
+            r[i] = Some(result);
+        }
+        progress(done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1, all.len());
+    })?;
+    let results: Vec<CaseResult> = results
+        .into_inner()
+        .unwrap_or_default()
+        .into_iter()
+        .map(|r| r.unwrap_or_else(|| CaseResult::Failed("the case was never run".into())))
+        .collect();
+    Ok(summarise(&all, &results))
+}
+
+/// A worker of [`run_in_workers`]: flies the cases it is handed, noting its calls.
+fn serve_cases(systems: &[(Scenario, System)], plan: &SweepPlan) -> CommandResult {
+    let all = cases(plan);
+    pool::serve(|i, channel| {
+        let case = all.get(i).ok_or_else(|| format!("case {i} does not exist"))?;
+        if let Some((_, system)) = systems.iter().find(|(s, _)| *s == case.scenario) {
+            announce_units(channel, &system.unit_names()).map_err(|e| e.to_string())?;
+        }
+        Ok(fly_case(systems, plan, case, Some(channel.clone())).encode())
+    })?;
     Ok(ExitCode::SUCCESS)
 }
 

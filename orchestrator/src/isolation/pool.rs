@@ -9,7 +9,7 @@
 
 use std::io::BufRead;
 use std::process::{Command, Stdio};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
 use crate::error::{Error, ErrorKind, Result};
 
@@ -110,10 +110,10 @@ fn bad_answer(why: &str) -> Error {
 
 /// The worker's side: opens the channel named by [`CHANNEL_ENV`], runs `job` for every job
 /// number read from standard input and answers each, until the input ends.
-pub fn serve(mut job: impl FnMut(usize, &Channel) -> std::result::Result<Vec<u8>, String>) -> Result<()> {
+pub fn serve(mut job: impl FnMut(usize, &Arc<Channel>) -> std::result::Result<Vec<u8>, String>) -> Result<()> {
     let path = std::env::var_os(CHANNEL_ENV)
         .ok_or_else(|| Error::new(ErrorKind::Usage, format!("a worker needs {CHANNEL_ENV} (it is started by a pool)")))?;
-    let channel = Channel::open(std::path::Path::new(&path))?;
+    let channel = Arc::new(Channel::open(std::path::Path::new(&path))?);
     for line in std::io::stdin().lock().lines() {
         let line = line.map_err(|e| Error::new(ErrorKind::Io, format!("cannot read the next job: {e}")))?;
         let index: u64 = line.trim().parse().map_err(|_| Error::new(ErrorKind::Usage, format!("'{line}' is not a job number")))?;
