@@ -5,6 +5,7 @@
 //! Frames, rotor numbering and units are defined once, in [`vehicle`] and [`so3`].
 #![deny(missing_docs)]
 
+pub mod parameter;
 pub mod so3;
 pub mod vehicle;
 pub mod control;
@@ -12,3 +13,5 @@ pub mod metrics;
 pub mod plant;
 pub mod reference;
 pub mod simulation;
+
+pub use parameter::InvalidParameter;

@@ -21,8 +21,9 @@
 //! measurement and the reference at the start time, is the command the plant starts with (its
 //! motors already turning at that speed when they have a lag).
 
-use crate::control::{ControllerInput, GeometricController, GeometricParameters, InvalidParameter, SampleClock, Sampled};
-use crate::plant::{ParamError, Plant, PlantInputs, PlantParams, StepError};
+use crate::control::{ControllerInput, GeometricController, GeometricParameters, SampleClock, Sampled};
+use crate::parameter::InvalidParameter;
+use crate::plant::{Plant, PlantInputs, PlantParams, StepError};
 use crate::reference::{FlatOutput, LinearTrajectory, Trajectory, Waypoints};
 
 /// Nanoseconds per second.
@@ -92,7 +93,7 @@ impl ClosedLoopSetup {
 #[derive(Clone, Debug, PartialEq)]
 pub enum SetupError {
     /// A plant parameter is refused.
-    Plant(ParamError),
+    Plant(InvalidParameter),
     /// A controller parameter is refused.
     Controller(InvalidParameter),
     /// The schedule has a zero period or length, or a non-positive base step.
@@ -102,7 +103,7 @@ pub enum SetupError {
 impl std::fmt::Display for SetupError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SetupError::Plant(e) => write!(f, "plant parameter '{}' = {}: {}", e.name, e.value, e.why),
+            SetupError::Plant(e) => write!(f, "plant {e}"),
             SetupError::Controller(e) => write!(f, "controller {e}"),
             SetupError::Schedule(why) => write!(f, "schedule: {why}"),
         }

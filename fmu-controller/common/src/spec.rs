@@ -4,7 +4,8 @@
 use crate::ControllerVar;
 use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
 use quadrotor::control::signals::RotorCommand;
-use quadrotor::control::{ControllerInput, DiscreteController, InvalidParameter, Sampled};
+use quadrotor::control::{ControllerInput, DiscreteController, Sampled};
+use quadrotor::InvalidParameter;
 use quadrotor::vehicle::{Layout, Vehicle};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -66,5 +67,5 @@ pub trait ControllerSpec: Clone + Debug + Default + Send + Serialize + Deseriali
 
 /// The FMU's refusal of a parameter the pure model found invalid.
 pub fn refused(e: InvalidParameter) -> ModelError {
-    ModelError::invalid_parameter(e.name, e.value, e.why)
+    ModelError::invalid_parameter(&e.name, e.value, e.why)
 }

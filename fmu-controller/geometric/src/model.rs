@@ -5,6 +5,7 @@
 use crate::table::{self, GeometricVar, Var};
 use controller_fmu::{controller_info, refused, ControllerSpec, SampledControllerFmu};
 use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
+use quadrotor::control::command_filter::DEFAULT_BANDWIDTH;
 use quadrotor::control::geometric::{DesiredRates, GainConvention, MomentLaw, ThrustLaw};
 use quadrotor::control::{GeometricController, GeometricParameters, Sampled};
 use quadrotor::vehicle::{Layout, Vehicle};
@@ -17,6 +18,7 @@ pub type GeometricControllerFmu = SampledControllerFmu<GeometricSettings>;
 /// Names of the `desired_rates` modes.
 const ANALYTIC: &str = "analytic";
 const FINITE_DIFFERENCE: &str = "finite_difference";
+const RAW_DIFFERENCE: &str = "raw_difference";
 
 /// The geometric controller's settings, as set.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -28,6 +30,7 @@ pub struct GeometricSettings {
     thrust_law: i32,
     desired_rates: String,
     domega_max: f64,
+    rate_bandwidth: f64,
 }
 
 impl Default for GeometricSettings {
@@ -40,6 +43,7 @@ impl Default for GeometricSettings {
             thrust_law: 0,
             desired_rates: ANALYTIC.to_string(),
             domega_max: 50.0,
+            rate_bandwidth: DEFAULT_BANDWIDTH,
         }
     }
 }
@@ -92,12 +96,13 @@ impl ControllerSpec for GeometricSettings {
         };
         p.rates = match self.desired_rates.as_str() {
             ANALYTIC => DesiredRates::Analytic,
-            FINITE_DIFFERENCE => DesiredRates::FiniteDifference { angular_accel_limit: self.domega_max },
+            FINITE_DIFFERENCE => DesiredRates::Filtered { bandwidth: self.rate_bandwidth },
+            RAW_DIFFERENCE => DesiredRates::RawDifference { angular_accel_limit: self.domega_max },
             other => {
                 return Err(ModelError::invalid_parameter(
                     "desired_rates",
                     format!("'{other}'"),
-                    "must be 'analytic' or 'finite_difference'",
+                    "must be 'analytic', 'finite_difference' or 'raw_difference'",
                 ))
             }
         };
@@ -113,8 +118,17 @@ impl ControllerSpec for GeometricSettings {
             KR => c.kr[i.min(2)],
             KOmega => c.komega[i.min(2)],
             DOmegaMax => self.domega_max,
+            RateBandwidth => self.rate_bandwidth,
+            KIx => c.integral.kix[i.min(2)],
+            C1 => c.integral.c1,
+            SigmaX => c.integral.sigma_x,
+            KIR => c.integral.kir[i.min(2)],
+            C2 => c.integral.c2,
+            SigmaR => c.integral.sigma_r,
             F => sampled.output().f,
             M => sampled.output().m[i.min(2)],
+            FAlloc => sampled.output().f_alloc,
+            MAlloc => sampled.output().m_alloc[i.min(2)],
             Rc => element(&sampled.output().rc, i),
             Omegac => sampled.output().omega_c[i.min(2)],
             DOmegac => sampled.output().omega_c_dot[i.min(2)],
@@ -135,6 +149,13 @@ impl ControllerSpec for GeometricSettings {
             KR => c.kr[i.min(2)] = value,
             KOmega => c.komega[i.min(2)] = value,
             DOmegaMax => self.domega_max = value,
+            RateBandwidth => self.rate_bandwidth = value,
+            KIx => c.integral.kix[i.min(2)] = value,
+            C1 => c.integral.c1 = value,
+            SigmaX => c.integral.sigma_x = value,
+            KIR => c.integral.kir[i.min(2)] = value,
+            C2 => c.integral.c2 = value,
+            SigmaR => c.integral.sigma_r = value,
             other => return Err(ModelError::error(format!("{other:?} cannot be set as Float64"))),
         }
         Ok(())

@@ -30,12 +30,30 @@ pub enum GeometricVar {
     DesiredRates,
     /// Clip of the differenced dΩc.
     DOmegaMax,
+    /// Bandwidth of the attitude command filter.
+    RateBandwidth,
     /// Thrust law code.
     ThrustLaw,
+    /// Position integral gain.
+    KIx,
+    /// Weight of ex in the position integrand.
+    C1,
+    /// Bound of the position integral.
+    SigmaX,
+    /// Attitude integral gain.
+    KIR,
+    /// Weight of eR in the attitude integrand.
+    C2,
+    /// Bound of the attitude integral.
+    SigmaR,
     /// Thrust command.
     F,
     /// Torque command.
     M,
+    /// Thrust the allocation produces.
+    FAlloc,
+    /// Torque the allocation produces.
+    MAlloc,
     /// Commanded attitude.
     Rc,
     /// Commanded angular velocity.
@@ -77,19 +95,31 @@ static OWN: OwnVariables<GeometricVar> = OwnVariables {
             .describe("0 = Lee 2010 eq. 16; 1 = feed-forward in the desired rate (R^T Rc Omegac)^ J (R^T Rc Omegac) + J R^T Rc dOmegac")
             .range(0.0, 1.0),
         parameter_of_type(DesiredRates, "desired_rates", VarType::String)
-            .describe("'analytic' (from jerk, snap and the heading's derivatives) or 'finite_difference' (Rc differenced across samples)"),
+            .describe("'analytic' (from jerk, snap and the heading's derivatives), 'finite_difference' (Rc through a critically damped filter on SO(3) of bandwidth rate_bandwidth; its rate and acceleration) or 'raw_difference' (the thesis' backward differences of Rc across samples)"),
         parameter(DOmegaMax, "dOmega_max")
-            .describe("clip of each component of the differenced dOmegac (finite_difference only)")
+            .describe("clip of each component of the differenced dOmegac (raw_difference only)")
             .unit("rad/s2")
+            .min(0.0),
+        parameter(RateBandwidth, "rate_bandwidth")
+            .describe("natural frequency of the attitude command filter (finite_difference only), at most 1/sample_period")
+            .unit("rad/s")
             .min(0.0),
         parameter_of_type(ThrustLaw, "thrust_law", VarType::Int32)
             .describe("0 = projection f = A . R e3; 1 = thesis eq. 3.51, f = cos(alpha) A . R e3")
             .range(0.0, 1.0),
+        parameter(KIx, "kIx").describe("position integral gain per axis, on eIx = int(c1 ex + ev) (units per gain_convention; 0 = no integral)").shape(&[3]),
+        parameter(C1, "c1").describe("weight of ex in the position integrand").unit("1/s").min(0.0),
+        parameter(SigmaX, "sigma_x").describe("bound of each component of the position integral").unit("m").min(0.0),
+        parameter(KIR, "kIR").describe("attitude integral gain per axis, on eIR = int(eOmega + c2 eR) (units per gain_convention; 0 = no integral)").shape(&[3]),
+        parameter(C2, "c2").describe("weight of eR in the attitude integrand").unit("1/s").min(0.0),
+        parameter(SigmaR, "sigma_R").describe("bound of each component of the attitude integral").unit("rad").min(0.0),
     ],
     input_descriptions: &[(In::Yawd, "desired yaw (not used: the heading comes from b1d)")],
     outputs: &[
         output(F, "f").describe("commanded thrust, before rotor limits").unit("N"),
         output(M, "M").describe("commanded body torque, before rotor limits").unit("N.m").shape(&[3]),
+        output(FAlloc, "f_alloc").describe("thrust the rotor commands produce (f unless saturated)").unit("N"),
+        output(MAlloc, "M_alloc").describe("body torque the rotor commands produce (M unless saturated)").unit("N.m").shape(&[3]),
         output(Rc, "Rc").describe("commanded attitude, row-major").shape(&[3, 3]),
         output(Omegac, "Omegac").describe("commanded angular velocity").unit("rad/s").shape(&[3]),
         output(DOmegac, "dOmegac").describe("commanded angular acceleration").unit("rad/s2").shape(&[3]),
@@ -99,5 +129,5 @@ static OWN: OwnVariables<GeometricVar> = OwnVariables {
         output(Ev, "ev").describe("velocity error v - vd").unit("m/s").shape(&[3]),
         output(Psi, "Psi").describe("attitude error function 0.5 tr(I - Rc^T R)"),
     ],
-    saturated: "a rotor speed command was clipped",
+    saturated: "the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)",
 };

@@ -73,6 +73,8 @@ impl ControllerSpec for PidSettings {
             MaxThrust => c.max_thrust,
             F => sampled.output().f,
             M => sampled.output().m[i.min(2)],
+            FAlloc => sampled.output().f_alloc,
+            MAlloc => sampled.output().m_alloc[i.min(2)],
             RpyCmd => sampled.output().rpy_cmd[i.min(2)],
         })
     }

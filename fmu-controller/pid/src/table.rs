@@ -36,6 +36,10 @@ pub enum PidVar {
     F,
     /// Torque command.
     M,
+    /// Thrust the allocation produces.
+    FAlloc,
+    /// Torque the allocation produces.
+    MAlloc,
     /// Roll, pitch, yaw commands.
     RpyCmd,
 }
@@ -84,7 +88,9 @@ static OWN: OwnVariables<PidVar> = OwnVariables {
     outputs: &[
         output(F, "f").describe("commanded thrust").unit("N"),
         output(M, "M").describe("commanded body torque").unit("N.m").shape(&[3]),
+        output(FAlloc, "f_alloc").describe("thrust the rotor commands produce (f unless the allocation saturated)").unit("N"),
+        output(MAlloc, "M_alloc").describe("body torque the rotor commands produce (M unless the allocation saturated)").unit("N.m").shape(&[3]),
         output(RpyCmd, "rpy_cmd").describe("roll, pitch, yaw commands").unit("rad").display("deg").shape(&[3]),
     ],
-    saturated: "a tilt, thrust or rotor-speed limit was hit",
+    saturated: "a tilt or thrust limit was hit, or the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)",
 };

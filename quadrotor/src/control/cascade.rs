@@ -24,7 +24,8 @@
 use super::allocation::allocate;
 use super::pid::{Pid, PidGains};
 use super::sampled::DiscreteController;
-use super::{validate_vehicle, ControllerInput, InvalidParameter};
+use super::{validate_vehicle, ControllerInput};
+use crate::parameter::InvalidParameter;
 use crate::so3::euler_zyx;
 use crate::vehicle::Vehicle;
 use nalgebra::{Matrix3, Vector3, Vector4};
@@ -123,6 +124,12 @@ pub struct CascadeOutput {
     pub f: f64,
     /// Commanded body torque, N m.
     pub m: Vector3<f64>,
+    /// Thrust the rotor commands produce on the controller's model, N (f unless the
+    /// allocation saturated).
+    pub f_alloc: f64,
+    /// Torque the rotor commands produce on the controller's model, N m (M unless the
+    /// allocation saturated).
+    pub m_alloc: Vector3<f64>,
     /// Roll, pitch, yaw commands, rad.
     pub rpy_cmd: Vector3<f64>,
     /// True if a tilt, thrust or rotor-speed limit was hit.
@@ -245,8 +252,10 @@ impl DiscreteController for PidCascade {
             rotor_speed_cmd: allocation.rotor_speed,
             f,
             m,
+            f_alloc: allocation.thrust,
+            m_alloc: allocation.moment,
             rpy_cmd: le.rpy_cmd,
-            saturated: le.tilt_clipped || u[3].1 || allocation.saturated,
+            saturated: le.tilt_clipped || u[3].1 || allocation.saturated(),
         }
     }
 

@@ -14,18 +14,30 @@
 //!
 //! with KR eR = J (kR ∘ eR) in the normalised convention and kR ∘ eR in Lee's.
 //!
-//! Ωc and dΩc are either analytic (Lee 2010: the derivatives of A follow from jerk and snap,
-//! with the model's own prediction of the acceleration error, a = g e3 − (f/m) R e3, and of
-//! its derivative) or the thesis' finite differences of Rc across samples, with dΩc clipped
-//! per axis. Allocation inverts the mixer of the controller's own vehicle model, which is a
-//! separate set of parameters from the plant's (so a model error is a parameter change).
+//! Ωc and dΩc are analytic (Lee 2010: the derivatives of A follow from jerk and snap, with the
+//! model's own prediction of the acceleration error, a = g e3 − (f/m) R e3, and of its
+//! derivative), or obtained from Rc across samples without the reference's jerk and snap:
+//! through the attitude command filter of [`super::command_filter`] (a derivative with a stated
+//! bandwidth), or by the thesis' raw backward differences with dΩc clipped per axis (kept to
+//! show why they fail: the second difference of Rc feeds the vehicle's own motion back one to
+//! two samples late, with a gain of up to 4/Ts² at 50 Hz).
+//!
+//! Optional integral terms (Goodarzi, Lee and Lee 2013, as in the authors' lab code), off by
+//! default: eIx = ∫ (c1 ex + ev) dt adds KIx eIx to A, eIR = ∫ (eΩ + c2 eR) dt adds −KIR eIR
+//! to M, each integral clamped per component to ±σ (bounded windup) and frozen while the
+//! allocation saturates (what the rotors cannot deliver is not integrated). Allocation
+//! ([`super::allocation`]) uses the controller's own vehicle model, a separate set of
+//! parameters from the plant's (so a model error is a parameter change), and gives the moment
+//! priority over the thrust.
 
 use super::allocation::allocate;
+use super::command_filter::CommandFilter;
 use super::attitude_command::{attitude_command, attitude_from_directions, AttitudeCommand, Jet3};
 use super::attitude_error::{angular_velocity_error, attitude_error, attitude_error_function};
 use super::rate_difference::angular_rate;
 use super::sampled::DiscreteController;
-use super::{validate_vehicle, ControllerInput, InvalidParameter};
+use super::{validate_vehicle, ControllerInput};
+use crate::parameter::InvalidParameter;
 use crate::so3::hat;
 use crate::vehicle::Vehicle;
 use nalgebra::{Matrix3, Vector3, Vector4};
@@ -54,11 +66,66 @@ pub enum MomentLaw {
 pub enum DesiredRates {
     /// From the reference's jerk and snap and the heading's derivatives (Lee 2010).
     Analytic,
-    /// Backward differences of Rc and Ωc across samples, |dΩc| clipped per axis (rad/s²).
-    FiniteDifference {
+    /// Rc through a critically damped second-order filter on SO(3) of the given bandwidth
+    /// (rad/s): the attitude loop tracks the filter's attitude, whose rate and acceleration
+    /// are exact ([`CommandFilter`]).
+    Filtered {
+        /// Natural frequency of the filter, rad/s.
+        bandwidth: f64,
+    },
+    /// The thesis' raw backward differences of Rc and Ωc across samples, |dΩc| clipped per
+    /// axis (rad/s²).
+    RawDifference {
         /// Clip of each component of dΩc, rad/s².
         angular_accel_limit: f64,
     },
+}
+
+/// The integral terms (Goodarzi, Lee and Lee 2013; the authors' lab code), in the gain
+/// convention of the other gains: KIx = m kIx and KIR = J kIR when normalised. Zero gains (the
+/// default) leave the law exactly the thesis' one.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct IntegralGains {
+    /// Gain on the position integral, per axis.
+    pub kix: Vector3<f64>,
+    /// Weight of ex in the position integrand c1 ex + ev, 1/s.
+    pub c1: f64,
+    /// Bound of each component of the position integral, m.
+    pub sigma_x: f64,
+    /// Gain on the attitude integral, per axis.
+    pub kir: Vector3<f64>,
+    /// Weight of eR in the attitude integrand eΩ + c2 eR, 1/s.
+    pub c2: f64,
+    /// Bound of each component of the attitude integral, rad.
+    pub sigma_r: f64,
+}
+
+impl Default for IntegralGains {
+    /// No integral action; the weights and bounds are those [`IntegralGains::tuned`] uses.
+    fn default() -> Self {
+        IntegralGains { kix: Vector3::zeros(), kir: Vector3::zeros(), ..IntegralGains::tuned() }
+    }
+}
+
+impl IntegralGains {
+    /// Integral action for the thesis' gains (normalised, 50 Hz). Height: with kx = 12.6,
+    /// kv = 5.6 the loop s³ + kv s² + (kx + kIx) s + kIx c1 has its slow pole near
+    /// −kIx c1/(kx + kIx) = −0.48 /s for kIx = 4, c1 = 2 (a 2 s time constant, well below the
+    /// position loop's 3.5 rad/s, so the PD's response is kept); σx = 1 m lets kIx σx cancel an
+    /// error of up to 4 m/s² (40 % of g) in the thrust model. Attitude: kIR = 2, c2 = 2 give a
+    /// slow pole near −kIR c2/(kR + kIR) = −0.36 /s; σR = 0.5 lets it cancel up to 1 rad/s² of
+    /// disturbance torque per unit inertia (the SR torque is 0.2 to 0.4 rad/s²).
+    pub fn tuned() -> Self {
+        IntegralGains { kix: Vector3::repeat(4.0), c1: 2.0, sigma_x: 1.0, kir: Vector3::repeat(2.0), c2: 2.0, sigma_r: 0.5 }
+    }
+
+    fn position_active(&self) -> bool {
+        self.kix != Vector3::zeros()
+    }
+
+    fn attitude_active(&self) -> bool {
+        self.kir != Vector3::zeros()
+    }
 }
 
 /// How the thrust magnitude is taken from the thrust vector.
@@ -91,7 +158,9 @@ pub struct GeometricParameters {
     pub rates: DesiredRates,
     /// Thrust magnitude law.
     pub thrust: ThrustLaw,
-    /// Sample period, s (used by the finite differences).
+    /// Integral terms (none by default).
+    pub integral: IntegralGains,
+    /// Sample period, s (used by the differences, the filter and the integrals).
     pub sample_period: f64,
 }
 
@@ -108,6 +177,7 @@ impl Default for GeometricParameters {
             moment_law: MomentLaw::Lee,
             rates: DesiredRates::Analytic,
             thrust: ThrustLaw::Projection,
+            integral: IntegralGains::default(),
             sample_period: 0.02,
         }
     }
@@ -125,9 +195,29 @@ impl GeometricParameters {
         if !(self.sample_period > 0.0) {
             return Err(InvalidParameter::new("sample_period", self.sample_period, "must be > 0"));
         }
-        if let DesiredRates::FiniteDifference { angular_accel_limit } = self.rates {
-            if !(angular_accel_limit > 0.0) {
-                return Err(InvalidParameter::new("dOmega_max", angular_accel_limit, "must be > 0"));
+        match self.rates {
+            DesiredRates::Analytic => {}
+            DesiredRates::Filtered { bandwidth } => {
+                // Critically damped, the explicit update stays stable below ωn Ts = 1 with margin.
+                if !(bandwidth > 0.0 && bandwidth * self.sample_period <= 1.0) {
+                    return Err(InvalidParameter::new("rate_bandwidth", bandwidth, "must be > 0 and at most 1/sample_period"));
+                }
+            }
+            DesiredRates::RawDifference { angular_accel_limit } => {
+                if !(angular_accel_limit > 0.0) {
+                    return Err(InvalidParameter::new("dOmega_max", angular_accel_limit, "must be > 0"));
+                }
+            }
+        }
+        let i = &self.integral;
+        for (name, gain) in [("kIx", &i.kix), ("kIR", &i.kir)] {
+            if gain.iter().any(|k| !(*k >= 0.0)) {
+                return Err(InvalidParameter::new(name, format!("{:?}", gain.as_slice()), "gains must be >= 0"));
+            }
+        }
+        for (name, value) in [("c1", i.c1), ("sigma_x", i.sigma_x), ("c2", i.c2), ("sigma_R", i.sigma_r)] {
+            if !(value >= 0.0 && value.is_finite()) {
+                return Err(InvalidParameter::new(name, value, "must be >= 0"));
             }
         }
         Ok(())
@@ -143,6 +233,10 @@ pub struct GeometricOutput {
     pub f: f64,
     /// Commanded body torque (before rotor limits), N m.
     pub m: Vector3<f64>,
+    /// Thrust the rotor commands produce on the controller's model, N (f unless saturated).
+    pub f_alloc: f64,
+    /// Torque the rotor commands produce on the controller's model, N m (M unless saturated).
+    pub m_alloc: Vector3<f64>,
     /// Commanded attitude.
     pub rc: Matrix3<f64>,
     /// Commanded angular velocity, rad/s.
@@ -159,11 +253,16 @@ pub struct GeometricOutput {
     pub e_v: Vector3<f64>,
     /// Attitude error function Ψ.
     pub psi: f64,
-    /// True if a rotor speed was clipped.
+    /// Position integral eIx (zero without integral action), m.
+    pub e_ix: Vector3<f64>,
+    /// Attitude integral eIR (zero without integral action), rad.
+    pub e_ir: Vector3<f64>,
+    /// True if the allocation could not produce f and M within the rotor limits.
     pub saturated: bool,
 }
 
-/// What the finite-difference mode remembers from the previous sample.
+/// What the differenced modes remember from the previous sample: the command and its rate
+/// (for the filter, its state).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct PreviousCommand {
     rc: Matrix3<f64>,
@@ -175,17 +274,31 @@ struct PreviousCommand {
 pub struct GeometricController {
     params: GeometricParameters,
     previous: Option<PreviousCommand>,
+    /// The integrals, as of the last committed sample.
+    e_ix: Vector3<f64>,
+    e_ir: Vector3<f64>,
 }
 
 impl GeometricController {
     /// A controller that has not run yet.
     pub fn new(params: GeometricParameters) -> Self {
-        GeometricController { params, previous: None }
+        GeometricController { params, previous: None, e_ix: Vector3::zeros(), e_ir: Vector3::zeros() }
     }
 
     /// Its parameters.
     pub fn parameters(&self) -> &GeometricParameters {
         &self.params
+    }
+
+    /// The integral terms KIx eIx (N) and KIR eIR (N m) of the committed integrals.
+    fn integral_terms(&self) -> (Vector3<f64>, Vector3<f64>) {
+        let p = &self.params;
+        let i = &p.integral;
+        let (position, attitude) = (i.kix.component_mul(&self.e_ix), i.kir.component_mul(&self.e_ir));
+        match p.gains {
+            GainConvention::Normalised => (position * p.vehicle.mass, p.vehicle.inertia * attitude),
+            GainConvention::ForceTorque => (position, attitude),
+        }
     }
 
     fn position_gains(&self) -> (Vector3<f64>, Vector3<f64>) {
@@ -222,7 +335,12 @@ impl DiscreteController for GeometricController {
         let e_x = input.x - reference.x;
         let e_v = input.v - reference.v;
         let (kx, kv) = self.position_gains();
-        let a = kx.component_mul(&e_x) + kv.component_mul(&e_v) + m * g * e3 - m * reference.a;
+        let (position_integral, attitude_integral) = self.integral_terms();
+        let mut a = kx.component_mul(&e_x) + kv.component_mul(&e_v) + m * g * e3 - m * reference.a;
+        // Only when active, so that the law without integral action is the thesis' to the bit.
+        if p.integral.position_active() {
+            a += position_integral;
+        }
 
         let b3 = r * e3;
         let projection = a.dot(&b3);
@@ -254,7 +372,17 @@ impl DiscreteController for GeometricController {
                     omega_dot: Vector3::zeros(),
                 })
             }
-            DesiredRates::FiniteDifference { angular_accel_limit } => {
+            DesiredRates::Filtered { bandwidth } => {
+                let rc = attitude_from_directions(&a, &reference.b1)
+                    .unwrap_or_else(|| Self::fallback_attitude(&a, &reference.b1, r));
+                let filter = CommandFilter { bandwidth, period: p.sample_period };
+                match &self.previous {
+                    Some(prev) => filter.advance(&prev.rc, &prev.omega_c, &rc),
+                    // The first sample starts the filter at rest on the command.
+                    None => AttitudeCommand { rc, omega: Vector3::zeros(), omega_dot: Vector3::zeros() },
+                }
+            }
+            DesiredRates::RawDifference { angular_accel_limit } => {
                 let rc = attitude_from_directions(&a, &reference.b1)
                     .unwrap_or_else(|| Self::fallback_attitude(&a, &reference.b1, r));
                 let ts = p.sample_period;
@@ -290,13 +418,18 @@ impl DiscreteController for GeometricController {
                 w.cross(&(j * w)) + j * rtrc * command.omega_dot
             }
         };
-        let moment = -kr_er - ko_eo + feed_forward;
+        let mut moment = -kr_er - ko_eo + feed_forward;
+        if p.integral.attitude_active() {
+            moment -= attitude_integral;
+        }
 
         let allocation = allocate(vehicle, f, &moment);
         GeometricOutput {
             rotor_speed_cmd: allocation.rotor_speed,
             f,
             m: moment,
+            f_alloc: allocation.thrust,
+            m_alloc: allocation.moment,
             rc,
             omega_c: command.omega,
             omega_c_dot: command.omega_dot,
@@ -305,13 +438,27 @@ impl DiscreteController for GeometricController {
             e_x,
             e_v,
             psi,
-            saturated: allocation.saturated,
+            e_ix: self.e_ix,
+            e_ir: self.e_ir,
+            saturated: allocation.saturated(),
         }
     }
 
     fn commit(&mut self, input: &ControllerInput) {
         let out = self.output(input);
         self.previous = Some(PreviousCommand { rc: out.rc, omega_c: out.omega_c });
+        let i = &self.params.integral;
+        // Conditional integration: nothing is integrated while the rotors cannot deliver.
+        if !out.saturated {
+            let ts = self.params.sample_period;
+            let clamp = |v: Vector3<f64>, bound: f64| v.map(|c| c.clamp(-bound, bound));
+            if i.position_active() {
+                self.e_ix = clamp(self.e_ix + (out.e_x * i.c1 + out.e_v) * ts, i.sigma_x);
+            }
+            if i.attitude_active() {
+                self.e_ir = clamp(self.e_ir + (out.e_omega + out.e_r * i.c2) * ts, i.sigma_r);
+            }
+        }
     }
 }
 
@@ -388,9 +535,9 @@ mod tests {
     }
 
     #[test]
-    fn finite_differences_start_from_rest_and_follow_rc() {
+    fn raw_differences_start_from_rest_and_follow_rc() {
         let params = GeometricParameters {
-            rates: DesiredRates::FiniteDifference { angular_accel_limit: 1e6 },
+            rates: DesiredRates::RawDifference { angular_accel_limit: 1e6 },
             ..Default::default()
         };
         let mut c = GeometricController::new(params);
@@ -404,7 +551,7 @@ mod tests {
         assert!((second.omega_c_dot - second.omega_c / 0.02).norm() < 1e-12);
         // A tight clip bounds dΩc.
         let mut clipped = GeometricController::new(GeometricParameters {
-            rates: DesiredRates::FiniteDifference { angular_accel_limit: 0.5 },
+            rates: DesiredRates::RawDifference { angular_accel_limit: 0.5 },
             ..Default::default()
         });
         clipped.commit(&at(0.0));

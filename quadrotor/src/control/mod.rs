@@ -12,6 +12,7 @@ pub mod allocation;
 pub mod attitude_command;
 pub mod attitude_error;
 pub mod cascade;
+pub mod command_filter;
 pub mod geometric;
 pub mod pid;
 pub mod rate_difference;
@@ -22,6 +23,7 @@ pub mod signals;
 mod closed_loop_tests;
 
 use crate::reference::FlatOutput;
+use crate::parameter::InvalidParameter;
 use crate::vehicle::Vehicle;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -59,32 +61,6 @@ impl Default for ControllerInput {
         }
     }
 }
-
-/// A parameter value a controller refuses, named as the FMUs name it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct InvalidParameter {
-    /// Parameter name, e.g. `"m"`.
-    pub name: &'static str,
-    /// The refused value, as text.
-    pub value: String,
-    /// Why it is refused.
-    pub why: &'static str,
-}
-
-impl InvalidParameter {
-    /// A refusal of `value` for `name`.
-    pub fn new(name: &'static str, value: impl std::fmt::Display, why: &'static str) -> Self {
-        InvalidParameter { name, value: value.to_string(), why }
-    }
-}
-
-impl std::fmt::Display for InvalidParameter {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "parameter '{}' = {}: {}", self.name, self.value, self.why)
-    }
-}
-
-impl std::error::Error for InvalidParameter {}
 
 /// Checks a controller's vehicle model: positive mass, arm and rotor coefficients, a
 /// symmetric positive-definite inertia, and 0 <= w_min < w_max.

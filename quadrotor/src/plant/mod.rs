@@ -41,8 +41,9 @@ pub mod sensors;
 use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
-pub use params::{ParamError, PlantParams, SensorParams, WindParams};
+pub use params::{PlantParams, SensorParams, WindParams};
 
+use crate::parameter::InvalidParameter;
 use dryden::{Dryden, DrydenScales};
 use motors::Motors;
 use rigid_body::{BodyState, RigidBody, Stage, Wrench};
@@ -161,14 +162,11 @@ fn turbulence_axes(mean: &Vector3<f64>) -> Matrix3<f64> {
 impl Plant {
     /// A plant at `start_time` in the initial state of `params`, with the motors already
     /// turning at the (clamped) commanded speeds of `inputs`.
-    pub fn new(params: PlantParams, inputs: PlantInputs, start_time: f64) -> Result<Plant, ParamError> {
+    pub fn new(params: PlantParams, inputs: PlantInputs, start_time: f64) -> Result<Plant, InvalidParameter> {
         params.validate()?;
         let v = &params.vehicle;
-        let body = RigidBody::new(v.mass, v.inertia, v.gravity).ok_or_else(|| ParamError {
-            name: "J".into(),
-            value: format!("{:?}", v.inertia),
-            why: "must be invertible",
-        })?;
+        let body = RigidBody::new(v.mass, v.inertia, v.gravity)
+            .ok_or_else(|| InvalidParameter::new("J", format!("{:?}", v.inertia), "must be invertible"))?;
         let motors = Motors { time_constant: params.motor_time_constant, w_min: v.w_min, w_max: v.w_max };
         let state = BodyState {
             x: params.x0,
@@ -223,22 +221,18 @@ impl Plant {
     }
 
     /// Changes the wind drag gain (tunable between steps).
-    pub fn set_wind_gain(&mut self, gain: f64) -> Result<(), ParamError> {
+    pub fn set_wind_gain(&mut self, gain: f64) -> Result<(), InvalidParameter> {
         if !(gain >= 0.0 && gain.is_finite()) {
-            return Err(ParamError { name: "wind_gain".into(), value: gain.to_string(), why: "must be >= 0" });
+            return Err(InvalidParameter::new("wind_gain", gain, "must be >= 0"));
         }
         self.params.wind.gain = gain;
         Ok(())
     }
 
     /// Changes the constant disturbance torque (tunable between steps).
-    pub fn set_torque_dist(&mut self, torque: Vector3<f64>) -> Result<(), ParamError> {
+    pub fn set_torque_dist(&mut self, torque: Vector3<f64>) -> Result<(), InvalidParameter> {
         if let Some(i) = torque.iter().position(|e| !e.is_finite()) {
-            return Err(ParamError {
-                name: format!("torque_dist[{}]", i + 1),
-                value: torque[i].to_string(),
-                why: "must be finite",
-            });
+            return Err(InvalidParameter::new(format!("torque_dist[{}]", i + 1), torque[i], "must be finite"));
         }
         self.params.torque_dist = torque;
         Ok(())

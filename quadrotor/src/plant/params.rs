@@ -9,6 +9,7 @@ use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::dryden::TurbulenceSpec;
+use crate::parameter::InvalidParameter;
 use crate::vehicle::Vehicle;
 
 /// Highest altitude of the low-altitude Dryden model (1000 ft), m.
@@ -136,30 +137,11 @@ impl Default for PlantParams {
     }
 }
 
-/// A refused parameter: its name, its value as text and why it was refused.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParamError {
-    /// The parameter's name (FMU variable name, 1-based element index for vectors).
-    pub name: String,
-    /// The refused value.
-    pub value: String,
-    /// The rule it broke.
-    pub why: &'static str,
+fn refuse(name: impl Into<String>, value: impl std::fmt::Display, why: &'static str) -> InvalidParameter {
+    InvalidParameter::new(name, value, why)
 }
 
-impl std::fmt::Display for ParamError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "parameter '{}' = {}: {}", self.name, self.value, self.why)
-    }
-}
-
-impl std::error::Error for ParamError {}
-
-fn refuse(name: impl Into<String>, value: impl std::fmt::Display, why: &'static str) -> ParamError {
-    ParamError { name: name.into(), value: value.to_string(), why }
-}
-
-fn positive(name: &str, value: f64) -> Result<(), ParamError> {
+fn positive(name: &str, value: f64) -> Result<(), InvalidParameter> {
     if value > 0.0 && value.is_finite() {
         Ok(())
     } else {
@@ -167,7 +149,7 @@ fn positive(name: &str, value: f64) -> Result<(), ParamError> {
     }
 }
 
-fn non_negative(name: &str, value: f64) -> Result<(), ParamError> {
+fn non_negative(name: &str, value: f64) -> Result<(), InvalidParameter> {
     if value >= 0.0 && value.is_finite() {
         Ok(())
     } else {
@@ -175,14 +157,14 @@ fn non_negative(name: &str, value: f64) -> Result<(), ParamError> {
     }
 }
 
-fn finite_vector(name: &str, value: &Vector3<f64>) -> Result<(), ParamError> {
+fn finite_vector(name: &str, value: &Vector3<f64>) -> Result<(), InvalidParameter> {
     match value.iter().position(|e| !e.is_finite()) {
         Some(i) => Err(refuse(format!("{name}[{}]", i + 1), value[i], "must be finite")),
         None => Ok(()),
     }
 }
 
-fn non_negative_vector(name: &str, value: &Vector3<f64>) -> Result<(), ParamError> {
+fn non_negative_vector(name: &str, value: &Vector3<f64>) -> Result<(), InvalidParameter> {
     for (i, e) in value.iter().enumerate() {
         non_negative(&format!("{name}[{}]", i + 1), *e)?;
     }
@@ -195,7 +177,7 @@ fn format_matrix(m: &Matrix3<f64>) -> String {
 }
 
 /// Checks that an inertia matrix is symmetric (to 1e-9 of its norm) and positive definite.
-pub fn validate_inertia(j: &Matrix3<f64>) -> Result<(), ParamError> {
+pub fn validate_inertia(j: &Matrix3<f64>) -> Result<(), InvalidParameter> {
     if j.iter().any(|e| !e.is_finite()) {
         return Err(refuse("J", format_matrix(j), "must be finite"));
     }
@@ -212,7 +194,7 @@ pub fn validate_inertia(j: &Matrix3<f64>) -> Result<(), ParamError> {
 
 impl PlantParams {
     /// Checks every parameter; the error names the first one that is refused.
-    pub fn validate(&self) -> Result<(), ParamError> {
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
         let v = &self.vehicle;
         positive("m", v.mass)?;
         validate_inertia(&v.inertia)?;
