@@ -42,6 +42,13 @@ pub enum ExperimentError {
         /// What failed.
         message: String,
     },
+    /// A native closed-loop run (no FMUs) was refused or failed.
+    Native {
+        /// The run.
+        run: String,
+        /// The model's message.
+        message: String,
+    },
     /// Drawing a figure failed.
     Figure {
         /// The figure file.
@@ -70,6 +77,7 @@ impl fmt::Display for ExperimentError {
             }
             ExperimentError::Io { path, source } => write!(f, "{}: {source}", path.display()),
             ExperimentError::Sweep { message } => write!(f, "sweep: {message}"),
+            ExperimentError::Native { run, message } => write!(f, "native run '{run}': {message}"),
             ExperimentError::Figure { path, message } => write!(f, "figure {}: {message}", path.display()),
         }
     }

@@ -12,13 +12,15 @@
 //! - [`flight`]: recorded columns to signals and indices; [`thesis`]: the published numbers;
 //! - [`table`]: the side-by-side table; [`figures`]: SVG plots; [`report`]: the report folder;
 //! - [`reproduction`]: the four runs and their shape checks;
-//! - [`sweep`] and [`stats`]: the robustness sweep; [`questions`]: the open questions.
+//! - [`sweep`] and [`stats`]: the robustness sweep; [`questions`]: the open questions;
+//! - [`recovery`]: recovery from large attitude errors (native closed loop).
 #![deny(missing_docs)]
 
 pub mod error;
 pub mod figures;
 pub mod flight;
 pub mod questions;
+pub mod recovery;
 pub mod report;
 pub mod reproduction;
 pub mod run;

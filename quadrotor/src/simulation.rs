@@ -21,7 +21,7 @@
 //! measurement and the reference at the start time, is the command the plant starts with (its
 //! motors already turning at that speed when they have a lag).
 
-use crate::control::{ControllerInput, GeometricController, GeometricParameters, SampleClock, Sampled};
+use crate::control::{ControllerInput, GeometricController, GeometricOutput, GeometricParameters, SampleClock, Sampled};
 use crate::parameter::InvalidParameter;
 use crate::plant::{Plant, PlantInputs, PlantParams, StepError};
 use crate::reference::{FlatOutput, LinearTrajectory, Trajectory, Waypoints};
@@ -166,7 +166,17 @@ impl ClosedLoop {
     /// Runs from start to stop. `observe(t, plant)` is called at tick 0, every `record_every`
     /// ticks (never when `None`) and at the stop time, after the command of that instant has
     /// reached the plant and before it steps. Returns the plant at the stop time.
-    pub fn run(mut self, record_every: Option<u64>, mut observe: impl FnMut(f64, &Plant)) -> Result<Plant, StepError> {
+    pub fn run(self, record_every: Option<u64>, mut observe: impl FnMut(f64, &Plant)) -> Result<Plant, StepError> {
+        self.run_observing_controller(record_every, |t, plant, _| observe(t, plant))
+    }
+
+    /// As [`ClosedLoop::run`], with the controller's output of that instant (held between
+    /// samples) shown to `observe` too.
+    pub fn run_observing_controller(
+        mut self,
+        record_every: Option<u64>,
+        mut observe: impl FnMut(f64, &Plant, &GeometricOutput),
+    ) -> Result<Plant, StepError> {
         let s = self.schedule;
         let n = s.ticks;
         let f = s.control_factor;
@@ -178,7 +188,7 @@ impl ClosedLoop {
                 self.plant.inputs.rotor_speed_cmd = self.controller.output().rotor_speed_cmd;
             }
             if k == n || record_every.is_some_and(|r| r > 0 && k % r == 0) {
-                observe(t, &self.plant);
+                observe(t, &self.plant, self.controller.output());
             }
             if k == n {
                 break;

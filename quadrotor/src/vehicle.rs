@@ -127,6 +127,16 @@ impl Vehicle {
         (w[0], Vector3::new(w[1], w[2], w[3]))
     }
 
+    /// Least total thrust of the four rotors, N (all at w_min).
+    pub fn min_thrust(&self) -> f64 {
+        4.0 * self.c_t * self.w_min * self.w_min
+    }
+
+    /// Largest total thrust of the four rotors, N (all at w_max).
+    pub fn max_thrust(&self) -> f64 {
+        4.0 * self.c_t * self.w_max * self.w_max
+    }
+
     /// Rotor speed at which the four rotors together carry the weight, rad/s.
     pub fn hover_speed(&self) -> f64 {
         (self.mass * self.gravity / (4.0 * self.c_t)).sqrt()

@@ -35,7 +35,7 @@ impl Jet3 {
     }
 
     /// The unit vector u = a/|a|, differentiated twice; `None` when |a| is below `min_norm`.
-    fn normalized(&self, min_norm: f64) -> Option<Jet3> {
+    pub fn normalized(&self, min_norm: f64) -> Option<Jet3> {
         let a = self.value;
         let n = a.norm();
         if !(n > min_norm) {

@@ -22,6 +22,11 @@
 //! show why they fail: the second difference of Rc feeds the vehicle's own motion back one to
 //! two samples late, with a gain of up to 4/Ts² at 50 Hz).
 //!
+//! The position error the loop acts on and the thrust vector are bounded (error length;
+//! tilt, least and most thrust; [`super::position_limits`]) so that a vehicle far from its
+//! reference is never commanded upside down; inside the bounds, as in all of the thesis'
+//! runs, the law is unchanged.
+//!
 //! Optional integral terms (Goodarzi, Lee and Lee 2013, as in the authors' lab code), off by
 //! default: eIx = ∫ (c1 ex + ev) dt adds KIx eIx to A, eIR = ∫ (eΩ + c2 eR) dt adds −KIR eIR
 //! to M, each integral clamped per component to ±σ (bounded windup) and frozen while the
@@ -36,6 +41,7 @@ use super::attitude_command::{attitude_command, attitude_from_directions, Attitu
 use super::attitude_error::{angular_velocity_error, attitude_error, attitude_error_function};
 use super::rate_difference::angular_rate;
 use super::sampled::DiscreteController;
+use super::position_limits::{limit_position_error, limit_position_error_jet, limit_thrust_vector};
 use super::{validate_vehicle, ControllerInput};
 use crate::parameter::InvalidParameter;
 use crate::so3::hat;
@@ -336,11 +342,16 @@ impl DiscreteController for GeometricController {
         let e_v = input.v - reference.v;
         let (kx, kv) = self.position_gains();
         let (position_integral, attitude_integral) = self.integral_terms();
-        let mut a = kx.component_mul(&e_x) + kv.component_mul(&e_v) + m * g * e3 - m * reference.a;
+        // The loop acts on a bounded position error (see position_limits); e_x is reported whole.
+        let e_x_loop = limit_position_error(&e_x);
+        let mut a = kx.component_mul(&e_x_loop) + kv.component_mul(&e_v) + m * g * e3 - m * reference.a;
         // Only when active, so that the law without integral action is the thesis' to the bit.
         if p.integral.position_active() {
             a += position_integral;
         }
+        // The thrust vector the rotors can follow without turning over (see position_limits);
+        // while it is limited, A is held on the bound and has no derivatives of its own.
+        let (a, a_limited) = limit_thrust_vector(&a, vehicle);
 
         let b3 = r * e3;
         let projection = a.dot(&b3);
@@ -355,13 +366,25 @@ impl DiscreteController for GeometricController {
 
         let command = match p.rates {
             DesiredRates::Analytic => {
-                // Predicted acceleration error and its derivative from the model (Lee 2010).
-                let e_a = g * e3 - (f / m) * b3 - reference.a;
-                let da = kx.component_mul(&e_v) + kv.component_mul(&e_a) - m * reference.j;
+                // Predicted acceleration error and its derivative from the model (Lee 2010),
+                // with the thrust the rotors can produce: Lee's rotors could push both ways,
+                // ours cannot. Upside down f = A · R e3 is negative; predicting that push made
+                // Rc turn with the vehicle and held it inverted (an equilibrium of the
+                // coupled loop at roll 178°). Within the limits, as in the thesis' flights,
+                // the clamp changes nothing.
+                let f_model = f.clamp(vehicle.min_thrust(), vehicle.max_thrust());
+                let e_a = g * e3 - (f_model / m) * b3 - reference.a;
+                // The shortened position error has derivatives of its own; without them the slow
+                // attitude loop (√kR = 3 rad/s against the position loop's 3.5) loses its
+                // feed-forward and falls into a horizontal limit cycle.
+                let e_x_jet = limit_position_error_jet(&Jet3::new(e_x, e_v, e_a))
+                    .unwrap_or(Jet3::new(e_x, e_v, e_a));
+                let da = kx.component_mul(&e_x_jet.d1) + kv.component_mul(&e_a) - m * reference.j;
                 let db3 = r * hat(omega) * e3;
-                let df = da.dot(&b3) + a.dot(&db3);
-                let e_j = -(df / m) * b3 - (f / m) * db3 - reference.j;
-                let d2a = kx.component_mul(&e_a) + kv.component_mul(&e_j) - m * reference.s;
+                let df = if f_model == f { da.dot(&b3) + a.dot(&db3) } else { 0.0 };
+                let e_j = -(df / m) * b3 - (f_model / m) * db3 - reference.j;
+                let d2a = kx.component_mul(&e_x_jet.d2) + kv.component_mul(&e_j) - m * reference.s;
+                let (da, d2a) = if a_limited { (Vector3::zeros(), Vector3::zeros()) } else { (da, d2a) };
                 attitude_command(
                     &Jet3::new(a, da, d2a),
                     &Jet3::new(reference.b1, reference.db1, reference.d2b1),

@@ -17,6 +17,7 @@ pub mod geometric;
 pub mod pid;
 pub mod rate_difference;
 pub mod sampled;
+pub mod position_limits;
 pub mod signals;
 
 #[cfg(test)]

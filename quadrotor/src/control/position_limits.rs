@@ -1,0 +1,126 @@
+//! The bounds of the geometric controller's position loop: on the position error it acts on,
+//! and on its thrust vector A (z down: A ≈ m g e3 in hover, thrust along −b3c, b3c = A/|A|).
+//!
+//! The geometric law asks for A = Kx ex + Kv ev + m g e3 − m ad without bound. Far from the
+//! reference (a vehicle that has just fallen 50 m turning over) that is many times what the
+//! rotors can give, and whenever it asks to accelerate down by more than g, A points up and
+//! b3c commands the vehicle upside down: the law flips the vehicle to push itself down, and a
+//! recovery from a flip ends in the next flip. Flight stacks bound both instead:
+//!
+//! - the position error is shortened to [`MAX_POSITION_ERROR`] along its direction (as in the
+//!   authors' lab code, and as a cascaded position loop limits its velocity set-point): the
+//!   vehicle then closes a large distance at about kx e_max / kv instead of at the speed an
+//!   unbounded PD would build up and could not brake from;
+//! - the thrust vector (PX4's tilt limit and vertical-priority thrust saturation), in order:
+//!
+//! 1. the vertical part is kept between a tenth of the weight (upright, near free fall, when
+//!    the law asks to fall faster than g) and the rotors' total thrust;
+//! 2. the horizontal part is bounded by the tilt limit, |A_h| <= A_z tan(θmax);
+//! 3. the horizontal part is shortened further if |A| would exceed the rotors' total thrust,
+//!    so that the vertical part (the height) has priority.
+//!
+//! Within these bounds A is returned unchanged, bit for bit, so flights that stay inside them
+//! (all of the thesis' runs) are the thesis' law exactly.
+
+use super::attitude_command::Jet3;
+use crate::vehicle::Vehicle;
+use nalgebra::Vector3;
+
+/// Longest position error the loop acts on, m (far beyond the thesis' flights: their errors
+/// stay below 0.5 m; at the thesis' gains the vehicle closes a larger distance at
+/// kx e_max / kv = 11 m/s).
+pub const MAX_POSITION_ERROR: f64 = 5.0;
+
+/// The position error the loop acts on: `e` shortened to [`MAX_POSITION_ERROR`], unchanged
+/// (bit for bit) when shorter.
+pub fn limit_position_error(e: &Vector3<f64>) -> Vector3<f64> {
+    let n = e.norm();
+    if n > MAX_POSITION_ERROR {
+        e * (MAX_POSITION_ERROR / n)
+    } else {
+        *e
+    }
+}
+
+/// The same with two time derivatives (the error, velocity error and acceleration error), for
+/// the analytic desired rates; `None` when the error is not shortened.
+pub fn limit_position_error_jet(e: &Jet3) -> Option<Jet3> {
+    if !(e.value.norm() > MAX_POSITION_ERROR) {
+        return None;
+    }
+    e.normalized(0.0).map(|u| Jet3::new(u.value * MAX_POSITION_ERROR, u.d1 * MAX_POSITION_ERROR, u.d2 * MAX_POSITION_ERROR))
+}
+
+/// Largest angle between b3c and the vertical, rad (60°: beyond the 52° of a one-metre step
+/// at the thesis' gains, well short of the 90° where thrust stops holding the height).
+pub const MAX_TILT: f64 = std::f64::consts::FRAC_PI_3;
+
+/// Least vertical part of A, as a fraction of the weight.
+pub const MIN_VERTICAL: f64 = 0.1;
+
+/// A within the bounds of the module documentation, and whether it had to be changed.
+pub fn limit_thrust_vector(a: &Vector3<f64>, vehicle: &Vehicle) -> (Vector3<f64>, bool) {
+    let f_max = vehicle.max_thrust();
+    let z_min = (MIN_VERTICAL * vehicle.mass * vehicle.gravity).min(f_max);
+    let horizontal = a.xy().norm();
+    let within = a.z >= z_min && a.z <= f_max && horizontal <= a.z * MAX_TILT.tan() && a.norm() <= f_max;
+    if within || !a.iter().all(|x| x.is_finite()) {
+        return (*a, false);
+    }
+    let z = a.z.clamp(z_min, f_max);
+    let room = (f_max * f_max - z * z).max(0.0).sqrt();
+    let h_max = (z * MAX_TILT.tan()).min(room);
+    let scale = if horizontal > h_max { h_max / horizontal } else { 1.0 };
+    (Vector3::new(a.x * scale, a.y * scale, z), true)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_position_errors_keep_their_direction() {
+        let e = Vector3::new(0.3, -0.2, 0.1);
+        assert_eq!(limit_position_error(&e), e);
+        let long = Vector3::new(30.0, 0.0, -40.0);
+        let limited = limit_position_error(&long);
+        assert!((limited.norm() - MAX_POSITION_ERROR).abs() < 1e-12);
+        assert!((limited.normalize() - long.normalize()).norm() < 1e-15);
+    }
+
+    #[test]
+    fn within_the_bounds_nothing_changes() {
+        let v = Vehicle::default();
+        for a in [Vector3::new(0.0, 0.0, 14.7), Vector3::new(-18.9, 0.0, 14.7), Vector3::new(3.0, -2.0, 30.0)] {
+            assert_eq!(limit_thrust_vector(&a, &v), (a, false));
+        }
+    }
+
+    #[test]
+    fn a_vector_pointing_up_becomes_upright_at_the_least_thrust() {
+        let v = Vehicle::default();
+        let (a, limited) = limit_thrust_vector(&Vector3::new(2.0, 0.0, -40.0), &v);
+        assert!(limited);
+        assert!((a.z - 0.1 * v.mass * v.gravity).abs() < 1e-12);
+        assert!(a.xy().norm() <= a.z * MAX_TILT.tan() + 1e-12);
+        assert!(a.x > 0.0);
+    }
+
+    #[test]
+    fn too_much_thrust_keeps_the_vertical_part_first() {
+        let v = Vehicle::default();
+        let f_max = v.max_thrust();
+        // Vertical alone within f_max: the horizontal part takes what is left.
+        let (a, limited) = limit_thrust_vector(&Vector3::new(0.0, 300.0, 30.0), &v);
+        assert!(limited);
+        assert_eq!(a.z, 30.0);
+        assert!((a.norm() - f_max).abs() < 1e-9 && a.y > 0.0 && a.x == 0.0);
+        // Vertical beyond f_max: straight up at f_max.
+        let (a, _) = limit_thrust_vector(&Vector3::new(1.0, 1.0, 1000.0), &v);
+        assert_eq!(a.z, f_max);
+        assert!(a.xy().norm() < 1e-6);
+        // Too steep a tilt: brought to θmax.
+        let (a, _) = limit_thrust_vector(&Vector3::new(20.0, 0.0, 5.0), &v);
+        assert!((a.x / a.z - MAX_TILT.tan()).abs() < 1e-12);
+    }
+}
