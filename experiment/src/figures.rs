@@ -53,6 +53,8 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, t: &[f64], panel: &Panel, p
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", 16))
         .margin(8)
+        // Room for the half of the last time label that lies right of the axis' end.
+        .margin_right(24)
         .x_label_area_size(32)
         .y_label_area_size(56)
         .build_cartesian_2d(t0..t1, lo..hi)
@@ -191,7 +193,7 @@ pub fn write_figures(dir: &Path, run: &str, flight: &Flight) -> Result<Vec<(&'st
     let e = f.errors();
     let errors: Vec<Panel> = (0..3)
         .map(|i| Panel {
-            title: format!("{} position error x - xd", axes[i]),
+            title: format!("{0} position error {0} - {0}d", axes[i]),
             unit: "m",
             curves: vec![Curve { label: "error", values: e[i].clone(), color: FLOWN }],
         })

@@ -3,7 +3,8 @@
 //! 1. the `filtered` (thesis' third-order filter) and `smooth` (C⁴ polynomial) references
 //!    against `linear`: tracking (IAES, ISES) and thrust variance;
 //! 2. analytic desired rates (from jerk, snap and the heading's derivatives) against rates
-//!    differenced across samples, as the thesis did;
+//!    from Rc across samples: through the attitude command filter (`finite_difference`) and
+//!    the thesis' raw differences (`raw_difference`);
 //! 3. the position and velocity noise level at which each controller first diverges, in
 //!    the SR condition (the thesis found 0.1 on the position and velocity errors destabilised
 //!    its geometric controller).
@@ -77,7 +78,7 @@ pub fn variants(stop: Option<f64>) -> Vec<Variant> {
         }
     }
     for s in THESIS_RUNS.iter().filter(|s| s.controller == Controller::Geometric) {
-        for rates in ["analytic", "finite_difference"] {
+        for rates in ["analytic", "finite_difference", "raw_difference"] {
             out.push(Variant {
                 question: Question::DesiredRates,
                 scenario: *s,
@@ -235,7 +236,7 @@ mod tests {
     fn the_variant_list_covers_the_three_questions() {
         let v = variants(Some(5.0));
         assert_eq!(v.iter().filter(|v| v.question == Question::Reference).count(), 12);
-        assert_eq!(v.iter().filter(|v| v.question == Question::DesiredRates).count(), 4);
+        assert_eq!(v.iter().filter(|v| v.question == Question::DesiredRates).count(), 6);
         assert_eq!(v.iter().filter(|v| v.question == Question::Noise).count(), 3 * NOISE_LEVELS.len());
         assert!(v.iter().all(|v| v.options.stop == Some(5.0)));
         let noisy = v.iter().find(|v| v.noise == Some(0.1)).expect("0.1");

@@ -281,6 +281,57 @@ mod tests {
         assert_eq!(fly(0.02), fly(0.0));
     }
 
+    /// The thesis' vehicle hovering at the origin for 30 s under a controller whose model is
+    /// 1.2x heavy (mass and inertia), no wind or noise; the final position.
+    fn hover_with_heavy_model(integral: crate::control::geometric::IntegralGains) -> Vector3<f64> {
+        let mut setup = ClosedLoopSetup::thesis_ideal();
+        setup.reference = Trajectory::Hover(crate::reference::Hover { position: Vector3::zeros(), yaw: 0.0 });
+        setup.controller.vehicle.mass *= 1.2;
+        setup.controller.vehicle.inertia *= 1.2;
+        setup.controller.integral = integral;
+        ClosedLoop::new(setup).unwrap().run(None, |_, _| {}).unwrap().state().x
+    }
+
+    #[test]
+    fn integral_action_removes_the_offset_of_a_heavy_model() {
+        use crate::control::geometric::IntegralGains;
+        // Without integral action the law settles where Kx ez cancels the excess thrust:
+        // ez = −g (1 − m/m̂) / kx (above the target, z down).
+        let plain = hover_with_heavy_model(IntegralGains::default());
+        let predicted = -9.81 * (1.0 - 1.0 / 1.2) / 12.6;
+        assert!((plain.z - predicted).abs() < 1e-3 * predicted.abs(), "{} vs {predicted}", plain.z);
+        let integral = hover_with_heavy_model(IntegralGains::tuned());
+        assert!(integral.norm() < 1e-3, "{integral}");
+        // Zero gains switch the terms off whatever the weights and bounds: the same bits.
+        let zero = IntegralGains { c1: 7.0, sigma_x: 0.1, c2: 3.0, sigma_r: 0.2, ..IntegralGains::default() };
+        assert_eq!(hover_with_heavy_model(zero), plain);
+    }
+
+    /// IAES (m s) of the thesis' ideal flight with the given desired rates.
+    fn ideal_iaes(rates: crate::control::geometric::DesiredRates) -> f64 {
+        let mut setup = ClosedLoopSetup::thesis_ideal();
+        setup.controller.rates = rates;
+        let reference = setup.reference.clone();
+        let mut iaes = 0.0;
+        ClosedLoop::new(setup)
+            .unwrap()
+            .run(Some(20), |t, p| iaes += (p.state().x - reference.at(t).x).abs().sum() * 0.02)
+            .unwrap();
+        iaes
+    }
+
+    #[test]
+    fn filtered_differences_fly_the_thesis_path_close_to_the_analytic_rates() {
+        use crate::control::command_filter::DEFAULT_BANDWIDTH;
+        use crate::control::geometric::DesiredRates;
+        let analytic = ideal_iaes(DesiredRates::Analytic);
+        let filtered = ideal_iaes(DesiredRates::Filtered { bandwidth: DEFAULT_BANDWIDTH });
+        assert!(filtered < 2.0 * analytic, "filtered {filtered}, analytic {analytic}");
+        // The thesis' raw differences at the default clip diverge on the same path.
+        let raw = ideal_iaes(DesiredRates::RawDifference { angular_accel_limit: 50.0 });
+        assert!(!(raw < 10.0 * analytic), "raw {raw}");
+    }
+
     #[test]
     fn bad_setups_are_refused() {
         let mut setup = ClosedLoopSetup::thesis_ideal();

@@ -34,6 +34,13 @@
       <BaseUnit s="-2" rad="1"/>
       <DisplayUnit name="deg/s2" factor="57.29577951308232" offset="0.0"/>
     </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
       <DisplayUnit name="kn" factor="1.9438444924406046" offset="0.0"/>
@@ -44,15 +51,8 @@
     <Unit name="m/s4">
       <BaseUnit m="1" s="-4"/>
     </Unit>
-    <Unit name="1/s">
-      <BaseUnit s="-1"/>
-    </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
-    </Unit>
-    <Unit name="rad">
-      <BaseUnit rad="1"/>
-      <DisplayUnit name="deg" factor="57.29577951308232" offset="0.0"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -71,11 +71,12 @@
     <Float64Type name="N.m.s2/rad2" unit="N.m.s2/rad2"/>
     <Float64Type name="AngularVelocity.rpm" quantity="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
     <Float64Type name="AngularAcceleration" quantity="AngularAcceleration" unit="rad/s2"/>
-    <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
     <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
+    <Float64Type name="1/s" unit="1/s"/>
+    <Float64Type name="Angle" quantity="Angle" unit="rad"/>
+    <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
     <Float64Type name="Jerk" quantity="Jerk" unit="m/s3"/>
     <Float64Type name="Snap" quantity="Snap" unit="m/s4"/>
-    <Float64Type name="1/s" unit="1/s"/>
     <Float64Type name="1/s2" unit="1/s2"/>
     <Float64Type name="Angle.deg" quantity="Angle" unit="rad" displayUnit="deg"/>
     <Float64Type name="Force" quantity="Force" unit="N"/>
@@ -124,141 +125,149 @@
     <Float64 name="kOmega[3]" valueReference="1000031" description="angular-velocity gain per axis (units per gain_convention)" causality="parameter" variability="fixed" start="5.6"/>
     <Int32 name="gain_convention" valueReference="1000032" description="0 = normalised (thesis: position gains times m, attitude gains times J, 1/s2 and 1/s); 1 = Lee 2010 units (N/m, N.s/m, N.m/rad, N.m.s/rad)" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
     <Int32 name="moment_law" valueReference="1000033" description="0 = Lee 2010 eq. 16; 1 = feed-forward in the desired rate (R^T Rc Omegac)^ J (R^T Rc Omegac) + J R^T Rc dOmegac" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
-    <String name="desired_rates" valueReference="1000034" description="&apos;analytic&apos; (from jerk, snap and the heading&apos;s derivatives) or &apos;finite_difference&apos; (Rc differenced across samples)" causality="parameter" variability="fixed">
+    <String name="desired_rates" valueReference="1000034" description="&apos;analytic&apos; (from jerk, snap and the heading&apos;s derivatives), &apos;finite_difference&apos; (Rc through a critically damped filter on SO(3) of bandwidth rate_bandwidth; its rate and acceleration) or &apos;raw_difference&apos; (the thesis&apos; backward differences of Rc across samples)" causality="parameter" variability="fixed">
       <Start value="analytic"/>
     </String>
-    <Float64 name="dOmega_max" valueReference="1000035" description="clip of each component of the differenced dOmegac (finite_difference only)" causality="parameter" variability="fixed" declaredType="AngularAcceleration" min="0.0" start="50.0"/>
-    <Int32 name="thrust_law" valueReference="1000036" description="0 = projection f = A . R e3; 1 = thesis eq. 3.51, f = cos(alpha) A . R e3" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
-    <Float64 name="x[1]" valueReference="1000037" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="x[2]" valueReference="1000038" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="x[3]" valueReference="1000039" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="v[1]" valueReference="1000040" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
-    <Float64 name="v[2]" valueReference="1000041" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
-    <Float64 name="v[3]" valueReference="1000042" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
-    <Float64 name="R[1,1]" valueReference="1000043" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0"/>
-    <Float64 name="R[1,2]" valueReference="1000044" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="R[1,3]" valueReference="1000045" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="R[2,1]" valueReference="1000046" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="R[2,2]" valueReference="1000047" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0"/>
-    <Float64 name="R[2,3]" valueReference="1000048" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="R[3,1]" valueReference="1000049" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="R[3,2]" valueReference="1000050" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="R[3,3]" valueReference="1000051" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0"/>
-    <Float64 name="Omega[1]" valueReference="1000052" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
-    <Float64 name="Omega[2]" valueReference="1000053" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
-    <Float64 name="Omega[3]" valueReference="1000054" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
-    <Float64 name="xd[1]" valueReference="1000055" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="xd[2]" valueReference="1000056" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="xd[3]" valueReference="1000057" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="vd[1]" valueReference="1000058" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
-    <Float64 name="vd[2]" valueReference="1000059" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
-    <Float64 name="vd[3]" valueReference="1000060" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
-    <Float64 name="ad[1]" valueReference="1000061" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0"/>
-    <Float64 name="ad[2]" valueReference="1000062" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0"/>
-    <Float64 name="ad[3]" valueReference="1000063" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0"/>
-    <Float64 name="jd[1]" valueReference="1000064" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0"/>
-    <Float64 name="jd[2]" valueReference="1000065" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0"/>
-    <Float64 name="jd[3]" valueReference="1000066" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0"/>
-    <Float64 name="sd[1]" valueReference="1000067" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0"/>
-    <Float64 name="sd[2]" valueReference="1000068" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0"/>
-    <Float64 name="sd[3]" valueReference="1000069" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0"/>
-    <Float64 name="b1d[1]" valueReference="1000070" description="desired heading direction" causality="input" variability="continuous" start="1.0"/>
-    <Float64 name="b1d[2]" valueReference="1000071" description="desired heading direction" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="b1d[3]" valueReference="1000072" description="desired heading direction" causality="input" variability="continuous" start="0.0"/>
-    <Float64 name="db1d[1]" valueReference="1000073" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="-0.0"/>
-    <Float64 name="db1d[2]" valueReference="1000074" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="0.0"/>
-    <Float64 name="db1d[3]" valueReference="1000075" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="0.0"/>
-    <Float64 name="d2b1d[1]" valueReference="1000076" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="-0.0"/>
-    <Float64 name="d2b1d[2]" valueReference="1000077" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="0.0"/>
-    <Float64 name="d2b1d[3]" valueReference="1000078" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="0.0"/>
-    <Float64 name="yawd" valueReference="1000079" description="desired yaw (not used: the heading comes from b1d)" causality="input" variability="continuous" declaredType="Angle.deg" start="0.0"/>
-    <Float64 name="rotor_speed_cmd[1]" valueReference="1000080" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm"/>
-    <Float64 name="rotor_speed_cmd[2]" valueReference="1000081" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm"/>
-    <Float64 name="rotor_speed_cmd[3]" valueReference="1000082" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm"/>
-    <Float64 name="rotor_speed_cmd[4]" valueReference="1000083" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm"/>
-    <Float64 name="f" valueReference="1000084" description="commanded thrust, before rotor limits" causality="output" variability="continuous" declaredType="Force"/>
-    <Float64 name="M[1]" valueReference="1000085" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque"/>
-    <Float64 name="M[2]" valueReference="1000086" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque"/>
-    <Float64 name="M[3]" valueReference="1000087" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque"/>
-    <Float64 name="Rc[1,1]" valueReference="1000088" description="commanded attitude, row-major" causality="output" variability="continuous"/>
-    <Float64 name="Rc[1,2]" valueReference="1000089" description="commanded attitude, row-major" causality="output" variability="continuous"/>
-    <Float64 name="Rc[1,3]" valueReference="1000090" description="commanded attitude, row-major" causality="output" variability="continuous"/>
-    <Float64 name="Rc[2,1]" valueReference="1000091" description="commanded attitude, row-major" causality="output" variability="continuous"/>
-    <Float64 name="Rc[2,2]" valueReference="1000092" description="commanded attitude, row-major" causality="output" variability="continuous"/>
-    <Float64 name="Rc[2,3]" valueReference="1000093" description="commanded attitude, row-major" causality="output" variability="continuous"/>
-    <Float64 name="Rc[3,1]" valueReference="1000094" description="commanded attitude, row-major" causality="output" variability="continuous"/>
-    <Float64 name="Rc[3,2]" valueReference="1000095" description="commanded attitude, row-major" causality="output" variability="continuous"/>
-    <Float64 name="Rc[3,3]" valueReference="1000096" description="commanded attitude, row-major" causality="output" variability="continuous"/>
-    <Float64 name="Omegac[1]" valueReference="1000097" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity"/>
-    <Float64 name="Omegac[2]" valueReference="1000098" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity"/>
-    <Float64 name="Omegac[3]" valueReference="1000099" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity"/>
-    <Float64 name="dOmegac[1]" valueReference="1000100" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration"/>
-    <Float64 name="dOmegac[2]" valueReference="1000101" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration"/>
-    <Float64 name="dOmegac[3]" valueReference="1000102" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration"/>
-    <Float64 name="eR[1]" valueReference="1000103" description="attitude error" causality="output" variability="continuous"/>
-    <Float64 name="eR[2]" valueReference="1000104" description="attitude error" causality="output" variability="continuous"/>
-    <Float64 name="eR[3]" valueReference="1000105" description="attitude error" causality="output" variability="continuous"/>
-    <Float64 name="eOmega[1]" valueReference="1000106" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity"/>
-    <Float64 name="eOmega[2]" valueReference="1000107" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity"/>
-    <Float64 name="eOmega[3]" valueReference="1000108" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity"/>
-    <Float64 name="ex[1]" valueReference="1000109" description="position error x - xd" causality="output" variability="continuous" declaredType="Length"/>
-    <Float64 name="ex[2]" valueReference="1000110" description="position error x - xd" causality="output" variability="continuous" declaredType="Length"/>
-    <Float64 name="ex[3]" valueReference="1000111" description="position error x - xd" causality="output" variability="continuous" declaredType="Length"/>
-    <Float64 name="ev[1]" valueReference="1000112" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity"/>
-    <Float64 name="ev[2]" valueReference="1000113" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity"/>
-    <Float64 name="ev[3]" valueReference="1000114" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity"/>
-    <Float64 name="Psi" valueReference="1000115" description="attitude error function 0.5 tr(I - Rc^T R)" causality="output" variability="continuous"/>
-    <Boolean name="saturated" valueReference="1000116" description="a rotor speed command was clipped" causality="output" variability="discrete"/>
+    <Float64 name="dOmega_max" valueReference="1000035" description="clip of each component of the differenced dOmegac (raw_difference only)" causality="parameter" variability="fixed" declaredType="AngularAcceleration" min="0.0" start="50.0"/>
+    <Float64 name="rate_bandwidth" valueReference="1000036" description="natural frequency of the attitude command filter (finite_difference only), at most 1/sample_period" causality="parameter" variability="fixed" declaredType="AngularVelocity" min="0.0" start="20.0"/>
+    <Int32 name="thrust_law" valueReference="1000037" description="0 = projection f = A . R e3; 1 = thesis eq. 3.51, f = cos(alpha) A . R e3" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Float64 name="kIx[1]" valueReference="1000038" description="position integral gain per axis, on eIx = int(c1 ex + ev) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0"/>
+    <Float64 name="kIx[2]" valueReference="1000039" description="position integral gain per axis, on eIx = int(c1 ex + ev) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0"/>
+    <Float64 name="kIx[3]" valueReference="1000040" description="position integral gain per axis, on eIx = int(c1 ex + ev) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0"/>
+    <Float64 name="c1" valueReference="1000041" description="weight of ex in the position integrand" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="2.0"/>
+    <Float64 name="sigma_x" valueReference="1000042" description="bound of each component of the position integral" causality="parameter" variability="fixed" declaredType="Length" min="0.0" start="1.0"/>
+    <Float64 name="kIR[1]" valueReference="1000043" description="attitude integral gain per axis, on eIR = int(eOmega + c2 eR) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0"/>
+    <Float64 name="kIR[2]" valueReference="1000044" description="attitude integral gain per axis, on eIR = int(eOmega + c2 eR) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0"/>
+    <Float64 name="kIR[3]" valueReference="1000045" description="attitude integral gain per axis, on eIR = int(eOmega + c2 eR) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0"/>
+    <Float64 name="c2" valueReference="1000046" description="weight of eR in the attitude integrand" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="2.0"/>
+    <Float64 name="sigma_R" valueReference="1000047" description="bound of each component of the attitude integral" causality="parameter" variability="fixed" declaredType="Angle" min="0.0" start="0.5"/>
+    <Float64 name="x[1]" valueReference="1000048" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="x[2]" valueReference="1000049" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="x[3]" valueReference="1000050" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="v[1]" valueReference="1000051" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
+    <Float64 name="v[2]" valueReference="1000052" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
+    <Float64 name="v[3]" valueReference="1000053" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
+    <Float64 name="R[1,1]" valueReference="1000054" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0"/>
+    <Float64 name="R[1,2]" valueReference="1000055" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="R[1,3]" valueReference="1000056" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="R[2,1]" valueReference="1000057" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="R[2,2]" valueReference="1000058" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0"/>
+    <Float64 name="R[2,3]" valueReference="1000059" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="R[3,1]" valueReference="1000060" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="R[3,2]" valueReference="1000061" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="R[3,3]" valueReference="1000062" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0"/>
+    <Float64 name="Omega[1]" valueReference="1000063" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="Omega[2]" valueReference="1000064" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="Omega[3]" valueReference="1000065" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="xd[1]" valueReference="1000066" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="xd[2]" valueReference="1000067" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="xd[3]" valueReference="1000068" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="vd[1]" valueReference="1000069" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
+    <Float64 name="vd[2]" valueReference="1000070" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
+    <Float64 name="vd[3]" valueReference="1000071" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
+    <Float64 name="ad[1]" valueReference="1000072" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="ad[2]" valueReference="1000073" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="ad[3]" valueReference="1000074" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="jd[1]" valueReference="1000075" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0"/>
+    <Float64 name="jd[2]" valueReference="1000076" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0"/>
+    <Float64 name="jd[3]" valueReference="1000077" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0"/>
+    <Float64 name="sd[1]" valueReference="1000078" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0"/>
+    <Float64 name="sd[2]" valueReference="1000079" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0"/>
+    <Float64 name="sd[3]" valueReference="1000080" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0"/>
+    <Float64 name="b1d[1]" valueReference="1000081" description="desired heading direction" causality="input" variability="continuous" start="1.0"/>
+    <Float64 name="b1d[2]" valueReference="1000082" description="desired heading direction" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="b1d[3]" valueReference="1000083" description="desired heading direction" causality="input" variability="continuous" start="0.0"/>
+    <Float64 name="db1d[1]" valueReference="1000084" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="-0.0"/>
+    <Float64 name="db1d[2]" valueReference="1000085" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="0.0"/>
+    <Float64 name="db1d[3]" valueReference="1000086" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="0.0"/>
+    <Float64 name="d2b1d[1]" valueReference="1000087" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="-0.0"/>
+    <Float64 name="d2b1d[2]" valueReference="1000088" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="0.0"/>
+    <Float64 name="d2b1d[3]" valueReference="1000089" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="0.0"/>
+    <Float64 name="yawd" valueReference="1000090" description="desired yaw (not used: the heading comes from b1d)" causality="input" variability="continuous" declaredType="Angle.deg" start="0.0"/>
+    <Float64 name="rotor_speed_cmd[1]" valueReference="1000091" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm"/>
+    <Float64 name="rotor_speed_cmd[2]" valueReference="1000092" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm"/>
+    <Float64 name="rotor_speed_cmd[3]" valueReference="1000093" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm"/>
+    <Float64 name="rotor_speed_cmd[4]" valueReference="1000094" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm"/>
+    <Float64 name="f" valueReference="1000095" description="commanded thrust, before rotor limits" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M[1]" valueReference="1000096" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="M[2]" valueReference="1000097" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="M[3]" valueReference="1000098" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="f_alloc" valueReference="1000099" description="thrust the rotor commands produce (f unless saturated)" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M_alloc[1]" valueReference="1000100" description="body torque the rotor commands produce (M unless saturated)" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="M_alloc[2]" valueReference="1000101" description="body torque the rotor commands produce (M unless saturated)" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="M_alloc[3]" valueReference="1000102" description="body torque the rotor commands produce (M unless saturated)" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="Rc[1,1]" valueReference="1000103" description="commanded attitude, row-major" causality="output" variability="continuous"/>
+    <Float64 name="Rc[1,2]" valueReference="1000104" description="commanded attitude, row-major" causality="output" variability="continuous"/>
+    <Float64 name="Rc[1,3]" valueReference="1000105" description="commanded attitude, row-major" causality="output" variability="continuous"/>
+    <Float64 name="Rc[2,1]" valueReference="1000106" description="commanded attitude, row-major" causality="output" variability="continuous"/>
+    <Float64 name="Rc[2,2]" valueReference="1000107" description="commanded attitude, row-major" causality="output" variability="continuous"/>
+    <Float64 name="Rc[2,3]" valueReference="1000108" description="commanded attitude, row-major" causality="output" variability="continuous"/>
+    <Float64 name="Rc[3,1]" valueReference="1000109" description="commanded attitude, row-major" causality="output" variability="continuous"/>
+    <Float64 name="Rc[3,2]" valueReference="1000110" description="commanded attitude, row-major" causality="output" variability="continuous"/>
+    <Float64 name="Rc[3,3]" valueReference="1000111" description="commanded attitude, row-major" causality="output" variability="continuous"/>
+    <Float64 name="Omegac[1]" valueReference="1000112" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity"/>
+    <Float64 name="Omegac[2]" valueReference="1000113" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity"/>
+    <Float64 name="Omegac[3]" valueReference="1000114" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity"/>
+    <Float64 name="dOmegac[1]" valueReference="1000115" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration"/>
+    <Float64 name="dOmegac[2]" valueReference="1000116" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration"/>
+    <Float64 name="dOmegac[3]" valueReference="1000117" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration"/>
+    <Float64 name="eR[1]" valueReference="1000118" description="attitude error" causality="output" variability="continuous"/>
+    <Float64 name="eR[2]" valueReference="1000119" description="attitude error" causality="output" variability="continuous"/>
+    <Float64 name="eR[3]" valueReference="1000120" description="attitude error" causality="output" variability="continuous"/>
+    <Float64 name="eOmega[1]" valueReference="1000121" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity"/>
+    <Float64 name="eOmega[2]" valueReference="1000122" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity"/>
+    <Float64 name="eOmega[3]" valueReference="1000123" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity"/>
+    <Float64 name="ex[1]" valueReference="1000124" description="position error x - xd" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="ex[2]" valueReference="1000125" description="position error x - xd" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="ex[3]" valueReference="1000126" description="position error x - xd" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="ev[1]" valueReference="1000127" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity"/>
+    <Float64 name="ev[2]" valueReference="1000128" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity"/>
+    <Float64 name="ev[3]" valueReference="1000129" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity"/>
+    <Float64 name="Psi" valueReference="1000130" description="attitude error function 0.5 tr(I - Rc^T R)" causality="output" variability="continuous"/>
+    <Boolean name="saturated" valueReference="1000131" description="the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)" causality="output" variability="discrete"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="1000080" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000081" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000082" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000083" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000084" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000085" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000086" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000087" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000088" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000089" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000090" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000091" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000092" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000093" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000094" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000095" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000096" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000097" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000098" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000099" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000100" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000101" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000102" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000103" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000104" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000105" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000106" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000107" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000108" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000109" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000110" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000111" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000112" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000113" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000114" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000115" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <Output valueReference="1000116" dependencies="1000037 1000038 1000039 1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078"/>
-    <InitialUnknown valueReference="1000080"/>
-    <InitialUnknown valueReference="1000081"/>
-    <InitialUnknown valueReference="1000082"/>
-    <InitialUnknown valueReference="1000083"/>
-    <InitialUnknown valueReference="1000084"/>
-    <InitialUnknown valueReference="1000085"/>
-    <InitialUnknown valueReference="1000086"/>
-    <InitialUnknown valueReference="1000087"/>
-    <InitialUnknown valueReference="1000088"/>
-    <InitialUnknown valueReference="1000089"/>
-    <InitialUnknown valueReference="1000090"/>
+    <Output valueReference="1000091" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000092" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000093" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000094" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000095" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000096" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000097" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000098" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000099" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000100" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000101" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000102" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000103" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000104" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000105" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000106" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000107" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000108" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000109" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000110" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000111" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000112" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000113" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000114" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000115" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000116" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000117" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000118" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000119" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000120" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000121" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000122" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000123" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000124" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000125" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000126" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000127" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000128" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000129" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000130" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
+    <Output valueReference="1000131" dependencies="1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000064 1000065 1000066 1000067 1000068 1000069 1000070 1000071 1000072 1000073 1000074 1000075 1000076 1000077 1000078 1000079 1000080 1000081 1000082 1000083 1000084 1000085 1000086 1000087 1000088 1000089"/>
     <InitialUnknown valueReference="1000091"/>
     <InitialUnknown valueReference="1000092"/>
     <InitialUnknown valueReference="1000093"/>
@@ -285,5 +294,20 @@
     <InitialUnknown valueReference="1000114"/>
     <InitialUnknown valueReference="1000115"/>
     <InitialUnknown valueReference="1000116"/>
+    <InitialUnknown valueReference="1000117"/>
+    <InitialUnknown valueReference="1000118"/>
+    <InitialUnknown valueReference="1000119"/>
+    <InitialUnknown valueReference="1000120"/>
+    <InitialUnknown valueReference="1000121"/>
+    <InitialUnknown valueReference="1000122"/>
+    <InitialUnknown valueReference="1000123"/>
+    <InitialUnknown valueReference="1000124"/>
+    <InitialUnknown valueReference="1000125"/>
+    <InitialUnknown valueReference="1000126"/>
+    <InitialUnknown valueReference="1000127"/>
+    <InitialUnknown valueReference="1000128"/>
+    <InitialUnknown valueReference="1000129"/>
+    <InitialUnknown valueReference="1000130"/>
+    <InitialUnknown valueReference="1000131"/>
   </ModelStructure>
 </fmiModelDescription>

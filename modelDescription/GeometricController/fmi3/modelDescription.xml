@@ -34,6 +34,13 @@
       <BaseUnit s="-2" rad="1"/>
       <DisplayUnit name="deg/s2" factor="57.29577951308232" offset="0.0"/>
     </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
       <DisplayUnit name="kn" factor="1.9438444924406046" offset="0.0"/>
@@ -44,15 +51,8 @@
     <Unit name="m/s4">
       <BaseUnit m="1" s="-4"/>
     </Unit>
-    <Unit name="1/s">
-      <BaseUnit s="-1"/>
-    </Unit>
     <Unit name="1/s2">
       <BaseUnit s="-2"/>
-    </Unit>
-    <Unit name="rad">
-      <BaseUnit rad="1"/>
-      <DisplayUnit name="deg" factor="57.29577951308232" offset="0.0"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -71,11 +71,12 @@
     <Float64Type name="N.m.s2/rad2" unit="N.m.s2/rad2"/>
     <Float64Type name="AngularVelocity.rpm" quantity="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
     <Float64Type name="AngularAcceleration" quantity="AngularAcceleration" unit="rad/s2"/>
-    <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
     <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
+    <Float64Type name="1/s" unit="1/s"/>
+    <Float64Type name="Angle" quantity="Angle" unit="rad"/>
+    <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
     <Float64Type name="Jerk" quantity="Jerk" unit="m/s3"/>
     <Float64Type name="Snap" quantity="Snap" unit="m/s4"/>
-    <Float64Type name="1/s" unit="1/s"/>
     <Float64Type name="1/s2" unit="1/s2"/>
     <Float64Type name="Angle.deg" quantity="Angle" unit="rad" displayUnit="deg"/>
     <Float64Type name="Force" quantity="Force" unit="N"/>
@@ -119,105 +120,124 @@
     </Float64>
     <Int32 name="gain_convention" valueReference="16" description="0 = normalised (thesis: position gains times m, attitude gains times J, 1/s2 and 1/s); 1 = Lee 2010 units (N/m, N.s/m, N.m/rad, N.m.s/rad)" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
     <Int32 name="moment_law" valueReference="17" description="0 = Lee 2010 eq. 16; 1 = feed-forward in the desired rate (R^T Rc Omegac)^ J (R^T Rc Omegac) + J R^T Rc dOmegac" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
-    <String name="desired_rates" valueReference="18" description="&apos;analytic&apos; (from jerk, snap and the heading&apos;s derivatives) or &apos;finite_difference&apos; (Rc differenced across samples)" causality="parameter" variability="fixed">
+    <String name="desired_rates" valueReference="18" description="&apos;analytic&apos; (from jerk, snap and the heading&apos;s derivatives), &apos;finite_difference&apos; (Rc through a critically damped filter on SO(3) of bandwidth rate_bandwidth; its rate and acceleration) or &apos;raw_difference&apos; (the thesis&apos; backward differences of Rc across samples)" causality="parameter" variability="fixed">
       <Start value="analytic"/>
     </String>
-    <Float64 name="dOmega_max" valueReference="19" description="clip of each component of the differenced dOmegac (finite_difference only)" causality="parameter" variability="fixed" declaredType="AngularAcceleration" min="0.0" start="50.0"/>
-    <Int32 name="thrust_law" valueReference="20" description="0 = projection f = A . R e3; 1 = thesis eq. 3.51, f = cos(alpha) A . R e3" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
-    <Float64 name="x" valueReference="21" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
+    <Float64 name="dOmega_max" valueReference="19" description="clip of each component of the differenced dOmegac (raw_difference only)" causality="parameter" variability="fixed" declaredType="AngularAcceleration" min="0.0" start="50.0"/>
+    <Float64 name="rate_bandwidth" valueReference="20" description="natural frequency of the attitude command filter (finite_difference only), at most 1/sample_period" causality="parameter" variability="fixed" declaredType="AngularVelocity" min="0.0" start="20.0"/>
+    <Int32 name="thrust_law" valueReference="21" description="0 = projection f = A . R e3; 1 = thesis eq. 3.51, f = cos(alpha) A . R e3" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Float64 name="kIx" valueReference="22" description="position integral gain per axis, on eIx = int(c1 ex + ev) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="v" valueReference="22" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
+    <Float64 name="c1" valueReference="23" description="weight of ex in the position integrand" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="2.0"/>
+    <Float64 name="sigma_x" valueReference="24" description="bound of each component of the position integral" causality="parameter" variability="fixed" declaredType="Length" min="0.0" start="1.0"/>
+    <Float64 name="kIR" valueReference="25" description="attitude integral gain per axis, on eIR = int(eOmega + c2 eR) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="R" valueReference="23" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0">
+    <Float64 name="c2" valueReference="26" description="weight of eR in the attitude integrand" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="2.0"/>
+    <Float64 name="sigma_R" valueReference="27" description="bound of each component of the attitude integral" causality="parameter" variability="fixed" declaredType="Angle" min="0.0" start="0.5"/>
+    <Float64 name="x" valueReference="28" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="v" valueReference="29" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="R" valueReference="30" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Omega" valueReference="24" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0 0.0 0.0">
+    <Float64 name="Omega" valueReference="31" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="xd" valueReference="25" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
+    <Float64 name="xd" valueReference="32" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="vd" valueReference="26" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
+    <Float64 name="vd" valueReference="33" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="ad" valueReference="27" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0 0.0 0.0">
+    <Float64 name="ad" valueReference="34" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="jd" valueReference="28" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0 0.0 0.0">
+    <Float64 name="jd" valueReference="35" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="sd" valueReference="29" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0 0.0 0.0">
+    <Float64 name="sd" valueReference="36" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="b1d" valueReference="30" description="desired heading direction" causality="input" variability="continuous" start="1.0 0.0 0.0">
+    <Float64 name="b1d" valueReference="37" description="desired heading direction" causality="input" variability="continuous" start="1.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="db1d" valueReference="31" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="-0.0 0.0 0.0">
+    <Float64 name="db1d" valueReference="38" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="-0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="d2b1d" valueReference="32" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="-0.0 0.0 0.0">
+    <Float64 name="d2b1d" valueReference="39" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="-0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="yawd" valueReference="33" description="desired yaw (not used: the heading comes from b1d)" causality="input" variability="continuous" declaredType="Angle.deg" start="0.0"/>
-    <Float64 name="rotor_speed_cmd" valueReference="34" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm">
+    <Float64 name="yawd" valueReference="40" description="desired yaw (not used: the heading comes from b1d)" causality="input" variability="continuous" declaredType="Angle.deg" start="0.0"/>
+    <Float64 name="rotor_speed_cmd" valueReference="41" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="f" valueReference="35" description="commanded thrust, before rotor limits" causality="output" variability="continuous" declaredType="Force"/>
-    <Float64 name="M" valueReference="36" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque">
+    <Float64 name="f" valueReference="42" description="commanded thrust, before rotor limits" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M" valueReference="43" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Rc" valueReference="37" description="commanded attitude, row-major" causality="output" variability="continuous">
+    <Float64 name="f_alloc" valueReference="44" description="thrust the rotor commands produce (f unless saturated)" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M_alloc" valueReference="45" description="body torque the rotor commands produce (M unless saturated)" causality="output" variability="continuous" declaredType="Torque">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="Rc" valueReference="46" description="commanded attitude, row-major" causality="output" variability="continuous">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Omegac" valueReference="38" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity">
+    <Float64 name="Omegac" valueReference="47" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="dOmegac" valueReference="39" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration">
+    <Float64 name="dOmegac" valueReference="48" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="eR" valueReference="40" description="attitude error" causality="output" variability="continuous">
+    <Float64 name="eR" valueReference="49" description="attitude error" causality="output" variability="continuous">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="eOmega" valueReference="41" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity">
+    <Float64 name="eOmega" valueReference="50" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="ex" valueReference="42" description="position error x - xd" causality="output" variability="continuous" declaredType="Length">
+    <Float64 name="ex" valueReference="51" description="position error x - xd" causality="output" variability="continuous" declaredType="Length">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="ev" valueReference="43" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity">
+    <Float64 name="ev" valueReference="52" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Psi" valueReference="44" description="attitude error function 0.5 tr(I - Rc^T R)" causality="output" variability="continuous"/>
-    <Boolean name="saturated" valueReference="45" description="a rotor speed command was clipped" causality="output" variability="discrete"/>
+    <Float64 name="Psi" valueReference="53" description="attitude error function 0.5 tr(I - Rc^T R)" causality="output" variability="continuous"/>
+    <Boolean name="saturated" valueReference="54" description="the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)" causality="output" variability="discrete"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="34" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="35" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="36" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="37" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="38" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="39" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="40" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="41" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="42" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="43" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="44" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <Output valueReference="45" dependencies="21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="34"/>
-    <InitialUnknown valueReference="35"/>
-    <InitialUnknown valueReference="36"/>
-    <InitialUnknown valueReference="37"/>
-    <InitialUnknown valueReference="38"/>
-    <InitialUnknown valueReference="39"/>
-    <InitialUnknown valueReference="40"/>
+    <Output valueReference="41" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="42" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="43" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="44" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="45" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="46" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="47" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="48" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="49" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="50" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="51" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="52" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="53" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+    <Output valueReference="54" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
     <InitialUnknown valueReference="41"/>
     <InitialUnknown valueReference="42"/>
     <InitialUnknown valueReference="43"/>
     <InitialUnknown valueReference="44"/>
     <InitialUnknown valueReference="45"/>
+    <InitialUnknown valueReference="46"/>
+    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="48"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
   </ModelStructure>
 </fmiModelDescription>

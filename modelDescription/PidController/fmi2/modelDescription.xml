@@ -392,16 +392,28 @@
     <ScalarVariable name="M[3]" valueReference="90" description="commanded body torque" causality="output" variability="continuous">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rpy_cmd[1]" valueReference="91" description="roll, pitch, yaw commands" causality="output" variability="continuous">
+    <ScalarVariable name="f_alloc" valueReference="91" description="thrust the rotor commands produce (f unless the allocation saturated)" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_alloc[1]" valueReference="92" description="body torque the rotor commands produce (M unless the allocation saturated)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_alloc[2]" valueReference="93" description="body torque the rotor commands produce (M unless the allocation saturated)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_alloc[3]" valueReference="94" description="body torque the rotor commands produce (M unless the allocation saturated)" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rpy_cmd[1]" valueReference="95" description="roll, pitch, yaw commands" causality="output" variability="continuous">
       <Real declaredType="Angle.deg" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="rpy_cmd[2]" valueReference="92" description="roll, pitch, yaw commands" causality="output" variability="continuous">
+    <ScalarVariable name="rpy_cmd[2]" valueReference="96" description="roll, pitch, yaw commands" causality="output" variability="continuous">
       <Real declaredType="Angle.deg" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="rpy_cmd[3]" valueReference="93" description="roll, pitch, yaw commands" causality="output" variability="continuous">
+    <ScalarVariable name="rpy_cmd[3]" valueReference="97" description="roll, pitch, yaw commands" causality="output" variability="continuous">
       <Real declaredType="Angle.deg" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="saturated" valueReference="94" description="a tilt, thrust or rotor-speed limit was hit" causality="output" variability="discrete">
+    <ScalarVariable name="saturated" valueReference="98" description="a tilt or thrust limit was hit, or the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
@@ -419,6 +431,10 @@
       <Unknown index="93" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 74 75 76 77 78 79 83"/>
       <Unknown index="94" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 74 75 76 77 78 79 83"/>
       <Unknown index="95" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 74 75 76 77 78 79 83"/>
+      <Unknown index="96" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 74 75 76 77 78 79 83"/>
+      <Unknown index="97" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 74 75 76 77 78 79 83"/>
+      <Unknown index="98" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 74 75 76 77 78 79 83"/>
+      <Unknown index="99" dependencies="41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 74 75 76 77 78 79 83"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="84"/>
@@ -433,6 +449,10 @@
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -176,10 +176,14 @@
     <Float64 name="M[1]" valueReference="1000088" description="commanded body torque" causality="output" variability="continuous" declaredType="Torque"/>
     <Float64 name="M[2]" valueReference="1000089" description="commanded body torque" causality="output" variability="continuous" declaredType="Torque"/>
     <Float64 name="M[3]" valueReference="1000090" description="commanded body torque" causality="output" variability="continuous" declaredType="Torque"/>
-    <Float64 name="rpy_cmd[1]" valueReference="1000091" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg"/>
-    <Float64 name="rpy_cmd[2]" valueReference="1000092" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg"/>
-    <Float64 name="rpy_cmd[3]" valueReference="1000093" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg"/>
-    <Boolean name="saturated" valueReference="1000094" description="a tilt, thrust or rotor-speed limit was hit" causality="output" variability="discrete"/>
+    <Float64 name="f_alloc" valueReference="1000091" description="thrust the rotor commands produce (f unless the allocation saturated)" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M_alloc[1]" valueReference="1000092" description="body torque the rotor commands produce (M unless the allocation saturated)" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="M_alloc[2]" valueReference="1000093" description="body torque the rotor commands produce (M unless the allocation saturated)" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="M_alloc[3]" valueReference="1000094" description="body torque the rotor commands produce (M unless the allocation saturated)" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="rpy_cmd[1]" valueReference="1000095" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg"/>
+    <Float64 name="rpy_cmd[2]" valueReference="1000096" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg"/>
+    <Float64 name="rpy_cmd[3]" valueReference="1000097" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg"/>
+    <Boolean name="saturated" valueReference="1000098" description="a tilt or thrust limit was hit, or the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)" causality="output" variability="discrete"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1000083" dependencies="1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000073 1000074 1000075 1000076 1000077 1000078 1000082"/>
@@ -194,6 +198,10 @@
     <Output valueReference="1000092" dependencies="1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000073 1000074 1000075 1000076 1000077 1000078 1000082"/>
     <Output valueReference="1000093" dependencies="1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000073 1000074 1000075 1000076 1000077 1000078 1000082"/>
     <Output valueReference="1000094" dependencies="1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000073 1000074 1000075 1000076 1000077 1000078 1000082"/>
+    <Output valueReference="1000095" dependencies="1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000073 1000074 1000075 1000076 1000077 1000078 1000082"/>
+    <Output valueReference="1000096" dependencies="1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000073 1000074 1000075 1000076 1000077 1000078 1000082"/>
+    <Output valueReference="1000097" dependencies="1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000073 1000074 1000075 1000076 1000077 1000078 1000082"/>
+    <Output valueReference="1000098" dependencies="1000040 1000041 1000042 1000043 1000044 1000045 1000046 1000047 1000048 1000049 1000050 1000051 1000052 1000053 1000054 1000055 1000056 1000057 1000058 1000059 1000060 1000061 1000062 1000063 1000073 1000074 1000075 1000076 1000077 1000078 1000082"/>
     <InitialUnknown valueReference="1000083"/>
     <InitialUnknown valueReference="1000084"/>
     <InitialUnknown valueReference="1000085"/>
@@ -206,5 +214,9 @@
     <InitialUnknown valueReference="1000092"/>
     <InitialUnknown valueReference="1000093"/>
     <InitialUnknown valueReference="1000094"/>
+    <InitialUnknown valueReference="1000095"/>
+    <InitialUnknown valueReference="1000096"/>
+    <InitialUnknown valueReference="1000097"/>
+    <InitialUnknown valueReference="1000098"/>
   </ModelStructure>
 </fmiModelDescription>

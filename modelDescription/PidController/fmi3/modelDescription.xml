@@ -164,10 +164,14 @@
     <Float64 name="M" valueReference="36" description="commanded body torque" causality="output" variability="continuous" declaredType="Torque">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="rpy_cmd" valueReference="37" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg">
+    <Float64 name="f_alloc" valueReference="37" description="thrust the rotor commands produce (f unless the allocation saturated)" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M_alloc" valueReference="38" description="body torque the rotor commands produce (M unless the allocation saturated)" causality="output" variability="continuous" declaredType="Torque">
       <Dimension start="3"/>
     </Float64>
-    <Boolean name="saturated" valueReference="38" description="a tilt, thrust or rotor-speed limit was hit" causality="output" variability="discrete"/>
+    <Float64 name="rpy_cmd" valueReference="39" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg">
+      <Dimension start="3"/>
+    </Float64>
+    <Boolean name="saturated" valueReference="40" description="a tilt or thrust limit was hit, or the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)" causality="output" variability="discrete"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="34" dependencies="21 22 23 24 25 26 30 31 33"/>
@@ -175,10 +179,14 @@
     <Output valueReference="36" dependencies="21 22 23 24 25 26 30 31 33"/>
     <Output valueReference="37" dependencies="21 22 23 24 25 26 30 31 33"/>
     <Output valueReference="38" dependencies="21 22 23 24 25 26 30 31 33"/>
+    <Output valueReference="39" dependencies="21 22 23 24 25 26 30 31 33"/>
+    <Output valueReference="40" dependencies="21 22 23 24 25 26 30 31 33"/>
     <InitialUnknown valueReference="34"/>
     <InitialUnknown valueReference="35"/>
     <InitialUnknown valueReference="36"/>
     <InitialUnknown valueReference="37"/>
     <InitialUnknown valueReference="38"/>
+    <InitialUnknown valueReference="39"/>
+    <InitialUnknown valueReference="40"/>
   </ModelStructure>
 </fmiModelDescription>
