@@ -251,6 +251,39 @@ pub fn write_figures(dir: &Path, run: &str, flight: &Flight) -> Result<Vec<(&'st
     Ok(out)
 }
 
+/// The recovery figure: Ψ, the height (−z) and the four rotor speeds (rpm) against time,
+/// written to `path`.
+pub fn write_recovery_figure(path: &Path, samples: &[crate::recovery::Sample]) -> Result<()> {
+    let t: Vec<f64> = samples.iter().map(|s| s.t).collect();
+    let rpm = 60.0 / (2.0 * std::f64::consts::PI);
+    let rotor_colors = [FLOWN, DESIRED, RGBColor(40, 160, 60), RGBColor(120, 60, 170)];
+    let rotor_names = ["rotor 1", "rotor 2", "rotor 3", "rotor 4"];
+    let figure = [
+        Panel {
+            title: "attitude error function Psi = 0.5 tr(I - Rc^T R)".into(),
+            unit: "Psi",
+            curves: vec![Curve { label: "Psi", values: samples.iter().map(|s| s.psi).collect(), color: FLOWN }],
+        },
+        Panel {
+            title: "height -z".into(),
+            unit: "m",
+            curves: vec![Curve { label: "height", values: samples.iter().map(|s| -s.x.z).collect(), color: FLOWN }],
+        },
+        Panel {
+            title: "rotor speeds".into(),
+            unit: "rpm",
+            curves: (0..4)
+                .map(|i| Curve {
+                    label: rotor_names[i],
+                    values: samples.iter().map(|s| s.rotor_speed[i] * rpm).collect(),
+                    color: rotor_colors[i],
+                })
+                .collect(),
+        },
+    ];
+    panels(path, &t, (3, 1), &figure)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

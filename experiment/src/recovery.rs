@@ -155,6 +155,50 @@ pub fn summarise(recoveries: &[Recovery]) -> Summary {
     }
 }
 
+/// The report's section: the two flips, the summary of `random` random starts and the figure
+/// of the roll flip (written into `dir`).
+pub fn report_section(dir: &std::path::Path, random: usize) -> Result<String> {
+    let rpm = 60.0 / (2.0 * std::f64::consts::PI);
+    let mut s = String::from(
+        "| start | time to Psi < 0.01 (s) | height lost (m) | peak rotor speed (rpm) | saturated samples | |x - xd| at 30 s (m) |\n|---|---:|---:|---:|---:|---:|\n",
+    );
+    let mut figure = None;
+    for (name, rpy0) in flips() {
+        let (r, samples) = fly(name, setup(rpy0, DURATION))?;
+        let level = r.time_to_level.map(|t| format!("{t:.2}")).unwrap_or_else(|| "never".into());
+        s.push_str(&format!(
+            "| {name} | {level} | {:.1} | {:.0} | {:.0} % | {:.2} |\n",
+            r.height_lost,
+            r.peak_rotor_speed * rpm,
+            100.0 * r.saturated_fraction,
+            r.final_error
+        ));
+        figure.get_or_insert(samples);
+    }
+    let recoveries: Vec<Recovery> = random_attitudes(random, RANDOM_SEED)
+        .into_iter()
+        .enumerate()
+        .map(|(k, rpy0)| fly(&format!("random {k}"), setup(rpy0, DURATION)).map(|(r, _)| r))
+        .collect::<Result<_>>()?;
+    let sum = summarise(&recoveries);
+    s.push_str(&format!(
+        "| {} random attitudes (seed {RANDOM_SEED}), median / worst | {:.2} / {:.2} | {:.1} / {:.1} | {:.0} | | worst {:.2} |\n",
+        sum.runs, sum.time_to_level.0, sum.time_to_level.1, sum.height_lost.0, sum.height_lost.1, sum.peak_rotor_speed * rpm, sum.final_error
+    ));
+    if !sum.failed.is_empty() {
+        s.push_str(&format!("\nNever levelled within {DURATION} s: {:?}\n", sum.failed));
+    }
+    if let Some(samples) = figure {
+        let file = "flip_recovery.svg";
+        crate::figures::write_recovery_figure(&dir.join(file), &samples)?;
+        s.push_str(&format!("\n**Recovery from roll 178 deg** ([{file}]({file}))\n\n![Recovery from roll 178 deg]({file})\n"));
+    }
+    Ok(s)
+}
+
+/// Seed of the random starts.
+pub const RANDOM_SEED: i32 = 2010;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -178,7 +222,7 @@ mod tests {
     fn a_hundred_random_attitudes_all_recover() {
         let w_max = Vehicle::default().w_max;
         let mut recoveries = Vec::new();
-        for (k, rpy0) in random_attitudes(100, 2010).into_iter().enumerate() {
+        for (k, rpy0) in random_attitudes(100, RANDOM_SEED).into_iter().enumerate() {
             let (r, _) = fly(&format!("random {k}"), setup(rpy0, DURATION)).unwrap();
             assert!(r.peak_rotor_speed <= w_max + 1e-9);
             recoveries.push(r);

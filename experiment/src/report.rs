@@ -149,6 +149,7 @@ pub fn write_report(
             ("outliers", outlier_text),
             ("analysis", ANALYSIS.trim().to_string()),
             ("questions", questions_text),
+            ("recovery", crate::recovery::report_section(dir, 100)?),
             ("figures", figures),
         ],
     );
@@ -175,6 +176,7 @@ mod tests {
             "outliers",
             "analysis",
             "questions",
+            "recovery",
             "figures",
         ];
         let values: Vec<(&str, String)> = keys.iter().map(|k| (*k, format!("<{k}>"))).collect();

@@ -27,6 +27,8 @@ pub struct Scenario {
     pub controller: Controller,
     /// The condition.
     pub condition: Condition,
+    /// With the geometric controller's integral terms (not a thesis run).
+    pub integral: bool,
 }
 
 impl Scenario {
@@ -37,6 +39,12 @@ impl Scenario {
 
     /// The label of Table 5.2: "geometric, ideal".
     pub fn label(&self) -> &'static str {
+        if self.integral {
+            return match self.condition {
+                Condition::Ideal => "geometric + integral, ideal",
+                Condition::SimulatedReality => "geometric + integral, SR",
+            };
+        }
         match (self.controller, self.condition) {
             (Controller::Geometric, Condition::Ideal) => "geometric, ideal",
             (Controller::Pid, Condition::Ideal) => "PID, ideal",
@@ -55,10 +63,17 @@ impl Scenario {
 
 /// The four runs in the order of Table 5.2.
 pub const THESIS_RUNS: [Scenario; 4] = [
-    Scenario { name: "geometric_ideal", controller: Controller::Geometric, condition: Condition::Ideal },
-    Scenario { name: "pid_ideal", controller: Controller::Pid, condition: Condition::Ideal },
-    Scenario { name: "geometric_sr", controller: Controller::Geometric, condition: Condition::SimulatedReality },
-    Scenario { name: "pid_sr", controller: Controller::Pid, condition: Condition::SimulatedReality },
+    Scenario { name: "geometric_ideal", controller: Controller::Geometric, condition: Condition::Ideal, integral: false },
+    Scenario { name: "pid_ideal", controller: Controller::Pid, condition: Condition::Ideal, integral: false },
+    Scenario { name: "geometric_sr", controller: Controller::Geometric, condition: Condition::SimulatedReality, integral: false },
+    Scenario { name: "pid_sr", controller: Controller::Pid, condition: Condition::SimulatedReality, integral: false },
+];
+
+/// The geometric runs again with integral action (Goodarzi, Lee and Lee 2013), as extra
+/// columns of Table 5.2; compared with the thesis' geometric runs.
+pub const INTEGRAL_RUNS: [Scenario; 2] = [
+    Scenario { name: "geometric_ideal_integral", controller: Controller::Geometric, condition: Condition::Ideal, integral: true },
+    Scenario { name: "geometric_sr_integral", controller: Controller::Geometric, condition: Condition::SimulatedReality, integral: true },
 ];
 
 #[cfg(test)]

@@ -238,7 +238,7 @@
       <Real declaredType="AngularAcceleration" unit="rad/s2" min="0.0" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="rate_bandwidth" valueReference="36" description="natural frequency of the attitude command filter (finite_difference only), at most 1/sample_period" causality="parameter" variability="fixed">
-      <Real declaredType="AngularVelocity" unit="rad/s" min="0.0" start="20.0"/>
+      <Real declaredType="AngularVelocity" unit="rad/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="thrust_law" valueReference="37" description="0 = projection f = A . R e3; 1 = thesis eq. 3.51, f = cos(alpha) A . R e3" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="0"/>

@@ -129,7 +129,7 @@
       <Start value="analytic"/>
     </String>
     <Float64 name="dOmega_max" valueReference="1000035" description="clip of each component of the differenced dOmegac (raw_difference only)" causality="parameter" variability="fixed" declaredType="AngularAcceleration" min="0.0" start="50.0"/>
-    <Float64 name="rate_bandwidth" valueReference="1000036" description="natural frequency of the attitude command filter (finite_difference only), at most 1/sample_period" causality="parameter" variability="fixed" declaredType="AngularVelocity" min="0.0" start="20.0"/>
+    <Float64 name="rate_bandwidth" valueReference="1000036" description="natural frequency of the attitude command filter (finite_difference only), at most 1/sample_period" causality="parameter" variability="fixed" declaredType="AngularVelocity" min="0.0" start="10.0"/>
     <Int32 name="thrust_law" valueReference="1000037" description="0 = projection f = A . R e3; 1 = thesis eq. 3.51, f = cos(alpha) A . R e3" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
     <Float64 name="kIx[1]" valueReference="1000038" description="position integral gain per axis, on eIx = int(c1 ex + ev) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0"/>
     <Float64 name="kIx[2]" valueReference="1000039" description="position integral gain per axis, on eIx = int(c1 ex + ev) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0"/>

@@ -12,18 +12,21 @@
 //! vehicle's own motion fed back one to two samples late with a gain of up to 4/Ts² (10⁴ /s²
 //! at 50 Hz), the filter's gain is bounded by ωn².
 //!
-//! Choice of ωn: well above the position loop (√kx = 3.5 rad/s for the thesis' gains) so its
-//! phase lag there stays small (about 2 ωc/ωn), well below the sample rate so the update is
-//! accurate; the semi-implicit update of a critically damped filter has real poles for
-//! ωn Ts below about 0.6 and is stable to ωn Ts = 1. The default 20 rad/s (3.2 Hz) is 0.4 at
-//! 50 Hz.
+//! Choice of ωn: above the position loop (√kx = 3.5 rad/s for the thesis' gains) so its
+//! phase lag there stays moderate (about 2 ωc/ωn), and low enough that sensor noise, which
+//! reaches Rc through Kv ev and is amplified by up to ωn² in dΩf, does not drive the loop
+//! unstable; the semi-implicit update of a critically damped filter has real poles for
+//! ωn Ts below about 0.6 and is stable to ωn Ts = 1. Measured with the thesis' gains at 50 Hz
+//! (`cosim sweep` on the SR condition, 20 seeds): 40 rad/s diverges on every seed, 20 rad/s
+//! on 12 of 20, 10 rad/s on none, while the ideal flight of Table 5.1 stays within 2x of the
+//! analytic rates' IAES. The default is 10 rad/s (1.6 Hz, ωn Ts = 0.2).
 
 use super::attitude_command::AttitudeCommand;
 use super::rate_difference::log_so3;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// Default natural frequency, rad/s.
-pub const DEFAULT_BANDWIDTH: f64 = 20.0;
+pub const DEFAULT_BANDWIDTH: f64 = 10.0;
 
 /// The filter's constants.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,12 +68,12 @@ mod tests {
     fn a_step_is_reached_without_overshoot() {
         let filter = CommandFilter { bandwidth: DEFAULT_BANDWIDTH, period: 0.02 };
         let target = from_euler_zyx(&Vector3::new(0.5, 0.0, 0.0));
-        let states = run(&filter, |t| if t > 0.0 { target } else { Matrix3::identity() }, 100);
+        let states = run(&filter, |t| if t > 0.0 { target } else { Matrix3::identity() }, 250);
         let roll: Vec<f64> = states.iter().map(|s| log_so3(&s.rc).x).collect();
         assert!(roll.iter().all(|r| *r <= 0.5 + 1e-12), "overshoot");
-        // Critically damped at 20 rad/s: within 1 % after 0.4 s (8 time constants of 1/ωn).
-        assert!((roll[20] - 0.5).abs() < 5e-3, "{}", roll[20]);
-        assert!(log_so3(&(states[100].rc.transpose() * target)).norm() < 1e-9);
+        // Critically damped at 10 rad/s: within 1 % after 1.2 s (12 time constants of 1/ωn).
+        assert!((roll[60] - 0.5).abs() < 5e-3, "{}", roll[60]);
+        assert!(log_so3(&(states[250].rc.transpose() * target)).norm() < 1e-9);
     }
 
     #[test]
