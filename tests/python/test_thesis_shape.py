@@ -52,7 +52,7 @@ def test_simulated_reality_degrades_both(reports, controller, index):
 def test_fmi2_and_fmi3_give_the_same_numbers(reports):
     fmi3, fmi2 = reports["3"][1], reports["2"][1]
     assert fmi3.keys() == fmi2.keys()
-    assert len(fmi3) == 4 * 19
+    assert len(fmi3) == 6 * 19  # the four thesis runs and the two geometric runs with integral action
     for key, value in fmi3.items():
         assert fmi2[key] == pytest.approx(value, rel=1e-12, abs=1e-15), key
 
