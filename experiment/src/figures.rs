@@ -53,6 +53,8 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, t: &[f64], panel: &Panel, p
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", 16))
         .margin(8)
+        // Room for the half of the last time label that lies right of the axis' end.
+        .margin_right(24)
         .x_label_area_size(32)
         .y_label_area_size(56)
         .build_cartesian_2d(t0..t1, lo..hi)
@@ -191,7 +193,7 @@ pub fn write_figures(dir: &Path, run: &str, flight: &Flight) -> Result<Vec<(&'st
     let e = f.errors();
     let errors: Vec<Panel> = (0..3)
         .map(|i| Panel {
-            title: format!("{} position error x - xd", axes[i]),
+            title: format!("{0} position error {0} - {0}d", axes[i]),
             unit: "m",
             curves: vec![Curve { label: "error", values: e[i].clone(), color: FLOWN }],
         })
@@ -247,6 +249,39 @@ pub fn write_figures(dir: &Path, run: &str, flight: &Flight) -> Result<Vec<(&'st
     panels(&file, t, (2, 2), &u_panels)?;
     out.push(("Rearrangement of thrusts U1..U4", file));
     Ok(out)
+}
+
+/// The recovery figure: Ψ, the height (−z) and the four rotor speeds (rpm) against time,
+/// written to `path`.
+pub fn write_recovery_figure(path: &Path, samples: &[crate::recovery::Sample]) -> Result<()> {
+    let t: Vec<f64> = samples.iter().map(|s| s.t).collect();
+    let rpm = 60.0 / (2.0 * std::f64::consts::PI);
+    let rotor_colors = [FLOWN, DESIRED, RGBColor(40, 160, 60), RGBColor(120, 60, 170)];
+    let rotor_names = ["rotor 1", "rotor 2", "rotor 3", "rotor 4"];
+    let figure = [
+        Panel {
+            title: "attitude error function Psi = 0.5 tr(I - Rc^T R)".into(),
+            unit: "Psi",
+            curves: vec![Curve { label: "Psi", values: samples.iter().map(|s| s.psi).collect(), color: FLOWN }],
+        },
+        Panel {
+            title: "height -z".into(),
+            unit: "m",
+            curves: vec![Curve { label: "height", values: samples.iter().map(|s| -s.x.z).collect(), color: FLOWN }],
+        },
+        Panel {
+            title: "rotor speeds".into(),
+            unit: "rpm",
+            curves: (0..4)
+                .map(|i| Curve {
+                    label: rotor_names[i],
+                    values: samples.iter().map(|s| s.rotor_speed[i] * rpm).collect(),
+                    color: rotor_colors[i],
+                })
+                .collect(),
+        },
+    ];
+    panels(path, &t, (3, 1), &figure)
 }
 
 #[cfg(test)]

@@ -12,13 +12,15 @@
 //! - [`flight`]: recorded columns to signals and indices; [`thesis`]: the published numbers;
 //! - [`table`]: the side-by-side table; [`figures`]: SVG plots; [`report`]: the report folder;
 //! - [`reproduction`]: the four runs and their shape checks;
-//! - [`sweep`] and [`stats`]: the robustness sweep; [`questions`]: the open questions.
+//! - [`sweep`] and [`stats`]: the robustness sweep; [`questions`]: the open questions;
+//! - [`recovery`]: recovery from large attitude errors (native closed loop).
 #![deny(missing_docs)]
 
 pub mod error;
 pub mod figures;
 pub mod flight;
 pub mod questions;
+pub mod recovery;
 pub mod report;
 pub mod reproduction;
 pub mod run;
@@ -30,5 +32,5 @@ pub mod table;
 pub mod thesis;
 
 pub use error::{ExperimentError, Result};
-pub use scenario::{Condition, Controller, Scenario, THESIS_RUNS};
+pub use scenario::{Condition, Controller, Scenario, INTEGRAL_RUNS, THESIS_RUNS};
 pub use setup::{FmiVersion, Setup};
