@@ -195,3 +195,39 @@ fn a_log_format_with_a_write_conversion_is_shown_unformatted() {
     assert_eq!(case.rows().len(), 21);
     case.assert_clean();
 }
+
+#[test]
+fn ctrl_c_stops_the_run_and_keeps_the_rows() {
+    let case = Case::new("sigint");
+    let fmu = misbehaving_fmu(&case.dir);
+    let system = case.dir.join("system.toml");
+    std::fs::write(
+        &system,
+        format!("record = [\"bad.y\"]\n\n[master]\nstop = 2.0\n\n[instances.bad]\nfmu = \"{}\"\nperiod = 0.1\nstart = {{ mode = 4, at = 1.0 }}\n", fmu.display()),
+    )
+    .unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .arg("run")
+        .arg(&system)
+        .arg("--output")
+        .arg(case.csv())
+        .arg("--quiet")
+        .env("TMPDIR", &case.tmp)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The run reaches its hanging step at t = 0.9 s within milliseconds; the rows before it
+    // are with the parent (written out when the run ends).
+    std::thread::sleep(std::time::Duration::from_secs(3));
+    let sent = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(sent.success());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(130), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("error: interrupted (signal 2, SIGINT, Ctrl-C) instance 'bad' in fmi2DoStep at t = 0.9"),
+        "{}",
+        stderr(&out)
+    );
+    assert_rows_up_to_the_failure(&case);
+    case.assert_clean();
+}
