@@ -18,6 +18,7 @@ use serde::{Deserialize, Serialize};
 
 use fmi_types::FmiVersion;
 
+use crate::block::BlockLayout;
 use crate::failure::{panic_message, CallResult, Failure};
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model, ModelError, ModelResult};
@@ -26,7 +27,7 @@ use crate::resolved::Resolved;
 use crate::rules::{settable, SetPhase};
 use crate::state::{allowed, Function, State};
 use crate::value_refs::ValueRefs;
-use crate::variable::{Causality, VarType};
+use crate::variable::Causality;
 
 mod get;
 mod lookup;
@@ -90,24 +91,10 @@ pub struct Instance<M: Model> {
     last_set: Resolved<M::Var>,
     /// Per variable, the set phases in which the importer may set it (bits of [`phase_bit`]).
     settable_in: Vec<u8>,
-    /// Per variable, where its values start in the model's block of Float64 outputs (see
-    /// [`Model::f64_outputs`]), for the Float64 outputs, and in that of inputs likewise.
-    output_offsets: Vec<Option<usize>>,
-    input_offsets: Vec<Option<usize>>,
-}
-
-/// Per variable of `M`, where its values start in a block of the Float64 variables of
-/// `causality`, one after another in table order.
-fn block_offsets<M: Model>(causality: Causality) -> Vec<Option<usize>> {
-    M::variables()
-        .iter()
-        .scan(0, |next, var| {
-            let in_block = var.ty == VarType::Float64 && var.causality == causality;
-            let offset = in_block.then_some(*next);
-            *next += if in_block { var.len() } else { 0 };
-            Some(offset)
-        })
-        .collect()
+    /// Where the Float64 outputs and inputs sit in the model's blocks of them (see
+    /// [`Model::f64_outputs`]).
+    outputs: BlockLayout<M::Var>,
+    inputs: BlockLayout<M::Var>,
 }
 
 /// A step the model refused (Discard if it may be retried) or panicked in.
@@ -161,8 +148,8 @@ impl<M: Model> Instance<M> {
                         .sum()
                 })
                 .collect(),
-            output_offsets: block_offsets::<M>(Causality::Output),
-            input_offsets: block_offsets::<M>(Causality::Input),
+            outputs: BlockLayout::new(M::variables(), Causality::Output),
+            inputs: BlockLayout::new(M::variables(), Causality::Input),
         })
     }
 

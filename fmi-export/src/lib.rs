@@ -12,6 +12,7 @@
 //! state is a clone of the core ([`fmu_state`]).
 #![deny(missing_docs)]
 
+pub mod block;
 pub mod c_args;
 pub mod description;
 mod export;
@@ -32,5 +33,6 @@ pub mod value_refs;
 pub mod variable;
 pub mod xml;
 
+pub use block::BlockLayout;
 pub use model::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Provenance};
 pub use variable::{Causality, Initial, VarType, Variability, Variable};

@@ -1,6 +1,7 @@
 //! The one trait a model implements to become an FMU. It speaks Rust only: no C types,
 //! no FMI status codes, no value references. The export layer maps FMI calls onto it.
 
+use crate::block::BlockLayout;
 use crate::variable::Variable;
 
 /// Static facts about an FMU, shared by its FMI 2.0 and FMI 3.0 faces.
@@ -109,7 +110,9 @@ pub type ModelResult<T> = Result<T, ModelError>;
 /// FMU state save/restore uses `Clone`; serialisation uses serde (postcard encoding).
 ///
 /// Every get/set receives the variable's id from [`Model::variables`] and the element index
-/// (0 for scalars, row-major for matrices). The layer has already checked that the variable
+/// (0 for scalars, row-major for matrices); besides, a model may keep its Float64 outputs and
+/// inputs as one block each ([`Model::f64_outputs`], [`Model::f64_inputs`]), laid out by the
+/// table. The layer has already checked that the variable
 /// exists, has the right type, that the index is in range, that the call is allowed in the
 /// current state for that causality/variability, and that a Float64 value is finite.
 pub trait Model: Clone + Send + serde::Serialize + serde::de::DeserializeOwned + 'static {
@@ -132,38 +135,26 @@ pub trait Model: Clone + Send + serde::Serialize + serde::de::DeserializeOwned +
     /// range: the layer writes a call that sets only inputs without keeping the previous
     /// values, so only parameters may be refused (and a refused call is then undone).
     fn set_f64(&mut self, var: Self::Var, index: usize, value: f64) -> ModelResult<()>;
-    /// Reads the Float64 values of a whole get call: `values` holds the elements of `list[0]`,
-    /// then those of `list[1]`, and so on ([`each_mut`] walks them). The layer makes one such
-    /// call per FMI call. The default reads element by element ([`get_f64_each`]); a model
-    /// overrides it where that costs more than it should, e.g. to look its outputs up once per
-    /// call and copy arrays whole.
-    fn get_f64s(&mut self, list: &[Elements<Self::Var>], values: &mut [f64]) -> ModelResult<()> {
-        each_mut(list, values).try_for_each(|(elements, values)| get_f64_each(self, elements, values))
-    }
-    /// Writes the Float64 values of a whole set call that sets only inputs (values cannot be
-    /// refused there, see [`Model::set_f64`]), laid out as in [`Model::get_f64s`]. The default
-    /// writes element by element ([`set_f64_each`]).
-    fn set_f64s(&mut self, list: &[Elements<Self::Var>], values: &[f64]) -> ModelResult<()> {
-        each(list, values).try_for_each(|(elements, values)| set_f64_each(self, elements, values))
-    }
-    /// All the Float64 outputs in one array, brought up to date, if the model keeps them so:
-    /// in table order, each variable's elements row-major. The layer then reads a get call of
-    /// Float64 outputs alone as one copy per run of variables that follow each other both in
-    /// the call and in the table (a master usually asks in table order), without
-    /// [`Model::get_f64s`]. The default keeps them elsewhere (`None`).
-    fn f64_outputs(&mut self) -> ModelResult<Option<&[f64]>> {
+    /// All the Float64 outputs in one block, brought up to date, if the model keeps them so:
+    /// the values of the variables `layout` lists, in its order ([`BlockLayout::parts_mut`] fills
+    /// it; [`BlockLayout::sized`] sizes a `Vec`). The layer then reads a get call of Float64
+    /// outputs alone as one copy per run of variables that follow each other both in the call
+    /// and in the table (a master usually asks in table order). The default keeps them
+    /// elsewhere (`None`): the layer reads element by element.
+    fn f64_outputs(&mut self, _layout: &BlockLayout<Self::Var>) -> ModelResult<Option<&[f64]>> {
         Ok(None)
     }
-    /// All the Float64 inputs in one array holding their current values, if the model can
-    /// lend one: in table order, each variable's elements row-major. The layer writes a set
-    /// call of Float64 inputs alone into it, one copy per run as for [`Model::f64_outputs`],
-    /// and hands it back with [`Model::f64_inputs_written`]. The default has none (`None`).
-    fn f64_inputs(&mut self) -> Option<&mut [f64]> {
+    /// All the Float64 inputs in one block holding their current values, if the model can
+    /// lend one, laid out by `layout` as for [`Model::f64_outputs`]. The layer writes a set
+    /// call of Float64 inputs alone into it, one copy per run, and hands it back with
+    /// [`Model::f64_inputs_written`]. The default has none (`None`): the layer writes element
+    /// by element.
+    fn f64_inputs(&mut self, _layout: &BlockLayout<Self::Var>) -> Option<&mut [f64]> {
         None
     }
     /// Takes over the values the layer wrote into [`Model::f64_inputs`] (inputs, so they
     /// cannot be refused, see [`Model::set_f64`]).
-    fn f64_inputs_written(&mut self) -> ModelResult<()> {
+    fn f64_inputs_written(&mut self, _layout: &BlockLayout<Self::Var>) -> ModelResult<()> {
         Ok(())
     }
 
@@ -221,98 +212,5 @@ impl<V: Copy> Elements<V> {
     /// The whole of a variable with `len` elements.
     pub fn whole(var: V, len: usize) -> Self {
         Elements { var, first: 0, len }
-    }
-}
-
-/// The values of a call variable by variable: each entry of `list` with its slice of `values`
-/// (which holds exactly their elements, in order).
-pub fn each_mut<'a, V: Copy>(
-    list: &'a [Elements<V>],
-    values: &'a mut [f64],
-) -> impl Iterator<Item = (Elements<V>, &'a mut [f64])> + 'a {
-    let mut rest = values;
-    list.iter().map(move |&elements| {
-        let (values, tail) = std::mem::take(&mut rest).split_at_mut(elements.len);
-        rest = tail;
-        (elements, values)
-    })
-}
-
-/// [`each_mut`] for values to write.
-pub fn each<'a, V: Copy>(list: &'a [Elements<V>], values: &'a [f64]) -> impl Iterator<Item = (Elements<V>, &'a [f64])> + 'a {
-    let mut rest = values;
-    list.iter().map(move |&elements| {
-        let (values, tail) = rest.split_at(elements.len);
-        rest = tail;
-        (elements, values)
-    })
-}
-
-/// Copies elements `first..first + values.len()` of `source`, a variable's storage, into
-/// `values` (for [`Model::get_f64s`]); an error if `source` has fewer.
-#[inline]
-pub fn copy_elements(source: &[f64], first: usize, values: &mut [f64]) -> ModelResult<()> {
-    let Some(from) = source.get(first..first + values.len()) else {
-        return Err(elements_out_of_range(first, values.len(), source.len()));
-    };
-    // Vectors of three are the usual array here: copied in place, where a library copy's
-    // set-up would cost more than the copy.
-    match (<&mut [f64; 3]>::try_from(&mut *values), <&[f64; 3]>::try_from(from)) {
-        (Ok(to), Ok(from)) => *to = *from,
-        _ => values.copy_from_slice(from),
-    }
-    Ok(())
-}
-
-#[cold]
-fn elements_out_of_range(first: usize, len: usize, available: usize) -> ModelError {
-    ModelError::error(format!("elements {first}..{} asked of a variable with {available}", first + len))
-}
-
-/// The elements of one variable read one at a time with [`Model::get_f64`]: the default of
-/// [`Model::get_f64s`], and what an override falls back on for the variables it does not
-/// treat itself.
-pub fn get_f64_each<M: Model>(model: &mut M, elements: Elements<M::Var>, values: &mut [f64]) -> ModelResult<()> {
-    for (k, value) in values.iter_mut().enumerate() {
-        *value = model.get_f64(elements.var, elements.first + k)?;
-    }
-    Ok(())
-}
-
-/// The elements of one variable written one at a time with [`Model::set_f64`] (see
-/// [`get_f64_each`]).
-pub fn set_f64_each<M: Model>(model: &mut M, elements: Elements<M::Var>, values: &[f64]) -> ModelResult<()> {
-    for (k, &value) in values.iter().enumerate() {
-        model.set_f64(elements.var, elements.first + k, value)?;
-    }
-    Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn copied_elements_are_the_ones_asked_for() {
-        let source = [1.0, 2.0, 3.0, 4.0];
-        for (first, len) in [(0, 1), (0, 3), (1, 3), (0, 4), (2, 2), (3, 1), (4, 0)] {
-            let mut values = vec![0.0; len];
-            copy_elements(&source, first, &mut values).unwrap();
-            assert_eq!(values, source[first..first + len], "{first} {len}");
-        }
-        let error = copy_elements(&source, 2, &mut [0.0; 3]).unwrap_err();
-        assert_eq!(error.message, "elements 2..5 asked of a variable with 4");
-    }
-
-    #[test]
-    fn each_splits_the_values_variable_by_variable() {
-        let list = [Elements { var: 'a', first: 1, len: 2 }, Elements::whole('b', 0), Elements::whole('c', 3)];
-        let mut values = [1.0, 2.0, 3.0, 4.0, 5.0];
-        let lens: Vec<(char, usize)> = each(&list, &values).map(|(e, v)| (e.var, v.len())).collect();
-        assert_eq!(lens, [('a', 2), ('b', 0), ('c', 3)]);
-        for (e, v) in each_mut(&list, &mut values) {
-            v.iter_mut().for_each(|x| *x += e.first as f64 * 10.0);
-        }
-        assert_eq!(values, [11.0, 12.0, 3.0, 4.0, 5.0]);
     }
 }

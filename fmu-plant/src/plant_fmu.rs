@@ -7,8 +7,7 @@
 //! it for good, which validates every parameter. Outputs are computed once per state and
 //! input set and cached until the next set or step.
 
-use fmi_export::model::{copy_elements, each, each_mut, get_f64_each};
-use fmi_export::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::Matrix3;
 use quadrotor::plant::dryden::TurbulenceSpec;
 use quadrotor::plant::{Plant, PlantInputs, PlantOutputs, PlantParams};
@@ -43,103 +42,83 @@ pub struct PlantFmu {
     start_time: f64,
     plant: Option<Plant>,
     initialized: bool,
+    /// The outputs of the current state and inputs, once computed (cached until the next set
+    /// or step).
     #[serde(skip)]
-    outputs: Option<Outputs>,
+    outputs: Option<PlantOutputs>,
+    /// `outputs` laid out as the layer's block ([`Model::f64_outputs`]); empty until filled,
+    /// emptied with them.
+    #[serde(skip)]
+    output_block: Vec<f64>,
     /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]).
     #[serde(skip)]
-    input_block: [f64; 10],
-}
-
-/// How many values the Float64 outputs have together (a test checks it against the table).
-const OUTPUT_VALUES: usize = 61;
-
-/// The outputs of the current state and inputs, as the plant gives them and as one block in
-/// table order, matrices row-major ([`Model::f64_outputs`]).
-#[derive(Clone, Debug)]
-struct Outputs {
-    values: PlantOutputs,
-    block: [f64; OUTPUT_VALUES],
-}
-
-impl Outputs {
-    /// Lays the values out in the block.
-    fn fill_block(&mut self) {
-        let (values, block) = (&self.values, &mut self.block);
-        let m = &values.measured;
-        // nalgebra stores matrices column-major: the transposes are row-major.
-        let (r, r_meas) = (values.r.transpose(), m.r.transpose());
-        let parts: [&[f64]; 16] = [
-            values.x.as_slice(),
-            values.v.as_slice(),
-            r.as_slice(),
-            values.q.as_slice(),
-            values.rpy.as_slice(),
-            values.omega.as_slice(),
-            values.rotor_speed.as_slice(),
-            values.rotor_thrust.as_slice(),
-            std::slice::from_ref(&values.thrust),
-            values.wind.as_slice(),
-            values.wind_force.as_slice(),
-            m.x.as_slice(),
-            m.v.as_slice(),
-            r_meas.as_slice(),
-            m.rpy.as_slice(),
-            m.omega.as_slice(),
-        ];
-        let mut at = 0;
-        for part in parts {
-            block[at..at + part.len()].copy_from_slice(part);
-            at += part.len();
-        }
-    }
+    input_block: Vec<f64>,
 }
 
 fn element_mut<const N: usize>(v: &mut nalgebra::SVector<f64, N>, i: usize) -> ModelResult<&mut f64> {
-    v.get_mut(i).ok_or_else(|| ModelError::error(format!("element {i} out of range")))
+    v.get_mut(i).ok_or_else(|| out_of_range(i))
 }
 
 /// Row-major element `i` of a 3×3 matrix.
 fn matrix_element_mut(m: &mut Matrix3<f64>, i: usize) -> ModelResult<&mut f64> {
-    m.get_mut((i / 3, i % 3)).ok_or_else(|| ModelError::error(format!("element {i} out of range")))
+    m.get_mut((i / 3, i % 3)).ok_or_else(|| out_of_range(i))
 }
 
 fn not_of_type(var: Var, ty: &str) -> ModelError {
     ModelError::error(format!("{var:?} is not a {ty} variable"))
 }
 
-/// Where output `var` is stored (nalgebra's column-major order for the 3×3 matrices, flagged
-/// by `true`); `None` if `var` is not an output.
-fn output_storage(o: &PlantOutputs, var: Var) -> Option<(&[f64], bool)> {
+/// Where the plant's outputs keep output `var` (nalgebra's column-major order for the 3×3
+/// matrices, flagged by `true`); `None` if `var` is not a Float64 output (a test checks it
+/// against the table).
+fn output_part(var: Var) -> Option<fn(&PlantOutputs) -> (&[f64], bool)> {
     use Var::*;
-    let m = &o.measured;
     Some(match var {
-        X => (o.x.as_slice(), false),
-        V => (o.v.as_slice(), false),
-        R => (o.r.as_slice(), true),
-        Q => (o.q.as_slice(), false),
-        Rpy => (o.rpy.as_slice(), false),
-        Omega => (o.omega.as_slice(), false),
-        RotorSpeed => (o.rotor_speed.as_slice(), false),
-        RotorThrust => (o.rotor_thrust.as_slice(), false),
-        Thrust => (std::slice::from_ref(&o.thrust), false),
-        Wind => (o.wind.as_slice(), false),
-        WindForce => (o.wind_force.as_slice(), false),
-        XMeas => (m.x.as_slice(), false),
-        VMeas => (m.v.as_slice(), false),
-        RMeas => (m.r.as_slice(), true),
-        RpyMeas => (m.rpy.as_slice(), false),
-        OmegaMeas => (m.omega.as_slice(), false),
+        X => |o| (o.x.as_slice(), false),
+        V => |o| (o.v.as_slice(), false),
+        R => |o| (o.r.as_slice(), true),
+        Q => |o| (o.q.as_slice(), false),
+        Rpy => |o| (o.rpy.as_slice(), false),
+        Omega => |o| (o.omega.as_slice(), false),
+        RotorSpeed => |o| (o.rotor_speed.as_slice(), false),
+        RotorThrust => |o| (o.rotor_thrust.as_slice(), false),
+        Thrust => |o| (std::slice::from_ref(&o.thrust), false),
+        Wind => |o| (o.wind.as_slice(), false),
+        WindForce => |o| (o.wind_force.as_slice(), false),
+        XMeas => |o| (o.measured.x.as_slice(), false),
+        VMeas => |o| (o.measured.v.as_slice(), false),
+        RMeas => |o| (o.measured.r.as_slice(), true),
+        RpyMeas => |o| (o.measured.rpy.as_slice(), false),
+        OmegaMeas => |o| (o.measured.omega.as_slice(), false),
         _ => return None,
     })
 }
 
-/// Reads elements `first..first + values.len()` (row-major for matrices) of output `var`.
-fn read_output(o: &PlantOutputs, var: Var, first: usize, values: &mut [f64]) -> ModelResult<()> {
-    let (storage, matrix) = output_storage(o, var).ok_or_else(|| not_of_type(var, "Float64"))?;
+/// Where the plant's inputs keep input `var`; `None` if `var` is not an input (a test checks
+/// it against the table).
+fn input_part(var: Var) -> Option<fn(&mut PlantInputs) -> &mut [f64]> {
+    Some(match var {
+        Var::RotorSpeedCmd => |i| i.rotor_speed_cmd.as_mut_slice(),
+        Var::ForceExt => |i| i.force_ext.as_mut_slice(),
+        Var::TorqueExt => |i| i.torque_ext.as_mut_slice(),
+        _ => return None,
+    })
+}
+
+/// Reads elements `first..first + values.len()` (row-major for matrices) of an output kept as
+/// `(storage, matrix)` (see [`output_part`]).
+fn read_output((storage, matrix): (&[f64], bool), first: usize, values: &mut [f64]) -> ModelResult<()> {
     if !matrix {
-        return copy_elements(storage, first, values);
+        let from = storage.get(first..first + values.len()).ok_or_else(|| out_of_range(first + values.len() - 1))?;
+        // Vectors of three are the usual array: copied in place, where a library copy's set-up
+        // would cost more than the copy.
+        match (<&mut [f64; 3]>::try_from(&mut *values), <&[f64; 3]>::try_from(from)) {
+            (Ok(to), Ok(from)) => *to = *from,
+            _ => values.copy_from_slice(from),
+        }
+        return Ok(());
     }
-    // Row-major from nalgebra's column-major storage; the whole matrix, as a master reads it,
+    // Row-major from nalgebra's column-major storage; the whole matrix, as the block holds it,
     // in one unrolled pass.
     if let (0, Ok(whole), Ok(columns)) = (first, <&mut [f64; 9]>::try_from(&mut *values), <&[f64; 9]>::try_from(storage)) {
         for (k, value) in whole.iter_mut().enumerate() {
@@ -150,11 +129,14 @@ fn read_output(o: &PlantOutputs, var: Var, first: usize, values: &mut [f64]) -> 
     for (k, value) in values.iter_mut().enumerate() {
         let i = first + k;
         let at = (i < 9).then(|| (i % 3) * 3 + i / 3);
-        *value = *at
-            .and_then(|at| storage.get(at))
-            .ok_or_else(|| ModelError::error(format!("element {i} out of range")))?;
+        *value = *at.and_then(|at| storage.get(at)).ok_or_else(|| out_of_range(i))?;
     }
     Ok(())
+}
+
+#[cold]
+fn out_of_range(i: usize) -> ModelError {
+    ModelError::error(format!("element {i} out of range"))
 }
 
 /// The Float64 parameter or input `var` as a mutable scalar, element `i`.
@@ -165,13 +147,13 @@ fn float_slot<'a>(
     i: usize,
 ) -> ModelResult<&'a mut f64> {
     use Var::*;
+    if let Some(part) = input_part(var) {
+        return part(inputs).get_mut(i).ok_or_else(|| out_of_range(i));
+    }
     let v = &mut params.vehicle;
     let w = &mut params.wind;
     let s = &mut params.sensors;
     match var {
-        RotorSpeedCmd => element_mut::<4>(&mut inputs.rotor_speed_cmd, i),
-        ForceExt => element_mut(&mut inputs.force_ext, i),
-        TorqueExt => element_mut(&mut inputs.torque_ext, i),
         M => Ok(&mut v.mass),
         J => matrix_element_mut(&mut v.inertia, i),
         G => Ok(&mut v.gravity),
@@ -225,19 +207,34 @@ impl PlantFmu {
     }
 
     /// The outputs of the current state and inputs (cached).
-    fn outputs(&mut self) -> ModelResult<&Outputs> {
+    fn outputs(&mut self) -> ModelResult<&PlantOutputs> {
         if self.outputs.is_none() {
             let values = self.plant()?.outputs();
-            // Built where it is kept: the outputs are large.
-            self.outputs.insert(Outputs { values, block: [0.0; OUTPUT_VALUES] }).fill_block();
+            self.outputs = Some(values);
         }
         self.outputs.as_ref().ok_or_else(|| ModelError::error("the outputs could not be computed"))
+    }
+
+    /// Forgets the outputs after a set or a step.
+    fn forget_outputs(&mut self) {
+        self.outputs = None;
+        self.output_block.clear();
+    }
+
+    /// Lays the current outputs out in `block` as `layout` says.
+    fn fill_outputs(&mut self, layout: &BlockLayout<Var>, block: &mut Vec<f64>) -> ModelResult<()> {
+        let values = self.outputs()?;
+        for (var, slot) in layout.parts_mut(layout.sized(block)) {
+            let part = output_part(var).ok_or_else(|| not_of_type(var, "Float64 output"))?;
+            read_output(part(values), 0, slot)?;
+        }
+        Ok(())
     }
 
     /// Something was set: before initialisation ends the plant is rebuilt on the next read;
     /// afterwards inputs and tunable parameters go straight to the running plant.
     fn changed(&mut self, var: Var) -> ModelResult<()> {
-        self.outputs = None;
+        self.forget_outputs();
         if !self.initialized {
             self.plant = None;
             return Ok(());
@@ -246,7 +243,7 @@ impl PlantFmu {
             return Err(ModelError::error("the plant is missing after initialisation"));
         };
         match var {
-            Var::RotorSpeedCmd | Var::ForceExt | Var::TorqueExt => plant.inputs = self.inputs.clone(),
+            input if input_part(input).is_some() => plant.inputs = self.inputs.clone(),
             Var::WindGain => plant
                 .set_wind_gain(self.params.wind.gain)
                 .map_err(|e| ModelError::invalid_parameter(&e.name, &e.value, e.why))?,
@@ -281,7 +278,8 @@ impl Model for PlantFmu {
             plant: None,
             initialized: false,
             outputs: None,
-            input_block: [0.0; 10],
+            output_block: Vec::new(),
+            input_block: Vec::new(),
         })
     }
 
@@ -289,9 +287,9 @@ impl Model for PlantFmu {
         if matches!(var, Var::Layout | Var::WindSpec | Var::Seed | Var::WindEnable) {
             return Err(not_of_type(var, "Float64"));
         }
-        if is_output(var) {
+        if let Some(part) = output_part(var) {
             let mut value = 0.0;
-            read_output(&self.outputs()?.values, var, index, std::slice::from_mut(&mut value))?;
+            read_output(part(self.outputs()?), index, std::slice::from_mut(&mut value))?;
             return Ok(value);
         }
         float_slot(&mut self.params, &mut self.inputs, var, index).map(|v| *v)
@@ -308,50 +306,35 @@ impl Model for PlantFmu {
         result
     }
 
-    fn get_f64s(&mut self, list: &[Elements<Var>], values: &mut [f64]) -> ModelResult<()> {
-        for (e, values) in each_mut(list, values) {
-            if is_output(e.var) {
-                // One look at the cached outputs for the whole array.
-                read_output(&self.outputs()?.values, e.var, e.first, values)?;
-            } else {
-                get_f64_each(self, e, values)?;
+    fn f64_outputs(&mut self, layout: &BlockLayout<Var>) -> ModelResult<Option<&[f64]>> {
+        if self.output_block.is_empty() {
+            let mut block = std::mem::take(&mut self.output_block);
+            let filled = self.fill_outputs(layout, &mut block);
+            if filled.is_err() {
+                block.clear();
             }
+            self.output_block = block;
+            filled?;
         }
-        Ok(())
+        Ok(Some(&self.output_block))
     }
 
-    fn set_f64s(&mut self, list: &[Elements<Var>], values: &[f64]) -> ModelResult<()> {
-        // Inputs only (the layer's contract): write every element, then pass each array on once.
-        for (e, values) in each(list, values) {
-            for (k, &value) in values.iter().enumerate() {
-                *float_slot(&mut self.params, &mut self.inputs, e.var, e.first + k)? = value;
-            }
-            self.changed(e.var)?;
-        }
-        Ok(())
-    }
-
-    fn f64_outputs(&mut self) -> ModelResult<Option<&[f64]>> {
-        Ok(Some(&self.outputs()?.block))
-    }
-
-    fn f64_inputs(&mut self) -> Option<&mut [f64]> {
-        // rotor_speed_cmd[4], force_ext[3], torque_ext[3]: the inputs in table order (a test
-        // checks it).
-        let i = &self.inputs;
-        let parts = [i.rotor_speed_cmd.as_slice(), i.force_ext.as_slice(), i.torque_ext.as_slice()];
-        for (at, part) in [0, 4, 7].into_iter().zip(parts) {
-            self.input_block[at..at + part.len()].copy_from_slice(part);
+    fn f64_inputs(&mut self, layout: &BlockLayout<Var>) -> Option<&mut [f64]> {
+        for (var, slot) in layout.parts_mut(layout.sized(&mut self.input_block)) {
+            slot.copy_from_slice(input_part(var)?(&mut self.inputs));
         }
         Some(&mut self.input_block)
     }
 
-    fn f64_inputs_written(&mut self) -> ModelResult<()> {
-        let (i, b) = (&mut self.inputs, &self.input_block);
-        i.rotor_speed_cmd = nalgebra::Vector4::new(b[0], b[1], b[2], b[3]);
-        i.force_ext = nalgebra::Vector3::new(b[4], b[5], b[6]);
-        i.torque_ext = nalgebra::Vector3::new(b[7], b[8], b[9]);
-        self.changed(Var::RotorSpeedCmd)
+    fn f64_inputs_written(&mut self, layout: &BlockLayout<Var>) -> ModelResult<()> {
+        let mut last = None;
+        for (var, values) in layout.parts(&self.input_block) {
+            let part = input_part(var).ok_or_else(|| not_of_type(var, "Float64 input"))?;
+            part(&mut self.inputs).copy_from_slice(values);
+            last = Some(var);
+        }
+        // Every input goes to the plant the same way: one pass for them all.
+        last.map_or(Ok(()), |var| self.changed(var))
     }
 
     fn get_i32(&mut self, var: Var, _index: usize) -> ModelResult<i32> {
@@ -391,14 +374,14 @@ impl Model for PlantFmu {
     fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>) -> ModelResult<()> {
         self.start_time = start_time;
         self.plant = None;
-        self.outputs = None;
+        self.forget_outputs();
         Ok(())
     }
 
     fn exit_initialization(&mut self) -> ModelResult<()> {
         let plant = self.build()?;
         self.plant = Some(plant);
-        self.outputs = None;
+        self.forget_outputs();
         self.initialized = true;
         Ok(())
     }
@@ -406,30 +389,25 @@ impl Model for PlantFmu {
     fn do_step(&mut self, _t: f64, h: f64) -> ModelResult<()> {
         let plant = self.plant.as_mut().ok_or_else(|| ModelError::error("do_step before initialisation"))?;
         plant.step(h).map_err(|e| ModelError::error(e.to_string()))?;
-        self.outputs = None;
+        self.forget_outputs();
         Ok(())
     }
 }
 
-/// True for the output variables (a match, not a search of the table: it runs for every
-/// element read; a test checks it against the table).
-fn is_output(var: Var) -> bool {
-    use Var::*;
-    matches!(
-        var,
-        X | V | R | Q | Rpy | Omega | RotorSpeed | RotorThrust | Thrust | Wind | WindForce | XMeas | VMeas | RMeas | RpyMeas | OmegaMeas
-    )
-}
-
 #[cfg(test)]
-mod output_list_tests {
+mod part_tests {
     use super::*;
-    use fmi_export::Causality;
+    use fmi_export::{Causality, VarType};
 
     #[test]
-    fn is_output_agrees_with_the_variable_table() {
+    fn the_parts_are_the_float64_outputs_and_inputs_of_the_table() {
         for v in VARIABLES {
-            assert_eq!(is_output(v.id), v.causality == Causality::Output, "{:?}", v.id);
+            let float = v.ty == VarType::Float64;
+            assert_eq!(output_part(v.id).is_some(), float && v.causality == Causality::Output, "{:?}", v.id);
+            assert_eq!(input_part(v.id).is_some(), float && v.causality == Causality::Input, "{:?}", v.id);
+            if let Some(part) = input_part(v.id) {
+                assert_eq!(part(&mut PlantInputs::default()).len(), v.len(), "{:?}", v.id);
+            }
         }
     }
 }

@@ -2,10 +2,10 @@
 
 use std::path::Path;
 
-use fmi_export::{Elements, InstanceContext, Model};
+use fmi_export::{InstanceContext, Model};
 use quadrotor::vehicle::{Vehicle, RPM, THESIS_CT};
 
-use crate::variables::Var;
+use crate::variables::{Var, VARIABLES};
 use crate::PlantFmu;
 
 fn fresh() -> PlantFmu {
@@ -214,68 +214,49 @@ fn seeds_select_the_noise_and_state_round_trips_through_serialisation() {
 }
 
 #[test]
-fn array_reads_and_writes_agree_with_element_access() {
-    use fmi_export::Causality;
+fn the_blocks_agree_with_element_access() {
+    use fmi_export::{BlockLayout, Causality};
+    let (outputs, inputs) = (BlockLayout::new(VARIABLES, Causality::Output), BlockLayout::new(VARIABLES, Causality::Input));
     let mut m = fresh();
     set(&mut m, Var::Rpy0, 0, 0.3);
     set(&mut m, Var::Rpy0, 1, -0.2);
     set(&mut m, Var::Rpy0, 2, 1.1);
     initialise(&mut m);
     let speeds = [0.9, 1.0, 1.1, 1.05].map(|f| f * hover_speed());
-    if let Err(e) = m.set_f64s(&[Elements::whole(Var::RotorSpeedCmd, 4)], &speeds) {
+    let at = inputs.range(Var::RotorSpeedCmd).expect("rotor_speed_cmd is an input");
+    m.f64_inputs(&inputs).expect("a block")[at].copy_from_slice(&speeds);
+    if let Err(e) = m.f64_inputs_written(&inputs) {
         panic!("set rotor_speed_cmd: {e}");
     }
     steps(&mut m, 1e-3, 50);
     for (i, &speed) in speeds.iter().enumerate() {
         assert_eq!(get(&mut m, Var::RotorSpeedCmd, i), speed);
     }
-    // Every Float64 output read whole equals the same output read element by element (row-major
-    // for the rotation matrices, which are not symmetric here).
-    for v in crate::variables::VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
-        if v.ty != fmi_export::VarType::Float64 {
-            continue;
-        }
-        let mut whole = vec![0.0; v.len()];
-        if let Err(e) = m.get_f64s(&[Elements::whole(v.id, v.len())], &mut whole) {
-            panic!("get {:?}: {e}", v.id);
-        }
-        let single: Vec<f64> = (0..v.len()).map(|i| get(&mut m, v.id, i)).collect();
-        assert_eq!(whole, single, "{:?}", v.id);
-        if v.len() > 1 {
-            let mut tail = vec![0.0; v.len() - 1];
-            assert!(m.get_f64s(&[Elements { var: v.id, first: 1, len: v.len() - 1 }], &mut tail).is_ok());
-            assert_eq!(tail, single[1..], "{:?}", v.id);
-        }
-    }
-    // All of them in one call, as a master reads them, equal the same read one by one.
-    let outputs: Vec<_> = crate::variables::VARIABLES
-        .iter()
-        .filter(|v| v.causality == Causality::Output && v.ty == fmi_export::VarType::Float64)
-        .collect();
-    let list: Vec<_> = outputs.iter().map(|v| Elements::whole(v.id, v.len())).collect();
-    let mut together = vec![0.0; list.iter().map(|e| e.len).sum()];
-    if let Err(e) = m.get_f64s(&list, &mut together) {
-        panic!("get all outputs: {e}");
-    }
-    let one_by_one: Vec<f64> = outputs.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
-    assert_eq!(together, one_by_one);
-    // The block of outputs is all of them in table order.
-    match m.f64_outputs() {
+    // The block of outputs is every Float64 output of the table in order, each equal to the
+    // same output read element by element (row-major for the rotation matrices, which are not
+    // symmetric here).
+    let float_outputs = || VARIABLES.iter().filter(|v| v.causality == Causality::Output && v.ty == fmi_export::VarType::Float64);
+    let one_by_one: Vec<f64> = float_outputs().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
+    match m.f64_outputs(&outputs) {
         Ok(Some(block)) => assert_eq!(block, one_by_one.as_slice()),
         other => panic!("no block of outputs: {other:?}"),
     }
     // The block of inputs is all of them in table order, and what is written into it arrives.
-    let inputs: Vec<_> = crate::variables::VARIABLES.iter().filter(|v| v.causality == Causality::Input).collect();
-    let current: Vec<f64> = inputs.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
-    let lent = m.f64_inputs().map(|block| block.to_vec());
+    let input_vars: Vec<_> = VARIABLES.iter().filter(|v| v.causality == Causality::Input).collect();
+    let current: Vec<f64> = input_vars.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
+    let lent = m.f64_inputs(&inputs).map(|block| block.to_vec());
     assert_eq!(lent.as_deref(), Some(current.as_slice()));
     let written: Vec<f64> = (0..current.len()).map(|k| k as f64 + 100.0).collect();
-    m.f64_inputs().expect("a block").copy_from_slice(&written);
-    if let Err(e) = m.f64_inputs_written() {
+    m.f64_inputs(&inputs).expect("a block").copy_from_slice(&written);
+    if let Err(e) = m.f64_inputs_written(&inputs) {
         panic!("written inputs: {e}");
     }
-    let now: Vec<f64> = inputs.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
+    let now: Vec<f64> = input_vars.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
     assert_eq!(now, written);
+    // Written inputs reach the running plant: the outputs that feed through change at once.
+    let thrust = outputs.range(Var::Thrust).expect("thrust is an output");
+    let new_thrust = m.f64_outputs(&outputs).ok().flatten().map(|block| block[thrust.start]);
+    assert_ne!(new_thrust, Some(one_by_one[thrust.start]));
     // Element 2 of R (row-major) is row 1, column 2 of R(q); R is not symmetric here.
     let q = nalgebra::Vector4::from_fn(|i, _| get(&mut m, Var::Q, i));
     let r = quadrotor::plant::rigid_body::rotation(&q);

@@ -53,7 +53,7 @@ impl<M: Model> Instance<M> {
     pub fn get_into<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult<()> {
         let (refs, version) = (&self.refs, self.version);
         let span = |vr| span_of::<M>(refs, version, vr, T::TYPE);
-        self.last_get.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in, &self.output_offsets)?;
+        self.last_get.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in, self.outputs.offsets())?;
         let count = self.last_get.count();
         if count != out.len() {
             return Err(Failure::error(format!(
@@ -62,7 +62,7 @@ impl<M: Model> Instance<M> {
             )));
         }
         if let Some(runs) = self.last_get.runs() {
-            let read = T::read_block(&mut self.core.model, runs, out);
+            let read = T::read_block(&mut self.core.model, &self.outputs, runs, out);
             if read.map_err(|e| list_failed::<M>("reading", self.last_get.spans(), e))? {
                 return Ok(());
             }

@@ -2,7 +2,8 @@
 //! element, a whole call's list or a block, and the checks a value passes before any value of
 //! a set call is applied.
 
-use crate::model::{copy_elements, Elements, Model, ModelError, ModelResult};
+use crate::block::BlockLayout;
+use crate::model::{Elements, Model, ModelError, ModelResult};
 use crate::resolved::Run;
 use crate::variable::{VarType, Variable};
 
@@ -23,7 +24,7 @@ pub trait Scalar: Sized + Clone + std::fmt::Debug {
     fn get<M: Model>(model: &mut M, var: M::Var, index: usize) -> ModelResult<Self>;
     /// Writes one element to the model.
     fn set<M: Model>(model: &mut M, var: M::Var, index: usize, value: Self) -> ModelResult<()>;
-    /// Reads the elements of a whole get call, variable by variable (see [`Model::get_f64s`]).
+    /// Reads the elements of a whole get call, element by element.
     fn get_list<M: Model>(model: &mut M, list: &[Elements<M::Var>], out: &mut [Self]) -> ModelResult<()> {
         let mut slots = out.iter_mut();
         for e in list {
@@ -33,7 +34,7 @@ pub trait Scalar: Sized + Clone + std::fmt::Debug {
         }
         Ok(())
     }
-    /// Writes the elements of a whole set call of inputs (see [`Model::set_f64s`]).
+    /// Writes the elements of a whole set call of inputs, element by element.
     fn set_list<M: Model>(model: &mut M, list: &[Elements<M::Var>], values: &[Self]) -> ModelResult<()> {
         let mut values = values.iter();
         for e in list {
@@ -49,12 +50,12 @@ pub trait Scalar: Sized + Clone + std::fmt::Debug {
     }
     /// Reads `runs` of the model's block of outputs of this type into `out`; false if the model
     /// keeps no such block (see [`Model::f64_outputs`]).
-    fn read_block<M: Model>(_model: &mut M, _runs: &[Run], _out: &mut [Self]) -> ModelResult<bool> {
+    fn read_block<M: Model>(_model: &mut M, _layout: &BlockLayout<M::Var>, _runs: &[Run], _out: &mut [Self]) -> ModelResult<bool> {
         Ok(false)
     }
     /// Writes `values` into `runs` of the model's block of inputs of this type; false if the
     /// model lends no such block (see [`Model::f64_inputs`]).
-    fn write_block<M: Model>(_model: &mut M, _runs: &[Run], _values: &[Self]) -> ModelResult<bool> {
+    fn write_block<M: Model>(_model: &mut M, _layout: &BlockLayout<M::Var>, _runs: &[Run], _values: &[Self]) -> ModelResult<bool> {
         Ok(false)
     }
     /// Whether a value passes every check that does not depend on its variable.
@@ -106,6 +107,17 @@ fn short_block(what: &str, len: usize, run: &Run) -> ModelError {
     ))
 }
 
+/// Copies `from` into `to`, of the same length.
+#[inline]
+fn copy_values(from: &[f64], to: &mut [f64]) {
+    // Vectors of three are the usual run here: copied in place, where a library copy's set-up
+    // would cost more than the copy.
+    match (<&mut [f64; 3]>::try_from(&mut *to), <&[f64; 3]>::try_from(from)) {
+        (Ok(to), Ok(from)) => *to = *from,
+        _ => to.copy_from_slice(from),
+    }
+}
+
 #[cold]
 fn not_finite<V>(var: &Variable<V>, value: f64) -> String {
     format!("'{}' = {value} is not a finite number", var.name)
@@ -122,17 +134,11 @@ impl Scalar for f64 {
     fn set<M: Model>(model: &mut M, var: M::Var, index: usize, value: Self) -> ModelResult<()> {
         model.set_f64(var, index, value)
     }
-    fn get_list<M: Model>(model: &mut M, list: &[Elements<M::Var>], out: &mut [Self]) -> ModelResult<()> {
-        model.get_f64s(list, out)
-    }
-    fn set_list<M: Model>(model: &mut M, list: &[Elements<M::Var>], values: &[Self]) -> ModelResult<()> {
-        model.set_f64s(list, values)
-    }
     fn from_time(time: f64) -> Option<Self> {
         Some(time)
     }
-    fn read_block<M: Model>(model: &mut M, runs: &[Run], out: &mut [Self]) -> ModelResult<bool> {
-        let Some(block) = model.f64_outputs()? else {
+    fn read_block<M: Model>(model: &mut M, layout: &BlockLayout<M::Var>, runs: &[Run], out: &mut [Self]) -> ModelResult<bool> {
+        let Some(block) = model.f64_outputs(layout)? else {
             return Ok(false);
         };
         let mut at = 0;
@@ -140,13 +146,13 @@ impl Scalar for f64 {
             let Some(from) = block.get(run.from..run.from + run.len) else {
                 return Err(short_block("outputs", block.len(), run));
             };
-            copy_elements(from, 0, &mut out[at..at + run.len])?;
+            copy_values(from, &mut out[at..at + run.len]);
             at += run.len;
         }
         Ok(true)
     }
-    fn write_block<M: Model>(model: &mut M, runs: &[Run], values: &[Self]) -> ModelResult<bool> {
-        let Some(block) = model.f64_inputs() else {
+    fn write_block<M: Model>(model: &mut M, layout: &BlockLayout<M::Var>, runs: &[Run], values: &[Self]) -> ModelResult<bool> {
+        let Some(block) = model.f64_inputs(layout) else {
             return Ok(false);
         };
         let mut at = 0;
@@ -157,7 +163,7 @@ impl Scalar for f64 {
             to.copy_from_slice(&values[at..at + run.len]);
             at += run.len;
         }
-        model.f64_inputs_written()?;
+        model.f64_inputs_written(layout)?;
         Ok(true)
     }
     fn is_plain(&self) -> bool {

@@ -4,6 +4,7 @@
 
 use super::lookup::{list_failed, span_of};
 use super::{Instance, Scalar};
+use crate::block::BlockLayout;
 use crate::failure::{CallResult, Failure};
 use crate::logger::Status;
 use crate::model::{Elements, Model, ModelResult};
@@ -52,7 +53,7 @@ impl<M: Model> Instance<M> {
         let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
             (position..end).try_for_each(|i| value(i).check(variable).map_err(|why| (i - position, why)))
         };
-        self.set_with(vrs, n_values, plain, check, &value, |model, list, _| {
+        self.set_with(vrs, n_values, plain, check, &value, |model, _, list, _| {
             let mut position = 0;
             for e in list {
                 for element in e.first..e.first + e.len {
@@ -70,9 +71,9 @@ impl<M: Model> Instance<M> {
         let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
             T::check_all(&values[position..end], variable)
         };
-        self.set_with(vrs, values.len(), || T::all_plain(values), check, &|i| values[i].clone(), |model, list, runs| {
+        self.set_with(vrs, values.len(), || T::all_plain(values), check, &|i| values[i].clone(), |model, layout, list, runs| {
             match runs {
-                Some(runs) if T::write_block(model, runs, values)? => Ok(()),
+                Some(runs) if T::write_block(model, layout, runs, values)? => Ok(()),
                 _ => T::set_list(model, list, values),
             }
         })
@@ -82,7 +83,8 @@ impl<M: Model> Instance<M> {
     /// that do not depend on its variable; otherwise, or if a variable declares a range, the
     /// values of positions `position..end`, which belong to one variable, go through
     /// `check(variable, position, end)`. A call that sets only inputs goes to the model through
-    /// `write_inputs(model, elements, runs of the model's block of inputs if all are in it)`,
+    /// `write_inputs(model, layout of its block of inputs, elements, runs of that block if all
+    /// are in it)`,
     /// any other one element by element, undone if the model refuses a value.
     fn set_with<T: Scalar>(
         &mut self,
@@ -91,11 +93,11 @@ impl<M: Model> Instance<M> {
         plain: impl FnOnce() -> bool,
         check: impl Fn(&Variable<M::Var>, usize, usize) -> Result<(), (usize, String)>,
         value: &impl Fn(usize) -> T,
-        write_inputs: impl FnOnce(&mut M, &[Elements<M::Var>], Option<&[Run]>) -> ModelResult<()>,
+        write_inputs: impl FnOnce(&mut M, &BlockLayout<M::Var>, &[Elements<M::Var>], Option<&[Run]>) -> ModelResult<()>,
     ) -> CallResult<Status> {
         let (refs, version) = (&self.refs, self.version);
         let span = |vr| span_of::<M>(refs, version, vr, T::TYPE);
-        self.last_set.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in, &self.input_offsets)?;
+        self.last_set.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in, self.inputs.offsets())?;
         let phase = self.set_phase()?;
         let set = &self.last_set;
         // The usual call (variables settable now, no ranges, finite values) needs no check
@@ -110,7 +112,7 @@ impl<M: Model> Instance<M> {
             )));
         }
         if let (true, Some(list)) = (set.inputs_only(), set.elements()) {
-            write_inputs(&mut self.core.model, list, set.runs()).map_err(|e| list_failed::<M>("setting", set.spans(), e))?;
+            write_inputs(&mut self.core.model, &self.inputs, list, set.runs()).map_err(|e| list_failed::<M>("setting", set.spans(), e))?;
             return Ok(Status::Ok);
         }
         let resolved = std::mem::take(&mut self.last_set);

@@ -6,7 +6,7 @@
 //! Discard) or panic (`panic_after`).
 
 use fmi_export::{
-    Causality, InstanceContext, Model, ModelError, ModelInfo, ModelResult, VarType, Variability,
+    BlockLayout, Causality, InstanceContext, Model, ModelError, ModelInfo, ModelResult, VarType, Variability,
     Variable,
 };
 use serde::{Deserialize, Serialize};
@@ -100,10 +100,10 @@ pub struct Dahlquist {
     x: f64,
     steps: i32,
     hold: [f64; 2],
-    /// x, y[3], mat[2,2]: the Float64 outputs in table order, refreshed when read.
-    outputs: [f64; 8],
-    /// u, hold[2]: the Float64 inputs in table order, lent to the layer.
-    inputs: [f64; 3],
+    /// The block of Float64 outputs, refreshed when read.
+    outputs: Vec<f64>,
+    /// The block of Float64 inputs lent to the layer.
+    inputs: Vec<f64>,
 }
 
 impl Dahlquist {
@@ -144,8 +144,8 @@ impl Model for Dahlquist {
             x: 1.0,
             steps: 0,
             hold: [0.5, -0.5],
-            outputs: [0.0; 8],
-            inputs: [0.0; 3],
+            outputs: Vec::new(),
+            inputs: Vec::new(),
         })
     }
 
@@ -166,19 +166,36 @@ impl Model for Dahlquist {
         })
     }
 
-    fn f64_outputs(&mut self) -> ModelResult<Option<&[f64]>> {
-        let (x, k, u, gain) = (self.x, self.k, self.u, self.gain);
-        self.outputs = [x, x, gain * x, x + u, x, k, u, gain];
+    fn f64_outputs(&mut self, layout: &BlockLayout<Var>) -> ModelResult<Option<&[f64]>> {
+        let mut block = std::mem::take(&mut self.outputs);
+        for (var, values) in layout.parts_mut(layout.sized(&mut block)) {
+            for (i, value) in values.iter_mut().enumerate() {
+                *value = self.get_f64(var, i)?;
+            }
+        }
+        self.outputs = block;
         Ok(Some(&self.outputs))
     }
 
-    fn f64_inputs(&mut self) -> Option<&mut [f64]> {
-        self.inputs = [self.u, self.hold[0], self.hold[1]];
+    fn f64_inputs(&mut self, layout: &BlockLayout<Var>) -> Option<&mut [f64]> {
+        let mut block = std::mem::take(&mut self.inputs);
+        for (var, values) in layout.parts_mut(layout.sized(&mut block)) {
+            for (i, value) in values.iter_mut().enumerate() {
+                *value = self.get_f64(var, i).ok()?;
+            }
+        }
+        self.inputs = block;
         Some(&mut self.inputs)
     }
 
-    fn f64_inputs_written(&mut self) -> ModelResult<()> {
-        [self.u, self.hold[0], self.hold[1]] = self.inputs;
+    fn f64_inputs_written(&mut self, layout: &BlockLayout<Var>) -> ModelResult<()> {
+        let block = std::mem::take(&mut self.inputs);
+        for (var, values) in layout.parts(&block) {
+            for (i, &value) in values.iter().enumerate() {
+                self.set_f64(var, i, value)?;
+            }
+        }
+        self.inputs = block;
         Ok(())
     }
 

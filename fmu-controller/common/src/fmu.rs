@@ -4,10 +4,9 @@
 //! the inputs at a sample instant, and are held between samples.
 
 use crate::{ControllerSpec, ControllerVar};
-use fmi_export::model::{each, each_mut, get_f64_each, set_f64_each};
-use fmi_export::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
-use quadrotor::control::signals::{RotorCommand, INPUT_VALUES};
-use quadrotor::control::{ControllerInput, InputSignal, SampleClock, Sampled};
+use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use quadrotor::control::signals::RotorCommand;
+use quadrotor::control::{ControllerInput, SampleClock, Sampled};
 use quadrotor::vehicle::Layout;
 use serde::{Deserialize, Serialize};
 
@@ -23,12 +22,8 @@ pub struct SampledControllerFmu<S: ControllerSpec> {
     start_time: f64,
     sampled: Sampled<S::Law>,
     /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]).
-    #[serde(skip, default = "no_inputs")]
-    input_block: [f64; INPUT_VALUES],
-}
-
-fn no_inputs() -> [f64; INPUT_VALUES] {
-    [0.0; INPUT_VALUES]
+    #[serde(skip)]
+    input_block: Vec<f64>,
 }
 
 impl<S: ControllerSpec> SampledControllerFmu<S> {
@@ -69,7 +64,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
             computation_delay: false,
             start_time: 0.0,
             sampled,
-            input_block: no_inputs(),
+            input_block: Vec::new(),
         })
     }
 
@@ -100,39 +95,23 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
         Ok(())
     }
 
-    fn get_f64s(&mut self, list: &[Elements<Self::Var>], values: &mut [f64]) -> ModelResult<()> {
-        for (e, values) in each_mut(list, values) {
-            if e.var == ControllerVar::RotorSpeedCmd {
-                // One look at the sample grid for the whole command.
-                let command = self.sampled.output().rotor_speed_cmd();
-                for (k, value) in values.iter_mut().enumerate() {
-                    *value = command[(e.first + k).min(3)];
-                }
-            } else {
-                get_f64_each(self, e, values)?;
-            }
+    fn f64_inputs(&mut self, layout: &BlockLayout<Self::Var>) -> Option<&mut [f64]> {
+        let input = self.sampled.input();
+        for (var, values) in layout.parts_mut(layout.sized(&mut self.input_block)) {
+            let ControllerVar::Input(signal) = var else { return None };
+            signal.get_elements(input, 0, values);
         }
-        Ok(())
-    }
-
-    fn set_f64s(&mut self, list: &[Elements<Self::Var>], values: &[f64]) -> ModelResult<()> {
-        for (e, values) in each(list, values) {
-            match e.var {
-                ControllerVar::Input(signal) => signal.set_elements(self.sampled.input_mut(), e.first, values),
-                _ => set_f64_each(self, e, values)?,
-            }
-        }
-        Ok(())
-    }
-
-    fn f64_inputs(&mut self) -> Option<&mut [f64]> {
-        // The inputs are the signals, in the order of the shared table (a test checks it).
-        InputSignal::read_all(self.sampled.input(), &mut self.input_block);
         Some(&mut self.input_block)
     }
 
-    fn f64_inputs_written(&mut self) -> ModelResult<()> {
-        InputSignal::write_all(self.sampled.input_mut(), &self.input_block);
+    fn f64_inputs_written(&mut self, layout: &BlockLayout<Self::Var>) -> ModelResult<()> {
+        let input = self.sampled.input_mut();
+        for (var, values) in layout.parts(&self.input_block) {
+            let ControllerVar::Input(signal) = var else {
+                return Err(ModelError::error(format!("{var:?} is not an input signal")));
+            };
+            signal.set_elements(input, 0, values);
+        }
         Ok(())
     }
 

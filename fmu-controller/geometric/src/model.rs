@@ -178,7 +178,7 @@ impl ControllerSpec for GeometricSettings {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_export::{Elements, InstanceContext, Model};
+    use fmi_export::{BlockLayout, InstanceContext, Model};
     use quadrotor::control::{ControllerInput, DiscreteController};
     use quadrotor::reference::{analytic::Helix, FlatOutput};
     use std::path::Path;
@@ -231,12 +231,13 @@ mod tests {
                 expected.push(value);
             }
         }
-        assert_eq!(fmu.f64_inputs().map(|block| block.to_vec()), Some(expected.clone()));
+        let layout = BlockLayout::new(table::variables(), fmi_export::Causality::Input);
+        assert_eq!(fmu.f64_inputs(&layout).map(|block| block.to_vec()), Some(expected.clone()));
         // ... and values written into it reach the same elements.
         let mut lent = initialised();
-        let block = lent.f64_inputs().unwrap();
+        let block = lent.f64_inputs(&layout).unwrap();
         block.copy_from_slice(&expected);
-        lent.f64_inputs_written().unwrap();
+        lent.f64_inputs_written(&layout).unwrap();
         for v in &inputs {
             for i in 0..v.len() {
                 assert_eq!(lent.get_f64(v.id, i).unwrap(), fmu.get_f64(v.id, i).unwrap(), "{} [{i}]", v.name);
@@ -278,7 +279,7 @@ mod tests {
     }
 
     #[test]
-    fn array_writes_and_reads_agree_with_element_access() {
+    fn block_writes_agree_with_element_access() {
         use quadrotor::control::InputSignal as In;
         let rotation = quadrotor::so3::from_euler_zyx(&nalgebra::Vector3::new(0.2, -0.1, 0.7));
         let row_major: Vec<f64> = (0..9).map(|i| rotation[(i / 3, i % 3)]).collect();
@@ -286,12 +287,14 @@ mod tests {
         for fmu in [&mut whole, &mut single] {
             reference_inputs(fmu, &Helix.at(0.3));
         }
-        let list = [Elements::whole(Var::Input(In::R), 9), Elements { var: Var::Input(In::X), first: 1, len: 2 }];
-        whole.set_f64s(&list, &[row_major.as_slice(), &[-0.1, 0.2]].concat()).unwrap();
+        let layout = BlockLayout::new(table::variables(), fmi_export::Causality::Input);
+        let block = whole.f64_inputs(&layout).unwrap();
+        block[layout.range(Var::Input(In::R)).unwrap()].copy_from_slice(&row_major);
+        block[layout.range(Var::Input(In::X)).unwrap()].copy_from_slice(&[0.0, -0.1, 0.2]);
+        whole.f64_inputs_written(&layout).unwrap();
         set_vector(&mut single, Var::Input(In::R), &row_major);
         set_vector(&mut single, Var::Input(In::X), &[0.0, -0.1, 0.2]);
-        let mut speeds = [0.0; 4];
-        whole.get_f64s(&[Elements::whole(Var::RotorSpeedCmd, 4)], &mut speeds).unwrap();
+        let speeds: Vec<f64> = (0..4).map(|i| whole.get_f64(Var::RotorSpeedCmd, i).unwrap()).collect();
         let expected: Vec<f64> = (0..4).map(|i| single.get_f64(Var::RotorSpeedCmd, i).unwrap()).collect();
         assert_eq!(speeds.as_slice(), expected.as_slice());
         assert_eq!(whole.get_f64(Var::Input(In::R), 1).unwrap(), rotation[(0, 1)]);

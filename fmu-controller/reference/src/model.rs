@@ -3,8 +3,7 @@
 //! name) and evaluated at the FMU's current time.
 
 use crate::table::{Var, VARIABLES};
-use fmi_export::model::{copy_elements, each_mut, get_f64_each};
-use fmi_export::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::Vector3;
 use quadrotor::reference::waypoints::TABLE_5_1_ROWS;
 use quadrotor::reference::{
@@ -50,29 +49,17 @@ pub struct ReferenceFmu {
     built: Option<Trajectory>,
     /// The outputs at `now`, once evaluated.
     cache: Option<Evaluated>,
+    /// `cache` laid out as the layer's block ([`Model::f64_outputs`]); empty until filled,
+    /// emptied whenever `cache` changes.
+    #[serde(skip)]
+    output_block: Vec<f64>,
 }
 
-/// How many values the outputs have together (a test checks it against the table).
-const OUTPUT_VALUES: usize = 25;
-
-/// The flat outputs at time `at`, also as one block in table order ([`Model::f64_outputs`]).
+/// The flat outputs at time `at`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 struct Evaluated {
     at: f64,
     flat: FlatOutput,
-    block: [f64; OUTPUT_VALUES],
-}
-
-impl Evaluated {
-    /// Lays the flat outputs out in the block.
-    fn fill_block(&mut self) {
-        let (flat, block) = (&self.flat, &mut self.block);
-        let parts = [&flat.x, &flat.v, &flat.a, &flat.j, &flat.s, &flat.b1, &flat.db1, &flat.d2b1];
-        for (k, part) in parts.into_iter().enumerate() {
-            block[3 * k..3 * k + 3].copy_from_slice(part.as_slice());
-        }
-        block[3 * parts.len()] = flat.yaw;
-    }
 }
 
 impl ReferenceFmu {
@@ -157,7 +144,23 @@ impl ReferenceFmu {
     /// Forgets the trajectory after a parameter change.
     fn invalidate(&mut self) {
         self.built = None;
+        self.forget_outputs();
+    }
+
+    /// Forgets the evaluated outputs.
+    fn forget_outputs(&mut self) {
         self.cache = None;
+        self.output_block.clear();
+    }
+
+    /// Lays the flat outputs at the current time out in `block` as `layout` says.
+    fn fill_outputs(&mut self, layout: &BlockLayout<Var>, block: &mut Vec<f64>) -> ModelResult<()> {
+        let flat = self.flat()?;
+        for (var, values) in layout.parts_mut(layout.sized(block)) {
+            let part = flat_part(var).ok_or_else(|| ModelError::error(format!("{var:?} is not a flat output")))?;
+            values.copy_from_slice(part(flat));
+        }
+        Ok(())
     }
 
     /// The flat outputs at the current time.
@@ -174,9 +177,8 @@ impl ReferenceFmu {
         let fresh = matches!(&self.cache, Some(e) if e.at == now);
         if !fresh {
             if let Some(trajectory) = &self.built {
-                // Built where it is kept.
-                let evaluated = Evaluated { at: now, flat: trajectory.at(now), block: [0.0; OUTPUT_VALUES] };
-                self.cache.insert(evaluated).fill_block();
+                self.cache = Some(Evaluated { at: now, flat: trajectory.at(now) });
+                self.output_block.clear();
             }
         }
         self.cache.as_ref().ok_or_else(|| ModelError::error("the trajectory could not be evaluated"))
@@ -214,6 +216,7 @@ impl Model for ReferenceFmu {
             now: INFO.default_start,
             built: None,
             cache: None,
+            output_block: Vec::new(),
         })
     }
 
@@ -231,29 +234,28 @@ impl Model for ReferenceFmu {
             Var::LissajousPhase => self.lissajous_phase[k],
             Var::Yaw => self.yaw,
             Var::YawRate => self.yaw_rate,
-            Var::Xd | Var::Vd | Var::Ad | Var::Jd | Var::Sd | Var::B1d | Var::Db1d | Var::D2b1d | Var::Yawd => {
-                let mut value = [0.0];
-                self.get_f64s(&[Elements { var, first: i, len: 1 }], &mut value)?;
-                value[0]
-            }
-            other => return Err(ModelError::error(format!("{other:?} is not a Float64 variable"))),
+            output => match flat_part(output) {
+                Some(part) => *part(self.flat()?)
+                    .get(i)
+                    .ok_or_else(|| ModelError::error(format!("element {i} of {output:?} out of range")))?,
+                None => return Err(ModelError::error(format!("{output:?} is not a Float64 variable"))),
+            },
         })
     }
 
-    fn get_f64s(&mut self, list: &[Elements<Var>], values: &mut [f64]) -> ModelResult<()> {
-        for (e, values) in each_mut(list, values) {
-            if let Some(of) = flat_part(e.var) {
-                // The flat outputs, evaluated once per time, copied array by array.
-                copy_elements(of(self.flat()?), e.first, values)?;
-            } else {
-                get_f64_each(self, e, values)?;
+    fn f64_outputs(&mut self, layout: &BlockLayout<Var>) -> ModelResult<Option<&[f64]>> {
+        // A new time empties the block.
+        self.evaluated()?;
+        if self.output_block.is_empty() {
+            let mut block = std::mem::take(&mut self.output_block);
+            let filled = self.fill_outputs(layout, &mut block);
+            if filled.is_err() {
+                block.clear();
             }
+            self.output_block = block;
+            filled?;
         }
-        Ok(())
-    }
-
-    fn f64_outputs(&mut self) -> ModelResult<Option<&[f64]>> {
-        Ok(Some(&self.evaluated()?.block))
+        Ok(Some(&self.output_block))
     }
 
     fn set_f64(&mut self, var: Var, i: usize, value: f64) -> ModelResult<()> {
@@ -298,13 +300,13 @@ impl Model for ReferenceFmu {
 
     fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>) -> ModelResult<()> {
         self.now = start_time;
-        self.cache = None;
+        self.forget_outputs();
         Ok(())
     }
 
     fn exit_initialization(&mut self) -> ModelResult<()> {
         self.built = Some(self.build()?);
-        self.cache = None;
+        self.forget_outputs();
         Ok(())
     }
 
@@ -361,29 +363,23 @@ mod tests {
     }
 
     #[test]
-    fn array_reads_agree_with_element_reads() {
+    fn the_block_of_outputs_is_every_output_of_the_table_in_order() {
+        let layout = BlockLayout::new(VARIABLES, fmi_export::Causality::Output);
         let mut fmu = ReferenceFmu::new(&InstanceContext::default()).unwrap();
         fmu.enter_initialization(0.0, None).unwrap();
         fmu.exit_initialization().unwrap();
-        fmu.do_step(0.0, 6.3).unwrap();
-        for var in [Var::Xd, Var::Vd, Var::Ad, Var::Jd, Var::Sd, Var::B1d, Var::Db1d, Var::D2b1d, Var::Position] {
-            let mut whole = [0.0; 3];
-            fmu.get_f64s(&[Elements::whole(var, 3)], &mut whole).unwrap();
-            assert_eq!(Vector3::from(whole), vector(&mut fmu, var), "{var:?}");
-            let mut tail = [0.0; 2];
-            fmu.get_f64s(&[Elements { var, first: 1, len: 2 }], &mut tail).unwrap();
-            assert_eq!(tail, whole[1..], "{var:?}");
+        for t in [0.0, 6.3] {
+            fmu.do_step(fmu.now, t - fmu.now + 1e-3).unwrap();
+            let one_by_one: Vec<f64> = VARIABLES
+                .iter()
+                .filter(|v| v.causality == fmi_export::Causality::Output)
+                .flat_map(|v| (0..v.len()).map(|i| fmu.get_f64(v.id, i).unwrap()).collect::<Vec<_>>())
+                .collect();
+            assert_eq!(fmu.f64_outputs(&layout).unwrap(), Some(one_by_one.as_slice()), "t = {t}");
+            assert_eq!(vector(&mut fmu, Var::Vd), fmu.flat().unwrap().v);
         }
-        let mut yaw = [1.0];
-        fmu.get_f64s(&[Elements::whole(Var::Yawd, 1)], &mut yaw).unwrap();
-        assert_eq!(yaw[0], fmu.get_f64(Var::Yawd, 0).unwrap());
-        // The block of outputs is every output of the table in order.
-        let one_by_one: Vec<f64> = VARIABLES
-            .iter()
-            .filter(|v| v.causality == fmi_export::Causality::Output)
-            .flat_map(|v| (0..v.len()).map(|i| fmu.get_f64(v.id, i).unwrap()).collect::<Vec<_>>())
-            .collect();
-        assert_eq!(fmu.f64_outputs().unwrap(), Some(one_by_one.as_slice()));
+        assert!(fmu.get_f64(Var::Xd, 3).is_err());
+        assert!(flat_part(Var::Position).is_none());
     }
 
     #[test]

@@ -37,55 +37,7 @@ pub enum InputSignal {
     Yawd,
 }
 
-/// How many values the input signals have together ([`InputSignal::ALL`], R row-major).
-pub const INPUT_VALUES: usize = 43;
-
 impl InputSignal {
-    /// Every signal, in the order of the controllers' variable tables.
-    pub const ALL: [InputSignal; 13] = [
-        InputSignal::X,
-        InputSignal::V,
-        InputSignal::R,
-        InputSignal::Omega,
-        InputSignal::Xd,
-        InputSignal::Vd,
-        InputSignal::Ad,
-        InputSignal::Jd,
-        InputSignal::Sd,
-        InputSignal::B1d,
-        InputSignal::Db1d,
-        InputSignal::D2b1d,
-        InputSignal::Yawd,
-    ];
-
-    /// Every signal of `input` into `values`, one after another in [`InputSignal::ALL`]'s order.
-    pub fn read_all(input: &ControllerInput, values: &mut [f64; INPUT_VALUES]) {
-        let r = &input.reference;
-        values[42] = r.yaw;
-        for (k, value) in values[6..15].iter_mut().enumerate() {
-            *value = input.r[(k / 3, k % 3)];
-        }
-        let vectors = [&input.x, &input.v, &input.omega, &r.x, &r.v, &r.a, &r.j, &r.s, &r.b1, &r.db1, &r.d2b1];
-        for (at, vector) in [0, 3, 15, 18, 21, 24, 27, 30, 33, 36, 39].into_iter().zip(vectors) {
-            // Element by element, which the compiler turns into moves (a slice copy would be a
-            // library call per vector).
-            (values[at], values[at + 1], values[at + 2]) = (vector.x, vector.y, vector.z);
-        }
-    }
-
-    /// Sets every signal of `input` from `values`, laid out as [`InputSignal::read_all`] puts them.
-    pub fn write_all(input: &mut ControllerInput, values: &[f64; INPUT_VALUES]) {
-        let v = |at: usize| nalgebra::Vector3::new(values[at], values[at + 1], values[at + 2]);
-        input.x = v(0);
-        input.v = v(3);
-        input.r = nalgebra::Matrix3::from_row_slice(&values[6..15]);
-        input.omega = v(15);
-        let r = &mut input.reference;
-        (r.x, r.v, r.a, r.j, r.s) = (v(18), v(21), v(24), v(27), v(30));
-        (r.b1, r.db1, r.d2b1) = (v(33), v(36), v(39));
-        r.yaw = values[42];
-    }
-
     /// Element `index` of this signal in `input`.
     pub fn get(self, input: &ControllerInput, index: usize) -> f64 {
         let r = &input.reference;
@@ -104,6 +56,39 @@ impl InputSignal {
             InputSignal::Db1d => vector(&r.db1),
             InputSignal::D2b1d => vector(&r.d2b1),
             InputSignal::Yawd => r.yaw,
+        }
+    }
+
+    /// Elements `first..first + values.len()` of this signal in `input`, into `values`; a whole
+    /// vector, as a block of inputs holds it, with three moves.
+    #[inline]
+    pub fn get_elements(self, input: &ControllerInput, first: usize, values: &mut [f64]) {
+        let r = &input.reference;
+        let vector = match self {
+            InputSignal::X => &input.x,
+            InputSignal::V => &input.v,
+            InputSignal::Omega => &input.omega,
+            InputSignal::Xd => &r.x,
+            InputSignal::Vd => &r.v,
+            InputSignal::Ad => &r.a,
+            InputSignal::Jd => &r.j,
+            InputSignal::Sd => &r.s,
+            InputSignal::B1d => &r.b1,
+            InputSignal::Db1d => &r.db1,
+            InputSignal::D2b1d => &r.d2b1,
+            InputSignal::R | InputSignal::Yawd => {
+                for (k, value) in values.iter_mut().enumerate() {
+                    *value = self.get(input, first + k);
+                }
+                return;
+            }
+        };
+        if let (0, Ok(whole)) = (first, <&mut [f64; 3]>::try_from(&mut *values)) {
+            *whole = [vector.x, vector.y, vector.z];
+            return;
+        }
+        for (k, value) in values.iter_mut().enumerate() {
+            *value = vector[(first + k).min(2)];
         }
     }
 
@@ -262,29 +247,7 @@ mod tests {
     }
 
     #[test]
-    fn all_signals_are_laid_out_one_after_another() {
-        let values: [f64; INPUT_VALUES] = std::array::from_fn(|i| i as f64 + 1.0);
-        let mut all = ControllerInput::default();
-        InputSignal::write_all(&mut all, &values);
-        let (mut each, mut at) = (ControllerInput::default(), 0);
-        for signal in InputSignal::ALL {
-            let len = match signal {
-                InputSignal::R => 9,
-                InputSignal::Yawd => 1,
-                _ => 3,
-            };
-            signal.set_elements(&mut each, 0, &values[at..at + len]);
-            at += len;
-        }
-        assert_eq!(at, INPUT_VALUES);
-        assert_eq!(format!("{all:?}"), format!("{each:?}"));
-        let mut read = [0.0; INPUT_VALUES];
-        InputSignal::read_all(&all, &mut read);
-        assert_eq!(read, values);
-    }
-
-    #[test]
-    fn setting_elements_equals_setting_each() {
+    fn setting_and_getting_elements_equal_setting_and_getting_each() {
         let signals = [
             InputSignal::X, InputSignal::V, InputSignal::R, InputSignal::Omega, InputSignal::Xd, InputSignal::Vd,
             InputSignal::Ad, InputSignal::Jd, InputSignal::Sd, InputSignal::B1d, InputSignal::Db1d, InputSignal::D2b1d,
@@ -305,6 +268,9 @@ mod tests {
                 }
                 assert_eq!(format!("{whole:?}"), format!("{each:?}"), "{signal:?} from {first}");
                 assert_eq!(signal.get(&whole, first), values[0], "{signal:?}");
+                let mut read = vec![0.0; n];
+                signal.get_elements(&whole, first, &mut read);
+                assert_eq!(read, values[..n], "{signal:?} from {first}");
             }
         }
     }

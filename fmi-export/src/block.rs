@@ -1,0 +1,108 @@
+//! The one block mechanism: a model may keep its Float64 outputs, and lend its Float64 inputs,
+//! as one `[f64]` block each, holding the variables of that causality one after another in
+//! table order, each one's elements row-major. Where each variable sits comes from the table
+//! alone ([`BlockLayout`]); the layer computes it once per instance and hands it to the model with
+//! every block call, so neither side writes an offset or a length by hand.
+
+use std::ops::Range;
+
+use crate::variable::{Causality, VarType, Variable};
+
+/// Where the Float64 variables of one causality sit in a block of them in table order.
+#[derive(Clone, Debug)]
+pub struct BlockLayout<V: 'static> {
+    /// The variables in the block, in table order, each with its values' place.
+    parts: Vec<(V, Range<usize>)>,
+    /// Per table entry, where its values start, if it is in the block.
+    offsets: Vec<Option<usize>>,
+    len: usize,
+}
+
+impl<V: Copy + PartialEq + 'static> BlockLayout<V> {
+    /// The block of the Float64 variables of `causality` in `variables`.
+    pub fn new(variables: &[Variable<V>], causality: Causality) -> Self {
+        let mut layout = BlockLayout { parts: Vec::new(), offsets: Vec::with_capacity(variables.len()), len: 0 };
+        for var in variables {
+            let in_block = var.ty == VarType::Float64 && var.causality == causality;
+            layout.offsets.push(in_block.then_some(layout.len));
+            if in_block {
+                layout.parts.push((var.id, layout.len..layout.len + var.len()));
+                layout.len += var.len();
+            }
+        }
+        layout
+    }
+
+    /// How many values the block holds.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether the block holds no value.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Per table entry, where its values start in the block, if it is in it.
+    pub fn offsets(&self) -> &[Option<usize>] {
+        &self.offsets
+    }
+
+    /// Where the values of `var` sit, if it is in the block.
+    pub fn range(&self, var: V) -> Option<Range<usize>> {
+        self.parts.iter().find(|(id, _)| *id == var).map(|(_, range)| range.clone())
+    }
+
+    /// Each variable of the block with its values in `block` (which must be [`BlockLayout::len`]
+    /// long), in table order.
+    pub fn parts<'a>(&'a self, block: &'a [f64]) -> impl Iterator<Item = (V, &'a [f64])> + 'a {
+        self.parts.iter().map(move |(var, range)| (*var, &block[range.clone()]))
+    }
+
+    /// [`BlockLayout::parts`] to fill.
+    pub fn parts_mut<'a>(&'a self, block: &'a mut [f64]) -> impl Iterator<Item = (V, &'a mut [f64])> + 'a {
+        let mut rest = block;
+        self.parts.iter().map(move |(var, range)| {
+            let (values, tail) = std::mem::take(&mut rest).split_at_mut(range.len());
+            rest = tail;
+            (*var, values)
+        })
+    }
+
+    /// `block` made [`BlockLayout::len`] long (keeping its allocation), for the model to fill.
+    pub fn sized<'a>(&self, block: &'a mut Vec<f64>) -> &'a mut [f64] {
+        block.resize(self.len, 0.0);
+        block
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    static TABLE: &[Variable<char>] = &[
+        Variable::float64('k', "k", Causality::Parameter),
+        Variable::float64('u', "u", Causality::Input).shape(&[3]),
+        Variable::float64('y', "y", Causality::Output).shape(&[2, 2]),
+        Variable::of_type('n', "n", VarType::Int32, Causality::Output),
+        Variable::float64('z', "z", Causality::Output),
+    ];
+
+    #[test]
+    fn the_block_holds_the_variables_of_its_causality_in_table_order() {
+        let outputs = BlockLayout::new(TABLE, Causality::Output);
+        assert_eq!(outputs.len(), 5);
+        assert_eq!(outputs.offsets(), &[None, None, Some(0), None, Some(4)]);
+        assert_eq!((outputs.range('y'), outputs.range('z'), outputs.range('n')), (Some(0..4), Some(4..5), None));
+        let mut block = Vec::new();
+        for (var, values) in outputs.parts_mut(outputs.sized(&mut block)) {
+            values.fill(var as u32 as f64);
+        }
+        let y = f64::from(b'y');
+        assert_eq!(block, [y, y, y, y, f64::from(b'z')]);
+        let lens: Vec<(char, usize)> = outputs.parts(&block).map(|(var, v)| (var, v.len())).collect();
+        assert_eq!(lens, [('y', 4), ('z', 1)]);
+        let inputs = BlockLayout::new(TABLE, Causality::Input);
+        assert_eq!((inputs.len(), inputs.offsets()), (3, &[None, Some(0), None, None, None][..]));
+    }
+}
