@@ -76,6 +76,19 @@ impl<V: Copy + PartialEq + 'static> BlockLayout<V> {
     }
 }
 
+/// Copies `from` into `to`, of the same length. The short arrays of a block (scalars, vectors
+/// of three and four) are copied in place, where a library copy's set-up would cost more than
+/// the copy.
+#[inline(always)]
+pub fn copy_values(from: &[f64], to: &mut [f64]) {
+    match (to.len(), from.len()) {
+        (1, 1) => to[0] = from[0],
+        (3, 3) => to[..3].copy_from_slice(&from[..3]),
+        (4, 4) => to[..4].copy_from_slice(&from[..4]),
+        _ => to.copy_from_slice(from),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -102,6 +115,12 @@ mod tests {
         assert_eq!(block, [y, y, y, y, f64::from(b'z')]);
         let lens: Vec<(char, usize)> = outputs.parts(&block).map(|(var, v)| (var, v.len())).collect();
         assert_eq!(lens, [('y', 4), ('z', 1)]);
+        for len in 0..10 {
+            let from: Vec<f64> = (0..len).map(f64::from).collect();
+            let mut to = vec![-1.0; len as usize];
+            copy_values(&from, &mut to);
+            assert_eq!(to, from);
+        }
         let inputs = BlockLayout::new(TABLE, Causality::Input);
         assert_eq!((inputs.len(), inputs.offsets()), (3, &[None, Some(0), None, None, None][..]));
     }

@@ -207,10 +207,3 @@ pub struct Elements<V> {
     /// How many elements.
     pub len: usize,
 }
-
-impl<V: Copy> Elements<V> {
-    /// The whole of a variable with `len` elements.
-    pub fn whole(var: V, len: usize) -> Self {
-        Elements { var, first: 0, len }
-    }
-}

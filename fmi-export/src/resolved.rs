@@ -112,7 +112,7 @@ impl<V: Copy + 'static> Resolved<V> {
             let s = span(vr)?;
             self.count += s.len();
             // Consecutive elements of one variable (FMI 2.0 numbers every element) become one
-            // span, read or written with one model call.
+            // span, one run of the model's block.
             match (self.spans.last_mut(), s) {
                 (
                     Some(Span::Elements { var, first, count }),

@@ -7,6 +7,7 @@
 //! it for good, which validates every parameter. Outputs are computed once per state and
 //! input set and cached until the next set or step.
 
+use fmi_export::block::copy_values;
 use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::Matrix3;
 use quadrotor::plant::dryden::TurbulenceSpec;
@@ -15,6 +16,7 @@ use quadrotor::vehicle::Layout;
 use serde::{Deserialize, Serialize};
 
 use crate::variables::{Var, VARIABLES};
+use fmi_export::Causality;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "QuadrotorPlant",
@@ -46,11 +48,14 @@ pub struct PlantFmu {
     /// or step).
     #[serde(skip)]
     outputs: Option<PlantOutputs>,
-    /// `outputs` laid out as the layer's block ([`Model::f64_outputs`]); empty until filled,
-    /// emptied with them.
+    /// `outputs` laid out as the layer's block ([`Model::f64_outputs`]), if filled since they
+    /// were computed.
     #[serde(skip)]
     output_block: Vec<f64>,
-    /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]).
+    #[serde(skip)]
+    output_block_filled: bool,
+    /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]); empty
+    /// until filled from the inputs, emptied when an input is set element by element.
     #[serde(skip)]
     input_block: Vec<f64>,
 }
@@ -68,30 +73,37 @@ fn not_of_type(var: Var, ty: &str) -> ModelError {
     ModelError::error(format!("{var:?} is not a {ty} variable"))
 }
 
-/// Where the plant's outputs keep output `var` (nalgebra's column-major order for the 3×3
-/// matrices, flagged by `true`); `None` if `var` is not a Float64 output (a test checks it
-/// against the table).
-fn output_part(var: Var) -> Option<fn(&PlantOutputs) -> (&[f64], bool)> {
+/// Where `outputs` keeps output `var` (nalgebra's column-major order for the 3×3 matrices,
+/// flagged by `true`); `None` if `var` is not a Float64 output (a test checks it against the
+/// table).
+#[inline(always)]
+fn output_part(o: &PlantOutputs, var: Var) -> Option<(&[f64], bool)> {
     use Var::*;
+    let m = &o.measured;
     Some(match var {
-        X => |o| (o.x.as_slice(), false),
-        V => |o| (o.v.as_slice(), false),
-        R => |o| (o.r.as_slice(), true),
-        Q => |o| (o.q.as_slice(), false),
-        Rpy => |o| (o.rpy.as_slice(), false),
-        Omega => |o| (o.omega.as_slice(), false),
-        RotorSpeed => |o| (o.rotor_speed.as_slice(), false),
-        RotorThrust => |o| (o.rotor_thrust.as_slice(), false),
-        Thrust => |o| (std::slice::from_ref(&o.thrust), false),
-        Wind => |o| (o.wind.as_slice(), false),
-        WindForce => |o| (o.wind_force.as_slice(), false),
-        XMeas => |o| (o.measured.x.as_slice(), false),
-        VMeas => |o| (o.measured.v.as_slice(), false),
-        RMeas => |o| (o.measured.r.as_slice(), true),
-        RpyMeas => |o| (o.measured.rpy.as_slice(), false),
-        OmegaMeas => |o| (o.measured.omega.as_slice(), false),
+        X => (o.x.as_slice(), false),
+        V => (o.v.as_slice(), false),
+        R => (o.r.as_slice(), true),
+        Q => (o.q.as_slice(), false),
+        Rpy => (o.rpy.as_slice(), false),
+        Omega => (o.omega.as_slice(), false),
+        RotorSpeed => (o.rotor_speed.as_slice(), false),
+        RotorThrust => (o.rotor_thrust.as_slice(), false),
+        Thrust => (std::slice::from_ref(&o.thrust), false),
+        Wind => (o.wind.as_slice(), false),
+        WindForce => (o.wind_force.as_slice(), false),
+        XMeas => (m.x.as_slice(), false),
+        VMeas => (m.v.as_slice(), false),
+        RMeas => (m.r.as_slice(), true),
+        RpyMeas => (m.rpy.as_slice(), false),
+        OmegaMeas => (m.omega.as_slice(), false),
         _ => return None,
     })
+}
+
+/// Whether `var` is an output, as the table says (a search, for the element path only).
+fn is_output(var: Var) -> bool {
+    VARIABLES.iter().any(|v| v.id == var && v.causality == Causality::Output)
 }
 
 /// Where the plant's inputs keep input `var`; `None` if `var` is not an input (a test checks
@@ -107,15 +119,11 @@ fn input_part(var: Var) -> Option<fn(&mut PlantInputs) -> &mut [f64]> {
 
 /// Reads elements `first..first + values.len()` (row-major for matrices) of an output kept as
 /// `(storage, matrix)` (see [`output_part`]).
+#[inline(always)]
 fn read_output((storage, matrix): (&[f64], bool), first: usize, values: &mut [f64]) -> ModelResult<()> {
     if !matrix {
         let from = storage.get(first..first + values.len()).ok_or_else(|| out_of_range(first + values.len() - 1))?;
-        // Vectors of three are the usual array: copied in place, where a library copy's set-up
-        // would cost more than the copy.
-        match (<&mut [f64; 3]>::try_from(&mut *values), <&[f64; 3]>::try_from(from)) {
-            (Ok(to), Ok(from)) => *to = *from,
-            _ => values.copy_from_slice(from),
-        }
+        copy_values(from, values);
         return Ok(());
     }
     // Row-major from nalgebra's column-major storage; the whole matrix, as the block holds it,
@@ -218,15 +226,15 @@ impl PlantFmu {
     /// Forgets the outputs after a set or a step.
     fn forget_outputs(&mut self) {
         self.outputs = None;
-        self.output_block.clear();
+        self.output_block_filled = false;
     }
 
     /// Lays the current outputs out in `block` as `layout` says.
     fn fill_outputs(&mut self, layout: &BlockLayout<Var>, block: &mut Vec<f64>) -> ModelResult<()> {
         let values = self.outputs()?;
         for (var, slot) in layout.parts_mut(layout.sized(block)) {
-            let part = output_part(var).ok_or_else(|| not_of_type(var, "Float64 output"))?;
-            read_output(part(values), 0, slot)?;
+            let part = output_part(values, var).ok_or_else(|| not_of_type(var, "Float64 output"))?;
+            read_output(part, 0, slot)?;
         }
         Ok(())
     }
@@ -279,6 +287,7 @@ impl Model for PlantFmu {
             initialized: false,
             outputs: None,
             output_block: Vec::new(),
+            output_block_filled: false,
             input_block: Vec::new(),
         })
     }
@@ -287,9 +296,10 @@ impl Model for PlantFmu {
         if matches!(var, Var::Layout | Var::WindSpec | Var::Seed | Var::WindEnable) {
             return Err(not_of_type(var, "Float64"));
         }
-        if let Some(part) = output_part(var) {
+        if is_output(var) {
             let mut value = 0.0;
-            read_output(part(self.outputs()?), index, std::slice::from_mut(&mut value))?;
+            let part = output_part(self.outputs()?, var).ok_or_else(|| not_of_type(var, "Float64"))?;
+            read_output(part, index, std::slice::from_mut(&mut value))?;
             return Ok(value);
         }
         float_slot(&mut self.params, &mut self.inputs, var, index).map(|v| *v)
@@ -298,6 +308,7 @@ impl Model for PlantFmu {
     fn set_f64(&mut self, var: Var, index: usize, value: f64) -> ModelResult<()> {
         let slot = float_slot(&mut self.params, &mut self.inputs, var, index)?;
         let old = std::mem::replace(slot, value);
+        self.input_block.clear();
         let result = self.changed(var);
         if result.is_err() {
             // A refused tunable value leaves the previous one in place.
@@ -307,21 +318,25 @@ impl Model for PlantFmu {
     }
 
     fn f64_outputs(&mut self, layout: &BlockLayout<Var>) -> ModelResult<Option<&[f64]>> {
-        if self.output_block.is_empty() {
+        if !self.output_block_filled {
             let mut block = std::mem::take(&mut self.output_block);
             let filled = self.fill_outputs(layout, &mut block);
-            if filled.is_err() {
-                block.clear();
-            }
             self.output_block = block;
             filled?;
+            self.output_block_filled = true;
         }
         Ok(Some(&self.output_block))
     }
 
     fn f64_inputs(&mut self, layout: &BlockLayout<Var>) -> Option<&mut [f64]> {
-        for (var, slot) in layout.parts_mut(layout.sized(&mut self.input_block)) {
-            slot.copy_from_slice(input_part(var)?(&mut self.inputs));
+        // Kept equal to the inputs once filled (emptied when one is set element by element): a
+        // set call then copies only the values it writes, not every input twice.
+        if self.input_block.is_empty() {
+            let mut block = std::mem::take(&mut self.input_block);
+            for (var, slot) in layout.parts_mut(layout.sized(&mut block)) {
+                copy_values(input_part(var)?(&mut self.inputs), slot);
+            }
+            self.input_block = block;
         }
         Some(&mut self.input_block)
     }
@@ -330,7 +345,7 @@ impl Model for PlantFmu {
         let mut last = None;
         for (var, values) in layout.parts(&self.input_block) {
             let part = input_part(var).ok_or_else(|| not_of_type(var, "Float64 input"))?;
-            part(&mut self.inputs).copy_from_slice(values);
+            copy_values(values, part(&mut self.inputs));
             last = Some(var);
         }
         // Every input goes to the plant the same way: one pass for them all.
@@ -397,13 +412,16 @@ impl Model for PlantFmu {
 #[cfg(test)]
 mod part_tests {
     use super::*;
-    use fmi_export::{Causality, VarType};
+    use fmi_export::VarType;
 
     #[test]
     fn the_parts_are_the_float64_outputs_and_inputs_of_the_table() {
         for v in VARIABLES {
             let float = v.ty == VarType::Float64;
-            assert_eq!(output_part(v.id).is_some(), float && v.causality == Causality::Output, "{:?}", v.id);
+            let outputs = PlantFmu::new(&InstanceContext::default()).and_then(|mut m| m.outputs().cloned());
+            let part = outputs.as_ref().ok().and_then(|o| output_part(o, v.id)).map(|(part, _)| part.len());
+            assert_eq!(part, (float && v.causality == Causality::Output).then(|| v.len()), "{:?}", v.id);
+            assert_eq!(is_output(v.id), v.causality == Causality::Output, "{:?}", v.id);
             assert_eq!(input_part(v.id).is_some(), float && v.causality == Causality::Input, "{:?}", v.id);
             if let Some(part) = input_part(v.id) {
                 assert_eq!(part(&mut PlantInputs::default()).len(), v.len(), "{:?}", v.id);

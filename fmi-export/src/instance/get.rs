@@ -1,5 +1,5 @@
-//! The get path: every element behind a list of value references, read with one model call
-//! per FMI call, from the model's block of outputs where it keeps one.
+//! The get path: every element behind a list of value references, read from the model's block
+//! of outputs where it keeps one, element by element otherwise.
 
 use std::ffi::CString;
 
@@ -48,7 +48,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Reads every element behind `vrs` into `out`, which must hold exactly that many (FMI 3.0
-    /// `nValues`); an array is read with one model call. Allocates nothing once the same
+    /// `nValues`); outputs alone are copied from the model's block. Allocates nothing once the same
     /// references have been read before.
     pub fn get_into<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult<()> {
         let (refs, version) = (&self.refs, self.version);

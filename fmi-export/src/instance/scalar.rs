@@ -2,7 +2,7 @@
 //! element, a whole call's list or a block, and the checks a value passes before any value of
 //! a set call is applied.
 
-use crate::block::BlockLayout;
+use crate::block::{copy_values, BlockLayout};
 use crate::model::{Elements, Model, ModelError, ModelResult};
 use crate::resolved::Run;
 use crate::variable::{VarType, Variable};
@@ -107,17 +107,6 @@ fn short_block(what: &str, len: usize, run: &Run) -> ModelError {
     ))
 }
 
-/// Copies `from` into `to`, of the same length.
-#[inline]
-fn copy_values(from: &[f64], to: &mut [f64]) {
-    // Vectors of three are the usual run here: copied in place, where a library copy's set-up
-    // would cost more than the copy.
-    match (<&mut [f64; 3]>::try_from(&mut *to), <&[f64; 3]>::try_from(from)) {
-        (Ok(to), Ok(from)) => *to = *from,
-        _ => to.copy_from_slice(from),
-    }
-}
-
 #[cold]
 fn not_finite<V>(var: &Variable<V>, value: f64) -> String {
     format!("'{}' = {value} is not a finite number", var.name)
@@ -160,7 +149,7 @@ impl Scalar for f64 {
             let Some(to) = block.get_mut(run.from..run.from + run.len) else {
                 return Err(short_block("inputs", block.len(), run));
             };
-            to.copy_from_slice(&values[at..at + run.len]);
+            copy_values(&values[at..at + run.len], to);
             at += run.len;
         }
         model.f64_inputs_written(layout)?;

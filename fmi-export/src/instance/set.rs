@@ -1,6 +1,6 @@
-//! The set path: every value of a call checked before any is applied, inputs written with one
-//! model call or into the model's block of inputs, anything else element by element and
-//! undone if the model refuses a value.
+//! The set path: every value of a call checked before any is applied, inputs written into the
+//! model's block of inputs or element by element, anything else element by element and undone
+//! if the model refuses a value.
 
 use super::lookup::{list_failed, span_of};
 use super::{Instance, Scalar};
@@ -66,7 +66,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// [`Instance::set_each`] for values that need no conversion: a call that sets only inputs
-    /// writes them with one model call, or into the model's block of inputs.
+    /// writes them into the model's block of inputs if it lends one.
     pub fn set_from<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> CallResult<Status> {
         let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
             T::check_all(&values[position..end], variable)

@@ -21,7 +21,8 @@ pub struct SampledControllerFmu<S: ControllerSpec> {
     computation_delay: bool,
     start_time: f64,
     sampled: Sampled<S::Law>,
-    /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]).
+    /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]); empty
+    /// until filled from the inputs, emptied when an input is set element by element.
     #[serde(skip)]
     input_block: Vec<f64>,
 }
@@ -84,6 +85,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
             // Inputs change the output, not the law.
             ControllerVar::Input(signal) => {
                 signal.set(self.sampled.input_mut(), i, value);
+                self.input_block.clear();
                 return Ok(());
             }
             ControllerVar::Vehicle(p) => p.set(self.settings.vehicle_mut(), i, value),
@@ -96,10 +98,16 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
     }
 
     fn f64_inputs(&mut self, layout: &BlockLayout<Self::Var>) -> Option<&mut [f64]> {
-        let input = self.sampled.input();
-        for (var, values) in layout.parts_mut(layout.sized(&mut self.input_block)) {
-            let ControllerVar::Input(signal) = var else { return None };
-            signal.get_elements(input, 0, values);
+        // Kept equal to the inputs once filled (emptied when one is set element by element): a
+        // set call then copies only the values it writes, not every input twice.
+        if self.input_block.is_empty() {
+            let input = self.sampled.input();
+            let mut block = std::mem::take(&mut self.input_block);
+            for (var, values) in layout.parts_mut(layout.sized(&mut block)) {
+                let ControllerVar::Input(signal) = var else { return None };
+                signal.get_elements(input, 0, values);
+            }
+            self.input_block = block;
         }
         Some(&mut self.input_block)
     }

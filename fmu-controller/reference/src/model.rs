@@ -3,6 +3,7 @@
 //! name) and evaluated at the FMU's current time.
 
 use crate::table::{Var, VARIABLES};
+use fmi_export::block::copy_values;
 use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::Vector3;
 use quadrotor::reference::waypoints::TABLE_5_1_ROWS;
@@ -49,10 +50,12 @@ pub struct ReferenceFmu {
     built: Option<Trajectory>,
     /// The outputs at `now`, once evaluated.
     cache: Option<Evaluated>,
-    /// `cache` laid out as the layer's block ([`Model::f64_outputs`]); empty until filled,
-    /// emptied whenever `cache` changes.
+    /// `cache` laid out as the layer's block ([`Model::f64_outputs`]), if filled since `cache`
+    /// last changed.
     #[serde(skip)]
     output_block: Vec<f64>,
+    #[serde(skip)]
+    output_block_filled: bool,
 }
 
 /// The flat outputs at time `at`.
@@ -150,7 +153,7 @@ impl ReferenceFmu {
     /// Forgets the evaluated outputs.
     fn forget_outputs(&mut self) {
         self.cache = None;
-        self.output_block.clear();
+        self.output_block_filled = false;
     }
 
     /// Lays the flat outputs at the current time out in `block` as `layout` says.
@@ -158,7 +161,7 @@ impl ReferenceFmu {
         let flat = self.flat()?;
         for (var, values) in layout.parts_mut(layout.sized(block)) {
             let part = flat_part(var).ok_or_else(|| ModelError::error(format!("{var:?} is not a flat output")))?;
-            values.copy_from_slice(part(flat));
+            copy_values(part(flat), values);
         }
         Ok(())
     }
@@ -178,7 +181,7 @@ impl ReferenceFmu {
         if !fresh {
             if let Some(trajectory) = &self.built {
                 self.cache = Some(Evaluated { at: now, flat: trajectory.at(now) });
-                self.output_block.clear();
+                self.output_block_filled = false;
             }
         }
         self.cache.as_ref().ok_or_else(|| ModelError::error("the trajectory could not be evaluated"))
@@ -217,6 +220,7 @@ impl Model for ReferenceFmu {
             built: None,
             cache: None,
             output_block: Vec::new(),
+            output_block_filled: false,
         })
     }
 
@@ -244,16 +248,14 @@ impl Model for ReferenceFmu {
     }
 
     fn f64_outputs(&mut self, layout: &BlockLayout<Var>) -> ModelResult<Option<&[f64]>> {
-        // A new time empties the block.
+        // A new time calls for a new block.
         self.evaluated()?;
-        if self.output_block.is_empty() {
+        if !self.output_block_filled {
             let mut block = std::mem::take(&mut self.output_block);
             let filled = self.fill_outputs(layout, &mut block);
-            if filled.is_err() {
-                block.clear();
-            }
             self.output_block = block;
             filled?;
+            self.output_block_filled = true;
         }
         Ok(Some(&self.output_block))
     }
