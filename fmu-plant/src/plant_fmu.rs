@@ -233,8 +233,12 @@ impl PlantFmu {
     fn fill_outputs(&mut self, layout: &BlockLayout<Var>, block: &mut Vec<f64>) -> ModelResult<()> {
         let values = self.outputs()?;
         for (var, slot) in layout.parts_mut(layout.sized(block)) {
-            let part = output_part(values, var).ok_or_else(|| not_of_type(var, "Float64 output"))?;
-            read_output(part, 0, slot)?;
+            match output_part(values, var) {
+                // The table and `output_part` agree on every length (a test checks it).
+                Some((storage, false)) => copy_values(storage, slot),
+                Some(matrix) => read_output(matrix, 0, slot)?,
+                None => return Err(not_of_type(var, "Float64 output")),
+            }
         }
         Ok(())
     }

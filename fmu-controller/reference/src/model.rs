@@ -156,16 +156,6 @@ impl ReferenceFmu {
         self.output_block_filled = false;
     }
 
-    /// Lays the flat outputs at the current time out in `block` as `layout` says.
-    fn fill_outputs(&mut self, layout: &BlockLayout<Var>, block: &mut Vec<f64>) -> ModelResult<()> {
-        let flat = self.flat()?;
-        for (var, values) in layout.parts_mut(layout.sized(block)) {
-            let part = flat_part(var).ok_or_else(|| ModelError::error(format!("{var:?} is not a flat output")))?;
-            copy_values(part(flat), values);
-        }
-        Ok(())
-    }
-
     /// The flat outputs at the current time.
     fn flat(&mut self) -> ModelResult<&FlatOutput> {
         self.evaluated().map(|e| &e.flat)
@@ -238,23 +228,21 @@ impl Model for ReferenceFmu {
             Var::LissajousPhase => self.lissajous_phase[k],
             Var::Yaw => self.yaw,
             Var::YawRate => self.yaw_rate,
-            output => match flat_part(output) {
-                Some(part) => *part(self.flat()?)
-                    .get(i)
-                    .ok_or_else(|| ModelError::error(format!("element {i} of {output:?} out of range")))?,
-                None => return Err(ModelError::error(format!("{output:?} is not a Float64 variable"))),
-            },
+            output if is_output(output) => *flat_part(self.flat()?, output)
+                .and_then(|part| part.get(i))
+                .ok_or_else(|| ModelError::error(format!("element {i} of {output:?} out of range")))?,
+            other => return Err(ModelError::error(format!("{other:?} is not a Float64 variable"))),
         })
     }
 
     fn f64_outputs(&mut self, layout: &BlockLayout<Var>) -> ModelResult<Option<&[f64]>> {
         // A new time calls for a new block.
         self.evaluated()?;
-        if !self.output_block_filled {
-            let mut block = std::mem::take(&mut self.output_block);
-            let filled = self.fill_outputs(layout, &mut block);
-            self.output_block = block;
-            filled?;
+        if let (false, Some(Evaluated { flat, .. })) = (self.output_block_filled, &self.cache) {
+            for (var, values) in layout.parts_mut(layout.sized(&mut self.output_block)) {
+                let part = flat_part(flat, var).ok_or_else(|| ModelError::error(format!("{var:?} is not a flat output")))?;
+                copy_values(part, values);
+            }
             self.output_block_filled = true;
         }
         Ok(Some(&self.output_block))
@@ -318,20 +306,26 @@ impl Model for ReferenceFmu {
     }
 }
 
-/// The part of the flat output that `var` reads, if it is one of the outputs.
-fn flat_part(var: Var) -> Option<fn(&FlatOutput) -> &[f64]> {
+/// The part of the flat output `f` that `var` reads, if it is one of the outputs.
+#[inline(always)]
+fn flat_part(f: &FlatOutput, var: Var) -> Option<&[f64]> {
     Some(match var {
-        Var::Xd => |f| f.x.as_slice(),
-        Var::Vd => |f| f.v.as_slice(),
-        Var::Ad => |f| f.a.as_slice(),
-        Var::Jd => |f| f.j.as_slice(),
-        Var::Sd => |f| f.s.as_slice(),
-        Var::B1d => |f| f.b1.as_slice(),
-        Var::Db1d => |f| f.db1.as_slice(),
-        Var::D2b1d => |f| f.d2b1.as_slice(),
-        Var::Yawd => |f| std::slice::from_ref(&f.yaw),
+        Var::Xd => f.x.as_slice(),
+        Var::Vd => f.v.as_slice(),
+        Var::Ad => f.a.as_slice(),
+        Var::Jd => f.j.as_slice(),
+        Var::Sd => f.s.as_slice(),
+        Var::B1d => f.b1.as_slice(),
+        Var::Db1d => f.db1.as_slice(),
+        Var::D2b1d => f.d2b1.as_slice(),
+        Var::Yawd => std::slice::from_ref(&f.yaw),
         _ => return None,
     })
+}
+
+/// Whether `var` is an output, as the table says (a search, for the element path only).
+fn is_output(var: Var) -> bool {
+    VARIABLES.iter().any(|v| v.id == var && v.causality == fmi_export::Causality::Output)
 }
 
 #[cfg(test)]
@@ -381,7 +375,10 @@ mod tests {
             assert_eq!(vector(&mut fmu, Var::Vd), fmu.flat().unwrap().v);
         }
         assert!(fmu.get_f64(Var::Xd, 3).is_err());
-        assert!(flat_part(Var::Position).is_none());
+        let flat = fmu.flat().unwrap().clone();
+        for v in VARIABLES {
+            assert_eq!(flat_part(&flat, v.id).map(<[f64]>::len), is_output(v.id).then(|| v.len()), "{}", v.name);
+        }
     }
 
     #[test]
