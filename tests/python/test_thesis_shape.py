@@ -62,7 +62,9 @@ def test_report_links_resolve(reports):
     readme = (out / "README.md").read_text()
     links = re.findall(r"\]\(([^)]+)\)", readme)
     svgs = [l for l in links if l.endswith(".svg")]
-    assert len(set(svgs)) == 4 * 7
+    # Seven figures for each of the six runs (the four thesis runs, two with integral action),
+    # and the flip recovery.
+    assert len(set(svgs)) == 6 * 7 + 1
     for link in set(links):
         assert (out / link).is_file(), link
     for svg in set(svgs):
