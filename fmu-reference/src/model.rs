@@ -335,7 +335,7 @@ mod tests {
 
     #[test]
     fn committed_model_description_is_current() {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/Reference");
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/Reference");
         fmi_export::description::check_committed::<ReferenceFmu>(&dir).unwrap();
     }
 

@@ -1,8 +1,8 @@
 //! The variable table of the GeometricController FMU: its gains and law choices, and the
 //! commanded attitude and tracking errors it reports besides the shared entries.
 
-use controller_fmu::table::{assemble_array, table_len, inputs_named, output, parameter, parameter_of_type, OwnVariables};
-use controller_fmu::ControllerVar;
+use fmu_controller::table::{assemble_array, table_len, inputs_named, output, parameter, parameter_of_type, OwnVariables};
+use fmu_controller::ControllerVar;
 use fmi_export::{VarType, Variable};
 use quadrotor::control::InputSignal as In;
 use std::sync::OnceLock;

@@ -1,8 +1,8 @@
 //! The variable table of the PidController FMU: its gains and limits, and the attitude
 //! commands it reports besides the shared entries.
 
-use controller_fmu::table::{assemble_array, table_len, inputs_named, output, parameter, OwnVariables};
-use controller_fmu::ControllerVar;
+use fmu_controller::table::{assemble_array, table_len, inputs_named, output, parameter, OwnVariables};
+use fmu_controller::ControllerVar;
 use fmi_export::Variable;
 use quadrotor::control::InputSignal as In;
 use std::sync::OnceLock;

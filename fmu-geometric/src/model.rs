@@ -3,7 +3,7 @@
 //! parameters whenever the FMU builds the law.
 
 use crate::table::{self, GeometricVar, Var};
-use controller_fmu::{controller_info, refused, ControllerSpec, SampledControllerFmu};
+use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
 use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
 use quadrotor::control::command_filter::DEFAULT_BANDWIDTH;
 use quadrotor::control::geometric::{DesiredRates, GainConvention, MomentLaw, ThrustLaw};
@@ -206,7 +206,7 @@ mod tests {
 
     #[test]
     fn committed_model_description_is_current() {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/GeometricController");
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/GeometricController");
         fmi_export::description::check_committed::<GeometricControllerFmu>(&dir).unwrap();
     }
 

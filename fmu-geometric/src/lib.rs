@@ -2,7 +2,7 @@
 //! [`quadrotor::control::geometric`] on its own sample grid ([`quadrotor::control::sampled`]).
 //!
 //! This crate only holds the controller's own variables and maps them onto the pure model;
-//! the variables and FMU behaviour both controllers share come from [`controller_fmu`]. The
+//! the variables and FMU behaviour both controllers share come from [`fmu_controller`]. The
 //! outputs feed through directly from the inputs at a sample instant (declared in
 //! ModelStructure), and are held between samples.
 #![deny(missing_docs)]

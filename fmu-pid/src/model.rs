@@ -1,7 +1,7 @@
 //! The PID cascade's settings: the parameters of [`CascadeParameters`], as set.
 
 use crate::table::{self, PidVar, Var};
-use controller_fmu::{controller_info, refused, ControllerSpec, SampledControllerFmu};
+use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
 use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
 use quadrotor::control::pid::PidGains;
 use quadrotor::control::{CascadeParameters, PidCascade, Sampled};
@@ -106,7 +106,7 @@ mod tests {
 
     #[test]
     fn committed_model_description_is_current() {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/PidController");
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/PidController");
         fmi_export::description::check_committed::<PidControllerFmu>(&dir).unwrap();
     }
 
