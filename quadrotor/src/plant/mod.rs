@@ -26,8 +26,11 @@
 //! Random streams: stream 1 of the seed drives the wind, stream 2 the sensors, so turning
 //! noise on does not change the wind and vice versa.
 //!
-//! Failure: a state that becomes non-finite (e.g. an input force of 1e308) ends the step
-//! with a [`StepError`] and the plant is left exactly as before the step.
+//! Failure: a state that becomes non-finite (e.g. an input force of 1e308) or diverges past a
+//! physical bound (position beyond [`rigid_body::POSITION_BOUND`], speed beyond
+//! [`rigid_body::SPEED_BOUND`], body rates beyond [`rigid_body::BODY_RATE_BOUND`]) ends the
+//! step with a [`StepError`], and so does a step that would take more than
+//! [`MAX_INTERNAL_STEPS`] internal steps; the plant is left exactly as before the step.
 
 pub mod drag;
 pub mod dryden;
@@ -108,10 +111,16 @@ pub struct PlantOutputs {
     pub measured: Measurement,
 }
 
+/// Most internal steps one call of [`Plant::step`] may take. An internal step costs some
+/// 1.4·10³ instructions, so 10⁶ of them are about a second of computing: a call that needs
+/// more (dt = 1e-9 s under a 1 ms communication step) would look like a hang to an importer.
+pub const MAX_INTERNAL_STEPS: u64 = 1_000_000;
+
 /// A step that could not be completed; the plant is unchanged.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StepError {
-    /// End time of the internal step that failed, s.
+    /// End time of the internal step that failed, or the start of a step refused before any
+    /// internal step, s.
     pub time: f64,
     /// What went wrong.
     pub message: String,
@@ -119,7 +128,7 @@ pub struct StepError {
 
 impl std::fmt::Display for StepError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} (internal step ending at t = {} s)", self.message, self.time)
+        write!(f, "{} (at t = {} s)", self.message, self.time)
     }
 }
 
@@ -315,6 +324,9 @@ impl Plant {
         if !next.is_finite() {
             return Err(failed());
         }
+        if let Some(diverged) = next.diverged() {
+            return Err(StepError { time: t_end, message: diverged.to_string() });
+        }
         let wp = &self.params.wind;
         if wp.enable && wp.w20 > 0.0 {
             let airspeed = (start.v - wp.mean).norm().max(wp.airspeed_floor);
@@ -368,6 +380,15 @@ impl Plant {
             let whole = ratio.floor();
             (whole as u64, h - whole * dt)
         };
+        if whole > MAX_INTERNAL_STEPS {
+            return Err(StepError {
+                time: t0,
+                message: format!(
+                    "a communication step of {h} s needs {ratio:.3e} internal steps of dt = {dt} s, more than the \
+                     {MAX_INTERNAL_STEPS} one step may take (raise dt or shorten the communication step); nothing was computed"
+                ),
+            });
+        }
         // A single internal step undoes itself when it fails; several need a copy to go back to.
         if whole + u64::from(rest > 0.0) == 1 {
             return if whole == 1 {

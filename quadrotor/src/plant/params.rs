@@ -9,11 +9,26 @@ use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::dryden::TurbulenceSpec;
+use super::rigid_body::{BODY_RATE_BOUND, POSITION_BOUND, SPEED_BOUND};
 use crate::parameter::InvalidParameter;
 use crate::vehicle::Vehicle;
 
 /// Highest altitude of the low-altitude Dryden model (1000 ft), m.
 pub const LOW_ALTITUDE_LIMIT: f64 = 1000.0 * 0.3048;
+
+/// Shortest internal step `dt`, s. A microsecond is three orders of magnitude below the
+/// fastest dynamics the plant models (motor time constants of milliseconds, body rates of
+/// tens of rad/s), and a 30 s flight at it is already 3·10⁷ internal steps (about a minute of
+/// computing): anything shorter only stalls the simulation.
+pub const MIN_DT: f64 = 1e-6;
+
+/// Physical range of the mass `m`, kg: from a 0.1 g insect-scale vehicle to a 100 t one.
+/// Outside it the model is no quadrotor any more (m = 1e-300 kg accelerates to 1e297 m).
+pub const MASS_RANGE: (f64, f64) = (1e-4, 1e5);
+
+/// Physical range of the principal moments of inertia (the diagonal of `J`), kg m²: a 0.1 g
+/// vehicle of 1 cm has about 1e-9, a 100 t one of 30 m about 1e7.
+pub const INERTIA_RANGE: (f64, f64) = (1e-12, 1e8);
 
 /// Motor time constant of the QuadSim toolkit the thesis' coefficients come from, s.
 /// The thesis itself flew ideal motors (time constant 0, the default here).
@@ -157,11 +172,26 @@ fn non_negative(name: &str, value: f64) -> Result<(), InvalidParameter> {
     }
 }
 
+fn within(name: &str, value: f64, (low, high): (f64, f64), why: &'static str) -> Result<(), InvalidParameter> {
+    if value >= low && value <= high {
+        Ok(())
+    } else {
+        Err(refuse(name, value, why))
+    }
+}
+
 fn finite_vector(name: &str, value: &Vector3<f64>) -> Result<(), InvalidParameter> {
     match value.iter().position(|e| !e.is_finite()) {
         Some(i) => Err(refuse(format!("{name}[{}]", i + 1), value[i], "must be finite")),
         None => Ok(()),
     }
+}
+
+fn bounded_vector(name: &str, value: &Vector3<f64>, bound: f64, why: &'static str) -> Result<(), InvalidParameter> {
+    for (i, e) in value.iter().enumerate() {
+        within(&format!("{name}[{}]", i + 1), *e, (-bound, bound), why)?;
+    }
+    Ok(())
 }
 
 fn non_negative_vector(name: &str, value: &Vector3<f64>) -> Result<(), InvalidParameter> {
@@ -193,26 +223,43 @@ pub fn validate_inertia(j: &Matrix3<f64>) -> Result<(), InvalidParameter> {
 }
 
 impl PlantParams {
-    /// Checks every parameter; the error names the first one that is refused.
+    /// Checks every parameter: first each value alone ([`PlantParams::validate_each`]), then
+    /// the rules that tie several together ([`PlantParams::validate_together`]).
     pub fn validate(&self) -> Result<(), InvalidParameter> {
+        self.validate_each()?;
+        self.validate_together()
+    }
+
+    /// Checks the rules every parameter value must meet on its own (what an importer can be
+    /// told as it sets the value); the error names the first one that is refused.
+    pub fn validate_each(&self) -> Result<(), InvalidParameter> {
         let v = &self.vehicle;
         positive("m", v.mass)?;
-        validate_inertia(&v.inertia)?;
+        within("m", v.mass, MASS_RANGE, "must be in [1e-4, 1e5] kg")?;
+        for (i, e) in v.inertia.transpose().iter().enumerate() {
+            let name = format!("J[{},{}]", i / 3 + 1, i % 3 + 1);
+            if i % 4 == 0 {
+                within(&name, *e, INERTIA_RANGE, "a principal moment must be in [1e-12, 1e8] kg m²")?;
+            } else if !e.is_finite() {
+                return Err(refuse(name, e, "must be finite"));
+            }
+        }
         non_negative("g", v.gravity)?;
         positive("d", v.arm)?;
         positive("cT", v.c_t)?;
         non_negative("cQ", v.c_q)?;
         non_negative("w_min", v.w_min)?;
-        if !(v.w_max > v.w_min && v.w_max.is_finite()) {
-            return Err(refuse("w_max", v.w_max, "must be > w_min"));
-        }
+        positive("w_max", v.w_max)?;
         non_negative("tau_m", self.motor_time_constant)?;
         non_negative("J_r", self.rotor_inertia)?;
-        finite_vector("x0", &self.x0)?;
-        finite_vector("v0", &self.v0)?;
+        bounded_vector("x0", &self.x0, POSITION_BOUND, "must be within ±1e6 m (the plant's position bound)")?;
+        bounded_vector("v0", &self.v0, SPEED_BOUND, "must be within ±1e4 m/s (the plant's speed bound)")?;
         finite_vector("rpy0", &self.rpy0)?;
-        finite_vector("Omega0", &self.omega0)?;
+        bounded_vector("Omega0", &self.omega0, BODY_RATE_BOUND, "must be within ±1e4 rad/s (the plant's body-rate bound)")?;
         positive("dt", self.dt)?;
+        if self.dt < MIN_DT {
+            return Err(refuse("dt", self.dt, "must be >= 1e-6 s (a shorter internal step only stalls the simulation)"));
+        }
 
         let w = &self.wind;
         non_negative("W20", w.w20)?;
@@ -236,6 +283,27 @@ impl PlantParams {
         non_negative_vector("noise_rpy", &s.noise_rpy)?;
         non_negative_vector("noise_Omega", &s.noise_omega)?;
         non_negative("sensor_period", s.period)?;
+        Ok(())
+    }
+
+    /// Checks the rules that tie several parameters together (what an importer can only be
+    /// told once it has set them all, on leaving initialisation).
+    pub fn validate_together(&self) -> Result<(), InvalidParameter> {
+        let v = &self.vehicle;
+        validate_inertia(&v.inertia)?;
+        if !(v.w_max > v.w_min) {
+            return Err(refuse("w_max", v.w_max, "must be > w_min"));
+        }
+        let s = &self.sensors;
+        // The sensors sample after internal steps: a shorter period would only ask for samples
+        // that cannot be taken (0 is the explicit "after every internal step").
+        if s.period > 0.0 && s.period < self.dt {
+            return Err(refuse(
+                "sensor_period",
+                format!("{} (dt = {})", s.period, self.dt),
+                "must be 0 (every internal step) or >= dt",
+            ));
+        }
         Ok(())
     }
 }
@@ -263,7 +331,7 @@ mod tests {
         assert_eq!(refused_name(|p| p.vehicle.mass = 0.0), "m");
         assert_eq!(refused_name(|p| p.vehicle.mass = -1.5), "m");
         assert_eq!(refused_name(|p| p.vehicle.inertia[(0, 1)] = 0.01), "J");
-        assert_eq!(refused_name(|p| p.vehicle.inertia[(2, 2)] = -0.1), "J");
+        assert_eq!(refused_name(|p| p.vehicle.inertia[(2, 2)] = -0.1), "J[3,3]");
         assert_eq!(refused_name(|p| p.vehicle.gravity = -9.81), "g");
         assert_eq!(refused_name(|p| p.vehicle.arm = 0.0), "d");
         assert_eq!(refused_name(|p| p.vehicle.c_t = 0.0), "cT");
@@ -282,6 +350,41 @@ mod tests {
         assert_eq!(refused_name(|p| p.sensors.noise_rpy.y = -0.005), "noise_rpy[2]");
         assert_eq!(refused_name(|p| p.sensors.noise_omega.x = -0.005), "noise_Omega[1]");
         assert_eq!(refused_name(|p| p.sensors.period = -0.02), "sensor_period");
+    }
+
+    #[test]
+    fn values_outside_the_physical_range_are_refused_alone() {
+        let refused_alone = |change: fn(&mut PlantParams)| {
+            let mut p = PlantParams::default();
+            change(&mut p);
+            p.validate_each().map_err(|e| e.to_string()).err().unwrap_or_default()
+        };
+        let tiny = refused_alone(|p| p.vehicle.mass = 1e-300);
+        assert!(tiny.starts_with("parameter 'm' = 0.000") && tiny.ends_with("1: must be in [1e-4, 1e5] kg"), "{tiny}");
+        assert!(refused_alone(|p| p.vehicle.mass = 2e5).starts_with("parameter 'm' = 200000: must be in"));
+        assert!(refused_alone(|p| p.vehicle.inertia[(1, 1)] = 1e-20).starts_with("parameter 'J[2,2]' = 0.00000000000000000001"));
+        assert!(refused_alone(|p| p.vehicle.inertia[(2, 1)] = f64::NAN).starts_with("parameter 'J[3,2]' = NaN"));
+        assert_eq!(refused_alone(|p| p.dt = 1e-9), "parameter 'dt' = 0.000000001: must be >= 1e-6 s (a shorter internal step only stalls the simulation)");
+        assert_eq!(refused_alone(|p| p.dt = 1e-6), "");
+        assert_eq!(refused_alone(|p| p.x0.y = -2e6), "parameter 'x0[2]' = -2000000: must be within ±1e6 m (the plant's position bound)");
+        assert!(refused_alone(|p| p.v0.z = 1e5).starts_with("parameter 'v0[3]' = 100000"));
+        assert!(refused_alone(|p| p.omega0.x = f64::INFINITY).starts_with("parameter 'Omega0[1]' = inf"));
+        // The rules between parameters wait for the whole set.
+        assert_eq!(refused_alone(|p| p.vehicle.w_min = p.vehicle.w_max), "");
+        assert_eq!(refused_alone(|p| p.vehicle.inertia[(0, 1)] = 0.01), "");
+        assert_eq!(refused_alone(|p| p.sensors.period = 1e-4), "");
+    }
+
+    #[test]
+    fn a_sensor_period_below_the_internal_step_is_refused_with_both() {
+        let mut p = PlantParams::default();
+        p.sensors.period = 1e-4;
+        let e = p.validate().map_err(|e| e.to_string());
+        assert_eq!(e, Err("parameter 'sensor_period' = 0.0001 (dt = 0.001): must be 0 (every internal step) or >= dt".into()));
+        p.sensors.period = 0.0;
+        assert_eq!(p.validate(), Ok(()));
+        p.sensors.period = 1e-3;
+        assert_eq!(p.validate(), Ok(()));
     }
 
     #[test]

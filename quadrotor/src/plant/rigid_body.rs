@@ -25,6 +25,31 @@ pub struct BodyState {
     pub omega: Vector3<f64>,
 }
 
+/// Largest position component, m: 1000 km from the origin is no flight of a quadrotor.
+pub const POSITION_BOUND: f64 = 1e6;
+/// Largest velocity component, m/s: about 30 times the speed of sound.
+pub const SPEED_BOUND: f64 = 1e4;
+/// Largest body rate, rad/s: some 1600 turns a second, far past what a frame survives.
+pub const BODY_RATE_BOUND: f64 = 1e4;
+
+/// A state component beyond its physical bound: the state has diverged.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Diverged {
+    /// The plant output it is seen on (`x`, `v`, `Omega`).
+    pub name: &'static str,
+    /// Its value.
+    pub value: Vector3<f64>,
+    /// The bound one of its components passed.
+    pub bound: f64,
+}
+
+impl std::fmt::Display for Diverged {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = &self.value;
+        write!(f, "the plant state diverged: {} = [{:e}, {:e}, {:e}] is beyond ±{:e}", self.name, v.x, v.y, v.z, self.bound)
+    }
+}
+
 impl BodyState {
     /// `self + k * d`, component-wise (d a time derivative).
     fn add_scaled(&self, k: f64, d: &BodyState) -> BodyState {
@@ -42,6 +67,24 @@ impl BodyState {
         // without a branch per component.
         let zeros = self.x * 0.0 + self.v * 0.0 + self.omega * 0.0;
         zeros.sum() + (self.q * 0.0).sum() == 0.0
+    }
+
+    /// The first of position, velocity and body rates (for a finite state) with a component
+    /// beyond its bound ([`POSITION_BOUND`], [`SPEED_BOUND`], [`BODY_RATE_BOUND`]).
+    #[inline]
+    pub fn diverged(&self) -> Option<Diverged> {
+        if self.x.amax() <= POSITION_BOUND && self.v.amax() <= SPEED_BOUND && self.omega.amax() <= BODY_RATE_BOUND {
+            return None;
+        }
+        self.which_diverged()
+    }
+
+    #[cold]
+    fn which_diverged(&self) -> Option<Diverged> {
+        [("x", self.x, POSITION_BOUND), ("v", self.v, SPEED_BOUND), ("Omega", self.omega, BODY_RATE_BOUND)]
+            .into_iter()
+            .find(|(_, value, bound)| !(value.amax() <= *bound))
+            .map(|(name, value, bound)| Diverged { name, value, bound })
     }
 
     /// The rotation matrix body → inertial.

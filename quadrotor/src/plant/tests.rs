@@ -105,6 +105,9 @@ fn attitude_stays_on_so3_for_an_hour_of_tumbling() {
     let mut params = PlantParams::default();
     params.dt = if cfg!(debug_assertions) { 2e-2 } else { 1e-3 };
     params.omega0 = Vector3::new(2.0, -1.0, 3.0);
+    // Without gravity: an hour of free fall would leave the position bound (at 450 s), and
+    // the attitude does not depend on it.
+    params.vehicle.gravity = 0.0;
     let mut p = plant(params, Vector4::zeros());
     run(&mut p, 1.0, 3600);
     let err = so3::orthogonality_error(&p.outputs().r);
@@ -354,6 +357,50 @@ fn a_single_internal_step_that_becomes_non_finite_leaves_the_plant_unchanged() {
     let err = p.step(0.5 * dt);
     assert!(matches!(&err, Err(e) if e.message.contains("non-finite")), "{err:?}");
     assert_eq!(p.dynamic, before.dynamic);
+}
+
+#[test]
+fn a_step_of_more_internal_steps_than_one_call_may_take_is_refused_and_changes_nothing() {
+    let cmd = hover_cmd(&Vehicle::default());
+    let mut p = plant(PlantParams::default(), cmd);
+    run(&mut p, 0.01, 3);
+    let before = p.clone();
+    // dt = 1 ms: 1000.5 s is 1000500 internal steps, past the bound of 10⁶.
+    let err = p.step(1000.5).map_err(|e| e.to_string());
+    assert_eq!(
+        err,
+        Err("a communication step of 1000.5 s needs 1.000e6 internal steps of dt = 0.001 s, more than the 1000000 one \
+             step may take (raise dt or shorten the communication step); nothing was computed (at t = 0.03 s)"
+            .into())
+    );
+    assert_eq!(p.dynamic, before.dynamic);
+    // A long step within the bound is taken.
+    run(&mut p, 30.0, 1);
+    assert!((p.dynamic.time - 30.03).abs() < 1e-9);
+}
+
+#[test]
+fn a_state_that_diverges_past_a_physical_bound_is_an_error_naming_it() {
+    let cmd = hover_cmd(&Vehicle::default());
+    // 100 m/s towards the position bound, 0.5 m from it: reached at 5 ms, passed at 6 ms.
+    let mut params = PlantParams::default();
+    params.x0.x = rigid_body::POSITION_BOUND - 0.5;
+    params.v0.x = 100.0;
+    let mut p = plant(params, cmd);
+    run(&mut p, 0.001, 4);
+    let before = p.clone();
+    let err = p.step(0.01).map_err(|e| e.to_string());
+    assert!(
+        matches!(&err, Err(e) if e.starts_with("the plant state diverged: x = [1.0000000") && e.contains("is beyond ±1e6 (at t = 0.006")),
+        "{err:?}"
+    );
+    assert_eq!(p.dynamic, before.dynamic);
+    // A speed that passes its bound: falling at 1e4 - 0.005 m/s gains 0.01 m/s in 1 ms.
+    let mut params = PlantParams::default();
+    params.v0.z = rigid_body::SPEED_BOUND - 0.005;
+    let mut p = plant(params, Vector4::zeros());
+    let err = p.step(0.001).map_err(|e| e.to_string());
+    assert!(matches!(&err, Err(e) if e.starts_with("the plant state diverged: v = [0e0, 0e0, 1.0000") && e.contains("±1e4")), "{err:?}");
 }
 
 #[test]
