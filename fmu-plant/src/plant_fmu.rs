@@ -207,11 +207,7 @@ impl PlantFmu {
     /// A plant built from the current parameters and inputs.
     fn build(&self) -> ModelResult<Plant> {
         let mut params = self.params.clone();
-        params.vehicle.layout = Layout::from_code(self.layout)
-            .ok_or_else(|| ModelError::invalid_parameter("layout", self.layout, "must be 0 (plus) or 1 (X)"))?;
-        params.wind.spec = TurbulenceSpec::from_code(self.wind_spec).ok_or_else(|| {
-            ModelError::invalid_parameter("wind_spec", self.wind_spec, "must be 0 (MIL-F-8785C) or 1 (MIL-HDBK-1797)")
-        })?;
+        (params.vehicle.layout, params.wind.spec) = self.codes()?;
         Plant::new(params, self.inputs.clone(), self.start_time)
             .map_err(|e| ModelError::invalid_parameter(&e.name, &e.value, e.why))
     }
@@ -234,13 +230,35 @@ impl PlantFmu {
         self.outputs.as_ref().ok_or_else(|| ModelError::error("the outputs could not be computed"))
     }
 
+    /// The rules a parameter just set must meet on its own, so that the set call can refuse
+    /// it; the rules between parameters wait for the end of initialisation. Every value set
+    /// before passed, so a refusal names the one just set.
+    fn check_alone(&self, var: Var) -> ModelResult<()> {
+        let refused = |e: quadrotor::InvalidParameter| ModelError::invalid_parameter(&e.name, &e.value, e.why);
+        match var {
+            Var::RotorSpeedCmd | Var::ForceExt | Var::TorqueExt => Ok(()),
+            Var::Layout | Var::WindSpec => self.codes().map(|_| ()),
+            _ => self.params.validate_each().map_err(refused),
+        }
+    }
+
+    /// The rotor layout and turbulence spec the codes stand for.
+    fn codes(&self) -> ModelResult<(Layout, TurbulenceSpec)> {
+        let layout = Layout::from_code(self.layout)
+            .ok_or_else(|| ModelError::invalid_parameter("layout", self.layout, "must be 0 (plus) or 1 (X)"))?;
+        let spec = TurbulenceSpec::from_code(self.wind_spec).ok_or_else(|| {
+            ModelError::invalid_parameter("wind_spec", self.wind_spec, "must be 0 (MIL-F-8785C) or 1 (MIL-HDBK-1797)")
+        })?;
+        Ok((layout, spec))
+    }
+
     /// Something was set: before initialisation ends the plant is rebuilt on the next read;
     /// afterwards inputs and tunable parameters go straight to the running plant.
     fn changed(&mut self, var: Var) -> ModelResult<()> {
         self.outputs = None;
         if !self.initialized {
             self.plant = None;
-            return Ok(());
+            return self.check_alone(var);
         }
         let Some(plant) = self.plant.as_mut() else {
             return Err(ModelError::error("the plant is missing after initialisation"));
@@ -364,13 +382,19 @@ impl Model for PlantFmu {
     }
 
     fn set_i32(&mut self, var: Var, _index: usize, value: i32) -> ModelResult<()> {
+        let before = (self.layout, self.wind_spec, self.params.seed);
         match var {
             Var::Layout => self.layout = value,
             Var::WindSpec => self.wind_spec = value,
             Var::Seed => self.params.seed = value,
             _ => return Err(not_of_type(var, "Int32")),
         }
-        self.changed(var)
+        let result = self.changed(var);
+        if result.is_err() {
+            // A refused code leaves the previous one in place.
+            (self.layout, self.wind_spec, self.params.seed) = before;
+        }
+        result
     }
 
     fn get_bool(&mut self, var: Var, _index: usize) -> ModelResult<bool> {

@@ -128,24 +128,76 @@ fn refusal(change: impl FnOnce(&mut PlantFmu)) -> String {
     }
 }
 
+/// The refusal of setting `var[i]` to `value` before initialisation, with the value kept
+/// unchanged; "(accepted)" if it was taken.
+fn refused_when_set(var: Var, i: usize, value: f64) -> String {
+    let mut m = fresh();
+    let before = get(&mut m, var, i);
+    match m.set_f64(var, i, value) {
+        Err(e) => {
+            assert_eq!(get(&mut m, var, i).to_bits(), before.to_bits(), "{var:?}[{i}] changed");
+            e.message
+        }
+        Ok(()) => String::from("(accepted)"),
+    }
+}
+
 #[test]
-fn invalid_parameters_are_refused_at_initialisation_by_name() {
-    assert!(refusal(|m| set(m, Var::M, 0, -1.0)).starts_with("parameter 'm' = -1"));
+fn a_parameter_invalid_on_its_own_is_refused_when_set_by_name_and_value() {
+    assert_eq!(refused_when_set(Var::M, 0, -1.0), "parameter 'm' = -1: must be > 0");
+    assert!(refused_when_set(Var::M, 0, 1e-300).starts_with("parameter 'm' = 0.000"));
+    assert!(refused_when_set(Var::J, 0, -0.082).starts_with("parameter 'J[1,1]' = -0.082"));
+    assert_eq!(refused_when_set(Var::TauM, 0, -0.1), "parameter 'tau_m' = -0.1: must be >= 0");
+    assert!(refused_when_set(Var::Dt, 0, 1e-9).starts_with("parameter 'dt' = 0.000000001: must be >= 1e-6 s"));
+    assert!(refused_when_set(Var::NoiseRpy, 1, -0.005).starts_with("parameter 'noise_rpy[2]' = -0.005"));
+    assert!(refused_when_set(Var::X0, 2, -2e6).starts_with("parameter 'x0[3]' = -2000000"));
+    assert_eq!(refused_when_set(Var::M, 0, 2.0), "(accepted)");
+    // Rules between parameters are no reason to refuse one of them as it is set.
+    assert_eq!(refused_when_set(Var::J, 1, 0.01), "(accepted)");
+    assert_eq!(refused_when_set(Var::SensorPeriod, 0, 1e-4), "(accepted)");
+    let mut m = fresh();
+    let layout = m.get_i32(Var::Layout, 0).ok();
+    assert_eq!(m.set_i32(Var::Layout, 0, 2).map_err(|e| e.message), Err("parameter 'layout' = 2: must be 0 (plus) or 1 (X)".into()));
+    assert_eq!(m.get_i32(Var::Layout, 0).ok(), layout);
+    assert!(matches!(m.set_i32(Var::WindSpec, 0, -1), Err(e) if e.message.starts_with("parameter 'wind_spec' = -1")));
+    assert_eq!(m.get_i32(Var::WindSpec, 0).ok(), Some(0));
+    // Every start value passes, and the instance goes on after a refusal.
+    initialise(&mut m);
+}
+
+#[test]
+fn rules_between_parameters_are_checked_at_the_end_of_initialisation() {
     assert!(refusal(|m| set(m, Var::J, 1, 0.01)).contains("'J'"));
-    assert!(refusal(|m| set(m, Var::J, 0, -0.082)).contains("positive definite"));
-    assert!(refusal(|m| set(m, Var::TauM, 0, -0.1)).contains("'tau_m'"));
-    assert!(refusal(|m| set(m, Var::Dt, 0, 0.0)).contains("'dt'"));
-    assert!(refusal(|m| set(m, Var::WMax, 0, 0.0)).contains("'w_max'"));
-    assert!(refusal(|m| set(m, Var::NoiseRpy, 1, -0.005)).contains("'noise_rpy[2]'"));
-    assert!(refusal(|m| {
-        let _ = m.set_i32(Var::Layout, 0, 2);
-    })
-    .contains("'layout' = 2"));
-    assert!(refusal(|m| {
-        let _ = m.set_i32(Var::WindSpec, 0, -1);
-    })
-    .contains("'wind_spec'"));
-    assert_eq!(refusal(|m| set(m, Var::M, 0, 2.0)), "(accepted)");
+    assert!(refusal(|m| set(m, Var::WMin, 0, 2000.0)).starts_with("parameter 'w_max'"));
+    assert_eq!(
+        refusal(|m| set(m, Var::SensorPeriod, 0, 1e-4)),
+        "parameter 'sensor_period' = 0.0001 (dt = 0.001): must be 0 (every internal step) or >= dt"
+    );
+    assert_eq!(refusal(|m| set(m, Var::SensorPeriod, 0, 0.0)), "(accepted)");
+}
+
+#[test]
+fn a_step_of_too_many_internal_steps_is_an_error_naming_dt() {
+    let mut m = fresh();
+    set(&mut m, Var::Dt, 0, 1e-6);
+    initialise(&mut m);
+    let err = m.do_step(0.0, 2.0).map_err(|e| e.message);
+    assert!(
+        matches!(&err, Err(e) if e.starts_with("a communication step of 2 s needs 2.000e6 internal steps of dt = 0.000001 s, more than the 1000000")),
+        "{err:?}"
+    );
+    assert!(get(&mut m, Var::X, 2) == 0.0);
+}
+
+#[test]
+fn a_diverged_state_is_an_error_naming_it_and_nothing_changes() {
+    let mut m = fresh();
+    set(&mut m, Var::V0, 2, 9999.995);
+    initialise(&mut m);
+    let before = get(&mut m, Var::X, 2);
+    let err = m.do_step(0.0, 0.01).map_err(|e| e.message);
+    assert!(matches!(&err, Err(e) if e.starts_with("the plant state diverged: v = [0e0, 0e0, 1.0000") && e.ends_with("(at t = 0.001 s)")), "{err:?}");
+    assert_eq!(get(&mut m, Var::X, 2), before);
 }
 
 #[test]
