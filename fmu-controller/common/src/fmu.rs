@@ -3,10 +3,12 @@
 //! sample grid starts at the experiment's start time. The outputs feed through directly from
 //! the inputs at a sample instant, and are held between samples.
 
+use crate::spec::refused;
 use crate::{ControllerSpec, ControllerVar};
 use fmi_export::model::{each, each_mut, get_f64_each, set_f64_each};
 use fmi_export::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use quadrotor::control::signals::{RotorCommand, INPUT_VALUES};
+use quadrotor::control::sampled::{check_sample_period, MAX_SAMPLES_PER_STEP};
 use quadrotor::control::{ControllerInput, InputSignal, SampleClock, Sampled};
 use quadrotor::vehicle::Layout;
 use serde::{Deserialize, Serialize};
@@ -45,6 +47,15 @@ impl<S: ControllerSpec> SampledControllerFmu<S> {
             self.sampled.set_controller(law);
         }
     }
+}
+
+/// The refusal of a step that would commit more than [`MAX_SAMPLES_PER_STEP`] samples.
+#[cold]
+fn too_many_samples(h: f64, period: f64, samples: u64) -> ModelError {
+    ModelError::error(format!(
+        "a communication step of {h} s holds {samples} samples of sample_period = {period} s, more than the \
+         {MAX_SAMPLES_PER_STEP} one step may take (raise sample_period or shorten the communication step)"
+    ))
 }
 
 impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
@@ -92,7 +103,11 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
                 return Ok(());
             }
             ControllerVar::Vehicle(p) => p.set(self.settings.vehicle_mut(), i, value),
-            ControllerVar::SamplePeriod => *self.settings.sample_period_mut() = value,
+            ControllerVar::SamplePeriod => {
+                // Refused as it is set, where the importer can be told which value.
+                check_sample_period(value).map_err(refused)?;
+                *self.settings.sample_period_mut() = value
+            }
             ControllerVar::Own(own) => self.settings.set_f64(own, i, value)?,
             other => return Err(ModelError::error(format!("{other:?} cannot be set as Float64"))),
         }
@@ -203,6 +218,10 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
     }
 
     fn do_step(&mut self, _t: f64, h: f64) -> ModelResult<()> {
+        let samples = self.sampled.samples_in(h);
+        if samples > MAX_SAMPLES_PER_STEP {
+            return Err(too_many_samples(h, self.sampled.clock().period, samples));
+        }
         self.sampled.step(h);
         Ok(())
     }

@@ -23,7 +23,7 @@
 
 use super::allocation::allocate;
 use super::pid::{Pid, PidGains};
-use super::sampled::DiscreteController;
+use super::sampled::{check_sample_period, DiscreteController};
 use super::{validate_vehicle, ControllerInput};
 use crate::parameter::InvalidParameter;
 use crate::so3::euler_zyx;
@@ -108,9 +108,7 @@ impl CascadeParameters {
         if !(self.max_thrust > 0.0) {
             return Err(InvalidParameter::new("max_thrust", self.max_thrust, "must be > 0"));
         }
-        if !(self.sample_period > 0.0) {
-            return Err(InvalidParameter::new("sample_period", self.sample_period, "must be > 0"));
-        }
+        check_sample_period(self.sample_period)?;
         Ok(())
     }
 }

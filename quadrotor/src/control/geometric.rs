@@ -40,7 +40,7 @@ use super::command_filter::CommandFilter;
 use super::attitude_command::{attitude_command, attitude_from_directions, AttitudeCommand, Jet3};
 use super::attitude_error::{angular_velocity_error, attitude_error, attitude_error_function};
 use super::rate_difference::angular_rate;
-use super::sampled::DiscreteController;
+use super::sampled::{check_sample_period, DiscreteController};
 use super::position_limits::{limit_position_error, limit_position_error_jet, limit_thrust_vector};
 use super::{validate_vehicle, ControllerInput};
 use crate::parameter::InvalidParameter;
@@ -198,9 +198,7 @@ impl GeometricParameters {
                 return Err(InvalidParameter::new(name, format!("{:?}", gain.as_slice()), "gains must be >= 0"));
             }
         }
-        if !(self.sample_period > 0.0) {
-            return Err(InvalidParameter::new("sample_period", self.sample_period, "must be > 0"));
-        }
+        check_sample_period(self.sample_period)?;
         match self.rates {
             DesiredRates::Analytic => {}
             DesiredRates::Filtered { bandwidth } => {

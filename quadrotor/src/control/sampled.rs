@@ -15,6 +15,26 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::parameter::InvalidParameter;
+
+/// Shortest sample period, s: a microsecond, four orders of magnitude below the controllers'
+/// 20 ms and already a million samples per simulated second. Below it a grid only stalls the
+/// simulation, and at a subnormal period (1e-308) t/Ts overflows within seconds.
+pub const MIN_SAMPLE_PERIOD: f64 = 1e-6;
+
+/// Most samples one step may commit: a sample costs some 10³ instructions, so 10⁶ of them are
+/// about a second of computing, where a longer call looks like a hang to an importer.
+pub const MAX_SAMPLES_PER_STEP: u64 = 1_000_000;
+
+/// Refuses a sample period that is not finite or below [`MIN_SAMPLE_PERIOD`].
+pub fn check_sample_period(period: f64) -> Result<(), InvalidParameter> {
+    if period >= MIN_SAMPLE_PERIOD && period.is_finite() {
+        Ok(())
+    } else {
+        Err(InvalidParameter::new("sample_period", period, "must be finite and >= 1e-6 s"))
+    }
+}
+
 /// A discrete-time control law: an output map and a once-per-sample state update.
 pub trait DiscreteController {
     /// What the law reads at a sample.
@@ -29,6 +49,10 @@ pub trait DiscreteController {
 
 /// Relative tolerance (in samples) within which a time counts as a sample instant.
 const GRID_TOLERANCE: f64 = 1e-9;
+
+/// Largest sample index a time can be on: 2⁵³, beyond which f64 cannot tell neighbouring
+/// indices apart (and an infinite t/Ts would pass the tolerance test).
+const LAST_INDEX: f64 = 9_007_199_254_740_992.0;
 
 /// A uniform sample grid t0 + k·Ts.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -48,7 +72,7 @@ impl SampleClock {
     /// The index of the sample at `t`, if `t` is on the grid.
     pub fn index_at(&self, t: f64) -> Option<u64> {
         let x = (t - self.start) / self.period;
-        if !(x > -0.5) {
+        if !(x > -0.5 && x <= LAST_INDEX) {
             return None;
         }
         // The nearest index by a truncating conversion (one instruction, where `round` is a
@@ -66,7 +90,7 @@ impl SampleClock {
         if x <= 0.0 {
             0
         } else {
-            x.floor() as u64 + 1
+            (x.floor() as u64).saturating_add(1)
         }
     }
 }
@@ -154,6 +178,11 @@ impl<C: DiscreteController> Sampled<C> {
         }
     }
 
+    /// How many samples a step by `h` from the current time would commit.
+    pub fn samples_in(&self, h: f64) -> u64 {
+        self.clock.samples_before(self.now + h).saturating_sub(self.next_sample)
+    }
+
     /// Advances from the current time by `h` > 0, committing every sample in [now, now + h).
     pub fn step(&mut self, h: f64) {
         let end = self.now + h;
@@ -191,6 +220,34 @@ mod tests {
             self.state += input;
             self.commits.push(*input);
         }
+    }
+
+    #[test]
+    fn a_time_whose_index_overflows_is_on_no_sample() {
+        // Ts = 1e-308: t/Ts passes f64::MAX at t = 1.79 s; an infinite quotient passed the
+        // tolerance test as sample u64::MAX, and a step to it tried to commit 1.8e19 samples.
+        let clock = SampleClock { start: 0.0, period: 1e-308 };
+        assert_eq!(clock.index_at(1.80), None);
+        assert_eq!(clock.index_at(1.70), None);
+        assert_eq!(clock.samples_before(1.80), u64::MAX);
+        let mut s = Sampled::new(Sum::default(), 1.0, SampleClock { start: 0.0, period: 0.02 }, false);
+        assert_eq!(s.samples_in(1.0), 50);
+        s.step(0.03);
+        assert_eq!(s.samples_in(0.01), 0);
+        assert_eq!(s.samples_in(0.02), 1);
+    }
+
+    #[test]
+    fn sample_periods_below_a_microsecond_are_refused() {
+        assert_eq!(check_sample_period(1e-6), Ok(()));
+        assert_eq!(check_sample_period(0.02), Ok(()));
+        for bad in [1e-10, 1e-308, 0.0, -0.02, f64::INFINITY, f64::NAN] {
+            assert_eq!(check_sample_period(bad).map_err(|e| e.name), Err("sample_period".into()), "{bad}");
+        }
+        assert_eq!(
+            check_sample_period(1e-10).map_err(|e| e.to_string()),
+            Err("parameter 'sample_period' = 0.0000000001: must be finite and >= 1e-6 s".into())
+        );
     }
 
     fn sampled(delay: bool) -> Sampled<Sum> {
