@@ -3,8 +3,9 @@
 //!
 //! Before initialisation ends, the plant is built on demand from the current parameters and
 //! inputs whenever an output is read (so outputs read in initialisation mode are those of
-//! the initial state), and dropped again when anything is set. Leaving initialisation builds
-//! it for good, which validates every parameter. Outputs are computed once per state and
+//! the initial state), and dropped again when anything is set. A parameter is checked alone
+//! as it is set (the set call refuses it); leaving initialisation builds the plant for good,
+//! which checks the rules between parameters. Outputs are computed once per state and
 //! input set and cached until the next set or step.
 
 use fmi_export::model::{copy_elements, each, each_mut, get_f64_each};
