@@ -205,18 +205,21 @@ fn float_slot<'a>(
 }
 
 impl PlantFmu {
-    /// A plant built from the current parameters and inputs.
-    fn build(&self) -> ModelResult<Plant> {
+    /// A plant built from the current parameters and inputs; unless `complete`, one that shows
+    /// their initial state without checking the rules between parameters (those are for
+    /// leaving initialisation to refuse, naming them).
+    fn build(&self, complete: bool) -> ModelResult<Plant> {
         let mut params = self.params.clone();
         (params.vehicle.layout, params.wind.spec) = self.codes()?;
-        Plant::new(params, self.inputs.clone(), self.start_time)
+        let build = if complete { Plant::new } else { Plant::preview };
+        build(params, self.inputs.clone(), self.start_time)
             .map_err(|e| ModelError::invalid_parameter(&e.name, &e.value, e.why))
     }
 
     /// The plant, built first if initialisation is still going on.
     fn plant(&mut self) -> ModelResult<&mut Plant> {
         if self.plant.is_none() {
-            self.plant = Some(self.build()?);
+            self.plant = Some(self.build(self.initialized)?);
         }
         self.plant.as_mut().ok_or_else(|| ModelError::error("the plant could not be built"))
     }
@@ -421,7 +424,7 @@ impl Model for PlantFmu {
     }
 
     fn exit_initialization(&mut self) -> ModelResult<()> {
-        let plant = self.build()?;
+        let plant = self.build(true)?;
         self.plant = Some(plant);
         self.outputs = None;
         self.initialized = true;

@@ -177,6 +177,25 @@ fn rules_between_parameters_are_checked_at_the_end_of_initialisation() {
 }
 
 #[test]
+fn outputs_read_in_initialisation_leave_rules_between_parameters_to_its_end() {
+    let mut m = fresh();
+    m.enter_initialization(0.0, None).unwrap();
+    set(&mut m, Var::SensorPeriod, 0, 1e-4);
+    set(&mut m, Var::J, 1, 0.01);
+    set(&mut m, Var::X0, 2, -1.5);
+    // The initial state of the parameters as set, for a master that reads it now.
+    assert_eq!(get(&mut m, Var::X, 2), -1.5);
+    assert_eq!(get(&mut m, Var::XMeas, 2), -1.5);
+    let err = m.exit_initialization().unwrap_err();
+    assert!(err.message.starts_with("parameter 'J' = [[0.082, 0.01, 0]"), "{}", err.message);
+    set(&mut m, Var::J, 1, 0.0);
+    let err = m.exit_initialization().unwrap_err();
+    assert!(err.message.starts_with("parameter 'sensor_period' = 0.0001 (dt = 0.001)"), "{}", err.message);
+    set(&mut m, Var::SensorPeriod, 0, 0.0);
+    m.exit_initialization().unwrap();
+}
+
+#[test]
 fn a_step_of_too_many_internal_steps_is_an_error_naming_dt() {
     let mut m = fresh();
     set(&mut m, Var::Dt, 0, 1e-6);

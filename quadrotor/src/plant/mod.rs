@@ -172,7 +172,16 @@ impl Plant {
     /// A plant at `start_time` in the initial state of `params`, with the motors already
     /// turning at the (clamped) commanded speeds of `inputs`.
     pub fn new(params: PlantParams, inputs: PlantInputs, start_time: f64) -> Result<Plant, InvalidParameter> {
-        params.validate()?;
+        params.validate_together()?;
+        Self::preview(params, inputs, start_time)
+    }
+
+    /// [`Plant::new`] checking only the rules each parameter meets alone and the motor speed
+    /// range: the initial state of a parameter set not yet complete, whose other rules between
+    /// parameters are checked later.
+    pub fn preview(params: PlantParams, inputs: PlantInputs, start_time: f64) -> Result<Plant, InvalidParameter> {
+        params.validate_each()?;
+        params.validate_speed_range()?;
         let v = &params.vehicle;
         let body = RigidBody::new(v.mass, v.inertia, v.gravity)
             .ok_or_else(|| InvalidParameter::new("J", format!("{:?}", v.inertia), "must be invertible"))?;

@@ -286,14 +286,22 @@ impl PlantParams {
         Ok(())
     }
 
+    /// Checks that the motor speed range is not empty (`w_max > w_min`), without which no
+    /// rotor speed can be computed.
+    pub fn validate_speed_range(&self) -> Result<(), InvalidParameter> {
+        let v = &self.vehicle;
+        if v.w_max > v.w_min {
+            Ok(())
+        } else {
+            Err(refuse("w_max", v.w_max, "must be > w_min"))
+        }
+    }
+
     /// Checks the rules that tie several parameters together (what an importer can only be
     /// told once it has set them all, on leaving initialisation).
     pub fn validate_together(&self) -> Result<(), InvalidParameter> {
-        let v = &self.vehicle;
-        validate_inertia(&v.inertia)?;
-        if !(v.w_max > v.w_min) {
-            return Err(refuse("w_max", v.w_max, "must be > w_min"));
-        }
+        validate_inertia(&self.vehicle.inertia)?;
+        self.validate_speed_range()?;
         let s = &self.sensors;
         // The sensors sample after internal steps: a shorter period would only ask for samples
         // that cannot be taken (0 is the explicit "after every internal step").
