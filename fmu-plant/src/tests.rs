@@ -145,10 +145,10 @@ fn refused_when_set(var: Var, i: usize, value: f64) -> String {
 #[test]
 fn a_parameter_invalid_on_its_own_is_refused_when_set_by_name_and_value() {
     assert_eq!(refused_when_set(Var::M, 0, -1.0), "parameter 'm' = -1: must be > 0");
-    assert!(refused_when_set(Var::M, 0, 1e-300).starts_with("parameter 'm' = 0.000"));
+    assert_eq!(refused_when_set(Var::M, 0, 1e-300), "parameter 'm' = 1e-300: must be in [1e-4, 1e5] kg");
     assert!(refused_when_set(Var::J, 0, -0.082).starts_with("parameter 'J[1,1]' = -0.082"));
     assert_eq!(refused_when_set(Var::TauM, 0, -0.1), "parameter 'tau_m' = -0.1: must be >= 0");
-    assert!(refused_when_set(Var::Dt, 0, 1e-9).starts_with("parameter 'dt' = 0.000000001: must be >= 1e-6 s"));
+    assert!(refused_when_set(Var::Dt, 0, 1e-9).starts_with("parameter 'dt' = 1e-9: must be >= 1e-6 s"));
     assert!(refused_when_set(Var::NoiseRpy, 1, -0.005).starts_with("parameter 'noise_rpy[2]' = -0.005"));
     assert!(refused_when_set(Var::X0, 2, -2e6).starts_with("parameter 'x0[3]' = -2000000"));
     assert_eq!(refused_when_set(Var::M, 0, 2.0), "(accepted)");

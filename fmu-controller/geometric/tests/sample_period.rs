@@ -11,10 +11,10 @@ fn fresh() -> GeometricControllerFmu {
 
 #[test]
 fn a_sample_period_below_a_microsecond_is_refused_when_set_and_not_applied() {
-    for bad in [1e-10, 1e-308, 0.0, -0.02] {
+    for (bad, shown) in [(1e-10, "1e-10"), (1e-308, "1e-308"), (0.0, "0"), (-0.02, "-0.02")] {
         let mut fmu = fresh();
         let err = fmu.set_f64(ControllerVar::SamplePeriod, 0, bad).unwrap_err();
-        assert_eq!(err.message, format!("parameter 'sample_period' = {bad}: must be finite and >= 1e-6 s"));
+        assert_eq!(err.message, format!("parameter 'sample_period' = {shown}: must be finite and >= 1e-6 s"));
         assert_eq!(fmu.get_f64(ControllerVar::SamplePeriod, 0).unwrap(), 0.02);
     }
     let mut fmu = fresh();

@@ -15,7 +15,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::parameter::InvalidParameter;
+use crate::parameter::{InvalidParameter, Number};
 
 /// Shortest sample period, s: a microsecond, four orders of magnitude below the controllers'
 /// 20 ms and already a million samples per simulated second. Below it a grid only stalls the
@@ -31,7 +31,7 @@ pub fn check_sample_period(period: f64) -> Result<(), InvalidParameter> {
     if period >= MIN_SAMPLE_PERIOD && period.is_finite() {
         Ok(())
     } else {
-        Err(InvalidParameter::new("sample_period", period, "must be finite and >= 1e-6 s"))
+        Err(InvalidParameter::new("sample_period", Number(period), "must be finite and >= 1e-6 s"))
     }
 }
 
@@ -246,7 +246,7 @@ mod tests {
         }
         assert_eq!(
             check_sample_period(1e-10).map_err(|e| e.to_string()),
-            Err("parameter 'sample_period' = 0.0000000001: must be finite and >= 1e-6 s".into())
+            Err("parameter 'sample_period' = 1e-10: must be finite and >= 1e-6 s".into())
         );
     }
 

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use super::dryden::TurbulenceSpec;
 use super::rigid_body::{BODY_RATE_BOUND, POSITION_BOUND, SPEED_BOUND};
-use crate::parameter::InvalidParameter;
+use crate::parameter::{InvalidParameter, Number};
 use crate::vehicle::Vehicle;
 
 /// Highest altitude of the low-altitude Dryden model (1000 ft), m.
@@ -160,7 +160,7 @@ fn positive(name: &str, value: f64) -> Result<(), InvalidParameter> {
     if value > 0.0 && value.is_finite() {
         Ok(())
     } else {
-        Err(refuse(name, value, "must be > 0"))
+        Err(refuse(name, Number(value), "must be > 0"))
     }
 }
 
@@ -168,7 +168,7 @@ fn non_negative(name: &str, value: f64) -> Result<(), InvalidParameter> {
     if value >= 0.0 && value.is_finite() {
         Ok(())
     } else {
-        Err(refuse(name, value, "must be >= 0"))
+        Err(refuse(name, Number(value), "must be >= 0"))
     }
 }
 
@@ -176,7 +176,7 @@ fn within(name: &str, value: f64, (low, high): (f64, f64), why: &'static str) ->
     if value >= low && value <= high {
         Ok(())
     } else {
-        Err(refuse(name, value, why))
+        Err(refuse(name, Number(value), why))
     }
 }
 
@@ -258,7 +258,7 @@ impl PlantParams {
         bounded_vector("Omega0", &self.omega0, BODY_RATE_BOUND, "must be within ±1e4 rad/s (the plant's body-rate bound)")?;
         positive("dt", self.dt)?;
         if self.dt < MIN_DT {
-            return Err(refuse("dt", self.dt, "must be >= 1e-6 s (a shorter internal step only stalls the simulation)"));
+            return Err(refuse("dt", Number(self.dt), "must be >= 1e-6 s (a shorter internal step only stalls the simulation)"));
         }
 
         let w = &self.wind;
@@ -367,12 +367,11 @@ mod tests {
             change(&mut p);
             p.validate_each().map_err(|e| e.to_string()).err().unwrap_or_default()
         };
-        let tiny = refused_alone(|p| p.vehicle.mass = 1e-300);
-        assert!(tiny.starts_with("parameter 'm' = 0.000") && tiny.ends_with("1: must be in [1e-4, 1e5] kg"), "{tiny}");
+        assert_eq!(refused_alone(|p| p.vehicle.mass = 1e-300), "parameter 'm' = 1e-300: must be in [1e-4, 1e5] kg");
         assert!(refused_alone(|p| p.vehicle.mass = 2e5).starts_with("parameter 'm' = 200000: must be in"));
-        assert!(refused_alone(|p| p.vehicle.inertia[(1, 1)] = 1e-20).starts_with("parameter 'J[2,2]' = 0.00000000000000000001"));
+        assert!(refused_alone(|p| p.vehicle.inertia[(1, 1)] = 1e-20).starts_with("parameter 'J[2,2]' = 1e-20"));
         assert!(refused_alone(|p| p.vehicle.inertia[(2, 1)] = f64::NAN).starts_with("parameter 'J[3,2]' = NaN"));
-        assert_eq!(refused_alone(|p| p.dt = 1e-9), "parameter 'dt' = 0.000000001: must be >= 1e-6 s (a shorter internal step only stalls the simulation)");
+        assert_eq!(refused_alone(|p| p.dt = 1e-9), "parameter 'dt' = 1e-9: must be >= 1e-6 s (a shorter internal step only stalls the simulation)");
         assert_eq!(refused_alone(|p| p.dt = 1e-6), "");
         assert_eq!(refused_alone(|p| p.x0.y = -2e6), "parameter 'x0[2]' = -2000000: must be within ±1e6 m (the plant's position bound)");
         assert!(refused_alone(|p| p.v0.z = 1e5).starts_with("parameter 'v0[3]' = 100000"));
