@@ -258,6 +258,15 @@ impl Model for ReferenceFmu {
 
     fn set_f64(&mut self, var: Var, i: usize, value: f64) -> ModelResult<()> {
         let k = i.min(2);
+        // Bounds that hold whatever the trajectory, refused as they are set.
+        match var {
+            Var::AccelMax if !(value > 0.0) => return Err(ModelError::invalid_parameter("a_max", value, "must be > 0")),
+            Var::YawAccelMax if !(value > 0.0) => {
+                return Err(ModelError::invalid_parameter("yaw_accel_max", value, "must be > 0"))
+            }
+            Var::Radius if !(value >= 0.0) => return Err(ModelError::invalid_parameter("radius", value, "must be >= 0")),
+            _ => {}
+        }
         match var {
             Var::AccelMax => self.accel_max = value,
             Var::YawAccelMax => self.yaw_accel_max = value,
@@ -445,11 +454,26 @@ mod tests {
         let e = refuse(Var::Waypoints, "0,0,0,0,0\n1,0,0\n");
         assert!(e.starts_with("parameter 'waypoints': waypoints line 2"), "{e}");
         assert!(refuse(Var::WaypointsFile, "missing.csv").contains("'waypoints_file'"));
-        let mut fmu = ReferenceFmu::new(&InstanceContext::default()).unwrap();
-        fmu.set_f64(Var::AccelMax, 0, 0.0).unwrap();
-        assert!(fmu.exit_initialization().unwrap_err().message.starts_with("parameter 'a_max' = 0"));
         // Reading an output with bad parameters reports the same error instead of a value.
+        let mut fmu = ReferenceFmu::new(&InstanceContext::default()).unwrap();
+        fmu.set_string(Var::Trajectory, 0, "spiral").unwrap();
         assert!(fmu.get_f64(Var::Xd, 0).is_err());
+    }
+
+    #[test]
+    fn bounds_that_hold_for_every_trajectory_are_refused_when_set() {
+        let mut fmu = ReferenceFmu::new(&InstanceContext::default()).unwrap();
+        for (var, value, message) in [
+            (Var::AccelMax, 0.0, "parameter 'a_max' = 0: must be > 0"),
+            (Var::YawAccelMax, -2.0, "parameter 'yaw_accel_max' = -2: must be > 0"),
+            (Var::Radius, -1.0, "parameter 'radius' = -1: must be >= 0"),
+        ] {
+            let before = fmu.get_f64(var, 0).unwrap();
+            assert_eq!(fmu.set_f64(var, 0, value).unwrap_err().message, message);
+            assert_eq!(fmu.get_f64(var, 0).unwrap(), before);
+        }
+        fmu.set_f64(Var::Radius, 0, 0.0).unwrap();
+        fmu.exit_initialization().unwrap();
     }
 }
 
