@@ -3,8 +3,9 @@
 //!
 //! Before initialisation ends, the plant is built on demand from the current parameters and
 //! inputs whenever an output is read (so outputs read in initialisation mode are those of
-//! the initial state), and dropped again when anything is set. Leaving initialisation builds
-//! it for good, which validates every parameter. Outputs are computed once per state and
+//! the initial state), and dropped again when anything is set. A parameter is checked alone
+//! as it is set (the set call refuses it); leaving initialisation builds the plant for good,
+//! which checks the rules between parameters. Outputs are computed once per state and
 //! input set and cached until the next set or step.
 
 use fmi_export::block::copy_values;
@@ -194,22 +195,21 @@ fn float_slot<'a>(
 }
 
 impl PlantFmu {
-    /// A plant built from the current parameters and inputs.
-    fn build(&self) -> ModelResult<Plant> {
+    /// A plant built from the current parameters and inputs; unless `complete`, one that shows
+    /// their initial state without checking the rules between parameters (those are for
+    /// leaving initialisation to refuse, naming them).
+    fn build(&self, complete: bool) -> ModelResult<Plant> {
         let mut params = self.params.clone();
-        params.vehicle.layout = Layout::from_code(self.layout)
-            .ok_or_else(|| ModelError::invalid_parameter("layout", self.layout, "must be 0 (plus) or 1 (X)"))?;
-        params.wind.spec = TurbulenceSpec::from_code(self.wind_spec).ok_or_else(|| {
-            ModelError::invalid_parameter("wind_spec", self.wind_spec, "must be 0 (MIL-F-8785C) or 1 (MIL-HDBK-1797)")
-        })?;
-        Plant::new(params, self.inputs.clone(), self.start_time)
+        (params.vehicle.layout, params.wind.spec) = self.codes()?;
+        let build = if complete { Plant::new } else { Plant::preview };
+        build(params, self.inputs.clone(), self.start_time)
             .map_err(|e| ModelError::invalid_parameter(&e.name, &e.value, e.why))
     }
 
     /// The plant, built first if initialisation is still going on.
     fn plant(&mut self) -> ModelResult<&mut Plant> {
         if self.plant.is_none() {
-            self.plant = Some(self.build()?);
+            self.plant = Some(self.build(self.initialized)?);
         }
         self.plant.as_mut().ok_or_else(|| ModelError::error("the plant could not be built"))
     }
@@ -243,13 +243,35 @@ impl PlantFmu {
         Ok(())
     }
 
+    /// The rules a parameter just set must meet on its own, so that the set call can refuse
+    /// it; the rules between parameters wait for the end of initialisation. Every value set
+    /// before passed, so a refusal names the one just set.
+    fn check_alone(&self, var: Var) -> ModelResult<()> {
+        let refused = |e: quadrotor::InvalidParameter| ModelError::invalid_parameter(&e.name, &e.value, e.why);
+        match var {
+            Var::RotorSpeedCmd | Var::ForceExt | Var::TorqueExt => Ok(()),
+            Var::Layout | Var::WindSpec => self.codes().map(|_| ()),
+            _ => self.params.validate_each().map_err(refused),
+        }
+    }
+
+    /// The rotor layout and turbulence spec the codes stand for.
+    fn codes(&self) -> ModelResult<(Layout, TurbulenceSpec)> {
+        let layout = Layout::from_code(self.layout)
+            .ok_or_else(|| ModelError::invalid_parameter("layout", self.layout, "must be 0 (plus) or 1 (X)"))?;
+        let spec = TurbulenceSpec::from_code(self.wind_spec).ok_or_else(|| {
+            ModelError::invalid_parameter("wind_spec", self.wind_spec, "must be 0 (MIL-F-8785C) or 1 (MIL-HDBK-1797)")
+        })?;
+        Ok((layout, spec))
+    }
+
     /// Something was set: before initialisation ends the plant is rebuilt on the next read;
     /// afterwards inputs and tunable parameters go straight to the running plant.
     fn changed(&mut self, var: Var) -> ModelResult<()> {
         self.forget_outputs();
         if !self.initialized {
             self.plant = None;
-            return Ok(());
+            return self.check_alone(var);
         }
         let Some(plant) = self.plant.as_mut() else {
             return Err(ModelError::error("the plant is missing after initialisation"));
@@ -366,13 +388,19 @@ impl Model for PlantFmu {
     }
 
     fn set_i32(&mut self, var: Var, _index: usize, value: i32) -> ModelResult<()> {
+        let before = (self.layout, self.wind_spec, self.params.seed);
         match var {
             Var::Layout => self.layout = value,
             Var::WindSpec => self.wind_spec = value,
             Var::Seed => self.params.seed = value,
             _ => return Err(not_of_type(var, "Int32")),
         }
-        self.changed(var)
+        let result = self.changed(var);
+        if result.is_err() {
+            // A refused code leaves the previous one in place.
+            (self.layout, self.wind_spec, self.params.seed) = before;
+        }
+        result
     }
 
     fn get_bool(&mut self, var: Var, _index: usize) -> ModelResult<bool> {
@@ -398,7 +426,7 @@ impl Model for PlantFmu {
     }
 
     fn exit_initialization(&mut self) -> ModelResult<()> {
-        let plant = self.build()?;
+        let plant = self.build(true)?;
         self.plant = Some(plant);
         self.forget_outputs();
         self.initialized = true;
