@@ -178,6 +178,7 @@ impl CsvSignal {
             log_categories: Vec::new(),
             variables,
             outputs,
+            index: Default::default(),
         };
         Ok(CsvSignal { name: name.to_string(), description, times, columns, interpolation, time: 0.0, saved: Vec::new() })
     }

@@ -91,14 +91,8 @@ pub fn resolve(md: &ModelDescription, name: &str) -> Result<Vec<ElementRef>, Str
         }
     }
     // FMI 2.0 structured names: `x` means every `x[...]`, in document order.
-    let prefix = format!("{name}[");
-    let found: Vec<ElementRef> = md
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.name.starts_with(&prefix) && v.name.ends_with(']') && !v.name[prefix.len()..].contains('.'))
-        .map(|(i, v)| ElementRef { var: i, element: 0, name: v.name.clone() })
-        .collect();
+    let found: Vec<ElementRef> =
+        md.structured(name).iter().map(|&i| ElementRef { var: i, element: 0, name: md.variables[i].name.clone() }).collect();
     if found.is_empty() {
         Err(format!("unknown variable '{name}'"))
     } else {

@@ -62,6 +62,9 @@ pub fn positive_seconds(text: &str) -> Result<f64, String> {
     }
 }
 
+/// Results larger than this (1 GiB) are announced with a warning before the run.
+const LARGE_OUTPUT_BYTES: u64 = 1 << 30;
+
 /// Runs the command.
 pub fn run(args: &Args) -> CommandResult {
     match supervised::child_channel() {
@@ -100,6 +103,10 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         watch: channel.cloned(),
     };
     let execution = system.instantiate(&options)?;
+    let size = execution.output_size();
+    if size.bytes() > LARGE_OUTPUT_BYTES {
+        eprintln!("warning: the results in {} will be large: {size}", output.display());
+    }
     let mut results: Box<dyn Observer> = match channel {
         Some(channel) => {
             channel.leave();

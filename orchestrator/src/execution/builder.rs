@@ -6,6 +6,7 @@ use std::collections::{BTreeSet, HashMap};
 use std::sync::Arc;
 
 use super::layout::{merge_links, ty_of, Columns, Link, Place, Ports};
+use super::output_size::{OutputSize, MAX_ROWS};
 use super::plan::{self, AlgebraicLoop};
 use super::run::Execution;
 use super::scheme::{DefaultAlgorithm, Jacobi, Scheme};
@@ -79,6 +80,7 @@ struct Layout {
     targets: Vec<Vec<usize>>,
     columns: Vec<Columns>,
     column_names: Vec<String>,
+    output_size: OutputSize,
 }
 
 fn config(message: impl Into<String>) -> Error {
@@ -346,6 +348,7 @@ impl ExecutionBuilder {
             links: layout.links,
             targets: layout.targets,
             row: vec![0.0; layout.column_names.len()],
+            output_size: layout.output_size,
             columns: layout.columns,
             column_names: layout.column_names,
         })
@@ -366,6 +369,14 @@ impl ExecutionBuilder {
             None => 1,
             Some(r) => self.factor("record interval", r)?,
         };
+        let output_size = OutputSize::of(stop_tick, record_factor, self.records.len());
+        if output_size.rows > MAX_ROWS {
+            let interval = t.record_interval.unwrap_or(t.base_step);
+            return Err(config(format!(
+                "the run would record {} rows (from {} s to {} s every {interval:?} s), more than the limit of {MAX_ROWS}: give a larger record_interval",
+                output_size.rows, t.start, t.stop
+            )));
+        }
         for member in &self.units {
             let variable_ok = member.description().co_simulation.as_ref().is_none_or(|c| c.can_handle_variable_step_size);
             if stop_tick % member.factor != 0 && !variable_ok {
@@ -476,6 +487,7 @@ impl ExecutionBuilder {
             targets: targets.into_iter().map(|t| t.into_iter().collect()).collect(),
             columns,
             column_names,
+            output_size,
         })
     }
 }

@@ -9,10 +9,12 @@
 //! - `unit`: a unit in the loop (when it is due, when its outputs are wanted) and the event
 //!   ticks;
 //! - `scheme`: what differs between the master algorithms (`default`, `jacobi`);
-//! - `run`: [`Execution`], the loop; `summary`: what a run reports.
+//! - `run`: [`Execution`], the loop; `summary`: what a run reports; `output_size`: how large
+//!   its results will be.
 
 mod builder;
 mod layout;
+mod output_size;
 mod plan;
 mod run;
 mod scheme;
@@ -20,6 +22,7 @@ mod summary;
 mod unit;
 
 pub use builder::ExecutionBuilder;
+pub use output_size::{OutputSize, BYTES_PER_VALUE, MAX_ROWS};
 pub use plan::AlgebraicLoop;
 pub use run::Execution;
 pub use summary::{RunSummary, UnitSummary};

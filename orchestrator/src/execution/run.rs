@@ -9,6 +9,7 @@
 use std::time::Instant;
 
 use super::layout::{get_all, set_all, transfer, Columns, Link, Part, Place, Ports};
+use super::output_size::OutputSize;
 use super::scheme::{DefaultAlgorithm, Jacobi, Scheme};
 use super::summary::{RunSummary, UnitSummary};
 use super::unit::{EventTicks, Unit};
@@ -56,6 +57,7 @@ pub struct Execution {
     pub(super) columns: Vec<Columns>,
     pub(super) column_names: Vec<String>,
     pub(super) row: Vec<f64>,
+    pub(super) output_size: OutputSize,
 }
 
 
@@ -68,6 +70,11 @@ impl Execution {
     /// Names of the recorded columns, in order.
     pub fn column_names(&self) -> &[String] {
         &self.column_names
+    }
+
+    /// How large the results will be if the run reaches its stop time.
+    pub fn output_size(&self) -> OutputSize {
+        self.output_size
     }
 
     fn name(&self, u: usize) -> String {

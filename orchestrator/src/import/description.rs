@@ -2,6 +2,7 @@
 //! description. Unknown elements and attributes are ignored; only what the master needs is kept.
 
 use std::collections::HashMap;
+use std::sync::OnceLock;
 
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::XmlVersion;
@@ -140,28 +141,91 @@ pub struct ModelDescription {
     /// Outputs with their direct dependencies (indices into `variables`); `None` means the FMU
     /// did not say, which the standard defines as "depends on all inputs".
     pub outputs: Vec<(usize, Option<Vec<usize>>)>,
+    /// The lookups by name, value reference and output, built from `variables` and `outputs`
+    /// on first use (`Default::default()` when constructing a description by hand).
+    pub index: Index,
+}
+
+/// Lookups into a [`ModelDescription`], each built once so that resolving every variable of a
+/// large model is linear in its size.
+#[derive(Debug, Clone, Default)]
+pub struct Index(OnceLock<Maps>);
+
+#[derive(Debug, Clone, Default)]
+struct Maps {
+    /// Variable index by name.
+    names: HashMap<String, usize>,
+    /// FMI 2.0 structured names: for each prefix `x` of a name `x[...]`, the variables so named,
+    /// in document order.
+    structured: HashMap<String, Vec<usize>>,
+    /// The first variable with each value reference.
+    vrs: HashMap<u32, usize>,
+    /// Position in `outputs` of each output variable.
+    outputs: HashMap<usize, usize>,
+    /// Sorted dependencies of each output that lists them.
+    dependencies: HashMap<usize, Vec<usize>>,
+}
+
+impl Maps {
+    fn of(variables: &[Variable], outputs: &[(usize, Option<Vec<usize>>)]) -> Maps {
+        let mut maps = Maps::default();
+        for (i, v) in variables.iter().enumerate() {
+            maps.names.entry(v.name.clone()).or_insert(i);
+            maps.vrs.entry(v.vr).or_insert(i);
+            if v.name.ends_with(']') {
+                for (open, _) in v.name.match_indices('[') {
+                    if !v.name[open + 1..].contains('.') {
+                        maps.structured.entry(v.name[..open].to_string()).or_default().push(i);
+                    }
+                }
+            }
+        }
+        for (k, (i, _)) in outputs.iter().enumerate() {
+            maps.outputs.entry(*i).or_insert(k);
+        }
+        for (&i, &k) in &maps.outputs {
+            if let Some(deps) = &outputs[k].1 {
+                let mut sorted = deps.clone();
+                sorted.sort_unstable();
+                maps.dependencies.insert(i, sorted);
+            }
+        }
+        maps
+    }
 }
 
 impl ModelDescription {
+    fn maps(&self) -> &Maps {
+        self.index.0.get_or_init(|| Maps::of(&self.variables, &self.outputs))
+    }
+
     /// The variable called `name`.
     pub fn variable(&self, name: &str) -> Option<(usize, &Variable)> {
-        self.variables.iter().enumerate().find(|(_, v)| v.name == name)
+        self.maps().names.get(name).map(|&i| (i, &self.variables[i]))
+    }
+
+    /// The FMI 2.0 structured variables `name[...]` (as `x[1]`, `x[2]` for `x`), in document order.
+    pub fn structured(&self, name: &str) -> &[usize] {
+        self.maps().structured.get(name).map_or(&[], Vec::as_slice)
+    }
+
+    /// The first variable with value reference `vr`.
+    pub fn by_value_reference(&self, vr: u32) -> Option<(usize, &Variable)> {
+        self.maps().vrs.get(&vr).map(|&i| (i, &self.variables[i]))
     }
 
     /// The direct dependencies of output variable `index`: `None` if it is not an output listed in
     /// ModelStructure (then the standard says it depends on all inputs), else the listed indices.
     pub fn output_dependencies(&self, index: usize) -> Option<&[usize]> {
-        self.outputs
-            .iter()
-            .find(|(i, _)| *i == index)
-            .and_then(|(_, deps)| deps.as_deref())
+        let &k = self.maps().outputs.get(&index)?;
+        self.outputs[k].1.as_deref()
     }
 
     /// Whether output `index` depends directly on input `input`.
     pub fn output_depends_on(&self, index: usize, input: usize) -> bool {
-        match self.outputs.iter().find(|(i, _)| *i == index) {
-            Some((_, Some(deps))) => deps.contains(&input),
-            _ => true,
+        match self.maps().dependencies.get(&index) {
+            Some(deps) => deps.binary_search(&input).is_ok(),
+            None => true,
         }
     }
 
@@ -174,7 +238,7 @@ impl ModelDescription {
             let size = match *d {
                 Dimension::Fixed(s) => s,
                 Dimension::Parameter(vr) => {
-                    let p = self.variables.iter().find(|v| v.vr == vr).ok_or_else(|| {
+                    let (_, p) = self.by_value_reference(vr).ok_or_else(|| {
                         md_error(format!("dimension of '{}' refers to unknown value reference {vr}", var.name))
                     })?;
                     let size = p
@@ -297,6 +361,9 @@ struct Parser {
     categories: Vec<String>,
     types: HashMap<String, TypeUnits>,
     variables: Vec<Variable>,
+    // The variables read so far by name, and (FMI 3.0, where they are unique) by value reference.
+    names: HashMap<String, usize>,
+    vrs: HashMap<u32, usize>,
     // Raw ModelStructure outputs: FMI2 1-based indices, FMI3 value references.
     raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
     stack: Vec<String>,
@@ -510,6 +577,7 @@ impl Parser {
             .map_err(|e| md_error(format!("variable '{name}': {}", e.message())))?;
         let vr = u32::try_from(vr).map_err(|_| md_error(format!("variable '{name}': value reference {vr} too large")))?;
         let declared = ty_attrs.get("declaredType").and_then(|t| self.types.get(t)).cloned().unwrap_or_default();
+        self.check_unique(&name, vr, ty)?;
         let start = match (ty, ty_attrs.get("start")) {
             (_, None) => Vec::new(),
             (VarType::String, Some(s)) => vec![s.clone()],
@@ -535,6 +603,36 @@ impl Parser {
         Ok(())
     }
 
+    /// Refuses a second variable called `name`, and in FMI 3.0 a second variable with value
+    /// reference `vr` (FMI 2.0 allows aliases: variables of one type sharing a value reference).
+    fn check_unique(&mut self, name: &str, vr: u32, ty: VarType) -> Result<()> {
+        let index = self.variables.len();
+        let fmi2 = self.version == Some(FmiVersion::Fmi2);
+        if let Some(&first) = self.names.get(name) {
+            let other = self.variables[first].vr;
+            let (a, b) = if fmi2 {
+                (format!("ScalarVariable {} (value reference {other})", first + 1), format!("ScalarVariable {} (value reference {vr})", index + 1))
+            } else {
+                (format!("value reference {other}"), format!("value reference {vr}"))
+            };
+            return Err(md_error(format!(
+                "two variables are named '{name}', {a} and {b}: the FMI standard requires unique names"
+            )));
+        }
+        self.names.insert(name.to_string(), index);
+        if !fmi2 {
+            if let Some(&first) = self.vrs.get(&vr) {
+                let other = &self.variables[first];
+                return Err(md_error(format!(
+                    "variables '{}' ({}) and '{name}' ({ty}) share value reference {vr}: FMI 3.0 requires unique value references",
+                    other.name, other.ty
+                )));
+            }
+            self.vrs.insert(vr, index);
+        }
+        Ok(())
+    }
+
     fn finish(self) -> Result<ModelDescription> {
         let version = self.version.ok_or_else(|| md_error("no <fmiModelDescription> element"))?;
         let token_key = if version == FmiVersion::Fmi2 { "guid" } else { "instantiationToken" };
@@ -547,10 +645,9 @@ impl Parser {
                         .filter(|&i| i >= 1 && i <= self.variables.len())
                         .map(|i| i - 1)
                         .ok_or_else(|| md_error(format!("ModelStructure refers to variable index {k}, which does not exist"))),
-                    FmiVersion::Fmi3 => self
-                        .variables
-                        .iter()
-                        .position(|v| u64::from(v.vr) == k)
+                    FmiVersion::Fmi3 => u32::try_from(k)
+                        .ok()
+                        .and_then(|vr| self.vrs.get(&vr).copied())
                         .ok_or_else(|| md_error(format!("ModelStructure refers to value reference {k}, which does not exist"))),
                 }
             };
@@ -570,6 +667,7 @@ impl Parser {
             co_simulation: self.co_simulation,
             default_experiment: self.experiment,
             log_categories: self.categories,
+            index: Index::default(),
             variables: self.variables,
             outputs,
         })

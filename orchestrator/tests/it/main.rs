@@ -11,7 +11,9 @@ mod hostile_fmus;
 mod import;
 mod multirate;
 mod no_alloc;
+mod output_size;
 mod reference_fmus;
+mod unique_names;
 
 #[global_allocator]
 static ALLOCATOR: no_alloc::CountingAllocator = no_alloc::CountingAllocator;
