@@ -88,17 +88,21 @@ pub fn describe(md: &ModelDescription) -> String {
         }
     }
     let _ = writeln!(s, "\nvariables ({}):", rows.len());
-    let line = |s: &mut String, cells: &[&str]| {
-        let mut text = String::new();
+    // Each cell left-aligned in its column and two spaces apart, the line's trailing blanks cut.
+    let line = |s: &mut String, cells: [&str; 7]| {
+        s.push_str("  ");
+        let start = s.len();
         for (c, w) in cells.iter().zip(width) {
-            let _ = write!(text, "{c:<w$}  ");
+            s.push_str(c);
+            s.extend(std::iter::repeat_n(' ', w.saturating_sub(c.chars().count()) + 2));
         }
-        let _ = writeln!(s, "  {}", text.trim_end());
+        let kept = s[start..].trim_end().len();
+        s.truncate(start + kept);
+        s.push('\n');
     };
-    line(&mut s, &header);
+    line(&mut s, header);
     for r in &rows {
-        let cells: Vec<&str> = r.iter().map(String::as_str).collect();
-        line(&mut s, &cells);
+        line(&mut s, r.each_ref().map(String::as_str));
     }
     s
 }

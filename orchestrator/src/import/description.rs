@@ -284,8 +284,19 @@ fn is_c_identifier(s: &str) -> bool {
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
-fn attributes(e: &BytesStart<'_>) -> Result<HashMap<String, String>> {
-    let mut map = HashMap::new();
+/// The attributes of one element, in document order (a handful: a scan beats hashing).
+#[derive(Debug, Default)]
+struct Attributes(Vec<(String, String)>);
+
+impl Attributes {
+    /// The value of attribute `key` (the last one, if it is given twice).
+    fn get(&self, key: &str) -> Option<&String> {
+        self.0.iter().rev().find(|(k, _)| k == key).map(|(_, v)| v)
+    }
+}
+
+fn attributes(e: &BytesStart<'_>) -> Result<Attributes> {
+    let mut list = Vec::new();
     for attr in e.attributes().with_checks(false) {
         let attr = attr.map_err(|err| md_error(format!("malformed attribute: {err}")))?;
         let key = attr.key.local_name().as_ref().to_string();
@@ -293,16 +304,16 @@ fn attributes(e: &BytesStart<'_>) -> Result<HashMap<String, String>> {
             .normalized_value(XmlVersion::Implicit1_0)
             .map_err(|err| md_error(format!("malformed attribute value: {err}")))?
             .into_owned();
-        map.insert(key, value);
+        list.push((key, value));
     }
-    Ok(map)
+    Ok(Attributes(list))
 }
 
-fn flag(attrs: &HashMap<String, String>, key: &str) -> bool {
+fn flag(attrs: &Attributes, key: &str) -> bool {
     matches!(attrs.get(key).map(String::as_str), Some("true") | Some("1"))
 }
 
-fn number(attrs: &HashMap<String, String>, key: &str) -> Result<Option<f64>> {
+fn number(attrs: &Attributes, key: &str) -> Result<Option<f64>> {
     match attrs.get(key) {
         None => Ok(None),
         Some(s) => s
@@ -352,10 +363,36 @@ struct TypeUnits {
     display_unit: Option<String>,
 }
 
+/// The parent elements the parser looks at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Parent {
+    LogCategories,
+    TypeDefinitions,
+    ModelVariables,
+    ScalarVariable,
+    Outputs,
+    ModelStructure,
+    Other,
+}
+
+impl Parent {
+    fn of(name: &str) -> Parent {
+        match name {
+            "LogCategories" => Parent::LogCategories,
+            "TypeDefinitions" => Parent::TypeDefinitions,
+            "ModelVariables" => Parent::ModelVariables,
+            "ScalarVariable" => Parent::ScalarVariable,
+            "Outputs" => Parent::Outputs,
+            "ModelStructure" => Parent::ModelStructure,
+            _ => Parent::Other,
+        }
+    }
+}
+
 #[derive(Default)]
 struct Parser {
     version: Option<FmiVersion>,
-    root: HashMap<String, String>,
+    root: Attributes,
     co_simulation: Option<CoSimulation>,
     experiment: DefaultExperiment,
     categories: Vec<String>,
@@ -368,7 +405,7 @@ struct Parser {
     raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
     stack: Vec<String>,
     // The FMI 2.0 ScalarVariable being read (its type comes from a child element).
-    open_fmi2: Option<HashMap<String, String>>,
+    open_fmi2: Option<Attributes>,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
     // Elements of the fixed-size variables read so far, bounded by MAX_ELEMENTS_PER_FMU.
@@ -385,19 +422,18 @@ impl Parser {
                 .map_err(|e| md_error(format!("malformed XML at byte {}: {e}", reader.buffer_position())))?;
             match event {
                 Event::Start(e) => {
-                    let name = e.local_name().as_ref().to_string();
-                    self.element(&name, &e)?;
-                    self.stack.push(name);
+                    let name = e.local_name();
+                    self.element(name.as_ref(), &e)?;
+                    self.stack.push(name.as_ref().to_string());
                 }
                 Event::Empty(e) => {
-                    let name = e.local_name().as_ref().to_string();
-                    self.element(&name, &e)?;
-                    self.close(&name)?;
+                    let name = e.local_name();
+                    self.element(name.as_ref(), &e)?;
+                    self.close(name.as_ref())?;
                 }
                 Event::End(e) => {
-                    let name = e.local_name().as_ref().to_string();
                     self.stack.pop();
-                    self.close(&name)?;
+                    self.close(e.local_name().as_ref())?;
                 }
                 Event::Eof => break,
                 _ => {}
@@ -427,7 +463,7 @@ impl Parser {
             self.root = attrs;
             return Ok(());
         }
-        let parent = self.parent().unwrap_or("").to_string();
+        let parent = Parent::of(self.parent().unwrap_or(""));
         let depth = self.stack.len();
         match (depth, name) {
             (1, "CoSimulation") => {
@@ -457,12 +493,12 @@ impl Parser {
                     step_size: number(&a, "stepSize")?,
                 };
             }
-            (2, "Category") if parent == "LogCategories" => {
+            (2, "Category") if parent == Parent::LogCategories => {
                 if let Some(n) = attributes(e)?.get("name") {
                     self.categories.push(n.clone());
                 }
             }
-            (2, _) if parent == "TypeDefinitions" => {
+            (2, _) if parent == Parent::TypeDefinitions => {
                 let a = attributes(e)?;
                 if let Some(type_name) = a.get("name") {
                     // FMI 3.0 puts units on <Float64Type>; FMI 2.0 on a <Real> child of <SimpleType>.
@@ -484,16 +520,16 @@ impl Parser {
                     }
                 }
             }
-            (2, "ScalarVariable") if parent == "ModelVariables" => {
+            (2, "ScalarVariable") if parent == Parent::ModelVariables => {
                 self.open_fmi2 = Some(attributes(e)?);
             }
-            (3, tag) if parent == "ScalarVariable" => {
+            (3, tag) if parent == Parent::ScalarVariable => {
                 if let (Some(ty), Some(sv)) = (fmi2_type(tag), self.open_fmi2.take()) {
                     let a = attributes(e)?;
                     self.push_variable(&sv, &a, ty)?;
                 }
             }
-            (2, tag) if parent == "ModelVariables" => {
+            (2, tag) if parent == Parent::ModelVariables => {
                 if let Some(ty) = fmi3_type(tag) {
                     let a = attributes(e)?;
                     self.push_variable(&a, &a, ty)?;
@@ -512,12 +548,12 @@ impl Parser {
                 }
             }
             // FMI 2.0: <ModelStructure><Outputs><Unknown index=".." dependencies=".."/></Outputs>
-            (3, "Unknown") if parent == "Outputs" && self.stack.get(1).map(String::as_str) == Some("ModelStructure") => {
+            (3, "Unknown") if parent == Parent::Outputs && self.stack.get(1).map(String::as_str) == Some("ModelStructure") => {
                 let a = attributes(e)?;
                 let index = parse_u64(a.get("index"), "Unknown index")?;
                 self.raw_outputs.push((index, parse_list(a.get("dependencies"))?));
             }
-            (2, "Output") if parent == "ModelStructure" => {
+            (2, "Output") if parent == Parent::ModelStructure => {
                 let a = attributes(e)?;
                 let vr = parse_u64(a.get("valueReference"), "Output valueReference")?;
                 self.raw_outputs.push((vr, parse_list(a.get("dependencies"))?));
@@ -571,7 +607,7 @@ impl Parser {
         Ok(())
     }
 
-    fn push_variable(&mut self, var: &HashMap<String, String>, ty_attrs: &HashMap<String, String>, ty: VarType) -> Result<()> {
+    fn push_variable(&mut self, var: &Attributes, ty_attrs: &Attributes, ty: VarType) -> Result<()> {
         let name = var.get("name").cloned().ok_or_else(|| md_error("a variable has no name"))?;
         let vr = parse_u64(var.get("valueReference"), "valueReference")
             .map_err(|e| md_error(format!("variable '{name}': {}", e.message())))?;
@@ -676,7 +712,7 @@ impl Parser {
 
 /// One `<Dimension>` of variable `variable`: a fixed size up to [`MAX_ELEMENTS_PER_VARIABLE`],
 /// or the value reference of a structural parameter.
-fn dimension(a: &HashMap<String, String>, variable: &str) -> Result<Dimension> {
+fn dimension(a: &Attributes, variable: &str) -> Result<Dimension> {
     if let Some(s) = a.get("start") {
         let size: u64 = s
             .trim()

@@ -73,6 +73,7 @@ impl MockSlave {
             log_categories: Vec::new(),
             variables,
             outputs,
+            index: Default::default(),
         };
         let values = vars.iter().map(|v| v.start).collect();
         MockSlave { name: name.to_string(), md, values, on_step, on_get, calls: Arc::new(Mutex::new(Vec::new())), log_calls: true, ends_run_at: None }
