@@ -61,17 +61,29 @@ pub(super) fn evaluation_order(members: &[Member], connections: &[Connection]) -
     for (i, &(u, _)) in nodes.iter().enumerate() {
         nodes_of_unit[u].push(i);
     }
+    // From each output's listed dependencies, so that the work is the number of edges rather
+    // than inputs × outputs.
     for unit_nodes in &nodes_of_unit {
-        for &i in unit_nodes {
-            let (u, var) = nodes[i];
-            let md = members[u].description();
-            if md.variables[var].causality != Causality::Input {
+        let Some(&first) = unit_nodes.first() else { continue };
+        let u = nodes[first].0;
+        let md = members[u].description();
+        let is_input = |i: usize| md.variables[nodes[i].1].causality == Causality::Input;
+        let inputs: Vec<usize> = unit_nodes.iter().copied().filter(|&i| is_input(i)).collect();
+        for &j in unit_nodes {
+            let out = nodes[j].1;
+            if md.variables[out].causality != Causality::Output {
                 continue;
             }
-            for &j in unit_nodes {
-                let out = nodes[j].1;
-                if md.variables[out].causality == Causality::Output && md.output_depends_on(out, var) {
+            match md.output_dependencies(out) {
+                None => inputs.iter().for_each(|&i| {
                     edges[i].insert(j);
+                }),
+                Some(deps) => {
+                    for &d in deps {
+                        if let Some(&i) = node_of.get(&(u, d)).filter(|&&i| is_input(i)) {
+                            edges[i].insert(j);
+                        }
+                    }
                 }
             }
         }
