@@ -2,6 +2,7 @@
 //! description. Unknown elements and attributes are ignored; only what the master needs is kept.
 
 use std::collections::HashMap;
+use std::sync::OnceLock;
 
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::XmlVersion;
@@ -140,28 +141,91 @@ pub struct ModelDescription {
     /// Outputs with their direct dependencies (indices into `variables`); `None` means the FMU
     /// did not say, which the standard defines as "depends on all inputs".
     pub outputs: Vec<(usize, Option<Vec<usize>>)>,
+    /// The lookups by name, value reference and output, built from `variables` and `outputs`
+    /// on first use (`Default::default()` when constructing a description by hand).
+    pub index: Index,
+}
+
+/// Lookups into a [`ModelDescription`], each built once so that resolving every variable of a
+/// large model is linear in its size.
+#[derive(Debug, Clone, Default)]
+pub struct Index(OnceLock<Maps>);
+
+#[derive(Debug, Clone, Default)]
+struct Maps {
+    /// Variable index by name.
+    names: HashMap<String, usize>,
+    /// FMI 2.0 structured names: for each prefix `x` of a name `x[...]`, the variables so named,
+    /// in document order.
+    structured: HashMap<String, Vec<usize>>,
+    /// The first variable with each value reference.
+    vrs: HashMap<u32, usize>,
+    /// Position in `outputs` of each output variable.
+    outputs: HashMap<usize, usize>,
+    /// Sorted dependencies of each output that lists them.
+    dependencies: HashMap<usize, Vec<usize>>,
+}
+
+impl Maps {
+    fn of(variables: &[Variable], outputs: &[(usize, Option<Vec<usize>>)]) -> Maps {
+        let mut maps = Maps::default();
+        for (i, v) in variables.iter().enumerate() {
+            maps.names.entry(v.name.clone()).or_insert(i);
+            maps.vrs.entry(v.vr).or_insert(i);
+            if v.name.ends_with(']') {
+                for (open, _) in v.name.match_indices('[') {
+                    if !v.name[open + 1..].contains('.') {
+                        maps.structured.entry(v.name[..open].to_string()).or_default().push(i);
+                    }
+                }
+            }
+        }
+        for (k, (i, _)) in outputs.iter().enumerate() {
+            maps.outputs.entry(*i).or_insert(k);
+        }
+        for (&i, &k) in &maps.outputs {
+            if let Some(deps) = &outputs[k].1 {
+                let mut sorted = deps.clone();
+                sorted.sort_unstable();
+                maps.dependencies.insert(i, sorted);
+            }
+        }
+        maps
+    }
 }
 
 impl ModelDescription {
+    fn maps(&self) -> &Maps {
+        self.index.0.get_or_init(|| Maps::of(&self.variables, &self.outputs))
+    }
+
     /// The variable called `name`.
     pub fn variable(&self, name: &str) -> Option<(usize, &Variable)> {
-        self.variables.iter().enumerate().find(|(_, v)| v.name == name)
+        self.maps().names.get(name).map(|&i| (i, &self.variables[i]))
+    }
+
+    /// The FMI 2.0 structured variables `name[...]` (as `x[1]`, `x[2]` for `x`), in document order.
+    pub fn structured(&self, name: &str) -> &[usize] {
+        self.maps().structured.get(name).map_or(&[], Vec::as_slice)
+    }
+
+    /// The first variable with value reference `vr`.
+    pub fn by_value_reference(&self, vr: u32) -> Option<(usize, &Variable)> {
+        self.maps().vrs.get(&vr).map(|&i| (i, &self.variables[i]))
     }
 
     /// The direct dependencies of output variable `index`: `None` if it is not an output listed in
     /// ModelStructure (then the standard says it depends on all inputs), else the listed indices.
     pub fn output_dependencies(&self, index: usize) -> Option<&[usize]> {
-        self.outputs
-            .iter()
-            .find(|(i, _)| *i == index)
-            .and_then(|(_, deps)| deps.as_deref())
+        let &k = self.maps().outputs.get(&index)?;
+        self.outputs[k].1.as_deref()
     }
 
     /// Whether output `index` depends directly on input `input`.
     pub fn output_depends_on(&self, index: usize, input: usize) -> bool {
-        match self.outputs.iter().find(|(i, _)| *i == index) {
-            Some((_, Some(deps))) => deps.contains(&input),
-            _ => true,
+        match self.maps().dependencies.get(&index) {
+            Some(deps) => deps.binary_search(&input).is_ok(),
+            None => true,
         }
     }
 
@@ -174,7 +238,7 @@ impl ModelDescription {
             let size = match *d {
                 Dimension::Fixed(s) => s,
                 Dimension::Parameter(vr) => {
-                    let p = self.variables.iter().find(|v| v.vr == vr).ok_or_else(|| {
+                    let (_, p) = self.by_value_reference(vr).ok_or_else(|| {
                         md_error(format!("dimension of '{}' refers to unknown value reference {vr}", var.name))
                     })?;
                     let size = p
@@ -220,8 +284,19 @@ fn is_c_identifier(s: &str) -> bool {
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
-fn attributes(e: &BytesStart<'_>) -> Result<HashMap<String, String>> {
-    let mut map = HashMap::new();
+/// The attributes of one element, in document order (a handful: a scan beats hashing).
+#[derive(Debug, Default)]
+struct Attributes(Vec<(String, String)>);
+
+impl Attributes {
+    /// The value of attribute `key` (the last one, if it is given twice).
+    fn get(&self, key: &str) -> Option<&String> {
+        self.0.iter().rev().find(|(k, _)| k == key).map(|(_, v)| v)
+    }
+}
+
+fn attributes(e: &BytesStart<'_>) -> Result<Attributes> {
+    let mut list = Vec::new();
     for attr in e.attributes().with_checks(false) {
         let attr = attr.map_err(|err| md_error(format!("malformed attribute: {err}")))?;
         let key = attr.key.local_name().as_ref().to_string();
@@ -229,16 +304,16 @@ fn attributes(e: &BytesStart<'_>) -> Result<HashMap<String, String>> {
             .normalized_value(XmlVersion::Implicit1_0)
             .map_err(|err| md_error(format!("malformed attribute value: {err}")))?
             .into_owned();
-        map.insert(key, value);
+        list.push((key, value));
     }
-    Ok(map)
+    Ok(Attributes(list))
 }
 
-fn flag(attrs: &HashMap<String, String>, key: &str) -> bool {
+fn flag(attrs: &Attributes, key: &str) -> bool {
     matches!(attrs.get(key).map(String::as_str), Some("true") | Some("1"))
 }
 
-fn number(attrs: &HashMap<String, String>, key: &str) -> Result<Option<f64>> {
+fn number(attrs: &Attributes, key: &str) -> Result<Option<f64>> {
     match attrs.get(key) {
         None => Ok(None),
         Some(s) => s
@@ -288,20 +363,49 @@ struct TypeUnits {
     display_unit: Option<String>,
 }
 
+/// The parent elements the parser looks at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Parent {
+    LogCategories,
+    TypeDefinitions,
+    ModelVariables,
+    ScalarVariable,
+    Outputs,
+    ModelStructure,
+    Other,
+}
+
+impl Parent {
+    fn of(name: &str) -> Parent {
+        match name {
+            "LogCategories" => Parent::LogCategories,
+            "TypeDefinitions" => Parent::TypeDefinitions,
+            "ModelVariables" => Parent::ModelVariables,
+            "ScalarVariable" => Parent::ScalarVariable,
+            "Outputs" => Parent::Outputs,
+            "ModelStructure" => Parent::ModelStructure,
+            _ => Parent::Other,
+        }
+    }
+}
+
 #[derive(Default)]
 struct Parser {
     version: Option<FmiVersion>,
-    root: HashMap<String, String>,
+    root: Attributes,
     co_simulation: Option<CoSimulation>,
     experiment: DefaultExperiment,
     categories: Vec<String>,
     types: HashMap<String, TypeUnits>,
     variables: Vec<Variable>,
+    // The variables read so far by name, and (FMI 3.0, where they are unique) by value reference.
+    names: HashMap<String, usize>,
+    vrs: HashMap<u32, usize>,
     // Raw ModelStructure outputs: FMI2 1-based indices, FMI3 value references.
     raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
     stack: Vec<String>,
     // The FMI 2.0 ScalarVariable being read (its type comes from a child element).
-    open_fmi2: Option<HashMap<String, String>>,
+    open_fmi2: Option<Attributes>,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
     // Elements of the fixed-size variables read so far, bounded by MAX_ELEMENTS_PER_FMU.
@@ -318,19 +422,18 @@ impl Parser {
                 .map_err(|e| md_error(format!("malformed XML at byte {}: {e}", reader.buffer_position())))?;
             match event {
                 Event::Start(e) => {
-                    let name = e.local_name().as_ref().to_string();
-                    self.element(&name, &e)?;
-                    self.stack.push(name);
+                    let name = e.local_name();
+                    self.element(name.as_ref(), &e)?;
+                    self.stack.push(name.as_ref().to_string());
                 }
                 Event::Empty(e) => {
-                    let name = e.local_name().as_ref().to_string();
-                    self.element(&name, &e)?;
-                    self.close(&name)?;
+                    let name = e.local_name();
+                    self.element(name.as_ref(), &e)?;
+                    self.close(name.as_ref())?;
                 }
                 Event::End(e) => {
-                    let name = e.local_name().as_ref().to_string();
                     self.stack.pop();
-                    self.close(&name)?;
+                    self.close(e.local_name().as_ref())?;
                 }
                 Event::Eof => break,
                 _ => {}
@@ -360,7 +463,7 @@ impl Parser {
             self.root = attrs;
             return Ok(());
         }
-        let parent = self.parent().unwrap_or("").to_string();
+        let parent = Parent::of(self.parent().unwrap_or(""));
         let depth = self.stack.len();
         match (depth, name) {
             (1, "CoSimulation") => {
@@ -390,12 +493,12 @@ impl Parser {
                     step_size: number(&a, "stepSize")?,
                 };
             }
-            (2, "Category") if parent == "LogCategories" => {
+            (2, "Category") if parent == Parent::LogCategories => {
                 if let Some(n) = attributes(e)?.get("name") {
                     self.categories.push(n.clone());
                 }
             }
-            (2, _) if parent == "TypeDefinitions" => {
+            (2, _) if parent == Parent::TypeDefinitions => {
                 let a = attributes(e)?;
                 if let Some(type_name) = a.get("name") {
                     // FMI 3.0 puts units on <Float64Type>; FMI 2.0 on a <Real> child of <SimpleType>.
@@ -417,16 +520,16 @@ impl Parser {
                     }
                 }
             }
-            (2, "ScalarVariable") if parent == "ModelVariables" => {
+            (2, "ScalarVariable") if parent == Parent::ModelVariables => {
                 self.open_fmi2 = Some(attributes(e)?);
             }
-            (3, tag) if parent == "ScalarVariable" => {
+            (3, tag) if parent == Parent::ScalarVariable => {
                 if let (Some(ty), Some(sv)) = (fmi2_type(tag), self.open_fmi2.take()) {
                     let a = attributes(e)?;
                     self.push_variable(&sv, &a, ty)?;
                 }
             }
-            (2, tag) if parent == "ModelVariables" => {
+            (2, tag) if parent == Parent::ModelVariables => {
                 if let Some(ty) = fmi3_type(tag) {
                     let a = attributes(e)?;
                     self.push_variable(&a, &a, ty)?;
@@ -445,12 +548,12 @@ impl Parser {
                 }
             }
             // FMI 2.0: <ModelStructure><Outputs><Unknown index=".." dependencies=".."/></Outputs>
-            (3, "Unknown") if parent == "Outputs" && self.stack.get(1).map(String::as_str) == Some("ModelStructure") => {
+            (3, "Unknown") if parent == Parent::Outputs && self.stack.get(1).map(String::as_str) == Some("ModelStructure") => {
                 let a = attributes(e)?;
                 let index = parse_u64(a.get("index"), "Unknown index")?;
                 self.raw_outputs.push((index, parse_list(a.get("dependencies"))?));
             }
-            (2, "Output") if parent == "ModelStructure" => {
+            (2, "Output") if parent == Parent::ModelStructure => {
                 let a = attributes(e)?;
                 let vr = parse_u64(a.get("valueReference"), "Output valueReference")?;
                 self.raw_outputs.push((vr, parse_list(a.get("dependencies"))?));
@@ -504,12 +607,13 @@ impl Parser {
         Ok(())
     }
 
-    fn push_variable(&mut self, var: &HashMap<String, String>, ty_attrs: &HashMap<String, String>, ty: VarType) -> Result<()> {
+    fn push_variable(&mut self, var: &Attributes, ty_attrs: &Attributes, ty: VarType) -> Result<()> {
         let name = var.get("name").cloned().ok_or_else(|| md_error("a variable has no name"))?;
         let vr = parse_u64(var.get("valueReference"), "valueReference")
             .map_err(|e| md_error(format!("variable '{name}': {}", e.message())))?;
         let vr = u32::try_from(vr).map_err(|_| md_error(format!("variable '{name}': value reference {vr} too large")))?;
         let declared = ty_attrs.get("declaredType").and_then(|t| self.types.get(t)).cloned().unwrap_or_default();
+        self.check_unique(&name, vr, ty)?;
         let start = match (ty, ty_attrs.get("start")) {
             (_, None) => Vec::new(),
             (VarType::String, Some(s)) => vec![s.clone()],
@@ -535,6 +639,36 @@ impl Parser {
         Ok(())
     }
 
+    /// Refuses a second variable called `name`, and in FMI 3.0 a second variable with value
+    /// reference `vr` (FMI 2.0 allows aliases: variables of one type sharing a value reference).
+    fn check_unique(&mut self, name: &str, vr: u32, ty: VarType) -> Result<()> {
+        let index = self.variables.len();
+        let fmi2 = self.version == Some(FmiVersion::Fmi2);
+        if let Some(&first) = self.names.get(name) {
+            let other = self.variables[first].vr;
+            let (a, b) = if fmi2 {
+                (format!("ScalarVariable {} (value reference {other})", first + 1), format!("ScalarVariable {} (value reference {vr})", index + 1))
+            } else {
+                (format!("value reference {other}"), format!("value reference {vr}"))
+            };
+            return Err(md_error(format!(
+                "two variables are named '{name}', {a} and {b}: the FMI standard requires unique names"
+            )));
+        }
+        self.names.insert(name.to_string(), index);
+        if !fmi2 {
+            if let Some(&first) = self.vrs.get(&vr) {
+                let other = &self.variables[first];
+                return Err(md_error(format!(
+                    "variables '{}' ({}) and '{name}' ({ty}) share value reference {vr}: FMI 3.0 requires unique value references",
+                    other.name, other.ty
+                )));
+            }
+            self.vrs.insert(vr, index);
+        }
+        Ok(())
+    }
+
     fn finish(self) -> Result<ModelDescription> {
         let version = self.version.ok_or_else(|| md_error("no <fmiModelDescription> element"))?;
         let token_key = if version == FmiVersion::Fmi2 { "guid" } else { "instantiationToken" };
@@ -547,10 +681,9 @@ impl Parser {
                         .filter(|&i| i >= 1 && i <= self.variables.len())
                         .map(|i| i - 1)
                         .ok_or_else(|| md_error(format!("ModelStructure refers to variable index {k}, which does not exist"))),
-                    FmiVersion::Fmi3 => self
-                        .variables
-                        .iter()
-                        .position(|v| u64::from(v.vr) == k)
+                    FmiVersion::Fmi3 => u32::try_from(k)
+                        .ok()
+                        .and_then(|vr| self.vrs.get(&vr).copied())
                         .ok_or_else(|| md_error(format!("ModelStructure refers to value reference {k}, which does not exist"))),
                 }
             };
@@ -570,6 +703,7 @@ impl Parser {
             co_simulation: self.co_simulation,
             default_experiment: self.experiment,
             log_categories: self.categories,
+            index: Index::default(),
             variables: self.variables,
             outputs,
         })
@@ -578,7 +712,7 @@ impl Parser {
 
 /// One `<Dimension>` of variable `variable`: a fixed size up to [`MAX_ELEMENTS_PER_VARIABLE`],
 /// or the value reference of a structural parameter.
-fn dimension(a: &HashMap<String, String>, variable: &str) -> Result<Dimension> {
+fn dimension(a: &Attributes, variable: &str) -> Result<Dimension> {
     if let Some(s) = a.get("start") {
         let size: u64 = s
             .trim()
