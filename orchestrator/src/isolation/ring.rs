@@ -3,7 +3,9 @@
 //! A frame is `len: u32, tag: u32, payload[len]`, padded to 8 bytes. The producer writes a
 //! frame past `head` and then publishes it by advancing `head` (Release); the consumer reads
 //! frames up to `head` (Acquire) and frees them by advancing `tail`. A full ring makes the
-//! producer wait for the consumer, so nothing is ever dropped.
+//! producer wait for the consumer, so nothing is ever dropped. A message longer than half the
+//! ring (the column names or a row of a very wide model) goes as several frames, every one but
+//! the last with [`CONTINUED`] in its tag, and the consumer joins them.
 
 use std::sync::atomic::Ordering;
 use std::time::Duration;
@@ -13,6 +15,12 @@ use crate::error::{Error, ErrorKind, Result};
 use super::channel::Channel;
 
 const FRAME_HEADER: usize = 8;
+
+/// The tag bit of a frame that the next frame continues; message tags stay below it.
+pub const CONTINUED: u32 = 1 << 31;
+
+/// The longest message a consumer joins; more is taken as a corrupt channel.
+const MAX_MESSAGE: usize = u32::MAX as usize;
 
 fn frame_len(payload: usize) -> usize {
     FRAME_HEADER + payload.div_ceil(8) * 8
@@ -37,15 +45,32 @@ impl<'a> Producer<'a> {
 
     /// Sends one message made of `parts` (concatenated), waiting while the ring is full.
     pub fn push(&mut self, tag: u32, parts: &[&[u8]]) -> Result<()> {
+        debug_assert!(tag & CONTINUED == 0, "tag {tag:#x} uses the continuation bit");
         let payload: usize = parts.iter().map(|p| p.len()).sum();
-        let total = frame_len(payload);
-        let capacity = self.channel.capacity();
-        if total > capacity || payload > u32::MAX as usize {
+        if payload > MAX_MESSAGE {
             return Err(Error::new(
                 ErrorKind::Usage,
-                format!("a message of {payload} bytes does not fit the {capacity}-byte channel to the supervising process"),
+                format!("a message of {payload} bytes is longer than the {MAX_MESSAGE} bytes the supervising process takes"),
             ));
         }
+        // At most half the ring per frame, so that the consumer can drain one while the next is written.
+        let longest = (self.channel.capacity() / 2 - FRAME_HEADER) / 8 * 8;
+        if payload <= longest {
+            return self.push_frame(tag, payload, parts);
+        }
+        let whole = parts.concat();
+        let mut pieces = whole.chunks(longest).peekable();
+        while let Some(piece) = pieces.next() {
+            let more = if pieces.peek().is_some() { CONTINUED } else { 0 };
+            self.push_frame(tag | more, piece.len(), &[piece])?;
+        }
+        Ok(())
+    }
+
+    /// Writes one frame of `payload` bytes made of `parts`, which fits half the ring.
+    fn push_frame(&mut self, tag: u32, payload: usize, parts: &[&[u8]]) -> Result<()> {
+        let total = frame_len(payload);
+        let capacity = self.channel.capacity();
         let header = self.channel.header();
         let head = header.head.load(Ordering::Relaxed);
         while head - header.tail.load(Ordering::Acquire) + total as u64 > capacity as u64 {
@@ -86,23 +111,44 @@ impl<'a> Producer<'a> {
 pub struct Consumer<'a> {
     channel: &'a Channel,
     tail: u64,
+    /// The frames of a message whose last frame has not come yet.
+    joined: Vec<u8>,
 }
 
 impl<'a> Consumer<'a> {
     /// The consumer of `channel`; there must be only one.
     pub fn new(channel: &'a Channel) -> Self {
-        Consumer { channel, tail: channel.header().tail.load(Ordering::Relaxed) }
+        Consumer { channel, tail: channel.header().tail.load(Ordering::Relaxed), joined: Vec::new() }
     }
 
-    /// The next message: its tag, with its payload in `payload`; `None` if none is waiting.
+    /// The next message: its tag, with its payload in `payload`; `None` if none is waiting
+    /// whole.
     pub fn pop(&mut self, payload: &mut Vec<u8>) -> Result<Option<u32>> {
+        loop {
+            let Some(tag) = self.pop_frame(payload)? else { return Ok(None) };
+            if tag & CONTINUED == 0 && self.joined.is_empty() {
+                return Ok(Some(tag));
+            }
+            if self.joined.len() + payload.len() > MAX_MESSAGE {
+                return Err(corrupt());
+            }
+            self.joined.extend_from_slice(payload);
+            if tag & CONTINUED == 0 {
+                std::mem::swap(payload, &mut self.joined);
+                self.joined.clear();
+                return Ok(Some(tag));
+            }
+        }
+    }
+
+    /// The next frame, as it is in the ring.
+    fn pop_frame(&mut self, payload: &mut Vec<u8>) -> Result<Option<u32>> {
         let header = self.channel.header();
         let head = header.head.load(Ordering::Acquire);
         if head == self.tail {
             return Ok(None);
         }
         let published = head.wrapping_sub(self.tail);
-        let corrupt = || Error::new(ErrorKind::Usage, "the channel from the child process is corrupt (its memory was overwritten)");
         if published < FRAME_HEADER as u64 || published > self.channel.capacity() as u64 {
             return Err(corrupt());
         }
@@ -135,6 +181,10 @@ impl<'a> Consumer<'a> {
             std::ptr::copy_nonoverlapping(data, out.as_mut_ptr().add(first), out.len() - first);
         }
     }
+}
+
+fn corrupt() -> Error {
+    Error::new(ErrorKind::Usage, "the channel from the child process is corrupt (its memory was overwritten)")
 }
 
 #[cfg(test)]
@@ -176,11 +226,37 @@ mod tests {
     }
 
     #[test]
-    fn a_message_larger_than_the_ring_is_an_error_not_a_hang() {
+    fn messages_longer_than_the_ring_arrive_whole_between_short_ones() {
         let dir = TempDir::new("ring-test").unwrap();
         let channel = Channel::create(&dir.path().join("ch"), 4096).unwrap();
-        let e = Producer::new(&channel).push(1, &[&[0u8; 4096]]).unwrap_err();
-        assert!(e.to_string().contains("does not fit"), "{e}");
+        let reader = Channel::open(channel.path()).unwrap();
+        // 10 000 bytes is five frames of the 4 KiB ring; 2048 - 8 is one frame exactly.
+        let sizes = [10_000, 5, 2040, 2041, 0, 12_345, 3];
+        let message = |i: usize| -> Vec<u8> { (0..sizes[i]).map(|k| (k * 7 + i) as u8).collect() };
+        std::thread::scope(|s| {
+            s.spawn(|| {
+                let mut p = Producer::new(&channel);
+                for i in 0..sizes.len() {
+                    let m = message(i);
+                    let (a, b) = m.split_at(m.len() / 2);
+                    p.push(i as u32, &[a, b]).unwrap();
+                }
+            });
+            let mut c = Consumer::new(&reader);
+            let mut buf = Vec::new();
+            let mut i = 0;
+            while i < sizes.len() {
+                match c.pop(&mut buf).unwrap() {
+                    Some(tag) => {
+                        assert_eq!(tag as usize, i);
+                        assert_eq!(buf, message(i), "message {i}");
+                        i += 1;
+                    }
+                    None => std::thread::yield_now(),
+                }
+            }
+            assert_eq!(c.pop(&mut buf).unwrap(), None);
+        });
     }
 
     #[test]
