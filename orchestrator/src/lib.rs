@@ -69,6 +69,7 @@
 pub mod algorithm;
 pub mod error;
 pub mod execution;
+mod hash;
 pub mod import;
 pub mod isolation;
 pub mod log;

@@ -1,13 +1,16 @@
 //! A lenient reader of `modelDescription.xml` for FMI 2.0 and 3.0, producing one version-neutral
 //! description. Unknown elements and attributes are ignored; only what the master needs is kept.
 
+use std::borrow::Cow;
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
+use quick_xml::events::attributes::{AttrError, Attribute};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::XmlVersion;
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::hash::{fast_map, FastMap};
 
 pub use fmi_types::{Causality, FmiVersion, Variability};
 
@@ -149,28 +152,40 @@ pub struct ModelDescription {
 /// Lookups into a [`ModelDescription`], each built once so that resolving every variable of a
 /// large model is linear in its size.
 #[derive(Debug, Clone, Default)]
-pub struct Index(OnceLock<Maps>);
+pub struct Index {
+    /// Variable index by name: handed over by the parser, which builds it anyway to refuse
+    /// duplicate names (saves hashing and copying every name a second time).
+    names: OnceLock<FastMap<String, usize>>,
+    maps: OnceLock<Maps>,
+}
 
 #[derive(Debug, Clone, Default)]
 struct Maps {
-    /// Variable index by name.
-    names: HashMap<String, usize>,
     /// FMI 2.0 structured names: for each prefix `x` of a name `x[...]`, the variables so named,
     /// in document order.
-    structured: HashMap<String, Vec<usize>>,
+    structured: FastMap<String, Vec<usize>>,
     /// The first variable with each value reference.
-    vrs: HashMap<u32, usize>,
+    vrs: FastMap<u32, usize>,
     /// Position in `outputs` of each output variable.
-    outputs: HashMap<usize, usize>,
+    outputs: FastMap<usize, usize>,
     /// Sorted dependencies of each output that lists them.
-    dependencies: HashMap<usize, Vec<usize>>,
+    dependencies: FastMap<usize, Vec<usize>>,
+}
+
+/// Variable index by name, the first of each name.
+fn names_of(variables: &[Variable]) -> FastMap<String, usize> {
+    let mut names = fast_map(variables.len());
+    for (i, v) in variables.iter().enumerate() {
+        names.entry(v.name.clone()).or_insert(i);
+    }
+    names
 }
 
 impl Maps {
     fn of(variables: &[Variable], outputs: &[(usize, Option<Vec<usize>>)]) -> Maps {
-        let mut maps = Maps::default();
+        let mut maps =
+            Maps { vrs: fast_map(variables.len()), outputs: fast_map(outputs.len()), ..Maps::default() };
         for (i, v) in variables.iter().enumerate() {
-            maps.names.entry(v.name.clone()).or_insert(i);
             maps.vrs.entry(v.vr).or_insert(i);
             if v.name.ends_with(']') {
                 for (open, _) in v.name.match_indices('[') {
@@ -196,12 +211,13 @@ impl Maps {
 
 impl ModelDescription {
     fn maps(&self) -> &Maps {
-        self.index.0.get_or_init(|| Maps::of(&self.variables, &self.outputs))
+        self.index.maps.get_or_init(|| Maps::of(&self.variables, &self.outputs))
     }
 
     /// The variable called `name`.
     pub fn variable(&self, name: &str) -> Option<(usize, &Variable)> {
-        self.maps().names.get(name).map(|&i| (i, &self.variables[i]))
+        let names = self.index.names.get_or_init(|| names_of(&self.variables));
+        names.get(name).map(|&i| (i, &self.variables[i]))
     }
 
     /// The FMI 2.0 structured variables `name[...]` (as `x[1]`, `x[2]` for `x`), in document order.
@@ -284,33 +300,38 @@ fn is_c_identifier(s: &str) -> bool {
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
-/// The attributes of one element, in document order (a handful: a scan beats hashing).
+/// The attributes of one element, in document order (a handful: a scan beats hashing),
+/// borrowed from the document unless a value needs unescaping (saves two allocations per
+/// attribute).
 #[derive(Debug, Default)]
-struct Attributes(Vec<(String, String)>);
+struct Attributes<'a>(Vec<(&'a str, Cow<'a, str>)>);
 
-impl Attributes {
+impl Attributes<'_> {
     /// The value of attribute `key` (the last one, if it is given twice).
-    fn get(&self, key: &str) -> Option<&String> {
-        self.0.iter().rev().find(|(k, _)| k == key).map(|(_, v)| v)
+    fn get(&self, key: &str) -> Option<&str> {
+        self.0.iter().rev().find(|(k, _)| *k == key).map(|(_, v)| v.as_ref())
     }
 }
 
-fn attributes(e: &BytesStart<'_>) -> Result<Attributes> {
-    let mut list = Vec::new();
-    for attr in e.attributes().with_checks(false) {
-        let attr = attr.map_err(|err| md_error(format!("malformed attribute: {err}")))?;
-        let key = attr.key.local_name().as_ref().to_string();
-        let value = attr
-            .normalized_value(XmlVersion::Implicit1_0)
-            .map_err(|err| md_error(format!("malformed attribute value: {err}")))?
-            .into_owned();
-        list.push((key, value));
-    }
-    Ok(Attributes(list))
+fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
+    e.attributes().with_checks(false).map(attribute).collect::<Result<_>>().map(Attributes)
+}
+
+/// Refuses a malformed attribute of `e` as [`attributes`] does, keeping nothing.
+fn check_attributes(e: &BytesStart<'_>) -> Result<()> {
+    e.attributes().with_checks(false).try_for_each(|a| attribute(a).map(drop))
+}
+
+fn attribute(attr: std::result::Result<Attribute<'_>, AttrError>) -> Result<(&str, Cow<'_, str>)> {
+    let attr = attr.map_err(|err| md_error(format!("malformed attribute: {err}")))?;
+    let value = attr
+        .normalized_value(XmlVersion::Implicit1_0)
+        .map_err(|err| md_error(format!("malformed attribute value: {err}")))?;
+    Ok((attr.key.local_name().into_inner(), value))
 }
 
 fn flag(attrs: &Attributes, key: &str) -> bool {
-    matches!(attrs.get(key).map(String::as_str), Some("true") | Some("1"))
+    matches!(attrs.get(key), Some("true") | Some("1"))
 }
 
 fn number(attrs: &Attributes, key: &str) -> Result<Option<f64>> {
@@ -390,22 +411,24 @@ impl Parent {
 }
 
 #[derive(Default)]
-struct Parser {
+struct Parser<'x> {
     version: Option<FmiVersion>,
-    root: Attributes,
+    root: Option<BytesStart<'x>>,
     co_simulation: Option<CoSimulation>,
     experiment: DefaultExperiment,
     categories: Vec<String>,
     types: HashMap<String, TypeUnits>,
     variables: Vec<Variable>,
     // The variables read so far by name, and (FMI 3.0, where they are unique) by value reference.
-    names: HashMap<String, usize>,
-    vrs: HashMap<u32, usize>,
+    names: FastMap<String, usize>,
+    vrs: FastMap<u32, usize>,
     // Raw ModelStructure outputs: FMI2 1-based indices, FMI3 value references.
     raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
-    stack: Vec<String>,
-    // The FMI 2.0 ScalarVariable being read (its type comes from a child element).
-    open_fmi2: Option<Attributes>,
+    // The open elements, by what the parser needs to know of them (saves a name copy per element).
+    stack: Vec<Parent>,
+    // The FMI 2.0 ScalarVariable being read (its type comes from a child element), kept as
+    // borrowed from the document and its attributes read with the child's.
+    open_fmi2: Option<BytesStart<'x>>,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
     // Elements of the fixed-size variables read so far, bounded by MAX_ELEMENTS_PER_FMU.
@@ -413,8 +436,8 @@ struct Parser {
     current_type: Option<String>,
 }
 
-impl Parser {
-    fn run(mut self, xml: &str) -> Result<ModelDescription> {
+impl<'x> Parser<'x> {
+    fn run(mut self, xml: &'x str) -> Result<ModelDescription> {
         let mut reader = quick_xml::Reader::from_str(xml);
         loop {
             let event = reader
@@ -422,14 +445,14 @@ impl Parser {
                 .map_err(|e| md_error(format!("malformed XML at byte {}: {e}", reader.buffer_position())))?;
             match event {
                 Event::Start(e) => {
-                    let name = e.local_name();
-                    self.element(name.as_ref(), &e)?;
-                    self.stack.push(name.as_ref().to_string());
+                    let name = e.local_name().into_inner();
+                    self.element(name, &e)?;
+                    self.stack.push(Parent::of(name));
                 }
                 Event::Empty(e) => {
-                    let name = e.local_name();
-                    self.element(name.as_ref(), &e)?;
-                    self.close(name.as_ref())?;
+                    let name = e.local_name().into_inner();
+                    self.element(name, &e)?;
+                    self.close(name)?;
                 }
                 Event::End(e) => {
                     self.stack.pop();
@@ -442,17 +465,13 @@ impl Parser {
         self.finish()
     }
 
-    fn parent(&self) -> Option<&str> {
-        self.stack.last().map(String::as_str)
-    }
-
-    fn element(&mut self, name: &str, e: &BytesStart<'_>) -> Result<()> {
+    fn element(&mut self, name: &str, e: &BytesStart<'x>) -> Result<()> {
         if self.stack.is_empty() {
             if name != "fmiModelDescription" {
                 return Err(md_error(format!("root element is <{name}>, expected <fmiModelDescription>")));
             }
             let attrs = attributes(e)?;
-            let version = attrs.get("fmiVersion").map(String::as_str).unwrap_or("");
+            let version = attrs.get("fmiVersion").unwrap_or("");
             self.version = Some(if version.starts_with("2.") {
                 FmiVersion::Fmi2
             } else if version.starts_with("3.") {
@@ -460,15 +479,15 @@ impl Parser {
             } else {
                 return Err(md_error(format!("unsupported fmiVersion \"{version}\"")));
             });
-            self.root = attrs;
+            self.root = Some(e.clone());
             return Ok(());
         }
-        let parent = Parent::of(self.parent().unwrap_or(""));
+        let parent = self.stack.last().copied().unwrap_or(Parent::Other);
         let depth = self.stack.len();
         match (depth, name) {
             (1, "CoSimulation") => {
                 let a = attributes(e)?;
-                let model_identifier = a.get("modelIdentifier").cloned().unwrap_or_default();
+                let model_identifier = a.get("modelIdentifier").unwrap_or_default().to_string();
                 if !is_c_identifier(&model_identifier) {
                     return Err(md_error(format!(
                         "modelIdentifier \"{model_identifier}\" is not a C identifier (letters, digits and _), as the FMI standard requires"
@@ -495,37 +514,38 @@ impl Parser {
             }
             (2, "Category") if parent == Parent::LogCategories => {
                 if let Some(n) = attributes(e)?.get("name") {
-                    self.categories.push(n.clone());
+                    self.categories.push(n.to_string());
                 }
             }
             (2, _) if parent == Parent::TypeDefinitions => {
                 let a = attributes(e)?;
                 if let Some(type_name) = a.get("name") {
                     // FMI 3.0 puts units on <Float64Type>; FMI 2.0 on a <Real> child of <SimpleType>.
-                    self.current_type = Some(type_name.clone());
+                    self.current_type = Some(type_name.to_string());
                     self.types.insert(
-                        type_name.clone(),
-                        TypeUnits { unit: a.get("unit").cloned(), display_unit: a.get("displayUnit").cloned() },
+                        type_name.to_string(),
+                        TypeUnits { unit: a.get("unit").map(str::to_string), display_unit: a.get("displayUnit").map(str::to_string) },
                     );
                 }
             }
-            (3, _) if self.stack.get(1).map(String::as_str) == Some("TypeDefinitions") => {
+            (3, _) if self.stack.get(1) == Some(&Parent::TypeDefinitions) => {
                 let a = attributes(e)?;
                 if let Some(t) = self.current_type.clone().and_then(|t| self.types.get_mut(&t).map(|u| (t, u))) {
                     if let Some(u) = a.get("unit") {
-                        t.1.unit = Some(u.clone());
+                        t.1.unit = Some(u.to_string());
                     }
                     if let Some(u) = a.get("displayUnit") {
-                        t.1.display_unit = Some(u.clone());
+                        t.1.display_unit = Some(u.to_string());
                     }
                 }
             }
             (2, "ScalarVariable") if parent == Parent::ModelVariables => {
-                self.open_fmi2 = Some(attributes(e)?);
+                check_attributes(e)?;
+                self.open_fmi2 = Some(e.clone());
             }
             (3, tag) if parent == Parent::ScalarVariable => {
                 if let (Some(ty), Some(sv)) = (fmi2_type(tag), self.open_fmi2.take()) {
-                    let a = attributes(e)?;
+                    let (sv, a) = (attributes(&sv)?, attributes(e)?);
                     self.push_variable(&sv, &a, ty)?;
                 }
             }
@@ -544,11 +564,11 @@ impl Parser {
             }
             (3, "Start") if self.open_fmi3.is_some() => {
                 if let (Some(i), Some(v)) = (self.open_fmi3, attributes(e)?.get("value")) {
-                    self.variables[i].start.push(v.clone());
+                    self.variables[i].start.push(v.to_string());
                 }
             }
             // FMI 2.0: <ModelStructure><Outputs><Unknown index=".." dependencies=".."/></Outputs>
-            (3, "Unknown") if parent == Parent::Outputs && self.stack.get(1).map(String::as_str) == Some("ModelStructure") => {
+            (3, "Unknown") if parent == Parent::Outputs && self.stack.get(1) == Some(&Parent::ModelStructure) => {
                 let a = attributes(e)?;
                 let index = parse_u64(a.get("index"), "Unknown index")?;
                 self.raw_outputs.push((index, parse_list(a.get("dependencies"))?));
@@ -567,7 +587,7 @@ impl Parser {
         match name {
             "ScalarVariable" => {
                 if let Some(sv) = self.open_fmi2.take() {
-                    let n = sv.get("name").cloned().unwrap_or_default();
+                    let n = attributes(&sv)?.get("name").unwrap_or_default().to_string();
                     return Err(md_error(format!("variable '{n}' has no type element")));
                 }
             }
@@ -578,7 +598,7 @@ impl Parser {
             }
             _ => {}
         }
-        if self.stack.len() == 2 && self.stack.get(1).map(String::as_str) == Some("TypeDefinitions") {
+        if self.stack.len() == 2 && self.stack.get(1) == Some(&Parent::TypeDefinitions) {
             self.current_type = None;
         }
         Ok(())
@@ -608,7 +628,7 @@ impl Parser {
     }
 
     fn push_variable(&mut self, var: &Attributes, ty_attrs: &Attributes, ty: VarType) -> Result<()> {
-        let name = var.get("name").cloned().ok_or_else(|| md_error("a variable has no name"))?;
+        let name = var.get("name").ok_or_else(|| md_error("a variable has no name"))?.to_string();
         let vr = parse_u64(var.get("valueReference"), "valueReference")
             .map_err(|e| md_error(format!("variable '{name}': {}", e.message())))?;
         let vr = u32::try_from(vr).map_err(|_| md_error(format!("variable '{name}': value reference {vr} too large")))?;
@@ -616,7 +636,7 @@ impl Parser {
         self.check_unique(&name, vr, ty)?;
         let start = match (ty, ty_attrs.get("start")) {
             (_, None) => Vec::new(),
-            (VarType::String, Some(s)) => vec![s.clone()],
+            (VarType::String, Some(s)) => vec![s.to_string()],
             (_, Some(s)) => s.split_whitespace().map(str::to_string).collect(),
         };
         self.variables.push(Variable {
@@ -629,11 +649,11 @@ impl Parser {
                 if matches!(ty, VarType::Float64) { Variability::Continuous } else { Variability::Discrete },
                 |v| Variability::from_name(v).unwrap_or(Variability::Continuous),
             ),
-            initial: var.get("initial").cloned(),
+            initial: var.get("initial").map(str::to_string),
             start,
-            unit: ty_attrs.get("unit").cloned().or(declared.unit),
-            display_unit: ty_attrs.get("displayUnit").cloned().or(declared.display_unit),
-            description: var.get("description").cloned(),
+            unit: ty_attrs.get("unit").map(str::to_string).or(declared.unit),
+            display_unit: ty_attrs.get("displayUnit").map(str::to_string).or(declared.display_unit),
+            description: var.get("description").map(str::to_string),
             dimensions: Vec::new(),
         });
         Ok(())
@@ -672,6 +692,10 @@ impl Parser {
     fn finish(self) -> Result<ModelDescription> {
         let version = self.version.ok_or_else(|| md_error("no <fmiModelDescription> element"))?;
         let token_key = if version == FmiVersion::Fmi2 { "guid" } else { "instantiationToken" };
+        let root = match &self.root {
+            Some(e) => attributes(e)?,
+            None => Attributes::default(),
+        };
         let mut outputs = Vec::new();
         for (key, deps) in &self.raw_outputs {
             let resolve = |k: u64| -> Result<usize> {
@@ -696,14 +720,14 @@ impl Parser {
         }
         Ok(ModelDescription {
             fmi_version: version,
-            model_name: self.root.get("modelName").cloned().unwrap_or_default(),
-            token: self.root.get(token_key).cloned().unwrap_or_default(),
-            description: self.root.get("description").cloned(),
-            generation_tool: self.root.get("generationTool").cloned(),
+            model_name: root.get("modelName").unwrap_or_default().to_string(),
+            token: root.get(token_key).unwrap_or_default().to_string(),
+            description: root.get("description").map(str::to_string),
+            generation_tool: root.get("generationTool").map(str::to_string),
             co_simulation: self.co_simulation,
             default_experiment: self.experiment,
             log_categories: self.categories,
-            index: Index::default(),
+            index: Index { names: OnceLock::from(self.names), maps: OnceLock::new() },
             variables: self.variables,
             outputs,
         })
@@ -733,12 +757,12 @@ fn dimension(a: &Attributes, variable: &str) -> Result<Dimension> {
     }
 }
 
-fn parse_u64(s: Option<&String>, what: &str) -> Result<u64> {
+fn parse_u64(s: Option<&str>, what: &str) -> Result<u64> {
     let s = s.ok_or_else(|| md_error(format!("{what} missing")))?;
     s.trim().parse().map_err(|_| md_error(format!("{what} \"{s}\" is not a non-negative integer")))
 }
 
-fn parse_list(s: Option<&String>) -> Result<Option<Vec<u64>>> {
+fn parse_list(s: Option<&str>) -> Result<Option<Vec<u64>>> {
     match s {
         None => Ok(None),
         Some(s) => s
