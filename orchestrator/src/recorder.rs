@@ -1,6 +1,7 @@
 //! CSV results streamed to disk: a header `time,<columns>` and one line per record instant,
 //! written through a `BufWriter` and flushed at the end, also when the run failed.
 
+use std::borrow::Cow;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -30,11 +31,12 @@ impl CsvRecorder {
     }
 }
 
-fn quote(name: &str) -> String {
+/// `name` as a CSV field, borrowed unless it needs quoting (saves a copy per column).
+fn quote(name: &str) -> Cow<'_, str> {
     if name.contains(',') || name.contains('"') {
-        format!("\"{}\"", name.replace('"', "\"\""))
+        Cow::Owned(format!("\"{}\"", name.replace('"', "\"\"")))
     } else {
-        name.to_string()
+        Cow::Borrowed(name)
     }
 }
 

@@ -14,6 +14,7 @@ use super::unit::{EventTicks, Unit};
 use super::{Connection, Recorded, StartValue, Timing, UnitId};
 use crate::algorithm::{self, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
+use crate::hash::FastMap;
 use crate::import::description::{Causality, ModelDescription, VarType, Variability};
 use crate::import::Fmu;
 use crate::slave::Slave;
@@ -61,7 +62,7 @@ pub struct ExecutionBuilder {
     records: Vec<Recorded>,
     /// The recorded elements by column name, so each is recorded once and no two columns
     /// have one name.
-    recorded: HashMap<String, (UnitId, usize, usize)>,
+    recorded: FastMap<String, (UnitId, usize, usize)>,
     clock: Clock,
 }
 
@@ -81,6 +82,16 @@ struct Layout {
     columns: Vec<Columns>,
     column_names: Vec<String>,
     output_size: OutputSize,
+}
+
+/// The column `instance.element`, built by two copies into a string of the right size (a
+/// `format!` per column took a sixth of a 10^5-column run).
+fn column_name(instance: &str, element: &str) -> String {
+    let mut column = String::with_capacity(instance.len() + 1 + element.len());
+    column.push_str(instance);
+    column.push('.');
+    column.push_str(element);
+    column
 }
 
 fn config(message: impl Into<String>) -> Error {
@@ -104,7 +115,7 @@ impl ExecutionBuilder {
             connections: Vec::new(),
             connected: BTreeSet::new(),
             records: Vec::new(),
-            recorded: HashMap::new(),
+            recorded: FastMap::default(),
             clock: Clock { start_ns, base_ns },
         })
     }
@@ -250,7 +261,7 @@ impl ExecutionBuilder {
     /// Records `element` of `unit` unless it is recorded already; an error if another
     /// variable has its column name.
     fn add_record(&mut self, unit: UnitId, element: ElementRef) -> Result<()> {
-        let column = format!("{}.{}", self.units[unit.0].name, element.name);
+        let column = column_name(&self.units[unit.0].name, &element.name);
         let key = (unit, element.var, element.element);
         match self.recorded.get(&column) {
             Some(&known) if known == key => Ok(()),
@@ -429,7 +440,7 @@ impl ExecutionBuilder {
             if !columns.last_mut().is_some_and(|c| c.absorb(u, place, slot)) {
                 columns.push(Columns { unit: u, place, ty: slot.0, from: slot.1, len: 1 });
             }
-            column_names.push(format!("{}.{}", self.units[u].name, e.name));
+            column_names.push(column_name(&self.units[u].name, &e.name));
         }
         let mut links: Vec<Vec<Link>> = vec![Vec::new(); n];
         for c in &self.connections {

@@ -4,9 +4,8 @@
 //! recorded columns ([`Columns`]). Everything here is decided by the builder; the loop only
 //! copies numbers and calls units with these slices.
 
-use std::collections::HashMap;
-
 use crate::error::{Error, ErrorKind, Result};
+use crate::hash::FastMap;
 use crate::import::description::{ModelDescription, VarType};
 use crate::slave::Slave;
 use crate::variables::{self, ElementRef, Value};
@@ -47,7 +46,7 @@ pub(super) struct Ports {
     pub(super) b: Typed<bool>,
     pub(super) s: Typed<String>,
     // Where each variable's values start, by (type, variable index).
-    pub(super) offsets: HashMap<usize, (Ty, usize)>,
+    pub(super) offsets: FastMap<usize, (Ty, usize)>,
 }
 
 impl Ports {
