@@ -63,31 +63,37 @@ pub fn describe(md: &ModelDescription) -> String {
         let f = |x: Option<f64>| x.map_or("-".to_string(), |v| v.to_string());
         let _ = writeln!(s, "default experiment: start {} stop {} step {}", f(e.start_time), f(e.stop_time), f(e.step_size));
     }
-    let rows: Vec<[String; 7]> = md
-        .variables
-        .iter()
-        .enumerate()
-        .map(|(i, v)| {
-            let shape = md.element_count(i).ok().filter(|_| !v.dimensions.is_empty()).map(|n| format!("[{n}]")).unwrap_or_default();
-            [
-                format!("{}{shape}", v.name),
-                v.vr.to_string(),
-                v.ty.to_string(),
-                v.causality.as_str().to_string(),
-                v.variability.as_str().to_string(),
-                v.unit.clone().unwrap_or_default(),
-                v.start.join(" "),
-            ]
-        })
-        .collect();
+    // The cells of each variable's row, written twice (for the widths, then for the table) into
+    // seven reused strings: saves keeping seven strings per variable.
+    let mut cells: [String; 7] = Default::default();
+    let fill = |cells: &mut [String; 7], i: usize| {
+        let v = &md.variables[i];
+        cells.iter_mut().for_each(String::clear);
+        cells[0].push_str(&v.name);
+        if let Some(n) = md.element_count(i).ok().filter(|_| !v.dimensions.is_empty()) {
+            let _ = write!(cells[0], "[{n}]");
+        }
+        let _ = write!(cells[1], "{}", v.vr);
+        let _ = write!(cells[2], "{}", v.ty);
+        cells[3].push_str(v.causality.as_str());
+        cells[4].push_str(v.variability.as_str());
+        cells[5].push_str(v.unit.as_deref().unwrap_or_default());
+        for (k, start) in v.start.iter().enumerate() {
+            if k > 0 {
+                cells[6].push(' ');
+            }
+            cells[6].push_str(start);
+        }
+    };
     let header = ["name", "vr", "type", "causality", "variability", "unit", "start"];
     let mut width = header.map(str::len);
-    for r in &rows {
-        for (w, c) in width.iter_mut().zip(r) {
+    for i in 0..md.variables.len() {
+        fill(&mut cells, i);
+        for (w, c) in width.iter_mut().zip(&cells) {
             *w = (*w).max(c.chars().count());
         }
     }
-    let _ = writeln!(s, "\nvariables ({}):", rows.len());
+    let _ = writeln!(s, "\nvariables ({}):", md.variables.len());
     // Each cell left-aligned in its column and two spaces apart, the line's trailing blanks cut.
     let line = |s: &mut String, cells: [&str; 7]| {
         s.push_str("  ");
@@ -101,8 +107,9 @@ pub fn describe(md: &ModelDescription) -> String {
         s.push('\n');
     };
     line(&mut s, header);
-    for r in &rows {
-        line(&mut s, r.each_ref().map(String::as_str));
+    for i in 0..md.variables.len() {
+        fill(&mut cells, i);
+        line(&mut s, cells.each_ref().map(String::as_str));
     }
     s
 }
