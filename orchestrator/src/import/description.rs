@@ -2,6 +2,7 @@
 //! description. Unknown elements and attributes are ignored; only what the master needs is kept.
 
 use std::borrow::Cow;
+use std::collections::hash_map::Entry;
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
@@ -664,18 +665,23 @@ impl<'x> Parser<'x> {
     fn check_unique(&mut self, name: &str, vr: u32, ty: VarType) -> Result<()> {
         let index = self.variables.len();
         let fmi2 = self.version == Some(FmiVersion::Fmi2);
-        if let Some(&first) = self.names.get(name) {
-            let other = self.variables[first].vr;
-            let (a, b) = if fmi2 {
-                (format!("ScalarVariable {} (value reference {other})", first + 1), format!("ScalarVariable {} (value reference {vr})", index + 1))
-            } else {
-                (format!("value reference {other}"), format!("value reference {vr}"))
-            };
-            return Err(md_error(format!(
-                "two variables are named '{name}', {a} and {b}: the FMI standard requires unique names"
-            )));
-        }
-        self.names.insert(name.to_string(), index);
+        // One probe of the map for both the check and the insertion.
+        let slot = match self.names.entry(name.to_string()) {
+            Entry::Vacant(slot) => slot,
+            Entry::Occupied(known) => {
+                let first = *known.get();
+                let other = self.variables[first].vr;
+                let (a, b) = if fmi2 {
+                    (format!("ScalarVariable {} (value reference {other})", first + 1), format!("ScalarVariable {} (value reference {vr})", index + 1))
+                } else {
+                    (format!("value reference {other}"), format!("value reference {vr}"))
+                };
+                return Err(md_error(format!(
+                    "two variables are named '{name}', {a} and {b}: the FMI standard requires unique names"
+                )));
+            }
+        };
+        slot.insert(index);
         if !fmi2 {
             if let Some(&first) = self.vrs.get(&vr) {
                 let other = &self.variables[first];
