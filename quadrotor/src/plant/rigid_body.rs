@@ -83,7 +83,7 @@ impl BodyState {
     fn which_diverged(&self) -> Option<Diverged> {
         [("x", self.x, POSITION_BOUND), ("v", self.v, SPEED_BOUND), ("Omega", self.omega, BODY_RATE_BOUND)]
             .into_iter()
-            .find(|(_, value, bound)| !(value.amax() <= *bound))
+            .find(|(_, value, bound)| value.amax().is_nan() || value.amax() > *bound)
             .map(|(name, value, bound)| Diverged { name, value, bound })
     }
 
