@@ -1,6 +1,7 @@
 //! `cosim run` against an FMU that crashes, aborts, exits, hangs or logs a bad format at
 //! t = 1 s: the run ends with a message naming instance, call and time, a non-zero exit
 //! status, every row recorded before the failing call on disk, and no temporary folder left.
+//! And `cosim sweep` over such cases, interrupted: it stops at once and still reports.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -229,5 +230,62 @@ fn ctrl_c_stops_the_run_and_keeps_the_rows() {
         stderr(&out)
     );
     assert_rows_up_to_the_failure(&case);
+    case.assert_clean();
+}
+
+/// Waits up to `limit` for `child`; kills it (and fails) if it is still running then.
+fn wait_within(mut child: std::process::Child, limit: std::time::Duration) -> Output {
+    let started = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if started.elapsed() > limit {
+            let _ = child.kill();
+            let out = child.wait_with_output().unwrap();
+            panic!("still running after {limit:?}; stderr: {}", stderr(&out));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn one_ctrl_c_stops_a_sweep_and_the_report_names_the_cases_that_did_not_run() {
+    // The geometric cases end at once (failed: the misbehaving FMU is no quadrotor); every
+    // PID case hangs in its step at t = 0.9 s, one at a time.
+    let case = Case::new("sweep-sigint");
+    let fmu = misbehaving_fmu(&case.dir);
+    let (scenarios, dist, report) = (case.dir.join("scenarios"), case.dir.join("dist"), case.dir.join("report"));
+    std::fs::create_dir_all(&scenarios).unwrap();
+    std::fs::create_dir_all(&dist).unwrap();
+    for (name, mode) in [("geometric_sr", 0), ("pid_sr", 4)] {
+        std::fs::write(
+            scenarios.join(format!("{name}.toml")),
+            format!("record = [\"plant.y\"]\n\n[master]\nstop = 2.0\n\n[instances.plant]\nfmu = \"{}\"\nperiod = 0.1\nstart = {{ mode = {mode}, at = 1.0 }}\n", fmu.display()),
+        )
+        .unwrap();
+    }
+    let child = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(["sweep", "--seeds", "3", "--threads", "1", "--quiet", "--scenarios"])
+        .arg(&scenarios)
+        .arg("--dist")
+        .arg(&dist)
+        .arg("--out")
+        .arg(&report)
+        .env("TMPDIR", &case.tmp)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_secs(3));
+    let sent = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(sent.success());
+    let out = wait_within(child, std::time::Duration::from_secs(10));
+    assert_eq!(out.status.code(), Some(130), "{}", stderr(&out));
+    assert!(stderr(&out).contains("interrupted (signal 2, SIGINT, Ctrl-C)"), "{}", stderr(&out));
+    let markdown = std::fs::read_to_string(report.join("sweep.md")).unwrap();
+    assert!(markdown.contains("3 runs, 0 diverged, 3 failed (seeds 1, 2, 3)"), "the finished cases are reported: {markdown}");
+    assert!(markdown.contains("**Interrupted** (signal 2, SIGINT, Ctrl-C) with 3 of 6 cases finished"), "{markdown}");
+    assert!(markdown.contains("Cases that did not run (stopped, or never started): PID, SR seeds 1, 2, 3."), "{markdown}");
+    assert!(!markdown.contains("PID, SR\n\n"), "no statistics of cases that did not run: {markdown}");
+    assert!(report.join("sweep.csv").is_file());
     case.assert_clean();
 }

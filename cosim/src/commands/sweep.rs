@@ -6,15 +6,22 @@
 //! whose FMU crashes or hangs past `--timeout` is a failed case with its message, and the
 //! others finish. `--in-process` runs them in threads of this process instead (a crash then
 //! ends the sweep).
+//!
+//! Ctrl-C (SIGINT) or SIGTERM stops a sweep in worker processes: the running cases are
+//! stopped, no other starts, and the report of the finished cases is written, naming the
+//! cases that did not run; the exit status is then 128 + the signal.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Mutex;
 
-use experiment::sweep::{cases, fly_case, run_sweep, sr_scenarios, summarise, to_csv, to_markdown, CaseResult, SweepGroup, SweepPlan};
+use experiment::sweep::{
+    cases, fly_case, run_sweep, sr_scenarios, summarise, to_csv, to_markdown, CaseResult, SweepCase, SweepGroup, SweepPlan,
+};
 use orchestrator::isolation::pool::{self, JobEnd, Pool};
 use orchestrator::isolation::rows::announce_units;
+use orchestrator::isolation::supervisor::signal_name;
 use orchestrator::{Observer, System};
 use experiment::Scenario;
 
@@ -113,8 +120,8 @@ pub fn run(args: &Args) -> CommandResult {
         }
     };
     let started = std::time::Instant::now();
-    let groups = if args.in_process {
-        run_sweep(&systems, &plan, &progress)?
+    let Finished { groups, interrupted } = if args.in_process {
+        Finished { groups: run_sweep(&systems, &plan, &progress)?, interrupted: None }
     } else {
         run_in_workers(args, &plan, &progress)?
     };
@@ -133,8 +140,19 @@ pub fn run(args: &Args) -> CommandResult {
         started.elapsed().as_secs_f64(),
         experiment::run::DIVERGENCE_ERROR
     );
-    std::fs::write(args.out.join("sweep.md"), header + &markdown)?;
+    let note = interrupted.as_ref().map(|i| i.note()).unwrap_or_default();
+    std::fs::write(args.out.join("sweep.md"), header + &note + &markdown)?;
     std::fs::write(args.out.join("sweep.csv"), to_csv(&groups))?;
+    if let Some(i) = &interrupted {
+        eprintln!(
+            "interrupted ({}): {} of {} cases did not run; wrote the finished ones to {}",
+            signal_name(i.signal),
+            i.unfinished.len(),
+            i.total,
+            args.out.join("sweep.md").display()
+        );
+        return Ok(ExitCode::from((128 + i.signal).clamp(0, 255) as u8));
+    }
     let failed: usize = groups.iter().map(|g| g.failed.len()).sum();
     if !args.quiet {
         eprintln!(
@@ -162,8 +180,46 @@ fn plan(args: &Args) -> SweepPlan {
     }
 }
 
+/// The summary of the cases that ran, and what stopped the others, if anything did.
+struct Finished {
+    groups: Vec<SweepGroup>,
+    interrupted: Option<Interrupted>,
+}
+
+/// A sweep stopped by a signal.
+struct Interrupted {
+    signal: i32,
+    /// The cases that were stopped or never started, in plan order.
+    unfinished: Vec<SweepCase>,
+    /// All cases of the plan.
+    total: usize,
+}
+
+impl Interrupted {
+    /// The paragraph of `sweep.md` that says so.
+    fn note(&self) -> String {
+        let mut groups: Vec<(String, Vec<String>)> = Vec::new();
+        for case in &self.unfinished {
+            let scale = case.model_scale.map(|k| format!(" (controller model at {k:.3}x)")).unwrap_or_default();
+            let name = format!("{}{scale}", case.scenario.label());
+            match groups.iter_mut().find(|(n, _)| *n == name) {
+                Some((_, seeds)) => seeds.push(case.seed.to_string()),
+                None => groups.push((name, vec![case.seed.to_string()])),
+            }
+        }
+        let list: Vec<String> = groups.iter().map(|(name, seeds)| format!("{name} seeds {}", seeds.join(", "))).collect();
+        format!(
+            "**Interrupted** ({}) with {} of {} cases finished; the figures below are of those. Cases that did not run (stopped, or never started): {}.\n\n",
+            signal_name(self.signal),
+            self.total - self.unfinished.len(),
+            self.total,
+            list.join("; ")
+        )
+    }
+}
+
 /// The cases in worker processes, each this command again (see [`serve_cases`]).
-fn run_in_workers(args: &Args, plan: &SweepPlan, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Vec<SweepGroup>, Box<dyn std::error::Error>> {
+fn run_in_workers(args: &Args, plan: &SweepPlan, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Finished, Box<dyn std::error::Error>> {
     let all = cases(plan);
     let results: Mutex<Vec<Option<CaseResult>>> = Mutex::new(vec![None; all.len()]);
     let done = std::sync::atomic::AtomicUsize::new(0);
@@ -174,7 +230,7 @@ fn run_in_workers(args: &Args, plan: &SweepPlan, progress: &(dyn Fn(usize, usize
         c.args(std::env::args_os().skip(1));
         c
     };
-    workers.run((0..all.len()).collect(), &command, &|i, end| {
+    let signal = workers.run((0..all.len()).collect(), &command, &|i, end| {
         let result = match end {
             JobEnd::Done(bytes) => CaseResult::decode(&bytes),
             JobEnd::Failed(message) => CaseResult::Failed(message),
@@ -184,13 +240,20 @@ fn run_in_workers(args: &Args, plan: &SweepPlan, progress: &(dyn Fn(usize, usize
         }
         progress(done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1, all.len());
     })?;
-    let results: Vec<CaseResult> = results
-        .into_inner()
-        .unwrap_or_default()
-        .into_iter()
-        .map(|r| r.unwrap_or_else(|| CaseResult::Failed("the case was never run".into())))
-        .collect();
-    Ok(summarise(&all, &results))
+    let results = results.into_inner().unwrap_or_default();
+    let (mut ran, mut outcomes, mut unfinished) = (Vec::new(), Vec::new(), Vec::new());
+    for (case, result) in all.iter().zip(results) {
+        match (result, signal) {
+            (None, Some(_)) => unfinished.push(*case),
+            // Without an interruption the pool answers every case.
+            (result, _) => {
+                ran.push(*case);
+                outcomes.push(result.unwrap_or_else(|| CaseResult::Failed("the case was never run".into())));
+            }
+        }
+    }
+    let interrupted = signal.map(|signal| Interrupted { signal, unfinished, total: all.len() });
+    Ok(Finished { groups: summarise(&ran, &outcomes), interrupted })
 }
 
 /// A worker of [`run_in_workers`]: flies the cases it is handed, noting its calls.

@@ -6,6 +6,9 @@
 //! next only when the last one has answered; so the FMUs load once per worker, not per job,
 //! and a crash costs exactly the job it happened in. Job `i` is the same computation whatever
 //! worker runs it, so results do not depend on the number of workers.
+//!
+//! The first SIGINT or SIGTERM stops the pool: the running jobs are stopped, no job starts
+//! after it, and [`Pool::run`] returns the signal; the jobs that did not end get no answer.
 
 use std::io::BufRead;
 use std::process::{Command, Stdio};
@@ -16,7 +19,7 @@ use crate::error::{Error, ErrorKind, Result};
 use super::channel::Channel;
 use super::ring::Producer;
 use super::rows::{decode_names, UNITS};
-use super::supervisor::{Flow, Limits, Supervisor};
+use super::supervisor::{interruption, CatchInterruptions, Flow, Limits, Supervisor};
 
 /// A job answered: its number, then the job's own bytes.
 pub const JOB_DONE: u32 = 8;
@@ -47,16 +50,26 @@ pub struct Pool {
 
 impl Pool {
     /// Runs `jobs` in worker processes made by `command` (which must end up calling
-    /// [`serve`]) and calls `on_end` once per job, from the pool's threads, as each ends. Errs
-    /// only when the pool itself cannot work (a worker cannot be started).
-    pub fn run(&self, jobs: Vec<usize>, command: &(dyn Fn() -> Command + Sync), on_end: &(dyn Fn(usize, JobEnd) + Sync)) -> Result<()> {
+    /// [`serve`]) and calls `on_end` once per job, from the pool's threads, as each ends.
+    /// Returns the signal (SIGINT or SIGTERM) that interrupted the pool, if one did: then
+    /// `on_end` was not called for the jobs that were running or had not started. Errs only
+    /// when the pool itself cannot work (a worker cannot be started).
+    pub fn run(
+        &self,
+        jobs: Vec<usize>,
+        command: &(dyn Fn() -> Command + Sync),
+        on_end: &(dyn Fn(usize, JobEnd) + Sync),
+    ) -> Result<Option<i32>> {
+        // Caught for the whole pool, so that a signal between two runs is not lost either.
+        let _signals = CatchInterruptions::install();
         let queue = Mutex::new(jobs.into_iter());
-        let next = || queue.lock().ok().and_then(|mut q| q.next());
+        let next = || if interruption().is_some() { None } else { queue.lock().ok().and_then(|mut q| q.next()) };
         let results: Vec<Result<()>> = std::thread::scope(|s| {
             let handles: Vec<_> = (0..self.workers.max(1)).map(|_| s.spawn(|| self.work(&next, command, on_end))).collect();
             handles.into_iter().map(|h| h.join().unwrap_or_else(|_| Err(Error::new(ErrorKind::Usage, "a pool thread panicked")))).collect()
         });
-        results.into_iter().collect()
+        results.into_iter().collect::<Result<()>>()?;
+        Ok(interruption())
     }
 
     /// One worker slot: starts a worker, feeds it jobs until none are left, and replaces it
@@ -93,6 +106,9 @@ impl Pool {
                 Ok(Flow::Continue)
             })?;
             if let Some(job) = current {
+                if interruption().is_some() {
+                    break;
+                }
                 let message = report
                     .describe(&units)
                     .unwrap_or_else(|| format!("the worker process ended (exit code {}) without answering", report.exit_code()));
@@ -175,7 +191,7 @@ mod tests {
                 .stderr(Stdio::null());
             c
         };
-        pool.run((0..8).collect(), &command, &|i, end| ends.lock().unwrap().push((i, end))).unwrap();
+        assert_eq!(pool.run((0..8).collect(), &command, &|i, end| ends.lock().unwrap().push((i, end))).unwrap(), None);
         let mut ends = ends.into_inner().unwrap();
         ends.sort_by_key(|(i, _)| *i);
         ends

@@ -6,6 +6,7 @@ use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::Path;
 use std::process::{Child, ChildStdin, Command, ExitStatus};
 use std::sync::atomic::{AtomicI32, Ordering};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use crate::error::{Error, ErrorKind, Result};
@@ -166,12 +167,24 @@ pub struct Supervisor {
     folder: TempDir,
 }
 
-/// The signal the parent received while supervising (0: none); forwarded to the child.
-static RECEIVED: AtomicI32 = AtomicI32::new(0);
+/// The first SIGINT or SIGTERM received while supervising (0: none); passed on to the child.
+static INTERRUPTED: AtomicI32 = AtomicI32::new(0);
 
 extern "C" fn note_signal(signal: libc::c_int) {
-    RECEIVED.store(signal, Ordering::Relaxed);
+    let _ = INTERRUPTED.compare_exchange(0, signal, Ordering::Relaxed, Ordering::Relaxed);
 }
+
+/// The signal (SIGINT or SIGTERM) received since supervision began, if any: the run (or the
+/// pool of runs) was asked to stop.
+pub fn interruption() -> Option<i32> {
+    match INTERRUPTED.load(Ordering::Relaxed) {
+        0 => None,
+        signal => Some(signal),
+    }
+}
+
+/// How long a child has to end after the signal is passed on before it is killed.
+const GRACE: Duration = Duration::from_secs(2);
 
 impl Supervisor {
     /// A fresh folder and a channel with a ring of `capacity` bytes (a power of two). Removes
@@ -192,7 +205,7 @@ impl Supervisor {
     /// as they come) until it ends; a failing `on_message` stops the child. If `command` pipes
     /// the child's standard input, `input` is written to it first and `on_message` may send
     /// more (or close it). SIGINT and SIGTERM received meanwhile are passed on to the child,
-    /// whose ending then says so.
+    /// whose ending then says so (it is killed if it has not ended two seconds later).
     pub fn run(&self, command: &mut Command, limits: Limits, input: &[u8], on_message: &mut OnMessage<'_>) -> Result<Report> {
         command.env("TMPDIR", self.folder.path());
         // SAFETY: the closure runs in the forked child before exec and only calls prctl, which
@@ -205,7 +218,7 @@ impl Supervisor {
                 Ok(())
             });
         }
-        let _signals = ForwardSignals::install();
+        let _signals = CatchInterruptions::install();
         let mut child = command.spawn().map_err(|e| Error::new(ErrorKind::Io, format!("cannot start the simulation process: {e}")))?;
         let mut stdin = Input(child.stdin.take());
         let outcome = stdin.send(input).and_then(|()| self.watch(&mut child, limits, &mut stdin, on_message));
@@ -232,16 +245,28 @@ impl Supervisor {
         };
         let mut last_seq = self.channel.crumb().seq;
         let mut call_since = Instant::now();
+        let mut passed_on: Option<Instant> = None;
         loop {
             let busy = drain(&mut consumer, &mut started)?;
             if let Some(status) = child.try_wait().map_err(|e| Error::new(ErrorKind::Io, format!("cannot watch the simulation process: {e}")))? {
                 drain(&mut consumer, &mut started)?;
                 return Ok(Report { ending: self.ending(status), crumb: self.channel.crumb() });
             }
-            let forwarded = RECEIVED.swap(0, Ordering::Relaxed);
-            if forwarded != 0 {
-                // SAFETY: signalling our own child, whose pid stays reserved until we reap it.
-                unsafe { libc::kill(child.id() as libc::pid_t, forwarded) };
+            if let Some(signal) = interruption() {
+                match passed_on {
+                    None => {
+                        // SAFETY: signalling our own child, whose pid stays reserved until we reap it.
+                        unsafe { libc::kill(child.id() as libc::pid_t, signal) };
+                        passed_on = Some(Instant::now());
+                    }
+                    Some(since) if since.elapsed() > GRACE => {
+                        let _ = child.kill();
+                        let _ = child.wait();
+                        drain(&mut consumer, &mut started)?;
+                        return Ok(Report { ending: Ending::Signaled { signal }, crumb: self.channel.crumb() });
+                    }
+                    Some(_) => {}
+                }
             }
             let crumb = self.channel.crumb();
             if crumb.seq != last_seq {
@@ -275,36 +300,52 @@ impl Supervisor {
     }
 }
 
-/// SIGINT and SIGTERM noted (for forwarding) instead of ending the parent, while it lives.
-struct ForwardSignals {
-    previous: [libc::sigaction; 2],
-}
+/// While one lives, SIGINT and SIGTERM are noted ([`interruption`]) instead of ending this
+/// process. Nested guards (a pool's, then each of its runs') share one installation: the
+/// outermost clears the note and installs the handler, and the handler goes with it.
+pub(crate) struct CatchInterruptions(());
 
-const FORWARDED: [libc::c_int; 2] = [libc::SIGINT, libc::SIGTERM];
+const CAUGHT: [libc::c_int; 2] = [libc::SIGINT, libc::SIGTERM];
 
-impl ForwardSignals {
-    fn install() -> ForwardSignals {
-        // SAFETY: sigaction with a handler that only stores to an atomic (async-signal-safe);
-        // the previous actions are kept and restored on drop. Zeroed sigaction structs are valid.
-        unsafe {
-            let mut previous: [libc::sigaction; 2] = std::mem::zeroed();
-            for (signal, old) in FORWARDED.iter().zip(previous.iter_mut()) {
-                let mut action: libc::sigaction = std::mem::zeroed();
-                action.sa_sigaction = note_signal as extern "C" fn(libc::c_int) as usize;
-                libc::sigemptyset(&mut action.sa_mask);
-                libc::sigaction(*signal, &action, old);
+/// How many guards live, and the actions the outermost one replaced.
+static GUARDS: Mutex<(usize, Option<[libc::sigaction; 2]>)> = Mutex::new((0, None));
+
+impl CatchInterruptions {
+    pub(crate) fn install() -> CatchInterruptions {
+        let mut guards = GUARDS.lock().unwrap_or_else(|e| e.into_inner());
+        if guards.0 == 0 {
+            INTERRUPTED.store(0, Ordering::Relaxed);
+            // SAFETY: sigaction with a handler that only stores to an atomic (async-signal-safe);
+            // the previous actions are kept and restored by the last guard. Zeroed sigaction
+            // structs are valid.
+            unsafe {
+                let mut previous: [libc::sigaction; 2] = std::mem::zeroed();
+                for (signal, old) in CAUGHT.iter().zip(previous.iter_mut()) {
+                    let mut action: libc::sigaction = std::mem::zeroed();
+                    action.sa_sigaction = note_signal as extern "C" fn(libc::c_int) as usize;
+                    libc::sigemptyset(&mut action.sa_mask);
+                    libc::sigaction(*signal, &action, old);
+                }
+                guards.1 = Some(previous);
             }
-            ForwardSignals { previous }
         }
+        guards.0 += 1;
+        CatchInterruptions(())
     }
 }
 
-impl Drop for ForwardSignals {
+impl Drop for CatchInterruptions {
     fn drop(&mut self) {
-        // SAFETY: restores the actions saved in `install`.
-        unsafe {
-            for (signal, old) in FORWARDED.iter().zip(self.previous.iter()) {
-                libc::sigaction(*signal, old, std::ptr::null_mut());
+        let mut guards = GUARDS.lock().unwrap_or_else(|e| e.into_inner());
+        guards.0 -= 1;
+        if guards.0 == 0 {
+            if let Some(previous) = guards.1.take() {
+                // SAFETY: restores the actions saved by the outermost guard.
+                unsafe {
+                    for (signal, old) in CAUGHT.iter().zip(previous.iter()) {
+                        libc::sigaction(*signal, old, std::ptr::null_mut());
+                    }
+                }
             }
         }
     }

@@ -1,7 +1,8 @@
 /* An FMI 2.0 co-simulation FMU that misbehaves on purpose, for testing how the master
  * survives it. Its output y is the time; when a step reaches the time `at` it does what
  * `mode` says: 0 nothing, 1 dereferences a bad pointer (SIGSEGV), 2 abort(), 3 exit(0),
- * 4 never returns, 5 logs a format with a %n conversion and no argument for it. */
+ * 4 never returns, 5 logs a format with a %n conversion and no argument for it. Its `seed`
+ * is stored and otherwise unused (a sweep sets one in every case). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,7 +33,7 @@ typedef struct {
     fmi2CallbackFunctions cb;
     char name[64];
     double time, at;
-    int mode;
+    int mode, seed;
 } Instance;
 
 #define EXPORT __attribute__((visibility("default")))
@@ -83,11 +84,13 @@ EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], si
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]) {
-    for (size_t i = 0; i < n; i++) v[i] = ((Instance *)c)->mode;
+    Instance *m = c;
+    for (size_t i = 0; i < n; i++) v[i] = vr[i] == 0 ? m->mode : m->seed;
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[]) {
-    for (size_t i = 0; i < n; i++) ((Instance *)c)->mode = v[i];
+    Instance *m = c;
+    for (size_t i = 0; i < n; i++) if (vr[i] == 0) m->mode = v[i]; else m->seed = v[i];
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean v[]) { return n ? fmi2Error : fmi2OK; }

@@ -6,6 +6,7 @@
     <ScalarVariable name="at" valueReference="0" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
     <ScalarVariable name="y" valueReference="1" causality="output"><Real/></ScalarVariable>
     <ScalarVariable name="mode" valueReference="0" causality="parameter" variability="fixed"><Integer start="0"/></ScalarVariable>
+    <ScalarVariable name="seed" valueReference="1" causality="parameter" variability="fixed"><Integer start="0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs><Unknown index="2"/></Outputs>
