@@ -198,6 +198,20 @@ fn a_log_format_with_a_write_conversion_is_shown_unformatted() {
 }
 
 #[test]
+fn a_huge_log_message_is_cut_where_it_is_printed_and_where_it_is_quoted() {
+    let case = Case::new("huge-log");
+    let out = case.run(6, &[]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let text = stderr(&out);
+    assert!(text.len() < 10_000, "{} bytes of messages", text.len());
+    let cut = format!("refused: {}… (9998009 bytes more)", "x".repeat(1991));
+    assert_eq!(text.matches(&cut).count(), 2, "cut in the live print and in the error's log: {text}");
+    assert!(text.contains("returned Error"), "{text}");
+    assert_rows_up_to_the_failure(&case);
+    case.assert_clean();
+}
+
+#[test]
 fn ctrl_c_stops_the_run_and_keeps_the_rows() {
     let case = Case::new("sigint");
     let fmu = misbehaving_fmu(&case.dir);

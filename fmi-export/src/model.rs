@@ -85,11 +85,23 @@ impl ModelError {
         ModelError { message: message.into(), discard: true }
     }
 
-    /// A refused parameter value: `"parameter 'm' = -1: must be > 0"`.
+    /// A refused parameter value: `"parameter 'm' = -1: must be > 0"`. A value longer than
+    /// [`SHOWN_VALUE_CHARS`] is cut, saying how many bytes were left out.
     pub fn invalid_parameter(name: &str, value: impl std::fmt::Display, why: &str) -> Self {
-        Self::error(format!("parameter '{name}' = {value}: {why}"))
+        let value = value.to_string();
+        let shown = match value.char_indices().nth(SHOWN_VALUE_CHARS) {
+            None => value,
+            Some((end, _)) => {
+                let more = value.len() - end;
+                format!("{}… ({more} byte{} more)", &value[..end], if more == 1 { "" } else { "s" })
+            }
+        };
+        Self::error(format!("parameter '{name}' = {shown}: {why}"))
     }
 }
+
+/// The most characters of a refused value that [`ModelError::invalid_parameter`] repeats.
+pub const SHOWN_VALUE_CHARS: usize = 200;
 
 impl std::fmt::Display for ModelError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -206,4 +218,19 @@ pub struct Elements<V> {
     pub first: usize,
     /// How many elements.
     pub len: usize,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_refused_parameter_repeats_a_long_value_cut() {
+        let short = ModelError::invalid_parameter("m", -1, "must be > 0");
+        assert_eq!(short.message, "parameter 'm' = -1: must be > 0");
+        let long = format!("'{}'", "ü".repeat(5_000_000));
+        let refused = ModelError::invalid_parameter("trajectory", &long, "must be one of linear, hover");
+        let shown = format!("'{}", "ü".repeat(SHOWN_VALUE_CHARS - 1));
+        assert_eq!(refused.message, format!("parameter 'trajectory' = {shown}… (9999603 bytes more): must be one of linear, hover"));
+    }
 }

@@ -1,6 +1,8 @@
 //! Routing of FMU log messages: every instance keeps its recent lines (quoted in errors) and
 //! forwards each message, tagged with the instance name, to an optional process-wide sink.
+//! A message longer than [`MESSAGE_CHARS`] is cut, both where it is kept and where it goes.
 
+use std::borrow::Cow;
 use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -67,6 +69,23 @@ pub type LogSink = Arc<dyn Fn(&LogRecord<'_>) + Send + Sync>;
 /// How many recent lines an instance keeps for error reports.
 const RECENT_LINES: usize = 20;
 
+/// The most characters of one FMU log message that are kept or passed on.
+pub const MESSAGE_CHARS: usize = 2000;
+
+/// The most characters of a log category that are kept or passed on.
+const CATEGORY_CHARS: usize = 100;
+
+/// `text` cut after `chars` characters, saying how many bytes were left out.
+pub fn cut(text: &str, chars: usize) -> Cow<'_, str> {
+    match text.char_indices().nth(chars) {
+        None => Cow::Borrowed(text),
+        Some((end, _)) => {
+            let more = text.len() - end;
+            Cow::Owned(format!("{}… ({more} byte{} more)", &text[..end], if more == 1 { "" } else { "s" }))
+        }
+    }
+}
+
 /// The log of one instance: its recent lines and where to forward messages.
 pub struct InstanceLog {
     instance: String,
@@ -83,8 +102,10 @@ impl InstanceLog {
         InstanceLog { instance: instance.to_string(), recent: Mutex::new(VecDeque::new()), has_recent: AtomicBool::new(false), sink }
     }
 
-    /// Records a message from the FMU.
+    /// Records a message from the FMU (cut to [`MESSAGE_CHARS`]).
     pub fn push(&self, status: LogStatus, category: &str, message: &str) {
+        let (category, message) = (cut(category, CATEGORY_CHARS), cut(message, MESSAGE_CHARS));
+        let (category, message) = (category.as_ref(), message.as_ref());
         if let Ok(mut recent) = self.recent.lock() {
             if recent.len() == RECENT_LINES {
                 recent.pop_front();
@@ -157,5 +178,21 @@ mod tests {
         assert!(log.take_recent().is_empty());
         assert_eq!(seen.lock().expect("lock").len(), RECENT_LINES + 5);
         assert_eq!(seen.lock().expect("lock")[0], "ball:m0");
+    }
+
+    #[test]
+    fn a_long_message_is_cut_on_a_character_boundary_where_it_is_kept_and_where_it_goes() {
+        let seen = Arc::new(Mutex::new(Vec::<String>::new()));
+        let seen2 = seen.clone();
+        let sink: LogSink = Arc::new(move |r: &LogRecord<'_>| seen2.lock().expect("lock").push(r.message.to_string()));
+        let log = InstanceLog::new("ref", Some(sink));
+        let long = "é".repeat(MESSAGE_CHARS + 10);
+        log.push(LogStatus::Error, &"c".repeat(1000), &long);
+        let expected = format!("{}… (20 bytes more)", "é".repeat(MESSAGE_CHARS));
+        assert_eq!(*seen.lock().expect("lock"), vec![expected.clone()]);
+        let recent = log.take_recent();
+        assert_eq!(recent, [format!("[Error] {}… (900 bytes more): {expected}", "c".repeat(CATEGORY_CHARS))]);
+        assert_eq!(cut("short", 5), "short");
+        assert_eq!(cut("short", 4), "shor… (1 byte more)");
     }
 }

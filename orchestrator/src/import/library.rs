@@ -136,7 +136,7 @@ impl SavedStates {
 
 /// A C copy of `s`, refused if it holds a NUL byte.
 pub(crate) fn c_string(s: &str) -> Result<CString> {
-    CString::new(s).map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {s:?}")))
+    CString::new(s).map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {:?}", crate::log::cut(s, 200))))
 }
 
 /// Ok for OK and Warning (0 and 1 in both FMI versions), forgetting the log lines of the call;

@@ -1,7 +1,8 @@
 /* An FMI 2.0 co-simulation FMU that misbehaves on purpose, for testing how the master
  * survives it. Its output y is the time; when a step reaches the time `at` it does what
  * `mode` says: 0 nothing, 1 dereferences a bad pointer (SIGSEGV), 2 abort(), 3 exit(0),
- * 4 never returns, 5 logs a format with a %n conversion and no argument for it. Its `seed`
+ * 4 never returns, 5 logs a format with a %n conversion and no argument for it, 6 logs a
+ * message of 10^7 characters and returns Error. Its `seed`
  * is stored and otherwise unused (a sweep sets one in every case). */
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,6 +46,16 @@ static void misbehave(Instance *m) {
     case 3: exit(0);
     case 4: for (;;) sleep(1);
     case 5: m->cb.logger(m->cb.componentEnvironment, m->name, fmi2OK, "log", "done%n"); break;
+    case 6: {
+        size_t n = 10000000;
+        char *huge = malloc(n + 1);
+        if (!huge) break;
+        memset(huge, 'x', n);
+        huge[n] = 0;
+        m->cb.logger(m->cb.componentEnvironment, m->name, fmi2Error, "log", "refused: %s", huge);
+        free(huge);
+        break;
+    }
     default: break;
     }
 }
@@ -103,7 +114,10 @@ EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s) { return fm
 
 EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean no_prior) {
     Instance *m = c;
-    if (t + h >= m->at - 1e-12) misbehave(m);
+    if (t + h >= m->at - 1e-12) {
+        misbehave(m);
+        if (m->mode == 6) return fmi2Error;
+    }
     m->time = t + h;
     return fmi2OK;
 }
