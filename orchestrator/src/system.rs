@@ -215,6 +215,34 @@ impl System {
         e.at_file(&self.path, line)
     }
 
+    /// Checks the times of the [master] table that the execution checks too, so that an error
+    /// names the line of its key rather than the table's: start, stop (if the file's is used)
+    /// and record_interval, each alone, then stop against start and record_interval against
+    /// the base step (whose own errors name its line when the execution reads it).
+    fn check_master_times(&self, master: &RawMaster, file_stop: bool, base_step: f64) -> Result<()> {
+        let ns = |key: &Option<Spanned<f64>>, what: &str| -> Result<Option<(f64, i64, std::ops::Range<usize>)>> {
+            match key {
+                None => Ok(None),
+                Some(k) => to_nanoseconds(*k.get_ref(), what).map(|ns| Some((*k.get_ref(), ns, k.span()))).map_err(self.at(k.span())),
+            }
+        };
+        let start = ns(&master.start, "start time")?;
+        let stop = if file_stop { ns(&master.stop, "stop time")? } else { None };
+        let record_interval = ns(&master.record_interval, "record interval")?;
+        let (start_s, start_ns) = start.map_or((0.0, 0), |(s, ns, _)| (s, ns));
+        if let Some((stop_s, stop_ns, span)) = stop {
+            if stop_ns <= start_ns {
+                return self.err(span, format!("stop time {stop_s} must be after start time {start_s}"));
+            }
+        }
+        if let (Some((r, r_ns, span)), Ok(base_ns)) = (record_interval, to_nanoseconds(base_step, "base step")) {
+            if base_ns > 0 && (r_ns <= 0 || r_ns % base_ns != 0) {
+                return self.err(span, format!("record interval {r:?} s is not a positive multiple of the base step {base_step:?} s"));
+            }
+        }
+        Ok(())
+    }
+
     fn builder(&self, options: &BuildOptions, dry_run: bool) -> Result<ExecutionBuilder> {
         let default_master = Spanned::new(0..0, RawMaster::default());
         let master_spanned = self.raw.master.as_ref().unwrap_or(&default_master);
@@ -266,6 +294,7 @@ impl System {
         };
         let record_interval = master.record_interval.as_ref().map(|r| *r.get_ref());
         let tolerance = master.tolerance.as_ref().map(|t| *t.get_ref());
+        self.check_master_times(master, options.stop.is_none(), base_step)?;
         let timing = Timing { start, stop, base_step, record_interval, tolerance };
         let base_span = master.base_step.as_ref().map_or(master_spanned.span(), |b| b.span());
         let mut b = ExecutionBuilder::new(timing, algorithm).map_err(self.at(base_span.clone()))?;

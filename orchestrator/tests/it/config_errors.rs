@@ -176,3 +176,19 @@ fmu = "{fmus}/fmi2-quarter-truck/Chassis.fmu"
     assert_names(&e, 2, "chassis.velocity -> chassis.force -> chassis.velocity");
     assert!(e.to_string().contains("(connections on lines 2)"), "{e}");
 }
+
+#[test]
+fn every_master_key_names_its_own_line() {
+    // The [master] table on line 2, its keys on lines 3 to 6.
+    let table = |start: &str, stop: &str, record_interval: &str| {
+        format!(
+            "\n[master]\nstart = {start}\nstop = {stop}\nbase_step = 1e-3\nrecord_interval = {record_interval}\n\n[instances.ball]\nfmu = \"{{fmus}}/fmi3-reference/BouncingBall.fmu\"\n"
+        )
+    };
+    assert_names(&system_error(&table("1e308", "1.0", "1e-3")), 3, "start time = 1e308 s is out of range");
+    assert_names(&system_error(&table("0.0", "1e308", "1e-3")), 4, "stop time = 1e308 s is out of range");
+    assert_names(&system_error(&table("2.0", "1.0", "1e-3")), 4, "stop time 1 must be after start time 2");
+    assert_names(&system_error(&table("0.0", "1.0", "1e-308")), 6, "record interval 1e-308 s is not a positive multiple");
+    assert_names(&system_error(&table("0.0", "1.0", "1.5e-3")), 6, "record interval 0.0015 s is not a positive multiple");
+    assert_names(&system_error(&table("0.0", "1.0", "1e308")), 6, "record interval = 1e308 s is out of range");
+}
