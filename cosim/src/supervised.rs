@@ -90,14 +90,54 @@ pub fn supervise(limits: Limits) -> CommandResult {
     let flushed = results.finish();
     let report = report?;
     flushed?;
-    if let Some(problem) = report.describe(&units) {
+    let problem = report.describe(&units);
+    if let Some(problem) = &problem {
         eprintln!("error: {problem}");
+    }
+    // The child printed its own error (it ended on its own, failing); the rows are with us.
+    if problem.is_some() || report.exit_code() != 0 {
         if let Some(path) = &results.path {
-            match last_time {
-                Some(t) => eprintln!("results so far: {} ({rows} rows, up to t = {t})", path.display()),
-                None => eprintln!("results so far: none ({} was not started)", path.display()),
-            }
+            eprintln!("{}", results_so_far(path, results.csv.is_some(), rows, last_time));
         }
     }
     Ok(ExitCode::from(report.exit_code().clamp(0, 255) as u8))
+}
+
+/// The line after an error saying what the results file holds: `started` if its header was
+/// written, then `rows` rows up to `last_time`.
+pub fn results_so_far(path: &Path, started: bool, rows: u64, last_time: Option<f64>) -> String {
+    let shown = path.display();
+    match (started, last_time) {
+        (_, Some(t)) => format!("results so far: {shown} ({rows} row{}, up to t = {t})", if rows == 1 { "" } else { "s" }),
+        (true, None) => format!("results so far: {shown} (header only, no rows)"),
+        (false, None) => format!("results so far: none ({shown} was not started)"),
+    }
+}
+
+/// Counts the rows of a run in this process, for [`results_so_far`].
+#[derive(Default)]
+pub struct RowCount {
+    /// Whether the columns were announced (the header written).
+    pub started: bool,
+    /// Rows recorded.
+    pub rows: u64,
+    /// Time of the last row.
+    pub last_time: Option<f64>,
+}
+
+impl Observer for RowCount {
+    fn start(&mut self, _columns: &[String]) -> orchestrator::Result<()> {
+        self.started = true;
+        Ok(())
+    }
+
+    fn record(&mut self, time: f64, _values: &[f64]) -> orchestrator::Result<()> {
+        self.rows += 1;
+        self.last_time = Some(time);
+        Ok(())
+    }
+
+    fn finish(&mut self) -> orchestrator::Result<()> {
+        Ok(())
+    }
 }

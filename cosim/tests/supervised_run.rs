@@ -212,6 +212,23 @@ fn a_huge_log_message_is_cut_where_it_is_printed_and_where_it_is_quoted() {
 }
 
 #[test]
+fn a_failed_set_up_prints_the_error_then_a_results_file_of_only_a_header() {
+    let case = Case::new("setup");
+    for extra in [&[][..], &["--in-process"]] {
+        let out = case.run(7, extra);
+        assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+        let text = stderr(&out);
+        let error = text.find("error: ").unwrap_or_else(|| panic!("no error in: {text}"));
+        let results = format!("results so far: {} (header only, no rows)", case.csv().display());
+        let said = text.find(&results).unwrap_or_else(|| panic!("'{results}' missing in: {text}"));
+        assert!(error < said, "the error comes first: {text}");
+        assert_eq!(text.matches("results so far").count(), 1, "{text}");
+        assert!(case.rows().is_empty());
+    }
+    case.assert_clean();
+}
+
+#[test]
 fn ctrl_c_stops_the_run_and_keeps_the_rows() {
     let case = Case::new("sigint");
     let fmu = misbehaving_fmu(&case.dir);
@@ -239,7 +256,7 @@ fn ctrl_c_stops_the_run_and_keeps_the_rows() {
     let out = child.wait_with_output().unwrap();
     assert_eq!(out.status.code(), Some(130), "{}", stderr(&out));
     assert!(
-        stderr(&out).contains("error: interrupted (signal 2, SIGINT, Ctrl-C) instance 'bad' in fmi2DoStep at t = 0.9"),
+        stderr(&out).contains("error: interrupted (signal 2, SIGINT, Ctrl-C): instance 'bad' in fmi2DoStep at t = 0.9"),
         "{}",
         stderr(&out)
     );

@@ -336,7 +336,7 @@ impl System {
         for c in &self.raw.connections {
             let [from, to] = c.get_ref().as_slice() else {
                 let names: Vec<&str> = c.get_ref().iter().map(|n| n.get_ref().as_str()).collect();
-                return self.err(c.span(), format!("a connection is [output, input], but {:?} has {} names", names, names.len()));
+                return self.err(c.span(), format!("a connection is [output, input], but {:?} has {} name{}", names, names.len(), if names.len() == 1 { "" } else { "s" }));
             };
             let made = b.connect(from.get_ref(), to.get_ref()).map_err(self.at(c.span()))?;
             spans.extend(std::iter::repeat_n(c.span(), made));
@@ -353,7 +353,8 @@ impl System {
                 lines.sort_unstable();
                 lines.dedup();
                 let listed: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
-                return Err(Error::new(ErrorKind::AlgebraicLoop, format!("{message} (connections on lines {})", listed.join(", ")))
+                let on = if listed.len() == 1 { "connection on line" } else { "connections on lines" };
+                return Err(Error::new(ErrorKind::AlgebraicLoop, format!("{message} ({on} {})", listed.join(", ")))
                     .at_file(&self.path, line));
             }
         }

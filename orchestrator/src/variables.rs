@@ -166,7 +166,7 @@ impl Value {
     pub fn brief(&self) -> String {
         const SHOWN: usize = 40;
         match self {
-            Value::Float(x) => format!("{x:e}"),
+            Value::Float(x) => format!("{x:?}"),
             Value::Int(i) => i.to_string(),
             Value::Bool(b) => b.to_string(),
             Value::Str(s) if s.len() <= SHOWN => format!("{s:?}"),

@@ -118,8 +118,9 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
     };
     let show_progress = !args.quiet && std::io::stderr().is_terminal();
     let mut bar = ProgressBar::new(show_progress);
+    let mut count = supervised::RowCount::default();
     let result = {
-        let mut observers: Vec<&mut dyn Observer> = vec![results.as_mut()];
+        let mut observers: Vec<&mut dyn Observer> = vec![results.as_mut(), &mut count];
         if show_progress {
             observers.push(&mut bar);
         }
@@ -134,9 +135,12 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
             }
             Ok(ExitCode::SUCCESS)
         }
+        // In a supervised child the parent, which holds the rows, says what was written.
+        Err(e) if channel.is_some() => Err(Box::new(e)),
         Err(e) => {
-            eprintln!("results so far: {}", output.display());
-            Err(Box::new(e))
+            eprintln!("error: {e}");
+            eprintln!("{}", supervised::results_so_far(&output, count.started, count.rows, count.last_time));
+            Ok(ExitCode::FAILURE)
         }
     }
 }

@@ -98,7 +98,7 @@ impl Report {
             Ending::Finished { .. } => return None,
             Ending::Exited { code } => format!("{place}: the FMU ended the process (exit status {code})"),
             Ending::Signaled { signal } if signal == libc::SIGINT || signal == libc::SIGTERM => {
-                format!("interrupted ({}) {place}", signal_name(signal))
+                format!("interrupted ({}): {place}", signal_name(signal))
             }
             Ending::Signaled { signal } => format!("{place}: the process crashed ({})", signal_name(signal)),
             Ending::CallTimedOut { limit } => format!("{place}: the call did not return within {} s (stopped)", limit.as_secs_f64()),

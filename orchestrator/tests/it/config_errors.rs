@@ -151,6 +151,20 @@ fn a_connection_of_three_names_is_refused_not_cut() {
 }
 
 #[test]
+fn a_connection_of_one_name_says_name() {
+    let e = system_error(&with_connections("connections = [[\"ball.h\"]]"));
+    assert_names(&e, 1, "but [\"ball.h\"] has 1 name");
+    assert!(!e.to_string().contains("1 names"), "{e}");
+}
+
+#[test]
+fn a_float_start_value_is_shown_as_written() {
+    let text = with_connections("").replace("fmi3-reference/Stair.fmu\"", "fmi3-reference/Stair.fmu\"\nstart = { counter = 1.5 }");
+    let e = system_error(&text);
+    assert!(e.to_string().contains("the value 1.5 is a float"), "{e}");
+}
+
+#[test]
 fn tiny_and_huge_times_are_reported_in_a_few_digits() {
     let e = system_error(&with_connections("").replace("base_step = 1e-3", "base_step = 1e-308"));
     let text = e.to_string();
@@ -174,7 +188,7 @@ fmu = "{fmus}/fmi2-quarter-truck/Chassis.fmu"
     let e = system_error(text);
     assert_eq!(e.kind(), ErrorKind::AlgebraicLoop);
     assert_names(&e, 2, "chassis.velocity -> chassis.force -> chassis.velocity");
-    assert!(e.to_string().contains("(connections on lines 2)"), "{e}");
+    assert!(e.to_string().contains("(connection on line 2)"), "{e}");
 }
 
 #[test]

@@ -2,7 +2,8 @@
  * survives it. Its output y is the time; when a step reaches the time `at` it does what
  * `mode` says: 0 nothing, 1 dereferences a bad pointer (SIGSEGV), 2 abort(), 3 exit(0),
  * 4 never returns, 5 logs a format with a %n conversion and no argument for it, 6 logs a
- * message of 10^7 characters and returns Error. Its `seed`
+ * message of 10^7 characters and returns Error; in mode 7 fmi2ExitInitializationMode returns
+ * Error. Its `seed`
  * is stored and otherwise unused (a sweep sets one in every case). */
 #include <stdio.h>
 #include <stdlib.h>
@@ -80,7 +81,7 @@ EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tol_defined, 
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) { return fmi2OK; }
-EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) { return fmi2OK; }
+EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) { return ((Instance *)c)->mode == 7 ? fmi2Error : fmi2OK; }
 EXPORT fmi2Status fmi2Terminate(fmi2Component c) { return fmi2OK; }
 EXPORT fmi2Status fmi2Reset(fmi2Component c) { return fmi2OK; }
 
