@@ -151,6 +151,20 @@ fn a_connection_of_three_names_is_refused_not_cut() {
 }
 
 #[test]
+fn a_connection_of_one_name_says_name() {
+    let e = system_error(&with_connections("connections = [[\"ball.h\"]]"));
+    assert_names(&e, 1, "but [\"ball.h\"] has 1 name");
+    assert!(!e.to_string().contains("1 names"), "{e}");
+}
+
+#[test]
+fn a_float_start_value_is_shown_as_written() {
+    let text = with_connections("").replace("fmi3-reference/Stair.fmu\"", "fmi3-reference/Stair.fmu\"\nstart = { counter = 1.5 }");
+    let e = system_error(&text);
+    assert!(e.to_string().contains("the value 1.5 is a float"), "{e}");
+}
+
+#[test]
 fn tiny_and_huge_times_are_reported_in_a_few_digits() {
     let e = system_error(&with_connections("").replace("base_step = 1e-3", "base_step = 1e-308"));
     let text = e.to_string();
@@ -174,5 +188,21 @@ fmu = "{fmus}/fmi2-quarter-truck/Chassis.fmu"
     let e = system_error(text);
     assert_eq!(e.kind(), ErrorKind::AlgebraicLoop);
     assert_names(&e, 2, "chassis.velocity -> chassis.force -> chassis.velocity");
-    assert!(e.to_string().contains("(connections on lines 2)"), "{e}");
+    assert!(e.to_string().contains("(connection on line 2)"), "{e}");
+}
+
+#[test]
+fn every_master_key_names_its_own_line() {
+    // The [master] table on line 2, its keys on lines 3 to 6.
+    let table = |start: &str, stop: &str, record_interval: &str| {
+        format!(
+            "\n[master]\nstart = {start}\nstop = {stop}\nbase_step = 1e-3\nrecord_interval = {record_interval}\n\n[instances.ball]\nfmu = \"{{fmus}}/fmi3-reference/BouncingBall.fmu\"\n"
+        )
+    };
+    assert_names(&system_error(&table("1e308", "1.0", "1e-3")), 3, "start time = 1e308 s is out of range");
+    assert_names(&system_error(&table("0.0", "1e308", "1e-3")), 4, "stop time = 1e308 s is out of range");
+    assert_names(&system_error(&table("2.0", "1.0", "1e-3")), 4, "stop time 1 must be after start time 2");
+    assert_names(&system_error(&table("0.0", "1.0", "1e-308")), 6, "record interval 1e-308 s is not a positive multiple");
+    assert_names(&system_error(&table("0.0", "1.0", "1.5e-3")), 6, "record interval 0.0015 s is not a positive multiple");
+    assert_names(&system_error(&table("0.0", "1.0", "1e308")), 6, "record interval = 1e308 s is out of range");
 }

@@ -1,7 +1,10 @@
 /* An FMI 2.0 co-simulation FMU that misbehaves on purpose, for testing how the master
  * survives it. Its output y is the time; when a step reaches the time `at` it does what
  * `mode` says: 0 nothing, 1 dereferences a bad pointer (SIGSEGV), 2 abort(), 3 exit(0),
- * 4 never returns, 5 logs a format with a %n conversion and no argument for it. */
+ * 4 never returns, 5 logs a format with a %n conversion and no argument for it, 6 logs a
+ * message of 10^7 characters and returns Error; in mode 7 fmi2ExitInitializationMode returns
+ * Error. Its `seed`
+ * is stored and otherwise unused (a sweep sets one in every case). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,7 +35,7 @@ typedef struct {
     fmi2CallbackFunctions cb;
     char name[64];
     double time, at;
-    int mode;
+    int mode, seed;
 } Instance;
 
 #define EXPORT __attribute__((visibility("default")))
@@ -44,6 +47,16 @@ static void misbehave(Instance *m) {
     case 3: exit(0);
     case 4: for (;;) sleep(1);
     case 5: m->cb.logger(m->cb.componentEnvironment, m->name, fmi2OK, "log", "done%n"); break;
+    case 6: {
+        size_t n = 10000000;
+        char *huge = malloc(n + 1);
+        if (!huge) break;
+        memset(huge, 'x', n);
+        huge[n] = 0;
+        m->cb.logger(m->cb.componentEnvironment, m->name, fmi2Error, "log", "refused: %s", huge);
+        free(huge);
+        break;
+    }
     default: break;
     }
 }
@@ -68,7 +81,7 @@ EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tol_defined, 
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) { return fmi2OK; }
-EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) { return fmi2OK; }
+EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) { return ((Instance *)c)->mode == 7 ? fmi2Error : fmi2OK; }
 EXPORT fmi2Status fmi2Terminate(fmi2Component c) { return fmi2OK; }
 EXPORT fmi2Status fmi2Reset(fmi2Component c) { return fmi2OK; }
 
@@ -83,11 +96,13 @@ EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], si
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]) {
-    for (size_t i = 0; i < n; i++) v[i] = ((Instance *)c)->mode;
+    Instance *m = c;
+    for (size_t i = 0; i < n; i++) v[i] = vr[i] == 0 ? m->mode : m->seed;
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[]) {
-    for (size_t i = 0; i < n; i++) ((Instance *)c)->mode = v[i];
+    Instance *m = c;
+    for (size_t i = 0; i < n; i++) if (vr[i] == 0) m->mode = v[i]; else m->seed = v[i];
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean v[]) { return n ? fmi2Error : fmi2OK; }
@@ -100,7 +115,10 @@ EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s) { return fm
 
 EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean no_prior) {
     Instance *m = c;
-    if (t + h >= m->at - 1e-12) misbehave(m);
+    if (t + h >= m->at - 1e-12) {
+        misbehave(m);
+        if (m->mode == 6) return fmi2Error;
+    }
     m->time = t + h;
     return fmi2OK;
 }
