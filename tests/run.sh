@@ -10,6 +10,11 @@ bash tests/setup.sh
 
 python=${PYTHON:-.venv/bin/python}
 
+echo "== Every Rust file is laid out as rustfmt.toml says"
+cargo fmt --all --check
+cargo fmt --all --check --manifest-path fuzz/Cargo.toml
+cargo fmt --all --check --manifest-path tests/rust-fmi/Cargo.toml
+
 echo "== Rust tests"
 cargo test --workspace --quiet
 

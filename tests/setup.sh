@@ -28,8 +28,10 @@ if [ ! -x .venv/bin/python ] || ! cmp -s "$requirements" .venv/requirements.inst
     cp "$requirements" .venv/requirements.installed
 fi
 
-# Rust tools: clippy checks the unsafe blocks; cargo-fuzz runs fuzz/ (tests/fuzz.sh).
+# Rust tools: clippy checks the unsafe blocks, rustfmt the layout (rustfmt.toml); cargo-fuzz
+# runs fuzz/ (tests/fuzz.sh).
 cargo clippy --version >/dev/null 2>&1 || rustup component add clippy
+cargo fmt --version >/dev/null 2>&1 || rustup component add rustfmt
 cargo fuzz --version >/dev/null 2>&1 || cargo install --locked cargo-fuzz@0.13.2
 
 # Rust crates, fetched by cargo from the lock files.

@@ -101,7 +101,10 @@ impl Rows {
 impl Observer for Rows {
     fn start(&mut self, columns: &[String]) -> orchestrator::Result<()> {
         if columns.len() + 1 != std::mem::size_of::<Row>() / std::mem::size_of::<f64>() {
-            return Err(orchestrator::Error::new(orchestrator::ErrorKind::Usage, format!("expected 6 columns, got {columns:?}")));
+            return Err(orchestrator::Error::new(
+                orchestrator::ErrorKind::Usage,
+                format!("expected 6 columns, got {columns:?}"),
+            ));
         }
         Ok(())
     }

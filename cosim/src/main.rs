@@ -12,12 +12,17 @@ use clap::{Parser, Subcommand};
 
 /// Co-simulation of FMI 2.0 / 3.0 FMUs.
 #[derive(Parser)]
-#[command(name = "cosim", version, about, after_help = "\
+#[command(
+    name = "cosim",
+    version,
+    about,
+    after_help = "\
 Examples:
   cosim run system.toml                     run a system, write <system>.csv
   cosim run system.toml --output out.csv    choose the results file
   cosim run system.toml --algorithm jacobi --stop 2.5 --quiet
-  cosim inspect BouncingBall.fmu            FMI version, capabilities, variables")]
+  cosim inspect BouncingBall.fmu            FMI version, capabilities, variables"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -108,7 +108,9 @@ pub fn supervise(limits: Limits) -> CommandResult {
 pub fn results_so_far(path: &Path, started: bool, rows: u64, last_time: Option<f64>) -> String {
     let shown = path.display();
     match (started, last_time) {
-        (_, Some(t)) => format!("results so far: {shown} ({rows} row{}, up to t = {t})", if rows == 1 { "" } else { "s" }),
+        (_, Some(t)) => {
+            format!("results so far: {shown} ({rows} row{}, up to t = {t})", if rows == 1 { "" } else { "s" })
+        }
         (true, None) => format!("results so far: {shown} (header only, no rows)"),
         (false, None) => format!("results so far: none ({shown} was not started)"),
     }

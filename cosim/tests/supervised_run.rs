@@ -124,7 +124,11 @@ fn an_abort_is_reported_as_such() {
     let case = Case::new("abort");
     let out = case.run(2, &[]);
     assert_eq!(out.status.code(), Some(134), "{}", stderr(&out));
-    assert!(stderr(&out).contains("in fmi2DoStep at t = 0.9: the process crashed (signal 6, SIGABRT, aborted)"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("in fmi2DoStep at t = 0.9: the process crashed (signal 6, SIGABRT, aborted)"),
+        "{}",
+        stderr(&out)
+    );
     assert_rows_up_to_the_failure(&case);
     case.assert_clean();
 }
@@ -134,7 +138,11 @@ fn an_fmu_calling_exit_zero_is_a_failure() {
     let case = Case::new("exit");
     let out = case.run(3, &[]);
     assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
-    assert!(stderr(&out).contains("instance 'bad' in fmi2DoStep at t = 0.9: the FMU ended the process (exit status 0)"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("instance 'bad' in fmi2DoStep at t = 0.9: the FMU ended the process (exit status 0)"),
+        "{}",
+        stderr(&out)
+    );
     assert_rows_up_to_the_failure(&case);
     case.assert_clean();
 }
@@ -144,7 +152,11 @@ fn a_hanging_call_is_stopped_at_the_call_limit() {
     let case = Case::new("hang");
     let out = case.run(4, &["--call-timeout", "1"]);
     assert_eq!(out.status.code(), Some(124), "{}", stderr(&out));
-    assert!(stderr(&out).contains("instance 'bad' in fmi2DoStep at t = 0.9: the call did not return within 1 s (stopped)"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("instance 'bad' in fmi2DoStep at t = 0.9: the call did not return within 1 s (stopped)"),
+        "{}",
+        stderr(&out)
+    );
     assert_rows_up_to_the_failure(&case);
     case.assert_clean();
 }
@@ -154,7 +166,11 @@ fn a_run_past_its_time_limit_is_stopped() {
     let case = Case::new("timeout");
     let out = case.run(4, &["--timeout", "1"]);
     assert_eq!(out.status.code(), Some(124), "{}", stderr(&out));
-    assert!(stderr(&out).contains("the run did not finish within 1 s (stopped instance 'bad' in fmi2DoStep at t = 0.9)"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("the run did not finish within 1 s (stopped instance 'bad' in fmi2DoStep at t = 0.9)"),
+        "{}",
+        stderr(&out)
+    );
     case.assert_clean();
 }
 
@@ -313,9 +329,15 @@ fn one_ctrl_c_stops_a_sweep_and_the_report_names_the_cases_that_did_not_run() {
     assert_eq!(out.status.code(), Some(130), "{}", stderr(&out));
     assert!(stderr(&out).contains("interrupted (signal 2, SIGINT, Ctrl-C)"), "{}", stderr(&out));
     let markdown = std::fs::read_to_string(report.join("sweep.md")).unwrap();
-    assert!(markdown.contains("3 runs, 0 diverged, 3 failed (seeds 1, 2, 3)"), "the finished cases are reported: {markdown}");
+    assert!(
+        markdown.contains("3 runs, 0 diverged, 3 failed (seeds 1, 2, 3)"),
+        "the finished cases are reported: {markdown}"
+    );
     assert!(markdown.contains("**Interrupted** (signal 2, SIGINT, Ctrl-C) with 3 of 6 cases finished"), "{markdown}");
-    assert!(markdown.contains("Cases that did not run (stopped, or never started): PID, SR seeds 1, 2, 3."), "{markdown}");
+    assert!(
+        markdown.contains("Cases that did not run (stopped, or never started): PID, SR seeds 1, 2, 3."),
+        "{markdown}"
+    );
     assert!(!markdown.contains("PID, SR\n\n"), "no statistics of cases that did not run: {markdown}");
     assert!(report.join("sweep.csv").is_file());
     case.assert_clean();

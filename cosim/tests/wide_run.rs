@@ -30,7 +30,12 @@ impl Drop for Dir {
 fn wide_fmu(dir: &Path, n: usize, name: impl Fn(usize) -> String) -> PathBuf {
     let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fmus/misbehaving/misbehaving.c");
     let library = dir.join("misbehaving.so");
-    let status = Command::new("cc").args(["-shared", "-fPIC", "-O1", "-o"]).arg(&library).arg(source).status().expect("a C compiler (cc)");
+    let status = Command::new("cc")
+        .args(["-shared", "-fPIC", "-O1", "-o"])
+        .arg(&library)
+        .arg(source)
+        .status()
+        .expect("a C compiler (cc)");
     assert!(status.success(), "cc failed");
     let mut xml = String::from(
         "<?xml version=\"1.0\"?>\n<fmiModelDescription fmiVersion=\"2.0\" modelName=\"Wide\" guid=\"{wide}\">\n\
@@ -39,7 +44,10 @@ fn wide_fmu(dir: &Path, n: usize, name: impl Fn(usize) -> String) -> PathBuf {
          <ScalarVariable name=\"mode\" valueReference=\"0\" causality=\"parameter\" variability=\"fixed\"><Integer start=\"0\"/></ScalarVariable>\n",
     );
     for i in 1..=n {
-        xml.push_str(&format!("<ScalarVariable name=\"{}\" valueReference=\"{i}\" causality=\"output\"><Real/></ScalarVariable>\n", name(i)));
+        xml.push_str(&format!(
+            "<ScalarVariable name=\"{}\" valueReference=\"{i}\" causality=\"output\"><Real/></ScalarVariable>\n",
+            name(i)
+        ));
     }
     xml.push_str("</ModelVariables>\n<ModelStructure><Outputs>\n");
     for i in 1..=n {
@@ -62,8 +70,19 @@ fn wide_fmu(dir: &Path, n: usize, name: impl Fn(usize) -> String) -> PathBuf {
 fn run(dir: &Path, fmu: &Path, record: &str) -> String {
     let system = dir.join("system.toml");
     let csv = dir.join("out.csv");
-    std::fs::write(&system, format!("{record}\n[master]\nstop = 0.3\n\n[instances.w]\nfmu = \"{}\"\nperiod = 0.1\n", fmu.display())).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_cosim")).arg("run").arg(&system).arg("--output").arg(&csv).arg("--quiet").output().unwrap();
+    std::fs::write(
+        &system,
+        format!("{record}\n[master]\nstop = 0.3\n\n[instances.w]\nfmu = \"{}\"\nperiod = 0.1\n", fmu.display()),
+    )
+    .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .arg("run")
+        .arg(&system)
+        .arg("--output")
+        .arg(&csv)
+        .arg("--quiet")
+        .output()
+        .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     std::fs::read_to_string(csv).unwrap()
 }

@@ -191,7 +191,9 @@ pub fn report_section(dir: &std::path::Path, random: usize) -> Result<String> {
     if let Some(samples) = figure {
         let file = "flip_recovery.svg";
         crate::figures::write_recovery_figure(&dir.join(file), &samples)?;
-        s.push_str(&format!("\n**Recovery from roll 178 deg** ([{file}]({file}))\n\n![Recovery from roll 178 deg]({file})\n"));
+        s.push_str(&format!(
+            "\n**Recovery from roll 178 deg** ([{file}]({file}))\n\n![Recovery from roll 178 deg]({file})\n"
+        ));
     }
     Ok(s)
 }

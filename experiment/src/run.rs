@@ -78,7 +78,11 @@ pub fn record(system: &System, options: &RunOptions) -> (Record, Option<orchestr
 }
 
 /// [`record`], noting every call in `watch`'s breadcrumb (in a supervised worker process).
-pub fn record_with(system: &System, options: &RunOptions, watch: Option<Arc<Channel>>) -> (Record, Option<orchestrator::Error>) {
+pub fn record_with(
+    system: &System,
+    options: &RunOptions,
+    watch: Option<Arc<Channel>>,
+) -> (Record, Option<orchestrator::Error>) {
     let build = BuildOptions { stop: options.stop, starts: options.starts.clone(), watch, ..BuildOptions::default() };
     let mut memory = MemoryObserver::default();
     let result = system.instantiate(&build).and_then(|execution| {

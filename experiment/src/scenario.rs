@@ -63,17 +63,37 @@ impl Scenario {
 
 /// The four runs in the order of Table 5.2.
 pub const THESIS_RUNS: [Scenario; 4] = [
-    Scenario { name: "geometric_ideal", controller: Controller::Geometric, condition: Condition::Ideal, integral: false },
+    Scenario {
+        name: "geometric_ideal",
+        controller: Controller::Geometric,
+        condition: Condition::Ideal,
+        integral: false,
+    },
     Scenario { name: "pid_ideal", controller: Controller::Pid, condition: Condition::Ideal, integral: false },
-    Scenario { name: "geometric_sr", controller: Controller::Geometric, condition: Condition::SimulatedReality, integral: false },
+    Scenario {
+        name: "geometric_sr",
+        controller: Controller::Geometric,
+        condition: Condition::SimulatedReality,
+        integral: false,
+    },
     Scenario { name: "pid_sr", controller: Controller::Pid, condition: Condition::SimulatedReality, integral: false },
 ];
 
 /// The geometric runs again with integral action (Goodarzi, Lee and Lee 2013), as extra
 /// columns of Table 5.2; compared with the thesis' geometric runs.
 pub const INTEGRAL_RUNS: [Scenario; 2] = [
-    Scenario { name: "geometric_ideal_integral", controller: Controller::Geometric, condition: Condition::Ideal, integral: true },
-    Scenario { name: "geometric_sr_integral", controller: Controller::Geometric, condition: Condition::SimulatedReality, integral: true },
+    Scenario {
+        name: "geometric_ideal_integral",
+        controller: Controller::Geometric,
+        condition: Condition::Ideal,
+        integral: true,
+    },
+    Scenario {
+        name: "geometric_sr_integral",
+        controller: Controller::Geometric,
+        condition: Condition::SimulatedReality,
+        integral: true,
+    },
 ];
 
 #[cfg(test)]

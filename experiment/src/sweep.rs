@@ -113,7 +113,9 @@ impl CaseResult {
     /// Bytes to send from a worker process ([`CaseResult::decode`] reads them).
     pub fn encode(&self) -> Vec<u8> {
         match self {
-            CaseResult::Flew(indices) => std::iter::once(0).chain(indices.iter().flat_map(|v| v.to_le_bytes())).collect(),
+            CaseResult::Flew(indices) => {
+                std::iter::once(0).chain(indices.iter().flat_map(|v| v.to_le_bytes())).collect()
+            }
             CaseResult::Diverged(reason) => std::iter::once(1).chain(reason.bytes()).collect(),
             CaseResult::Failed(message) => std::iter::once(2).chain(message.bytes()).collect(),
         }
@@ -123,9 +125,9 @@ impl CaseResult {
     pub fn decode(bytes: &[u8]) -> CaseResult {
         let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
         match bytes.split_first() {
-            Some((0, values)) if values.len() % 8 == 0 => {
-                CaseResult::Flew(values.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect())
-            }
+            Some((0, values)) if values.len() % 8 == 0 => CaseResult::Flew(
+                values.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect(),
+            ),
             Some((1, reason)) => CaseResult::Diverged(text(reason)),
             Some((2, message)) => CaseResult::Failed(text(message)),
             _ => CaseResult::Failed(format!("a worker sent a malformed result of {} bytes", bytes.len())),
@@ -135,7 +137,12 @@ impl CaseResult {
 
 /// Flies one case of `plan`; `systems` holds the loaded SR scenarios (geometric, PID), and
 /// `watch`, in a supervised worker, the channel its calls are noted in.
-pub fn fly_case(systems: &[(Scenario, System)], plan: &SweepPlan, case: &SweepCase, watch: Option<Arc<Channel>>) -> CaseResult {
+pub fn fly_case(
+    systems: &[(Scenario, System)],
+    plan: &SweepPlan,
+    case: &SweepCase,
+    watch: Option<Arc<Channel>>,
+) -> CaseResult {
     let Some((_, system)) = systems.iter().find(|(s, _)| *s == case.scenario) else {
         return CaseResult::Failed(format!("scenario '{}' was not loaded", case.scenario.name));
     };
@@ -327,7 +334,9 @@ mod tests {
                 5 => CaseResult::Failed("instance 'plant' in fmi3DoStep at t = 1: the process crashed".into()),
                 _ => {
                     let flight = flight_with_x_error(0.1 * (i % 3 + 1) as f64);
-                    CaseResult::Flew(cells(&flight.indices(), &thesis_row(&case.scenario)).iter().map(|c| c.ours).collect())
+                    CaseResult::Flew(
+                        cells(&flight.indices(), &thesis_row(&case.scenario)).iter().map(|c| c.ours).collect(),
+                    )
                 }
             })
             .collect();
@@ -348,7 +357,9 @@ mod tests {
         let tpg1 = g[0].indices.iter().find(|(n, _, _)| n == "TPG 1").expect("TPG 1");
         assert!((tpg1.2.mean - 3.0).abs() < 1e-12);
         assert!(to_markdown(&g).contains("3 runs, 1 diverged (seeds 2), 1 failed (seeds 3)"), "{}", to_markdown(&g));
-        assert!(to_markdown(&g).contains("- seed 3 failed: instance 'plant' in fmi3DoStep at t = 1: the process crashed"));
+        assert!(
+            to_markdown(&g).contains("- seed 3 failed: instance 'plant' in fmi3DoStep at t = 1: the process crashed")
+        );
         assert_eq!(to_csv(&g).lines().count(), 1 + 2 * 19);
     }
 }

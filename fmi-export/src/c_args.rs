@@ -79,11 +79,7 @@ pub unsafe fn req_str<'a>(ptr: *const c_char, what: &str) -> CallResult<&'a str>
 ///
 /// # Safety
 /// As for [`slice_in`] and [`opt_str`] for every element.
-pub unsafe fn str_array<'a>(
-    ptr: *const *const c_char,
-    n: usize,
-    what: &str,
-) -> CallResult<Vec<&'a str>> {
+pub unsafe fn str_array<'a>(ptr: *const *const c_char, n: usize, what: &str) -> CallResult<Vec<&'a str>> {
     // SAFETY: forwarded.
     let pointers = unsafe { slice_in(ptr, n, what) }?;
     pointers

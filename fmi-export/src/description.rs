@@ -61,11 +61,9 @@ impl std::fmt::Display for DescriptionError {
             DescriptionError::Invalid(why) | DescriptionError::Start(why) => f.write_str(why),
             DescriptionError::Rule(e) => write!(f, "{e}"),
             DescriptionError::Write(path, e) => write!(f, "writing {}: {e}", path.display()),
-            DescriptionError::Stale(files) => write!(
-                f,
-                "{}; run the test again with UPDATE_MODEL_DESCRIPTION=1 to regenerate",
-                files.join("; ")
-            ),
+            DescriptionError::Stale(files) => {
+                write!(f, "{}; run the test again with UPDATE_MODEL_DESCRIPTION=1 to regenerate", files.join("; "))
+            }
         }
     }
 }
@@ -90,7 +88,8 @@ fn start_values<M: Model>() -> Result<Vec<Option<Vec<Start>>>, DescriptionError>
         }
         let mut values = Vec::with_capacity(var.len());
         for i in 0..var.len() {
-            let read = |e: crate::ModelError| DescriptionError::Start(format!("start of '{}': {e}", element_name(var, i)));
+            let read =
+                |e: crate::ModelError| DescriptionError::Start(format!("start of '{}': {e}", element_name(var, i)));
             let value = match var.ty {
                 VarType::Float64 => Start::Float(model.get_f64(var.id, i).map_err(read)?),
                 VarType::Int32 => Start::Int(model.get_i32(var.id, i).map_err(read)?),
@@ -113,16 +112,13 @@ fn start_values<M: Model>() -> Result<Vec<Option<Vec<Start>>>, DescriptionError>
 pub fn validate<M: Model>() -> Result<(), DescriptionError> {
     let invalid = DescriptionError::Invalid;
     let info = M::info();
-    if info.model_identifier.is_empty()
-        || !info.model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+    if info.model_identifier.is_empty() || !info.model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
     {
         return Err(invalid(format!("modelIdentifier '{}' must be a C identifier", info.model_identifier)));
     }
     let variables = M::variables();
     let elements: usize = variables.iter().map(|v| v.len()).sum();
-    if variables.len() >= FMI3_SCALAR_BASE as usize
-        || elements >= (u32::MAX - FMI3_SCALAR_BASE) as usize
-    {
+    if variables.len() >= FMI3_SCALAR_BASE as usize || elements >= (u32::MAX - FMI3_SCALAR_BASE) as usize {
         return Err(invalid(format!(
             "{} variables with {elements} elements do not fit the value-reference ranges",
             variables.len()
@@ -130,14 +126,10 @@ pub fn validate<M: Model>() -> Result<(), DescriptionError> {
     }
     let mut names = BTreeSet::from(["time"]);
     for var in variables {
-        let valid_name =
-            var.name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-                && var.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        let valid_name = var.name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+            && var.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
         if !valid_name {
-            return Err(invalid(format!(
-                "variable name '{}' is not a structured-convention identifier",
-                var.name
-            )));
+            return Err(invalid(format!("variable name '{}' is not a structured-convention identifier", var.name)));
         }
         if !names.insert(var.name) {
             return Err(invalid(format!("variable name '{}' is used twice (or is 'time')", var.name)));
@@ -161,26 +153,17 @@ pub fn validate<M: Model>() -> Result<(), DescriptionError> {
                 }
             }
             (_, None, Some(display)) => {
-                return Err(invalid(format!(
-                    "variable '{}': display unit '{display}' without a unit",
-                    var.name
-                )))
+                return Err(invalid(format!("variable '{}': display unit '{display}' without a unit", var.name)))
             }
             (VarType::Float64, None, None) => {}
             (_, Some(unit), _) => {
-                return Err(invalid(format!(
-                    "variable '{}': only Float64 variables carry a unit ('{unit}')",
-                    var.name
-                )))
+                return Err(invalid(format!("variable '{}': only Float64 variables carry a unit ('{unit}')", var.name)))
             }
             (_, None, None) => {}
         }
         for dep in var.depends_on {
             let Some(input) = variables.iter().find(|v| v.id == *dep) else {
-                return Err(invalid(format!(
-                    "variable '{}' depends on {dep:?}, which is not in the table",
-                    var.name
-                )));
+                return Err(invalid(format!("variable '{}' depends on {dep:?}, which is not in the table", var.name)));
             };
             if input.causality != Causality::Input {
                 return Err(invalid(format!(
@@ -190,10 +173,7 @@ pub fn validate<M: Model>() -> Result<(), DescriptionError> {
             }
         }
         if !var.depends_on.is_empty() && var.causality != Causality::Output {
-            return Err(invalid(format!(
-                "variable '{}' declares dependencies but is not an output",
-                var.name
-            )));
+            return Err(invalid(format!("variable '{}' declares dependencies but is not an output", var.name)));
         }
     }
     start_values::<M>()?;
@@ -204,9 +184,7 @@ pub fn validate<M: Model>() -> Result<(), DescriptionError> {
 fn initial_attr<V>(var: &Variable<V>) -> Option<&'static str> {
     let default = default_initial(var.causality, var.variability);
     match var.initial {
-        Some(initial) if Some(initial) != default && default.is_some() => {
-            Some(initial.as_str())
-        }
+        Some(initial) if Some(initial) != default && default.is_some() => Some(initial.as_str()),
         _ => None,
     }
 }
@@ -409,10 +387,7 @@ pub fn fmi2_xml<M: Model>() -> String {
                 Element::new("ScalarVariable")
                     .attr("name", element_name(var, element))
                     .attr("valueReference", refs.fmi2_vr(index, element))
-                    .opt_attr(
-                        "description",
-                        (!var.description.is_empty()).then_some(var.description),
-                    )
+                    .opt_attr("description", (!var.description.is_empty()).then_some(var.description))
                     .attr("causality", Causality::as_str(var.causality))
                     .attr("variability", Variability::as_str(var.variability))
                     .opt_attr("initial", initial_attr(var))
@@ -424,21 +399,16 @@ pub fn fmi2_xml<M: Model>() -> String {
 
     // FMI 2.0 indices are 1-based positions in ModelVariables: time is 1, so index = VR + 1.
     let indices_of = |var_index: usize| -> Vec<String> {
-        (0..variables[var_index].len())
-            .map(|e| (refs.fmi2_vr(var_index, e) + 1).to_string())
-            .collect()
+        (0..variables[var_index].len()).map(|e| (refs.fmi2_vr(var_index, e) + 1).to_string()).collect()
     };
     let position = |id| variables.iter().position(|v| v.id == id);
     let mut outputs = Element::new("Outputs");
     let mut initial_unknowns = Element::new("InitialUnknowns");
     for (index, var) in variables.iter().enumerate() {
         if var.causality == Causality::Output {
-            let deps: Vec<String> =
-                var.depends_on.iter().filter_map(|&d| position(d)).flat_map(indices_of).collect();
+            let deps: Vec<String> = var.depends_on.iter().filter_map(|&d| position(d)).flat_map(indices_of).collect();
             for i in indices_of(index) {
-                outputs.push(
-                    Element::new("Unknown").attr("index", i).attr("dependencies", deps.join(" ")),
-                );
+                outputs.push(Element::new("Unknown").attr("index", i).attr("dependencies", deps.join(" ")));
             }
         }
         if is_initial_unknown(var) {
@@ -481,13 +451,7 @@ pub fn fmi3_scalar_xml<M: Model>() -> String {
 
 /// One FMI 3.0 variable element: an array of extents `shape`, or a scalar (`shape` empty);
 /// `start` holds its start values (every element of an array, one for a scalar).
-fn fmi3_variable<V>(
-    var: &Variable<V>,
-    name: &str,
-    vr: u32,
-    shape: &[usize],
-    start: Option<&[Start]>,
-) -> Element {
+fn fmi3_variable<V>(var: &Variable<V>, name: &str, vr: u32, shape: &[usize], start: Option<&[Start]>) -> Element {
     let joined = start.map(|values| values.iter().map(Start::attr).collect::<Vec<_>>().join(" "));
     let tag = match var.ty {
         VarType::Float64 => "Float64",
@@ -589,13 +553,9 @@ pub fn fmi3_flavour_xml<M: Model>(flavour: Fmi3Flavour) -> String {
     for (index, var) in variables.iter().enumerate() {
         let start = starts[index].as_deref();
         match flavour {
-            Fmi3Flavour::Arrays => model_variables.push(fmi3_variable(
-                var,
-                var.name,
-                ValueRefs::fmi3_vr(index),
-                var.shape,
-                start,
-            )),
+            Fmi3Flavour::Arrays => {
+                model_variables.push(fmi3_variable(var, var.name, ValueRefs::fmi3_vr(index), var.shape, start))
+            }
             Fmi3Flavour::Scalars => {
                 for e in 0..var.len() {
                     model_variables.push(fmi3_variable(
@@ -615,28 +575,17 @@ pub fn fmi3_flavour_xml<M: Model>(flavour: Fmi3Flavour) -> String {
     let vrs_of = |index: usize| -> Vec<u32> {
         match flavour {
             Fmi3Flavour::Arrays => vec![ValueRefs::fmi3_vr(index)],
-            Fmi3Flavour::Scalars => {
-                (0..refs.len(index)).map(|e| refs.fmi3_scalar_vr(index, e)).collect()
-            }
+            Fmi3Flavour::Scalars => (0..refs.len(index)).map(|e| refs.fmi3_scalar_vr(index, e)).collect(),
         }
     };
     let position = |id| variables.iter().position(|v| v.id == id);
     let mut structure = Element::new("ModelStructure");
     for (index, var) in variables.iter().enumerate() {
         if var.causality == Causality::Output {
-            let deps: Vec<String> = var
-                .depends_on
-                .iter()
-                .filter_map(|&d| position(d))
-                .flat_map(vrs_of)
-                .map(|vr| vr.to_string())
-                .collect();
+            let deps: Vec<String> =
+                var.depends_on.iter().filter_map(|&d| position(d)).flat_map(vrs_of).map(|vr| vr.to_string()).collect();
             for vr in vrs_of(index) {
-                structure.push(
-                    Element::new("Output")
-                        .attr("valueReference", vr)
-                        .attr("dependencies", deps.join(" ")),
-                );
+                structure.push(Element::new("Output").attr("valueReference", vr).attr("dependencies", deps.join(" ")));
             }
         }
     }
@@ -659,11 +608,7 @@ pub fn check_committed<M: Model>(dir: &Path) -> Result<(), DescriptionError> {
     validate::<M>()?;
     let update = std::env::var("UPDATE_MODEL_DESCRIPTION").is_ok_and(|v| v == "1");
     let mut stale = Vec::new();
-    let all = [
-        ("fmi2", fmi2_xml::<M>()),
-        ("fmi3", fmi3_xml::<M>()),
-        ("fmi3-scalar", fmi3_scalar_xml::<M>()),
-    ];
+    let all = [("fmi2", fmi2_xml::<M>()), ("fmi3", fmi3_xml::<M>()), ("fmi3-scalar", fmi3_scalar_xml::<M>())];
     for (version, xml) in all {
         let path = dir.join(version).join("modelDescription.xml");
         if update {
@@ -696,10 +641,7 @@ pub const DESCRIPTION_FMI3_SCALAR: c_int = 30;
 /// Backs `fmi_export_model_description`: the XML for [`DESCRIPTION_FMI2`],
 /// [`DESCRIPTION_FMI3`] or [`DESCRIPTION_FMI3_SCALAR`], built once per library (one slot each,
 /// in that order); NULL for any other code.
-pub fn model_description_ptr<M: Model>(
-    code: c_int,
-    slots: &'static [OnceLock<Option<CString>>; 3],
-) -> *const c_char {
+pub fn model_description_ptr<M: Model>(code: c_int, slots: &'static [OnceLock<Option<CString>>; 3]) -> *const c_char {
     let outcome = std::panic::catch_unwind(|| {
         let (slot, make): (_, fn() -> String) = match code {
             DESCRIPTION_FMI2 => (&slots[0], fmi2_xml::<M>),

@@ -13,8 +13,8 @@ use std::ptr::null_mut;
 use fmi_types::FmiVersion;
 
 use crate::c_args::{opt_str, out, req_str, slice_in, slice_out, str_array};
-use crate::fmu_state;
 use crate::failure::{CallResult, Failure};
+use crate::fmu_state;
 use crate::instance::{refuse_freed, Instance, Scalar};
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model};
@@ -80,8 +80,7 @@ pub unsafe fn instantiate<M: Model>(
         let name = unsafe { opt_str(instance_name, "instanceName") }.ok().flatten().unwrap_or("");
         let logger = Logger::fmi2(callback, env, name, logging_on != FMI2_FALSE);
         // SAFETY: as above.
-        match unsafe { instantiate_checked::<M>(name, fmu_type, guid, resource_location, &logger) }
-        {
+        match unsafe { instantiate_checked::<M>(name, fmu_type, guid, resource_location, &logger) } {
             Ok(ptr) => ptr,
             Err(failure) => {
                 logger.status(failure.status, &format!("fmi2Instantiate: {}", failure.message));
@@ -111,9 +110,7 @@ unsafe fn instantiate_checked<M: Model>(
     // SAFETY: importer strings are NUL-terminated.
     let guid = unsafe { req_str(guid, "fmuGUID") }?;
     if guid != expected {
-        return Err(Failure::error(format!(
-            "GUID mismatch: this FMU is '{expected}', got '{guid}'"
-        )));
+        return Err(Failure::error(format!("GUID mismatch: this FMU is '{expected}', got '{guid}'")));
     }
     // SAFETY: as above.
     let location = unsafe { opt_str(resource_location, "fmuResourceLocation") }?;
@@ -173,22 +170,16 @@ pub unsafe fn setup_experiment<M: Model>(
 
 /// `fmi2EnterInitializationMode`.
 pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
-    with_instance::<M>(
-        c,
-        "fmi2EnterInitializationMode",
-        Function::Fmi2EnterInitializationMode,
-        |inst| inst.enter_initialization(),
-    )
+    with_instance::<M>(c, "fmi2EnterInitializationMode", Function::Fmi2EnterInitializationMode, |inst| {
+        inst.enter_initialization()
+    })
 }
 
 /// `fmi2ExitInitializationMode`.
 pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
-    with_instance::<M>(
-        c,
-        "fmi2ExitInitializationMode",
-        Function::Fmi2ExitInitializationMode,
-        |inst| inst.exit_initialization(),
-    )
+    with_instance::<M>(c, "fmi2ExitInitializationMode", Function::Fmi2ExitInitializationMode, |inst| {
+        inst.exit_initialization()
+    })
 }
 
 /// `fmi2Terminate`.
@@ -320,8 +311,7 @@ pub unsafe fn set_boolean<M: Model>(
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2SetBoolean", Function::Fmi2SetBoolean, |inst| {
         // SAFETY: importer arrays hold nvr elements.
-        let (vrs, values) =
-            unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
+        let (vrs, values) = unsafe { (slice_in(vr, nvr, "vr[]")?, slice_in(value, nvr, "value[]")?) };
         inst.set_each(vrs, values.len(), |i| values[i] != FMI2_FALSE)
     })
 }
@@ -335,8 +325,7 @@ pub unsafe fn set_string<M: Model>(
 ) -> Fmi2Status {
     with_instance::<M>(c, "fmi2SetString", Function::Fmi2SetString, |inst| {
         // SAFETY: importer arrays hold nvr elements, each a NUL-terminated string.
-        let (vrs, values) =
-            unsafe { (slice_in(vr, nvr, "vr[]")?, str_array(value, nvr, "value[]")?) };
+        let (vrs, values) = unsafe { (slice_in(vr, nvr, "vr[]")?, str_array(value, nvr, "value[]")?) };
         inst.set(vrs, values.into_iter().map(str::to_string).collect())
     })
 }
@@ -371,15 +360,10 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: Fmi2FMUstate,
     size: *mut usize,
 ) -> Fmi2Status {
-    with_instance::<M>(
-        c,
-        "fmi2SerializedFMUstateSize",
-        Function::Fmi2SerializedFMUstateSize,
-        |_| {
-            // SAFETY: the importer passes a state from this FMU and a writable size.
-            unsafe { fmu_state::serialized_size::<M>(state, size) }
-        },
-    )
+    with_instance::<M>(c, "fmi2SerializedFMUstateSize", Function::Fmi2SerializedFMUstateSize, |_| {
+        // SAFETY: the importer passes a state from this FMU and a writable size.
+        unsafe { fmu_state::serialized_size::<M>(state, size) }
+    })
 }
 
 /// `fmi2SerializeFMUstate`.
@@ -418,12 +402,9 @@ pub unsafe fn get_directional_derivative<M: Model>(
     _dv_known: *const Fmi2Real,
     _dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance::<M>(
-        c,
-        "fmi2GetDirectionalDerivative",
-        Function::Fmi2GetDirectionalDerivative,
-        |_| Err(Failure::error("this FMU does not provide directional derivatives")),
-    )
+    with_instance::<M>(c, "fmi2GetDirectionalDerivative", Function::Fmi2GetDirectionalDerivative, |_| {
+        Err(Failure::error("this FMU does not provide directional derivatives"))
+    })
 }
 
 /// `fmi2SetRealInputDerivatives`: not supported (`canInterpolateInputs="false"`).
@@ -434,16 +415,9 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     _order: *const Fmi2Integer,
     _value: *const Fmi2Real,
 ) -> Fmi2Status {
-    with_instance::<M>(
-        c,
-        "fmi2SetRealInputDerivatives",
-        Function::Fmi2SetRealInputDerivatives,
-        |_| {
-            Err(Failure::error(
-                "this FMU cannot interpolate inputs (canInterpolateInputs=\"false\")",
-            ))
-        },
-    )
+    with_instance::<M>(c, "fmi2SetRealInputDerivatives", Function::Fmi2SetRealInputDerivatives, |_| {
+        Err(Failure::error("this FMU cannot interpolate inputs (canInterpolateInputs=\"false\")"))
+    })
 }
 
 /// `fmi2GetRealOutputDerivatives`: not supported (`maxOutputDerivativeOrder="0"`).
@@ -454,16 +428,9 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
     _order: *const Fmi2Integer,
     _value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance::<M>(
-        c,
-        "fmi2GetRealOutputDerivatives",
-        Function::Fmi2GetRealOutputDerivatives,
-        |_| {
-            Err(Failure::error(
-                "this FMU provides no output derivatives (maxOutputDerivativeOrder=\"0\")",
-            ))
-        },
-    )
+    with_instance::<M>(c, "fmi2GetRealOutputDerivatives", Function::Fmi2GetRealOutputDerivatives, |_| {
+        Err(Failure::error("this FMU provides no output derivatives (maxOutputDerivativeOrder=\"0\")"))
+    })
 }
 
 /// `fmi2DoStep`: synchronous; Discard from the model leads to stepFailed.
@@ -502,11 +469,7 @@ fn no_such_status(kind: Fmi2StatusKind) -> Failure {
 }
 
 /// `fmi2GetStatus`.
-pub unsafe fn get_status<M: Model>(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    value: *mut c_int,
-) -> Fmi2Status {
+pub unsafe fn get_status<M: Model>(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut c_int) -> Fmi2Status {
     with_instance::<M>(c, "fmi2GetStatus", Function::Fmi2GetStatus, |_| {
         // SAFETY: the importer passes a writable pointer.
         unsafe { out(value, "value") }?;
@@ -515,11 +478,7 @@ pub unsafe fn get_status<M: Model>(
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the instance's time.
-pub unsafe fn get_real_status<M: Model>(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    value: *mut Fmi2Real,
-) -> Fmi2Status {
+pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Real) -> Fmi2Status {
     with_instance::<M>(c, "fmi2GetRealStatus", Function::Fmi2GetRealStatus, |inst| {
         // SAFETY: the importer passes a writable pointer.
         let value = unsafe { out(value, "value") }?;

@@ -11,8 +11,8 @@ use std::ptr::null_mut;
 use fmi_types::FmiVersion;
 
 use crate::c_args::{opt_str, req_str, slice_in, slice_out, str_array};
-use crate::fmu_state;
 use crate::failure::{CallResult, Failure};
+use crate::fmu_state;
 use crate::instance::{refuse_freed, Instance, Scalar};
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model};
@@ -99,26 +99,17 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
                 .map_err(|why| Failure::error(format!("creating the model: {why}")))
         })();
         checked.unwrap_or_else(|failure| {
-            logger.status(
-                failure.status,
-                &format!("fmi3InstantiateCoSimulation: {}", failure.message),
-            );
+            logger.status(failure.status, &format!("fmi3InstantiateCoSimulation: {}", failure.message));
             null_mut()
         })
     }));
     outcome.unwrap_or(null_mut())
 }
 
-fn refuse_instantiate(
-    name: &str,
-    env: Fmi3InstanceEnvironment,
-    log_message: Option<Fmi3Logger>,
-) -> Fmi3Instance {
+fn refuse_instantiate(name: &str, env: Fmi3InstanceEnvironment, log_message: Option<Fmi3Logger>) -> Fmi3Instance {
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        Logger::fmi3(log_message, env, "", true).status(
-            Status::Error,
-            &format!("{name}: this FMU implements FMI 3.0 co-simulation only"),
-        )
+        Logger::fmi3(log_message, env, "", true)
+            .status(Status::Error, &format!("{name}: this FMU implements FMI 3.0 co-simulation only"))
     }));
     null_mut()
 }
@@ -183,25 +174,17 @@ pub unsafe fn enter_initialization_mode<M: Model>(
     stop_time_defined: Fmi3Boolean,
     stop_time: f64,
 ) -> Fmi3Status {
-    with_instance::<M>(
-        instance,
-        "fmi3EnterInitializationMode",
-        Function::Fmi3EnterInitializationMode,
-        |inst| {
-            inst.setup_experiment(start_time, stop_time_defined.then_some(stop_time))?;
-            inst.enter_initialization()
-        },
-    )
+    with_instance::<M>(instance, "fmi3EnterInitializationMode", Function::Fmi3EnterInitializationMode, |inst| {
+        inst.setup_experiment(start_time, stop_time_defined.then_some(stop_time))?;
+        inst.enter_initialization()
+    })
 }
 
 /// `fmi3ExitInitializationMode`: goes to Step Mode (no event mode).
 pub unsafe fn exit_initialization_mode<M: Model>(instance: Fmi3Instance) -> Fmi3Status {
-    with_instance::<M>(
-        instance,
-        "fmi3ExitInitializationMode",
-        Function::Fmi3ExitInitializationMode,
-        |inst| inst.exit_initialization(),
-    )
+    with_instance::<M>(instance, "fmi3ExitInitializationMode", Function::Fmi3ExitInitializationMode, |inst| {
+        inst.exit_initialization()
+    })
 }
 
 /// `fmi3EnterEventMode`: refused (`hasEventMode="false"`).
@@ -249,17 +232,7 @@ pub unsafe fn get_float64<M: Model>(
     n_values: usize,
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
-    unsafe {
-        get_values::<M, f64>(
-            instance,
-            "fmi3GetFloat64",
-            Function::Fmi3GetFloat64,
-            vrs,
-            n_vrs,
-            values,
-            n_values,
-        )
-    }
+    unsafe { get_values::<M, f64>(instance, "fmi3GetFloat64", Function::Fmi3GetFloat64, vrs, n_vrs, values, n_values) }
 }
 
 /// `fmi3GetInt32`.
@@ -271,17 +244,7 @@ pub unsafe fn get_int32<M: Model>(
     n_values: usize,
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
-    unsafe {
-        get_values::<M, i32>(
-            instance,
-            "fmi3GetInt32",
-            Function::Fmi3GetInt32,
-            vrs,
-            n_vrs,
-            values,
-            n_values,
-        )
-    }
+    unsafe { get_values::<M, i32>(instance, "fmi3GetInt32", Function::Fmi3GetInt32, vrs, n_vrs, values, n_values) }
 }
 
 /// `fmi3GetBoolean`.
@@ -293,17 +256,7 @@ pub unsafe fn get_boolean<M: Model>(
     n_values: usize,
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
-    unsafe {
-        get_values::<M, bool>(
-            instance,
-            "fmi3GetBoolean",
-            Function::Fmi3GetBoolean,
-            vrs,
-            n_vrs,
-            values,
-            n_values,
-        )
-    }
+    unsafe { get_values::<M, bool>(instance, "fmi3GetBoolean", Function::Fmi3GetBoolean, vrs, n_vrs, values, n_values) }
 }
 
 /// `fmi3GetString`: the strings stay valid until the next call on this instance.
@@ -380,17 +333,7 @@ pub unsafe fn set_float64<M: Model>(
     n_values: usize,
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
-    unsafe {
-        set_slice::<M, f64>(
-            instance,
-            "fmi3SetFloat64",
-            Function::Fmi3SetFloat64,
-            vrs,
-            n_vrs,
-            values,
-            n_values,
-        )
-    }
+    unsafe { set_slice::<M, f64>(instance, "fmi3SetFloat64", Function::Fmi3SetFloat64, vrs, n_vrs, values, n_values) }
 }
 
 /// `fmi3SetInt32`.
@@ -402,17 +345,7 @@ pub unsafe fn set_int32<M: Model>(
     n_values: usize,
 ) -> Fmi3Status {
     // SAFETY: forwarded; `values` holds n_values elements.
-    unsafe {
-        set_slice::<M, i32>(
-            instance,
-            "fmi3SetInt32",
-            Function::Fmi3SetInt32,
-            vrs,
-            n_vrs,
-            values,
-            n_values,
-        )
-    }
+    unsafe { set_slice::<M, i32>(instance, "fmi3SetInt32", Function::Fmi3SetInt32, vrs, n_vrs, values, n_values) }
 }
 
 /// `fmi3SetBoolean`.
@@ -449,9 +382,8 @@ pub unsafe fn set_string<M: Model>(
 ) -> Fmi3Status {
     with_instance::<M>(instance, "fmi3SetString", Function::Fmi3SetString, |inst| {
         // SAFETY: importer arrays hold n_vrs elements and n_values NUL-terminated strings.
-        let (vrs, values) = unsafe {
-            (slice_in(vrs, n_vrs, "valueReferences[]")?, str_array(values, n_values, "values[]")?)
-        };
+        let (vrs, values) =
+            unsafe { (slice_in(vrs, n_vrs, "valueReferences[]")?, str_array(values, n_values, "values[]")?) };
         inst.set_each(vrs, values.len(), |i| values[i].to_string())
     })
 }
@@ -477,26 +409,16 @@ pub unsafe fn other_type<M: Model>(
 
 /// `fmi3GetNumberOfVariableDependencies` / `fmi3GetVariableDependencies`: refused; the
 /// dependencies are declared in modelDescription.xml.
-pub unsafe fn variable_dependencies<M: Model>(
-    instance: Fmi3Instance,
-    name: &str,
-    number: bool,
-) -> Fmi3Status {
-    let function = if number {
-        Function::Fmi3GetNumberOfVariableDependencies
-    } else {
-        Function::Fmi3GetVariableDependencies
-    };
+pub unsafe fn variable_dependencies<M: Model>(instance: Fmi3Instance, name: &str, number: bool) -> Fmi3Status {
+    let function =
+        if number { Function::Fmi3GetNumberOfVariableDependencies } else { Function::Fmi3GetVariableDependencies };
     with_instance::<M>(instance, name, function, |_| {
         Err(Failure::error("dependencies are declared in modelDescription.xml only"))
     })
 }
 
 /// `fmi3GetFMUState`: a new state, or the one at `*state` overwritten.
-pub unsafe fn get_fmu_state<M: Model>(
-    instance: Fmi3Instance,
-    state: *mut Fmi3FMUState,
-) -> Fmi3Status {
+pub unsafe fn get_fmu_state<M: Model>(instance: Fmi3Instance, state: *mut Fmi3FMUState) -> Fmi3Status {
     with_instance::<M>(instance, "fmi3GetFMUState", Function::Fmi3GetFMUState, |inst| {
         // SAFETY: the importer passes a writable pointer to null or a state of this FMU.
         unsafe { fmu_state::get(&inst.core, state, "FMUState") }
@@ -512,10 +434,7 @@ pub unsafe fn set_fmu_state<M: Model>(instance: Fmi3Instance, state: Fmi3FMUStat
 }
 
 /// `fmi3FreeFMUState`.
-pub unsafe fn free_fmu_state<M: Model>(
-    instance: Fmi3Instance,
-    state: *mut Fmi3FMUState,
-) -> Fmi3Status {
+pub unsafe fn free_fmu_state<M: Model>(instance: Fmi3Instance, state: *mut Fmi3FMUState) -> Fmi3Status {
     with_instance::<M>(instance, "fmi3FreeFMUState", Function::Fmi3FreeFMUState, |_| {
         // SAFETY: the importer passes a writable pointer to a state from this FMU.
         unsafe { fmu_state::free_slot::<M>(state, "FMUstate") }
@@ -528,15 +447,10 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: Fmi3FMUState,
     size: *mut usize,
 ) -> Fmi3Status {
-    with_instance::<M>(
-        instance,
-        "fmi3SerializedFMUStateSize",
-        Function::Fmi3SerializedFMUStateSize,
-        |_| {
-            // SAFETY: the importer passes a state from this FMU and a writable size.
-            unsafe { fmu_state::serialized_size::<M>(state, size) }
-        },
-    )
+    with_instance::<M>(instance, "fmi3SerializedFMUStateSize", Function::Fmi3SerializedFMUStateSize, |_| {
+        // SAFETY: the importer passes a state from this FMU and a writable size.
+        unsafe { fmu_state::serialized_size::<M>(state, size) }
+    })
 }
 
 /// `fmi3SerializeFMUState`.
@@ -559,28 +473,15 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut Fmi3FMUState,
 ) -> Fmi3Status {
-    with_instance::<M>(
-        instance,
-        "fmi3DeserializeFMUState",
-        Function::Fmi3DeserializeFMUState,
-        |_| {
-            // SAFETY: the importer passes `size` readable bytes and a writable state slot.
-            unsafe { fmu_state::deserialize_from::<M>(serialized_state, size, state) }
-        },
-    )
+    with_instance::<M>(instance, "fmi3DeserializeFMUState", Function::Fmi3DeserializeFMUState, |_| {
+        // SAFETY: the importer passes `size` readable bytes and a writable state slot.
+        unsafe { fmu_state::deserialize_from::<M>(serialized_state, size, state) }
+    })
 }
 
 /// `fmi3GetDirectionalDerivative` / `fmi3GetAdjointDerivative`: not provided.
-pub unsafe fn derivative<M: Model>(
-    instance: Fmi3Instance,
-    name: &str,
-    adjoint: bool,
-) -> Fmi3Status {
-    let function = if adjoint {
-        Function::Fmi3GetAdjointDerivative
-    } else {
-        Function::Fmi3GetDirectionalDerivative
-    };
+pub unsafe fn derivative<M: Model>(instance: Fmi3Instance, name: &str, adjoint: bool) -> Fmi3Status {
+    let function = if adjoint { Function::Fmi3GetAdjointDerivative } else { Function::Fmi3GetDirectionalDerivative };
     with_instance::<M>(instance, name, function, |_| {
         Err(Failure::error("this FMU provides no directional or adjoint derivatives"))
     })
@@ -588,22 +489,16 @@ pub unsafe fn derivative<M: Model>(
 
 /// `fmi3EnterConfigurationMode`: refused (no structural parameters).
 pub unsafe fn enter_configuration_mode<M: Model>(instance: Fmi3Instance) -> Fmi3Status {
-    with_instance::<M>(
-        instance,
-        "fmi3EnterConfigurationMode",
-        Function::Fmi3EnterConfigurationMode,
-        |_| Err(Failure::error("this FMU has no structural parameters")),
-    )
+    with_instance::<M>(instance, "fmi3EnterConfigurationMode", Function::Fmi3EnterConfigurationMode, |_| {
+        Err(Failure::error("this FMU has no structural parameters"))
+    })
 }
 
 /// `fmi3ExitConfigurationMode`: never in configuration mode, so always an illegal call.
 pub unsafe fn exit_configuration_mode<M: Model>(instance: Fmi3Instance) -> Fmi3Status {
-    with_instance::<M>(
-        instance,
-        "fmi3ExitConfigurationMode",
-        Function::Fmi3ExitConfigurationMode,
-        |_| Err(Failure::error("this FMU has no structural parameters")),
-    )
+    with_instance::<M>(instance, "fmi3ExitConfigurationMode", Function::Fmi3ExitConfigurationMode, |_| {
+        Err(Failure::error("this FMU has no structural parameters"))
+    })
 }
 
 /// `fmi3EnterStepMode`: only from event mode, which this FMU never enters.
@@ -622,16 +517,9 @@ pub unsafe fn get_output_derivatives<M: Model>(
     _values: *mut f64,
     _n_values: usize,
 ) -> Fmi3Status {
-    with_instance::<M>(
-        instance,
-        "fmi3GetOutputDerivatives",
-        Function::Fmi3GetOutputDerivatives,
-        |_| {
-            Err(Failure::error(
-                "this FMU provides no output derivatives (maxOutputDerivativeOrder=\"0\")",
-            ))
-        },
-    )
+    with_instance::<M>(instance, "fmi3GetOutputDerivatives", Function::Fmi3GetOutputDerivatives, |_| {
+        Err(Failure::error("this FMU provides no output derivatives (maxOutputDerivativeOrder=\"0\")"))
+    })
 }
 
 /// `fmi3DoStep`: never asks for event handling, termination or early return;
@@ -671,8 +559,6 @@ pub unsafe fn do_step<M: Model>(
 /// message naming it.
 pub unsafe fn unsupported<M: Model>(instance: Fmi3Instance, name: &str) -> Fmi3Status {
     with_instance::<M>(instance, name, Function::Fmi3Unsupported, |_| {
-        Err(Failure::error(
-            "this FMU implements FMI 3.0 co-simulation only (no clocks, no model exchange)",
-        ))
+        Err(Failure::error("this FMU implements FMI 3.0 co-simulation only (no clocks, no model exchange)"))
     })
 }

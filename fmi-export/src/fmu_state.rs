@@ -46,10 +46,9 @@ impl fmt::Display for FmuStateError {
             FmuStateError::Foreign => write!(f, "the FMU state pointer is not an FMU state of this FMU"),
             FmuStateError::OtherFmu(token) => write!(f, "the FMU state belongs to another FMU (token '{token}')"),
             FmuStateError::NotSerialised => write!(f, "the bytes are not a serialised FMU state of this layer"),
-            FmuStateError::FormatVersion(version) => write!(
-                f,
-                "serialised FMU state has format version {version}, this FMU reads version {FORMAT_VERSION}"
-            ),
+            FmuStateError::FormatVersion(version) => {
+                write!(f, "serialised FMU state has format version {version}, this FMU reads version {FORMAT_VERSION}")
+            }
             FmuStateError::Truncated => write!(f, "serialised FMU state is truncated"),
             FmuStateError::OtherToken(token, expected) => {
                 write!(f, "serialised FMU state belongs to instantiation token '{token}', this FMU is '{expected}'")
@@ -151,12 +150,7 @@ impl<M: Model> Snapshot<M> {
 
     /// Boxes a deserialised core.
     pub fn from_core_raw(core: Core<M>) -> *mut c_void {
-        Box::into_raw(Box::new(Snapshot {
-            magic: SNAPSHOT_MAGIC,
-            token: M::info().instantiation_token,
-            core,
-        }))
-        .cast()
+        Box::into_raw(Box::new(Snapshot { magic: SNAPSHOT_MAGIC, token: M::info().instantiation_token, core })).cast()
     }
 }
 
@@ -173,9 +167,7 @@ pub fn serialize<M: Model>(core: &Core<M>) -> Result<Vec<u8>, FmuStateError> {
 
 /// Deserialises what [`serialize`] wrote, refusing another format or another FMU.
 pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Core<M>, FmuStateError> {
-    let rest = bytes
-        .strip_prefix(SERIAL_MAGIC.as_slice())
-        .ok_or(FmuStateError::NotSerialised)?;
+    let rest = bytes.strip_prefix(SERIAL_MAGIC.as_slice()).ok_or(FmuStateError::NotSerialised)?;
     let (version, rest) = split_u32(rest)?;
     if version != FORMAT_VERSION {
         return Err(FmuStateError::FormatVersion(version));
@@ -190,8 +182,7 @@ pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Core<M>, FmuStateError> {
     if token != expected.as_bytes() {
         return Err(FmuStateError::OtherToken(String::from_utf8_lossy(token).into_owned(), expected));
     }
-    let (core, rest) = postcard::take_from_bytes::<Core<M>>(rest)
-        .map_err(|e| FmuStateError::Corrupt(e.to_string()))?;
+    let (core, rest) = postcard::take_from_bytes::<Core<M>>(rest).map_err(|e| FmuStateError::Corrupt(e.to_string()))?;
     if !rest.is_empty() {
         return Err(FmuStateError::Trailing(rest.len()));
     }
@@ -272,10 +263,7 @@ pub unsafe fn serialize_into<M: Model>(state: *mut c_void, buffer: *mut u8, size
     let snapshot = unsafe { Snapshot::<M>::from_raw(state) }?;
     let bytes = serialize(&snapshot.core)?;
     if size != bytes.len() {
-        return Err(Failure::error(format!(
-            "size is {size} but the serialised FMU state has {} bytes",
-            bytes.len()
-        )));
+        return Err(Failure::error(format!("size is {size} but the serialised FMU state has {} bytes", bytes.len())));
     }
     // SAFETY: forwarded.
     unsafe { slice_out(buffer, size, "serializedState") }?.copy_from_slice(&bytes);

@@ -65,7 +65,14 @@ pub struct Core<M> {
 
 impl<M: Model> Core<M> {
     fn fresh(model: M) -> Self {
-        Core { model, state: State::Instantiated, time: 0.0, start_time: 0.0, stop_time: None, step_end_limit: f64::MAX }
+        Core {
+            model,
+            state: State::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            step_end_limit: f64::MAX,
+        }
     }
 }
 
@@ -212,10 +219,9 @@ impl<M: Model> Instance<M> {
         } else {
             match catch_unwind(AssertUnwindSafe(|| body(self))) {
                 Ok(result) => result,
-                Err(payload) => Err(Failure::error(format!(
-                    "internal error (panic): {}",
-                    panic_message(payload.as_ref())
-                ))),
+                Err(payload) => {
+                    Err(Failure::error(format!("internal error (panic): {}", panic_message(payload.as_ref()))))
+                }
             }
         };
         self.finish(name, result)
@@ -253,11 +259,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Runs a model call that must leave the model unchanged when it fails or panics.
-    fn guarded(
-        &mut self,
-        what: &str,
-        call: impl FnOnce(&mut M) -> ModelResult<()>,
-    ) -> CallResult<()> {
+    fn guarded(&mut self, what: &str, call: impl FnOnce(&mut M) -> ModelResult<()>) -> CallResult<()> {
         let backup = self.core.model.clone();
         let model = &mut self.core.model;
         let outcome = catch_unwind(AssertUnwindSafe(|| call(model)));
@@ -265,10 +267,9 @@ impl<M: Model> Instance<M> {
             Ok(Ok(())) => return Ok(()),
             Ok(Err(e)) if e.discard => Failure::discard(format!("{what}: {e}")),
             Ok(Err(e)) => Failure::error(format!("{what}: {e}")),
-            Err(payload) => Failure::error(format!(
-                "{what}: internal error (panic): {}",
-                panic_message(payload.as_ref())
-            )),
+            Err(payload) => {
+                Failure::error(format!("{what}: internal error (panic): {}", panic_message(payload.as_ref())))
+            }
         };
         self.core.model = backup;
         Err(failure)
@@ -281,9 +282,7 @@ impl<M: Model> Instance<M> {
         }
         if let Some(stop) = stop {
             if stop.is_nan() || stop < start {
-                return Err(Failure::error(format!(
-                    "stop time {stop} is before the start time {start}"
-                )));
+                return Err(Failure::error(format!("stop time {stop} is before the start time {start}")));
             }
         }
         self.core.start_time = start;
@@ -369,9 +368,7 @@ impl<M: Model> Instance<M> {
     pub fn reset(&mut self) -> CallResult<Status> {
         let ctx = &self.ctx;
         let model = catch_unwind(AssertUnwindSafe(|| M::new(ctx)))
-            .map_err(|p| {
-                Failure::error(format!("internal error (panic): {}", panic_message(p.as_ref())))
-            })?
+            .map_err(|p| Failure::error(format!("internal error (panic): {}", panic_message(p.as_ref()))))?
             .map_err(|e| Failure::error(format!("recreating the model: {e}")))?;
         self.core = Core::fresh(model);
         self.strings.clear();

@@ -176,9 +176,7 @@ impl Logger {
                     c"%s".as_ptr(),
                     message.as_ptr(),
                 ),
-                Callback::Fmi3 { logger, env } => {
-                    logger(env, status, category.as_ptr(), message.as_ptr())
-                }
+                Callback::Fmi3 { logger, env } => logger(env, status, category.as_ptr(), message.as_ptr()),
             }
         }
     }

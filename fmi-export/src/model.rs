@@ -231,6 +231,9 @@ mod tests {
         let long = format!("'{}'", "ü".repeat(5_000_000));
         let refused = ModelError::invalid_parameter("trajectory", &long, "must be one of linear, hover");
         let shown = format!("'{}", "ü".repeat(SHOWN_VALUE_CHARS - 1));
-        assert_eq!(refused.message, format!("parameter 'trajectory' = {shown}… (9999603 bytes more): must be one of linear, hover"));
+        assert_eq!(
+            refused.message,
+            format!("parameter 'trajectory' = {shown}… (9999603 bytes more): must be one of linear, hover")
+        );
     }
 }

@@ -233,11 +233,16 @@ mod tests {
         assert_eq!((lookups.get(), r.count()), (7, 3));
         // Consecutive elements of one variable are one span; others stay apart.
         let element = |vr: u32| Ok(Span::Elements { var: (vr / 10) as usize, first: (vr % 10) as usize, count: 1 });
-        r.resolve(&[10, 11, 12, 14, 20, 21, 11], VarType::Float64, element, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
-        let expected = [(1, 0, 3), (1, 4, 1), (2, 0, 2), (1, 1, 1)]
-            .map(|(var, first, count)| Span::Elements { var, first, count });
+        r.resolve(&[10, 11, 12, 14, 20, 21, 11], VarType::Float64, element, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK)
+            .unwrap();
+        let expected = [(1, 0, 3), (1, 4, 1), (2, 0, 2), (1, 1, 1)].map(|(var, first, count)| Span::Elements {
+            var,
+            first,
+            count,
+        });
         assert_eq!((r.spans(), r.count()), (&expected[..], 7));
-        let model_sees = [('b', 0, 3), ('b', 4, 1), ('c', 0, 2), ('b', 1, 1)].map(|(var, first, len)| Elements { var, first, len });
+        let model_sees =
+            [('b', 0, 3), ('b', 4, 1), ('c', 0, 2), ('b', 1, 1)].map(|(var, first, len)| Elements { var, first, len });
         assert_eq!(r.elements(), Some(&model_sees[..]));
         // A failure leaves nothing behind to reuse.
         assert!(r.resolve(&[2, 9], VarType::Int32, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
@@ -271,7 +276,8 @@ mod tests {
 
     #[test]
     fn what_a_set_needs_is_worked_out_for_the_whole_list() {
-        let span = |vr: u32| Ok(if vr == 0 { Span::Time } else { Span::Elements { var: vr as usize, first: 0, count: 1 } });
+        let span =
+            |vr: u32| Ok(if vr == 0 { Span::Time } else { Span::Elements { var: vr as usize, first: 0, count: 1 } });
         let mut r = Resolved::default();
         r.resolve(&[1, 2], VarType::Float64, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).unwrap();
         assert!(r.inputs_only() && !r.ranged());

@@ -36,9 +36,7 @@ impl std::error::Error for ResourceError {}
 /// Parses an FMI 2.0 `fmuResourceLocation`: `file:///abs/dir`, `file:/abs/dir`,
 /// `file://localhost/abs/dir`, with percent-encoding. Other schemes give an error.
 pub fn from_file_uri(uri: &str) -> Result<PathBuf, ResourceError> {
-    let rest = uri
-        .strip_prefix("file:")
-        .ok_or_else(|| ResourceError::NotFileUri(uri.to_string()))?;
+    let rest = uri.strip_prefix("file:").ok_or_else(|| ResourceError::NotFileUri(uri.to_string()))?;
     let path = if let Some(authority_and_path) = rest.strip_prefix("//") {
         // file://host/path: only an empty host or localhost names this machine.
         let slash = authority_and_path.find('/').unwrap_or(authority_and_path.len());

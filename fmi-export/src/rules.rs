@@ -24,11 +24,15 @@ pub enum RuleError {
 impl fmt::Display for RuleError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            RuleError::Unsupported(name, c) => write!(f, "variable '{name}': causality {c:?} is not exported by this layer"),
+            RuleError::Unsupported(name, c) => {
+                write!(f, "variable '{name}': causality {c:?} is not exported by this layer")
+            }
             RuleError::NoSuchPair(name, c, v) => {
                 write!(f, "variable '{name}': causality {c:?} with variability {v:?} does not exist in FMI")
             }
-            RuleError::ContinuousNotFloat(name) => write!(f, "variable '{name}': only Float64 variables can be continuous"),
+            RuleError::ContinuousNotFloat(name) => {
+                write!(f, "variable '{name}': only Float64 variables can be continuous")
+            }
             RuleError::InitialNotAllowed(name, i, c, v) => {
                 write!(f, "variable '{name}': initial {i:?} is not allowed for causality {c:?}, variability {v:?}")
             }
@@ -117,8 +121,7 @@ pub fn effective_initial<V>(var: &Variable<V>) -> Option<Initial> {
 
 /// Whether the variable carries a start value in modelDescription.xml.
 pub fn has_start<V>(var: &Variable<V>) -> bool {
-    var.causality == Causality::Input
-        || matches!(effective_initial(var), Some(Initial::Exact | Initial::Approx))
+    var.causality == Causality::Input || matches!(effective_initial(var), Some(Initial::Exact | Initial::Approx))
 }
 
 /// Whether the importer may set `var` in `phase`, and if not, why (without the variable's
@@ -171,10 +174,7 @@ mod tests {
     fn defaults_follow_the_standard_table() {
         assert_eq!(effective_initial(&var(Causality::Parameter)), Some(Initial::Exact));
         assert_eq!(effective_initial(&var(Causality::Output)), Some(Initial::Calculated));
-        assert_eq!(
-            effective_initial(&var(Causality::CalculatedParameter)),
-            Some(Initial::Calculated)
-        );
+        assert_eq!(effective_initial(&var(Causality::CalculatedParameter)), Some(Initial::Calculated));
         assert_eq!(effective_initial(&var(Causality::Input)), None);
         assert!(has_start(&var(Causality::Input)));
         assert!(has_start(&var(Causality::Parameter)));
@@ -206,11 +206,10 @@ mod tests {
     #[test]
     fn impossible_combinations_are_refused() {
         assert!(check_combination(&var(Causality::Input).variability(Variability::Fixed)).is_err());
-        assert!(check_combination(&var(Causality::Parameter).variability(Variability::Continuous))
-            .is_err());
+        assert!(check_combination(&var(Causality::Parameter).variability(Variability::Continuous)).is_err());
         assert!(check_combination(&var(Causality::Parameter).initial(Initial::Approx)).is_err());
-        let int_cont = Variable::of_type(0u8, "n", VarType::Int32, Causality::Output)
-            .variability(Variability::Continuous);
+        let int_cont =
+            Variable::of_type(0u8, "n", VarType::Int32, Causality::Output).variability(Variability::Continuous);
         assert!(check_combination(&int_cont).is_err());
         assert!(check_combination(&var(Causality::Output).initial(Initial::Exact)).is_ok());
     }

@@ -90,27 +90,10 @@ const fn mask(states: &[State]) -> Mask {
 use State::*;
 
 // FMI 2.0 co-simulation masks (FMI 2.0.4, section 4.2.4, state table).
-const F2_ANY: Mask = mask(&[
-    Instantiated,
-    InitializationMode,
-    StepMode,
-    StepInProgress,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
-const F2_FREE: Mask = mask(&[
-    Instantiated,
-    InitializationMode,
-    StepMode,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
-const F2_GET: Mask =
-    mask(&[InitializationMode, StepMode, StepFailed, StepCanceled, Terminated, Error]);
+const F2_ANY: Mask =
+    mask(&[Instantiated, InitializationMode, StepMode, StepInProgress, StepFailed, StepCanceled, Terminated, Error]);
+const F2_FREE: Mask = mask(&[Instantiated, InitializationMode, StepMode, StepFailed, StepCanceled, Terminated, Error]);
+const F2_GET: Mask = mask(&[InitializationMode, StepMode, StepFailed, StepCanceled, Terminated, Error]);
 const F2_SET: Mask = mask(&[Instantiated, InitializationMode, StepMode]);
 const F2_OUTPUT_DERIVATIVES: Mask = mask(&[StepMode, StepFailed, StepCanceled, Terminated, Error]);
 const F2_STATUS: Mask = mask(&[StepMode, StepInProgress, StepFailed, Terminated]);
@@ -145,15 +128,8 @@ const F3_SET: Mask = mask(&[
     ReconfigurationMode,
     IntermediateUpdateMode,
 ]);
-const F3_GET_STATE: Mask = mask(&[
-    Instantiated,
-    InitializationMode,
-    StepMode,
-    EventMode,
-    ConfigurationMode,
-    ReconfigurationMode,
-    Terminated,
-]);
+const F3_GET_STATE: Mask =
+    mask(&[Instantiated, InitializationMode, StepMode, EventMode, ConfigurationMode, ReconfigurationMode, Terminated]);
 const F3_DERIVATIVES: Mask = mask(&[InitializationMode, StepMode, EventMode, Terminated]);
 
 /// Every exported function that takes an instance. Functions of interfaces this layer does not
@@ -259,8 +235,9 @@ impl Function {
             Fmi2GetRealOutputDerivatives => F2_OUTPUT_DERIVATIVES,
             Fmi2DoStep => mask(&[StepMode]),
             Fmi2CancelStep => mask(&[StepInProgress]),
-            Fmi2GetStatus | Fmi2GetRealStatus | Fmi2GetIntegerStatus | Fmi2GetBooleanStatus
-            | Fmi2GetStringStatus => F2_STATUS,
+            Fmi2GetStatus | Fmi2GetRealStatus | Fmi2GetIntegerStatus | Fmi2GetBooleanStatus | Fmi2GetStringStatus => {
+                F2_STATUS
+            }
             Fmi2Unsupported => F2_ANY,
 
             Fmi3SetDebugLogging | Fmi3FreeInstance | Fmi3Reset => F3_ANY,
@@ -310,22 +287,8 @@ mod tests {
             (Fmi2Terminate, &[StepMode, StepFailed]),
             (Fmi2CancelStep, &[StepInProgress]),
             (Fmi2SetReal, &[Instantiated, InitializationMode, StepMode]),
-            (
-                Fmi2GetReal,
-                &[InitializationMode, StepMode, StepFailed, StepCanceled, Terminated, Error],
-            ),
-            (
-                Fmi2Reset,
-                &[
-                    Instantiated,
-                    InitializationMode,
-                    StepMode,
-                    StepFailed,
-                    StepCanceled,
-                    Terminated,
-                    Error,
-                ],
-            ),
+            (Fmi2GetReal, &[InitializationMode, StepMode, StepFailed, StepCanceled, Terminated, Error]),
+            (Fmi2Reset, &[Instantiated, InitializationMode, StepMode, StepFailed, StepCanceled, Terminated, Error]),
             (Fmi2GetRealStatus, &[StepMode, StepInProgress, StepFailed, Terminated]),
             (Fmi3EnterInitializationMode, &[Instantiated]),
             (Fmi3ExitInitializationMode, &[InitializationMode]),
@@ -335,11 +298,7 @@ mod tests {
         ];
         for (function, states) in table {
             for state in State::ALL {
-                assert_eq!(
-                    allowed(*function, state),
-                    states.contains(&state),
-                    "{function:?} in {state:?}"
-                );
+                assert_eq!(allowed(*function, state), states.contains(&state), "{function:?} in {state:?}");
             }
         }
     }
@@ -375,9 +334,7 @@ mod tests {
         for f in [Fmi2SetFMUstate, Fmi2Reset, Fmi2GetReal, Fmi3SetFMUState, Fmi3Reset] {
             assert!(allowed(f, Error), "{f:?}");
         }
-        for f in
-            [Fmi2DoStep, Fmi2SetReal, Fmi2Terminate, Fmi3DoStep, Fmi3SetFloat64, Fmi3GetFMUState]
-        {
+        for f in [Fmi2DoStep, Fmi2SetReal, Fmi2Terminate, Fmi3DoStep, Fmi3SetFloat64, Fmi3GetFMUState] {
             assert!(!allowed(f, Error), "{f:?}");
         }
     }

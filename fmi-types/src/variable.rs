@@ -36,12 +36,16 @@ impl VarType {
 
     /// The type named so in FMI 2.0, if it is one of these.
     pub fn from_fmi2_name(name: &str) -> Option<VarType> {
-        [VarType::Float64, VarType::Int32, VarType::Boolean, VarType::String].into_iter().find(|t| t.fmi2_name() == name)
+        [VarType::Float64, VarType::Int32, VarType::Boolean, VarType::String]
+            .into_iter()
+            .find(|t| t.fmi2_name() == name)
     }
 
     /// The type named so in FMI 3.0, if it is one of these.
     pub fn from_fmi3_name(name: &str) -> Option<VarType> {
-        [VarType::Float64, VarType::Int32, VarType::Boolean, VarType::String].into_iter().find(|t| t.fmi3_name() == name)
+        [VarType::Float64, VarType::Int32, VarType::Boolean, VarType::String]
+            .into_iter()
+            .find(|t| t.fmi3_name() == name)
     }
 }
 
@@ -110,8 +114,13 @@ pub enum Variability {
 }
 
 impl Variability {
-    const ALL: [Variability; 5] =
-        [Variability::Constant, Variability::Fixed, Variability::Tunable, Variability::Discrete, Variability::Continuous];
+    const ALL: [Variability; 5] = [
+        Variability::Constant,
+        Variability::Fixed,
+        Variability::Tunable,
+        Variability::Discrete,
+        Variability::Continuous,
+    ];
 
     /// The attribute value in modelDescription.xml.
     pub fn as_str(self) -> &'static str {

@@ -3,8 +3,8 @@
 //! parameters whenever the FMU builds the law.
 
 use crate::table::{self, GeometricVar, Var};
-use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
 use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
+use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
 use quadrotor::control::command_filter::DEFAULT_BANDWIDTH;
 use quadrotor::control::geometric::{DesiredRates, GainConvention, MomentLaw, ThrustLaw};
 use quadrotor::control::{GeometricController, GeometricParameters, Sampled};
@@ -241,7 +241,8 @@ mod tests {
 
     #[test]
     fn the_block_of_inputs_is_the_inputs_of_the_table_in_order() {
-        let inputs: Vec<_> = table::variables().iter().filter(|v| v.causality == fmi_export::Causality::Input).collect();
+        let inputs: Vec<_> =
+            table::variables().iter().filter(|v| v.causality == fmi_export::Causality::Input).collect();
         // Distinct values written element by element appear in the block in table order...
         let mut fmu = initialised();
         let mut expected = Vec::new();
@@ -264,7 +265,9 @@ mod tests {
                 assert_eq!(lent.get_f64(v.id, i).unwrap(), fmu.get_f64(v.id, i).unwrap(), "{} [{i}]", v.name);
             }
         }
-        let speeds = |f: &mut GeometricControllerFmu| (0..4).map(|i| f.get_f64(Var::RotorSpeedCmd, i).unwrap()).collect::<Vec<_>>();
+        let speeds = |f: &mut GeometricControllerFmu| {
+            (0..4).map(|i| f.get_f64(Var::RotorSpeedCmd, i).unwrap()).collect::<Vec<_>>()
+        };
         assert_eq!(speeds(&mut lent), speeds(&mut fmu));
     }
 

@@ -1,9 +1,11 @@
 //! The variable table of the GeometricController FMU: its gains and law choices, and the
 //! commanded attitude and tracking errors it reports besides the shared entries.
 
-use fmu_controller::table::{assemble_array, table_len, inputs_named, output, parameter, parameter_of_type, OwnVariables};
-use fmu_controller::ControllerVar;
 use fmi_export::{VarType, Variable};
+use fmu_controller::table::{
+    assemble_array, inputs_named, output, parameter, parameter_of_type, table_len, OwnVariables,
+};
+use fmu_controller::ControllerVar;
 use quadrotor::control::InputSignal as In;
 use std::sync::OnceLock;
 use GeometricVar::*;

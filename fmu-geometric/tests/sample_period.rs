@@ -1,8 +1,8 @@
 //! A sample period that cannot work is refused where the importer can be told: as it is set
 //! (below a microsecond), and at a step that would commit more samples than one step may.
 
-use fmu_controller::ControllerVar;
 use fmi_export::{InstanceContext, Model};
+use fmu_controller::ControllerVar;
 use fmu_geometric::GeometricControllerFmu;
 
 fn fresh() -> GeometricControllerFmu {

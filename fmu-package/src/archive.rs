@@ -38,11 +38,7 @@ impl Flavour {
 }
 
 /// The archive entries of one flavour: (path inside the zip, contents).
-pub fn entries<'a>(
-    flavour: Flavour,
-    descriptions: &'a Descriptions,
-    binary: &'a [u8],
-) -> Vec<(String, &'a [u8])> {
+pub fn entries<'a>(flavour: Flavour, descriptions: &'a Descriptions, binary: &'a [u8]) -> Vec<(String, &'a [u8])> {
     let (platform, xml) = match flavour {
         Flavour::Fmi2 => ("linux64", &descriptions.fmi2),
         Flavour::Fmi3 => ("x86_64-linux", &descriptions.fmi3),
@@ -74,16 +70,15 @@ fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), PackageErro
 
 /// Writes `<out>/<ModelName>-fmi2.fmu`, `<out>/<ModelName>-fmi3.fmu` and
 /// `<out>/<ModelName>-fmi3-scalar.fmu`; returns their paths.
-pub fn write_all(
-    library: &Path,
-    descriptions: &Descriptions,
-    out: &Path,
-) -> Result<Vec<PathBuf>, PackageError> {
+pub fn write_all(library: &Path, descriptions: &Descriptions, out: &Path) -> Result<Vec<PathBuf>, PackageError> {
     if !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
         return Err(PackageError::Platform);
     }
-    let binary = std::fs::read(library)
-        .map_err(|source| PackageError::Io { action: "reading", path: library.to_path_buf(), source })?;
+    let binary = std::fs::read(library).map_err(|source| PackageError::Io {
+        action: "reading",
+        path: library.to_path_buf(),
+        source,
+    })?;
     let mut written = Vec::new();
     for flavour in Flavour::ALL {
         let path = out.join(format!("{}-{}.fmu", descriptions.model_name, flavour.suffix()));

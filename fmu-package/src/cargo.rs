@@ -36,13 +36,9 @@ impl Layout {
 
     /// Reads the two paths from `cargo metadata` JSON.
     pub fn from_json(json: &str) -> Result<Layout, PackageError> {
-        let field = |key: &'static str| {
-            json_string(json, key).map(PathBuf::from).ok_or(PackageError::MetadataField(key))
-        };
-        Ok(Layout {
-            workspace_root: field("workspace_root")?,
-            target_directory: field("target_directory")?,
-        })
+        let field =
+            |key: &'static str| json_string(json, key).map(PathBuf::from).ok_or(PackageError::MetadataField(key));
+        Ok(Layout { workspace_root: field("workspace_root")?, target_directory: field("target_directory")? })
     }
 
     /// The shared library cargo builds for `crate_name` in the release profile.
@@ -84,9 +80,8 @@ pub fn build_release(crates: &[&str]) -> Result<(), PackageError> {
     for name in crates {
         command.args(["-p", name]);
     }
-    let status = command
-        .status()
-        .map_err(|e| PackageError::Cargo { command: "cargo build --release", why: e.to_string() })?;
+    let status =
+        command.status().map_err(|e| PackageError::Cargo { command: "cargo build --release", why: e.to_string() })?;
     if status.success() {
         Ok(())
     } else {
@@ -104,10 +99,7 @@ mod tests {
         let layout = Layout::from_json(json).unwrap();
         assert_eq!(layout.workspace_root, PathBuf::from("/w/a\"b\\c"));
         assert_eq!(layout.target_directory, PathBuf::from("/w/target dir"));
-        assert_eq!(
-            layout.release_library("fmu-plant"),
-            PathBuf::from("/w/target dir/release/libfmu_plant.so")
-        );
+        assert_eq!(layout.release_library("fmu-plant"), PathBuf::from("/w/target dir/release/libfmu_plant.so"));
         assert!(Layout::from_json("{}").is_err());
     }
 }

@@ -35,8 +35,7 @@ pub fn from_library(library: &Path) -> Result<Descriptions, PackageError> {
     // SAFETY: the library is one of this project's FMU crates: loading runs no initialisers
     // beyond Rust's, and the symbol has the signature `export_fmu!` gives it.
     let texts = unsafe {
-        let lib = libloading::Library::new(library)
-            .map_err(|e| failed(format!("cannot be loaded: {e}")))?;
+        let lib = libloading::Library::new(library).map_err(|e| failed(format!("cannot be loaded: {e}")))?;
         let describe: libloading::Symbol<DescriptionFn> = lib
             .get(b"fmi_export_model_description\0")
             .map_err(|e| failed(format!("exports no model description: {e}")))?;
@@ -46,8 +45,7 @@ pub fn from_library(library: &Path) -> Result<Descriptions, PackageError> {
             if ptr.is_null() {
                 return Err(failed(format!("gave no {what} description")));
             }
-            let text =
-                CStr::from_ptr(ptr).to_str().map_err(|e| failed(format!("{what} description: {e}")))?;
+            let text = CStr::from_ptr(ptr).to_str().map_err(|e| failed(format!("{what} description: {e}")))?;
             texts.push(text.to_owned());
         }
         // The library stays loaded: unloading Rust libraries is not worth the risk here.
@@ -69,8 +67,7 @@ impl Descriptions {
                 return Err(PackageError::Disagree { flavour, fmi2: (name2, id2), other: (name3, id3) });
             }
         }
-        let safe =
-            |s: &str| !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        let safe = |s: &str| !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
         if !safe(&id2) || !safe(&name2) {
             return Err(PackageError::UnsafeName { model_name: name2, model_identifier: id2 });
         }

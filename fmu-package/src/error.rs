@@ -79,10 +79,9 @@ impl fmt::Display for PackageError {
                 "the FMI 2.0 ({}, {}) and {flavour} ({}, {}) descriptions disagree",
                 fmi2.0, fmi2.1, other.0, other.1
             ),
-            PackageError::UnsafeName { model_name, model_identifier } => write!(
-                f,
-                "modelName '{model_name}' / modelIdentifier '{model_identifier}' are not file-name safe"
-            ),
+            PackageError::UnsafeName { model_name, model_identifier } => {
+                write!(f, "modelName '{model_name}' / modelIdentifier '{model_identifier}' are not file-name safe")
+            }
             PackageError::Platform => write!(f, "only x86_64 Linux binaries can be packed"),
         }
     }

@@ -42,7 +42,11 @@ fn run(args: Args) -> Result<(), PackageError> {
         cargo::build_release(&FMU_CRATES)?;
     }
     let out = args.out.unwrap_or_else(|| layout.workspace_root.join("dist"));
-    std::fs::create_dir_all(&out).map_err(|source| PackageError::Io { action: "creating", path: out.clone(), source })?;
+    std::fs::create_dir_all(&out).map_err(|source| PackageError::Io {
+        action: "creating",
+        path: out.clone(),
+        source,
+    })?;
     for name in FMU_CRATES {
         let library = layout.release_library(name);
         let descriptions = description::from_library(&library)?;

@@ -1,8 +1,8 @@
 //! The PID cascade's settings: the parameters of [`CascadeParameters`], as set.
 
 use crate::table::{self, PidVar, Var};
-use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
 use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
+use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
 use quadrotor::control::pid::PidGains;
 use quadrotor::control::{CascadeParameters, PidCascade, Sampled};
 use quadrotor::vehicle::{Layout, Vehicle};

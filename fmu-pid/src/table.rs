@@ -1,9 +1,9 @@
 //! The variable table of the PidController FMU: its gains and limits, and the attitude
 //! commands it reports besides the shared entries.
 
-use fmu_controller::table::{assemble_array, table_len, inputs_named, output, parameter, OwnVariables};
-use fmu_controller::ControllerVar;
 use fmi_export::Variable;
+use fmu_controller::table::{assemble_array, inputs_named, output, parameter, table_len, OwnVariables};
+use fmu_controller::ControllerVar;
 use quadrotor::control::InputSignal as In;
 use std::sync::OnceLock;
 use PidVar::*;

@@ -129,7 +129,9 @@ fn read_output((storage, matrix): (&[f64], bool), first: usize, values: &mut [f6
     }
     // Row-major from nalgebra's column-major storage; the whole matrix, as the block holds it,
     // in one unrolled pass.
-    if let (0, Ok(whole), Ok(columns)) = (first, <&mut [f64; 9]>::try_from(&mut *values), <&[f64; 9]>::try_from(storage)) {
+    if let (0, Ok(whole), Ok(columns)) =
+        (first, <&mut [f64; 9]>::try_from(&mut *values), <&[f64; 9]>::try_from(storage))
+    {
         for (k, value) in whole.iter_mut().enumerate() {
             *value = columns[(k % 3) * 3 + k / 3];
         }

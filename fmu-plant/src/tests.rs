@@ -157,7 +157,10 @@ fn a_parameter_invalid_on_its_own_is_refused_when_set_by_name_and_value() {
     assert_eq!(refused_when_set(Var::SensorPeriod, 0, 1e-4), "(accepted)");
     let mut m = fresh();
     let layout = m.get_i32(Var::Layout, 0).ok();
-    assert_eq!(m.set_i32(Var::Layout, 0, 2).map_err(|e| e.message), Err("parameter 'layout' = 2: must be 0 (plus) or 1 (X)".into()));
+    assert_eq!(
+        m.set_i32(Var::Layout, 0, 2).map_err(|e| e.message),
+        Err("parameter 'layout' = 2: must be 0 (plus) or 1 (X)".into())
+    );
     assert_eq!(m.get_i32(Var::Layout, 0).ok(), layout);
     assert!(matches!(m.set_i32(Var::WindSpec, 0, -1), Err(e) if e.message.starts_with("parameter 'wind_spec' = -1")));
     assert_eq!(m.get_i32(Var::WindSpec, 0).ok(), Some(0));
@@ -215,7 +218,10 @@ fn a_diverged_state_is_an_error_naming_it_and_nothing_changes() {
     initialise(&mut m);
     let before = get(&mut m, Var::X, 2);
     let err = m.do_step(0.0, 0.01).map_err(|e| e.message);
-    assert!(matches!(&err, Err(e) if e.starts_with("the plant state diverged: v = [0e0, 0e0, 1.0000") && e.ends_with("(at t = 0.001 s)")), "{err:?}");
+    assert!(
+        matches!(&err, Err(e) if e.starts_with("the plant state diverged: v = [0e0, 0e0, 1.0000") && e.ends_with("(at t = 0.001 s)")),
+        "{err:?}"
+    );
     assert_eq!(get(&mut m, Var::X, 2), before);
 }
 
@@ -287,7 +293,8 @@ fn seeds_select_the_noise_and_state_round_trips_through_serialisation() {
 #[test]
 fn the_blocks_agree_with_element_access() {
     use fmi_export::{BlockLayout, Causality};
-    let (outputs, inputs) = (BlockLayout::new(VARIABLES, Causality::Output), BlockLayout::new(VARIABLES, Causality::Input));
+    let (outputs, inputs) =
+        (BlockLayout::new(VARIABLES, Causality::Output), BlockLayout::new(VARIABLES, Causality::Input));
     let mut m = fresh();
     set(&mut m, Var::Rpy0, 0, 0.3);
     set(&mut m, Var::Rpy0, 1, -0.2);
@@ -306,15 +313,18 @@ fn the_blocks_agree_with_element_access() {
     // The block of outputs is every Float64 output of the table in order, each equal to the
     // same output read element by element (row-major for the rotation matrices, which are not
     // symmetric here).
-    let float_outputs = || VARIABLES.iter().filter(|v| v.causality == Causality::Output && v.ty == fmi_export::VarType::Float64);
-    let one_by_one: Vec<f64> = float_outputs().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
+    let float_outputs =
+        || VARIABLES.iter().filter(|v| v.causality == Causality::Output && v.ty == fmi_export::VarType::Float64);
+    let one_by_one: Vec<f64> =
+        float_outputs().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
     match m.f64_outputs(&outputs) {
         Ok(Some(block)) => assert_eq!(block, one_by_one.as_slice()),
         other => panic!("no block of outputs: {other:?}"),
     }
     // The block of inputs is all of them in table order, and what is written into it arrives.
     let input_vars: Vec<_> = VARIABLES.iter().filter(|v| v.causality == Causality::Input).collect();
-    let current: Vec<f64> = input_vars.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
+    let current: Vec<f64> =
+        input_vars.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
     let lent = m.f64_inputs(&inputs).map(|block| block.to_vec());
     assert_eq!(lent.as_deref(), Some(current.as_slice()));
     let written: Vec<f64> = (0..current.len()).map(|k| k as f64 + 100.0).collect();
@@ -322,7 +332,8 @@ fn the_blocks_agree_with_element_access() {
     if let Err(e) = m.f64_inputs_written(&inputs) {
         panic!("written inputs: {e}");
     }
-    let now: Vec<f64> = input_vars.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
+    let now: Vec<f64> =
+        input_vars.iter().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
     assert_eq!(now, written);
     // Written inputs reach the running plant: the outputs that feed through change at once.
     let thrust = outputs.range(Var::Thrust).expect("thrust is an output");

@@ -132,55 +132,71 @@ const ROTOR_FEEDTHROUGH: &[Var] = &[Var::RotorSpeedCmd];
 pub static VARIABLES: &[Variable<Var>] = &[
     input(Var::RotorSpeedCmd, "rotor_speed_cmd")
         .describe("Commanded rotor speeds, clamped to [w_min, w_max]")
-        .shape(&[4]).unit("rad/s").display("rpm"),
+        .shape(&[4])
+        .unit("rad/s")
+        .display("rpm"),
     input(Var::ForceExt, "force_ext")
         .describe("External force on the centre of mass, inertial frame (z down)")
-        .shape(&[3]).unit("N"),
-    input(Var::TorqueExt, "torque_ext")
-        .describe("External torque, body frame")
-        .shape(&[3]).unit("N.m"),
+        .shape(&[3])
+        .unit("N"),
+    input(Var::TorqueExt, "torque_ext").describe("External torque, body frame").shape(&[3]).unit("N.m"),
     output(Var::X, "x").describe("Position, inertial frame (z down)").shape(&[3]).unit("m"),
     output(Var::V, "v").describe("Velocity, inertial frame").shape(&[3]).unit("m/s"),
     output(Var::R, "R").describe("Rotation matrix body to inertial, row-major").shape(&[3, 3]),
     output(Var::Q, "q").describe("Attitude quaternion (w, x, y, z), body to inertial").shape(&[4]),
-    output(Var::Rpy, "rpy")
-        .describe("Roll, pitch, yaw (ZYX Euler angles)")
-        .shape(&[3]).unit("rad").display("deg"),
+    output(Var::Rpy, "rpy").describe("Roll, pitch, yaw (ZYX Euler angles)").shape(&[3]).unit("rad").display("deg"),
     output(Var::Omega, "Omega").describe("Body angular velocity").shape(&[3]).unit("rad/s").display("deg/s"),
     output(Var::RotorSpeed, "rotor_speed")
         .describe("Actual rotor speeds (the clamped command when tau_m = 0)")
-        .shape(&[4]).unit("rad/s").display("rpm")
+        .shape(&[4])
+        .unit("rad/s")
+        .display("rpm")
         .depends_on(ROTOR_FEEDTHROUGH),
     output(Var::RotorThrust, "rotor_thrust")
         .describe("Rotor thrusts cT w^2")
-        .shape(&[4]).unit("N")
+        .shape(&[4])
+        .unit("N")
         .depends_on(ROTOR_FEEDTHROUGH),
     output(Var::Thrust, "thrust").describe("Total thrust along -b3").unit("N").depends_on(ROTOR_FEEDTHROUGH),
     output(Var::Wind, "wind")
         .describe("Wind velocity (mean plus Dryden turbulence), inertial frame; 0 when wind is disabled")
-        .shape(&[3]).unit("m/s"),
+        .shape(&[3])
+        .unit("m/s"),
     output(Var::WindForce, "wind_force")
         .describe("Wind drag force -wind_gain*chi*sgn(Vrel)*Vrel^2, body frame")
-        .shape(&[3]).unit("N"),
+        .shape(&[3])
+        .unit("N"),
     output(Var::XMeas, "x_meas")
         .describe("Measured position (sampled every sensor_period, held)")
-        .shape(&[3]).unit("m").variability(Variability::Discrete),
+        .shape(&[3])
+        .unit("m")
+        .variability(Variability::Discrete),
     output(Var::VMeas, "v_meas")
         .describe("Measured velocity (sampled, held)")
-        .shape(&[3]).unit("m/s").variability(Variability::Discrete),
+        .shape(&[3])
+        .unit("m/s")
+        .variability(Variability::Discrete),
     output(Var::RMeas, "R_meas")
         .describe("Rotation matrix of the measured roll, pitch, yaw, row-major")
-        .shape(&[3, 3]).variability(Variability::Discrete),
+        .shape(&[3, 3])
+        .variability(Variability::Discrete),
     output(Var::RpyMeas, "rpy_meas")
         .describe("Measured roll, pitch, yaw (sampled, held)")
-        .shape(&[3]).unit("rad").display("deg").variability(Variability::Discrete),
+        .shape(&[3])
+        .unit("rad")
+        .display("deg")
+        .variability(Variability::Discrete),
     output(Var::OmegaMeas, "Omega_meas")
         .describe("Measured body angular velocity (sampled, held)")
-        .shape(&[3]).unit("rad/s").display("deg/s").variability(Variability::Discrete),
+        .shape(&[3])
+        .unit("rad/s")
+        .display("deg/s")
+        .variability(Variability::Discrete),
     param(Var::M, "m").describe("Mass").unit("kg"),
     param(Var::J, "J")
         .describe("Inertia about the centre of mass, body axes, row-major; symmetric positive definite")
-        .shape(&[3, 3]).unit("kg.m2"),
+        .shape(&[3, 3])
+        .unit("kg.m2"),
     param(Var::G, "g").describe("Gravitational acceleration (along +z, down)").unit("m/s2").min(0.0),
     param(Var::D, "d").describe("Arm length, centre of mass to rotor axis").unit("m"),
     param(Var::CT, "cT").describe("Thrust coefficient: T = cT w^2").unit("N.s2/rad2"),
@@ -192,10 +208,12 @@ pub static VARIABLES: &[Variable<Var>] = &[
         .range(0.0, 1.0),
     param(Var::TauM, "tau_m")
         .describe("Motor time constant; 0 = ideal motor (QuadSim uses 0.076 s)")
-        .unit("s").min(0.0),
+        .unit("s")
+        .min(0.0),
     param(Var::JR, "J_r")
         .describe("Rotor moment of inertia about its spin axis (gyroscopic torque); 0 = none")
-        .unit("kg.m2").min(0.0),
+        .unit("kg.m2")
+        .min(0.0),
     param(Var::X0, "x0").describe("Initial position").shape(&[3]).unit("m"),
     param(Var::V0, "v0").describe("Initial velocity").shape(&[3]).unit("m/s"),
     param(Var::Rpy0, "rpy0").describe("Initial roll, pitch, yaw").shape(&[3]).unit("rad").display("deg"),
@@ -208,34 +226,52 @@ pub static VARIABLES: &[Variable<Var>] = &[
         .range(0.0, 1.0),
     param(Var::W20, "W20")
         .describe("Wind speed at 20 ft, sets the turbulence intensity (light 15 kn, moderate 30, severe 45)")
-        .unit("m/s").display("kn").min(0.0),
+        .unit("m/s")
+        .display("kn")
+        .min(0.0),
     param(Var::Altitude, "altitude")
         .describe("Altitude for the low-altitude Dryden scales and intensities (up to 1000 ft)")
-        .unit("m").display("ft").range(0.0, 304.8),
+        .unit("m")
+        .display("ft")
+        .range(0.0, 304.8),
     param(Var::WindMean, "wind_mean").describe("Mean wind, inertial frame").shape(&[3]).unit("m/s"),
-    param(Var::VMin, "V_min")
-        .describe("Lowest airspeed |v - wind_mean| used by the turbulence filters")
-        .unit("m/s"),
+    param(Var::VMin, "V_min").describe("Lowest airspeed |v - wind_mean| used by the turbulence filters").unit("m/s"),
     param(Var::Chi, "chi")
         .describe("Wind drag coefficients, body axes (thesis eq. 5.6)")
-        .shape(&[3]).unit("N.s2/m2").min(0.0),
+        .shape(&[3])
+        .unit("N.s2/m2")
+        .min(0.0),
     param(Var::WindGain, "wind_gain")
         .describe("Gain on the wind drag force (the thesis' SR test used 10)")
-        .min(0.0).variability(Variability::Tunable),
+        .min(0.0)
+        .variability(Variability::Tunable),
     param(Var::TorqueDist, "torque_dist")
         .describe("Constant disturbance torque, body frame")
-        .shape(&[3]).unit("N.m").variability(Variability::Tunable),
-    param(Var::NoiseX, "noise_x").describe("Position noise amplitude (uniform in [-a, a])").shape(&[3]).unit("m").min(0.0),
+        .shape(&[3])
+        .unit("N.m")
+        .variability(Variability::Tunable),
+    param(Var::NoiseX, "noise_x")
+        .describe("Position noise amplitude (uniform in [-a, a])")
+        .shape(&[3])
+        .unit("m")
+        .min(0.0),
     param(Var::NoiseV, "noise_v").describe("Velocity noise amplitude").shape(&[3]).unit("m/s").min(0.0),
     param(Var::NoiseRpy, "noise_rpy")
         .describe("Roll, pitch, yaw noise amplitude; R_meas is rebuilt from the noisy angles")
-        .shape(&[3]).unit("rad").display("deg").min(0.0),
+        .shape(&[3])
+        .unit("rad")
+        .display("deg")
+        .min(0.0),
     param(Var::NoiseOmega, "noise_Omega")
         .describe("Body-rate noise amplitude")
-        .shape(&[3]).unit("rad/s").display("deg/s").min(0.0),
+        .shape(&[3])
+        .unit("rad/s")
+        .display("deg/s")
+        .min(0.0),
     param(Var::SensorPeriod, "sensor_period")
         .describe("Sensor sample-and-hold period; 0 samples after every internal step")
-        .unit("s").min(0.0),
+        .unit("s")
+        .min(0.0),
     Variable::of_type(Var::Seed, "seed", VarType::Int32, Parameter)
         .describe("Seed of the wind and sensor random streams"),
 ];

@@ -240,7 +240,8 @@ impl Model for ReferenceFmu {
         self.evaluated()?;
         if let (false, Some(Evaluated { flat, .. })) = (self.output_block_filled, &self.cache) {
             for (var, values) in layout.parts_mut(layout.sized(&mut self.output_block)) {
-                let part = flat_part(flat, var).ok_or_else(|| ModelError::error(format!("{var:?} is not a flat output")))?;
+                let part =
+                    flat_part(flat, var).ok_or_else(|| ModelError::error(format!("{var:?} is not a flat output")))?;
                 copy_values(part, values);
             }
             self.output_block_filled = true;
@@ -252,11 +253,15 @@ impl Model for ReferenceFmu {
         let k = i.min(2);
         // Bounds that hold whatever the trajectory, refused as they are set.
         match var {
-            Var::AccelMax if !(value > 0.0) => return Err(ModelError::invalid_parameter("a_max", value, "must be > 0")),
+            Var::AccelMax if !(value > 0.0) => {
+                return Err(ModelError::invalid_parameter("a_max", value, "must be > 0"))
+            }
             Var::YawAccelMax if !(value > 0.0) => {
                 return Err(ModelError::invalid_parameter("yaw_accel_max", value, "must be > 0"))
             }
-            Var::Radius if !(value >= 0.0) => return Err(ModelError::invalid_parameter("radius", value, "must be >= 0")),
+            Var::Radius if !(value >= 0.0) => {
+                return Err(ModelError::invalid_parameter("radius", value, "must be >= 0"))
+            }
             _ => {}
         }
         match var {
@@ -471,4 +476,3 @@ mod tests {
         fmu.exit_initialization().unwrap();
     }
 }
-

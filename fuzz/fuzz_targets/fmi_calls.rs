@@ -29,11 +29,40 @@ struct Fmi2Callbacks {
 }
 
 extern "C" {
-    fn fmi3InstantiateCoSimulation(name: *const c_char, token: *const c_char, resources: *const c_char, visible: bool, logging: bool, event_mode: bool, early_return: bool, required: *const u32, n_required: usize, env: *mut c_void, log: Fmi3Log, update: *const c_void) -> *mut c_void;
+    fn fmi3InstantiateCoSimulation(
+        name: *const c_char,
+        token: *const c_char,
+        resources: *const c_char,
+        visible: bool,
+        logging: bool,
+        event_mode: bool,
+        early_return: bool,
+        required: *const u32,
+        n_required: usize,
+        env: *mut c_void,
+        log: Fmi3Log,
+        update: *const c_void,
+    ) -> *mut c_void;
     fn fmi3FreeInstance(i: *mut c_void);
-    fn fmi3EnterInitializationMode(i: *mut c_void, tol_defined: bool, tol: f64, start: f64, stop_defined: bool, stop: f64) -> c_int;
+    fn fmi3EnterInitializationMode(
+        i: *mut c_void,
+        tol_defined: bool,
+        tol: f64,
+        start: f64,
+        stop_defined: bool,
+        stop: f64,
+    ) -> c_int;
     fn fmi3ExitInitializationMode(i: *mut c_void) -> c_int;
-    fn fmi3DoStep(i: *mut c_void, t: f64, h: f64, no_prior: bool, event: *mut bool, terminate: *mut bool, early: *mut bool, last: *mut f64) -> c_int;
+    fn fmi3DoStep(
+        i: *mut c_void,
+        t: f64,
+        h: f64,
+        no_prior: bool,
+        event: *mut bool,
+        terminate: *mut bool,
+        early: *mut bool,
+        last: *mut f64,
+    ) -> c_int;
     fn fmi3Terminate(i: *mut c_void) -> c_int;
     fn fmi3Reset(i: *mut c_void) -> c_int;
     fn fmi3GetFloat64(i: *mut c_void, vrs: *const u32, nvr: usize, values: *mut f64, n: usize) -> c_int;
@@ -46,9 +75,24 @@ extern "C" {
     fn fmi3SetFMUState(i: *mut c_void, state: *mut c_void) -> c_int;
     fn fmi3FreeFMUState(i: *mut c_void, state: *mut *mut c_void) -> c_int;
 
-    fn fmi2Instantiate(name: *const c_char, kind: c_int, guid: *const c_char, resources: *const c_char, callbacks: *const Fmi2Callbacks, visible: c_int, logging: c_int) -> *mut c_void;
+    fn fmi2Instantiate(
+        name: *const c_char,
+        kind: c_int,
+        guid: *const c_char,
+        resources: *const c_char,
+        callbacks: *const Fmi2Callbacks,
+        visible: c_int,
+        logging: c_int,
+    ) -> *mut c_void;
     fn fmi2FreeInstance(c: *mut c_void);
-    fn fmi2SetupExperiment(c: *mut c_void, tol_defined: c_int, tol: f64, start: f64, stop_defined: c_int, stop: f64) -> c_int;
+    fn fmi2SetupExperiment(
+        c: *mut c_void,
+        tol_defined: c_int,
+        tol: f64,
+        start: f64,
+        stop_defined: c_int,
+        stop: f64,
+    ) -> c_int;
     fn fmi2EnterInitializationMode(c: *mut c_void) -> c_int;
     fn fmi2ExitInitializationMode(c: *mut c_void) -> c_int;
     fn fmi2DoStep(c: *mut c_void, t: f64, h: f64, no_prior: c_int) -> c_int;
@@ -159,7 +203,20 @@ fn fmi3(bytes: &mut Bytes, free_twice: bool) {
     let resources = c"/nonexistent/resources/";
     // SAFETY: valid strings and a logger that accepts null; no intermediate update.
     let inst = unsafe {
-        fmi3InstantiateCoSimulation(c"fuzz".as_ptr(), TOKEN.as_ptr(), resources.as_ptr(), false, true, false, false, null(), 0, null_mut(), fmi3_log, null())
+        fmi3InstantiateCoSimulation(
+            c"fuzz".as_ptr(),
+            TOKEN.as_ptr(),
+            resources.as_ptr(),
+            false,
+            true,
+            false,
+            false,
+            null(),
+            0,
+            null_mut(),
+            fmi3_log,
+            null(),
+        )
     };
     assert!(!inst.is_null(), "fmi3InstantiateCoSimulation failed with the right token");
     let mut phase = Some(Instantiated);
@@ -192,26 +249,42 @@ fn fmi3(bytes: &mut Bytes, free_twice: bool) {
                 4 => {
                     let vrs = bytes.vrs();
                     let mut values = vec![0.0; vrs.len() * 9];
-                    check(fmi3GetFloat64(inst, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()), "fmi3GetFloat64");
+                    check(
+                        fmi3GetFloat64(inst, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()),
+                        "fmi3GetFloat64",
+                    );
                 }
                 5 => {
                     let vrs = bytes.vrs();
-                    let values: Vec<f64> = (0..usize::from(bytes.u8().unwrap_or(0) % 20)).map(|_| bytes.f64()).collect();
-                    check(fmi3SetFloat64(inst, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()), "fmi3SetFloat64");
+                    let values: Vec<f64> =
+                        (0..usize::from(bytes.u8().unwrap_or(0) % 20)).map(|_| bytes.f64()).collect();
+                    check(
+                        fmi3SetFloat64(inst, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()),
+                        "fmi3SetFloat64",
+                    );
                 }
                 6 => {
                     let vrs = bytes.vrs();
                     let mut values = vec![0; vrs.len()];
-                    check(fmi3GetInt32(inst, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()), "fmi3GetInt32");
+                    check(
+                        fmi3GetInt32(inst, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()),
+                        "fmi3GetInt32",
+                    );
                     let values: Vec<i32> = vrs.iter().map(|_| i32::from(bytes.u8().unwrap_or(0) as i8)).collect();
                     check(fmi3SetInt32(inst, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()), "fmi3SetInt32");
                 }
                 7 => {
                     let vrs = bytes.vrs();
                     let mut values = vec![false; vrs.len()];
-                    check(fmi3GetBoolean(inst, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()), "fmi3GetBoolean");
+                    check(
+                        fmi3GetBoolean(inst, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()),
+                        "fmi3GetBoolean",
+                    );
                     let strings = [c"smooth".as_ptr(), null()];
-                    check(fmi3SetString(inst, vrs.as_ptr(), vrs.len().min(2), strings.as_ptr(), vrs.len().min(2)), "fmi3SetString");
+                    check(
+                        fmi3SetString(inst, vrs.as_ptr(), vrs.len().min(2), strings.as_ptr(), vrs.len().min(2)),
+                        "fmi3SetString",
+                    );
                 }
                 8 => {
                     let vrs = [0u32];
@@ -279,7 +352,9 @@ fn fmi2(bytes: &mut Bytes, free_twice: bool) {
         env: null_mut(),
     };
     // SAFETY: valid strings and a callback struct that outlives the instance.
-    let c = unsafe { fmi2Instantiate(c"fuzz".as_ptr(), 1, TOKEN.as_ptr(), c"file:///nonexistent/".as_ptr(), &callbacks, 0, 1) };
+    let c = unsafe {
+        fmi2Instantiate(c"fuzz".as_ptr(), 1, TOKEN.as_ptr(), c"file:///nonexistent/".as_ptr(), &callbacks, 0, 1)
+    };
     assert!(!c.is_null(), "fmi2Instantiate failed with the right GUID");
     let mut phase = Some(Instantiated);
     let mut states: Vec<*mut c_void> = Vec::new();

@@ -202,9 +202,7 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        self.0.source
-            .as_ref()
-            .map(|s| s.as_ref() as &(dyn std::error::Error + 'static))
+        self.0.source.as_ref().map(|s| s.as_ref() as &(dyn std::error::Error + 'static))
     }
 }
 
@@ -221,9 +219,6 @@ mod tests {
             .with_log(vec!["[Error] bad".into()])
             .at_file(Path::new("sys.toml"), Some(3));
         let text = e.to_string();
-        assert_eq!(
-            text,
-            "sys.toml:3: instance 'ball' at t = 0.5: fmi3DoStep: returned Error\nFMU log:\n  [Error] bad"
-        );
+        assert_eq!(text, "sys.toml:3: instance 'ball' at t = 0.5: fmi3DoStep: returned Error\nFMU log:\n  [Error] bad");
     }
 }

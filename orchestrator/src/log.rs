@@ -99,7 +99,12 @@ pub struct InstanceLog {
 impl InstanceLog {
     /// A log for `instance` forwarding to `sink`.
     pub fn new(instance: &str, sink: Option<LogSink>) -> Self {
-        InstanceLog { instance: instance.to_string(), recent: Mutex::new(VecDeque::new()), has_recent: AtomicBool::new(false), sink }
+        InstanceLog {
+            instance: instance.to_string(),
+            recent: Mutex::new(VecDeque::new()),
+            has_recent: AtomicBool::new(false),
+            sink,
+        }
     }
 
     /// Records a message from the FMU (cut to [`MESSAGE_CHARS`]).

@@ -22,7 +22,11 @@ impl CsvRecorder {
             std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, "cannot create folder", e))?;
         }
         let file = std::fs::File::create(path).map_err(|e| Error::io(path, "cannot create", e))?;
-        Ok(CsvRecorder { path: path.to_path_buf(), out: std::io::BufWriter::with_capacity(1 << 16, file), line: String::new() })
+        Ok(CsvRecorder {
+            path: path.to_path_buf(),
+            out: std::io::BufWriter::with_capacity(1 << 16, file),
+            line: String::new(),
+        })
     }
 
     /// The file being written.

@@ -11,7 +11,9 @@
 use std::path::Path;
 
 use crate::error::{Error, ErrorKind, Result};
-use crate::import::description::{Causality, CoSimulation, DefaultExperiment, FmiVersion, ModelDescription, VarType, Variability, Variable};
+use crate::import::description::{
+    Causality, CoSimulation, DefaultExperiment, FmiVersion, ModelDescription, VarType, Variability, Variable,
+};
 use crate::slave::{Slave, StateId, StepOutcome};
 
 /// How values between two rows are obtained.
@@ -99,22 +101,37 @@ impl CsvSignal {
     }
 
     /// Parses CSV text; `path` is only used in messages.
-    pub fn parse(name: &str, path: &Path, text: &str, time_column: Option<&str>, interpolation: Interpolation) -> Result<CsvSignal> {
+    pub fn parse(
+        name: &str,
+        path: &Path,
+        text: &str,
+        time_column: Option<&str>,
+        interpolation: Interpolation,
+    ) -> Result<CsvSignal> {
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+        let mut lines =
+            text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
         let (header_line, header) = lines.next().ok_or_else(|| signal_error(path, 1, "no header line"))?;
         let cells = |n: usize, line: &str| split(line).ok_or_else(|| signal_error(path, n + 1, "unterminated quote"));
         let header = cells(header_line, header)?;
         for (i, h) in header.iter().enumerate() {
             if let Some(first) = header[..i].iter().position(|g| g == h) {
-                return Err(signal_error(path, header_line + 1, format!("column '{h}' appears twice (columns {} and {})", first + 1, i + 1)));
+                return Err(signal_error(
+                    path,
+                    header_line + 1,
+                    format!("column '{h}' appears twice (columns {} and {})", first + 1, i + 1),
+                ));
             }
         }
         let time_index = match time_column {
             None => 0,
-            Some(t) => header.iter().position(|h| h == t).ok_or_else(|| signal_error(path, header_line + 1, format!("no column '{t}'")))?,
+            Some(t) => header
+                .iter()
+                .position(|h| h == t)
+                .ok_or_else(|| signal_error(path, header_line + 1, format!("no column '{t}'")))?,
         };
-        let names: Vec<String> = header.iter().enumerate().filter(|(i, _)| *i != time_index).map(|(_, h)| h.clone()).collect();
+        let names: Vec<String> =
+            header.iter().enumerate().filter(|(i, _)| *i != time_index).map(|(_, h)| h.clone()).collect();
         if names.is_empty() {
             return Err(signal_error(path, header_line + 1, "no signal column besides time"));
         }
@@ -123,11 +140,16 @@ impl CsvSignal {
         for (n, line) in lines {
             let cells = cells(n, line)?;
             if cells.len() != header.len() {
-                return Err(signal_error(path, n + 1, format!("{} values, but the header has {} columns", cells.len(), header.len())));
+                return Err(signal_error(
+                    path,
+                    n + 1,
+                    format!("{} values, but the header has {} columns", cells.len(), header.len()),
+                ));
             }
             let mut c = 0;
             for (i, cell) in cells.iter().enumerate() {
-                let x: f64 = cell.parse().map_err(|_| signal_error(path, n + 1, format!("'{cell}' is not a number")))?;
+                let x: f64 =
+                    cell.parse().map_err(|_| signal_error(path, n + 1, format!("'{cell}' is not a number")))?;
                 if !x.is_finite() {
                     return Err(signal_error(path, n + 1, format!("'{cell}' is not finite")));
                 }
@@ -173,14 +195,26 @@ impl CsvSignal {
             token: String::new(),
             description: None,
             generation_tool: None,
-            co_simulation: Some(CoSimulation { can_handle_variable_step_size: true, can_get_and_set_state: true, ..CoSimulation::default() }),
+            co_simulation: Some(CoSimulation {
+                can_handle_variable_step_size: true,
+                can_get_and_set_state: true,
+                ..CoSimulation::default()
+            }),
             default_experiment: DefaultExperiment::default(),
             log_categories: Vec::new(),
             variables,
             outputs,
             index: Default::default(),
         };
-        Ok(CsvSignal { name: name.to_string(), description, times, columns, interpolation, time: 0.0, saved: Vec::new() })
+        Ok(CsvSignal {
+            name: name.to_string(),
+            description,
+            times,
+            columns,
+            interpolation,
+            time: 0.0,
+            saved: Vec::new(),
+        })
     }
 
     /// Value of column `c` at time `t`.
@@ -241,7 +275,10 @@ impl Slave for CsvSignal {
         for (vr, v) in vrs.iter().zip(values.iter_mut()) {
             let c = *vr as usize;
             if c >= self.columns.len() {
-                return Err(Error::new(ErrorKind::Usage, format!("signal '{}' has no value reference {vr}", self.name)));
+                return Err(Error::new(
+                    ErrorKind::Usage,
+                    format!("signal '{}' has no value reference {vr}", self.name),
+                ));
             }
             *v = self.value(c, self.time);
         }
@@ -276,7 +313,10 @@ impl Slave for CsvSignal {
     }
 
     fn restore_state(&mut self, state: StateId) -> Result<()> {
-        self.time = *self.saved.get(state.0).ok_or_else(|| Error::new(ErrorKind::Usage, format!("no saved state #{}", state.0)))?;
+        self.time = *self
+            .saved
+            .get(state.0)
+            .ok_or_else(|| Error::new(ErrorKind::Usage, format!("no saved state #{}", state.0)))?;
         Ok(())
     }
 
@@ -307,9 +347,11 @@ mod tests {
 
     #[test]
     fn malformed_files_name_the_line() {
-        let e = CsvSignal::parse("w", Path::new("w.csv"), "t,a\n0,1\n1,x\n", None, Interpolation::Linear).expect_err("bad");
+        let e =
+            CsvSignal::parse("w", Path::new("w.csv"), "t,a\n0,1\n1,x\n", None, Interpolation::Linear).expect_err("bad");
         assert!(e.message().contains("w.csv:3"), "{e}");
-        let e = CsvSignal::parse("w", Path::new("w.csv"), "t,a\n1,1\n0,1\n", None, Interpolation::Linear).expect_err("bad");
+        let e =
+            CsvSignal::parse("w", Path::new("w.csv"), "t,a\n1,1\n0,1\n", None, Interpolation::Linear).expect_err("bad");
         assert!(e.message().contains("backwards"), "{e}");
     }
 }

@@ -140,12 +140,15 @@ impl System {
         for (name, inst) in &raw.instances {
             let at = || Some(line_of(&text, inst.get_ref().fmu.span().start));
             if name.is_empty() || name.contains('.') {
-                return Err(Error::config(path, at(), format!("instance name '{name}' must be non-empty and contain no '.'")));
+                return Err(Error::config(
+                    path,
+                    at(),
+                    format!("instance name '{name}' must be non-empty and contain no '.'"),
+                ));
             }
             let fmu_path = dir.join(inst.get_ref().fmu.get_ref());
-            let fmu = Fmu::load(&fmu_path).map_err(|e| {
-                Error::config(path, at(), format!("instance '{name}': {e}")).with_source(e)
-            })?;
+            let fmu = Fmu::load(&fmu_path)
+                .map_err(|e| Error::config(path, at(), format!("instance '{name}': {e}")).with_source(e))?;
             fmus.insert(name.clone(), fmu);
         }
         let mut signals = BTreeMap::new();
@@ -158,7 +161,11 @@ impl System {
             let interpolation = match &s.interpolation {
                 None => Interpolation::Linear,
                 Some(i) => Interpolation::parse(i.get_ref()).ok_or_else(|| {
-                    Error::config(path, Some(line_of(&text, i.span().start)), format!("interpolation '{}' of signal '{name}' must be \"linear\" or \"hold\"", i.get_ref()))
+                    Error::config(
+                        path,
+                        Some(line_of(&text, i.span().start)),
+                        format!("interpolation '{}' of signal '{name}' must be \"linear\" or \"hold\"", i.get_ref()),
+                    )
                 })?,
             };
             let file = dir.join(s.file.get_ref());
@@ -223,7 +230,9 @@ impl System {
         let ns = |key: &Option<Spanned<f64>>, what: &str| -> Result<Option<(f64, i64, std::ops::Range<usize>)>> {
             match key {
                 None => Ok(None),
-                Some(k) => to_nanoseconds(*k.get_ref(), what).map(|ns| Some((*k.get_ref(), ns, k.span()))).map_err(self.at(k.span())),
+                Some(k) => to_nanoseconds(*k.get_ref(), what)
+                    .map(|ns| Some((*k.get_ref(), ns, k.span())))
+                    .map_err(self.at(k.span())),
             }
         };
         let start = ns(&master.start, "start time")?;
@@ -237,7 +246,10 @@ impl System {
         }
         if let (Some((r, r_ns, span)), Ok(base_ns)) = (record_interval, to_nanoseconds(base_step, "base step")) {
             if base_ns > 0 && (r_ns <= 0 || r_ns % base_ns != 0) {
-                return self.err(span, format!("record interval {r:?} s is not a positive multiple of the base step {base_step:?} s"));
+                return self.err(
+                    span,
+                    format!("record interval {r:?} s is not a positive multiple of the base step {base_step:?} s"),
+                );
             }
         }
         Ok(())
@@ -258,7 +270,9 @@ impl System {
             (None, None) => Algorithm::Default,
             (None, Some(a)) => match Algorithm::parse(a.get_ref()) {
                 Some(a) => a,
-                None => return self.err(a.span(), format!("algorithm '{}' must be \"default\" or \"jacobi\"", a.get_ref())),
+                None => {
+                    return self.err(a.span(), format!("algorithm '{}' must be \"default\" or \"jacobi\"", a.get_ref()))
+                }
             },
         };
         // Periods: given, else the FMU's fixed internal step, else its default step, else the base step.
@@ -266,12 +280,15 @@ impl System {
         for (name, inst) in &self.raw.instances {
             let i = inst.get_ref();
             let md = self.fmus[name].description();
-            let fallback = md.co_simulation.as_ref().and_then(|c| c.fixed_internal_step_size).or(md.default_experiment.step_size);
+            let fallback =
+                md.co_simulation.as_ref().and_then(|c| c.fixed_internal_step_size).or(md.default_experiment.step_size);
             let period = match (&i.period, fallback, &master.base_step) {
                 (Some(p), _, _) => (*p.get_ref(), p.span()),
                 (None, Some(f), _) => (f, i.fmu.span()),
                 (None, None, Some(b)) => (*b.get_ref(), i.fmu.span()),
-                (None, None, None) => return self.err(inst.span(), format!("instance '{name}' needs a period (its FMU suggests none)")),
+                (None, None, None) => {
+                    return self.err(inst.span(), format!("instance '{name}' needs a period (its FMU suggests none)"))
+                }
             };
             if period.0 <= 0.0 || !period.0.is_finite() {
                 return self.err(period.1, format!("period {} of instance '{name}' must be > 0", period.0));
@@ -283,7 +300,8 @@ impl System {
             None => {
                 let mut g = 0u64;
                 for (name, (p, span)) in &periods {
-                    let ns = to_nanoseconds(*p, &format!("period of instance '{name}'")).map_err(self.at(span.clone()))?;
+                    let ns =
+                        to_nanoseconds(*p, &format!("period of instance '{name}'")).map_err(self.at(span.clone()))?;
                     g = gcd(g, ns.max(1) as u64);
                 }
                 if g == 0 {
@@ -299,7 +317,8 @@ impl System {
         let base_span = master.base_step.as_ref().map_or(master_spanned.span(), |b| b.span());
         let mut b = ExecutionBuilder::new(timing, algorithm).map_err(self.at(base_span.clone()))?;
         let mut units = 0;
-        let instance_options = InstanceOptions { debug_logging: options.debug_logging, log_sink: options.log_sink.clone() };
+        let instance_options =
+            InstanceOptions { debug_logging: options.debug_logging, log_sink: options.log_sink.clone() };
         for (name, inst) in &self.raw.instances {
             let (period, span) = periods[name.as_str()].clone();
             if dry_run {
@@ -336,7 +355,15 @@ impl System {
         for c in &self.raw.connections {
             let [from, to] = c.get_ref().as_slice() else {
                 let names: Vec<&str> = c.get_ref().iter().map(|n| n.get_ref().as_str()).collect();
-                return self.err(c.span(), format!("a connection is [output, input], but {:?} has {} name{}", names, names.len(), if names.len() == 1 { "" } else { "s" }));
+                return self.err(
+                    c.span(),
+                    format!(
+                        "a connection is [output, input], but {:?} has {} name{}",
+                        names,
+                        names.len(),
+                        if names.len() == 1 { "" } else { "s" }
+                    ),
+                );
             };
             let made = b.connect(from.get_ref(), to.get_ref()).map_err(self.at(c.span()))?;
             spans.extend(std::iter::repeat_n(c.span(), made));
@@ -349,7 +376,8 @@ impl System {
         if algorithm == Algorithm::Default {
             if let Some(AlgebraicLoop { connections: involved, message }) = b.algebraic_loop() {
                 let line = involved.first().and_then(|&i| builder_span_line(&self.text, &spans, i));
-                let mut lines: Vec<usize> = involved.iter().filter_map(|&i| builder_span_line(&self.text, &spans, i)).collect();
+                let mut lines: Vec<usize> =
+                    involved.iter().filter_map(|&i| builder_span_line(&self.text, &spans, i)).collect();
                 lines.sort_unstable();
                 lines.dedup();
                 let listed: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
@@ -375,7 +403,11 @@ fn builder_span_line(text: &str, spans: &[std::ops::Range<usize>], i: usize) -> 
 }
 
 /// `slave`, noting its calls in `watch`'s breadcrumb as unit number `*units`, if there is one.
-fn watched(slave: Box<dyn crate::slave::Slave>, watch: &Option<Arc<Channel>>, units: &mut u32) -> Box<dyn crate::slave::Slave> {
+fn watched(
+    slave: Box<dyn crate::slave::Slave>,
+    watch: &Option<Arc<Channel>>,
+    units: &mut u32,
+) -> Box<dyn crate::slave::Slave> {
     let Some(channel) = watch else { return slave };
     *units += 1;
     Box::new(Watched::new(slave, *units - 1, channel.clone()))

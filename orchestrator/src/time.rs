@@ -15,7 +15,10 @@ pub fn to_nanoseconds(seconds: f64, what: &str) -> Result<i64> {
     }
     let rounded = ns.round();
     if (ns - rounded).abs() > 1e-6 * rounded.abs().max(1.0) {
-        return Err(Error::new(ErrorKind::Config, format!("{what} = {seconds:?} s is not a whole number of nanoseconds")));
+        return Err(Error::new(
+            ErrorKind::Config,
+            format!("{what} = {seconds:?} s is not a whole number of nanoseconds"),
+        ));
     }
     Ok(rounded as i64)
 }

@@ -74,7 +74,8 @@ pub fn resolve(md: &ModelDescription, name: &str) -> Result<Vec<ElementRef>, Str
                     return Err(format!("variable '{base}' is a scalar and cannot be indexed"));
                 }
                 let dims = array_dims(md, i)?;
-                let indices: Result<Vec<usize>, _> = name[open + 1..name.len() - 1].split(',').map(|s| s.trim().parse::<usize>()).collect();
+                let indices: Result<Vec<usize>, _> =
+                    name[open + 1..name.len() - 1].split(',').map(|s| s.trim().parse::<usize>()).collect();
                 let indices = indices.map_err(|_| format!("bad index in '{name}'"))?;
                 if indices.len() != dims.len() {
                     return Err(format!("'{name}' needs {} indices", dims.len()));
@@ -91,8 +92,11 @@ pub fn resolve(md: &ModelDescription, name: &str) -> Result<Vec<ElementRef>, Str
         }
     }
     // FMI 2.0 structured names: `x` means every `x[...]`, in document order.
-    let found: Vec<ElementRef> =
-        md.structured(name).iter().map(|&i| ElementRef { var: i, element: 0, name: md.variables[i].name.clone() }).collect();
+    let found: Vec<ElementRef> = md
+        .structured(name)
+        .iter()
+        .map(|&i| ElementRef { var: i, element: 0, name: md.variables[i].name.clone() })
+        .collect();
     if found.is_empty() {
         Err(format!("unknown variable '{name}'"))
     } else {

@@ -5,13 +5,13 @@
 //! Frames, rotor numbering and units are defined once, in [`vehicle`] and [`so3`].
 #![deny(missing_docs)]
 
-pub mod parameter;
-pub mod so3;
-pub mod vehicle;
 pub mod control;
 pub mod metrics;
+pub mod parameter;
 pub mod plant;
 pub mod reference;
 pub mod simulation;
+pub mod so3;
+pub mod vehicle;
 
 pub use parameter::InvalidParameter;

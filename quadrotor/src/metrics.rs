@@ -11,10 +11,7 @@
 /// Trapezoidal integral of `f(y_k)` over the samples `(t_k, y_k)`.
 fn trapezoid(t: &[f64], y: &[f64], f: impl Fn(f64) -> f64) -> f64 {
     debug_assert_eq!(t.len(), y.len());
-    t.windows(2)
-        .zip(y.windows(2))
-        .map(|(t, y)| 0.5 * (t[1] - t[0]) * (f(y[0]) + f(y[1])))
-        .sum()
+    t.windows(2).zip(y.windows(2)).map(|(t, y)| 0.5 * (t[1] - t[0]) * (f(y[0]) + f(y[1]))).sum()
 }
 
 /// Integral of the absolute error, ∫|e| dt (definition 5.2).

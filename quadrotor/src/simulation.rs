@@ -21,7 +21,9 @@
 //! measurement and the reference at the start time, is the command the plant starts with (its
 //! motors already turning at that speed when they have a lag).
 
-use crate::control::{ControllerInput, GeometricController, GeometricOutput, GeometricParameters, SampleClock, Sampled};
+use crate::control::{
+    ControllerInput, GeometricController, GeometricOutput, GeometricParameters, SampleClock, Sampled,
+};
 use crate::parameter::InvalidParameter;
 use crate::plant::{Plant, PlantInputs, PlantParams, StepError};
 use crate::reference::{FlatOutput, LinearTrajectory, Trajectory, Waypoints};

@@ -26,9 +26,7 @@ pub fn euler_zyx(r: &Matrix3<f64>) -> Vector3<f64> {
 
 /// The rotation matrix of ZYX Euler angles (roll, pitch, yaw), rad.
 pub fn from_euler_zyx(rpy: &Vector3<f64>) -> Matrix3<f64> {
-    UnitQuaternion::from_euler_angles(rpy.x, rpy.y, rpy.z)
-        .to_rotation_matrix()
-        .into_inner()
+    UnitQuaternion::from_euler_angles(rpy.x, rpy.y, rpy.z).to_rotation_matrix().into_inner()
 }
 
 /// Orthogonality error ‖RᵀR − I‖ (Frobenius).
@@ -55,7 +53,8 @@ mod tests {
         assert!((euler_zyx(&r) - rpy).norm() < 1e-14);
         // R = Rz(yaw) Ry(pitch) Rx(roll)
         let rz = Matrix3::new(1.3f64.cos(), -1.3f64.sin(), 0.0, 1.3f64.sin(), 1.3f64.cos(), 0.0, 0.0, 0.0, 1.0);
-        let ry = Matrix3::new((-0.4f64).cos(), 0.0, (-0.4f64).sin(), 0.0, 1.0, 0.0, -(-0.4f64).sin(), 0.0, (-0.4f64).cos());
+        let ry =
+            Matrix3::new((-0.4f64).cos(), 0.0, (-0.4f64).sin(), 0.0, 1.0, 0.0, -(-0.4f64).sin(), 0.0, (-0.4f64).cos());
         let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.2f64.cos(), -0.2f64.sin(), 0.0, 0.2f64.sin(), 0.2f64.cos());
         assert!((rz * ry * rx - r).norm() < 1e-14);
     }

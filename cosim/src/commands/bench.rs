@@ -83,7 +83,10 @@ pub fn run(args: &Args) -> CommandResult {
         fmus.fly(&mut via_fmus)?;
         flight_bench::fly_native(&mut native)?;
         let difference = flight_bench::max_difference(&via_fmus, &native)?;
-        println!("check: {} rows, largest difference FMU - native {difference:e} (tolerance {tolerance:e})", native.0.len());
+        println!(
+            "check: {} rows, largest difference FMU - native {difference:e} (tolerance {tolerance:e})",
+            native.0.len()
+        );
         if difference > tolerance {
             eprintln!("error: the FMU and native trajectories differ by {difference:e}");
             return Ok(ExitCode::FAILURE);
@@ -134,7 +137,12 @@ fn fleet(args: &Args, vehicles: usize) -> CommandResult {
     let (one, one_set_up, one_flight) = best(1)?;
     let (many, many_set_up, many_flight) = best(vehicles)?;
     let lone = &one.last.0;
-    if let Some(v) = many.last.0.chunks(lone.len()).position(|vehicle| vehicle.iter().zip(lone).any(|(a, b)| a.to_bits() != b.to_bits())) {
+    if let Some(v) = many
+        .last
+        .0
+        .chunks(lone.len())
+        .position(|vehicle| vehicle.iter().zip(lone).any(|(a, b)| a.to_bits() != b.to_bits()))
+    {
         eprintln!("error: vehicle {v} of the fleet ends elsewhere than the lone vehicle");
         return Ok(ExitCode::FAILURE);
     }
@@ -148,7 +156,12 @@ fn fleet(args: &Args, vehicles: usize) -> CommandResult {
         "fleet of {vehicles} closed loops ({} instances, best of 3; every vehicle ends where the lone one does):",
         3 * vehicles
     );
-    println!("  set-up    1 vehicle {:>9.3} ms, {vehicles} vehicles {:>9.3} ms: {:.3} ms per added instance", ms(one_set_up), ms(many_set_up), per_instance * 1e3);
+    println!(
+        "  set-up    1 vehicle {:>9.3} ms, {vehicles} vehicles {:>9.3} ms: {:.3} ms per added instance",
+        ms(one_set_up),
+        ms(many_set_up),
+        per_instance * 1e3
+    );
     println!(
         "  flight    1 vehicle {:>9.3} ms, {vehicles} vehicles {:>9.3} ms: {:.3} ms against {:.3} ms per vehicle-second, ratio {:.3}",
         ms(one_flight),

@@ -61,7 +61,13 @@ pub fn describe(md: &ModelDescription) -> String {
     let e = &md.default_experiment;
     if e.start_time.is_some() || e.stop_time.is_some() || e.step_size.is_some() {
         let f = |x: Option<f64>| x.map_or("-".to_string(), |v| v.to_string());
-        let _ = writeln!(s, "default experiment: start {} stop {} step {}", f(e.start_time), f(e.stop_time), f(e.step_size));
+        let _ = writeln!(
+            s,
+            "default experiment: start {} stop {} step {}",
+            f(e.start_time),
+            f(e.stop_time),
+            f(e.step_size)
+        );
     }
     // The cells of each variable's row, written twice (for the widths, then for the table) into
     // seven reused strings: saves keeping seven strings per variable.

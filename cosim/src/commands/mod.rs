@@ -1,9 +1,9 @@
 //! One module per subcommand.
 
 pub mod bench;
-mod scenario_args;
 pub mod inspect;
 pub mod run;
+mod scenario_args;
 pub mod sweep;
 pub mod thesis;
 

@@ -90,7 +90,8 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         (Some(o), _) => o.clone(),
         (None, Some(o)) => o,
         (None, None) => {
-            let stem = args.system.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "results".into());
+            let stem =
+                args.system.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "results".into());
             PathBuf::from(format!("{stem}.csv"))
         }
     };

@@ -17,13 +17,14 @@ use std::process::ExitCode;
 use std::sync::Mutex;
 
 use experiment::sweep::{
-    cases, fly_case, run_sweep, sr_scenarios, summarise, to_csv, to_markdown, CaseResult, SweepCase, SweepGroup, SweepPlan,
+    cases, fly_case, run_sweep, sr_scenarios, summarise, to_csv, to_markdown, CaseResult, SweepCase, SweepGroup,
+    SweepPlan,
 };
+use experiment::Scenario;
 use orchestrator::isolation::pool::{self, JobEnd, Pool};
 use orchestrator::isolation::rows::announce_units;
 use orchestrator::isolation::supervisor::signal_name;
 use orchestrator::{Observer, System};
-use experiment::Scenario;
 
 use super::scenario_args::ScenarioArgs;
 use super::CommandResult;
@@ -207,7 +208,8 @@ impl Interrupted {
                 None => groups.push((name, vec![case.seed.to_string()])),
             }
         }
-        let list: Vec<String> = groups.iter().map(|(name, seeds)| format!("{name} seeds {}", seeds.join(", "))).collect();
+        let list: Vec<String> =
+            groups.iter().map(|(name, seeds)| format!("{name} seeds {}", seeds.join(", "))).collect();
         format!(
             "**Interrupted** ({}) with {} of {} cases finished; the figures below are of those. Cases that did not run (stopped, or never started): {}.\n\n",
             signal_name(self.signal),
@@ -219,11 +221,19 @@ impl Interrupted {
 }
 
 /// The cases in worker processes, each this command again (see [`serve_cases`]).
-fn run_in_workers(args: &Args, plan: &SweepPlan, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Finished, Box<dyn std::error::Error>> {
+fn run_in_workers(
+    args: &Args,
+    plan: &SweepPlan,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Finished, Box<dyn std::error::Error>> {
     let all = cases(plan);
     let results: Mutex<Vec<Option<CaseResult>>> = Mutex::new(vec![None; all.len()]);
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let workers = Pool { workers: plan.threads, limits: crate::supervised::limits(args.timeout, Some(args.call_timeout)), capacity: 1 << 16 };
+    let workers = Pool {
+        workers: plan.threads,
+        limits: crate::supervised::limits(args.timeout, Some(args.call_timeout)),
+        capacity: 1 << 16,
+    };
     let exe = std::env::current_exe()?;
     let command = || {
         let mut c = std::process::Command::new(&exe);

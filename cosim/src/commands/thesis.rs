@@ -6,9 +6,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
+use experiment::questions;
 use experiment::report::{write_report, ReportContext};
 use experiment::reproduction::{load_all, reproduce, shape};
-use experiment::questions;
 
 use super::scenario_args::ScenarioArgs;
 use super::CommandResult;

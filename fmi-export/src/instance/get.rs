@@ -13,31 +13,23 @@ use crate::value_refs::element_name;
 impl<M: Model> Instance<M> {
     /// Reads every element behind `vrs`, handing each to `put(position, value)`; returns the
     /// number of elements. Allocates nothing.
-    pub fn get_each<T: Scalar>(
-        &mut self,
-        vrs: &[u32],
-        mut put: impl FnMut(usize, T),
-    ) -> CallResult<usize> {
+    pub fn get_each<T: Scalar>(&mut self, vrs: &[u32], mut put: impl FnMut(usize, T)) -> CallResult<usize> {
         let variables = M::variables();
         let mut position = 0;
         for &vr in vrs {
             match self.span(vr, T::TYPE)? {
                 Span::Time => {
-                    let time = T::from_time(self.core.time)
-                        .ok_or_else(|| Failure::error("time is a Float64 variable"))?;
+                    let time =
+                        T::from_time(self.core.time).ok_or_else(|| Failure::error("time is a Float64 variable"))?;
                     put(position, time);
                     position += 1;
                 }
                 Span::Elements { var, first, count } => {
                     let variable = &variables[var];
                     for element in first..first + count {
-                        let value =
-                            T::get(&mut self.core.model, variable.id, element).map_err(|e| {
-                                Failure::error(format!(
-                                    "reading '{}': {e}",
-                                    element_name(variable, element)
-                                ))
-                            })?;
+                        let value = T::get(&mut self.core.model, variable.id, element).map_err(|e| {
+                            Failure::error(format!("reading '{}': {e}", element_name(variable, element)))
+                        })?;
                         put(position, value);
                         position += 1;
                     }
@@ -82,8 +74,8 @@ impl<M: Model> Instance<M> {
             let slots = &mut out[position..position + span.len()];
             match *span {
                 Span::Time => {
-                    slots[0] = T::from_time(self.core.time)
-                        .ok_or_else(|| Failure::error("time is a Float64 variable"))?;
+                    slots[0] =
+                        T::from_time(self.core.time).ok_or_else(|| Failure::error("time is a Float64 variable"))?;
                 }
                 Span::Elements { var, first, count } => {
                     let variable = &variables[var];
@@ -107,10 +99,7 @@ impl<M: Model> Instance<M> {
     /// Reads strings and keeps them alive until the next call.
     pub fn get_strings(&mut self, vrs: &[u32]) -> CallResult<&[CString]> {
         let values: Vec<String> = self.get(vrs)?;
-        self.strings = values
-            .into_iter()
-            .map(|s| CString::new(s.replace('\0', " ")).unwrap_or_default())
-            .collect();
+        self.strings = values.into_iter().map(|s| CString::new(s.replace('\0', " ")).unwrap_or_default()).collect();
         Ok(&self.strings)
     }
 }

@@ -32,7 +32,10 @@ pub(super) fn list_failed<M: Model>(what: &str, spans: &[Span], e: ModelError) -
             Span::Elements { var, first, count } => Some(format!("'{}'", span_name(&variables[var], first, count))),
         })
         .collect();
-    Failure { status: if e.discard { Status::Discard } else { Status::Error }, message: format!("{what} {}: {e}", names.join(", ")) }
+    Failure {
+        status: if e.discard { Status::Discard } else { Status::Error },
+        message: format!("{what} {}: {e}", names.join(", ")),
+    }
 }
 
 /// What `vr` stands for in an instance of `M` created through `version`, checked to be of
@@ -48,12 +51,8 @@ pub(super) fn span_of<M: Model>(refs: &ValueRefs, version: FmiVersion, vr: u32, 
     let (actual, span) = match target {
         None => return Err(unknown_reference(vr)),
         Some(Target::Time) => (VarType::Float64, Span::Time),
-        Some(Target::Element { var, element }) => {
-            (variables[var].ty, Span::Elements { var, first: element, count: 1 })
-        }
-        Some(Target::Whole { var }) => {
-            (variables[var].ty, Span::Elements { var, first: 0, count: refs.len(var) })
-        }
+        Some(Target::Element { var, element }) => (variables[var].ty, Span::Elements { var, first: element, count: 1 }),
+        Some(Target::Whole { var }) => (variables[var].ty, Span::Elements { var, first: 0, count: refs.len(var) }),
     };
     if actual != ty {
         return Err(wrong_type::<M>(version, vr, span, actual, ty));

@@ -50,12 +50,22 @@ pub trait Scalar: Sized + Clone + std::fmt::Debug {
     }
     /// Reads `runs` of the model's block of outputs of this type into `out`; false if the model
     /// keeps no such block (see [`Model::f64_outputs`]).
-    fn read_block<M: Model>(_model: &mut M, _layout: &BlockLayout<M::Var>, _runs: &[Run], _out: &mut [Self]) -> ModelResult<bool> {
+    fn read_block<M: Model>(
+        _model: &mut M,
+        _layout: &BlockLayout<M::Var>,
+        _runs: &[Run],
+        _out: &mut [Self],
+    ) -> ModelResult<bool> {
         Ok(false)
     }
     /// Writes `values` into `runs` of the model's block of inputs of this type; false if the
     /// model lends no such block (see [`Model::f64_inputs`]).
-    fn write_block<M: Model>(_model: &mut M, _layout: &BlockLayout<M::Var>, _runs: &[Run], _values: &[Self]) -> ModelResult<bool> {
+    fn write_block<M: Model>(
+        _model: &mut M,
+        _layout: &BlockLayout<M::Var>,
+        _runs: &[Run],
+        _values: &[Self],
+    ) -> ModelResult<bool> {
         Ok(false)
     }
     /// Whether a value passes every check that does not depend on its variable.
@@ -126,7 +136,12 @@ impl Scalar for f64 {
     fn from_time(time: f64) -> Option<Self> {
         Some(time)
     }
-    fn read_block<M: Model>(model: &mut M, layout: &BlockLayout<M::Var>, runs: &[Run], out: &mut [Self]) -> ModelResult<bool> {
+    fn read_block<M: Model>(
+        model: &mut M,
+        layout: &BlockLayout<M::Var>,
+        runs: &[Run],
+        out: &mut [Self],
+    ) -> ModelResult<bool> {
         let Some(block) = model.f64_outputs(layout)? else {
             return Ok(false);
         };
@@ -140,7 +155,12 @@ impl Scalar for f64 {
         }
         Ok(true)
     }
-    fn write_block<M: Model>(model: &mut M, layout: &BlockLayout<M::Var>, runs: &[Run], values: &[Self]) -> ModelResult<bool> {
+    fn write_block<M: Model>(
+        model: &mut M,
+        layout: &BlockLayout<M::Var>,
+        runs: &[Run],
+        values: &[Self],
+    ) -> ModelResult<bool> {
         let Some(block) = model.f64_inputs(layout) else {
             return Ok(false);
         };
@@ -240,4 +260,3 @@ mod tests {
         }
     }
 }
-

@@ -68,15 +68,19 @@ impl<M: Model> Instance<M> {
     /// [`Instance::set_each`] for values that need no conversion: a call that sets only inputs
     /// writes them into the model's block of inputs if it lends one.
     pub fn set_from<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> CallResult<Status> {
-        let check = |variable: &Variable<M::Var>, position: usize, end: usize| {
-            T::check_all(&values[position..end], variable)
-        };
-        self.set_with(vrs, values.len(), || T::all_plain(values), check, &|i| values[i].clone(), |model, layout, list, runs| {
-            match runs {
+        let check =
+            |variable: &Variable<M::Var>, position: usize, end: usize| T::check_all(&values[position..end], variable);
+        self.set_with(
+            vrs,
+            values.len(),
+            || T::all_plain(values),
+            check,
+            &|i| values[i].clone(),
+            |model, layout, list, runs| match runs {
                 Some(runs) if T::write_block(model, layout, runs, values)? => Ok(()),
                 _ => T::set_list(model, list, values),
-            }
-        })
+            },
+        )
     }
 
     /// Checks a set call, then applies it. `plain()` says whether every value passes the checks
@@ -107,12 +111,11 @@ impl<M: Model> Instance<M> {
         }
         let count = set.count();
         if count != n_values {
-            return Err(Failure::error(format!(
-                "{n_values} values given for value references with {count} elements"
-            )));
+            return Err(Failure::error(format!("{n_values} values given for value references with {count} elements")));
         }
         if let (true, Some(list)) = (set.inputs_only(), set.elements()) {
-            write_inputs(&mut self.core.model, &self.inputs, list, set.runs()).map_err(|e| list_failed::<M>("setting", set.spans(), e))?;
+            write_inputs(&mut self.core.model, &self.inputs, list, set.runs())
+                .map_err(|e| list_failed::<M>("setting", set.spans(), e))?;
             return Ok(Status::Ok);
         }
         let resolved = std::mem::take(&mut self.last_set);
@@ -156,11 +159,7 @@ impl<M: Model> Instance<M> {
 
     /// Writes the checked values of a set call to the elements `spans` stand for (see
     /// [`Instance::set_each`]).
-    fn apply<T: Scalar>(
-        &mut self,
-        spans: &[Span],
-        value: impl Fn(usize) -> T,
-    ) -> CallResult<Status> {
+    fn apply<T: Scalar>(&mut self, spans: &[Span], value: impl Fn(usize) -> T) -> CallResult<Status> {
         let variables = M::variables();
         // Apply, remembering each element's previous value to write it back if the model
         // refuses a later one (a model that cannot say what is there is copied whole instead).
@@ -183,8 +182,7 @@ impl<M: Model> Instance<M> {
                         }
                     }
                 }
-                if let Err(e) = T::set(&mut self.core.model, variable.id, element, value(position))
-                {
+                if let Err(e) = T::set(&mut self.core.model, variable.id, element, value(position)) {
                     refused = Some(Failure {
                         status: if e.discard { Status::Discard } else { Status::Error },
                         message: format!("setting '{}': {e}", element_name(variable, element)),

@@ -8,8 +8,8 @@ use fmi_export::fmi2::{Fmi2Status, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE};
 use fmi_export::fmi3::Fmi3Status;
 
 use crate::drive::{
-    fmi2_new, fmi2_new_with, fmi2_real, fmi2_start, fmi3_new, fmi3_new_with, fmi3_reals,
-    fmi3_start, fmi3_step, refs2, refs3,
+    fmi2_new, fmi2_new_with, fmi2_real, fmi2_start, fmi3_new, fmi3_new_with, fmi3_reals, fmi3_start, fmi3_step, refs2,
+    refs3,
 };
 use crate::importer::{cstr, fmi2_callbacks, fmi3_logger, Log, NULL_ENV_LOG};
 use crate::model::TOKEN;
@@ -165,11 +165,7 @@ fn non_finite_input_is_refused_and_changes_nothing() {
         // The first value is fine, the second is not: neither is applied.
         let vrs = [refs["u"], refs["gain"]];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 2, [0.75, f64::NAN].as_ptr()), Fmi2Status::Error);
-        assert!(
-            log.has(&["fmi2SetReal", "gain", "NaN", "not a finite number"]),
-            "{:?}",
-            log.entries()
-        );
+        assert!(log.has(&["fmi2SetReal", "gain", "NaN", "not a finite number"]), "{:?}", log.entries());
         assert_eq!(fmi2_real(c, refs["u"]), 0.5);
         assert_eq!(fmi2_real(c, refs["gain"]), 2.0);
         fmi2FreeInstance(c);
@@ -211,10 +207,7 @@ fn outputs_calculated_and_fixed_parameters_cannot_be_set() {
     assert_eq!(unsafe { fmi2SetReal(c, vrs.as_ptr(), 2, [1.0, 3.0].as_ptr()) }, Fmi2Status::Ok);
     assert_eq!(fmi2_real(c, refs["y[2]"]), 3.0 * fmi2_real(c, refs["x"]));
     // Out of the declared range.
-    assert_eq!(
-        unsafe { fmi2SetInteger(fmi2_new(&log), &refs["substeps"], 1, &0) },
-        Fmi2Status::Error
-    );
+    assert_eq!(unsafe { fmi2SetInteger(fmi2_new(&log), &refs["substeps"], 1, &0) }, Fmi2Status::Error);
     assert!(log.has(&["'substeps' = 0 is outside [1, 1000]"]), "{:?}", log.entries());
     unsafe { fmi2FreeInstance(c) };
 }
@@ -230,12 +223,9 @@ fn bad_steps_are_refused_with_expected_and_actual() {
         fmi2FreeInstance(c);
     }
     assert!(log.has(&["fmi2DoStep", "expected 0.25, got 0.3"]), "{:?}", log.entries());
-    for (h, why) in [
-        (0.0, "must be > 0"),
-        (-0.1, "must be > 0"),
-        (f64::NAN, "must be > 0"),
-        (1.5, "past the stop time 1"),
-    ] {
+    for (h, why) in
+        [(0.0, "must be > 0"), (-0.1, "must be > 0"), (f64::NAN, "must be > 0"), (1.5, "past the stop time 1")]
+    {
         let i = fmi3_new(&log);
         fmi3_start(i);
         let (status, last) = fmi3_step(i, 0.0, h);
@@ -260,23 +250,13 @@ fn a_discarded_step_keeps_the_model() {
         assert!(log.has(&["fmi2DoStep", "max_step"]), "{:?}", log.entries());
         // stepFailed: the last successful time and the model are those before the step.
         let mut last = f64::NAN;
-        assert_eq!(
-            fmi2GetRealStatus(c, fmi_export::fmi2::FMI2_LAST_SUCCESSFUL_TIME, &mut last),
-            Fmi2Status::Ok
-        );
+        assert_eq!(fmi2GetRealStatus(c, fmi_export::fmi2::FMI2_LAST_SUCCESSFUL_TIME, &mut last), Fmi2Status::Ok);
         assert_eq!(last, 0.1);
         let mut terminated = FMI2_TRUE;
-        assert_eq!(
-            fmi2GetBooleanStatus(c, fmi_export::fmi2::FMI2_TERMINATED, &mut terminated),
-            Fmi2Status::Ok
-        );
+        assert_eq!(fmi2GetBooleanStatus(c, fmi_export::fmi2::FMI2_TERMINATED, &mut terminated), Fmi2Status::Ok);
         assert_eq!(terminated, FMI2_FALSE);
         assert_eq!(fmi2_real(c, refs["x"]), x);
-        assert_eq!(
-            fmi2DoStep(c, 0.1, 0.1, FMI2_TRUE),
-            Fmi2Status::Error,
-            "stepFailed allows no step"
-        );
+        assert_eq!(fmi2DoStep(c, 0.1, 0.1, FMI2_TRUE), Fmi2Status::Error, "stepFailed allows no step");
         fmi2FreeInstance(c);
     }
     // FMI 3.0 stays in Step Mode: a shorter retry succeeds.
@@ -339,39 +319,17 @@ fn a_wrong_guid_or_interface_gives_null_and_a_message() {
     let callbacks = fmi2_callbacks(&log);
     let (name, wrong) = (cstr("dq"), cstr("{00000000-0000-0000-0000-000000000000}"));
     let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_CO_SIMULATION,
-            wrong.as_ptr(),
-            null(),
-            &callbacks,
-            FMI2_FALSE,
-            FMI2_FALSE,
-        )
+        fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, wrong.as_ptr(), null(), &callbacks, FMI2_FALSE, FMI2_FALSE)
     };
     assert!(c.is_null());
-    assert!(
-        log.has(&["fmi2Instantiate", "GUID mismatch", TOKEN, "{00000000"]),
-        "{:?}",
-        log.entries()
-    );
+    assert!(log.has(&["fmi2Instantiate", "GUID mismatch", TOKEN, "{00000000"]), "{:?}", log.entries());
     let guid = cstr(TOKEN);
-    let c = unsafe {
-        fmi2Instantiate(name.as_ptr(), 0, guid.as_ptr(), null(), &callbacks, FMI2_FALSE, FMI2_FALSE)
-    };
+    let c = unsafe { fmi2Instantiate(name.as_ptr(), 0, guid.as_ptr(), null(), &callbacks, FMI2_FALSE, FMI2_FALSE) };
     assert!(c.is_null());
     assert!(log.has(&["fmi2Instantiate", "co-simulation"]), "{:?}", log.entries());
     // Without any callbacks nothing can be logged, but nothing crashes either.
     let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_CO_SIMULATION,
-            wrong.as_ptr(),
-            null(),
-            null(),
-            FMI2_FALSE,
-            FMI2_FALSE,
-        )
+        fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, wrong.as_ptr(), null(), null(), FMI2_FALSE, FMI2_FALSE)
     };
     assert!(c.is_null());
 
@@ -393,29 +351,13 @@ fn a_wrong_guid_or_interface_gives_null_and_a_message() {
         )
     };
     assert!(i.is_null());
-    assert!(
-        NULL_ENV_LOG.has(&["fmi3InstantiateCoSimulation", "token mismatch"]),
-        "{:?}",
-        NULL_ENV_LOG.entries()
-    );
+    assert!(NULL_ENV_LOG.has(&["fmi3InstantiateCoSimulation", "token mismatch"]), "{:?}", NULL_ENV_LOG.entries());
     let log = Log::new();
     let i = unsafe {
-        fmi3InstantiateModelExchange(
-            name.as_ptr(),
-            guid.as_ptr(),
-            null(),
-            false,
-            false,
-            log.env(),
-            Some(fmi3_logger),
-        )
+        fmi3InstantiateModelExchange(name.as_ptr(), guid.as_ptr(), null(), false, false, log.env(), Some(fmi3_logger))
     };
     assert!(i.is_null());
-    assert!(
-        log.has(&["fmi3InstantiateModelExchange", "co-simulation only"]),
-        "{:?}",
-        log.entries()
-    );
+    assert!(log.has(&["fmi3InstantiateModelExchange", "co-simulation only"]), "{:?}", log.entries());
     let i = unsafe {
         fmi3InstantiateCoSimulation(
             name.as_ptr(),
@@ -463,11 +405,9 @@ fn resource_locations_reach_the_model() {
         assert_eq!(fmi2GetString(c, &refs["label"], 1, &mut text), Fmi2Status::Ok);
         std::ffi::CStr::from_ptr(text).to_string_lossy().into_owned()
     };
-    for uri in [
-        "file:///opt/my%20fmu/resources/",
-        "file:/opt/my%20fmu/resources/",
-        "file://localhost/opt/my%20fmu/resources/",
-    ] {
+    for uri in
+        ["file:///opt/my%20fmu/resources/", "file:/opt/my%20fmu/resources/", "file://localhost/opt/my%20fmu/resources/"]
+    {
         let c = fmi2_new_with(&log, Some(uri));
         fmi2_start(c);
         assert_eq!(read_label(c), "/opt/my fmu/resources/");
@@ -477,11 +417,7 @@ fn resource_locations_reach_the_model() {
     let c = fmi2_new_with(&log, Some("http://example.org/r"));
     fmi2_start(c);
     assert_eq!(read_label(c), "a 100% <label>");
-    assert!(
-        log.entries().iter().any(|e| e.status == 1 && e.category == "logStatusWarning"),
-        "{:?}",
-        log.entries()
-    );
+    assert!(log.entries().iter().any(|e| e.status == 1 && e.category == "logStatusWarning"), "{:?}", log.entries());
     unsafe { fmi2FreeInstance(c) };
 
     let refs = refs3();
@@ -490,10 +426,7 @@ fn resource_locations_reach_the_model() {
         fmi3_start(i);
         let mut text: *const c_char = null();
         assert_eq!(unsafe { fmi3GetString(i, &refs["label"], 1, &mut text, 1) }, Fmi3Status::Ok);
-        assert_eq!(
-            unsafe { std::ffi::CStr::from_ptr(text) }.to_str().unwrap(),
-            "/opt/fmu/resources"
-        );
+        assert_eq!(unsafe { std::ffi::CStr::from_ptr(text) }.to_str().unwrap(), "/opt/fmu/resources");
         unsafe { fmi3FreeInstance(i) };
     }
 }
@@ -507,11 +440,7 @@ fn debug_logging_categories() {
     unsafe {
         assert_eq!(fmi2SetDebugLogging(c, FMI2_TRUE, 1, good.as_ptr()), Fmi2Status::Ok);
         fmi2_start(c);
-        assert!(
-            log.entries().iter().any(|e| e.category == "logEvents" && e.status == 0),
-            "{:?}",
-            log.entries()
-        );
+        assert!(log.entries().iter().any(|e| e.category == "logEvents" && e.status == 0), "{:?}", log.entries());
         let bad = [cstr("logNonsense")];
         let bad: Vec<*const c_char> = bad.iter().map(|s| s.as_ptr()).collect();
         assert_eq!(fmi2SetDebugLogging(c, FMI2_TRUE, 1, bad.as_ptr()), Fmi2Status::Error);

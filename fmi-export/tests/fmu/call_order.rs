@@ -32,10 +32,7 @@ fn fmi2_into(state: S, log: &Log) -> *mut c_void {
         match state {
             Instantiated => {}
             Initialization => {
-                assert_eq!(
-                    fmi2SetupExperiment(c, FMI2_FALSE, 0.0, 0.0, FMI2_TRUE, 1.0),
-                    Fmi2Status::Ok
-                );
+                assert_eq!(fmi2SetupExperiment(c, FMI2_FALSE, 0.0, 0.0, FMI2_TRUE, 1.0), Fmi2Status::Ok);
                 assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
             }
             Step => fmi2_start(c),
@@ -64,16 +61,8 @@ fn fmi2_state_table() {
             Box::new(|c| unsafe { fmi2SetupExperiment(c, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0) }),
             &[Instantiated],
         ),
-        (
-            "fmi2EnterInitializationMode",
-            Box::new(|c| unsafe { fmi2EnterInitializationMode(c) }),
-            &[Instantiated],
-        ),
-        (
-            "fmi2ExitInitializationMode",
-            Box::new(|c| unsafe { fmi2ExitInitializationMode(c) }),
-            &[Initialization],
-        ),
+        ("fmi2EnterInitializationMode", Box::new(|c| unsafe { fmi2EnterInitializationMode(c) }), &[Instantiated]),
+        ("fmi2ExitInitializationMode", Box::new(|c| unsafe { fmi2ExitInitializationMode(c) }), &[Initialization]),
         ("fmi2DoStep", Box::new(|c| unsafe { fmi2DoStep(c, 0.0, 0.1, FMI2_TRUE) }), &[Step]),
         ("fmi2Terminate", Box::new(|c| unsafe { fmi2Terminate(c) }), &[Step]),
         (
@@ -92,11 +81,7 @@ fn fmi2_state_table() {
             &[Step, Terminated],
         ),
         ("fmi2CancelStep", Box::new(|c| unsafe { fmi2CancelStep(c) }), &[]),
-        (
-            "fmi2Reset",
-            Box::new(|c| unsafe { fmi2Reset(c) }),
-            &[Instantiated, Initialization, Step, Terminated, Error],
-        ),
+        ("fmi2Reset", Box::new(|c| unsafe { fmi2Reset(c) }), &[Instantiated, Initialization, Step, Terminated, Error]),
     ];
     let log = Log::new();
     for (name, call, allowed) in &calls {
@@ -107,11 +92,7 @@ fn fmi2_state_table() {
                 assert_eq!(status, Fmi2Status::Ok, "{name} in {state:?}: {:?}", log.entries());
             } else {
                 assert_eq!(status, Fmi2Status::Error, "{name} in {state:?}");
-                assert!(
-                    log.has(&[name]),
-                    "{name} in {state:?} logged nothing: {:?}",
-                    log.entries()
-                );
+                assert!(log.has(&[name]), "{name} in {state:?} logged nothing: {:?}", log.entries());
                 // Error is sticky: no more progress, but outputs stay readable.
                 assert_eq!(unsafe { fmi2DoStep(c, 0.0, 0.1, FMI2_TRUE) }, Fmi2Status::Error);
                 assert_eq!(unsafe { fmi2GetReal(c, &x, 1, &mut 0.0) }, Fmi2Status::Ok);
@@ -127,10 +108,7 @@ fn fmi3_into(state: S, log: &Log) -> *mut c_void {
         match state {
             Instantiated => {}
             Initialization => {
-                assert_eq!(
-                    fmi3EnterInitializationMode(instance, false, 0.0, 0.0, true, 1.0),
-                    Fmi3Status::Ok
-                );
+                assert_eq!(fmi3EnterInitializationMode(instance, false, 0.0, 0.0, true, 1.0), Fmi3Status::Ok);
             }
             Step => fmi3_start(instance),
             Terminated => {
@@ -157,11 +135,7 @@ fn fmi3_state_table() {
             Box::new(|i| unsafe { fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0) }),
             &[Instantiated],
         ),
-        (
-            "fmi3ExitInitializationMode",
-            Box::new(|i| unsafe { fmi3ExitInitializationMode(i) }),
-            &[Initialization],
-        ),
+        ("fmi3ExitInitializationMode", Box::new(|i| unsafe { fmi3ExitInitializationMode(i) }), &[Initialization]),
         ("fmi3DoStep", Box::new(|i| fmi3_step(i, 0.0, 0.1).0), &[Step]),
         ("fmi3Terminate", Box::new(|i| unsafe { fmi3Terminate(i) }), &[Step]),
         (
@@ -177,11 +151,7 @@ fn fmi3_state_table() {
         ("fmi3EnterStepMode", Box::new(|i| unsafe { fmi3EnterStepMode(i) }), &[]),
         ("fmi3EnterEventMode", Box::new(|i| unsafe { fmi3EnterEventMode(i) }), &[]),
         ("fmi3EnterConfigurationMode", Box::new(|i| unsafe { fmi3EnterConfigurationMode(i) }), &[]),
-        (
-            "fmi3Reset",
-            Box::new(|i| unsafe { fmi3Reset(i) }),
-            &[Instantiated, Initialization, Step, Terminated, Error],
-        ),
+        ("fmi3Reset", Box::new(|i| unsafe { fmi3Reset(i) }), &[Instantiated, Initialization, Step, Terminated, Error]),
     ];
     let log = Log::new();
     for (name, call, allowed) in &calls {
@@ -192,11 +162,7 @@ fn fmi3_state_table() {
                 assert_eq!(status, Fmi3Status::Ok, "{name} in {state:?}: {:?}", log.entries());
             } else {
                 assert_eq!(status, Fmi3Status::Error, "{name} in {state:?}");
-                assert!(
-                    log.has(&[name]),
-                    "{name} in {state:?} logged nothing: {:?}",
-                    log.entries()
-                );
+                assert!(log.has(&[name]), "{name} in {state:?} logged nothing: {:?}", log.entries());
                 assert_eq!(fmi3_step(instance, 0.0, 0.1).0, Fmi3Status::Error);
             }
             unsafe { fmi3FreeInstance(instance) };

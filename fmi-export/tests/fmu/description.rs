@@ -48,8 +48,7 @@ fn fmi2_description() {
     for (position, var) in vars.iter().enumerate() {
         assert_eq!(var.attr("valueReference"), Some(position.to_string().as_str()));
     }
-    let by_name: HashMap<&str, &Node> =
-        vars.iter().map(|v| (v.attr("name").unwrap(), *v)).collect();
+    let by_name: HashMap<&str, &Node> = vars.iter().map(|v| (v.attr("name").unwrap(), *v)).collect();
     let time = by_name["time"];
     assert_eq!(time.attr("causality"), Some("independent"));
     assert_eq!(time.child("Real").unwrap().attr("start"), None);
@@ -59,8 +58,7 @@ fn fmi2_description() {
     assert_eq!(&names[mat - 3..mat], ["y[1]", "y[2]", "y[3]"]);
 
     // Start values from the default instance, none for calculated variables.
-    let start =
-        |name: &str, ty: &str| by_name[name].child(ty).unwrap().attr("start").map(str::to_string);
+    let start = |name: &str, ty: &str| by_name[name].child(ty).unwrap().attr("start").map(str::to_string);
     assert_eq!(start("k", "Real").map(|s| s.parse::<f64>().unwrap()), Some(1.0));
     assert_eq!(start("u", "Real").map(|s| s.parse::<f64>().unwrap()), Some(0.0));
     assert_eq!(start("max_step", "Real").map(|s| s.parse::<f64>().unwrap()), Some(1e300));
@@ -92,9 +90,7 @@ fn fmi2_description() {
         .unwrap()
         .all("Unknown")
         .iter()
-        .map(|u| {
-            (u.attr("index").unwrap().to_string(), u.attr("dependencies").unwrap().to_string())
-        })
+        .map(|u| (u.attr("index").unwrap().to_string(), u.attr("dependencies").unwrap().to_string()))
         .collect();
     let mut expected = vec![(index_of("x"), String::new())];
     for name in ["y[1]", "y[2]", "y[3]", "mat[1,1]", "mat[1,2]", "mat[2,1]", "mat[2,2]"] {
@@ -102,24 +98,14 @@ fn fmi2_description() {
     }
     expected.push((index_of("steps"), String::new()));
     assert_eq!(outputs, expected);
-    let initial: Vec<&str> = structure
-        .child("InitialUnknowns")
-        .unwrap()
-        .all("Unknown")
-        .iter()
-        .map(|u| u.attr("index").unwrap())
-        .collect();
+    let initial: Vec<&str> =
+        structure.child("InitialUnknowns").unwrap().all("Unknown").iter().map(|u| u.attr("index").unwrap()).collect();
     assert!(initial.contains(&index_of("tau").as_str()));
     assert!(initial.contains(&index_of("steps").as_str()));
     assert_eq!(initial.len(), expected.len() + 1);
 
-    let categories: Vec<&str> = root
-        .child("LogCategories")
-        .unwrap()
-        .all("Category")
-        .iter()
-        .map(|c| c.attr("name").unwrap())
-        .collect();
+    let categories: Vec<&str> =
+        root.child("LogCategories").unwrap().all("Category").iter().map(|c| c.attr("name").unwrap()).collect();
     assert!(categories.contains(&"logStatusError") && categories.contains(&"logEvents"));
 }
 
@@ -149,8 +135,7 @@ fn fmi3_description() {
         .collect();
     let vars = variables(&root);
     assert_eq!(vars.len(), 1 + Dahlquist::variables().len());
-    let by_name: HashMap<&str, &Node> =
-        vars.iter().map(|v| (v.attr("name").unwrap(), *v)).collect();
+    let by_name: HashMap<&str, &Node> = vars.iter().map(|v| (v.attr("name").unwrap(), *v)).collect();
     for (var, node) in Dahlquist::variables().iter().zip(&vars[1..]) {
         assert_eq!(node.attr("name"), Some(var.name));
         // Units only through declaredType, never on the variable itself.
@@ -164,11 +149,8 @@ fn fmi3_description() {
             }
             None => assert_eq!(node.attr("declaredType"), None, "{}", var.name),
         }
-        let dims: Vec<usize> = node
-            .all("Dimension")
-            .iter()
-            .map(|d| d.attr("start").unwrap().parse().unwrap())
-            .collect();
+        let dims: Vec<usize> =
+            node.all("Dimension").iter().map(|d| d.attr("start").unwrap().parse().unwrap()).collect();
         assert_eq!(dims, var.shape, "{}", var.name);
     }
     assert_eq!(types[by_name["time"].attr("declaredType").unwrap()].attr("unit"), Some("s"));
@@ -185,27 +167,14 @@ fn fmi3_description() {
     let outputs: Vec<(String, String)> = structure
         .all("Output")
         .iter()
-        .map(|o| {
-            (
-                o.attr("valueReference").unwrap().to_string(),
-                o.attr("dependencies").unwrap().to_string(),
-            )
-        })
+        .map(|o| (o.attr("valueReference").unwrap().to_string(), o.attr("dependencies").unwrap().to_string()))
         .collect();
     assert_eq!(
         outputs,
-        [
-            (vr("x"), String::new()),
-            (vr("y"), vr("u")),
-            (vr("mat"), vr("u")),
-            (vr("steps"), String::new())
-        ]
+        [(vr("x"), String::new()), (vr("y"), vr("u")), (vr("mat"), vr("u")), (vr("steps"), String::new())]
     );
-    let initial: Vec<String> = structure
-        .all("InitialUnknown")
-        .iter()
-        .map(|u| u.attr("valueReference").unwrap().to_string())
-        .collect();
+    let initial: Vec<String> =
+        structure.all("InitialUnknown").iter().map(|u| u.attr("valueReference").unwrap().to_string()).collect();
     assert_eq!(initial, [vr("x"), vr("y"), vr("mat"), vr("tau"), vr("steps")]);
 }
 
@@ -236,10 +205,7 @@ fn check_committed_compares_both_files() {
         std::fs::write(dir.join(version).join("modelDescription.xml"), xml).unwrap();
     }
     let no_scalar = check_committed::<Dahlquist>(&dir).unwrap_err().to_string();
-    assert!(
-        no_scalar.contains("fmi3-scalar") && no_scalar.contains("cannot be read"),
-        "{no_scalar}"
-    );
+    assert!(no_scalar.contains("fmi3-scalar") && no_scalar.contains("cannot be read"), "{no_scalar}");
     let (version, xml) = &all[2];
     std::fs::create_dir_all(dir.join(version)).unwrap();
     std::fs::write(dir.join(version).join("modelDescription.xml"), xml).unwrap();

@@ -94,10 +94,7 @@ pub fn fmi3_new(log: &Log) -> *mut c_void {
 /// Instantiated -> initialised (start 0, stop 1) -> step mode.
 pub fn fmi3_start(instance: *mut c_void) {
     unsafe {
-        assert_eq!(
-            fmi3EnterInitializationMode(instance, false, 0.0, 0.0, true, 1.0),
-            Fmi3Status::Ok
-        );
+        assert_eq!(fmi3EnterInitializationMode(instance, false, 0.0, 0.0, true, 1.0), Fmi3Status::Ok);
         assert_eq!(fmi3ExitInitializationMode(instance), Fmi3Status::Ok);
     }
 }
@@ -111,9 +108,7 @@ pub fn fmi3_reals(instance: *mut c_void, vr: u32, n: usize) -> Vec<f64> {
 /// One FMI 3.0 step; returns the status and lastSuccessfulTime.
 pub fn fmi3_step(instance: *mut c_void, t: f64, h: f64) -> (Fmi3Status, f64) {
     let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
-    let status = unsafe {
-        fmi3DoStep(instance, t, h, true, &mut event, &mut terminate, &mut early, &mut last)
-    };
+    let status = unsafe { fmi3DoStep(instance, t, h, true, &mut event, &mut terminate, &mut early, &mut last) };
     assert!(!event && !terminate && !early);
     (status, last)
 }

@@ -8,8 +8,8 @@ use fmi_export::fmi2::{Fmi2Status, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE};
 use crate::importer::{cstr, fmi2_callbacks, parse, value_refs, Log};
 use crate::model::{Dahlquist, TOKEN};
 use crate::{
-    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance,
-    fmi2GetReal, fmi2Instantiate, fmi2SetReal, fmi2SetupExperiment, fmi2Terminate,
+    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance, fmi2GetReal,
+    fmi2Instantiate, fmi2SetReal, fmi2SetupExperiment, fmi2Terminate,
 };
 
 #[test]

@@ -7,9 +7,7 @@ use std::ptr::null_mut;
 use fmi_export::fmi2::{Fmi2Status, FMI2_TRUE};
 use fmi_export::fmi3::Fmi3Status;
 
-use crate::drive::{
-    fmi2_new, fmi2_real, fmi2_start, fmi3_new, fmi3_reals, fmi3_start, fmi3_step, refs2, refs3,
-};
+use crate::drive::{fmi2_new, fmi2_real, fmi2_start, fmi3_new, fmi3_reals, fmi3_start, fmi3_step, refs2, refs3};
 use crate::importer::Log;
 use crate::*;
 
@@ -92,10 +90,7 @@ fn serialised_state_moves_to_another_instance() {
         let replay = run2(b, refs["u"], refs["x"], 5);
         assert_eq!(bits(&replay), bits(&reference));
         // A buffer of the wrong size is refused.
-        assert_eq!(
-            fmi2SerializeFMUstate(b, state, bytes.as_mut_ptr(), size - 1),
-            Fmi2Status::Error
-        );
+        assert_eq!(fmi2SerializeFMUstate(b, state, bytes.as_mut_ptr(), size - 1), Fmi2Status::Error);
         assert!(log.has(&["fmi2SerializeFMUstate", "bytes"]), "{:?}", log.entries());
         assert_eq!(fmi2FreeFMUstate(b, &mut state), Fmi2Status::Ok);
         fmi2FreeInstance(a);
@@ -133,11 +128,7 @@ fn foreign_and_corrupt_serialised_states_are_refused() {
         for (bytes, why) in cases {
             let i = fmi3_new(&log);
             let mut state = null_mut();
-            assert_eq!(
-                fmi3DeserializeFMUState(i, bytes.as_ptr(), bytes.len(), &mut state),
-                Fmi3Status::Error,
-                "{why}"
-            );
+            assert_eq!(fmi3DeserializeFMUState(i, bytes.as_ptr(), bytes.len(), &mut state), Fmi3Status::Error, "{why}");
             assert!(state.is_null());
             assert!(log.has(&["fmi3DeserializeFMUState", why]), "{why}: {:?}", log.entries());
             fmi3FreeInstance(i);
@@ -160,9 +151,7 @@ fn fmi3_state_round_trip_through_bytes() {
         (from..8)
             .map(|n| {
                 let t = n as f64 * 0.125;
-                unsafe {
-                    assert_eq!(fmi3SetFloat64(i, &refs["u"], 1, &(t * t), 1), Fmi3Status::Ok)
-                };
+                unsafe { assert_eq!(fmi3SetFloat64(i, &refs["u"], 1, &(t * t), 1), Fmi3Status::Ok) };
                 assert_eq!(fmi3_step(i, t, 0.125).0, Fmi3Status::Ok);
                 fmi3_reals(i, refs["x"], 1)[0].to_bits()
             })
@@ -188,10 +177,7 @@ fn fmi3_state_round_trip_through_bytes() {
     let b = fmi3_new(&log);
     unsafe {
         let mut state = null_mut();
-        assert_eq!(
-            fmi3DeserializeFMUState(b, bytes.as_ptr(), bytes.len(), &mut state),
-            Fmi3Status::Ok
-        );
+        assert_eq!(fmi3DeserializeFMUState(b, bytes.as_ptr(), bytes.len(), &mut state), Fmi3Status::Ok);
         assert_eq!(fmi3SetFMUState(b, state), Fmi3Status::Ok);
         assert_eq!(fmi3FreeFMUState(b, &mut state), Fmi3Status::Ok);
     }

@@ -46,11 +46,7 @@ impl Log {
 
     fn push(&self, status: c_int, category: *const c_char, message: *const c_char) {
         let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-        self.entries.lock().unwrap().push(Entry {
-            status,
-            category: text(category),
-            message: text(message),
-        });
+        self.entries.lock().unwrap().push(Entry { status, category: text(category), message: text(message) });
     }
 }
 
@@ -72,14 +68,7 @@ unsafe extern "C" fn fmi2_logger(
 }
 
 pub fn fmi2_callbacks(log: &Log) -> Fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(
-        *mut c_void,
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const c_char,
-    );
+    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
     // SAFETY: same ABI for the arguments the layer passes (see fmi2_logger).
     let logger = unsafe { std::mem::transmute::<Fixed, Fmi2Logger>(fmi2_logger as Fixed) };
     Fmi2CallbackFunctions {
@@ -92,12 +81,7 @@ pub fn fmi2_callbacks(log: &Log) -> Fmi2CallbackFunctions {
 }
 
 /// An FMI 3.0 logger; a null environment is recorded in [`NULL_ENV_LOG`].
-pub unsafe extern "C" fn fmi3_logger(
-    env: *mut c_void,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-) {
+pub unsafe extern "C" fn fmi3_logger(env: *mut c_void, status: c_int, category: *const c_char, message: *const c_char) {
     let log: &Log = if env.is_null() { &NULL_ENV_LOG } else { unsafe { &*(env as *const Log) } };
     log.push(status, category, message);
 }
@@ -136,8 +120,7 @@ pub fn parse(xml: &str) -> Node {
     use quick_xml::events::Event;
     let mut reader = quick_xml::Reader::from_str(xml);
     reader.config_mut().check_end_names = true;
-    let mut stack: Vec<Node> =
-        vec![Node { name: "#document".into(), attrs: vec![], children: vec![] }];
+    let mut stack: Vec<Node> = vec![Node { name: "#document".into(), attrs: vec![], children: vec![] }];
     loop {
         let event = reader.read_event().expect("well-formed XML");
         let open = |e: &quick_xml::events::BytesStart| Node {
@@ -178,11 +161,6 @@ pub fn value_refs(root: &Node) -> HashMap<String, u32> {
         .expect("ModelVariables")
         .children
         .iter()
-        .map(|v| {
-            (
-                v.attr("name").unwrap().to_string(),
-                v.attr("valueReference").unwrap().parse().unwrap(),
-            )
-        })
+        .map(|v| (v.attr("name").unwrap().to_string(), v.attr("valueReference").unwrap().parse().unwrap()))
         .collect()
 }

@@ -6,8 +6,7 @@
 //! Discard) or panic (`panic_after`).
 
 use fmi_export::{
-    BlockLayout, Causality, InstanceContext, Model, ModelError, ModelInfo, ModelResult, VarType, Variability,
-    Variable,
+    BlockLayout, Causality, InstanceContext, Model, ModelError, ModelInfo, ModelResult, VarType, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -45,10 +44,7 @@ static INFO: ModelInfo = ModelInfo {
 };
 
 static VARIABLES: &[Variable<Var>] = &[
-    Variable::float64(Var::K, "k", Causality::Parameter)
-        .describe("decay rate")
-        .unit("1/s")
-        .min(0.0),
+    Variable::float64(Var::K, "k", Causality::Parameter).describe("decay rate").unit("1/s").min(0.0),
     Variable::float64(Var::X0, "x0", Causality::Parameter).describe("initial state").unit("m"),
     Variable::float64(Var::Gain, "gain", Causality::Parameter)
         .describe("output gain, tunable")
@@ -58,29 +54,20 @@ static VARIABLES: &[Variable<Var>] = &[
         .range(1.0, 1000.0),
     Variable::of_type(Var::Exact, "exact", VarType::Boolean, Causality::Parameter)
         .describe("exact solution instead of Euler"),
-    Variable::of_type(Var::Label, "label", VarType::String, Causality::Parameter)
-        .describe("free text"),
-    Variable::float64(Var::MaxStep, "max_step", Causality::Parameter)
-        .describe("longer steps are discarded")
-        .unit("s"),
+    Variable::of_type(Var::Label, "label", VarType::String, Causality::Parameter).describe("free text"),
+    Variable::float64(Var::MaxStep, "max_step", Causality::Parameter).describe("longer steps are discarded").unit("s"),
     Variable::float64(Var::PanicAfter, "panic_after", Causality::Parameter)
         .describe("do_step panics past this time")
         .unit("s"),
     Variable::float64(Var::U, "u", Causality::Input).describe("forcing").unit("m/s"),
     Variable::float64(Var::X, "x", Causality::Output).describe("state").unit("m").display("ft"),
-    Variable::float64(Var::Y, "y", Causality::Output)
-        .describe("(x, gain x, x + u)")
-        .shape(&[3])
-        .depends_on(&[Var::U]),
+    Variable::float64(Var::Y, "y", Causality::Output).describe("(x, gain x, x + u)").shape(&[3]).depends_on(&[Var::U]),
     Variable::float64(Var::Mat, "mat", Causality::Output)
         .describe("((x, k), (u, gain)), row-major")
         .shape(&[2, 2])
         .depends_on(&[Var::U]),
-    Variable::float64(Var::Tau, "tau", Causality::CalculatedParameter)
-        .describe("time constant 1/k")
-        .unit("s"),
-    Variable::of_type(Var::Steps, "steps", VarType::Int32, Causality::Output)
-        .describe("steps taken"),
+    Variable::float64(Var::Tau, "tau", Causality::CalculatedParameter).describe("time constant 1/k").unit("s"),
+    Variable::of_type(Var::Steps, "steps", VarType::Int32, Causality::Output).describe("steps taken"),
     Variable::float64(Var::Hold, "hold", Causality::Input)
         .describe("held as set, outside the dynamics (an array input)")
         .shape(&[2]),
@@ -201,9 +188,7 @@ impl Model for Dahlquist {
 
     fn set_f64(&mut self, var: Var, index: usize, value: f64) -> ModelResult<()> {
         match var {
-            Var::K if value == 0.0 => {
-                return Err(ModelError::invalid_parameter("k", value, "must be > 0"))
-            }
+            Var::K if value == 0.0 => return Err(ModelError::invalid_parameter("k", value, "must be > 0")),
             Var::K => self.k = value,
             Var::X0 => {
                 self.x0 = value;

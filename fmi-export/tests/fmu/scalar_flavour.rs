@@ -22,8 +22,7 @@ fn variables(root: &Node) -> Vec<&Node> {
 /// Reads `vrs` with one fmi3GetFloat64 call and `n` values.
 fn get(instance: *mut std::ffi::c_void, vrs: &[u32], n: usize) -> (Fmi3Status, Vec<f64>) {
     let mut values = vec![f64::NAN; n];
-    let status =
-        unsafe { fmi3GetFloat64(instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), n) };
+    let status = unsafe { fmi3GetFloat64(instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), n) };
     (status, values)
 }
 
@@ -37,11 +36,7 @@ fn description_has_one_scalar_per_element_named_and_numbered_from_fmi2() {
     assert_eq!(scalar.attr("variableNamingConvention"), Some("structured"));
     // Everything before ModelVariables is the array flavour's (units, types, capabilities).
     for section in ["CoSimulation", "UnitDefinitions", "TypeDefinitions", "DefaultExperiment"] {
-        assert_eq!(
-            format!("{:?}", scalar.child(section)),
-            format!("{:?}", arrays.child(section)),
-            "{section}"
-        );
+        assert_eq!(format!("{:?}", scalar.child(section)), format!("{:?}", arrays.child(section)), "{section}");
     }
 
     let ours = variables(&scalar);
@@ -82,8 +77,7 @@ fn description_has_one_scalar_per_element_named_and_numbered_from_fmi2() {
         expected.push((vr(name), vr("u")));
     }
     expected.push((vr("steps"), String::new()));
-    let expected: Vec<(&str, &str)> =
-        expected.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect();
+    let expected: Vec<(&str, &str)> = expected.iter().map(|(a, b)| (a.as_str(), b.as_str())).collect();
     assert_eq!(outputs, expected);
     let initial: Vec<&str> =
         structure.all("InitialUnknown").iter().map(|u| u.attr("valueReference").unwrap()).collect();

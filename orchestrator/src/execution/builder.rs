@@ -124,7 +124,10 @@ impl ExecutionBuilder {
     fn factor(&self, what: &str, period: f64) -> Result<u64> {
         let ns = to_nanoseconds(period, what)?;
         if ns <= 0 || ns % self.clock.base_ns != 0 {
-            return Err(config(format!("{what} {period:?} s is not a positive multiple of the base step {:?} s", self.timing.base_step)));
+            return Err(config(format!(
+                "{what} {period:?} s is not a positive multiple of the base step {:?} s",
+                self.timing.base_step
+            )));
         }
         Ok((ns / self.clock.base_ns) as u64)
     }
@@ -167,7 +170,8 @@ impl ExecutionBuilder {
 
     /// Splits `inst.var` and resolves the variable's elements.
     fn lookup(&self, path: &str) -> Result<(UnitId, Vec<ElementRef>)> {
-        let (inst, var) = path.split_once('.').ok_or_else(|| config(format!("'{path}' must be written instance.variable")))?;
+        let (inst, var) =
+            path.split_once('.').ok_or_else(|| config(format!("'{path}' must be written instance.variable")))?;
         let &u = self.names.get(inst).ok_or_else(|| config(format!("unknown instance '{inst}' in '{path}'")))?;
         let md = self.units[u.0].description();
         let elements = variables::resolve(md, var).map_err(|m| config(format!("{m} in instance '{inst}'")))?;
@@ -179,7 +183,11 @@ impl ExecutionBuilder {
     pub fn set_start(&mut self, path: &str, values: &[Value]) -> Result<()> {
         let (unit, elements) = self.lookup(path)?;
         if values.len() != elements.len() {
-            return Err(config(format!("'{path}' has {} elements but {} values are given", elements.len(), values.len())));
+            return Err(config(format!(
+                "'{path}' has {} elements but {} values are given",
+                elements.len(),
+                values.len()
+            )));
         }
         let md = self.units[unit.0].description();
         for (e, value) in elements.iter().zip(values) {
@@ -190,7 +198,11 @@ impl ExecutionBuilder {
             if matches!(var.causality, Causality::Output | Causality::Independent | Causality::CalculatedParameter)
                 || var.variability == Variability::Constant
             {
-                return Err(config(format!("'{path}' is a {} {} and cannot be given a value", var.variability.as_str(), var.causality.as_str())));
+                return Err(config(format!(
+                    "'{path}' is a {} {} and cannot be given a value",
+                    var.variability.as_str(),
+                    var.causality.as_str()
+                )));
             }
         }
         for (element, value) in elements.into_iter().zip(values) {
@@ -213,11 +225,23 @@ impl ExecutionBuilder {
             let sv = &smd.variables[s.var];
             let dv = &dmd.variables[d.var];
             if sv.causality != Causality::Output {
-                let hint = if sv.causality == Causality::Input && dv.causality == Causality::Output { " (write [output, input])" } else { "" };
-                return Err(config(format!("cannot connect '{from}': '{}' is an {}, not an output{hint}", s.name, sv.causality.as_str())));
+                let hint = if sv.causality == Causality::Input && dv.causality == Causality::Output {
+                    " (write [output, input])"
+                } else {
+                    ""
+                };
+                return Err(config(format!(
+                    "cannot connect '{from}': '{}' is an {}, not an output{hint}",
+                    s.name,
+                    sv.causality.as_str()
+                )));
             }
             if dv.causality != Causality::Input {
-                return Err(config(format!("cannot connect to '{to}': '{}' is an {}, not an input", d.name, dv.causality.as_str())));
+                return Err(config(format!(
+                    "cannot connect to '{to}': '{}' is an {}, not an input",
+                    d.name,
+                    dv.causality.as_str()
+                )));
             }
             if sv.ty != dv.ty {
                 return Err(config(format!("type mismatch: '{from}' is {} but '{to}' is {}", sv.ty, dv.ty)));
@@ -286,7 +310,9 @@ impl ExecutionBuilder {
             let md = self.units[u].description();
             let mut wanted = Vec::new();
             for (i, v) in md.variables.iter().enumerate() {
-                if v.causality == Causality::Output && matches!(v.ty, VarType::Float64 | VarType::Int32 | VarType::Boolean) {
+                if v.causality == Causality::Output
+                    && matches!(v.ty, VarType::Float64 | VarType::Int32 | VarType::Boolean)
+                {
                     wanted.extend(variables::elements_of(md, i).map_err(config)?);
                 }
             }
@@ -323,7 +349,10 @@ impl ExecutionBuilder {
             match member.instance {
                 Instance::Live(slave) => slaves.push((slave, member.factor)),
                 Instance::Described(_) => {
-                    return Err(Error::new(ErrorKind::Usage, format!("instance '{}' has a description but no instance to run", member.name)))
+                    return Err(Error::new(
+                        ErrorKind::Usage,
+                        format!("instance '{}' has a description but no instance to run", member.name),
+                    ))
                 }
             }
         }
@@ -373,7 +402,10 @@ impl ExecutionBuilder {
             return Err(config(format!("stop time {} must be after start time {}", t.stop, t.start)));
         }
         if span_ns % self.clock.base_ns != 0 {
-            return Err(config(format!("the span from start {} to stop {} is not a multiple of the base step {}", t.start, t.stop, t.base_step)));
+            return Err(config(format!(
+                "the span from start {} to stop {} is not a multiple of the base step {}",
+                t.start, t.stop, t.base_step
+            )));
         }
         let stop_tick = (span_ns / self.clock.base_ns) as u64;
         let record_factor = match t.record_interval {
@@ -389,7 +421,8 @@ impl ExecutionBuilder {
             )));
         }
         for member in &self.units {
-            let variable_ok = member.description().co_simulation.as_ref().is_none_or(|c| c.can_handle_variable_step_size);
+            let variable_ok =
+                member.description().co_simulation.as_ref().is_none_or(|c| c.can_handle_variable_step_size);
             if stop_tick % member.factor != 0 && !variable_ok {
                 return Err(config(format!(
                     "instance '{}' cannot handle a variable step size, but its last step would be shorter: the run is not a whole number of its periods",
@@ -412,8 +445,12 @@ impl ExecutionBuilder {
                 .filter(|r| self.units[r.unit.0].description().variables[r.element.var].causality == Causality::Output)
                 .map(|r| (r.unit.0, r.element.var)),
         );
-        let feedthrough: Vec<bool> =
-            wanted.iter().map(|&(u, var)| S::FEEDTHROUGH_APART && plan::is_feedthrough(&self.units, &into, &self.connections, u, var)).collect();
+        let feedthrough: Vec<bool> = wanted
+            .iter()
+            .map(|&(u, var)| {
+                S::FEEDTHROUGH_APART && plan::is_feedthrough(&self.units, &into, &self.connections, u, var)
+            })
+            .collect();
         for pass_ft in [true, false] {
             for (&(u, var), &ft) in wanted.iter().zip(&feedthrough) {
                 if ft == pass_ft {

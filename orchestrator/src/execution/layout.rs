@@ -75,7 +75,12 @@ impl Ports {
         }
         let v = &md.variables[var];
         let n = md.element_count(var)?;
-        let ty = ty_of(v.ty).ok_or_else(|| Error::new(ErrorKind::Config, format!("variable '{}' has type {}, which the master does not exchange", v.name, v.ty)))?;
+        let ty = ty_of(v.ty).ok_or_else(|| {
+            Error::new(
+                ErrorKind::Config,
+                format!("variable '{}' has type {}, which the master does not exchange", v.name, v.ty),
+            )
+        })?;
         macro_rules! push {
             ($typed:expr, $parse:expr) => {{
                 let t = &mut $typed;
@@ -254,7 +259,6 @@ impl Columns {
         }
     }
 }
-
 
 /// Copies the values of `links` into `inputs`; with `tick`, only links due at that tick.
 /// Returns whether any value changed (bit for bit, so that -0.0 and NaN payloads count).

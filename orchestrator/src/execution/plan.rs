@@ -21,7 +21,13 @@ pub struct AlgebraicLoop {
 
 /// Whether output `output` (a variable index) of `unit` depends directly on one of its
 /// connected inputs; `into` holds the connections into each unit.
-pub(super) fn is_feedthrough(members: &[Member], into: &[Vec<usize>], connections: &[Connection], unit: usize, output: usize) -> bool {
+pub(super) fn is_feedthrough(
+    members: &[Member],
+    into: &[Vec<usize>],
+    connections: &[Connection],
+    unit: usize,
+    output: usize,
+) -> bool {
     let md = members[unit].description();
     into[unit].iter().any(|&c| md.output_depends_on(output, connections[c].input.var))
 }

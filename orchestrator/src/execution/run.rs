@@ -60,7 +60,6 @@ pub struct Execution {
     pub(super) output_size: OutputSize,
 }
 
-
 impl Execution {
     /// The units' instance names, in the order they were added.
     pub fn unit_names(&self) -> Vec<String> {
@@ -171,7 +170,8 @@ impl Execution {
             return Ok(());
         }
         let unit = &mut self.units[u];
-        get_all(unit.slave.as_mut(), &mut self.outputs[u], part).map_err(|e| e.with_instance(unit.slave.name()).at_time(t))?;
+        get_all(unit.slave.as_mut(), &mut self.outputs[u], part)
+            .map_err(|e| e.with_instance(unit.slave.name()).at_time(t))?;
         for &target in &self.targets[u] {
             self.units[target].sources_read = true;
         }
@@ -254,7 +254,8 @@ impl Execution {
         if let [u] = self.events.every_tick[..] {
             // A lone every-tick unit steps the whole stretch with one call.
             let unit = &mut self.units[u];
-            let (k, outcome) = unit.slave.do_steps(self.clock, from..to).map_err(|e| e.with_instance(unit.slave.name()))?;
+            let (k, outcome) =
+                unit.slave.do_steps(self.clock, from..to).map_err(|e| e.with_instance(unit.slave.name()))?;
             unit.steps += k - from;
             unit.next_due = k;
             let ended_by = match outcome {
@@ -271,7 +272,8 @@ impl Execution {
                 let unit = &mut self.units[u];
                 // Nothing changed an input since the last event tick (see `EventTicks`).
                 debug_assert!(!unit.inputs_changed || self.inputs[u].is_empty());
-                let outcome = unit.slave.do_step(t, t_end - t).map_err(|e| e.with_instance(unit.slave.name()).at_time(t))?;
+                let outcome =
+                    unit.slave.do_step(t, t_end - t).map_err(|e| e.with_instance(unit.slave.name()).at_time(t))?;
                 if let StepOutcome::Terminated { reached } = outcome {
                     ended_by.get_or_insert((u, reached));
                 }

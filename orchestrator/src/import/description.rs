@@ -44,7 +44,6 @@ impl std::fmt::Display for VarType {
     }
 }
 
-
 /// One `ScalarVariable` (FMI 2.0) or typed variable (FMI 3.0).
 #[derive(Debug, Clone)]
 pub struct Variable {
@@ -184,8 +183,7 @@ fn names_of(variables: &[Variable]) -> FastMap<String, usize> {
 
 impl Maps {
     fn of(variables: &[Variable], outputs: &[(usize, Option<Vec<usize>>)]) -> Maps {
-        let mut maps =
-            Maps { vrs: fast_map(variables.len()), outputs: fast_map(outputs.len()), ..Maps::default() };
+        let mut maps = Maps { vrs: fast_map(variables.len()), outputs: fast_map(outputs.len()), ..Maps::default() };
         for (i, v) in variables.iter().enumerate() {
             maps.vrs.entry(v.vr).or_insert(i);
             if v.name.ends_with(']') {
@@ -258,11 +256,9 @@ impl ModelDescription {
                     let (_, p) = self.by_value_reference(vr).ok_or_else(|| {
                         md_error(format!("dimension of '{}' refers to unknown value reference {vr}", var.name))
                     })?;
-                    let size = p
-                        .start
-                        .first()
-                        .and_then(|s| s.parse::<u64>().ok())
-                        .ok_or_else(|| md_error(format!("structural parameter '{}' has no usable start value", p.name)))?;
+                    let size = p.start.first().and_then(|s| s.parse::<u64>().ok()).ok_or_else(|| {
+                        md_error(format!("structural parameter '{}' has no usable start value", p.name))
+                    })?;
                     if size > MAX_ELEMENTS_PER_VARIABLE as u64 {
                         return Err(too_many_elements(&var.name, &format!("its dimension '{}' is {size}", p.name)));
                     }
@@ -338,11 +334,9 @@ fn flag(attrs: &Attributes, key: &str) -> bool {
 fn number(attrs: &Attributes, key: &str) -> Result<Option<f64>> {
     match attrs.get(key) {
         None => Ok(None),
-        Some(s) => s
-            .trim()
-            .parse::<f64>()
-            .map(Some)
-            .map_err(|_| md_error(format!("attribute {key}=\"{s}\" is not a number"))),
+        Some(s) => {
+            s.trim().parse::<f64>().map(Some).map_err(|_| md_error(format!("attribute {key}=\"{s}\" is not a number")))
+        }
     }
 }
 
@@ -525,7 +519,10 @@ impl<'x> Parser<'x> {
                     self.current_type = Some(type_name.to_string());
                     self.types.insert(
                         type_name.to_string(),
-                        TypeUnits { unit: a.get("unit").map(str::to_string), display_unit: a.get("displayUnit").map(str::to_string) },
+                        TypeUnits {
+                            unit: a.get("unit").map(str::to_string),
+                            display_unit: a.get("displayUnit").map(str::to_string),
+                        },
                     );
                 }
             }
@@ -632,7 +629,8 @@ impl<'x> Parser<'x> {
         let name = var.get("name").ok_or_else(|| md_error("a variable has no name"))?.to_string();
         let vr = parse_u64(var.get("valueReference"), "valueReference")
             .map_err(|e| md_error(format!("variable '{name}': {}", e.message())))?;
-        let vr = u32::try_from(vr).map_err(|_| md_error(format!("variable '{name}': value reference {vr} too large")))?;
+        let vr =
+            u32::try_from(vr).map_err(|_| md_error(format!("variable '{name}': value reference {vr} too large")))?;
         let declared = ty_attrs.get("declaredType").and_then(|t| self.types.get(t)).cloned().unwrap_or_default();
         self.check_unique(&name, vr, ty)?;
         let start = match (ty, ty_attrs.get("start")) {
@@ -645,7 +643,9 @@ impl<'x> Parser<'x> {
             vr,
             ty,
             // Lenient: an unknown causality reads as local, an unknown variability as continuous.
-            causality: var.get("causality").map_or(Causality::Local, |c| Causality::from_name(c).unwrap_or(Causality::Local)),
+            causality: var
+                .get("causality")
+                .map_or(Causality::Local, |c| Causality::from_name(c).unwrap_or(Causality::Local)),
             variability: var.get("variability").map_or(
                 if matches!(ty, VarType::Float64) { Variability::Continuous } else { Variability::Discrete },
                 |v| Variability::from_name(v).unwrap_or(Variability::Continuous),
@@ -672,7 +672,10 @@ impl<'x> Parser<'x> {
                 let first = *known.get();
                 let other = self.variables[first].vr;
                 let (a, b) = if fmi2 {
-                    (format!("ScalarVariable {} (value reference {other})", first + 1), format!("ScalarVariable {} (value reference {vr})", index + 1))
+                    (
+                        format!("ScalarVariable {} (value reference {other})", first + 1),
+                        format!("ScalarVariable {} (value reference {vr})", index + 1),
+                    )
                 } else {
                     (format!("value reference {other}"), format!("value reference {vr}"))
                 };
@@ -710,11 +713,14 @@ impl<'x> Parser<'x> {
                         .ok()
                         .filter(|&i| i >= 1 && i <= self.variables.len())
                         .map(|i| i - 1)
-                        .ok_or_else(|| md_error(format!("ModelStructure refers to variable index {k}, which does not exist"))),
-                    FmiVersion::Fmi3 => u32::try_from(k)
-                        .ok()
-                        .and_then(|vr| self.vrs.get(&vr).copied())
-                        .ok_or_else(|| md_error(format!("ModelStructure refers to value reference {k}, which does not exist"))),
+                        .ok_or_else(|| {
+                            md_error(format!("ModelStructure refers to variable index {k}, which does not exist"))
+                        }),
+                    FmiVersion::Fmi3 => {
+                        u32::try_from(k).ok().and_then(|vr| self.vrs.get(&vr).copied()).ok_or_else(|| {
+                            md_error(format!("ModelStructure refers to value reference {k}, which does not exist"))
+                        })
+                    }
                 }
             };
             let index = resolve(*key)?;
@@ -744,19 +750,17 @@ impl<'x> Parser<'x> {
 /// or the value reference of a structural parameter.
 fn dimension(a: &Attributes, variable: &str) -> Result<Dimension> {
     if let Some(s) = a.get("start") {
-        let size: u64 = s
-            .trim()
-            .parse()
-            .map_err(|_| md_error(format!("variable '{variable}': Dimension start \"{s}\" is not a non-negative integer")))?;
+        let size: u64 = s.trim().parse().map_err(|_| {
+            md_error(format!("variable '{variable}': Dimension start \"{s}\" is not a non-negative integer"))
+        })?;
         if size > MAX_ELEMENTS_PER_VARIABLE as u64 {
             return Err(too_many_elements(variable, &format!("a dimension has {size} elements")));
         }
         Ok(Dimension::Fixed(size as usize))
     } else if let Some(vr) = a.get("valueReference") {
-        let vr = vr
-            .trim()
-            .parse()
-            .map_err(|_| md_error(format!("variable '{variable}': Dimension valueReference \"{vr}\" is not a value reference")))?;
+        let vr = vr.trim().parse().map_err(|_| {
+            md_error(format!("variable '{variable}': Dimension valueReference \"{vr}\" is not a value reference"))
+        })?;
         Ok(Dimension::Parameter(vr))
     } else {
         Err(md_error(format!("variable '{variable}': <Dimension> without start or valueReference")))
@@ -845,6 +849,8 @@ mod tests {
     fn malformed_or_foreign_documents_are_errors() {
         assert!(ModelDescription::parse("<html/>").is_err());
         assert!(ModelDescription::parse("<fmiModelDescription fmiVersion=\"1.0\"/>").is_err());
-        assert!(ModelDescription::parse("<fmiModelDescription fmiVersion=\"2.0\"><a></b></fmiModelDescription>").is_err());
+        assert!(
+            ModelDescription::parse("<fmiModelDescription fmiVersion=\"2.0\"><a></b></fmiModelDescription>").is_err()
+        );
     }
 }

@@ -37,14 +37,13 @@ fn safe_relative_path(name: &str) -> Option<PathBuf> {
 /// larger than `size_limit` bytes once unpacked. The folder is removed again on any error.
 pub fn extract(archive: &Path, size_limit: u64) -> Result<TempDir> {
     let file = std::fs::File::open(archive).map_err(|e| Error::io(archive, "cannot open FMU", e))?;
-    let mut zip = zip::ZipArchive::new(file)
-        .map_err(|e| archive_error(archive, format!("not a valid zip archive ({e})")))?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| archive_error(archive, format!("not a valid zip archive ({e})")))?;
     let dir = TempDir::new(FOLDER_PREFIX)?;
     let mut total: u64 = 0;
     for index in 0..zip.len() {
-        let mut entry = zip
-            .by_index(index)
-            .map_err(|e| archive_error(archive, format!("unreadable entry #{index} ({e})")))?;
+        let mut entry =
+            zip.by_index(index).map_err(|e| archive_error(archive, format!("unreadable entry #{index} ({e})")))?;
         let name = entry
             .name()
             .map_err(|e| archive_error(archive, format!("entry #{index} has an unreadable name ({e})")))?
@@ -71,10 +70,7 @@ pub fn extract(archive: &Path, size_limit: u64) -> Result<TempDir> {
             .map_err(|e| archive_error(archive, format!("cannot unpack '{name}' ({e})")))?;
         total += written;
         if total > size_limit {
-            return Err(archive_error(
-                archive,
-                format!("unpacked size exceeds the limit of {size_limit} bytes"),
-            ));
+            return Err(archive_error(archive, format!("unpacked size exceeds the limit of {size_limit} bytes")));
         }
     }
     Ok(dir)

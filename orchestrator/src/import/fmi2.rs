@@ -6,8 +6,8 @@ use std::sync::Arc;
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::import::description::ModelDescription;
-use crate::import::{Fmu, InstanceOptions};
 use crate::import::library::{c_string, check_status, fmi_api, forward_log, SavedStates, StringExchange};
+use crate::import::{Fmu, InstanceOptions};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
@@ -23,7 +23,14 @@ const FMI2_OK: Fmi2Status = 0;
 const FMI2_DISCARD: Fmi2Status = 2;
 
 extern "C" {
-    fn orchestrator_fmi2_logger(env: *mut c_void, instance: *const c_char, status: Fmi2Status, category: *const c_char, message: *const c_char, ...);
+    fn orchestrator_fmi2_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: Fmi2Status,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    );
     fn orchestrator_fmi2_calloc(count: usize, size: usize) -> *mut c_void;
     fn orchestrator_fmi2_free(pointer: *mut c_void);
 }
@@ -85,9 +92,17 @@ pub struct Fmi2Slave {
 unsafe impl Send for Fmi2Slave {}
 
 impl Fmi2Slave {
-    pub(crate) fn instantiate(fmu: Arc<Fmu>, api: Arc<Api>, name: &str, options: &InstanceOptions) -> Result<Fmi2Slave> {
+    pub(crate) fn instantiate(
+        fmu: Arc<Fmu>,
+        api: Arc<Api>,
+        name: &str,
+        options: &InstanceOptions,
+    ) -> Result<Fmi2Slave> {
         let md = fmu.description();
-        let cs = md.co_simulation.as_ref().ok_or_else(|| Error::new(ErrorKind::ModelDescription, "the FMU has no co-simulation interface"))?;
+        let cs = md
+            .co_simulation
+            .as_ref()
+            .ok_or_else(|| Error::new(ErrorKind::ModelDescription, "the FMU has no co-simulation interface"))?;
         let log = Box::new(InstanceLog::new(name, options.log_sink.clone()));
         let callbacks = Box::new(Fmi2CallbackFunctions {
             logger: Some(orchestrator_fmi2_logger),
@@ -112,10 +127,13 @@ impl Fmi2Slave {
             )
         };
         if component.is_null() {
-            return Err(Error::new(ErrorKind::Fmu, format!("fmi2Instantiate of model '{}' returned NULL", cs.model_identifier))
-                .with_instance(name)
-                .in_call("fmi2Instantiate")
-                .with_log(log.take_recent()));
+            return Err(Error::new(
+                ErrorKind::Fmu,
+                format!("fmi2Instantiate of model '{}' returned NULL", cs.model_identifier),
+            )
+            .with_instance(name)
+            .in_call("fmi2Instantiate")
+            .with_log(log.take_recent()));
         }
         Ok(Fmi2Slave {
             name: name.to_string(),
@@ -263,7 +281,8 @@ impl Slave for Fmi2Slave {
         check_len("fmi2GetBoolean", vrs.len(), values.len())?;
         self.bool_buffer.resize(vrs.len(), 0);
         // SAFETY: `self.component` is live (freed only on drop); `vrs` and `bool_buffer` both hold vrs.len() elements (check_len, resize/extend).
-        let status = unsafe { (self.api.get_boolean)(self.component, vrs.as_ptr(), vrs.len(), self.bool_buffer.as_mut_ptr()) };
+        let status =
+            unsafe { (self.api.get_boolean)(self.component, vrs.as_ptr(), vrs.len(), self.bool_buffer.as_mut_ptr()) };
         self.check("fmi2GetBoolean", status)?;
         for (v, b) in values.iter_mut().zip(&self.bool_buffer) {
             *v = *b != 0;
@@ -276,7 +295,8 @@ impl Slave for Fmi2Slave {
         self.bool_buffer.clear();
         self.bool_buffer.extend(values.iter().map(|&b| Fmi2Boolean::from(b)));
         // SAFETY: `self.component` is live (freed only on drop); `vrs` and `bool_buffer` both hold vrs.len() elements (check_len, resize/extend).
-        let status = unsafe { (self.api.set_boolean)(self.component, vrs.as_ptr(), vrs.len(), self.bool_buffer.as_ptr()) };
+        let status =
+            unsafe { (self.api.set_boolean)(self.component, vrs.as_ptr(), vrs.len(), self.bool_buffer.as_ptr()) };
         self.check("fmi2SetBoolean", status)
     }
 

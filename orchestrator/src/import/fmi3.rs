@@ -6,9 +6,9 @@ use std::sync::Arc;
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::import::description::ModelDescription;
-use crate::import::{Fmu, InstanceOptions};
 use crate::import::early_return::{finish_step, Attempt};
 use crate::import::library::{c_string, check_status, fmi_api, forward_log, SavedStates, StringExchange};
+use crate::import::{Fmu, InstanceOptions};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
@@ -21,7 +21,12 @@ type LogMessage = unsafe extern "C" fn(*mut c_void, Fmi3Status, *const c_char, *
 type IntermediateUpdate = unsafe extern "C" fn(*mut c_void, f64, bool, bool, bool, bool, *mut bool, *mut f64);
 
 /// FMI 3.0 logger; `env` is the instance's [`InstanceLog`].
-unsafe extern "C" fn log_message(env: *mut c_void, status: Fmi3Status, category: *const c_char, message: *const c_char) {
+unsafe extern "C" fn log_message(
+    env: *mut c_void,
+    status: Fmi3Status,
+    category: *const c_char,
+    message: *const c_char,
+) {
     // SAFETY: env is the boxed InstanceLog handed to fmi3InstantiateCoSimulation, which outlives the
     // instance; the FMU passes NUL-terminated strings or null.
     unsafe { forward_log(env, status, category, message) }
@@ -65,9 +70,17 @@ pub struct Fmi3Slave {
 unsafe impl Send for Fmi3Slave {}
 
 impl Fmi3Slave {
-    pub(crate) fn instantiate(fmu: Arc<Fmu>, api: Arc<Api>, name: &str, options: &InstanceOptions) -> Result<Fmi3Slave> {
+    pub(crate) fn instantiate(
+        fmu: Arc<Fmu>,
+        api: Arc<Api>,
+        name: &str,
+        options: &InstanceOptions,
+    ) -> Result<Fmi3Slave> {
         let md = fmu.description();
-        let cs = md.co_simulation.as_ref().ok_or_else(|| Error::new(ErrorKind::ModelDescription, "the FMU has no co-simulation interface"))?;
+        let cs = md
+            .co_simulation
+            .as_ref()
+            .ok_or_else(|| Error::new(ErrorKind::ModelDescription, "the FMU has no co-simulation interface"))?;
         let can_handle_variable_step_size = cs.can_handle_variable_step_size;
         let log = Box::new(InstanceLog::new(name, options.log_sink.clone()));
         let c_name = c_string(name)?;
@@ -96,10 +109,13 @@ impl Fmi3Slave {
             )
         };
         if instance.is_null() {
-            return Err(Error::new(ErrorKind::Fmu, format!("fmi3InstantiateCoSimulation of model '{}' returned NULL", cs.model_identifier))
-                .with_instance(name)
-                .in_call("fmi3InstantiateCoSimulation")
-                .with_log(log.take_recent()));
+            return Err(Error::new(
+                ErrorKind::Fmu,
+                format!("fmi3InstantiateCoSimulation of model '{}' returned NULL", cs.model_identifier),
+            )
+            .with_instance(name)
+            .in_call("fmi3InstantiateCoSimulation")
+            .with_log(log.take_recent()));
         }
         Ok(Fmi3Slave {
             name: name.to_string(),
@@ -127,7 +143,8 @@ impl Fmi3Slave {
         let mut early = false;
         let mut last = t;
         // SAFETY: `self.instance` is live (freed only on drop); the out pointers are locals of the types the call writes.
-        let status = unsafe { (self.api.do_step)(self.instance, t, h, true, &mut event, &mut terminate, &mut early, &mut last) };
+        let status =
+            unsafe { (self.api.do_step)(self.instance, t, h, true, &mut event, &mut terminate, &mut early, &mut last) };
         self.check("fmi3DoStep", status)?;
         Ok(Attempt { terminate, early, last_successful_time: last })
     }
@@ -155,7 +172,14 @@ impl Slave for Fmi3Slave {
     fn enter_initialization(&mut self, start: f64, stop: Option<f64>, tolerance: Option<f64>) -> Result<()> {
         // SAFETY: the instance is live.
         let status = unsafe {
-            (self.api.enter_initialization_mode)(self.instance, tolerance.is_some(), tolerance.unwrap_or(0.0), start, stop.is_some(), stop.unwrap_or(0.0))
+            (self.api.enter_initialization_mode)(
+                self.instance,
+                tolerance.is_some(),
+                tolerance.unwrap_or(0.0),
+                start,
+                stop.is_some(),
+                stop.unwrap_or(0.0),
+            )
         };
         self.check("fmi3EnterInitializationMode", status)
     }
@@ -183,37 +207,45 @@ impl Slave for Fmi3Slave {
 
     fn get_f64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
         // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
-        let status = unsafe { (self.api.get_float64)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) };
+        let status = unsafe {
+            (self.api.get_float64)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len())
+        };
         self.check("fmi3GetFloat64", status)
     }
 
     fn set_f64(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
-        let status = unsafe { (self.api.set_float64)(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) };
+        let status =
+            unsafe { (self.api.set_float64)(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) };
         self.check("fmi3SetFloat64", status)
     }
 
     fn get_i32(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<()> {
         // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
-        let status = unsafe { (self.api.get_int32)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) };
+        let status =
+            unsafe { (self.api.get_int32)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) };
         self.check("fmi3GetInt32", status)
     }
 
     fn set_i32(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
-        let status = unsafe { (self.api.set_int32)(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) };
+        let status =
+            unsafe { (self.api.set_int32)(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) };
         self.check("fmi3SetInt32", status)
     }
 
     fn get_bool(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<()> {
         // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
-        let status = unsafe { (self.api.get_boolean)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) };
+        let status = unsafe {
+            (self.api.get_boolean)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len())
+        };
         self.check("fmi3GetBoolean", status)
     }
 
     fn set_bool(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
         // SAFETY: `self.instance` is live (freed only on drop); `vrs` and `values` are valid for the lengths passed with them.
-        let status = unsafe { (self.api.set_boolean)(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) };
+        let status =
+            unsafe { (self.api.set_boolean)(self.instance, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) };
         self.check("fmi3SetBoolean", status)
     }
 

@@ -55,7 +55,8 @@ pub(crate) fn open_library(fmu: &Fmu, path: &Path) -> Result<(libloading::Librar
     let root = fmu.dir.path();
     let inside = path.strip_prefix(root).unwrap_or(path);
     let shown = format!("{}: {}", fmu.source().display(), inside.display());
-    let real = contained(root, path).map_err(|why| Error::new(ErrorKind::Library, format!("refusing to load {shown}: {why}")))?;
+    let real = contained(root, path)
+        .map_err(|why| Error::new(ErrorKind::Library, format!("refusing to load {shown}: {why}")))?;
     // SAFETY: loading a library runs its initialisers: the FMU's own code, which the user chose
     // to run; `real` lies inside the unpacked FMU, so nothing else is loaded.
     let library = unsafe { libloading::Library::new(&real) }.map_err(|e| {
@@ -124,7 +125,8 @@ impl SavedStates {
 
     /// Removes the state behind `id` (None if it was released already) for the FMU to free.
     pub(crate) fn take(&mut self, id: StateId) -> Result<Option<*mut c_void>> {
-        let slot = self.0.get_mut(id.0).ok_or_else(|| Error::new(ErrorKind::Usage, format!("no saved state #{}", id.0)))?;
+        let slot =
+            self.0.get_mut(id.0).ok_or_else(|| Error::new(ErrorKind::Usage, format!("no saved state #{}", id.0)))?;
         Ok(slot.take())
     }
 
@@ -136,7 +138,8 @@ impl SavedStates {
 
 /// A C copy of `s`, refused if it holds a NUL byte.
 pub(crate) fn c_string(s: &str) -> Result<CString> {
-    CString::new(s).map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {:?}", crate::log::cut(s, 200))))
+    CString::new(s)
+        .map_err(|_| Error::new(ErrorKind::Usage, format!("string contains a NUL byte: {:?}", crate::log::cut(s, 200))))
 }
 
 /// Ok for OK and Warning (0 and 1 in both FMI versions), forgetting the log lines of the call;

@@ -148,16 +148,20 @@ impl Fmu {
     pub fn library_path(&self) -> Result<PathBuf> {
         let cs = self.cs()?;
         let folder = platform_folder(self.description.fmi_version);
-        let path = self
-            .dir
-            .path()
-            .join("binaries")
-            .join(folder)
-            .join(format!("{}.{}", cs.model_identifier, library_extension()));
+        let path = self.dir.path().join("binaries").join(folder).join(format!(
+            "{}.{}",
+            cs.model_identifier,
+            library_extension()
+        ));
         if !path.is_file() {
             return Err(Error::new(
                 ErrorKind::Library,
-                format!("{}: no binary binaries/{folder}/{}.{} for this platform", self.source.display(), cs.model_identifier, library_extension()),
+                format!(
+                    "{}: no binary binaries/{folder}/{}.{} for this platform",
+                    self.source.display(),
+                    cs.model_identifier,
+                    library_extension()
+                ),
             ));
         }
         Ok(path)
@@ -165,7 +169,10 @@ impl Fmu {
 
     fn cs(&self) -> Result<&description::CoSimulation> {
         self.description.co_simulation.as_ref().ok_or_else(|| {
-            Error::new(ErrorKind::ModelDescription, format!("{}: the FMU has no co-simulation interface", self.source.display()))
+            Error::new(
+                ErrorKind::ModelDescription,
+                format!("{}: the FMU has no co-simulation interface", self.source.display()),
+            )
         })
     }
 

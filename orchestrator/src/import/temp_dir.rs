@@ -17,10 +17,8 @@ impl TempDir {
     /// Creates a new empty folder whose name starts with `prefix`.
     pub fn new(prefix: &str) -> Result<Self> {
         let base = std::env::temp_dir();
-        let nanos = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map(|d| d.subsec_nanos())
-            .unwrap_or(0);
+        let nanos =
+            std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.subsec_nanos()).unwrap_or(0);
         for _ in 0..100 {
             let n = COUNTER.fetch_add(1, Ordering::Relaxed);
             let path = base.join(format!("{prefix}-{}-{nanos:08x}-{n}", std::process::id()));

@@ -56,8 +56,12 @@ impl Call {
     pub fn fmi_name(self, version: u8) -> &'static str {
         let (v2, v3, plain) = match self {
             Call::SetUp => ("loading and instantiating", "loading and instantiating", "set-up"),
-            Call::EnterInitialization => ("fmi2EnterInitializationMode", "fmi3EnterInitializationMode", "enter_initialization"),
-            Call::ExitInitialization => ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode", "exit_initialization"),
+            Call::EnterInitialization => {
+                ("fmi2EnterInitializationMode", "fmi3EnterInitializationMode", "enter_initialization")
+            }
+            Call::ExitInitialization => {
+                ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode", "exit_initialization")
+            }
             Call::DoStep => ("fmi2DoStep", "fmi3DoStep", "do_step"),
             Call::Terminate => ("fmi2Terminate", "fmi3Terminate", "terminate"),
             Call::GetFloat64 => ("fmi2GetReal", "fmi3GetFloat64", "get_f64"),

@@ -62,7 +62,10 @@ impl Channel {
     /// of messages, a power of two of at least 4 KiB, and maps it.
     pub fn create(path: &Path, capacity: usize) -> Result<Channel> {
         if !capacity.is_power_of_two() || capacity < 4096 {
-            return Err(Error::new(ErrorKind::Usage, format!("channel capacity {capacity} is not a power of two of at least 4096")));
+            return Err(Error::new(
+                ErrorKind::Usage,
+                format!("channel capacity {capacity} is not a power of two of at least 4096"),
+            ));
         }
         let file = OpenOptions::new()
             .read(true)
@@ -80,7 +83,11 @@ impl Channel {
 
     /// Maps an existing channel file made by [`Channel::create`].
     pub fn open(path: &Path) -> Result<Channel> {
-        let file = OpenOptions::new().read(true).write(true).open(path).map_err(|e| Error::io(path, "cannot open channel file", e))?;
+        let file = OpenOptions::new()
+            .read(true)
+            .write(true)
+            .open(path)
+            .map_err(|e| Error::io(path, "cannot open channel file", e))?;
         let channel = Channel::map(path, file)?;
         let header = channel.header();
         let capacity = header.capacity.load(Ordering::Relaxed) as usize;
@@ -99,7 +106,14 @@ impl Channel {
         // SAFETY: a fresh shared read-write mapping of a file we hold open; the kernel picks the
         // address, and the result is checked before use.
         let ptr = unsafe {
-            libc::mmap(std::ptr::null_mut(), len, libc::PROT_READ | libc::PROT_WRITE, libc::MAP_SHARED, file.as_raw_fd(), 0)
+            libc::mmap(
+                std::ptr::null_mut(),
+                len,
+                libc::PROT_READ | libc::PROT_WRITE,
+                libc::MAP_SHARED,
+                file.as_raw_fd(),
+                0,
+            )
         };
         if ptr == libc::MAP_FAILED {
             return Err(Error::io(path, "cannot map channel file", std::io::Error::last_os_error()));

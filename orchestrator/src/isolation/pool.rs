@@ -65,8 +65,12 @@ impl Pool {
         let queue = Mutex::new(jobs.into_iter());
         let next = || if interruption().is_some() { None } else { queue.lock().ok().and_then(|mut q| q.next()) };
         let results: Vec<Result<()>> = std::thread::scope(|s| {
-            let handles: Vec<_> = (0..self.workers.max(1)).map(|_| s.spawn(|| self.work(&next, command, on_end))).collect();
-            handles.into_iter().map(|h| h.join().unwrap_or_else(|_| Err(Error::new(ErrorKind::Usage, "a pool thread panicked")))).collect()
+            let handles: Vec<_> =
+                (0..self.workers.max(1)).map(|_| s.spawn(|| self.work(&next, command, on_end))).collect();
+            handles
+                .into_iter()
+                .map(|h| h.join().unwrap_or_else(|_| Err(Error::new(ErrorKind::Usage, "a pool thread panicked"))))
+                .collect()
         });
         results.into_iter().collect::<Result<()>>()?;
         Ok(interruption())
@@ -74,7 +78,12 @@ impl Pool {
 
     /// One worker slot: starts a worker, feeds it jobs until none are left, and replaces it
     /// whenever it dies in a job.
-    fn work(&self, next: &(dyn Fn() -> Option<usize> + Sync), command: &(dyn Fn() -> Command + Sync), on_end: &(dyn Fn(usize, JobEnd) + Sync)) -> Result<()> {
+    fn work(
+        &self,
+        next: &(dyn Fn() -> Option<usize> + Sync),
+        command: &(dyn Fn() -> Command + Sync),
+        on_end: &(dyn Fn(usize, JobEnd) + Sync),
+    ) -> Result<()> {
         let mut first = next();
         while let Some(job) = first.take() {
             let supervisor = Supervisor::new(self.capacity)?;
@@ -82,36 +91,42 @@ impl Pool {
             cmd.env(CHANNEL_ENV, supervisor.channel_path()).stdin(Stdio::piped());
             let mut current = Some(job);
             let mut units: Vec<String> = Vec::new();
-            let report = supervisor.run(&mut cmd, self.limits, format!("{job}\n").as_bytes(), &mut |tag, payload, input| {
-                match tag {
-                    UNITS => units = decode_names(payload)?,
-                    JOB_DONE | JOB_FAILED => {
-                        let (index, rest) = payload.split_first_chunk::<8>().ok_or_else(|| bad_answer("too short"))?;
-                        let index = u64::from_le_bytes(*index) as usize;
-                        if current != Some(index) {
-                            return Err(bad_answer(&format!("job {index} answered while {current:?} was running")));
+            let report =
+                supervisor.run(&mut cmd, self.limits, format!("{job}\n").as_bytes(), &mut |tag, payload, input| {
+                    match tag {
+                        UNITS => units = decode_names(payload)?,
+                        JOB_DONE | JOB_FAILED => {
+                            let (index, rest) =
+                                payload.split_first_chunk::<8>().ok_or_else(|| bad_answer("too short"))?;
+                            let index = u64::from_le_bytes(*index) as usize;
+                            if current != Some(index) {
+                                return Err(bad_answer(&format!("job {index} answered while {current:?} was running")));
+                            }
+                            let end = if tag == JOB_DONE {
+                                JobEnd::Done(rest.to_vec())
+                            } else {
+                                JobEnd::Failed(String::from_utf8_lossy(rest).into_owned())
+                            };
+                            on_end(index, end);
+                            units.clear();
+                            current = next();
+                            match current {
+                                Some(i) => input.send(format!("{i}\n").as_bytes())?,
+                                None => input.close(),
+                            }
+                            return Ok(Flow::RestartClock);
                         }
-                        let end = if tag == JOB_DONE { JobEnd::Done(rest.to_vec()) } else { JobEnd::Failed(String::from_utf8_lossy(rest).into_owned()) };
-                        on_end(index, end);
-                        units.clear();
-                        current = next();
-                        match current {
-                            Some(i) => input.send(format!("{i}\n").as_bytes())?,
-                            None => input.close(),
-                        }
-                        return Ok(Flow::RestartClock);
+                        _ => {}
                     }
-                    _ => {}
-                }
-                Ok(Flow::Continue)
-            })?;
+                    Ok(Flow::Continue)
+                })?;
             if let Some(job) = current {
                 if interruption().is_some() {
                     break;
                 }
-                let message = report
-                    .describe(&units)
-                    .unwrap_or_else(|| format!("the worker process ended (exit code {}) without answering", report.exit_code()));
+                let message = report.describe(&units).unwrap_or_else(|| {
+                    format!("the worker process ended (exit code {}) without answering", report.exit_code())
+                });
                 on_end(job, JobEnd::Failed(message));
                 first = next();
             }
@@ -127,12 +142,14 @@ fn bad_answer(why: &str) -> Error {
 /// The worker's side: opens the channel named by [`CHANNEL_ENV`], runs `job` for every job
 /// number read from standard input and answers each, until the input ends.
 pub fn serve(mut job: impl FnMut(usize, &Arc<Channel>) -> std::result::Result<Vec<u8>, String>) -> Result<()> {
-    let path = std::env::var_os(CHANNEL_ENV)
-        .ok_or_else(|| Error::new(ErrorKind::Usage, format!("a worker needs {CHANNEL_ENV} (it is started by a pool)")))?;
+    let path = std::env::var_os(CHANNEL_ENV).ok_or_else(|| {
+        Error::new(ErrorKind::Usage, format!("a worker needs {CHANNEL_ENV} (it is started by a pool)"))
+    })?;
     let channel = Arc::new(Channel::open(std::path::Path::new(&path))?);
     for line in std::io::stdin().lock().lines() {
         let line = line.map_err(|e| Error::new(ErrorKind::Io, format!("cannot read the next job: {e}")))?;
-        let index: u64 = line.trim().parse().map_err(|_| Error::new(ErrorKind::Usage, format!("'{line}' is not a job number")))?;
+        let index: u64 =
+            line.trim().parse().map_err(|_| Error::new(ErrorKind::Usage, format!("'{line}' is not a job number")))?;
         let (tag, answer) = match job(index as usize, &channel) {
             Ok(bytes) => (JOB_DONE, bytes),
             Err(message) => (JOB_FAILED, message.into_bytes()),
@@ -181,7 +198,11 @@ mod tests {
     }
 
     fn run_pool(role: &str, workers: usize) -> Vec<(usize, JobEnd)> {
-        let pool = Pool { workers, limits: Limits { run: Some(Duration::from_secs(60)), call: Some(Duration::from_millis(500)) }, capacity: 1 << 16 };
+        let pool = Pool {
+            workers,
+            limits: Limits { run: Some(Duration::from_secs(60)), call: Some(Duration::from_millis(500)) },
+            capacity: 1 << 16,
+        };
         let ends = Mutex::new(Vec::new());
         let command = || {
             let mut c = Command::new(std::env::current_exe().unwrap());
@@ -225,7 +246,12 @@ mod tests {
     #[test]
     fn a_hung_job_is_stopped_and_an_erring_job_keeps_its_message() {
         let hung = run_pool("hang", 1);
-        assert_eq!(hung[3].1, JobEnd::Failed("instance 'plant' in fmi2DoStep at t = 0.5: the call did not return within 0.5 s (stopped)".into()));
+        assert_eq!(
+            hung[3].1,
+            JobEnd::Failed(
+                "instance 'plant' in fmi2DoStep at t = 0.5: the call did not return within 0.5 s (stopped)".into()
+            )
+        );
         assert!(hung.iter().filter(|(i, _)| *i != 3).all(|(i, e)| *e == square(*i)));
         let erring = run_pool("error", 1);
         assert_eq!(erring[3].1, JobEnd::Failed("plant.m = -1: must be > 0".into()));

@@ -50,7 +50,9 @@ impl<'a> Producer<'a> {
         if payload > MAX_MESSAGE {
             return Err(Error::new(
                 ErrorKind::Usage,
-                format!("a message of {payload} bytes is longer than the {MAX_MESSAGE} bytes the supervising process takes"),
+                format!(
+                    "a message of {payload} bytes is longer than the {MAX_MESSAGE} bytes the supervising process takes"
+                ),
             ));
         }
         // At most half the ring per frame, so that the consumer can drain one while the next is written.

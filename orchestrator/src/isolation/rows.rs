@@ -132,14 +132,17 @@ impl<O: Observer> RowReader<O> {
                 self.observer.start(&names)?;
             }
             ROW => {
-                let width = self.columns.ok_or_else(|| Error::new(ErrorKind::Usage, "a row came from the child process before its columns"))?;
+                let width = self.columns.ok_or_else(|| {
+                    Error::new(ErrorKind::Usage, "a row came from the child process before its columns")
+                })?;
                 if payload.len() != 8 * (width + 1) {
                     return Err(Error::new(
                         ErrorKind::Usage,
                         format!("a row of {} bytes came from the child process for {width} columns", payload.len()),
                     ));
                 }
-                let mut numbers = payload.chunks_exact(8).map(|b| f64::from_le_bytes(b.try_into().expect("chunks of 8")));
+                let mut numbers =
+                    payload.chunks_exact(8).map(|b| f64::from_le_bytes(b.try_into().expect("chunks of 8")));
                 let time = numbers.next().expect("width + 1 numbers");
                 self.values.clear();
                 self.values.extend(numbers);
@@ -178,7 +181,10 @@ mod tests {
         while let Some(tag) = consumer.pop(&mut buf).unwrap() {
             assert!(reader.take(tag, &buf).unwrap());
         }
-        assert_eq!((reader.rows, reader.last_time, reader.units.clone()), (2, Some(0.001), vec!["plant".into(), "ctrl".into()]));
+        assert_eq!(
+            (reader.rows, reader.last_time, reader.units.clone()),
+            (2, Some(0.001), vec!["plant".into(), "ctrl".into()])
+        );
         let memory = reader.into_observer();
         assert_eq!(memory.columns, columns);
         for (k, (t, v)) in rows.iter().enumerate() {

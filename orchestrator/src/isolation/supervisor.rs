@@ -86,7 +86,8 @@ impl Report {
     /// (from `units`, the names the child announced), the call and the simulation time.
     pub fn describe(&self, units: &[String]) -> Option<String> {
         let c = &self.crumb;
-        let instance = c.unit.map(|u| units.get(u as usize).map_or_else(|| format!("unit #{u}"), |n| format!("instance '{n}'")));
+        let instance =
+            c.unit.map(|u| units.get(u as usize).map_or_else(|| format!("unit #{u}"), |n| format!("instance '{n}'")));
         let call = c.call.fmi_name(c.version);
         let place = match (&instance, c.inside) {
             _ if c.call == Call::SetUp => "while loading and instantiating the FMUs".to_string(),
@@ -101,8 +102,12 @@ impl Report {
                 format!("interrupted ({}): {place}", signal_name(signal))
             }
             Ending::Signaled { signal } => format!("{place}: the process crashed ({})", signal_name(signal)),
-            Ending::CallTimedOut { limit } => format!("{place}: the call did not return within {} s (stopped)", limit.as_secs_f64()),
-            Ending::RunTimedOut { limit } => format!("the run did not finish within {} s (stopped {place})", limit.as_secs_f64()),
+            Ending::CallTimedOut { limit } => {
+                format!("{place}: the call did not return within {} s (stopped)", limit.as_secs_f64())
+            }
+            Ending::RunTimedOut { limit } => {
+                format!("the run did not finish within {} s (stopped {place})", limit.as_secs_f64())
+            }
         })
     }
 }
@@ -206,7 +211,13 @@ impl Supervisor {
     /// the child's standard input, `input` is written to it first and `on_message` may send
     /// more (or close it). SIGINT and SIGTERM received meanwhile are passed on to the child,
     /// whose ending then says so (it is killed if it has not ended two seconds later).
-    pub fn run(&self, command: &mut Command, limits: Limits, input: &[u8], on_message: &mut OnMessage<'_>) -> Result<Report> {
+    pub fn run(
+        &self,
+        command: &mut Command,
+        limits: Limits,
+        input: &[u8],
+        on_message: &mut OnMessage<'_>,
+    ) -> Result<Report> {
         command.env("TMPDIR", self.folder.path());
         // SAFETY: the closure runs in the forked child before exec and only calls prctl, which
         // is async-signal-safe; it makes the child die with the parent instead of running on
@@ -219,7 +230,9 @@ impl Supervisor {
             });
         }
         let _signals = CatchInterruptions::install();
-        let mut child = command.spawn().map_err(|e| Error::new(ErrorKind::Io, format!("cannot start the simulation process: {e}")))?;
+        let mut child = command
+            .spawn()
+            .map_err(|e| Error::new(ErrorKind::Io, format!("cannot start the simulation process: {e}")))?;
         let mut stdin = Input(child.stdin.take());
         let outcome = stdin.send(input).and_then(|()| self.watch(&mut child, limits, &mut stdin, on_message));
         if outcome.is_err() {
@@ -229,7 +242,13 @@ impl Supervisor {
         outcome
     }
 
-    fn watch(&self, child: &mut Child, limits: Limits, input: &mut Input, on_message: &mut OnMessage<'_>) -> Result<Report> {
+    fn watch(
+        &self,
+        child: &mut Child,
+        limits: Limits,
+        input: &mut Input,
+        on_message: &mut OnMessage<'_>,
+    ) -> Result<Report> {
         let mut started = Instant::now();
         let mut consumer = Consumer::new(&self.channel);
         let mut payload = Vec::new();
@@ -248,7 +267,10 @@ impl Supervisor {
         let mut passed_on: Option<Instant> = None;
         loop {
             let busy = drain(&mut consumer, &mut started)?;
-            if let Some(status) = child.try_wait().map_err(|e| Error::new(ErrorKind::Io, format!("cannot watch the simulation process: {e}")))? {
+            if let Some(status) = child
+                .try_wait()
+                .map_err(|e| Error::new(ErrorKind::Io, format!("cannot watch the simulation process: {e}")))?
+            {
                 drain(&mut consumer, &mut started)?;
                 return Ok(Report { ending: self.ending(status), crumb: self.channel.crumb() });
             }
@@ -275,7 +297,9 @@ impl Supervisor {
             }
             let timed_out = match (limits.run, limits.call) {
                 (Some(limit), _) if started.elapsed() > limit => Some(Ending::RunTimedOut { limit }),
-                (_, Some(limit)) if crumb.inside && call_since.elapsed() > limit => Some(Ending::CallTimedOut { limit }),
+                (_, Some(limit)) if crumb.inside && call_since.elapsed() > limit => {
+                    Some(Ending::CallTimedOut { limit })
+                }
                 _ => None,
             };
             if let Some(ending) = timed_out {
@@ -415,7 +439,9 @@ mod tests {
             .stdout(std::process::Stdio::null())
             .stderr(std::process::Stdio::null());
         let mut reader = RowReader::new(MemoryObserver::default());
-        let report = supervisor.run(&mut command, limits, &[], &mut |tag, payload, _| reader.take(tag, payload).map(|_| Flow::Continue)).unwrap();
+        let report = supervisor
+            .run(&mut command, limits, &[], &mut |tag, payload, _| reader.take(tag, payload).map(|_| Flow::Continue))
+            .unwrap();
         let units = reader.units.clone();
         let memory = reader.into_observer();
         let folder = supervisor.folder.path().to_path_buf();
@@ -452,7 +478,10 @@ mod tests {
         let (report, rows, units) = supervise("hang", limits);
         assert_eq!(report.ending, Ending::CallTimedOut { limit: Duration::from_millis(300) });
         assert_eq!((rows.times.len(), report.exit_code()), (10, 124));
-        assert_eq!(report.describe(&units).unwrap(), "instance 'ctrl' in fmi3DoStep at t = 1: the call did not return within 0.3 s (stopped)");
+        assert_eq!(
+            report.describe(&units).unwrap(),
+            "instance 'ctrl' in fmi3DoStep at t = 1: the call did not return within 0.3 s (stopped)"
+        );
     }
 
     #[test]

@@ -113,7 +113,9 @@ fn unknown_key_and_bad_toml() {
 
 #[test]
 fn start_value_of_the_wrong_type() {
-    let text = BALL_AND_CHASSIS.replace("CONNECTIONS", "").replace("fmi3-reference/BouncingBall.fmu\"", "fmi3-reference/BouncingBall.fmu\"\nstart = { e = \"high\" }");
+    let text = BALL_AND_CHASSIS
+        .replace("CONNECTIONS", "")
+        .replace("fmi3-reference/BouncingBall.fmu\"", "fmi3-reference/BouncingBall.fmu\"\nstart = { e = \"high\" }");
     let e = system_error(&text);
     assert_names(&e, 8, "type mismatch: 'ball.e' is Float64 but the value \"high\" is a string");
 }
@@ -140,7 +142,9 @@ fn a_long_string_start_value_is_shown_cut_once() {
 
 #[test]
 fn connecting_an_input_twice() {
-    let e = system_error(&with_connections("connections = [[\"ball.h\", \"chassis.force\"],\n [\"ball.v\", \"chassis.force\"]]"));
+    let e = system_error(&with_connections(
+        "connections = [[\"ball.h\", \"chassis.force\"],\n [\"ball.v\", \"chassis.force\"]]",
+    ));
     assert_names(&e, 2, "already connected");
 }
 
@@ -159,7 +163,8 @@ fn a_connection_of_one_name_says_name() {
 
 #[test]
 fn a_float_start_value_is_shown_as_written() {
-    let text = with_connections("").replace("fmi3-reference/Stair.fmu\"", "fmi3-reference/Stair.fmu\"\nstart = { counter = 1.5 }");
+    let text = with_connections("")
+        .replace("fmi3-reference/Stair.fmu\"", "fmi3-reference/Stair.fmu\"\nstart = { counter = 1.5 }");
     let e = system_error(&text);
     assert!(e.to_string().contains("the value 1.5 is a float"), "{e}");
 }
@@ -202,7 +207,15 @@ fn every_master_key_names_its_own_line() {
     assert_names(&system_error(&table("1e308", "1.0", "1e-3")), 3, "start time = 1e308 s is out of range");
     assert_names(&system_error(&table("0.0", "1e308", "1e-3")), 4, "stop time = 1e308 s is out of range");
     assert_names(&system_error(&table("2.0", "1.0", "1e-3")), 4, "stop time 1 must be after start time 2");
-    assert_names(&system_error(&table("0.0", "1.0", "1e-308")), 6, "record interval 1e-308 s is not a positive multiple");
-    assert_names(&system_error(&table("0.0", "1.0", "1.5e-3")), 6, "record interval 0.0015 s is not a positive multiple");
+    assert_names(
+        &system_error(&table("0.0", "1.0", "1e-308")),
+        6,
+        "record interval 1e-308 s is not a positive multiple",
+    );
+    assert_names(
+        &system_error(&table("0.0", "1.0", "1.5e-3")),
+        6,
+        "record interval 0.0015 s is not a positive multiple",
+    );
     assert_names(&system_error(&table("0.0", "1.0", "1e308")), 6, "record interval = 1e308 s is out of range");
 }

@@ -14,7 +14,10 @@ fn fmu_error_keeps_the_partial_csv_and_quotes_the_fmu_log() {
     // sets an input only when its value changes: the first time at t = 0.001, where the height
     // signal starts to fall.
     let ball = patched_fmu(&fmu("fmi3-reference/BouncingBall.fmu"), file.dir.path(), "FaultyBall", |xml| {
-        xml.replace("name=\"h\" valueReference=\"1\" causality=\"output\"", "name=\"h\" valueReference=\"1\" causality=\"input\"")
+        xml.replace(
+            "name=\"h\" valueReference=\"1\" causality=\"output\"",
+            "name=\"h\" valueReference=\"1\" causality=\"input\"",
+        )
     });
     std::fs::write(file.dir.path().join("height.csv"), "time,h\n0,1\n1,0.5\n").expect("csv");
     let text = format!(

@@ -48,7 +48,10 @@ fn an_fmu_instantiable_once_per_process_refuses_a_second_instance() {
     let e = fmu.instantiate("second", &options).err().expect("a second instance while the first lives");
     assert_eq!(e.kind(), ErrorKind::Usage);
     let text = e.to_string();
-    assert!(text.contains("canBeInstantiatedOnlyOncePerProcess") && text.contains("second") && text.contains("Once.fmu"), "{text}");
+    assert!(
+        text.contains("canBeInstantiatedOnlyOncePerProcess") && text.contains("second") && text.contains("Once.fmu"),
+        "{text}"
+    );
     drop(first);
     fmu.instantiate("third", &options).expect("an instance once the first is gone");
 }

@@ -48,7 +48,8 @@ fn ball_identified_as(dir: &Path, identifier: &str) -> PathBuf {
 /// A working FMI 3.0 library placed outside any FMU, at `dir/evil.so`, so that loading it
 /// would succeed if the importer followed the identifier out of the FMU.
 fn library_outside(dir: &Path) -> PathBuf {
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu("fmi3-reference/BouncingBall.fmu")).expect("open")).expect("zip");
+    let mut zip =
+        zip::ZipArchive::new(std::fs::File::open(fmu("fmi3-reference/BouncingBall.fmu")).expect("open")).expect("zip");
     let mut data = Vec::new();
     zip.by_name("binaries/x86_64-linux/BouncingBall.so").expect("entry").read_to_end(&mut data).expect("read");
     let outside = dir.join("evil.so");
@@ -84,7 +85,9 @@ fn a_model_identifier_cannot_load_a_library_from_outside_the_fmu() {
 #[test]
 fn model_identifiers_must_be_c_identifiers() {
     let doc = |id: &str| {
-        format!(r#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="t"><CoSimulation modelIdentifier="{id}"/></fmiModelDescription>"#)
+        format!(
+            r#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="t"><CoSimulation modelIdentifier="{id}"/></fmiModelDescription>"#
+        )
     };
     for good in ["m", "Model_2", "_x"] {
         ModelDescription::parse(&doc(good)).unwrap_or_else(|e| panic!("{good}: {e}"));
@@ -119,7 +122,8 @@ fn huge_array_dimensions_are_errors_naming_the_variable() {
     let xml = fmi3_with_array(&"<Dimension start=\"4294967296\"/>".repeat(3)).replace("start=\"N\"", "start=\"1\"");
     assert!(ModelDescription::parse(&xml).expect_err("product").message().contains("'big'"));
     // The limit itself is accepted.
-    let xml = fmi3_with_array(&format!("<Dimension start=\"{MAX_ELEMENTS_PER_VARIABLE}\"/>")).replace("start=\"N\"", "start=\"1\"");
+    let xml = fmi3_with_array(&format!("<Dimension start=\"{MAX_ELEMENTS_PER_VARIABLE}\"/>"))
+        .replace("start=\"N\"", "start=\"1\"");
     let md = ModelDescription::parse(&xml).expect("at the limit");
     assert_eq!(md.element_count(1).expect("count"), MAX_ELEMENTS_PER_VARIABLE);
 }
@@ -127,7 +131,8 @@ fn huge_array_dimensions_are_errors_naming_the_variable() {
 #[test]
 fn a_huge_structural_parameter_dimension_is_an_error_naming_the_variable() {
     for n in ["4000000000", "18446744073709551615"] {
-        let xml = fmi3_with_array("<Dimension valueReference=\"5\"/>").replace("start=\"N\"", &format!("start=\"{n}\""));
+        let xml =
+            fmi3_with_array("<Dimension valueReference=\"5\"/>").replace("start=\"N\"", &format!("start=\"{n}\""));
         let md = ModelDescription::parse(&xml).expect("parse");
         let e = md.element_count(1).expect_err(n);
         assert!(e.message().contains("'big'") && e.message().contains("'n'"), "{n}: {e}");
@@ -138,7 +143,12 @@ fn a_huge_structural_parameter_dimension_is_an_error_naming_the_variable() {
 fn the_total_number_of_array_elements_is_bounded() {
     let per = MAX_ELEMENTS_PER_VARIABLE;
     let many: String = (0..20)
-        .map(|i| format!(r#"<Float64 name="a{i}" valueReference="{}" causality="output"><Dimension start="{per}"/></Float64>"#, 10 + i))
+        .map(|i| {
+            format!(
+                r#"<Float64 name="a{i}" valueReference="{}" causality="output"><Dimension start="{per}"/></Float64>"#,
+                10 + i
+            )
+        })
         .collect();
     let xml = format!(
         r#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="t"><CoSimulation modelIdentifier="m"/><ModelVariables>{many}</ModelVariables></fmiModelDescription>"#
@@ -165,5 +175,8 @@ fn a_library_that_is_not_elf_names_its_place_in_the_fmu_and_the_reason() {
     assert!(text.contains("NotElf.fmu"), "{text}");
     assert!(text.contains("binaries/x86_64-linux/BouncingBall.so"), "{text}");
     assert!(text.contains("invalid ELF header") || text.contains("file too short"), "reason missing: {text}");
-    assert!(!text.contains(&std::env::temp_dir().join("orchestrator-fmu").to_string_lossy().into_owned()), "temp path in: {text}");
+    assert!(
+        !text.contains(&std::env::temp_dir().join("orchestrator-fmu").to_string_lossy().into_owned()),
+        "temp path in: {text}"
+    );
 }

@@ -62,7 +62,8 @@ fn zip_with(entries: &[(&str, &[u8])]) -> (TempDir, std::path::PathBuf) {
 
 #[test]
 fn entries_leaving_the_folder_are_refused_and_nothing_is_written_outside() {
-    let (dir, path) = zip_with(&[("modelDescription.xml", b"<x/>"), ("../evil", b"gotcha"), ("../../evil2", b"gotcha")]);
+    let (dir, path) =
+        zip_with(&[("modelDescription.xml", b"<x/>"), ("../evil", b"gotcha"), ("../../evil2", b"gotcha")]);
     let e = Fmu::load(&path).expect_err("evil");
     assert_eq!(e.kind(), ErrorKind::Archive);
     assert!(e.to_string().contains("../evil"), "{e}");
@@ -100,7 +101,13 @@ fn temporary_folders_are_removed_on_error() {
 
 fn count_fmu_dirs() -> usize {
     std::fs::read_dir(std::env::temp_dir())
-        .map(|d| d.filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().starts_with(&format!("orchestrator-fmu-{}-", std::process::id()))).count())
+        .map(|d| {
+            d.filter_map(|e| e.ok())
+                .filter(|e| {
+                    e.file_name().to_string_lossy().starts_with(&format!("orchestrator-fmu-{}-", std::process::id()))
+                })
+                .count()
+        })
         .unwrap_or(0)
 }
 

@@ -4,7 +4,9 @@
 
 use std::sync::{Arc, Mutex};
 
-use orchestrator::import::description::{Causality, CoSimulation, DefaultExperiment, FmiVersion, ModelDescription, VarType, Variability, Variable};
+use orchestrator::import::description::{
+    Causality, CoSimulation, DefaultExperiment, FmiVersion, ModelDescription, VarType, Variability, Variable,
+};
 use orchestrator::{Error, ErrorKind, Result, Slave, StateId, StepOutcome};
 
 pub type StepFn = Box<dyn FnMut(f64, f64, &mut [f64]) -> Result<()> + Send>;
@@ -60,7 +62,17 @@ impl MockSlave {
             .iter()
             .enumerate()
             .filter(|(_, v)| v.causality == Causality::Output)
-            .map(|(i, v)| (i, Some(v.depends_on.iter().map(|d| vars.iter().position(|x| x.name == *d).expect("dependency")).collect())))
+            .map(|(i, v)| {
+                (
+                    i,
+                    Some(
+                        v.depends_on
+                            .iter()
+                            .map(|d| vars.iter().position(|x| x.name == *d).expect("dependency"))
+                            .collect(),
+                    ),
+                )
+            })
             .collect();
         let md = ModelDescription {
             fmi_version: FmiVersion::Fmi3,
@@ -76,7 +88,16 @@ impl MockSlave {
             index: Default::default(),
         };
         let values = vars.iter().map(|v| v.start).collect();
-        MockSlave { name: name.to_string(), md, values, on_step, on_get, calls: Arc::new(Mutex::new(Vec::new())), log_calls: true, ends_run_at: None }
+        MockSlave {
+            name: name.to_string(),
+            md,
+            values,
+            on_step,
+            on_get,
+            calls: Arc::new(Mutex::new(Vec::new())),
+            log_calls: true,
+            ends_run_at: None,
+        }
     }
 
     /// The same mock without its call log (which allocates on every call).

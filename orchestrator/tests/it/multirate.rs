@@ -37,7 +37,12 @@ fn plant() -> MockSlave {
 
 /// Controller sampled every 3 base steps: u = -K x, computed directly from its input.
 fn controller() -> MockSlave {
-    MockSlave::new("ctrl", &[input("x"), output("u", &["x"])], Box::new(|_, _, _| Ok(())), Box::new(|v| v[1] = -K * v[0]))
+    MockSlave::new(
+        "ctrl",
+        &[input("x"), output("u", &["x"])],
+        Box::new(|_, _, _| Ok(())),
+        Box::new(|v| v[1] = -K * v[0]),
+    )
 }
 
 fn run(algorithm: Algorithm) -> MemoryObserver {
@@ -104,7 +109,15 @@ fn slow_outputs_reach_fast_units_only_when_the_slow_step_has_ended() {
     // A ramp s' = 1 stepping every 2 base steps feeds a fast unit stepping every base step.
     for algorithm in [Algorithm::Default, Algorithm::Jacobi] {
         let mut b = ExecutionBuilder::new(timing(), algorithm).expect("builder");
-        let ramp = MockSlave::new("ramp", &[output("s", &[])], Box::new(|_, h, v| { v[0] += h; Ok(()) }), Box::new(|_| {}));
+        let ramp = MockSlave::new(
+            "ramp",
+            &[output("s", &[])],
+            Box::new(|_, h, v| {
+                v[0] += h;
+                Ok(())
+            }),
+            Box::new(|_| {}),
+        );
         let sink = MockSlave::new("sink", &[input("s")], Box::new(|_, _, _| Ok(())), Box::new(|_| {}));
         b.add_slave(Box::new(ramp), 2.0 * H).expect("ramp");
         b.add_slave(Box::new(sink), H).expect("sink");
@@ -176,7 +189,9 @@ fn a_failing_unit_stops_the_run_and_the_rows_so_far_are_kept() {
         Box::new(|t, _, v| {
             v[0] = t;
             if t >= 0.1 - 1e-12 {
-                Err(orchestrator::Error::new(ErrorKind::Fmu, "returned Error").in_call("fmi3DoStep").with_log(vec!["[Error] boom".into()]))
+                Err(orchestrator::Error::new(ErrorKind::Fmu, "returned Error")
+                    .in_call("fmi3DoStep")
+                    .with_log(vec!["[Error] boom".into()]))
             } else {
                 Ok(())
             }
@@ -298,7 +313,8 @@ impl Observer for Progress {
 #[test]
 fn progress_is_reported_about_every_hundredth_of_the_run_and_at_its_end() {
     let ticks = 1234;
-    let t = Timing { start: 0.0, stop: ticks as f64 * H, base_step: H, record_interval: Some(10.0 * H), tolerance: None };
+    let t =
+        Timing { start: 0.0, stop: ticks as f64 * H, base_step: H, record_interval: Some(10.0 * H), tolerance: None };
     let mut b = ExecutionBuilder::new(t, Algorithm::Default).expect("builder");
     b.add_slave(Box::new(plant().without_call_log()), H).expect("plant");
     b.add_slave(Box::new(controller().without_call_log()), 3.0 * H).expect("ctrl");
@@ -330,7 +346,8 @@ fn crossed_connections_copy_each_value_to_its_own_input() {
             }),
             Box::new(|_| {}),
         );
-        let sink = MockSlave::new("sink", &[input("x"), input("y"), input("z")], Box::new(|_, _, _| Ok(())), Box::new(|_| {}));
+        let sink =
+            MockSlave::new("sink", &[input("x"), input("y"), input("z")], Box::new(|_, _, _| Ok(())), Box::new(|_| {}));
         let mut b = ExecutionBuilder::new(timing(), algorithm).expect("builder");
         b.add_slave(Box::new(source), H).expect("src");
         b.add_slave(Box::new(sink), H).expect("sink");

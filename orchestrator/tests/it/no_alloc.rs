@@ -66,8 +66,12 @@ impl Observer for LastRow {
 /// recording every 10 ms; and the rows recorded.
 fn allocations_of_a_run(algorithm: Algorithm, ticks: u32) -> (u64, u64) {
     let h = 0.001;
-    let timing = Timing { start: 0.0, stop: f64::from(ticks) * h, base_step: h, record_interval: Some(0.01), tolerance: None };
-    let plant_vars = [input("u"), Var { name: "y", causality: orchestrator::import::description::Causality::Output, depends_on: &[], start: 1.0 }];
+    let timing =
+        Timing { start: 0.0, stop: f64::from(ticks) * h, base_step: h, record_interval: Some(0.01), tolerance: None };
+    let plant_vars = [
+        input("u"),
+        Var { name: "y", causality: orchestrator::import::description::Causality::Output, depends_on: &[], start: 1.0 },
+    ];
     let plant = MockSlave::new(
         "plant",
         &plant_vars,
@@ -78,8 +82,13 @@ fn allocations_of_a_run(algorithm: Algorithm, ticks: u32) -> (u64, u64) {
         Box::new(|_| {}),
     )
     .without_call_log();
-    let ctrl = MockSlave::new("ctrl", &[input("x"), output("u", &["x"])], Box::new(|_, _, _| Ok(())), Box::new(|v| v[1] = 2.0 - v[0]))
-        .without_call_log();
+    let ctrl = MockSlave::new(
+        "ctrl",
+        &[input("x"), output("u", &["x"])],
+        Box::new(|_, _, _| Ok(())),
+        Box::new(|v| v[1] = 2.0 - v[0]),
+    )
+    .without_call_log();
     let mut b = ExecutionBuilder::new(timing, algorithm).expect("builder");
     b.add_slave(Box::new(plant), h).expect("plant");
     b.add_slave(Box::new(ctrl), 20.0 * h).expect("ctrl");

@@ -6,7 +6,8 @@ use orchestrator::{ErrorKind, OutputSize};
 
 use crate::util::{system_error, system_file};
 
-const DAHLQUIST: &str = "[master]\nstop = 2.0\nbase_step = 1e-3\nRECORD\n\n[instances.d]\nfmu = \"{fmus}/fmi3-reference/Dahlquist.fmu\"\n";
+const DAHLQUIST: &str =
+    "[master]\nstop = 2.0\nbase_step = 1e-3\nRECORD\n\n[instances.d]\nfmu = \"{fmus}/fmi3-reference/Dahlquist.fmu\"\n";
 
 fn size_of(master_line: &str) -> OutputSize {
     let file = system_file(&DAHLQUIST.replace("RECORD", master_line));
@@ -26,7 +27,8 @@ fn the_output_size_counts_rows_and_columns() {
 
 #[test]
 fn a_run_of_more_than_a_trillion_rows_is_refused_with_the_numbers() {
-    let text = DAHLQUIST.replace("stop = 2.0\nbase_step = 1e-3\nRECORD", "stop = 1e9\nbase_step = 1e-9\nrecord_interval = 1e-9");
+    let text = DAHLQUIST
+        .replace("stop = 2.0\nbase_step = 1e-3\nRECORD", "stop = 1e9\nbase_step = 1e-9\nrecord_interval = 1e-9");
     let e = system_error(&text);
     assert_eq!(e.kind(), ErrorKind::Config, "{e}");
     let message = e.to_string();

@@ -103,7 +103,8 @@ fn independent_runs_in_parallel_threads_agree() {
         .map(|&k| {
             let system = &system;
             move || {
-                let options = BuildOptions { starts: vec![("m.k".into(), vec![Value::Float(k)])], ..BuildOptions::default() };
+                let options =
+                    BuildOptions { starts: vec![("m.k".into(), vec![Value::Float(k)])], ..BuildOptions::default() };
                 let mut memory = MemoryObserver::default();
                 let mut observers: [&mut dyn Observer; 1] = [&mut memory];
                 system.instantiate(&options)?.run(&mut observers)?;

@@ -89,7 +89,8 @@ fn fmi2_aliases_and_value_references_shared_across_types_are_kept() {
     );
     let fmu = Fmu::load(&described(&dir, "Aliases", &xml)).expect("aliases are valid FMI 2.0");
     let md = fmu.description();
-    let found: Vec<(usize, u32)> = ["x", "x_alias", "n"].iter().map(|n| md.variable(n).map(|(i, v)| (i, v.vr)).expect(n)).collect();
+    let found: Vec<(usize, u32)> =
+        ["x", "x_alias", "n"].iter().map(|n| md.variable(n).map(|(i, v)| (i, v.vr)).expect(n)).collect();
     assert_eq!(found, [(0, 3), (1, 3), (2, 3)]);
 }
 
@@ -105,7 +106,8 @@ fn a_wide_fmi3_model_structure_resolves_every_output() {
         vars.push_str(&format!("<Float64 name=\"y{i}\" valueReference=\"{}\" causality=\"output\"/>", N + 1 - i));
         structure.push_str(&format!("<Output valueReference=\"{i}\" dependencies=\"0\"/>"));
     }
-    let xml = fmi3(&vars).replace("</ModelVariables>", &format!("</ModelVariables><ModelStructure>{structure}</ModelStructure>"));
+    let xml = fmi3(&vars)
+        .replace("</ModelVariables>", &format!("</ModelVariables><ModelStructure>{structure}</ModelStructure>"));
     let dir = TempDir::new("unique-names").expect("dir");
     let fmu = Fmu::load(&described(&dir, "Wide", &xml)).expect("load");
     let md = fmu.description();

@@ -85,18 +85,21 @@ impl CascadeParameters {
     /// Checks every parameter, naming the first bad one.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         validate_vehicle(&self.vehicle)?;
-        let gains = [
-            ("position_kp", self.position_kp),
-            ("position_kd", self.position_kd),
-        ];
+        let gains = [("position_kp", self.position_kp), ("position_kd", self.position_kd)];
         for (name, k) in gains {
             if !(k >= 0.0) {
                 return Err(InvalidParameter::new(name, k, "must be >= 0"));
             }
         }
-        for (name, g) in [("roll_pid", self.roll), ("pitch_pid", self.pitch), ("yaw_pid", self.yaw), ("altitude_pid", self.altitude)] {
+        for (name, g) in
+            [("roll_pid", self.roll), ("pitch_pid", self.pitch), ("yaw_pid", self.yaw), ("altitude_pid", self.altitude)]
+        {
             if !(g.kp >= 0.0 && g.ki >= 0.0 && g.kd >= 0.0) {
-                return Err(InvalidParameter::new(name, format!("({}, {}, {})", g.kp, g.ki, g.kd), "gains must be >= 0"));
+                return Err(InvalidParameter::new(
+                    name,
+                    format!("({}, {}, {})", g.kp, g.ki, g.kd),
+                    "gains must be >= 0",
+                ));
             }
         }
         if self.integral_limit.iter().any(|l| !(*l >= 0.0)) {
@@ -216,12 +219,7 @@ impl PidCascade {
         };
         let yaw_cmd_rate = reference.b1.cross(&reference.db1).z;
         LoopErrors {
-            errors: [
-                roll_cmd - rpy.x,
-                pitch_cmd - rpy.y,
-                wrap_angle(yaw_cmd - rpy.z),
-                input.x.z - reference.x.z,
-            ],
+            errors: [roll_cmd - rpy.x, pitch_cmd - rpy.y, wrap_angle(yaw_cmd - rpy.z), input.x.z - reference.x.z],
             rates: [
                 roll_cmd_rate - rates.x,
                 pitch_cmd_rate - rates.y,
@@ -288,18 +286,24 @@ mod tests {
     fn position_errors_give_the_signs_of_a_z_down_frame() {
         let c = PidCascade::new(CascadeParameters::default());
         // Target 0.5 m ahead: nose down by kp * 0.5 = 0.16 rad.
-        let ahead = ControllerInput { reference: FlatOutput::at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0), ..Default::default() };
+        let ahead =
+            ControllerInput { reference: FlatOutput::at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0), ..Default::default() };
         let out = c.output(&ahead);
         assert!((out.rpy_cmd.y + 0.16).abs() < 1e-15);
         assert!(out.m.y < 0.0);
         // Same target seen from a vehicle yawed by +90°: the target is to its left (−y body),
         // so it rolls left.
-        let yawed = ControllerInput { r: from_euler_zyx(&Vector3::new(0.0, 0.0, PI / 2.0)), reference: FlatOutput::at_rest(Vector3::new(0.5, 0.0, 0.0), PI / 2.0), ..Default::default() };
+        let yawed = ControllerInput {
+            r: from_euler_zyx(&Vector3::new(0.0, 0.0, PI / 2.0)),
+            reference: FlatOutput::at_rest(Vector3::new(0.5, 0.0, 0.0), PI / 2.0),
+            ..Default::default()
+        };
         let out = c.output(&yawed);
         assert!((out.rpy_cmd.x + 0.16).abs() < 1e-12);
         assert!(out.rpy_cmd.y.abs() < 1e-12);
         // Target 1 m above (z = −1): more thrust, by m * kp_h * 1.
-        let above = ControllerInput { reference: FlatOutput::at_rest(Vector3::new(0.0, 0.0, -1.0), 0.0), ..Default::default() };
+        let above =
+            ControllerInput { reference: FlatOutput::at_rest(Vector3::new(0.0, 0.0, -1.0), 0.0), ..Default::default() };
         let v = Vehicle::default();
         assert!((c.output(&above).f - v.mass * (v.gravity + 6.0)).abs() < 1e-12);
     }
@@ -307,7 +311,10 @@ mod tests {
     #[test]
     fn tilt_and_thrust_commands_are_limited() {
         let c = PidCascade::new(CascadeParameters::default());
-        let far = ControllerInput { reference: FlatOutput::at_rest(Vector3::new(100.0, -100.0, -100.0), 0.0), ..Default::default() };
+        let far = ControllerInput {
+            reference: FlatOutput::at_rest(Vector3::new(100.0, -100.0, -100.0), 0.0),
+            ..Default::default()
+        };
         let out = c.output(&far);
         assert!((out.rpy_cmd.y + PI / 6.0).abs() < 1e-15 && (out.rpy_cmd.x + PI / 6.0).abs() < 1e-15);
         assert!((out.f - CascadeParameters::default().max_thrust).abs() < 1e-12);

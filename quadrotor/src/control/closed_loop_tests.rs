@@ -2,8 +2,8 @@
 //! integrated here (ideal motors, 1 ms steps) with the dynamics of the vehicle module's
 //! frames: m v' = m g e3 − f R e3, R' = R Ω^, J Ω' = M − Ω × J Ω.
 
-use super::{ControllerInput, DiscreteController, GeometricController, GeometricParameters, PidCascade};
 use super::{CascadeParameters, SampleClock, Sampled};
+use super::{ControllerInput, DiscreteController, GeometricController, GeometricParameters, PidCascade};
 use crate::reference::{FlatOutput, Trajectory};
 use crate::vehicle::Vehicle;
 use nalgebra::{Matrix3, Rotation3, Vector3, Vector4};
@@ -41,7 +41,12 @@ impl RigidBody {
 
 /// Flies `controller` after `trajectory` for `duration` s; returns the body and the position
 /// errors seen at every sample.
-fn fly<C>(controller: C, rotor_speed: fn(&C::Output) -> Vector4<f64>, trajectory: &Trajectory, duration: f64) -> (RigidBody, Vec<Vector3<f64>>)
+fn fly<C>(
+    controller: C,
+    rotor_speed: fn(&C::Output) -> Vector4<f64>,
+    trajectory: &Trajectory,
+    duration: f64,
+) -> (RigidBody, Vec<Vector3<f64>>)
 where
     C: DiscreteController<Input = ControllerInput>,
 {
@@ -49,13 +54,20 @@ where
 }
 
 /// As [`fly`], from a given initial state.
-fn fly_from<C>(mut body: RigidBody, controller: C, rotor_speed: fn(&C::Output) -> Vector4<f64>, trajectory: &Trajectory, duration: f64) -> (RigidBody, Vec<Vector3<f64>>)
+fn fly_from<C>(
+    mut body: RigidBody,
+    controller: C,
+    rotor_speed: fn(&C::Output) -> Vector4<f64>,
+    trajectory: &Trajectory,
+    duration: f64,
+) -> (RigidBody, Vec<Vector3<f64>>)
 where
     C: DiscreteController<Input = ControllerInput>,
 {
     let ts = 0.02;
     let substeps = 20;
-    let mut sampled = Sampled::new(controller, body.measured(trajectory.at(0.0)), SampleClock { start: 0.0, period: ts }, false);
+    let mut sampled =
+        Sampled::new(controller, body.measured(trajectory.at(0.0)), SampleClock { start: 0.0, period: ts }, false);
     let mut errors = Vec::new();
     let samples = (duration / ts).round() as usize;
     for k in 0..samples {
@@ -132,7 +144,6 @@ fn pid_cascade_settles_a_one_metre_step() {
     // Never further than the initial √2 m from the target.
     assert!(errors.iter().all(|e| e.norm() <= 2f64.sqrt() + 1e-12));
 }
-
 
 #[test]
 fn pid_cascade_tracks_table_5_1_worse_than_the_geometric_controller() {

@@ -36,12 +36,12 @@
 //! priority over the thrust.
 
 use super::allocation::allocate;
-use super::command_filter::CommandFilter;
 use super::attitude_command::{attitude_command, attitude_from_directions, AttitudeCommand, Jet3};
 use super::attitude_error::{angular_velocity_error, attitude_error, attitude_error_function};
+use super::command_filter::CommandFilter;
+use super::position_limits::{limit_position_error, limit_position_error_jet, limit_thrust_vector};
 use super::rate_difference::angular_rate;
 use super::sampled::{check_sample_period, DiscreteController};
-use super::position_limits::{limit_position_error, limit_position_error_jet, limit_thrust_vector};
 use super::{validate_vehicle, ControllerInput};
 use crate::parameter::InvalidParameter;
 use crate::so3::hat;
@@ -122,7 +122,14 @@ impl IntegralGains {
     /// slow pole near −kIR c2/(kR + kIR) = −0.36 /s; σR = 0.5 lets it cancel up to 1 rad/s² of
     /// disturbance torque per unit inertia (the SR torque is 0.2 to 0.4 rad/s²).
     pub fn tuned() -> Self {
-        IntegralGains { kix: Vector3::repeat(4.0), c1: 2.0, sigma_x: 1.0, kir: Vector3::repeat(2.0), c2: 2.0, sigma_r: 0.5 }
+        IntegralGains {
+            kix: Vector3::repeat(4.0),
+            c1: 2.0,
+            sigma_x: 1.0,
+            kir: Vector3::repeat(2.0),
+            c2: 2.0,
+            sigma_r: 0.5,
+        }
     }
 
     fn position_active(&self) -> bool {
@@ -204,7 +211,11 @@ impl GeometricParameters {
             DesiredRates::Filtered { bandwidth } => {
                 // Critically damped, the explicit update stays stable below ωn Ts = 1 with margin.
                 if !(bandwidth > 0.0 && bandwidth * self.sample_period <= 1.0) {
-                    return Err(InvalidParameter::new("rate_bandwidth", bandwidth, "must be > 0 and at most 1/sample_period"));
+                    return Err(InvalidParameter::new(
+                        "rate_bandwidth",
+                        bandwidth,
+                        "must be > 0 and at most 1/sample_period",
+                    ));
                 }
             }
             DesiredRates::RawDifference { angular_accel_limit } => {
@@ -375,23 +386,19 @@ impl DiscreteController for GeometricController {
                 // The shortened position error has derivatives of its own; without them the slow
                 // attitude loop (√kR = 3 rad/s against the position loop's 3.5) loses its
                 // feed-forward and falls into a horizontal limit cycle.
-                let e_x_jet = limit_position_error_jet(&Jet3::new(e_x, e_v, e_a))
-                    .unwrap_or(Jet3::new(e_x, e_v, e_a));
+                let e_x_jet = limit_position_error_jet(&Jet3::new(e_x, e_v, e_a)).unwrap_or(Jet3::new(e_x, e_v, e_a));
                 let da = kx.component_mul(&e_x_jet.d1) + kv.component_mul(&e_a) - m * reference.j;
                 let db3 = r * hat(omega) * e3;
                 let df = if f_model == f { da.dot(&b3) + a.dot(&db3) } else { 0.0 };
                 let e_j = -(df / m) * b3 - (f_model / m) * db3 - reference.j;
                 let d2a = kx.component_mul(&e_x_jet.d2) + kv.component_mul(&e_j) - m * reference.s;
                 let (da, d2a) = if a_limited { (Vector3::zeros(), Vector3::zeros()) } else { (da, d2a) };
-                attitude_command(
-                    &Jet3::new(a, da, d2a),
-                    &Jet3::new(reference.b1, reference.db1, reference.d2b1),
-                )
-                .unwrap_or_else(|| AttitudeCommand {
-                    rc: Self::fallback_attitude(&a, &reference.b1, r),
-                    omega: Vector3::zeros(),
-                    omega_dot: Vector3::zeros(),
-                })
+                attitude_command(&Jet3::new(a, da, d2a), &Jet3::new(reference.b1, reference.db1, reference.d2b1))
+                    .unwrap_or_else(|| AttitudeCommand {
+                        rc: Self::fallback_attitude(&a, &reference.b1, r),
+                        omega: Vector3::zeros(),
+                        omega_dot: Vector3::zeros(),
+                    })
             }
             DesiredRates::Filtered { bandwidth } => {
                 let rc = attitude_from_directions(&a, &reference.b1)
@@ -505,7 +512,8 @@ mod tests {
     fn position_error_tilts_thrust_towards_the_target() {
         let c = GeometricController::new(GeometricParameters::default());
         // Target 1 m ahead (+x): thrust (along −b3c) must lean forward, i.e. b3c gets −x.
-        let input = ControllerInput { reference: FlatOutput::at_rest(Vector3::new(1.0, 0.0, 0.0), 0.0), ..Default::default() };
+        let input =
+            ControllerInput { reference: FlatOutput::at_rest(Vector3::new(1.0, 0.0, 0.0), 0.0), ..Default::default() };
         let out = c.output(&input);
         let v = Vehicle::default();
         let b3c = out.rc.column(2);
@@ -547,8 +555,9 @@ mod tests {
         let tilted = from_euler_zyx(&Vector3::new(0.3, 0.0, 0.0));
         let input = ControllerInput { r: tilted, ..Default::default() };
         let proj = GeometricController::new(GeometricParameters::default()).output(&input);
-        let cos = GeometricController::new(GeometricParameters { thrust: ThrustLaw::CosineScaled, ..Default::default() })
-            .output(&input);
+        let cos =
+            GeometricController::new(GeometricParameters { thrust: ThrustLaw::CosineScaled, ..Default::default() })
+                .output(&input);
         let v = Vehicle::default();
         // Rc = I (hover command), so α = 0.3 rad and A · R e3 = m g cos α.
         assert!((proj.f - v.mass * v.gravity * 0.3f64.cos()).abs() < 1e-12);
@@ -594,8 +603,9 @@ mod tests {
         }
         let out = lee.output(&input);
         assert!(out.e_r.norm() < 1e-12 && out.e_omega.norm() < 1e-12);
-        let lab = GeometricController::new(GeometricParameters { moment_law: MomentLaw::DesiredRate, ..Default::default() })
-            .output(&input);
+        let lab =
+            GeometricController::new(GeometricParameters { moment_law: MomentLaw::DesiredRate, ..Default::default() })
+                .output(&input);
         let j = Vehicle::default().inertia;
         let expected = out.omega_c.cross(&(j * out.omega_c)) + j * out.omega_c_dot;
         assert!((out.m - expected).norm() < 1e-12);

@@ -15,16 +15,16 @@ pub mod cascade;
 pub mod command_filter;
 pub mod geometric;
 pub mod pid;
+pub mod position_limits;
 pub mod rate_difference;
 pub mod sampled;
-pub mod position_limits;
 pub mod signals;
 
 #[cfg(test)]
 mod closed_loop_tests;
 
-use crate::reference::FlatOutput;
 use crate::parameter::InvalidParameter;
+use crate::reference::FlatOutput;
 use crate::vehicle::Vehicle;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};

@@ -48,7 +48,8 @@ pub fn limit_position_error_jet(e: &Jet3) -> Option<Jet3> {
     if !(e.value.norm() > MAX_POSITION_ERROR) {
         return None;
     }
-    e.normalized(0.0).map(|u| Jet3::new(u.value * MAX_POSITION_ERROR, u.d1 * MAX_POSITION_ERROR, u.d2 * MAX_POSITION_ERROR))
+    e.normalized(0.0)
+        .map(|u| Jet3::new(u.value * MAX_POSITION_ERROR, u.d1 * MAX_POSITION_ERROR, u.d2 * MAX_POSITION_ERROR))
 }
 
 /// Largest angle between b3c and the vertical, rad (60°: beyond the 52° of a one-metre step

@@ -19,7 +19,8 @@ pub fn log_so3(r: &Matrix3<f64>) -> Vector3<f64> {
     if sin < 1e-6 {
         // Near π: the axis is the dominant column of R + I.
         let b = r + Matrix3::identity();
-        let (j, _) = (0..3).map(|j| (j, b.column(j).norm())).fold((0, -1.0), |acc, x| if x.1 > acc.1 { x } else { acc });
+        let (j, _) =
+            (0..3).map(|j| (j, b.column(j).norm())).fold((0, -1.0), |acc, x| if x.1 > acc.1 { x } else { acc });
         let axis = b.column(j).normalize();
         // The skew part, however small, still tells the axis' sign.
         let sign = if axis.dot(&skew) < 0.0 { -1.0 } else { 1.0 };

@@ -249,8 +249,18 @@ mod tests {
     #[test]
     fn setting_and_getting_elements_equal_setting_and_getting_each() {
         let signals = [
-            InputSignal::X, InputSignal::V, InputSignal::R, InputSignal::Omega, InputSignal::Xd, InputSignal::Vd,
-            InputSignal::Ad, InputSignal::Jd, InputSignal::Sd, InputSignal::B1d, InputSignal::Db1d, InputSignal::D2b1d,
+            InputSignal::X,
+            InputSignal::V,
+            InputSignal::R,
+            InputSignal::Omega,
+            InputSignal::Xd,
+            InputSignal::Vd,
+            InputSignal::Ad,
+            InputSignal::Jd,
+            InputSignal::Sd,
+            InputSignal::B1d,
+            InputSignal::Db1d,
+            InputSignal::D2b1d,
             InputSignal::Yawd,
         ];
         let values: Vec<f64> = (1..=9).map(f64::from).collect();

@@ -74,11 +74,7 @@ pub struct PlantInputs {
 
 impl Default for PlantInputs {
     fn default() -> Self {
-        PlantInputs {
-            rotor_speed_cmd: Vector4::zeros(),
-            force_ext: Vector3::zeros(),
-            torque_ext: Vector3::zeros(),
-        }
+        PlantInputs { rotor_speed_cmd: Vector4::zeros(), force_ext: Vector3::zeros(), torque_ext: Vector3::zeros() }
     }
 }
 
@@ -319,14 +315,19 @@ impl Plant {
         let wind = self.wind();
         let start = &self.dynamic.body;
         // Inlined into the stages like the wrench itself.
-        let next = self.body.rk4_step(start, dt, #[inline(always)] |s, stage| {
-            let load = match stage {
-                Stage::Start => &loads[0],
-                Stage::Middle => &loads[1],
-                Stage::End => &loads[2],
-            };
-            self.wrench(s, load, &wind)
-        });
+        let next = self.body.rk4_step(
+            start,
+            dt,
+            #[inline(always)]
+            |s, stage| {
+                let load = match stage {
+                    Stage::Start => &loads[0],
+                    Stage::Middle => &loads[1],
+                    Stage::End => &loads[2],
+                };
+                self.wrench(s, load, &wind)
+            },
+        );
         // Nothing is written before the new state is known to be finite, so a failed internal
         // step leaves the plant as it was.
         let failed = || StepError { time: t_end, message: "the plant state became non-finite".into() };

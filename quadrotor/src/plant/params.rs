@@ -255,10 +255,19 @@ impl PlantParams {
         bounded_vector("x0", &self.x0, POSITION_BOUND, "must be within ±1e6 m (the plant's position bound)")?;
         bounded_vector("v0", &self.v0, SPEED_BOUND, "must be within ±1e4 m/s (the plant's speed bound)")?;
         finite_vector("rpy0", &self.rpy0)?;
-        bounded_vector("Omega0", &self.omega0, BODY_RATE_BOUND, "must be within ±1e4 rad/s (the plant's body-rate bound)")?;
+        bounded_vector(
+            "Omega0",
+            &self.omega0,
+            BODY_RATE_BOUND,
+            "must be within ±1e4 rad/s (the plant's body-rate bound)",
+        )?;
         positive("dt", self.dt)?;
         if self.dt < MIN_DT {
-            return Err(refuse("dt", Number(self.dt), "must be >= 1e-6 s (a shorter internal step only stalls the simulation)"));
+            return Err(refuse(
+                "dt",
+                Number(self.dt),
+                "must be >= 1e-6 s (a shorter internal step only stalls the simulation)",
+            ));
         }
 
         let w = &self.wind;
@@ -371,9 +380,15 @@ mod tests {
         assert!(refused_alone(|p| p.vehicle.mass = 2e5).starts_with("parameter 'm' = 200000: must be in"));
         assert!(refused_alone(|p| p.vehicle.inertia[(1, 1)] = 1e-20).starts_with("parameter 'J[2,2]' = 1e-20"));
         assert!(refused_alone(|p| p.vehicle.inertia[(2, 1)] = f64::NAN).starts_with("parameter 'J[3,2]' = NaN"));
-        assert_eq!(refused_alone(|p| p.dt = 1e-9), "parameter 'dt' = 1e-9: must be >= 1e-6 s (a shorter internal step only stalls the simulation)");
+        assert_eq!(
+            refused_alone(|p| p.dt = 1e-9),
+            "parameter 'dt' = 1e-9: must be >= 1e-6 s (a shorter internal step only stalls the simulation)"
+        );
         assert_eq!(refused_alone(|p| p.dt = 1e-6), "");
-        assert_eq!(refused_alone(|p| p.x0.y = -2e6), "parameter 'x0[2]' = -2000000: must be within ±1e6 m (the plant's position bound)");
+        assert_eq!(
+            refused_alone(|p| p.x0.y = -2e6),
+            "parameter 'x0[2]' = -2000000: must be within ±1e6 m (the plant's position bound)"
+        );
         assert!(refused_alone(|p| p.v0.z = 1e5).starts_with("parameter 'v0[3]' = 100000"));
         assert!(refused_alone(|p| p.omega0.x = f64::INFINITY).starts_with("parameter 'Omega0[1]' = inf"));
         // The rules between parameters wait for the whole set.
@@ -387,7 +402,10 @@ mod tests {
         let mut p = PlantParams::default();
         p.sensors.period = 1e-4;
         let e = p.validate().map_err(|e| e.to_string());
-        assert_eq!(e, Err("parameter 'sensor_period' = 0.0001 (dt = 0.001): must be 0 (every internal step) or >= dt".into()));
+        assert_eq!(
+            e,
+            Err("parameter 'sensor_period' = 0.0001 (dt = 0.001): must be 0 (every internal step) or >= dt".into())
+        );
         p.sensors.period = 0.0;
         assert_eq!(p.validate(), Ok(()));
         p.sensors.period = 1e-3;

@@ -46,19 +46,18 @@ pub struct Diverged {
 impl std::fmt::Display for Diverged {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let v = &self.value;
-        write!(f, "the plant state diverged: {} = [{:e}, {:e}, {:e}] is beyond ±{:e}", self.name, v.x, v.y, v.z, self.bound)
+        write!(
+            f,
+            "the plant state diverged: {} = [{:e}, {:e}, {:e}] is beyond ±{:e}",
+            self.name, v.x, v.y, v.z, self.bound
+        )
     }
 }
 
 impl BodyState {
     /// `self + k * d`, component-wise (d a time derivative).
     fn add_scaled(&self, k: f64, d: &BodyState) -> BodyState {
-        BodyState {
-            x: self.x + d.x * k,
-            v: self.v + d.v * k,
-            q: self.q + d.q * k,
-            omega: self.omega + d.omega * k,
-        }
+        BodyState { x: self.x + d.x * k, v: self.v + d.v * k, q: self.q + d.q * k, omega: self.omega + d.omega * k }
     }
 
     /// True when every component is finite.
@@ -100,11 +99,13 @@ pub fn rotation(q: &Vector4<f64>) -> Matrix3<f64> {
     let (xx, yy, zz) = (s * x * x, s * y * y, s * z * z);
     let (xy, xz, yz) = (s * x * y, s * x * z, s * y * z);
     let (wx, wy, wz) = (s * w * x, s * w * y, s * w * z);
-    Matrix3::new(
+    #[rustfmt::skip]
+    let r = Matrix3::new(
         1.0 - yy - zz, xy - wz, xz + wy,
         xy + wz, 1.0 - xx - zz, yz - wx,
         xz - wy, yz + wx, 1.0 - xx - yy,
-    )
+    );
+    r
 }
 
 /// The third column b3 of [`rotation`]`(q)`, the body z axis in inertial axes, computed the
@@ -180,12 +181,8 @@ impl RigidBody {
         let (w, x, y, z) = (s.q[0], s.q[1], s.q[2], s.q[3]);
         let (p, q, r) = (s.omega.x, s.omega.y, s.omega.z);
         // ½ q ⊗ (0, Ω)
-        let dq = 0.5 * Vector4::new(
-            -x * p - y * q - z * r,
-            w * p + y * r - z * q,
-            w * q + z * p - x * r,
-            w * r + x * q - y * p,
-        );
+        let dq = 0.5
+            * Vector4::new(-x * p - y * q - z * r, w * p + y * r - z * q, w * q + z * p - x * r, w * r + x * q - y * p);
         // J⁻¹ (τ − Ω × JΩ); on principal axes the diagonal products alone, which are what
         // the full products add up to when the rest of the matrices are zeros.
         let omega_dot = match &self.principal {
@@ -200,12 +197,7 @@ impl RigidBody {
 
     /// One RK4 step of length `dt`. `wrench(state, stage)` gives the wrench on a stage state
     /// at the stage's time (best an `#[inline(always)]` closure, as for [`Self::derivative`]).
-    pub fn rk4_step(
-        &self,
-        s: &BodyState,
-        dt: f64,
-        mut wrench: impl FnMut(&BodyState, Stage) -> Wrench,
-    ) -> BodyState {
+    pub fn rk4_step(&self, s: &BodyState, dt: f64, mut wrench: impl FnMut(&BodyState, Stage) -> Wrench) -> BodyState {
         let half = 0.5 * dt;
         let k1 = self.derivative(s, &wrench(s, Stage::Start));
         let s2 = s.add_scaled(half, &k1);
@@ -232,7 +224,12 @@ mod tests {
     use crate::so3;
 
     fn at_rest() -> BodyState {
-        BodyState { x: Vector3::zeros(), v: Vector3::zeros(), q: Vector4::new(1.0, 0.0, 0.0, 0.0), omega: Vector3::zeros() }
+        BodyState {
+            x: Vector3::zeros(),
+            v: Vector3::zeros(),
+            q: Vector4::new(1.0, 0.0, 0.0, 0.0),
+            omega: Vector3::zeros(),
+        }
     }
 
     #[test]
@@ -250,7 +247,8 @@ mod tests {
 
     #[test]
     fn principal_axes_give_the_full_products_bit_for_bit() {
-        let body = RigidBody::new(1.5, Matrix3::from_diagonal(&Vector3::new(0.082, 0.0845, 0.1377)), 9.81).expect("invertible");
+        let body = RigidBody::new(1.5, Matrix3::from_diagonal(&Vector3::new(0.082, 0.0845, 0.1377)), 9.81)
+            .expect("invertible");
         assert!(body.principal.is_some());
         let full = RigidBody { principal: None, ..body };
         let s = BodyState {
@@ -317,7 +315,11 @@ mod tests {
             s = body.rk4_step(&s, 1e-3, no_wrench);
         }
         assert!(((energy(&s) - e0) / e0).abs() < 1e-9, "energy drift {}", (energy(&s) - e0) / e0);
-        assert!((momentum(&s) - h0).norm() / h0.norm() < 1e-9, "momentum drift {}", (momentum(&s) - h0).norm() / h0.norm());
+        assert!(
+            (momentum(&s) - h0).norm() / h0.norm() < 1e-9,
+            "momentum drift {}",
+            (momentum(&s) - h0).norm() / h0.norm()
+        );
         // The motion really is a tumble, not a steady spin about a principal axis.
         assert!((s.omega - Vector3::new(1.2, -0.8, 1.5)).norm() > 0.1);
     }

@@ -33,12 +33,7 @@ impl Rng {
         // (seed, stream) pairs start far apart.
         let mut mix = (seed as i64 as u64) ^ stream.wrapping_mul(0xD1B5_4A32_D192_ED03);
         let mut sm = splitmix64(&mut mix);
-        let s = [
-            splitmix64(&mut sm),
-            splitmix64(&mut sm),
-            splitmix64(&mut sm),
-            splitmix64(&mut sm),
-        ];
+        let s = [splitmix64(&mut sm), splitmix64(&mut sm), splitmix64(&mut sm), splitmix64(&mut sm)];
         // splitmix64 is a bijection of a counter, so four consecutive outputs are never all
         // zero: the state is valid for xoshiro.
         Rng { s, spare_normal: None }
@@ -104,8 +99,17 @@ fn ln(x: f64) -> f64 {
     let s2 = s * s;
     // Horner on 1 + s²/3 + s⁴/5 + … + s²⁰/21.
     const INV_ODD: [f64; 11] = [
-        1.0 / 21.0, 1.0 / 19.0, 1.0 / 17.0, 1.0 / 15.0, 1.0 / 13.0, 1.0 / 11.0,
-        1.0 / 9.0, 1.0 / 7.0, 1.0 / 5.0, 1.0 / 3.0, 1.0,
+        1.0 / 21.0,
+        1.0 / 19.0,
+        1.0 / 17.0,
+        1.0 / 15.0,
+        1.0 / 13.0,
+        1.0 / 11.0,
+        1.0 / 9.0,
+        1.0 / 7.0,
+        1.0 / 5.0,
+        1.0 / 3.0,
+        1.0,
     ];
     let mut sum = 0.0;
     for c in INV_ODD {

@@ -148,7 +148,12 @@ mod tests {
             s.update(t, &truth);
             let m = s.measurement();
             let rpy = so3::euler_zyx(&truth.rotation());
-            let e = [(m.x - truth.x) / 0.005, (m.v - truth.v) / 0.01, (m.rpy - rpy) / 0.005, (m.omega - truth.omega) / 0.015];
+            let e = [
+                (m.x - truth.x) / 0.005,
+                (m.v - truth.v) / 0.01,
+                (m.rpy - rpy) / 0.005,
+                (m.omega - truth.omega) / 0.015,
+            ];
             for ei in e {
                 largest = largest.max(ei.amax());
                 assert!(ei.amax() <= 1.0 + 1e-9, "noise beyond its amplitude: {ei}");

@@ -369,9 +369,11 @@ fn a_step_of_more_internal_steps_than_one_call_may_take_is_refused_and_changes_n
     let err = p.step(1000.5).map_err(|e| e.to_string());
     assert_eq!(
         err,
-        Err("a communication step of 1000.5 s needs 1.000e6 internal steps of dt = 0.001 s, more than the 1000000 one \
+        Err(
+            "a communication step of 1000.5 s needs 1.000e6 internal steps of dt = 0.001 s, more than the 1000000 one \
              step may take (raise dt or shorten the communication step); nothing was computed (at t = 0.03 s)"
-            .into())
+                .into()
+        )
     );
     assert_eq!(p.dynamic, before.dynamic);
     // A long step within the bound is taken.
@@ -400,7 +402,10 @@ fn a_state_that_diverges_past_a_physical_bound_is_an_error_naming_it() {
     params.v0.z = rigid_body::SPEED_BOUND - 0.005;
     let mut p = plant(params, Vector4::zeros());
     let err = p.step(0.001).map_err(|e| e.to_string());
-    assert!(matches!(&err, Err(e) if e.starts_with("the plant state diverged: v = [0e0, 0e0, 1.0000") && e.contains("±1e4")), "{err:?}");
+    assert!(
+        matches!(&err, Err(e) if e.starts_with("the plant state diverged: v = [0e0, 0e0, 1.0000") && e.contains("±1e4")),
+        "{err:?}"
+    );
 }
 
 #[test]

@@ -133,7 +133,14 @@ mod tests {
 
     #[test]
     fn circle_radius_speed_and_derivatives() {
-        let c = Circle { center: Vector3::new(1.0, -2.0, -3.0), radius: 2.0, rate: 0.5, phase: 0.3, yaw: 0.1, yaw_rate: 0.2 };
+        let c = Circle {
+            center: Vector3::new(1.0, -2.0, -3.0),
+            radius: 2.0,
+            rate: 0.5,
+            phase: 0.3,
+            yaw: 0.1,
+            yaw_rate: 0.2,
+        };
         for t in [0.0, 1.3, 7.0] {
             let f = c.at(t);
             assert!(((f.x - c.center).norm() - 2.0).abs() < 1e-12);

@@ -84,12 +84,7 @@ impl Heading {
         let (s, c) = yaw.sin_cos();
         let along = Vector3::new(c, s, 0.0);
         let across = Vector3::new(-s, c, 0.0);
-        Heading {
-            yaw,
-            b1: along,
-            db1: yaw_rate * across,
-            d2b1: yaw_accel * across - yaw_rate * yaw_rate * along,
-        }
+        Heading { yaw, b1: along, db1: yaw_rate * across, d2b1: yaw_accel * across - yaw_rate * yaw_rate * along }
     }
 }
 

@@ -59,7 +59,8 @@ pub const TABLE_5_1_CSV: &str = "\
 ";
 
 /// The same table on one line, rows separated by `;`.
-pub const TABLE_5_1_ROWS: &str = "0,0,0,0,0; 5,1,1,-1,0; 10,1,0,-2,0; 15,0,0,-3,0; 20,-1,-1,-4,0; 25,-1,-1,-5,0; 30,0,0,-6,0";
+pub const TABLE_5_1_ROWS: &str =
+    "0,0,0,0,0; 5,1,1,-1,0; 10,1,0,-2,0; 15,0,0,-3,0; 20,-1,-1,-4,0; 25,-1,-1,-5,0; 30,0,0,-6,0";
 
 impl Waypoints {
     /// Checks and wraps a list of waypoints.
@@ -71,7 +72,12 @@ impl Waypoints {
             if pair[1].t <= pair[0].t {
                 return Err(WaypointError {
                     line: 0,
-                    message: format!("waypoint {} (t = {}) is not after the one before it (t = {})", i + 2, pair[1].t, pair[0].t),
+                    message: format!(
+                        "waypoint {} (t = {}) is not after the one before it (t = {})",
+                        i + 2,
+                        pair[1].t,
+                        pair[0].t
+                    ),
                 });
             }
         }
@@ -139,9 +145,8 @@ impl Waypoints {
     /// The thesis' flight path (Table 5.1, corrected).
     pub fn table_5_1() -> Self {
         // The constant text is valid; a failure here would be a defect caught by the tests.
-        Waypoints::parse_csv(TABLE_5_1_CSV).unwrap_or_else(|_| {
-            Waypoints(vec![Waypoint { t: 0.0, x: Vector3::zeros(), yaw: 0.0 }])
-        })
+        Waypoints::parse_csv(TABLE_5_1_CSV)
+            .unwrap_or_else(|_| Waypoints(vec![Waypoint { t: 0.0, x: Vector3::zeros(), yaw: 0.0 }]))
     }
 
     /// The rows, in time order.

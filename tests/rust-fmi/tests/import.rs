@@ -84,9 +84,7 @@ fn run_fmi3(instance: &mut fmi::fmi3::instance::InstanceCS, steps: usize, h: f64
     instance.exit_initialization_mode().expect("exit initialisation");
     let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
     for k in 0..steps {
-        instance
-            .do_step(k as f64 * h, h, true, &mut event, &mut terminate, &mut early, &mut last)
-            .expect("step");
+        instance.do_step(k as f64 * h, h, true, &mut event, &mut terminate, &mut early, &mut last).expect("step");
         assert!(!terminate && !early, "the FMU neither terminates nor returns early");
     }
 }
