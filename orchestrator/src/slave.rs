@@ -39,7 +39,14 @@ pub trait Slave: Send {
     /// The unit's description: variables, causalities, dependencies, capabilities.
     fn description(&self) -> &ModelDescription;
 
-    /// Declares the experiment and enters initialisation mode.
+    /// Declares the experiment before any start value is set, as fmpy and libcosim do: FMI 2.0
+    /// FMUs may reset their variables in `fmi2SetupExperiment` (20-sim FMUs do). Optional:
+    /// [`Slave::enter_initialization`] declares the experiment if this was not called.
+    fn setup_experiment(&mut self, _start: f64, _stop: Option<f64>, _tolerance: Option<f64>) -> Result<()> {
+        Ok(())
+    }
+
+    /// Declares the experiment (unless [`Slave::setup_experiment`] did) and enters initialisation mode.
     fn enter_initialization(&mut self, start: f64, stop: Option<f64>, tolerance: Option<f64>) -> Result<()>;
 
     /// Leaves initialisation mode; the unit is then ready to step.

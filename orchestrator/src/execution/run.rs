@@ -135,6 +135,8 @@ impl Execution {
         for u in 0..n {
             let name = self.name(u);
             let ctx = |e: Error| e.with_instance(&name).at_time(t0);
+            let (stop, tolerance) = (Some(self.timing.stop), self.timing.tolerance);
+            self.units[u].slave.setup_experiment(t0, stop, tolerance).map_err(ctx)?;
             set_all(self.units[u].slave.as_mut(), &self.starts[u]).map_err(ctx)?;
             self.units[u].slave.enter_initialization(t0, Some(self.timing.stop), self.timing.tolerance).map_err(ctx)?;
         }

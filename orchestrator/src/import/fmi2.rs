@@ -85,6 +85,8 @@ pub struct Fmi2Slave {
     states: SavedStates,
     bool_buffer: Vec<Fmi2Boolean>,
     strings: StringExchange,
+    /// Whether fmi2SetupExperiment was called.
+    experiment_set: bool,
 }
 
 // SAFETY: the FMI 2.0 standard allows an instance to be used from any thread as long as calls are
@@ -145,6 +147,7 @@ impl Fmi2Slave {
             states: SavedStates::default(),
             bool_buffer: Vec::new(),
             strings: StringExchange::default(),
+            experiment_set: false,
         })
     }
 
@@ -208,7 +211,7 @@ impl Slave for Fmi2Slave {
         self.fmu.description()
     }
 
-    fn enter_initialization(&mut self, start: f64, stop: Option<f64>, tolerance: Option<f64>) -> Result<()> {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>, tolerance: Option<f64>) -> Result<()> {
         // SAFETY: component is a live instance.
         let status = unsafe {
             (self.api.setup_experiment)(
@@ -221,6 +224,14 @@ impl Slave for Fmi2Slave {
             )
         };
         self.check("fmi2SetupExperiment", status)?;
+        self.experiment_set = true;
+        Ok(())
+    }
+
+    fn enter_initialization(&mut self, start: f64, stop: Option<f64>, tolerance: Option<f64>) -> Result<()> {
+        if !self.experiment_set {
+            self.setup_experiment(start, stop, tolerance)?;
+        }
         // SAFETY: `self.component` is live (freed only on drop); the call takes no pointer.
         let status = unsafe { (self.api.enter_initialization_mode)(self.component) };
         self.check("fmi2EnterInitializationMode", status)
