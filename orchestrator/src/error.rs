@@ -89,6 +89,14 @@ impl Error {
         self
     }
 
+    /// Puts `prefix` (such as the element of a file the error is about) before the message.
+    pub fn with_prefix(mut self, prefix: &str) -> Self {
+        if !prefix.is_empty() {
+            self.0.message.insert_str(0, prefix);
+        }
+        self
+    }
+
     /// Adds the instance the error is about, unless one is already named.
     pub fn with_instance(mut self, name: &str) -> Self {
         if self.0.instance.is_none() {

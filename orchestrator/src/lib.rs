@@ -7,6 +7,7 @@
 //!   `libloading` bindings, C ABI types written by hand); instances come from it;
 //! - [`slave`]: the one object-safe [`Slave`] trait the scheduler sees, whatever the FMI version;
 //! - [`system`]: the TOML system description and its validation (errors carry file and line);
+//! - [`ssp`]: SSP 1.0/2.0 system structure files, read into the same description;
 //! - [`algorithm`]: which master algorithm; [`execution`]: the builder (validation and
 //!   layout), the plan (feedthrough graph, order, loops), the value layout, what differs
 //!   between the algorithms (`execution::scheme`) and the run loop, one module each;
@@ -77,6 +78,7 @@ pub mod observer;
 pub mod recorder;
 pub mod signal;
 pub mod slave;
+pub mod ssp;
 pub mod sweep;
 pub mod system;
 pub mod time;

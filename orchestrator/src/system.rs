@@ -13,61 +13,63 @@ use toml::Spanned;
 use crate::algorithm::{gcd, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
 use crate::execution::{AlgebraicLoop, Execution, ExecutionBuilder, Timing};
+use crate::import::temp_dir::TempDir;
 use crate::import::{Fmu, InstanceOptions};
 use crate::isolation::{Channel, Watched};
 use crate::log::LogSink;
 use crate::signal::{CsvSignal, Interpolation};
+pub use crate::ssp::{is_ssp, SspOptions};
 use crate::time::to_nanoseconds;
 use crate::variables::Value;
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawSystem {
+pub(crate) struct RawSystem {
     #[serde(default)]
     /// `[output, input]` pairs; read as lists so that a pair of another length is an error,
     /// not silently cut to two.
-    connections: Vec<Spanned<Vec<Spanned<String>>>>,
+    pub(crate) connections: Vec<Spanned<Vec<Spanned<String>>>>,
     #[serde(default)]
-    connection: Vec<Spanned<RawConnection>>,
-    record: Option<Vec<Spanned<String>>>,
-    output: Option<Spanned<String>>,
-    master: Option<Spanned<RawMaster>>,
+    pub(crate) connection: Vec<Spanned<RawConnection>>,
+    pub(crate) record: Option<Vec<Spanned<String>>>,
+    pub(crate) output: Option<Spanned<String>>,
+    pub(crate) master: Option<Spanned<RawMaster>>,
     #[serde(default)]
-    instances: BTreeMap<String, Spanned<RawInstance>>,
+    pub(crate) instances: BTreeMap<String, Spanned<RawInstance>>,
     #[serde(default)]
-    signals: BTreeMap<String, Spanned<RawSignal>>,
+    pub(crate) signals: BTreeMap<String, Spanned<RawSignal>>,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawConnection {
-    from: Spanned<String>,
-    to: Spanned<String>,
+pub(crate) struct RawConnection {
+    pub(crate) from: Spanned<String>,
+    pub(crate) to: Spanned<String>,
 }
 
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawMaster {
-    start: Option<Spanned<f64>>,
-    stop: Option<Spanned<f64>>,
-    base_step: Option<Spanned<f64>>,
-    algorithm: Option<Spanned<String>>,
-    record_interval: Option<Spanned<f64>>,
-    tolerance: Option<Spanned<f64>>,
+pub(crate) struct RawMaster {
+    pub(crate) start: Option<Spanned<f64>>,
+    pub(crate) stop: Option<Spanned<f64>>,
+    pub(crate) base_step: Option<Spanned<f64>>,
+    pub(crate) algorithm: Option<Spanned<String>>,
+    pub(crate) record_interval: Option<Spanned<f64>>,
+    pub(crate) tolerance: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawInstance {
-    fmu: Spanned<String>,
-    period: Option<Spanned<f64>>,
+pub(crate) struct RawInstance {
+    pub(crate) fmu: Spanned<String>,
+    pub(crate) period: Option<Spanned<f64>>,
     #[serde(default)]
-    start: BTreeMap<String, Spanned<toml::Value>>,
+    pub(crate) start: BTreeMap<String, Spanned<toml::Value>>,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawSignal {
+pub(crate) struct RawSignal {
     file: Spanned<String>,
     time_column: Option<String>,
     interpolation: Option<Spanned<String>>,
@@ -99,6 +101,10 @@ pub struct System {
     raw: RawSystem,
     fmus: BTreeMap<String, Arc<Fmu>>,
     signals: BTreeMap<String, CsvSignal>,
+    /// For a system read from an SSD: the element each span starts, named in errors.
+    elements: BTreeMap<usize, String>,
+    /// For an SSP archive: its unpacked contents.
+    _unpacked: Option<TempDir>,
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
@@ -123,8 +129,12 @@ fn to_values(v: &toml::Value, out: &mut Vec<Value>) -> std::result::Result<(), S
 }
 
 impl System {
-    /// Reads and validates the system at `path` and unpacks its FMUs.
+    /// Reads and validates the system at `path` and unpacks its FMUs: a TOML file, or an SSP
+    /// (`.ssp` archive, `.ssd` file or a folder, see [`crate::ssp`]) read with default options.
     pub fn load(path: &Path) -> Result<System> {
+        if is_ssp(path) {
+            return System::load_ssp(path, &SspOptions::default());
+        }
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, "cannot read system file", e))?;
         System::parse(path, text)
     }
@@ -135,6 +145,24 @@ impl System {
             let line = e.span().map(|s| line_of(&text, s.start));
             Error::config(path, line, e.message().trim().to_string())
         })?;
+        System::from_raw(path, text, raw, BTreeMap::new(), None)
+    }
+
+    /// Reads and validates the SSP at `path` (an `.ssp` archive, an `.ssd` file or a folder
+    /// holding one) and unpacks its FMUs.
+    pub fn load_ssp(path: &Path, options: &SspOptions) -> Result<System> {
+        let ssd = crate::ssp::read(path, options)?;
+        System::from_raw(&ssd.display, ssd.text, ssd.raw, ssd.elements, ssd.unpacked)
+    }
+
+    fn from_raw(
+        path: &Path,
+        text: String,
+        raw: RawSystem,
+        elements: BTreeMap<usize, String>,
+        unpacked: Option<TempDir>,
+    ) -> Result<System> {
+        let element = |offset: usize| elements.get(&offset).map(|e| format!("{e}: ")).unwrap_or_default();
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         let mut fmus = BTreeMap::new();
         for (name, inst) in &raw.instances {
@@ -147,8 +175,10 @@ impl System {
                 ));
             }
             let fmu_path = dir.join(inst.get_ref().fmu.get_ref());
-            let fmu = Fmu::load(&fmu_path)
-                .map_err(|e| Error::config(path, at(), format!("instance '{name}': {e}")).with_source(e))?;
+            let fmu = Fmu::load(&fmu_path).map_err(|e| {
+                let element = element(inst.get_ref().fmu.span().start);
+                Error::config(path, at(), format!("{element}instance '{name}': {e}")).with_source(e)
+            })?;
             fmus.insert(name.clone(), fmu);
         }
         let mut signals = BTreeMap::new();
@@ -173,7 +203,7 @@ impl System {
                 .map_err(|e| Error::config(path, at, format!("signal '{name}': {e}")))?;
             signals.insert(name.clone(), signal);
         }
-        let system = System { path: path.to_path_buf(), text, raw, fmus, signals };
+        let system = System { path: path.to_path_buf(), text, raw, fmus, signals, elements, _unpacked: unpacked };
         // Validate the whole wiring once, without instantiating, so errors surface at load time.
         system.builder(&BuildOptions::default(), true)?.validate().map_err(|e| system.timing_error(e))?;
         Ok(system)
@@ -202,13 +232,21 @@ impl System {
     }
 
     fn err<T>(&self, span: std::ops::Range<usize>, message: impl Into<String>) -> Result<T> {
+        let message = format!("{}{}", self.element(span.start), message.into());
         Err(Error::config(&self.path, Some(line_of(&self.text, span.start)), message))
+    }
+
+    /// `"<element>: "` for a span of an SSD, naming the element it starts; empty for TOML.
+    fn element(&self, offset: usize) -> String {
+        self.elements.get(&offset).map(|e| format!("{e}: ")).unwrap_or_default()
     }
 
     /// Adds the file and the line of `span` to an error; the line is counted only when there
     /// is an error, so that set-up stays linear in the length of the file.
     fn at(&self, span: std::ops::Range<usize>) -> impl Fn(Error) -> Error + '_ {
-        move |e: Error| e.at_file(&self.path, Some(line_of(&self.text, span.start)))
+        move |e: Error| {
+            e.with_prefix(&self.element(span.start)).at_file(&self.path, Some(line_of(&self.text, span.start)))
+        }
     }
 
     /// Creates fresh instances and builds an execution.

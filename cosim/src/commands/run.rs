@@ -10,7 +10,7 @@ use std::sync::Arc;
 use orchestrator::isolation::rows::{announce_units, RingObserver};
 use orchestrator::isolation::{Call, Channel};
 use orchestrator::log::{stderr_sink, LogStatus};
-use orchestrator::system::{BuildOptions, System};
+use orchestrator::system::{is_ssp, BuildOptions, SspOptions, System};
 use orchestrator::{Algorithm, CsvRecorder, Observer};
 
 use super::CommandResult;
@@ -23,10 +23,17 @@ use crate::supervised;
 Examples:
   cosim run examples/bouncing_ball.toml
   cosim run truck.toml --algorithm jacobi --output truck.csv
-  cosim run system.toml --stop 10 --quiet --timeout 60")]
+  cosim run system.toml --stop 10 --quiet --timeout 60
+  cosim run demo.ssp --ssd SystemStructure2 --parameter-set initialValues")]
 pub struct Args {
-    /// The system description (TOML).
+    /// The system description: TOML, or SSP (an .ssp archive, an .ssd file or a folder holding one).
     system: PathBuf,
+    /// The SSD to run in an SSP archive or folder holding several (default: SystemStructure.ssd).
+    #[arg(long, value_name = "NAME")]
+    ssd: Option<String>,
+    /// Apply only the SSP parameter sets of this name (default: every parameter binding).
+    #[arg(long, value_name = "NAME")]
+    parameter_set: Option<String>,
     /// Results file (CSV); default: the system's `output`, else `<system name>.csv` here.
     #[arg(short, long)]
     output: Option<PathBuf>,
@@ -85,7 +92,16 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
     if let Some(channel) = channel {
         channel.enter(None, 0, Call::SetUp, 0.0);
     }
-    let system = System::load(&args.system)?;
+    let system = if is_ssp(&args.system) {
+        System::load_ssp(
+            &args.system,
+            &SspOptions { ssd: args.ssd.clone(), parameter_set: args.parameter_set.clone() },
+        )?
+    } else if args.ssd.is_some() || args.parameter_set.is_some() {
+        return Err(format!("{}: --ssd and --parameter-set apply to SSP files only", args.system.display()).into());
+    } else {
+        System::load(&args.system)?
+    };
     let output = match (&args.output, system.output()) {
         (Some(o), _) => o.clone(),
         (None, Some(o)) => o,

@@ -13,6 +13,7 @@ mod multirate;
 mod no_alloc;
 mod output_size;
 mod reference_fmus;
+mod ssp;
 mod unique_names;
 
 #[global_allocator]

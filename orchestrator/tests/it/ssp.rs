@@ -1,0 +1,230 @@
+//! SSP system structure files are read into the same description as TOML files: a hand-written
+//! SSD runs exactly like the equivalent TOML system, and every error names the file, the element
+//! and the line.
+
+use std::path::{Path, PathBuf};
+
+use crate::util::{fmu, run_system};
+use orchestrator::import::temp_dir::TempDir;
+use orchestrator::system::{BuildOptions, SspOptions, System};
+use orchestrator::{MemoryObserver, Observer};
+
+/// The quarter truck as an SSD (version `VERSION`), FMU sources absolute; the `osp:` prefix is
+/// used without being declared, as OSP files do.
+const TRUCK: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription name="truck" version="VERSION"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
+  <ssd:System name="truck">
+    <ssd:Elements>
+      <ssd:Component name="chassis" source="CHASSIS">
+        <ssd:Connectors>
+          <ssd:Connector name="velocity" kind="output"><ssc:Real unit="m/s"/></ssd:Connector>
+          <ssd:Connector name="force" kind="input"><ssc:Real unit="N"/></ssd:Connector>
+        </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="heavy">
+                <ssv:Parameters>
+                  <ssv:Parameter name="mass"><ssv:Real value="400"/></ssv:Parameter>
+                  <ssv:Parameter name="solverType"><ssv:String value="Euler"/></ssv:Parameter>
+                  <ssv:Parameter name="timeStep"><ssv:Real value="1e-5"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="light">
+                <ssv:Parameters>
+                  <ssv:Parameter name="mass"><ssv:Real value="300"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="wheel" source="WHEEL">
+        <ssd:Connectors>
+          <ssd:Connector name="in_vel" kind="input"><ssc:Real unit="m/s"/></ssd:Connector>
+          <ssd:Connector name="out_spring_damper_f" kind="output"><ssc:Real unit="N"/></ssd:Connector>
+        </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding source="wheel.ssv"/>
+          <ssd:ParameterBinding prefix="solver">
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="heavy">
+                <ssv:Parameters>
+                  <ssv:Parameter name="Type"><ssv:String value="Euler"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+        <ssd:Annotations>
+          <ssc:Annotation type="com.opensimulationplatform">
+            <osp:StepSizeHint value="2e-4"/>
+          </ssc:Annotation>
+        </ssd:Annotations>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      CONNECTIONS
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.05">
+    <ssd:Annotations>
+      <ssc:Annotation type="com.opensimulationplatform">
+        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="1e-4"/></osp:Algorithm>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+"#;
+
+const CONNECTIONS: &str = r#"<ssd:Connection startElement="chassis" startConnector="velocity" endElement="wheel" endConnector="in_vel"/>
+      <ssd:Connection startElement="wheel" startConnector="out_spring_damper_f" endElement="chassis" endConnector="force"/>"#;
+
+const WHEEL_SSV: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet version="1.0" name="heavy" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
+  <ssv:Parameters>
+    <ssv:Parameter name="mass"><ssv:Real value="40"/></ssv:Parameter>
+    <ssv:Parameter name="timeStep"><ssv:Real value="1e-5"/></ssv:Parameter>
+  </ssv:Parameters>
+</ssv:ParameterSet>
+"#;
+
+/// The same system in TOML, with the chassis mass given.
+fn truck_toml(chassis_mass: f64) -> String {
+    format!(
+        r#"connections = [["chassis.velocity", "wheel.in_vel"], ["wheel.out_spring_damper_f", "chassis.force"]]
+[master]
+stop = 0.05
+base_step = 1e-4
+algorithm = "jacobi"
+[instances.chassis]
+fmu = "{chassis}"
+period = 1e-4
+start = {{ mass = {chassis_mass:?}, solverType = "Euler", timeStep = 1e-5 }}
+[instances.wheel]
+fmu = "{wheel}"
+period = 2e-4
+start = {{ mass = 40.0, solverType = "Euler", timeStep = 1e-5 }}
+"#,
+        chassis = fmu("fmi2-quarter-truck/Chassis.fmu").display(),
+        wheel = fmu("fmi2-quarter-truck/Wheel.fmu").display(),
+    )
+}
+
+/// A folder with `system.ssd` (from [`TRUCK`] with `version` and `connections`) and `wheel.ssv`.
+fn ssd(version: &str, connections: &str) -> (TempDir, PathBuf) {
+    let dir = TempDir::new("orchestrator-it").expect("temp dir");
+    let text = TRUCK
+        .replace("VERSION", version)
+        .replace("CONNECTIONS", connections)
+        .replace("CHASSIS", &fmu("fmi2-quarter-truck/Chassis.fmu").to_string_lossy())
+        .replace("WHEEL", &fmu("fmi2-quarter-truck/Wheel.fmu").to_string_lossy());
+    let path = dir.path().join("system.ssd");
+    std::fs::write(&path, text).expect("write ssd");
+    std::fs::write(dir.path().join("wheel.ssv"), WHEEL_SSV).expect("write ssv");
+    (dir, path)
+}
+
+fn run(path: &Path, options: &SspOptions) -> orchestrator::Result<MemoryObserver> {
+    let system = System::load_ssp(path, options)?;
+    let exec = system.instantiate(&BuildOptions::default())?;
+    let mut memory = MemoryObserver::default();
+    let mut observers: [&mut dyn Observer; 1] = [&mut memory];
+    exec.run(&mut observers)?;
+    Ok(memory)
+}
+
+fn assert_same(ssp: &MemoryObserver, toml: &MemoryObserver) {
+    for column in ["chassis.velocity", "chassis.position", "wheel.out_spring_damper_f", "wheel.position"] {
+        let (a, b) = (ssp.series(column).expect(column), toml.series(column).expect(column));
+        assert_eq!(a.len(), 501, "{column}");
+        assert_eq!(a, b, "{column}");
+    }
+}
+
+#[test]
+fn an_ssd_runs_like_the_same_system_in_toml() {
+    let (_dir, path) = ssd("1.0", CONNECTIONS);
+    let (toml, _) = run_system(&truck_toml(400.0)).expect("toml run");
+    // Every parameter set applies, in file order: the chassis ends with the "light" mass.
+    let (light, _) = run_system(&truck_toml(300.0)).expect("toml run");
+    assert_same(&run(&path, &SspOptions::default()).expect("ssp run"), &light);
+    let heavy = SspOptions { parameter_set: Some("heavy".into()), ..SspOptions::default() };
+    assert_same(&run(&path, &heavy).expect("ssp run"), &toml);
+    // System::load reads an .ssd too.
+    assert!(System::load(&path).is_ok());
+}
+
+#[test]
+fn ssp_2_0_roots_are_read_and_other_versions_refused() {
+    let (_dir, path) = ssd("2.0", CONNECTIONS);
+    System::load_ssp(&path, &SspOptions::default()).expect("SSP 2.0");
+    let (_dir, path) = ssd("3.0", CONNECTIONS);
+    let e = System::load_ssp(&path, &SspOptions::default()).err().expect("refused");
+    assert!(e.to_string().contains("<SystemStructureDescription>: version \"3.0\""), "{e}");
+    assert_eq!(e.line(), Some(2));
+}
+
+fn error(connections: &str) -> orchestrator::Error {
+    let (_dir, path) = ssd("1.0", connections);
+    System::load_ssp(&path, &SspOptions::default()).err().expect("the SSD should be refused")
+}
+
+/// The line of the first line of `connections` in the SSD.
+const CONNECTION_LINE: usize = 61;
+
+#[test]
+fn a_builder_error_names_the_element_and_line() {
+    let e = error(
+        r#"<ssd:Connection startElement="chassis" startConnector="speed" endElement="wheel" endConnector="in_vel"/>"#,
+    );
+    let text = e.to_string();
+    assert!(text.contains(&format!("system.ssd:{CONNECTION_LINE}:")), "{text}");
+    assert!(text.contains("<ssd:Connection chassis.speed -> wheel.in_vel>: unknown variable 'speed'"), "{text}");
+}
+
+#[test]
+fn linear_transformations_and_unit_mismatches_are_refused() {
+    let e = error(
+        r#"<ssd:Connection startElement="chassis" startConnector="velocity" endElement="wheel" endConnector="in_vel">
+        <ssc:LinearTransformation factor="2" offset="0"/></ssd:Connection>"#,
+    );
+    assert!(e.to_string().contains("<LinearTransformation>: connection chassis.velocity -> wheel.in_vel"), "{e}");
+    assert!(e.to_string().contains("not supported"), "{e}");
+    assert_eq!(e.line(), Some(CONNECTION_LINE + 1));
+    let e = error(
+        r#"<ssd:Connection startElement="wheel" startConnector="out_spring_damper_f" endElement="wheel" endConnector="in_vel"/>"#,
+    );
+    assert!(e.to_string().contains("<Connection>: unit mismatch: 'wheel.out_spring_damper_f' is in N"), "{e}");
+    assert_eq!(e.line(), Some(CONNECTION_LINE));
+}
+
+#[test]
+fn malformed_xml_and_nested_systems_name_the_line() {
+    let e = error("<ssd:Connection startElement=\"chassis\"\n>");
+    assert!(e.to_string().contains("malformed XML"), "{e}");
+    assert!(e.line().is_some_and(|l| l >= CONNECTION_LINE), "{e}");
+    let e = error("<ssd:Elements><ssd:System name=\"inner\"/></ssd:Elements>");
+    assert!(e.to_string().contains("<System>: nested systems are not supported"), "{e}");
+    assert_eq!(e.line(), Some(CONNECTION_LINE));
+}
+
+#[test]
+fn unknown_parameter_sets_and_ssds_are_named() {
+    let (_dir, path) = ssd("1.0", CONNECTIONS);
+    let options = SspOptions { parameter_set: Some("medium".into()), ..SspOptions::default() };
+    let e = System::load_ssp(&path, &options).err().expect("refused");
+    assert!(e.to_string().contains("no parameter set named 'medium'; there are: 'heavy', 'light'"), "{e}");
+    let options = SspOptions { ssd: Some("Other".into()), ..SspOptions::default() };
+    let e = System::load_ssp(path.parent().unwrap(), &options).err().expect("refused");
+    assert!(e.to_string().contains("no SSD 'Other.ssd' here; there are: 'system.ssd'"), "{e}");
+    // A folder with one SSD, not named SystemStructure.ssd, is read.
+    System::load_ssp(path.parent().unwrap(), &SspOptions::default()).expect("folder");
+}
