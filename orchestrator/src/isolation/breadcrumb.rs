@@ -29,9 +29,10 @@ pub enum Call {
     SetState,
     FreeState,
     FreeInstance,
+    SetupExperiment,
 }
 
-const CALLS: [Call; 17] = [
+const CALLS: [Call; 18] = [
     Call::SetUp,
     Call::EnterInitialization,
     Call::ExitInitialization,
@@ -49,6 +50,7 @@ const CALLS: [Call; 17] = [
     Call::SetState,
     Call::FreeState,
     Call::FreeInstance,
+    Call::SetupExperiment,
 ];
 
 impl Call {
@@ -76,6 +78,8 @@ impl Call {
             Call::SetState => ("fmi2SetFMUstate", "fmi3SetFMUState", "restore_state"),
             Call::FreeState => ("fmi2FreeFMUstate", "fmi3FreeFMUState", "release_state"),
             Call::FreeInstance => ("fmi2FreeInstance", "fmi3FreeInstance", "free"),
+            // FMI 3.0 declares the experiment on entering initialisation.
+            Call::SetupExperiment => ("fmi2SetupExperiment", "fmi3EnterInitializationMode", "setup_experiment"),
         };
         match version {
             2 => v2,

@@ -54,7 +54,7 @@ impl Slave for Watched {
 
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>, tolerance: Option<f64>) -> Result<()> {
         self.now = start;
-        self.noted(Call::EnterInitialization, start, |s| s.setup_experiment(start, stop, tolerance))
+        self.noted(Call::SetupExperiment, start, |s| s.setup_experiment(start, stop, tolerance))
     }
 
     fn enter_initialization(&mut self, start: f64, stop: Option<f64>, tolerance: Option<f64>) -> Result<()> {
