@@ -21,6 +21,7 @@ Examples:
   cosim run system.toml                     run a system, write <system>.csv
   cosim run system.toml --output out.csv    choose the results file
   cosim run system.toml --algorithm jacobi --stop 2.5 --quiet
+  cosim export system.toml -o system.ssp    write the system as an SSP archive
   cosim inspect BouncingBall.fmu            FMI version, capabilities, variables"
 )]
 struct Cli {
@@ -32,6 +33,8 @@ struct Cli {
 enum Command {
     /// Run a system described by a TOML file.
     Run(commands::run::Args),
+    /// Write a system as an SSP 1.0 archive (SSD, FMUs, start values as an .ssv).
+    Export(commands::export::Args),
     /// Show an FMU's version, capabilities and variables.
     Inspect(commands::inspect::Args),
     /// The thesis' Table 5.2 from its four runs, with a report folder.
@@ -46,6 +49,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => commands::run::run(&args),
+        Command::Export(args) => commands::export::run(&args),
         Command::Inspect(args) => commands::inspect::run(&args),
         Command::Thesis(args) => commands::thesis::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),

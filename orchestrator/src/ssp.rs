@@ -20,6 +20,9 @@ use crate::import::extract::{extract, DEFAULT_SIZE_LIMIT};
 use crate::import::temp_dir::TempDir;
 use crate::system::{RawConnection, RawInstance, RawMaster, RawSystem};
 
+mod export;
+pub use export::{ExportSummary, COSIM_ANNOTATION, COSIM_NAMESPACE, OSP_ANNOTATION};
+
 /// Choices for reading an SSP.
 #[derive(Clone, Debug, Default)]
 pub struct SspOptions {
@@ -126,7 +129,7 @@ fn list(names: &[String]) -> String {
     names.iter().map(|n| format!("'{n}'")).collect::<Vec<_>>().join(", ")
 }
 
-fn line_of(text: &str, offset: usize) -> usize {
+pub(crate) fn line_of(text: &str, offset: usize) -> usize {
     text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
 }
 
@@ -277,7 +280,11 @@ impl Reader<'_> {
                     master_span = Some(span.clone());
                     master.start = self.number(t, "startTime")?.map(|v| Spanned::new(span.clone(), v));
                     master.stop = self.number(t, "stopTime")?.map(|v| Spanned::new(span.clone(), v));
-                    for (_, a) in &all[i + 1..end] {
+                    let mut ours = None;
+                    for (k, (_, a)) in all.iter().enumerate().take(end).skip(i + 1) {
+                        if a.name == "Annotation" && a.get("type") == Some(COSIM_ANNOTATION) {
+                            ours = Some(k);
+                        }
                         if a.name == "FixedStepAlgorithm" {
                             let span = self.span(a, "<osp:FixedStepAlgorithm>".into());
                             let Some(base) = self.number(a, "baseStepSize")? else {
@@ -287,6 +294,10 @@ impl Reader<'_> {
                             // The OSP fixed-step algorithm is libcosim's, which "jacobi" is.
                             master.algorithm = Some(Spanned::new(span, "jacobi".to_string()));
                         }
+                    }
+                    // Ours last: its algorithm replaces the one the OSP annotation implies.
+                    if let Some(k) = ours {
+                        self.cosim_annotation(&all[k..subtree_end(&all, k)], &mut master, &mut raw)?;
                     }
                     i = end;
                     continue;
@@ -315,6 +326,37 @@ impl Reader<'_> {
             return Err(self.err(root, "no <ssd:DefaultExperiment stopTime=...>: the master needs a stop time"));
         }
         Ok(raw)
+    }
+
+    /// Our annotation of the default experiment ([`COSIM_ANNOTATION`]): the master settings SSP
+    /// has no place for, and the recorded variables.
+    fn cosim_annotation(&mut self, tags: &[(usize, Tag)], master: &mut RawMaster, raw: &mut RawSystem) -> Result<()> {
+        for (_, t) in &tags[1..] {
+            match t.name.as_str() {
+                "Master" => {
+                    let span = self.span(t, "<cosim:Master>".into());
+                    if let Some(a) = t.get("algorithm") {
+                        master.algorithm = Some(Spanned::new(span.clone(), a.to_string()));
+                    }
+                    if let Some(r) = self.number(t, "recordInterval")? {
+                        master.record_interval = Some(Spanned::new(span.clone(), r));
+                    }
+                    if let Some(x) = self.number(t, "tolerance")? {
+                        master.tolerance = Some(Spanned::new(span, x));
+                    }
+                }
+                "Record" => {
+                    raw.record.get_or_insert_with(Vec::new);
+                }
+                "Variable" => {
+                    let name = t.get("name").ok_or_else(|| self.err(t, "name is missing"))?.to_string();
+                    let span = self.span(t, format!("<cosim:Variable name=\"{name}\">"));
+                    raw.record.get_or_insert_with(Vec::new).push(Spanned::new(span, name));
+                }
+                _ => {}
+            }
+        }
+        Ok(())
     }
 
     /// A component: its FMU, connectors, step size hint and parameter values.

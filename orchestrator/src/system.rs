@@ -98,7 +98,7 @@ pub struct BuildOptions {
 pub struct System {
     path: PathBuf,
     text: String,
-    raw: RawSystem,
+    pub(crate) raw: RawSystem,
     fmus: BTreeMap<String, Arc<Fmu>>,
     signals: BTreeMap<String, CsvSignal>,
     /// For a system read from an SSD: the element each span starts, named in errors.
@@ -112,7 +112,7 @@ fn line_of(text: &str, offset: usize) -> usize {
 }
 
 /// Converts a TOML value into values for consecutive elements (nested arrays row-major).
-fn to_values(v: &toml::Value, out: &mut Vec<Value>) -> std::result::Result<(), String> {
+pub(crate) fn to_values(v: &toml::Value, out: &mut Vec<Value>) -> std::result::Result<(), String> {
     match v {
         toml::Value::Float(x) => out.push(Value::Float(*x)),
         toml::Value::Integer(i) => out.push(Value::Int(*i)),
@@ -214,6 +214,11 @@ impl System {
         &self.path
     }
 
+    /// The text of the system file (TOML or SSD).
+    pub(crate) fn text(&self) -> &str {
+        &self.text
+    }
+
     /// The CSV output file named in the system, relative to the system file.
     pub fn output(&self) -> Option<PathBuf> {
         let dir = self.path.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -293,27 +298,15 @@ impl System {
         Ok(())
     }
 
-    fn builder(&self, options: &BuildOptions, dry_run: bool) -> Result<ExecutionBuilder> {
-        let default_master = Spanned::new(0..0, RawMaster::default());
-        let master_spanned = self.raw.master.as_ref().unwrap_or(&default_master);
+    /// Each instance's period (given, else the FMU's fixed internal step, else its default
+    /// step, else the base step) with the span an error names, and the base step (given, else
+    /// the greatest common divisor of the periods).
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn periods(
+        &self,
+        master_spanned: &Spanned<RawMaster>,
+    ) -> Result<(BTreeMap<&str, (f64, std::ops::Range<usize>)>, f64)> {
         let master = master_spanned.get_ref();
-        let start = master.start.as_ref().map_or(0.0, |s| *s.get_ref());
-        let stop = match (options.stop, &master.stop) {
-            (Some(s), _) => s,
-            (None, Some(s)) => *s.get_ref(),
-            (None, None) => return self.err(master_spanned.span(), "[master] needs a stop time (stop = ...)"),
-        };
-        let algorithm = match (options.algorithm, &master.algorithm) {
-            (Some(a), _) => a,
-            (None, None) => Algorithm::Default,
-            (None, Some(a)) => match Algorithm::parse(a.get_ref()) {
-                Some(a) => a,
-                None => {
-                    return self.err(a.span(), format!("algorithm '{}' must be \"default\" or \"jacobi\"", a.get_ref()))
-                }
-            },
-        };
-        // Periods: given, else the FMU's fixed internal step, else its default step, else the base step.
         let mut periods: BTreeMap<&str, (f64, std::ops::Range<usize>)> = BTreeMap::new();
         for (name, inst) in &self.raw.instances {
             let i = inst.get_ref();
@@ -348,6 +341,30 @@ impl System {
                 g as f64 / 1e9
             }
         };
+        Ok((periods, base_step))
+    }
+
+    fn builder(&self, options: &BuildOptions, dry_run: bool) -> Result<ExecutionBuilder> {
+        let default_master = Spanned::new(0..0, RawMaster::default());
+        let master_spanned = self.raw.master.as_ref().unwrap_or(&default_master);
+        let master = master_spanned.get_ref();
+        let start = master.start.as_ref().map_or(0.0, |s| *s.get_ref());
+        let stop = match (options.stop, &master.stop) {
+            (Some(s), _) => s,
+            (None, Some(s)) => *s.get_ref(),
+            (None, None) => return self.err(master_spanned.span(), "[master] needs a stop time (stop = ...)"),
+        };
+        let algorithm = match (options.algorithm, &master.algorithm) {
+            (Some(a), _) => a,
+            (None, None) => Algorithm::Default,
+            (None, Some(a)) => match Algorithm::parse(a.get_ref()) {
+                Some(a) => a,
+                None => {
+                    return self.err(a.span(), format!("algorithm '{}' must be \"default\" or \"jacobi\"", a.get_ref()))
+                }
+            },
+        };
+        let (periods, base_step) = self.periods(master_spanned)?;
         let record_interval = master.record_interval.as_ref().map(|r| *r.get_ref());
         let tolerance = master.tolerance.as_ref().map(|t| *t.get_ref());
         self.check_master_times(master, options.stop.is_none(), base_step)?;

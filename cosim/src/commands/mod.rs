@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod bench;
+pub mod export;
 pub mod inspect;
 pub mod run;
 mod scenario_args;

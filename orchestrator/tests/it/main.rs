@@ -14,6 +14,7 @@ mod no_alloc;
 mod output_size;
 mod reference_fmus;
 mod ssp;
+mod ssp_export;
 mod unique_names;
 
 #[global_allocator]

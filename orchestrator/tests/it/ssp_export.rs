@@ -1,0 +1,112 @@
+//! A system written as an SSP archive runs exactly like the system it was written from: the
+//! archive, and the same archive unpacked into a folder, give the same CSV byte for byte.
+
+use std::path::Path;
+
+use crate::util::{fmu, system_file};
+use orchestrator::import::extract::{extract, DEFAULT_SIZE_LIMIT};
+use orchestrator::import::temp_dir::TempDir;
+use orchestrator::system::{BuildOptions, System};
+use orchestrator::{CsvRecorder, Observer};
+
+/// The quarter truck with start values, a record list, a record interval and a period from
+/// the base step; `algorithm` is written to [master] if given. The wheel's force goes back to
+/// the chassis with jacobi only: with the default algorithm, that would be an algebraic loop.
+fn truck(algorithm: Option<&str>) -> String {
+    let feedback = if algorithm == Some("jacobi") { "" } else { "# " };
+    let algorithm = algorithm.map(|a| format!("algorithm = \"{a}\"\n")).unwrap_or_default();
+    format!(
+        r#"connections = [["chassis.velocity", "wheel.in_vel"]]
+record = ["chassis.velocity", "chassis.position", "wheel.out_spring_damper_f", "wheel.position"]
+
+{feedback}[[connection]]
+{feedback}from = "wheel.out_spring_damper_f"
+{feedback}to = "chassis.force"
+
+[master]
+stop = 0.05
+base_step = 1e-4
+record_interval = 2e-4
+{algorithm}
+[instances.chassis]
+fmu = "{chassis}"
+start = {{ mass = 400.0, solverType = "Euler", timeStep = 1e-5 }}
+
+[instances.wheel]
+fmu = "{wheel}"
+period = 2e-4
+start = {{ mass = 40, solverType = "Euler", timeStep = 1e-5 }}
+"#,
+        chassis = fmu("fmi2-quarter-truck/Chassis.fmu").display(),
+        wheel = fmu("fmi2-quarter-truck/Wheel.fmu").display(),
+    )
+}
+
+/// Runs `system` into a CSV file and returns its bytes.
+fn csv(system: &System, dir: &Path, name: &str) -> Vec<u8> {
+    let path = dir.join(name);
+    let exec = system.instantiate(&BuildOptions::default()).expect("build");
+    {
+        let mut recorder = CsvRecorder::create(&path).expect("csv");
+        let mut observers: [&mut dyn Observer; 1] = [&mut recorder];
+        exec.run(&mut observers).expect("run");
+    }
+    std::fs::read(&path).expect("read csv")
+}
+
+#[test]
+fn an_exported_archive_and_its_unpacked_folder_run_like_the_toml() {
+    for algorithm in [None, Some("jacobi")] {
+        let file = system_file(&truck(algorithm));
+        let out = TempDir::new("orchestrator-it").expect("temp dir");
+        let system = System::load(&file.path).expect("toml");
+        let toml = csv(&system, out.path(), "toml.csv");
+        let ssp = out.path().join("truck.ssp");
+        let summary = system.export_ssp(&ssp).expect("export");
+        assert_eq!(
+            summary.entries,
+            [
+                "SystemStructure.ssd",
+                "resources/Chassis.fmu",
+                "resources/Wheel.fmu",
+                "resources/chassis.ssv",
+                "resources/wheel.ssv"
+            ]
+        );
+        let connections = if algorithm.is_some() { 2 } else { 1 };
+        assert_eq!((summary.connections, summary.start_values), (connections, 6));
+
+        let from_ssp = csv(&System::load(&ssp).expect("ssp"), out.path(), "ssp.csv");
+        let rows = String::from_utf8(toml.clone()).expect("utf8").lines().count();
+        assert_eq!(rows, 1 + 251, "header and one row per record interval");
+        assert!(toml == from_ssp, "{algorithm:?}: the archive's CSV differs from the TOML's");
+
+        let unpacked = extract(&ssp, DEFAULT_SIZE_LIMIT).expect("unpack");
+        let ssd = std::fs::read_to_string(unpacked.path().join("SystemStructure.ssd")).expect("ssd");
+        assert!(ssd.contains(r#"<osp:StepSizeHint value="0.0001"/>"#), "{ssd}");
+        assert!(ssd.contains(r#"<osp:FixedStepAlgorithm baseStepSize="0.0001"/>"#), "{ssd}");
+        // The truck's FMUs declare no units.
+        assert!(ssd.contains(r#"<ssd:Connector name="velocity" kind="output"><ssc:Real/>"#), "{ssd}");
+        assert_eq!(ssd.contains(r#"algorithm="default""#), algorithm.is_none(), "{ssd}");
+        let wheel = std::fs::read_to_string(unpacked.path().join("resources/wheel.ssv")).expect("ssv");
+        assert!(wheel.contains(r#"<ssv:Parameter name="mass"><ssv:Real value="40.0"/>"#), "{wheel}");
+        let from_folder = csv(&System::load(unpacked.path()).expect("folder"), out.path(), "folder.csv");
+        assert!(toml == from_folder, "{algorithm:?}: the unpacked folder's CSV differs from the TOML's");
+    }
+}
+
+#[test]
+fn csv_signal_sources_are_refused_by_name() {
+    let dir = TempDir::new("orchestrator-it").expect("temp dir");
+    std::fs::write(dir.path().join("road.csv"), "time,height\n0,0\n1,0.1\n").expect("csv");
+    let text = truck(Some("jacobi")) + "\n[signals.road]\nfile = \"road.csv\"\n";
+    let path = dir.path().join("system.toml");
+    std::fs::write(&path, &text).expect("toml");
+    let system = System::load(&path).expect("toml");
+    let ssp = dir.path().join("out.ssp");
+    let e = system.export_ssp(&ssp).expect_err("refused");
+    assert!(e.to_string().contains("signal 'road': CSV signal sources cannot be written to SSP"), "{e}");
+    let line = text.lines().position(|l| l.starts_with("[signals.road]")).expect("line") + 1;
+    assert_eq!(e.line(), Some(line));
+    assert!(!ssp.exists());
+}
