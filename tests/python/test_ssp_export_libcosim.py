@@ -2,7 +2,8 @@
 only) runs with `CosimExecution.from_ssp_file`: the thesis' closed loop
 (`scenarios/geometric_ideal.toml` with the FMI 2.0 FMUs, 1 s) exported and run by libcosim
 equals `cosim run --algorithm jacobi` of the TOML after every base step, to 1e-12; and
-`cosim run` of the archive gives the TOML's CSV byte for byte."""
+`cosim run` of the archive gives the TOML's CSV byte for byte. The SSD and the SSVs of the
+archive, with the FMI 2.0 and the FMI 3.0 FMUs, follow the SSP 1.0 schemas (fmpy validates them)."""
 
 import csv
 import subprocess
@@ -24,6 +25,34 @@ COLUMNS = [
 ]
 
 
+def export(repo_root, dist, cosim_bin, tmp_path, fmi):
+    """`scenarios/geometric_ideal.toml` with the FMI `fmi` FMUs, stopping at STOP, and its export."""
+    text = (repo_root / "scenarios" / "geometric_ideal.toml").read_text()
+    text = text.replace('"../dist/', f'"{dist.resolve()}/').replace("-fmi3.fmu", f"-fmi{fmi}.fmu")
+    text = text.replace("stop = 30.0", f"stop = {STOP!r}")
+    system = tmp_path / f"closed_loop_fmi{fmi}.toml"
+    system.write_text(text)
+    ssp = tmp_path / f"closed_loop_fmi{fmi}.ssp"
+    subprocess.run([str(cosim_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
+                   capture_output=True)
+    return system, ssp
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_the_exported_ssd_and_ssvs_follow_the_ssp_1_0_schemas(repo_root, dist, cosim_bin, tmp_path, fmi):
+    from fmpy.ssp.ssd import read_ssd, read_ssv
+
+    _, ssp = export(repo_root, dist, cosim_bin, tmp_path, fmi)
+    ssd = read_ssd(str(ssp), validate=True)
+    assert sorted(e.name for e in ssd.system.elements) == ["ctrl", "plant", "ref"]
+    assert len(ssd.system.connections) == 47  # element by element
+    parameters = read_ssv(str(ssp), resource="resources/ctrl.ssv", validate=True).parameters
+    assert [(p.name, p.type, p.value) for p in parameters] == [
+        ("desired_rates", "String", "analytic"), ("sample_period", "Real", "0.02")]
+    for resource in ["resources/plant.ssv", "resources/ref.ssv"]:
+        read_ssv(str(ssp), resource=resource, validate=True)
+
+
 def cosim_csv(cosim_bin, system, out, *extra):
     subprocess.run([str(cosim_bin), "run", str(system), "--output", str(out), "--quiet", *extra],
                    check=True, capture_output=True)
@@ -31,14 +60,7 @@ def cosim_csv(cosim_bin, system, out, *extra):
 
 
 def test_an_exported_closed_loop_runs_in_libcosim_like_cosim_jacobi(repo_root, dist, cosim_bin, tmp_path):
-    text = (repo_root / "scenarios" / "geometric_ideal.toml").read_text()
-    text = text.replace('"../dist/', f'"{dist.resolve()}/').replace("-fmi3.fmu", "-fmi2.fmu")
-    text = text.replace("stop = 30.0", f"stop = {STOP!r}")
-    system = tmp_path / "closed_loop.toml"
-    system.write_text(text)
-    ssp = tmp_path / "closed_loop.ssp"
-    subprocess.run([str(cosim_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
-                   capture_output=True)
+    system, ssp = export(repo_root, dist, cosim_bin, tmp_path, 2)
     with zipfile.ZipFile(ssp) as z:
         assert {"SystemStructure.ssd", "resources/QuadrotorPlant-fmi2.fmu", "resources/ctrl.ssv"} <= set(z.namelist())
         ssd = z.read("SystemStructure.ssd").decode()

@@ -389,17 +389,18 @@ impl System {
         if let Some(t) = &master.tolerance {
             master_attrs.push_str(&format!(" tolerance=\"{}\"", real(*t.get_ref())));
         }
+        // An annotation holds one element (the SSP schema says so): cosim:Master.
         if !master_attrs.is_empty() || raw.record.is_some() {
             ssd.push_str(&format!("      <ssc:Annotation type=\"{COSIM_ANNOTATION}\">\n"));
-            if !master_attrs.is_empty() {
-                ssd.push_str(&format!("        <cosim:Master{master_attrs}/>\n"));
-            }
-            if let Some(record) = &raw.record {
-                ssd.push_str("        <cosim:Record>\n");
-                for r in record {
-                    ssd.push_str(&format!("          <cosim:Variable name=\"{}\"/>\n", esc(r.get_ref())));
+            match &raw.record {
+                None => ssd.push_str(&format!("        <cosim:Master{master_attrs}/>\n")),
+                Some(record) => {
+                    ssd.push_str(&format!("        <cosim:Master{master_attrs}>\n          <cosim:Record>\n"));
+                    for r in record {
+                        ssd.push_str(&format!("            <cosim:Variable name=\"{}\"/>\n", esc(r.get_ref())));
+                    }
+                    ssd.push_str("          </cosim:Record>\n        </cosim:Master>\n");
                 }
-                ssd.push_str("        </cosim:Record>\n");
             }
             ssd.push_str("      </ssc:Annotation>\n");
         }
