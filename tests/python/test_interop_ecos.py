@@ -153,3 +153,32 @@ def test_ecos_runs_to_the_end_and_modulates_the_thrust(dist, tmp_path, flavour):
     mg = weight(dist)
     assert max(thrust) > mg + 0.1 and min(thrust) < mg - 0.1
     assert final == pytest.approx(mg, abs=0.01)
+
+
+@pytest.mark.parametrize("flavour", FLAVOURS)
+def test_ecos_runs_the_exported_ssp_like_the_structure_built_here(dist, cosim_bin, tmp_path, flavour):
+    """`cosim export` of the closed loop, loaded by ecos from the archive (`ssp_path`), steps to
+    the same values as the structure `ecos_simulation` builds from the TOML, bit for bit over 1 s:
+    the archive tells ecos the same models, step-size hints, connections and start values."""
+    steps = 1000
+    system = system_file(dist, flavour, tmp_path)
+    ssp = tmp_path / f"closed_loop_{flavour}.ssp"
+    subprocess.run([str(cosim_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
+                   capture_output=True)
+    header, _ = Master(system, algorithm="ecos", stop=BASE).run()
+    names = [c.replace(".", "::", 1) for c in header[1:]]
+
+    def rows(simulation):
+        out = [[simulation.get_time()] + [simulation.get_real(n) for n in names]]
+        for _ in range(steps):
+            t = simulation.step()
+            out.append([t] + [simulation.get_real(n) for n in names])
+        simulation.terminate()
+        return np.array(out)
+
+    built = rows(ecos_simulation(Master(system)))
+    from_ssp = EcosSimulation(step_size=BASE, ssp_path=str(ssp))
+    from_ssp.init(parameter_set="start")
+    exported = rows(from_ssp)
+    assert np.max(np.abs(built[:, header.index("plant.x[1]")])) > 0.01, "the vehicle must move"
+    np.testing.assert_array_equal(exported, built)
