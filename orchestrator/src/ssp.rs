@@ -245,6 +245,7 @@ impl Reader<'_> {
         let mut systems = 0;
         // Connector declarations: (component, connector) -> (type, unit).
         let mut connectors: BTreeMap<(String, String), (String, Option<String>)> = BTreeMap::new();
+        let units = self.units(&all)?;
         let mut i = 1;
         while i < all.len() {
             let (depth, t) = &all[i];
@@ -270,7 +271,7 @@ impl Reader<'_> {
                     return Err(self.err(t, "signal dictionaries are not supported"))
                 }
                 ("Connection", _) => {
-                    let c = self.connection(&all[i..end], &connectors)?;
+                    let c = self.connection(&all[i..end], &connectors, &units)?;
                     raw.connection.push(c);
                     i = end;
                     continue;
@@ -316,14 +317,9 @@ impl Reader<'_> {
         if systems == 0 {
             return Err(self.err(root, "no <ssd:System>"));
         }
+        // Without a stop time, a run needs one from its options (`--stop`).
         if let Some(span) = master_span {
-            if master.stop.is_none() {
-                let t = Tag { name: "DefaultExperiment".into(), attrs: Vec::new(), at: span.start };
-                return Err(self.err(&t, "no stopTime: the master needs a stop time"));
-            }
             raw.master = Some(Spanned::new(span, master));
-        } else {
-            return Err(self.err(root, "no <ssd:DefaultExperiment stopTime=...>: the master needs a stop time"));
         }
         Ok(raw)
     }
@@ -513,11 +509,45 @@ impl Reader<'_> {
         Ok(out)
     }
 
-    /// A connection between two component connectors.
+    /// The units of `ssd:Units`, by name.
+    fn units(&mut self, all: &[(usize, Tag)]) -> Result<BTreeMap<String, BaseUnit>> {
+        let mut units = BTreeMap::new();
+        for (k, (_, t)) in all.iter().enumerate() {
+            if t.name != "Unit" {
+                continue;
+            }
+            let name = t.get("name").ok_or_else(|| self.err(t, "name is missing"))?.to_string();
+            let end = subtree_end(all, k);
+            let Some((_, b)) = all[k + 1..end].iter().find(|(_, x)| x.name == "BaseUnit") else {
+                return Err(self.err(t, format!("unit '{name}' has no <ssc:BaseUnit>")));
+            };
+            let mut exponents = [0i64; 8];
+            for (e, key) in exponents.iter_mut().zip(BASE_UNITS) {
+                if let Some(v) = b.get(key) {
+                    *e = v
+                        .trim()
+                        .parse()
+                        .map_err(|_| self.err(b, format!("unit '{name}': {key}=\"{v}\" is not an integer")))?;
+                }
+            }
+            let factor = self.number(b, "factor")?.unwrap_or(1.0);
+            let offset = self.number(b, "offset")?.unwrap_or(0.0);
+            if factor == 0.0 {
+                return Err(self.err(b, format!("unit '{name}': factor 0 converts nothing")));
+            }
+            if units.insert(name.clone(), BaseUnit { exponents, factor, offset }).is_some() {
+                return Err(self.err(t, format!("a second unit named '{name}'")));
+            }
+        }
+        Ok(units)
+    }
+
+    /// A connection between two component connectors, with its transform if it has one.
     fn connection(
         &mut self,
         tags: &[(usize, Tag)],
         connectors: &BTreeMap<(String, String), (String, Option<String>)>,
+        units: &BTreeMap<String, BaseUnit>,
     ) -> Result<Spanned<RawConnection>> {
         let t = &tags[0].1;
         let get = |key: &str| t.get(key).ok_or_else(|| self.err(t, format!("{key} is missing")));
@@ -526,40 +556,116 @@ impl Reader<'_> {
         };
         let (from_c, to_c) = (get("startConnector")?, get("endConnector")?);
         let (from, to) = (format!("{from_el}.{from_c}"), format!("{to_el}.{to_c}"));
-        let mut converts = false;
+        let unit = |el: &str, c: &str| connectors.get(&(el.to_string(), c.to_string())).and_then(|(_, u)| u.clone());
+        let (from_unit, to_unit) = (unit(from_el, from_c), unit(to_el, to_c));
+        // (factor, offset, the element giving them)
+        let mut transform: Option<(f64, f64, &Tag)> = None;
         for (_, x) in &tags[1..] {
             match x.name.as_str() {
                 "LinearTransformation" => {
                     let factor = self.number(x, "factor")?.unwrap_or(1.0);
                     let offset = self.number(x, "offset")?.unwrap_or(0.0);
-                    if factor != 1.0 || offset != 0.0 {
-                        return Err(self.err(
-                            x,
-                            format!(
-                                "connection {from} -> {to}: linear transformations (factor {factor}, offset {offset}) \
-                                 are not supported"
-                            ),
-                        ));
-                    }
-                    converts = true;
+                    transform = Some((factor, offset, x));
+                }
+                "UnitConversion" => {
+                    let (factor, offset) = self.conversion(x, &from, &to, &from_unit, &to_unit, units)?;
+                    transform = Some((factor, offset, x));
                 }
                 "BooleanMappingTransformation"
                 | "IntegerMappingTransformation"
                 | "EnumerationMappingTransformation" => {
-                    return Err(self.err(x, format!("connection {from} -> {to}: transformations are not supported")))
+                    return Err(self.err(
+                        x,
+                        format!(
+                            "connection {from} -> {to}: mapping transformations are not supported \
+                             (only ssc:LinearTransformation and ssc:UnitConversion are)"
+                        ),
+                    ))
                 }
                 _ => {}
             }
         }
-        let unit = |el: &str, c: &str| connectors.get(&(el.to_string(), c.to_string())).and_then(|(_, u)| u.clone());
-        if let (Some(a), Some(b)) = (unit(from_el, from_c), unit(to_el, to_c)) {
-            if a != b && !converts {
+        if let (Some(a), Some(b), None) = (&from_unit, &to_unit, &transform) {
+            if a != b {
                 return Err(self.err(t, format!("unit mismatch: '{from}' is in {a} but '{to}' is in {b}")));
             }
         }
         let span = self.span(t, format!("<ssd:Connection {from} -> {to}>"));
-        let c = RawConnection { from: Spanned::new(span.clone(), from), to: Spanned::new(span.clone(), to) };
+        let (factor, offset) = match transform {
+            None => (None, None),
+            Some((factor, offset, x)) => {
+                // The builder's errors about the transform name the transform's line.
+                let at = self.span(x, format!("<ssd:Connection {from} -> {to}>"));
+                (Some(Spanned::new(at.clone(), factor)), Some(Spanned::new(at, offset)))
+            }
+        };
+        let c = RawConnection {
+            from: Spanned::new(span.clone(), from),
+            to: Spanned::new(span.clone(), to),
+            factor,
+            offset,
+        };
         Ok(Spanned::new(span, c))
+    }
+
+    /// The (factor, offset) of a unit conversion from the unit of connection `from`'s connector
+    /// into that of `to`'s, both defined in `ssd:Units` with the same base unit exponents.
+    fn conversion(
+        &self,
+        x: &Tag,
+        from: &str,
+        to: &str,
+        from_unit: &Option<String>,
+        to_unit: &Option<String>,
+        units: &BTreeMap<String, BaseUnit>,
+    ) -> Result<(f64, f64)> {
+        let what = format!("connection {from} -> {to}: unit conversion");
+        if let Some(u) = x.get("unit") {
+            if !units.contains_key(u) {
+                return Err(self.err(x, format!("{what}: unit '{u}' is not defined in <ssd:Units>")));
+            }
+        }
+        let (Some(a), Some(b)) = (from_unit, to_unit) else {
+            return Err(self.err(x, format!("{what}: both connectors need a unit")));
+        };
+        let find = |u: &str| {
+            units.get(u).ok_or_else(|| self.err(x, format!("{what}: unit '{u}' is not defined in <ssd:Units>")))
+        };
+        let (ua, ub) = (find(a)?, find(b)?);
+        if ua.exponents != ub.exponents {
+            return Err(
+                self.err(x, format!("{what}: '{a}' and '{b}' have different base units ({} and {})", ua.si(), ub.si()))
+            );
+        }
+        // value_SI = factor_a * v + offset_a = factor_b * w + offset_b, solved for w.
+        Ok((ua.factor / ub.factor, (ua.offset - ub.offset) / ub.factor))
+    }
+}
+
+/// The SI base units of `ssc:BaseUnit`, in the order of [`BaseUnit::exponents`].
+const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+
+/// A unit of `ssd:Units`: value_SI = factor * value + offset, in the SI units of `exponents`.
+struct BaseUnit {
+    exponents: [i64; 8],
+    factor: f64,
+    offset: f64,
+}
+
+impl BaseUnit {
+    /// The SI units, as `m.s-1` (`1` for none).
+    fn si(&self) -> String {
+        let parts: Vec<String> = BASE_UNITS
+            .iter()
+            .zip(self.exponents)
+            .filter(|(_, e)| *e != 0)
+            .map(|(u, e)| if e == 1 { u.to_string() } else { format!("{u}{e}") })
+            .collect();
+        if parts.is_empty() {
+            "1".into()
+        } else {
+            parts.join(".")
+        }
     }
 }
 

@@ -12,7 +12,7 @@ use toml::Spanned;
 
 use crate::algorithm::{gcd, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
-use crate::execution::{AlgebraicLoop, Execution, ExecutionBuilder, Timing};
+use crate::execution::{Affine, AlgebraicLoop, Execution, ExecutionBuilder, Timing};
 use crate::import::temp_dir::TempDir;
 use crate::import::{Fmu, InstanceOptions};
 use crate::isolation::{Channel, Watched};
@@ -45,6 +45,22 @@ pub(crate) struct RawSystem {
 pub(crate) struct RawConnection {
     pub(crate) from: Spanned<String>,
     pub(crate) to: Spanned<String>,
+    /// The input is `factor * output + offset` (Real variables only); 1 and 0 if not given.
+    pub(crate) factor: Option<Spanned<f64>>,
+    pub(crate) offset: Option<Spanned<f64>>,
+}
+
+impl RawConnection {
+    /// The transform of the connection, if a factor or an offset is given.
+    pub(crate) fn transform(&self) -> Option<Affine> {
+        if self.factor.is_none() && self.offset.is_none() {
+            return None;
+        }
+        Some(Affine {
+            factor: self.factor.as_ref().map_or(1.0, |f| *f.get_ref()),
+            offset: self.offset.as_ref().map_or(0.0, |o| *o.get_ref()),
+        })
+    }
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -205,7 +221,9 @@ impl System {
         }
         let system = System { path: path.to_path_buf(), text, raw, fmus, signals, elements, _unpacked: unpacked };
         // Validate the whole wiring once, without instantiating, so errors surface at load time.
-        system.builder(&BuildOptions::default(), true)?.validate().map_err(|e| system.timing_error(e))?;
+        let b = system.builder(&BuildOptions::default(), true)?;
+        let has_stop = system.raw.master.as_ref().is_some_and(|m| m.get_ref().stop.is_some());
+        if has_stop { b.validate() } else { b.validate_without_stop() }.map_err(|e| system.timing_error(e))?;
         Ok(system)
     }
 
@@ -350,9 +368,19 @@ impl System {
         let master = master_spanned.get_ref();
         let start = master.start.as_ref().map_or(0.0, |s| *s.get_ref());
         let stop = match (options.stop, &master.stop) {
-            (Some(s), _) => s,
-            (None, Some(s)) => *s.get_ref(),
-            (None, None) => return self.err(master_spanned.span(), "[master] needs a stop time (stop = ...)"),
+            (Some(s), _) => Some(s),
+            (None, Some(s)) => Some(*s.get_ref()),
+            // Validating at load time: the stop time may come with the build options later.
+            (None, None) if dry_run => None,
+            (None, None) if is_ssp(&self.path) => {
+                return self.err(
+                    master_spanned.span(),
+                    "no stopTime in <ssd:DefaultExperiment>: the master needs a stop time (give one with --stop)",
+                )
+            }
+            (None, None) => {
+                return self.err(master_spanned.span(), "[master] needs a stop time (stop = ..., or --stop)")
+            }
         };
         let algorithm = match (options.algorithm, &master.algorithm) {
             (Some(a), _) => a,
@@ -368,6 +396,9 @@ impl System {
         let record_interval = master.record_interval.as_ref().map(|r| *r.get_ref());
         let tolerance = master.tolerance.as_ref().map(|t| *t.get_ref());
         self.check_master_times(master, options.stop.is_none(), base_step)?;
+        // Without a stop time, a validation lays out one base step and skips the checks of the
+        // stop time (see `ExecutionBuilder::validate_without_stop`).
+        let stop = stop.unwrap_or(start + base_step);
         let timing = Timing { start, stop, base_step, record_interval, tolerance };
         let base_span = master.base_step.as_ref().map_or(master_spanned.span(), |b| b.span());
         let mut b = ExecutionBuilder::new(timing, algorithm).map_err(self.at(base_span.clone()))?;
@@ -425,7 +456,7 @@ impl System {
         }
         for c in &self.raw.connection {
             let c2 = c.get_ref();
-            let made = b.connect(c2.from.get_ref(), c2.to.get_ref()).map_err(self.at(c.span()))?;
+            let made = b.connect_with(c2.from.get_ref(), c2.to.get_ref(), c2.transform()).map_err(self.at(c.span()))?;
             spans.extend(std::iter::repeat_n(c.span(), made));
         }
         if algorithm == Algorithm::Default {

@@ -11,7 +11,7 @@ use super::plan::{self, AlgebraicLoop};
 use super::run::Execution;
 use super::scheme::{DefaultAlgorithm, Jacobi, Scheme};
 use super::unit::{EventTicks, Unit};
-use super::{Connection, Recorded, StartValue, Timing, UnitId};
+use super::{Affine, Connection, Recorded, StartValue, Timing, UnitId};
 use crate::algorithm::{self, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
 use crate::hash::FastMap;
@@ -214,6 +214,22 @@ impl ExecutionBuilder {
     /// Connects output `from` to input `to`, element by element (`plant.x` -> `ctrl.x` connects
     /// every element); returns the number of element connections made.
     pub fn connect(&mut self, from: &str, to: &str) -> Result<usize> {
+        self.connect_with(from, to, None)
+    }
+
+    /// Like [`ExecutionBuilder::connect`], each input receiving `transform` of its output: only
+    /// Real (Float64) variables can be transformed, and the units of the two ends are not
+    /// compared (the transform converts them). An identity transform is no transform.
+    pub fn connect_with(&mut self, from: &str, to: &str, transform: Option<Affine>) -> Result<usize> {
+        let transform = transform.filter(|a| !a.is_identity());
+        if let Some(a) = transform {
+            if !a.factor.is_finite() || !a.offset.is_finite() {
+                return Err(config(format!(
+                    "connection '{from}' -> '{to}': factor {} and offset {} must be finite numbers",
+                    a.factor, a.offset
+                )));
+            }
+        }
         let (source, outputs) = self.lookup(from)?;
         let (target, inputs) = self.lookup(to)?;
         if outputs.len() != inputs.len() {
@@ -249,7 +265,15 @@ impl ExecutionBuilder {
             if ty_of(sv.ty).is_none() {
                 return Err(config(format!("'{from}' has type {}, which the master does not exchange", sv.ty)));
             }
-            if let (Some(a), Some(b)) = (&sv.unit, &dv.unit) {
+            if let Some(a) = transform {
+                if sv.ty != VarType::Float64 {
+                    return Err(config(format!(
+                        "connection '{from}' -> '{to}': factor {} and offset {} apply to Real (Float64) variables only, but '{}' is {}",
+                        a.factor, a.offset, s.name, sv.ty
+                    )));
+                }
+            }
+            if let (Some(a), Some(b), None) = (&sv.unit, &dv.unit, transform) {
                 if a != b {
                     return Err(config(format!("unit mismatch: '{from}' is in {a} but '{to}' is in {b}")));
                 }
@@ -261,7 +285,7 @@ impl ExecutionBuilder {
         let made = outputs.len();
         for (output, input) in outputs.into_iter().zip(inputs) {
             self.connected.insert((target, input.var, input.element));
-            self.connections.push(Connection { source, output, target, input });
+            self.connections.push(Connection { source, output, target, input, transform });
         }
         Ok(made)
     }
@@ -333,16 +357,26 @@ impl ExecutionBuilder {
     /// for units added by description only.
     pub fn validate(&self) -> Result<()> {
         match self.algorithm {
-            Algorithm::Default => self.lay_out::<DefaultAlgorithm>().map(drop),
-            Algorithm::Jacobi => self.lay_out::<Jacobi>().map(drop),
+            Algorithm::Default => self.lay_out::<DefaultAlgorithm>(true).map(drop),
+            Algorithm::Jacobi => self.lay_out::<Jacobi>(true).map(drop),
+        }
+    }
+
+    /// Like [`ExecutionBuilder::validate`], but for a system whose stop time is not known yet:
+    /// the stop time of the timing and what depends on it (the span, the number of rows, a
+    /// last step shorter than a period) are not checked.
+    pub fn validate_without_stop(&self) -> Result<()> {
+        match self.algorithm {
+            Algorithm::Default => self.lay_out::<DefaultAlgorithm>(false).map(drop),
+            Algorithm::Jacobi => self.lay_out::<Jacobi>(false).map(drop),
         }
     }
 
     /// Validates everything and lays out the buffers.
     pub fn build(self) -> Result<Execution> {
         let layout = match self.algorithm {
-            Algorithm::Default => self.lay_out::<DefaultAlgorithm>()?,
-            Algorithm::Jacobi => self.lay_out::<Jacobi>()?,
+            Algorithm::Default => self.lay_out::<DefaultAlgorithm>(true)?,
+            Algorithm::Jacobi => self.lay_out::<Jacobi>(true)?,
         };
         let mut slaves = Vec::with_capacity(self.units.len());
         for member in self.units {
@@ -394,8 +428,9 @@ impl ExecutionBuilder {
         })
     }
 
-    /// Validates everything and decides the layout for algorithm `S`.
-    fn lay_out<S: Scheme>(&self) -> Result<Layout> {
+    /// The tick of the stop time, checked: after the start, a whole number of base steps, not
+    /// too many rows, and a last step every unit can take.
+    fn stop_tick(&self, record_factor: u64) -> Result<u64> {
         let t = self.timing;
         let span_ns = to_nanoseconds(t.stop, "stop time")? - self.clock.start_ns;
         if span_ns <= 0 {
@@ -408,10 +443,6 @@ impl ExecutionBuilder {
             )));
         }
         let stop_tick = (span_ns / self.clock.base_ns) as u64;
-        let record_factor = match t.record_interval {
-            None => 1,
-            Some(r) => self.factor("record interval", r)?,
-        };
         let output_size = OutputSize::of(stop_tick, record_factor, self.records.len());
         if output_size.rows > MAX_ROWS {
             let interval = t.record_interval.unwrap_or(t.base_step);
@@ -430,6 +461,23 @@ impl ExecutionBuilder {
                 )));
             }
         }
+        Ok(stop_tick)
+    }
+
+    /// Validates everything and decides the layout for algorithm `S`; without `with_stop`, the
+    /// checks of the stop time are skipped and the layout spans one step of every unit.
+    fn lay_out<S: Scheme>(&self, with_stop: bool) -> Result<Layout> {
+        let t = self.timing;
+        let record_factor = match t.record_interval {
+            None => 1,
+            Some(r) => self.factor("record interval", r)?,
+        };
+        let stop_tick = if with_stop {
+            self.stop_tick(record_factor)?
+        } else {
+            self.units.iter().fold(record_factor, |l, m| algorithm::lcm(l, m.factor).min(1 << 40))
+        };
+        let output_size = OutputSize::of(stop_tick, record_factor, self.records.len());
         let order = S::order(&self.units, &self.connections)?;
 
         let n = self.units.len();
@@ -484,7 +532,7 @@ impl ExecutionBuilder {
             let (ty, from) = outputs[c.source.0].slot(&c.output).ok_or_else(|| config("internal: output slot"))?;
             let (_, to) = inputs[c.target.0].slot(&c.input).ok_or_else(|| config("internal: input slot"))?;
             let lcm = algorithm::lcm(self.units[c.source.0].factor, self.units[c.target.0].factor);
-            links[c.target.0].push(Link { src: c.source.0, ty, from, to, len: 1, lcm });
+            links[c.target.0].push(Link { src: c.source.0, ty, from, to, len: 1, lcm, transform: c.transform });
         }
         let links: Vec<Vec<Link>> = links.into_iter().map(merge_links).collect();
         // Start values: whole variables (FMI 3.0 arrays are set as a whole) with the user's

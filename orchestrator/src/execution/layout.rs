@@ -4,6 +4,7 @@
 //! recorded columns ([`Columns`]). Everything here is decided by the builder; the loop only
 //! copies numbers and calls units with these slices.
 
+use super::Affine;
 use crate::error::{Error, ErrorKind, Result};
 use crate::hash::FastMap;
 use crate::import::description::{ModelDescription, VarType};
@@ -180,7 +181,9 @@ pub(super) fn get_all(slave: &mut dyn Slave, p: &mut Ports, part: Part) -> Resul
 
 /// A copy of `len` consecutive values from a source unit's output buffer to a target unit's
 /// input buffer: the element connections between two units that are consecutive on both
-/// sides (a vector, or variables laid out in the same order) make one link.
+/// sides (a vector, or variables laid out in the same order) make one link. A link of Real
+/// values may carry a transform, applied to each value; only links with equal transforms
+/// (or none) are merged.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Link {
     pub(super) src: usize,
@@ -189,6 +192,7 @@ pub(super) struct Link {
     pub(super) to: usize,
     pub(super) len: usize,
     pub(super) lcm: u64,
+    pub(super) transform: Option<Affine>,
 }
 
 impl Link {
@@ -197,6 +201,7 @@ impl Link {
         let continues = next.src == self.src
             && next.ty == self.ty
             && next.lcm == self.lcm
+            && next.transform == self.transform
             && next.from == self.from + self.len
             && next.to == self.to + self.len;
         if continues {
@@ -274,7 +279,10 @@ pub(super) fn transfer(links: &[Link], outputs: &[Ports], inputs: &mut Ports, ti
         let src = &outputs[l.src];
         let (from, to) = (l.from..l.from + l.len, l.to..l.to + l.len);
         changed |= match l.ty {
-            Ty::F64 => copy_bits(&src.f.values[from], &mut inputs.f.values[to]),
+            Ty::F64 => match &l.transform {
+                None => copy_bits(&src.f.values[from], &mut inputs.f.values[to]),
+                Some(a) => copy_transformed(a, &src.f.values[from], &mut inputs.f.values[to]),
+            },
             Ty::I32 => copy_changed(&src.i.values[from], &mut inputs.i.values[to]),
             Ty::Bool => copy_changed(&src.b.values[from], &mut inputs.b.values[to]),
             Ty::Str => copy_strings(&src.s.values[from], &mut inputs.s.values[to]),
@@ -288,6 +296,19 @@ fn copy_bits(from: &[f64], to: &mut [f64]) -> bool {
     let changed = from.iter().zip(&*to).any(|(a, b)| a.to_bits() != b.to_bits());
     if changed {
         to.copy_from_slice(from);
+    }
+    changed
+}
+
+/// Writes `a` of each value of `from` into `to`; whether any changed, bit for bit.
+fn copy_transformed(a: &Affine, from: &[f64], to: &mut [f64]) -> bool {
+    let mut changed = false;
+    for (x, y) in from.iter().zip(to) {
+        let v = a.apply(*x);
+        if v.to_bits() != y.to_bits() {
+            changed = true;
+            *y = v;
+        }
     }
     changed
 }

@@ -48,14 +48,37 @@ pub struct Timing {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct UnitId(usize);
 
+/// An affine transform on a Real connection: the input is `factor * output + offset`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Affine {
+    /// Multiplies the output.
+    pub factor: f64,
+    /// Added after the multiplication.
+    pub offset: f64,
+}
+
+impl Affine {
+    /// Whether this transform leaves every value as it is (factor 1, offset 0).
+    pub fn is_identity(&self) -> bool {
+        self.factor == 1.0 && self.offset == 0.0
+    }
+
+    /// The transformed value, `factor * x + offset` (two roundings, no fused multiply-add).
+    #[inline(always)]
+    pub fn apply(&self, x: f64) -> f64 {
+        self.factor * x + self.offset
+    }
+}
+
 /// One element connection: output element `output` of unit `source` feeds input element
-/// `input` of unit `target`.
+/// `input` of unit `target`, through `transform` if there is one (`None` copies the value).
 #[derive(Debug, Clone, PartialEq)]
 struct Connection {
     source: UnitId,
     output: ElementRef,
     target: UnitId,
     input: ElementRef,
+    transform: Option<Affine>,
 }
 
 /// A start value for one element of a unit's variable.

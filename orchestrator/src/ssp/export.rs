@@ -18,6 +18,7 @@ use toml::Spanned;
 
 use crate::algorithm::Algorithm;
 use crate::error::{Error, ErrorKind, Result};
+use crate::execution::Affine;
 use crate::import::description::{ModelDescription, VarType};
 use crate::system::{to_values, RawMaster, System};
 use crate::variables::{self, Value};
@@ -216,14 +217,16 @@ impl System {
 
         // Connections element by element, in the order the builder makes them.
         let mut connectors: BTreeMap<String, Vec<Connector>> = BTreeMap::new();
-        let mut connections: Vec<(String, String, String, String)> = Vec::new();
+        let mut connections: Vec<(String, String, String, String, Option<Affine>)> = Vec::new();
         let pairs = raw.connections.iter().filter_map(|c| match c.get_ref().as_slice() {
-            [from, to] => Some((from.get_ref().clone(), to.get_ref().clone())),
+            [from, to] => Some((from.get_ref().clone(), to.get_ref().clone(), None)),
             _ => None,
         });
-        let tables =
-            raw.connection.iter().map(|c| (c.get_ref().from.get_ref().clone(), c.get_ref().to.get_ref().clone()));
-        for (from, to) in pairs.chain(tables) {
+        let tables = raw.connection.iter().map(|c| {
+            let c = c.get_ref();
+            (c.from.get_ref().clone(), c.to.get_ref().clone(), c.transform().filter(|a| !a.is_identity()))
+        });
+        for (from, to, transform) in pairs.chain(tables) {
             let (source, outputs) = resolve(&from)?;
             let (target, inputs) = resolve(&to)?;
             for (o, i) in outputs.iter().zip(&inputs) {
@@ -234,7 +237,7 @@ impl System {
                         list.push(Connector { name: e.name.clone(), kind, ty: var.ty, unit: var.unit.clone() });
                     }
                 }
-                connections.push((source.clone(), o.name.clone(), target.clone(), i.name.clone()));
+                connections.push((source.clone(), o.name.clone(), target.clone(), i.name.clone(), transform));
             }
         }
 
@@ -347,15 +350,24 @@ impl System {
         ssd.push_str("    </ssd:Elements>\n");
         if !connections.is_empty() {
             ssd.push_str("    <ssd:Connections>\n");
-            for (a, ac, b, bc) in &connections {
-                ssd.push_str(&format!(
+            for (a, ac, b, bc, transform) in &connections {
+                let open = format!(
                     "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" \
-                     endConnector=\"{}\"/>\n",
+                     endConnector=\"{}\"",
                     esc(a),
                     esc(ac),
                     esc(b),
                     esc(bc)
-                ));
+                );
+                match transform {
+                    None => ssd.push_str(&format!("{open}/>\n")),
+                    Some(t) => ssd.push_str(&format!(
+                        "{open}>\n        <ssc:LinearTransformation factor=\"{}\" offset=\"{}\"/>\n      \
+                         </ssd:Connection>\n",
+                        real(t.factor),
+                        real(t.offset)
+                    )),
+                }
             }
             ssd.push_str("    </ssd:Connections>\n");
         }

@@ -191,19 +191,200 @@ fn a_builder_error_names_the_element_and_line() {
 }
 
 #[test]
-fn linear_transformations_and_unit_mismatches_are_refused() {
-    let e = error(
-        r#"<ssd:Connection startElement="chassis" startConnector="velocity" endElement="wheel" endConnector="in_vel">
-        <ssc:LinearTransformation factor="2" offset="0"/></ssd:Connection>"#,
-    );
-    assert!(e.to_string().contains("<LinearTransformation>: connection chassis.velocity -> wheel.in_vel"), "{e}");
-    assert!(e.to_string().contains("not supported"), "{e}");
-    assert_eq!(e.line(), Some(CONNECTION_LINE + 1));
+fn unit_mismatches_without_a_conversion_and_mapping_transformations_are_refused() {
     let e = error(
         r#"<ssd:Connection startElement="wheel" startConnector="out_spring_damper_f" endElement="wheel" endConnector="in_vel"/>"#,
     );
     assert!(e.to_string().contains("<Connection>: unit mismatch: 'wheel.out_spring_damper_f' is in N"), "{e}");
     assert_eq!(e.line(), Some(CONNECTION_LINE));
+    let e = error(
+        r#"<ssd:Connection startElement="chassis" startConnector="velocity" endElement="wheel" endConnector="in_vel">
+        <ssc:BooleanMappingTransformation/></ssd:Connection>"#,
+    );
+    let text = e.to_string();
+    assert!(text.contains("<BooleanMappingTransformation>: connection chassis.velocity -> wheel.in_vel"), "{text}");
+    assert!(text.contains("mapping transformations are not supported"), "{text}");
+    assert_eq!(e.line(), Some(CONNECTION_LINE + 1));
+}
+
+/// The truck of [`TRUCK`] with `connections`, `units` (the content of `ssd:Units`), the
+/// velocity recorded at both ends of its connection, and the wheel stepping with the chassis
+/// (so that the recorded input is always the one of the recorded output).
+fn transformed_truck(connections: &str, units: &str) -> (TempDir, PathBuf) {
+    let (dir, path) = ssd("1.0", connections);
+    let text = std::fs::read_to_string(&path).expect("read ssd").replacen(r#"value="2e-4""#, r#"value="1e-4""#, 1);
+    let recorded = format!(
+        r#"</ssc:Annotation>
+      <ssc:Annotation type="{}">
+        <cosim:Record><cosim:Variable name="chassis.velocity"/><cosim:Variable name="wheel.in_vel"/></cosim:Record>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
+  <ssd:Units>{units}</ssd:Units>"#,
+        orchestrator::ssp::COSIM_ANNOTATION
+    );
+    let text = text.replacen("</ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>", &recorded, 1);
+    assert!(text.contains("<ssd:Units>"), "the template changed");
+    std::fs::write(&path, text).expect("write ssd");
+    (dir, path)
+}
+
+/// Runs `path`; the velocity recorded at the chassis and at the wheel, which must differ.
+fn velocity_at_both_ends(path: &Path) -> (Vec<f64>, Vec<f64>) {
+    let memory = run(path, &SspOptions::default()).expect("run");
+    let (out, inp) = (memory.series("chassis.velocity").expect("out"), memory.series("wheel.in_vel").expect("in"));
+    assert_eq!(out.len(), 501);
+    assert!(out.iter().any(|v| *v != 0.0), "the velocity stays 0");
+    (out, inp)
+}
+
+#[test]
+fn a_linear_transformation_scales_and_offsets_the_input() {
+    let connections = CONNECTIONS.replacen(
+        r#"endConnector="in_vel"/>"#,
+        r#"endConnector="in_vel"><ssc:LinearTransformation factor="2" offset="0.5"/></ssd:Connection>"#,
+        1,
+    );
+    let (_dir, path) = transformed_truck(&connections, "");
+    let (out, inp) = velocity_at_both_ends(&path);
+    // Row 0 is recorded after initialisation, when the input has been set from the output too.
+    for (row, (o, i)) in out.iter().zip(&inp).enumerate() {
+        assert_eq!(i.to_bits(), (2.0 * o + 0.5).to_bits(), "row {row}: {i} is not 2 * {o} + 0.5");
+    }
+    // The transformed wheel drives the chassis differently from the plain system.
+    let (_dir, plain) = transformed_truck(CONNECTIONS, "");
+    assert_ne!(velocity_at_both_ends(&plain).0, out);
+}
+
+const SPEED_UNITS: &str = r#"<ssc:Unit name="km/h"><ssc:BaseUnit m="1" s="-1" factor="0.2777777777777778"/></ssc:Unit>
+    <ssc:Unit name="m/s"><ssc:BaseUnit m="1" s="-1"/></ssc:Unit>
+    <ssc:Unit name="N"><ssc:BaseUnit kg="1" m="1" s="-2"/></ssc:Unit>"#;
+
+#[test]
+fn a_unit_conversion_converts_between_the_units_of_the_connectors() {
+    let connections = CONNECTIONS
+        .replacen(
+            r#"endConnector="in_vel"/>"#,
+            r#"endConnector="in_vel"><ssc:UnitConversion unit="m/s"/></ssd:Connection>"#,
+            1,
+        )
+        .to_string();
+    let (_dir, path) = transformed_truck(&connections, SPEED_UNITS);
+    // The chassis' velocity is declared in km/h: the wheel receives it in m/s.
+    let text = std::fs::read_to_string(&path).expect("read").replacen(
+        r#"<ssd:Connector name="velocity" kind="output"><ssc:Real unit="m/s"/>"#,
+        r#"<ssd:Connector name="velocity" kind="output"><ssc:Real unit="km/h"/>"#,
+        1,
+    );
+    std::fs::write(&path, text).expect("write");
+    let (out, inp) = velocity_at_both_ends(&path);
+    // value_SI = factor * value + offset on both sides, solved for the input.
+    let (factor, offset) = (0.2777777777777778 / 1.0, (0.0 - 0.0) / 1.0);
+    for (row, (o, i)) in out.iter().zip(&inp).enumerate() {
+        assert_eq!(i.to_bits(), (factor * o + offset).to_bits(), "row {row}: {i} is not {o} km/h in m/s");
+    }
+}
+
+#[test]
+fn unit_conversions_between_other_base_units_and_undefined_units_are_refused() {
+    let convert = CONNECTIONS.replacen(
+        r#"endConnector="in_vel"/>"#,
+        r#"endConnector="in_vel"><ssc:UnitConversion unit="m/s"/></ssd:Connection>"#,
+        1,
+    );
+    let load = |units: &str| {
+        let (_dir, path) = transformed_truck(&convert, units);
+        let text = std::fs::read_to_string(&path).expect("read").replacen(
+            r#"<ssc:Real unit="m/s"/>"#,
+            r#"<ssc:Real unit="N"/>"#,
+            1,
+        );
+        std::fs::write(&path, text).expect("write");
+        System::load_ssp(&path, &SspOptions::default()).err().expect("the conversion should be refused")
+    };
+    let e = load(SPEED_UNITS);
+    let text = e.to_string();
+    assert!(text.contains("<UnitConversion>: connection chassis.velocity -> wheel.in_vel: unit conversion"), "{text}");
+    assert!(text.contains("'N' and 'm/s' have different base units (kg.m.s-2 and m.s-1)"), "{text}");
+    assert_eq!(e.line(), Some(CONNECTION_LINE));
+    let e = load(r#"<ssc:Unit name="m/s"><ssc:BaseUnit m="1" s="-1"/></ssc:Unit>"#);
+    assert!(e.to_string().contains("unit 'N' is not defined in <ssd:Units>"), "{e}");
+}
+
+/// An FMU holding only `xml` as its modelDescription.xml (enough to load and validate it).
+fn described(dir: &Path, name: &str, xml: &str) -> PathBuf {
+    use std::io::Write;
+    let path = dir.join(format!("{name}.fmu"));
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).expect("create"));
+    zip.start_file("modelDescription.xml", zip::write::SimpleFileOptions::default()).expect("entry");
+    zip.write_all(xml.as_bytes()).expect("write");
+    zip.finish().expect("finish");
+    path
+}
+
+#[test]
+fn a_transformation_of_an_integer_connection_is_refused() {
+    let dir = TempDir::new("orchestrator-it").expect("temp dir");
+    described(
+        dir.path(),
+        "counter",
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="M" guid="g"><CoSimulation modelIdentifier="m"/>
+        <ModelVariables>
+        <ScalarVariable name="n" valueReference="1" causality="output" variability="discrete"><Integer/></ScalarVariable>
+        <ScalarVariable name="m" valueReference="2" causality="input" variability="discrete"><Integer start="0"/></ScalarVariable>
+        </ModelVariables></fmiModelDescription>"#,
+    );
+    let ssd = |transformation: &str| {
+        format!(
+            r#"<ssd:SystemStructureDescription name="s" version="1.0"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon">
+  <ssd:System name="s">
+    <ssd:Elements>
+      <ssd:Component name="a" source="counter.fmu"/>
+      <ssd:Component name="b" source="counter.fmu"/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="a" startConnector="n" endElement="b" endConnector="m">{transformation}</ssd:Connection>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="1">
+    <ssd:Annotations>
+      <ssc:Annotation type="com.opensimulationplatform">
+        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.1"/></osp:Algorithm>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+"#
+        )
+    };
+    let path = dir.path().join("system.ssd");
+    // The identity is no transformation.
+    std::fs::write(&path, ssd(r#"<ssc:LinearTransformation factor="1" offset="0"/>"#)).expect("write");
+    System::load_ssp(&path, &SspOptions::default()).expect("identity on an Integer connection");
+    std::fs::write(&path, ssd(r#"<ssc:LinearTransformation factor="2"/>"#)).expect("write");
+    let e = System::load_ssp(&path, &SspOptions::default()).err().expect("refused");
+    let text = e.to_string();
+    assert!(text.contains("<ssd:Connection a.n -> b.m>: connection 'a.n' -> 'b.m': factor 2 and offset 0"), "{text}");
+    assert!(text.contains("apply to Real (Float64) variables only, but 'n' is Int32"), "{text}");
+    assert_eq!(e.line(), Some(10));
+}
+
+#[test]
+fn an_ssd_without_a_stop_time_runs_with_one_given() {
+    let (_dir, path) = ssd("1.0", CONNECTIONS);
+    let text = std::fs::read_to_string(&path).expect("read").replacen(r#" stopTime="0.05""#, "", 1);
+    std::fs::write(&path, text).expect("write");
+    let system = System::load_ssp(&path, &SspOptions::default()).expect("loads without a stop time");
+    let e = system.instantiate(&BuildOptions::default()).err().expect("no stop time");
+    assert!(e.to_string().contains("no stopTime in <ssd:DefaultExperiment>"), "{e}");
+    assert!(e.to_string().contains("--stop"), "{e}");
+    let exec = system.instantiate(&BuildOptions { stop: Some(0.02), ..BuildOptions::default() }).expect("build");
+    let mut memory = MemoryObserver::default();
+    let mut observers: [&mut dyn Observer; 1] = [&mut memory];
+    exec.run(&mut observers).expect("run");
+    assert_eq!(memory.series("chassis.velocity").expect("column").len(), 201);
 }
 
 #[test]
