@@ -509,7 +509,7 @@ impl Reader<'_> {
         Ok(out)
     }
 
-    /// The units of `ssd:Units`, by name.
+    /// The units of `ssd:Units` that have an `ssc:BaseUnit`, by name.
     fn units(&mut self, all: &[(usize, Tag)]) -> Result<BTreeMap<String, BaseUnit>> {
         let mut units = BTreeMap::new();
         for (k, (_, t)) in all.iter().enumerate() {
@@ -518,8 +518,9 @@ impl Reader<'_> {
             }
             let name = t.get("name").ok_or_else(|| self.err(t, "name is missing"))?.to_string();
             let end = subtree_end(all, k);
+            // A unit without a base unit cannot be converted: as if it were not defined.
             let Some((_, b)) = all[k + 1..end].iter().find(|(_, x)| x.name == "BaseUnit") else {
-                return Err(self.err(t, format!("unit '{name}' has no <ssc:BaseUnit>")));
+                continue;
             };
             let mut exponents = [0i64; 8];
             for (e, key) in exponents.iter_mut().zip(BASE_UNITS) {
@@ -622,14 +623,18 @@ impl Reader<'_> {
         let what = format!("connection {from} -> {to}: unit conversion");
         if let Some(u) = x.get("unit") {
             if !units.contains_key(u) {
-                return Err(self.err(x, format!("{what}: unit '{u}' is not defined in <ssd:Units>")));
+                return Err(
+                    self.err(x, format!("{what}: unit '{u}' is not defined in <ssd:Units> with an <ssc:BaseUnit>"))
+                );
             }
         }
         let (Some(a), Some(b)) = (from_unit, to_unit) else {
             return Err(self.err(x, format!("{what}: both connectors need a unit")));
         };
         let find = |u: &str| {
-            units.get(u).ok_or_else(|| self.err(x, format!("{what}: unit '{u}' is not defined in <ssd:Units>")))
+            units.get(u).ok_or_else(|| {
+                self.err(x, format!("{what}: unit '{u}' is not defined in <ssd:Units> with an <ssc:BaseUnit>"))
+            })
         };
         let (ua, ub) = (find(a)?, find(b)?);
         if ua.exponents != ub.exponents {

@@ -3,7 +3,8 @@
 //! default experiment with the OSP fixed-step annotation, a step size hint per component, and
 //! the master settings SSP has no place for in an annotation of our own ([`COSIM_ANNOTATION`]).
 //! Reading the archive back gives the same execution: same units, periods, start values,
-//! connections (element by element), recorded columns and master options.
+//! connections (element by element, a connection's factor and offset as an
+//! `ssc:LinearTransformation`), recorded columns and master options.
 //!
 //! Connections and start values are written one connector or parameter per scalar element: an
 //! FMI 2.0 structured name `x` becomes `x[1]`, `x[2]`, ... (the FMU's own variables, as other

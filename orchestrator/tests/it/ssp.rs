@@ -385,6 +385,12 @@ fn an_ssd_without_a_stop_time_runs_with_one_given() {
     let mut observers: [&mut dyn Observer; 1] = [&mut memory];
     exec.run(&mut observers).expect("run");
     assert_eq!(memory.series("chassis.velocity").expect("column").len(), 201);
+    // The same for a TOML file without `stop`.
+    let file = crate::util::system_file(&truck_toml(400.0).replacen("stop = 0.05\n", "", 1));
+    let system = System::load(&file.path).expect("loads without a stop time");
+    let e = system.instantiate(&BuildOptions::default()).err().expect("no stop time");
+    assert!(e.to_string().contains("[master] needs a stop time (stop = ..., or --stop)"), "{e}");
+    system.instantiate(&BuildOptions { stop: Some(0.02), ..BuildOptions::default() }).expect("build");
 }
 
 #[test]

@@ -110,3 +110,26 @@ fn csv_signal_sources_are_refused_by_name() {
     assert_eq!(e.line(), Some(line));
     assert!(!ssp.exists());
 }
+
+#[test]
+fn a_connection_with_a_factor_and_an_offset_is_exported_as_a_linear_transformation() {
+    let text = truck(Some("jacobi")).replacen(
+        "to = \"chassis.force\"\n",
+        "to = \"chassis.force\"\nfactor = 0.5\noffset = -1.25\n",
+        1,
+    );
+    let file = system_file(&text);
+    let out = TempDir::new("orchestrator-it").expect("temp dir");
+    let system = System::load(&file.path).expect("toml");
+    let toml = csv(&system, out.path(), "toml.csv");
+    let plain = csv(&System::load(&system_file(&truck(Some("jacobi"))).path).expect("toml"), out.path(), "plain.csv");
+    assert!(toml != plain, "the transform should change the run");
+    let ssp = out.path().join("truck.ssp");
+    system.export_ssp(&ssp).expect("export");
+    let unpacked = extract(&ssp, DEFAULT_SIZE_LIMIT).expect("unpack");
+    let ssd = std::fs::read_to_string(unpacked.path().join("SystemStructure.ssd")).expect("ssd");
+    assert!(ssd.contains(r#"<ssc:LinearTransformation factor="0.5" offset="-1.25"/>"#), "{ssd}");
+    assert_eq!(ssd.matches("LinearTransformation").count(), 1, "{ssd}");
+    let from_ssp = csv(&System::load(&ssp).expect("ssp"), out.path(), "ssp.csv");
+    assert!(toml == from_ssp, "the archive's CSV differs from the TOML's");
+}
