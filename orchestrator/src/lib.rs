@@ -86,7 +86,9 @@ pub mod variables;
 
 pub use algorithm::Algorithm;
 pub use error::{Error, ErrorKind, Result};
-pub use execution::{Affine, AlgebraicLoop, Execution, ExecutionBuilder, OutputSize, RunSummary, Timing, UnitId};
+pub use execution::{
+    Advance, Affine, AlgebraicLoop, Execution, ExecutionBuilder, OutputSize, RunSummary, Timing, UnitId, VariableRef,
+};
 pub use fmi_types::FmiVersion;
 pub use import::{Fmu, InstanceOptions};
 pub use observer::{MemoryObserver, Observer};

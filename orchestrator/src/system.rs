@@ -13,11 +13,13 @@ use toml::Spanned;
 use crate::algorithm::{gcd, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
 use crate::execution::{Affine, AlgebraicLoop, Execution, ExecutionBuilder, Timing};
+use crate::import::description::ModelDescription;
 use crate::import::temp_dir::TempDir;
 use crate::import::{Fmu, InstanceOptions};
 use crate::isolation::{Channel, Watched};
 use crate::log::LogSink;
 use crate::signal::{CsvSignal, Interpolation};
+use crate::slave::Slave;
 pub use crate::ssp::{is_ssp, SspOptions};
 use crate::time::to_nanoseconds;
 use crate::variables::Value;
@@ -101,6 +103,10 @@ pub struct BuildOptions {
     pub stop: Option<f64>,
     /// Extra start values (`instance.variable` → values), applied after the file's.
     pub starts: Vec<(String, Vec<Value>)>,
+    /// Record these variables instead of the file's list.
+    pub record: Option<Vec<String>>,
+    /// Use this record interval instead of the file's.
+    pub record_interval: Option<f64>,
     /// Where FMU log messages go.
     pub log_sink: Option<LogSink>,
     /// Ask FMUs for debug logging.
@@ -108,6 +114,20 @@ pub struct BuildOptions {
     /// Note every call into a unit in this channel's breadcrumb (a supervised run, see
     /// [`crate::isolation`]); units are numbered in the order of [`Execution::unit_names`].
     pub watch: Option<Arc<Channel>>,
+}
+
+/// A unit that is not an FMU (one written in Python, say), joining a system beside its FMU
+/// instances: its description names its variables, and each execution gets a fresh instance.
+#[derive(Clone)]
+pub struct ExtraUnit {
+    /// The instance name.
+    pub name: String,
+    /// Its communication period in seconds.
+    pub period: f64,
+    /// Its variables, as an FMU's model description would list them.
+    pub description: Arc<ModelDescription>,
+    /// Makes a fresh instance for an execution.
+    pub instantiate: Arc<dyn Fn() -> Result<Box<dyn Slave>> + Send + Sync>,
 }
 
 /// A parsed system description with its FMUs unpacked; build any number of executions from it.
@@ -119,6 +139,8 @@ pub struct System {
     signals: BTreeMap<String, CsvSignal>,
     /// For a system read from an SSD: the element each span starts, named in errors.
     elements: BTreeMap<usize, String>,
+    /// Units that are not FMUs, after the instances and signals.
+    extra: Vec<ExtraUnit>,
     /// For an SSP archive: its unpacked contents.
     _unpacked: Option<TempDir>,
 }
@@ -161,14 +183,24 @@ impl System {
             let line = e.span().map(|s| line_of(&text, s.start));
             Error::config(path, line, e.message().trim().to_string())
         })?;
-        System::from_raw(path, text, raw, BTreeMap::new(), None)
+        System::from_raw(path, text, raw, BTreeMap::new(), None, Vec::new())
+    }
+
+    /// Like [`System::parse`], with units that are not FMUs added beside the file's instances
+    /// (connections and records of the file may name them).
+    pub fn parse_with_units(path: &Path, text: String, units: Vec<ExtraUnit>) -> Result<System> {
+        let raw: RawSystem = toml::from_str(&text).map_err(|e| {
+            let line = e.span().map(|s| line_of(&text, s.start));
+            Error::config(path, line, e.message().trim().to_string())
+        })?;
+        System::from_raw(path, text, raw, BTreeMap::new(), None, units)
     }
 
     /// Reads and validates the SSP at `path` (an `.ssp` archive, an `.ssd` file or a folder
     /// holding one) and unpacks its FMUs.
     pub fn load_ssp(path: &Path, options: &SspOptions) -> Result<System> {
         let ssd = crate::ssp::read(path, options)?;
-        System::from_raw(&ssd.display, ssd.text, ssd.raw, ssd.elements, ssd.unpacked)
+        System::from_raw(&ssd.display, ssd.text, ssd.raw, ssd.elements, ssd.unpacked, Vec::new())
     }
 
     fn from_raw(
@@ -177,6 +209,7 @@ impl System {
         raw: RawSystem,
         elements: BTreeMap<usize, String>,
         unpacked: Option<TempDir>,
+        extra: Vec<ExtraUnit>,
     ) -> Result<System> {
         let element = |offset: usize| elements.get(&offset).map(|e| format!("{e}: ")).unwrap_or_default();
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -219,7 +252,8 @@ impl System {
                 .map_err(|e| Error::config(path, at, format!("signal '{name}': {e}")))?;
             signals.insert(name.clone(), signal);
         }
-        let system = System { path: path.to_path_buf(), text, raw, fmus, signals, elements, _unpacked: unpacked };
+        let system =
+            System { path: path.to_path_buf(), text, raw, fmus, signals, elements, extra, _unpacked: unpacked };
         // Validate the whole wiring once, without instantiating, so errors surface at load time.
         let b = system.builder(&BuildOptions::default(), true)?;
         let has_stop = system.raw.master.as_ref().is_some_and(|m| m.get_ref().stop.is_some());
@@ -246,7 +280,8 @@ impl System {
     /// The instance names of the units an execution of this system has, in the order the
     /// breadcrumb of a supervised run numbers them: the FMU instances, then the signals.
     pub fn unit_names(&self) -> Vec<String> {
-        self.raw.instances.keys().chain(self.raw.signals.keys()).cloned().collect()
+        let extra = self.extra.iter().map(|u| &u.name);
+        self.raw.instances.keys().chain(self.raw.signals.keys()).chain(extra).cloned().collect()
     }
 
     /// The loaded FMUs by instance name.
@@ -353,6 +388,10 @@ impl System {
                         to_nanoseconds(*p, &format!("period of instance '{name}'")).map_err(self.at(span.clone()))?;
                     g = gcd(g, ns.max(1) as u64);
                 }
+                for u in &self.extra {
+                    let ns = to_nanoseconds(u.period, &format!("period of unit '{}'", u.name))?;
+                    g = gcd(g, ns.max(1) as u64);
+                }
                 if g == 0 {
                     return self.err(master_spanned.span(), "[master] needs a base_step (no instance has a period)");
                 }
@@ -393,7 +432,7 @@ impl System {
             },
         };
         let (periods, base_step) = self.periods(master_spanned)?;
-        let record_interval = master.record_interval.as_ref().map(|r| *r.get_ref());
+        let record_interval = options.record_interval.or(master.record_interval.as_ref().map(|r| *r.get_ref()));
         let tolerance = master.tolerance.as_ref().map(|t| *t.get_ref());
         self.check_master_times(master, options.stop.is_none(), base_step)?;
         // Without a stop time, a validation lays out one base step and skips the checks of the
@@ -422,6 +461,14 @@ impl System {
             let (period, span) = s.period.as_ref().map_or((base_step, s.file.span()), |p| (*p.get_ref(), p.span()));
             let signal = watched(Box::new(self.signals[name].clone()), &options.watch, &mut units);
             b.add_slave(signal, period).map_err(self.at(span))?;
+        }
+        for unit in &self.extra {
+            if dry_run {
+                b.add_description(&unit.name, unit.description.clone(), unit.period)?;
+            } else {
+                let slave = (unit.instantiate)().map_err(|e| e.with_instance(&unit.name))?;
+                b.add_slave(watched(slave, &options.watch, &mut units), unit.period)?;
+            }
         }
         for (name, inst) in &self.raw.instances {
             for (var, value) in &inst.get_ref().start {
@@ -471,6 +518,12 @@ impl System {
                 return Err(Error::new(ErrorKind::AlgebraicLoop, format!("{message} ({on} {})", listed.join(", ")))
                     .at_file(&self.path, line));
             }
+        }
+        if let Some(list) = &options.record {
+            for r in list {
+                b.record(r).map_err(|e| e.at_file(&self.path, None))?;
+            }
+            return Ok(b);
         }
         match &self.raw.record {
             None => b.record_all_outputs().map_err(|e| e.at_file(&self.path, None))?,

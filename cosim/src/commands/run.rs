@@ -118,6 +118,7 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         log_sink: Some(stderr_sink(if args.verbose { LogStatus::Ok } else { LogStatus::Warning })),
         debug_logging: args.verbose,
         watch: channel.cloned(),
+        ..BuildOptions::default()
     };
     let execution = system.instantiate(&options)?;
     let size = execution.output_size();

@@ -8,7 +8,7 @@ use std::sync::Arc;
 use super::layout::{merge_links, ty_of, Columns, Link, Place, Ports};
 use super::output_size::{OutputSize, MAX_ROWS};
 use super::plan::{self, AlgebraicLoop};
-use super::run::Execution;
+use super::run::{Execution, Stage};
 use super::scheme::{DefaultAlgorithm, Jacobi, Scheme};
 use super::unit::{EventTicks, Unit};
 use super::{Affine, Connection, Recorded, StartValue, Timing, UnitId};
@@ -26,6 +26,8 @@ use crate::variables::{self, ElementRef, Value};
 enum Instance {
     Live(Box<dyn Slave>),
     Described(Arc<Fmu>),
+    /// A unit that is not an FMU (one written in another language, say), by its description.
+    Sketched(Arc<ModelDescription>),
 }
 
 /// A unit as the builder knows it.
@@ -44,6 +46,7 @@ impl Member {
         match &self.instance {
             Instance::Live(slave) => slave.description(),
             Instance::Described(fmu) => fmu.description(),
+            Instance::Sketched(md) => md,
         }
     }
 }
@@ -142,6 +145,12 @@ impl ExecutionBuilder {
     /// [`ExecutionBuilder::validate`], not for [`ExecutionBuilder::build`].
     pub fn add_described(&mut self, name: &str, fmu: Arc<Fmu>, period: f64) -> Result<UnitId> {
         self.add(name.to_string(), Instance::Described(fmu), period)
+    }
+
+    /// Adds a unit called `name` by its description only, like [`ExecutionBuilder::add_described`]
+    /// for a unit that is not an FMU.
+    pub fn add_description(&mut self, name: &str, description: Arc<ModelDescription>, period: f64) -> Result<UnitId> {
+        self.add(name.to_string(), Instance::Sketched(description), period)
     }
 
     fn add(&mut self, name: String, instance: Instance, period: f64) -> Result<UnitId> {
@@ -378,11 +387,12 @@ impl ExecutionBuilder {
             Algorithm::Default => self.lay_out::<DefaultAlgorithm>(true)?,
             Algorithm::Jacobi => self.lay_out::<Jacobi>(true)?,
         };
+        let connected = self.connected.iter().map(|&(u, var, element)| (u.0, var, element)).collect();
         let mut slaves = Vec::with_capacity(self.units.len());
         for member in self.units {
             match member.instance {
                 Instance::Live(slave) => slaves.push((slave, member.factor)),
-                Instance::Described(_) => {
+                Instance::Described(_) | Instance::Sketched(_) => {
                     return Err(Error::new(
                         ErrorKind::Usage,
                         format!("instance '{}' has a description but no instance to run", member.name),
@@ -425,6 +435,8 @@ impl ExecutionBuilder {
             output_size: layout.output_size,
             columns: layout.columns,
             column_names: layout.column_names,
+            connected,
+            stage: Stage::Built,
         })
     }
 
@@ -478,7 +490,7 @@ impl ExecutionBuilder {
             self.units.iter().fold(record_factor, |l, m| algorithm::lcm(l, m.factor).min(1 << 40))
         };
         let output_size = OutputSize::of(stop_tick, record_factor, self.records.len());
-        let order = S::order(&self.units, &self.connections)?;
+        let (order, feedthrough_of) = S::order(&self.units, &self.connections)?;
 
         let n = self.units.len();
         let into = plan::connections_into(n, &self.connections);
@@ -496,7 +508,8 @@ impl ExecutionBuilder {
         let feedthrough: Vec<bool> = wanted
             .iter()
             .map(|&(u, var)| {
-                S::FEEDTHROUGH_APART && plan::is_feedthrough(&self.units, &into, &self.connections, u, var)
+                S::FEEDTHROUGH_APART
+                    && plan::is_feedthrough(&self.units, &into, &self.connections, u, var, feedthrough_of)
             })
             .collect();
         for pass_ft in [true, false] {

@@ -9,9 +9,11 @@
 //! - `unit`: a unit in the loop (when it is due, when its outputs are wanted) and the event
 //!   ticks;
 //! - `scheme`: what differs between the master algorithms (`default`, `jacobi`);
-//! - `run`: [`Execution`], the loop; `summary`: what a run reports; `output_size`: how large
+//! - `run`: [`Execution`], the loop, whole or piece by piece; `access`: reading and
+//!   writing variables of a paused run; `summary`: what a run reports; `output_size`: how large
 //!   its results will be.
 
+mod access;
 mod builder;
 mod layout;
 mod output_size;
@@ -21,10 +23,11 @@ mod scheme;
 mod summary;
 mod unit;
 
+pub use access::VariableRef;
 pub use builder::ExecutionBuilder;
 pub use output_size::{OutputSize, BYTES_PER_VALUE, MAX_ROWS};
 pub use plan::AlgebraicLoop;
-pub use run::Execution;
+pub use run::{Advance, Execution};
 pub use summary::{RunSummary, UnitSummary};
 
 use crate::variables::{ElementRef, Value};

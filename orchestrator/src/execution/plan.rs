@@ -19,17 +19,35 @@ pub struct AlgebraicLoop {
     pub message: String,
 }
 
-/// Whether output `output` (a variable index) of `unit` depends directly on one of its
-/// connected inputs; `into` holds the connections into each unit.
+/// Which inputs make an output a feedthrough output, read once its unit's inputs are set at
+/// an instant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(in crate::execution) enum FeedthroughOf {
+    /// Any input, connected or not: a caller running the execution piece by piece may write
+    /// an unconnected input between the pieces, and the unit's outputs must show it before
+    /// its consumers take them. (In a run without such writes the values read are the same.)
+    AnyInput,
+    /// Only connected inputs: when ordering by any input would put units in a cycle.
+    ConnectedInputs,
+}
+
+/// Whether output `output` (a variable index) of `unit` depends directly on one of the inputs
+/// that `of` counts; `into` holds the connections into each unit.
 pub(super) fn is_feedthrough(
     members: &[Member],
     into: &[Vec<usize>],
     connections: &[Connection],
     unit: usize,
     output: usize,
+    of: FeedthroughOf,
 ) -> bool {
     let md = members[unit].description();
-    into[unit].iter().any(|&c| md.output_depends_on(output, connections[c].input.var))
+    match of {
+        FeedthroughOf::AnyInput => md.output_depends_on_an_input(output),
+        FeedthroughOf::ConnectedInputs => {
+            into[unit].iter().any(|&c| md.output_depends_on(output, connections[c].input.var))
+        }
+    }
 }
 
 /// The connections into each of `n` units, by index.
@@ -41,9 +59,13 @@ pub(super) fn connections_into(n: usize, connections: &[Connection]) -> Vec<Vec<
     into
 }
 
-/// The order in which the default algorithm evaluates units within an instant, or the loop
-/// that forbids one.
-pub(super) fn evaluation_order(members: &[Member], connections: &[Connection]) -> Result<Vec<usize>, AlgebraicLoop> {
+/// The order in which the default algorithm evaluates units within an instant, with the
+/// inputs that make outputs feedthrough ones (any, unless that orders units in a cycle), or
+/// the loop that forbids one.
+pub(super) fn evaluation_order(
+    members: &[Member],
+    connections: &[Connection],
+) -> Result<(Vec<usize>, FeedthroughOf), AlgebraicLoop> {
     let into = connections_into(members.len(), connections);
     let mut node_of: HashMap<(usize, usize), usize> = HashMap::new();
     let mut nodes: Vec<(usize, usize)> = Vec::new();
@@ -112,12 +134,27 @@ pub(super) fn evaluation_order(members: &[Member], connections: &[Connection]) -
             message: format!("algebraic loop between direct-feedthrough outputs: {}", names.join(" -> ")),
         });
     }
-    // Unit-level graph: u -> v when a feedthrough output of u feeds v.
+    unit_order(members, connections, &into, FeedthroughOf::AnyInput)
+        .map(|order| (order, FeedthroughOf::AnyInput))
+        .or_else(|_| {
+            unit_order(members, connections, &into, FeedthroughOf::ConnectedInputs)
+                .map(|order| (order, FeedthroughOf::ConnectedInputs))
+        })
+}
+
+/// A topological order of the unit-level graph, u -> v when a feedthrough output of u (as `of`
+/// counts them) feeds v, or the cycle in it.
+fn unit_order(
+    members: &[Member],
+    connections: &[Connection],
+    into: &[Vec<usize>],
+    of: FeedthroughOf,
+) -> Result<Vec<usize>, AlgebraicLoop> {
     let mut unit_edges: Vec<BTreeSet<usize>> = vec![BTreeSet::new(); members.len()];
     let mut unit_connection: HashMap<(usize, usize), usize> = HashMap::new();
     for (ci, c) in connections.iter().enumerate() {
         let (s, t) = (c.source.0, c.target.0);
-        if s != t && is_feedthrough(members, &into, connections, s, c.output.var) {
+        if s != t && is_feedthrough(members, into, connections, s, c.output.var, of) {
             unit_edges[s].insert(t);
             unit_connection.entry((s, t)).or_insert(ci);
         }

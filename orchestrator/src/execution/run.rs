@@ -6,6 +6,7 @@
 //! last set. Between the ticks where anything but stepping can happen (see `EventTicks`) the
 //! units due at every tick just step. It does not allocate (except for String values).
 
+use std::collections::BTreeSet;
 use std::time::Instant;
 
 use super::layout::{get_all, set_all, transfer, Columns, Link, Part, Place, Ports};
@@ -15,16 +16,13 @@ use super::summary::{RunSummary, UnitSummary};
 use super::unit::{EventTicks, Unit};
 use super::Timing;
 use crate::algorithm::Algorithm;
-use crate::error::{Error, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::observer::Observer;
 use crate::slave::StepOutcome;
 use crate::time::Clock;
 
 /// How many progress reports a run makes (besides the one at its end).
 const PROGRESS_REPORTS: u64 = 100;
-
-/// Time reached, rows recorded, and the unit that ended the run early (with its time).
-type LoopOutcome = (f64, u64, Option<(String, f64)>);
 
 /// The first unit that asked to end the run, and the time it reached.
 type EndedBy = Option<(usize, f64)>;
@@ -58,6 +56,63 @@ pub struct Execution {
     pub(super) column_names: Vec<String>,
     pub(super) row: Vec<f64>,
     pub(super) output_size: OutputSize,
+    /// The input elements fed by a connection, as (unit, variable, element).
+    pub(super) connected: BTreeSet<(usize, usize, usize)>,
+    pub(super) stage: Stage,
+}
+
+/// Where a run stands between calls of [`Execution::advance_to`].
+#[derive(Debug, Clone, Default)]
+pub(super) enum Stage {
+    /// Built, not initialised.
+    #[default]
+    Built,
+    /// Initialised; paused at the start of a tick, before anything happened at it.
+    Running(Cursor),
+    /// It reached its stop time or a unit ended it.
+    Ended(Ended),
+    /// A call failed; the run cannot go on.
+    Failed,
+}
+
+/// The tick to do next and its time, the rows recorded so far, and the next tick of each
+/// counted event (rows, event ticks, progress reports).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Cursor {
+    k: u64,
+    t: f64,
+    rows: u64,
+    next_row: u64,
+    next_event: u64,
+    progress_every: u64,
+    next_progress: u64,
+    /// When the run started, for the summary's wall time.
+    wall: Instant,
+}
+
+/// How a run ended: the time reached, the rows recorded and the unit that ended it early.
+#[derive(Debug, Clone)]
+pub(super) struct Ended {
+    end_time: f64,
+    rows: u64,
+    terminated_by: Option<(String, f64)>,
+    wall: Instant,
+}
+
+/// What [`Execution::advance_to`] reached.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Advance {
+    /// Paused at this time, before anything happened at it: values can be read and unconnected
+    /// inputs set before the next call.
+    Paused(f64),
+    /// The run is over: it reached its stop time, or a unit (named, with the time it reached)
+    /// ended it early.
+    Ended {
+        /// The time reached.
+        time: f64,
+        /// The unit that asked to end the run, if one did.
+        terminated_by: Option<String>,
+    },
 }
 
 impl Execution {
@@ -83,33 +138,141 @@ impl Execution {
     /// Runs from start to stop, feeding `observers`. Whatever happens, every observer's
     /// `finish` is called, so recorded rows are kept when a unit fails.
     pub fn run(mut self, observers: &mut [&mut dyn Observer]) -> Result<RunSummary> {
+        let end = self.stop_tick + 1;
+        let result = self.start(observers).and_then(|()| self.advance_to_tick(end, observers));
+        self.finish(result.map(|_| ()), observers)
+    }
+
+    /// Starts the run: the observers learn the columns, the units are initialised. Then
+    /// [`Execution::advance_to`] runs it piece by piece and [`Execution::finish`] ends it.
+    pub fn start(&mut self, observers: &mut [&mut dyn Observer]) -> Result<()> {
+        if !matches!(self.stage, Stage::Built) {
+            return Err(Error::new(ErrorKind::Usage, "the run has already started"));
+        }
         let wall = Instant::now();
-        let mut result = Ok((self.timing.start, 0u64, None));
+        self.stage = Stage::Failed;
         for o in observers.iter_mut() {
-            if let Err(e) = o.start(&self.column_names) {
-                result = Err(e);
-                break;
+            o.start(&self.column_names)?;
+        }
+        match self.algorithm {
+            Algorithm::Default => self.initialize::<DefaultAlgorithm>()?,
+            Algorithm::Jacobi => self.initialize::<Jacobi>()?,
+        }
+        let progress_every = (self.stop_tick / PROGRESS_REPORTS).max(1);
+        self.stage = Stage::Running(Cursor {
+            k: 0,
+            t: self.clock.time(0),
+            rows: 0,
+            next_row: 0,
+            next_event: 0,
+            progress_every,
+            next_progress: progress_every.min(self.stop_tick),
+            wall,
+        });
+        Ok(())
+    }
+
+    /// The time the run has reached: where it is paused, or where it ended.
+    pub fn time(&self) -> f64 {
+        match &self.stage {
+            Stage::Running(c) => c.t,
+            Stage::Ended(e) => e.end_time,
+            Stage::Built | Stage::Failed => self.timing.start,
+        }
+    }
+
+    /// Runs on to `time` (a whole number of base steps, at most the stop time) and pauses
+    /// there, before anything happens at that tick: its outputs are then those of the steps
+    /// that ended there, and inputs written now take part in the exchange at it. Called again
+    /// when paused at the stop time, it does the last tick and ends the run.
+    pub fn advance_to(&mut self, time: f64, observers: &mut [&mut dyn Observer]) -> Result<Advance> {
+        let at = match &self.stage {
+            Stage::Running(c) => c.k,
+            _ => 0,
+        };
+        let tick = self.tick_of(time, at)?;
+        // Past the stop tick: the loop never pauses, it ends.
+        let target = if tick == at && tick == self.stop_tick { tick + 1 } else { tick };
+        self.advance_to_tick(target, observers)
+    }
+
+    fn advance_to_tick(&mut self, target: u64, observers: &mut [&mut dyn Observer]) -> Result<Advance> {
+        let mut cursor = match &self.stage {
+            Stage::Running(c) => *c,
+            Stage::Ended(e) => {
+                return Ok(Advance::Ended {
+                    time: e.end_time,
+                    terminated_by: e.terminated_by.as_ref().map(|(n, _)| n.clone()),
+                })
+            }
+            Stage::Built => return Err(Error::new(ErrorKind::Usage, "the run has not started")),
+            Stage::Failed => return Err(Error::new(ErrorKind::Usage, "the run failed and cannot go on")),
+        };
+        self.stage = Stage::Failed;
+        let ended = match self.algorithm {
+            Algorithm::Default => self.run_loop::<DefaultAlgorithm>(&mut cursor, target, observers)?,
+            Algorithm::Jacobi => self.run_loop::<Jacobi>(&mut cursor, target, observers)?,
+        };
+        match ended {
+            None => {
+                self.stage = Stage::Running(cursor);
+                Ok(Advance::Paused(cursor.t))
+            }
+            Some(e) => {
+                let advance = Advance::Ended {
+                    time: e.end_time,
+                    terminated_by: e.terminated_by.as_ref().map(|(n, _)| n.clone()),
+                };
+                self.stage = Stage::Ended(e);
+                Ok(advance)
             }
         }
-        if result.is_ok() {
-            result = match self.algorithm {
-                Algorithm::Default => self.run_loop::<DefaultAlgorithm>(observers),
-                Algorithm::Jacobi => self.run_loop::<Jacobi>(observers),
-            };
+    }
+
+    /// The tick of `time`, not before tick `from`, at most the stop tick.
+    fn tick_of(&self, time: f64, from: u64) -> Result<u64> {
+        let usage = |m: String| Error::new(ErrorKind::Usage, m);
+        if time >= self.timing.stop {
+            return Ok(self.stop_tick.max(from));
         }
+        let ns = crate::time::to_nanoseconds(time, "time to advance to")? - self.clock.start_ns;
+        if ns < 0 || ns % self.clock.base_ns != 0 {
+            return Err(usage(format!(
+                "cannot advance to t = {time}: not a whole number of base steps ({:?} s) after the start",
+                self.timing.base_step
+            )));
+        }
+        let tick = (ns / self.clock.base_ns) as u64;
+        if tick < from {
+            return Err(usage(format!("cannot advance to t = {time}: the run is already at t = {}", self.time())));
+        }
+        Ok(tick)
+    }
+
+    /// Ends the run: every observer's `finish` is called (also after a failure, so that what
+    /// was recorded is kept), then every unit is terminated. `result` is how the run went;
+    /// a run that has not reached its end is ended where it is.
+    pub fn finish(mut self, result: Result<()>, observers: &mut [&mut dyn Observer]) -> Result<RunSummary> {
+        let mut result = result;
         for o in observers.iter_mut() {
             let finished = o.finish();
             if let (Ok(_), Err(e)) = (&result, finished) {
                 result = Err(e);
             }
         }
-        let (end_time, rows, terminated_by) = result?;
+        result?;
+        let ended = match std::mem::take(&mut self.stage) {
+            Stage::Ended(e) => e,
+            Stage::Running(c) => Ended { end_time: c.t, rows: c.rows, terminated_by: None, wall: c.wall },
+            Stage::Built | Stage::Failed => return Err(Error::new(ErrorKind::Usage, "the run has not started")),
+        };
+        let end_time = ended.end_time;
         // Terminate politely; a failing terminate after a good run is still an error.
         for u in 0..self.units.len() {
             let name = self.name(u);
             self.units[u].slave.terminate().map_err(|e| e.with_instance(&name).at_time(end_time))?;
         }
-        let wall_time = wall.elapsed();
+        let wall_time = ended.wall.elapsed();
         let simulated = end_time - self.timing.start;
         Ok(RunSummary {
             wall_time,
@@ -124,8 +287,8 @@ impl Execution {
                     steps: u.steps,
                 })
                 .collect(),
-            rows,
-            terminated_by,
+            rows: ended.rows,
+            terminated_by: ended.terminated_by,
         })
     }
 
@@ -291,21 +454,25 @@ impl Execution {
         Ok((k, t, ended_by))
     }
 
-    /// The loop; returns the time reached, the rows recorded and who ended the run early.
-    fn run_loop<S: Scheme>(&mut self, observers: &mut [&mut dyn Observer]) -> Result<LoopOutcome> {
-        self.initialize::<S>()?;
+    /// The loop from `cursor` to tick `target`: returns `None` when paused there (before
+    /// anything happens at it), or how the run ended (at the stop tick or early; a target
+    /// past the stop tick runs to the end).
+    fn run_loop<S: Scheme>(
+        &mut self,
+        cursor: &mut Cursor,
+        target: u64,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<Option<Ended>> {
         let n = self.stop_tick;
-        let mut rows = 0u64;
         // Due ticks are kept as counters (the next due tick of each unit, the next row, the
         // next event, the next progress report) rather than tested by division at every tick.
-        let mut next_row = 0u64;
-        let mut next_event = 0u64;
-        let progress_every = (n / PROGRESS_REPORTS).max(1);
-        let mut next_progress = progress_every.min(n);
-        // The tick to do next and its time.
-        let mut k = 0u64;
-        let mut t = self.clock.time(0);
+        let Cursor { mut k, mut t, mut rows, mut next_row, mut next_event, progress_every, mut next_progress, wall } =
+            *cursor;
         loop {
+            if k == target {
+                *cursor = Cursor { k, t, rows, next_row, next_event, progress_every, next_progress, wall };
+                return Ok(None);
+            }
             let ended_by;
             if k == next_event || k == n {
                 let last = k == n;
@@ -331,8 +498,8 @@ impl Execution {
                 k += 1;
                 t = tick.next_time.unwrap_or_else(|| self.clock.time(k));
             } else {
-                // Up to the next event (or progress report) only the every-tick units step.
-                (k, t, ended_by) = self.step_between_events(k, next_event.min(next_progress), t)?;
+                // Up to the next event (or progress report, or pause) only the every-tick units step.
+                (k, t, ended_by) = self.step_between_events(k, next_event.min(next_progress).min(target), t)?;
             }
             if k == next_progress || ended_by.is_some() {
                 for o in observers.iter_mut() {
@@ -349,9 +516,10 @@ impl Execution {
                     }
                 }
                 self.record(reached, observers)?;
-                return Ok((reached, rows + 1, Some((self.name(u), reached))));
+                let terminated_by = Some((self.name(u), reached));
+                return Ok(Some(Ended { end_time: reached, rows: rows + 1, terminated_by, wall }));
             }
         }
-        Ok((self.clock.time(n), rows, None))
+        Ok(Some(Ended { end_time: self.clock.time(n), rows, terminated_by: None, wall }))
     }
 }

@@ -13,6 +13,7 @@ pub(super) use jacobi::Jacobi;
 
 use super::builder::Member;
 use super::layout::{Link, Part};
+use super::plan::FeedthroughOf;
 use super::run::Execution;
 use super::Connection;
 use crate::error::Result;
@@ -26,8 +27,9 @@ pub(super) trait Scheme {
     /// The part of its outputs a unit gives when its step ended (step 1).
     const READ_AFTER_STEP: Part;
 
-    /// The order in which the units are taken at an instant.
-    fn order(units: &[Member], connections: &[Connection]) -> Result<Vec<usize>>;
+    /// The order in which the units are taken at an instant, and which inputs make an output
+    /// one that is read apart (when [`Scheme::FEEDTHROUGH_APART`]).
+    fn order(units: &[Member], connections: &[Connection]) -> Result<(Vec<usize>, FeedthroughOf)>;
 
     /// Every how many ticks the target (of decimation factor `target_factor`) of `link` uses
     /// its source's outputs, and whether it uses them at the stop tick.

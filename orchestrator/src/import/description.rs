@@ -170,6 +170,8 @@ struct Maps {
     outputs: FastMap<usize, usize>,
     /// Sorted dependencies of each output that lists them.
     dependencies: FastMap<usize, Vec<usize>>,
+    /// Whether any variable is an input.
+    has_inputs: bool,
 }
 
 /// Variable index by name, the first of each name.
@@ -186,6 +188,7 @@ impl Maps {
         let mut maps = Maps { vrs: fast_map(variables.len()), outputs: fast_map(outputs.len()), ..Maps::default() };
         for (i, v) in variables.iter().enumerate() {
             maps.vrs.entry(v.vr).or_insert(i);
+            maps.has_inputs |= v.causality == Causality::Input;
             if v.name.ends_with(']') {
                 for (open, _) in v.name.match_indices('[') {
                     if !v.name[open + 1..].contains('.') {
@@ -234,6 +237,14 @@ impl ModelDescription {
     pub fn output_dependencies(&self, index: usize) -> Option<&[usize]> {
         let &k = self.maps().outputs.get(&index)?;
         self.outputs[k].1.as_deref()
+    }
+
+    /// Whether output `index` depends directly on any input.
+    pub fn output_depends_on_an_input(&self, index: usize) -> bool {
+        match self.maps().dependencies.get(&index) {
+            Some(deps) => deps.iter().any(|&d| self.variables[d].causality == Causality::Input),
+            None => self.maps().has_inputs,
+        }
     }
 
     /// Whether output `index` depends directly on input `input`.

@@ -15,6 +15,7 @@ mod output_size;
 mod reference_fmus;
 mod ssp;
 mod ssp_export;
+mod stepwise;
 mod unique_names;
 
 #[global_allocator]

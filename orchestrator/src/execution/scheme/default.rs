@@ -6,7 +6,7 @@ use super::Scheme;
 use crate::error::{Error, ErrorKind, Result};
 use crate::execution::builder::Member;
 use crate::execution::layout::{Link, Part};
-use crate::execution::plan;
+use crate::execution::plan::{self, FeedthroughOf};
 use crate::execution::run::Execution;
 use crate::execution::Connection;
 
@@ -17,7 +17,7 @@ impl Scheme for DefaultAlgorithm {
     const FEEDTHROUGH_APART: bool = true;
     const READ_AFTER_STEP: Part = Part::Rest;
 
-    fn order(units: &[Member], connections: &[Connection]) -> Result<Vec<usize>> {
+    fn order(units: &[Member], connections: &[Connection]) -> Result<(Vec<usize>, FeedthroughOf)> {
         plan::evaluation_order(units, connections).map_err(|l| Error::new(ErrorKind::AlgebraicLoop, l.message))
     }
 

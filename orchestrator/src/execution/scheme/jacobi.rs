@@ -7,6 +7,7 @@ use super::Scheme;
 use crate::error::Result;
 use crate::execution::builder::Member;
 use crate::execution::layout::{transfer, Link, Part};
+use crate::execution::plan::FeedthroughOf;
 use crate::execution::run::Execution;
 use crate::execution::Connection;
 
@@ -27,8 +28,8 @@ impl Scheme for Jacobi {
     const FEEDTHROUGH_APART: bool = false;
     const READ_AFTER_STEP: Part = Part::All;
 
-    fn order(units: &[Member], _: &[Connection]) -> Result<Vec<usize>> {
-        Ok((0..units.len()).collect())
+    fn order(units: &[Member], _: &[Connection]) -> Result<(Vec<usize>, FeedthroughOf)> {
+        Ok(((0..units.len()).collect(), FeedthroughOf::ConnectedInputs))
     }
 
     fn use_of(link: &Link, _: u64) -> (u64, bool) {
