@@ -25,6 +25,8 @@ pub struct VariableRef {
     picks: Option<Vec<usize>>,
     /// Why the variable cannot be written, if it cannot.
     read_only: Option<String>,
+    /// The sizes of its dimensions (empty for a scalar), from its elements' indices.
+    shape: Vec<usize>,
 }
 
 impl VariableRef {
@@ -41,6 +43,12 @@ impl VariableRef {
     /// The value type.
     pub fn ty(&self) -> VarType {
         self.ty
+    }
+
+    /// The sizes of its dimensions, as the indices of its last element give them (`[3]` for
+    /// `x[1]`..`x[3]`, `[3, 3]` for a matrix); empty for a scalar or a single element.
+    pub fn shape(&self) -> &[usize] {
+        &self.shape
     }
 
     /// Whether it can be written between steps.
@@ -98,6 +106,13 @@ impl Execution {
                 )),
             };
         }
+        let shape = match elements.as_slice() {
+            [_] => Vec::new(),
+            [.., last] => shape_of(&last.name)
+                .filter(|s| s.iter().product::<usize>() == elements.len())
+                .unwrap_or_else(|| vec![elements.len()]),
+            [] => Vec::new(),
+        };
         let all_in_order = picks.iter().enumerate().all(|(i, &p)| i == p) && picks.len() == values;
         Ok(VariableRef {
             path: path.to_string(),
@@ -107,6 +122,7 @@ impl Execution {
             values,
             picks: if all_in_order { None } else { Some(picks) },
             read_only,
+            shape,
         })
     }
 
@@ -234,6 +250,13 @@ impl Execution {
             Some(why) => Err(usage(format!("cannot write '{}': {why}", v.path))),
         }
     }
+}
+
+/// The indices of an element name such as `R[3,3]`, which for the last element are the sizes.
+fn shape_of(name: &str) -> Option<Vec<usize>> {
+    let open = name.rfind('[')?;
+    let inner = name[open + 1..].strip_suffix(']')?;
+    inner.split(',').map(|i| i.trim().parse().ok()).collect()
 }
 
 fn slave_name(v: &VariableRef) -> &str {

@@ -172,6 +172,11 @@ impl Execution {
         Ok(())
     }
 
+    /// The stop time.
+    pub fn stop_time(&self) -> f64 {
+        self.timing.stop
+    }
+
     /// The time the run has reached: where it is paused, or where it ended.
     pub fn time(&self) -> f64 {
         match &self.stage {

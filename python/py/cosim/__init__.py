@@ -1,0 +1,35 @@
+"""The co-simulation master of the quadrotor FMUs, from Python.
+
+Run any FMI 2.0/3.0 system (a TOML system file, an SSP, or a :class:`System` built in code)
+and get the recorded columns as numpy arrays::
+
+    import cosim
+    result = cosim.run("scenarios/geometric_sr.toml", start={"plant.m": 1.2})
+    result["plant.x"]          # shape (rows, 3)
+    result.to_pandas()         # when pandas is installed
+
+A run releases the GIL for its whole length; runs in several Python threads go in parallel.
+:class:`Simulation` runs a system piece by piece with variables read and written between the
+pieces, and a :class:`Unit` written in Python joins a system beside FMU instances.
+"""
+
+from ._native import ConfigError, CosimError, FmuError, Interrupted
+from ._result import Result
+from ._run import Simulation, run
+from ._system import System
+from ._tables import inspect, thesis
+from ._unit import Unit
+
+__all__ = [
+    "ConfigError",
+    "CosimError",
+    "FmuError",
+    "Interrupted",
+    "Result",
+    "Simulation",
+    "System",
+    "Unit",
+    "inspect",
+    "run",
+    "thesis",
+]

@@ -1,0 +1,113 @@
+//! `run`: one whole run of a system, the GIL released from set-up to the last row.
+
+use orchestrator::log::{stderr_sink, LogStatus};
+use orchestrator::system::BuildOptions;
+use orchestrator::{Algorithm, Error, Observer, RunSummary};
+use pyo3::exceptions::PyKeyboardInterrupt;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::errors::{interrupted, to_py};
+use crate::rows::Rows;
+use crate::system::NativeSystem;
+use crate::values::starts_of;
+
+/// What a caller may override in a system for one run.
+pub struct Overrides {
+    pub options: BuildOptions,
+}
+
+impl Overrides {
+    pub fn new(
+        stop: Option<f64>,
+        algorithm: Option<String>,
+        start: Vec<(String, Vec<Bound<'_, PyAny>>)>,
+        record: Option<Vec<String>>,
+        record_interval: Option<f64>,
+    ) -> PyResult<Self> {
+        let algorithm = match algorithm {
+            None => None,
+            Some(a) => Some(Algorithm::parse(&a).ok_or_else(|| {
+                crate::errors::ConfigError::new_err(format!("algorithm '{a}' must be \"default\" or \"jacobi\""))
+            })?),
+        };
+        let options = BuildOptions {
+            algorithm,
+            stop,
+            starts: starts_of(start)?,
+            record,
+            record_interval,
+            log_sink: Some(stderr_sink(LogStatus::Warning)),
+            ..BuildOptions::default()
+        };
+        Ok(Overrides { options })
+    }
+}
+
+/// The Python exception of a failed run, with the rows recorded before it.
+pub fn failure(py: Python<'_>, e: &Error, rows: &mut Rows) -> PyErr {
+    let partial = match rows.take(py) {
+        Ok(p) => Some(p),
+        Err(other) => return other,
+    };
+    raise(py, e, rows, partial)
+}
+
+/// The Python exception of `e` with `partial` attached: Ctrl-C's, the progress callback's
+/// own, or the master's.
+pub fn raise(py: Python<'_>, e: &Error, rows: &mut Rows, partial: Option<Py<PyAny>>) -> PyErr {
+    match rows.stopped_by.take() {
+        Some(stop) if stop.is_instance_of::<PyKeyboardInterrupt>(py) => interrupted(py, partial),
+        Some(stop) => {
+            // The progress callback raised: its own exception, with the rows attached.
+            let _ = stop.value(py).setattr("partial", partial);
+            stop
+        }
+        None => to_py(py, e, partial),
+    }
+}
+
+/// The summary as a dict.
+pub fn summary_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("wall_time", s.wall_time.as_secs_f64())?;
+    d.set_item("end_time", s.end_time)?;
+    d.set_item("rows", s.rows)?;
+    d.set_item("real_time_factor", s.real_time_factor)?;
+    d.set_item("terminated_by", s.terminated_by.as_ref().map(|(name, _)| name.clone()))?;
+    let steps = PyDict::new(py);
+    for u in &s.units {
+        steps.set_item(&u.name, u.steps)?;
+    }
+    d.set_item("steps", steps)?;
+    Ok(d)
+}
+
+/// Runs `system` whole; returns `(columns, rows, summary)` where `rows` has shape
+/// `(n, 1 + len(columns))`, time first.
+#[pyfunction]
+#[pyo3(signature = (system, stop=None, algorithm=None, start=Vec::new(), record=None, record_interval=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn run(
+    py: Python<'_>,
+    system: &NativeSystem,
+    stop: Option<f64>,
+    algorithm: Option<String>,
+    start: Vec<(String, Vec<Bound<'_, PyAny>>)>,
+    record: Option<Vec<String>>,
+    record_interval: Option<f64>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
+    let overrides = Overrides::new(stop, algorithm, start, record, record_interval)?;
+    let mut rows = Rows::new(progress);
+    let system = system.system.clone();
+    let result = py.detach(|| {
+        let execution = system.instantiate(&overrides.options)?;
+        let mut observers: [&mut dyn Observer; 1] = [&mut rows];
+        execution.run(&mut observers)
+    });
+    match result {
+        Ok(summary) => Ok((rows.take(py)?, summary_dict(py, &summary)?.into_any().unbind())),
+        Err(e) => Err(failure(py, &e, &mut rows)),
+    }
+}

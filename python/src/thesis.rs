@@ -1,0 +1,54 @@
+//! `thesis`: the thesis' Table 5.2 (and the geometric runs with integral action), as
+//! `cosim thesis` computes it, in rows of dicts.
+
+use std::path::PathBuf;
+
+use experiment::reproduction::{load_all, reproduce};
+use experiment::setup::Setup;
+use orchestrator::FmiVersion;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::errors::ConfigError;
+
+/// One dict per run and index: `run`, `controller`, `condition`, `integral`, `index`, `unit`,
+/// `ours`, `thesis` (`None` where the thesis gives none).
+#[pyfunction]
+#[pyo3(signature = (duration=None, fmi=3, scenarios=None, dist=None))]
+pub fn thesis(
+    py: Python<'_>,
+    duration: Option<f64>,
+    fmi: u8,
+    scenarios: Option<PathBuf>,
+    dist: Option<PathBuf>,
+) -> PyResult<Vec<Py<PyDict>>> {
+    let fmi = match fmi {
+        2 => FmiVersion::Fmi2,
+        3 => FmiVersion::Fmi3,
+        other => return Err(PyValueError::new_err(format!("fmi must be 2 or 3, not {other}"))),
+    };
+    let reproduction = py
+        .detach(|| {
+            let setup = Setup::locate(scenarios, dist, fmi)?;
+            let systems = load_all(&setup)?;
+            reproduce(&systems, duration)
+        })
+        .map_err(|e| ConfigError::new_err(e.to_string()))?;
+    let mut rows = Vec::new();
+    for (scenario, cells) in &reproduction.comparison.runs {
+        for cell in cells {
+            let d = PyDict::new(py);
+            d.set_item("run", scenario.name)?;
+            d.set_item("controller", format!("{:?}", scenario.controller).to_lowercase())?;
+            d.set_item("condition", format!("{:?}", scenario.condition).to_lowercase())?;
+            d.set_item("integral", scenario.integral)?;
+            d.set_item("index", &cell.index)?;
+            d.set_item("unit", cell.unit)?;
+            d.set_item("ours", cell.ours)?;
+            d.set_item("thesis", cell.thesis)?;
+            rows.push(d.unbind());
+        }
+    }
+    Ok(rows)
+}
