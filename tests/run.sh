@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of the project: the Rust tests, then the Python tests that drive the packed
 # FMUs and the `cosim` binary through third-party FMI tools (fmpy, fmu-manipulation-toolbox,
-# libcosimpy, ecospy). Installs what is missing first (tests/setup.sh).
+# libcosimpy, ecospy) and the Python package `cosim`. Installs what is missing first (tests/setup.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -24,6 +24,9 @@ cargo clippy -p orchestrator --all-targets --quiet -- -D clippy::undocumented_un
 echo "== Packing the FMUs into dist/ and building cosim"
 cargo run --release --quiet -p fmu-package -- --out dist
 cargo build --release --quiet -p cosim
+
+echo "== Building the Python package cosim into .venv (python/, maturin, release)"
+bash python/install.sh "$python"
 
 echo "== Importing every packed FMU with rust-fmi (its own workspace; needs libclang)"
 FMU_DIST="$PWD/dist" cargo test --quiet --manifest-path tests/rust-fmi/Cargo.toml
