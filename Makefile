@@ -1,5 +1,5 @@
 # The two commands a newcomer needs, and the steps behind them.
-.PHONY: thesis test fmus bench
+.PHONY: thesis test fmus bench python
 
 # The thesis experiment: Table 5.2, the open questions and the report folder (report/).
 thesis: fmus
@@ -16,3 +16,8 @@ fmus:
 # The FMU-versus-native benchmark and the 1-versus-2-thread sweep.
 bench: fmus
 	cargo run --release -p cosim -- bench
+
+# The Python package `cosim`, built (release) and installed into .venv.
+python:
+	bash tests/setup.sh
+	bash python/install.sh

@@ -15,6 +15,7 @@ import csv
 import os
 import signal
 import subprocess
+import sys
 import threading
 from pathlib import Path
 
@@ -294,3 +295,10 @@ def test_a_thousand_runs_do_not_grow_the_process(dist):
         cosim.run(system, stop=0.1)
     grown = rss_kib() - before
     assert grown < 4096, f"the process grew by {grown} KiB over 1,000 runs"
+
+
+def test_the_example_flies_the_thesis_path(dist):
+    done = subprocess.run([sys.executable, str(REPO / "examples" / "fly_thesis_path.py")], capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "thesis vehicle" in done.stdout and "30 % heavier" in done.stdout
