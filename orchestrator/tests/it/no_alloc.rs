@@ -65,6 +65,12 @@ impl Observer for LastRow {
 /// Allocations of a whole run of `ticks` plant steps of 1 ms under a controller at 20 ms,
 /// recording every 10 ms; and the rows recorded.
 fn allocations_of_a_run(algorithm: Algorithm, ticks: u32) -> (u64, u64) {
+    allocations_of(algorithm, ticks, false)
+}
+
+/// As [`allocations_of_a_run`]; `in_pieces`: the controller's input unconnected, the run
+/// advanced in pieces of 20 ms with the plant's output read and written into it in between.
+fn allocations_of(algorithm: Algorithm, ticks: u32, in_pieces: bool) -> (u64, u64) {
     let h = 0.001;
     let timing =
         Timing { start: 0.0, stop: f64::from(ticks) * h, base_step: h, record_interval: Some(0.01), tolerance: None };
@@ -92,16 +98,35 @@ fn allocations_of_a_run(algorithm: Algorithm, ticks: u32) -> (u64, u64) {
     let mut b = ExecutionBuilder::new(timing, algorithm).expect("builder");
     b.add_slave(Box::new(plant), h).expect("plant");
     b.add_slave(Box::new(ctrl), 20.0 * h).expect("ctrl");
-    b.connect("plant.y", "ctrl.x").expect("connect");
+    if !in_pieces {
+        b.connect("plant.y", "ctrl.x").expect("connect");
+    }
     b.connect("ctrl.u", "plant.u").expect("connect");
     b.record("plant.y").expect("record");
     b.record("ctrl.u").expect("record");
-    let execution = b.build().expect("build");
+    let mut execution = b.build().expect("build");
     let mut last = LastRow::default();
+    if !in_pieces {
+        let before = allocations();
+        {
+            let mut observers: [&mut dyn Observer; 1] = [&mut last];
+            execution.run(&mut observers).expect("run");
+        }
+        return (allocations() - before, last.rows);
+    }
+    let (y, x) = (execution.variable("plant.y").expect("y"), execution.variable("ctrl.x").expect("x"));
+    let mut value = [0.0];
     let before = allocations();
     {
         let mut observers: [&mut dyn Observer; 1] = [&mut last];
-        execution.run(&mut observers).expect("run");
+        execution.start(&mut observers).expect("start");
+        for k in 0..=ticks / 20 {
+            execution.advance_to(f64::from(k * 20) * h, &mut observers).expect("advance");
+            execution.get_f64(&y, &mut value).expect("get");
+            execution.set_f64(&x, &value).expect("set");
+        }
+        execution.advance_to(timing.stop, &mut observers).expect("end");
+        execution.finish(Ok(()), &mut observers).expect("finish");
     }
     (allocations() - before, last.rows)
 }
@@ -122,5 +147,15 @@ fn the_stepping_loop_does_not_allocate() {
         // The runs did run: one row every 10 ms and one at the stop time.
         assert_eq!((short_rows, long_rows), (101, 1001), "{algorithm:?}");
         assert_eq!(long, short, "{algorithm:?}: {short} allocations for 1 s, {long} for 10 s");
+    }
+}
+
+#[test]
+fn advancing_in_pieces_with_reads_and_writes_between_does_not_allocate() {
+    for algorithm in [Algorithm::Default, Algorithm::Jacobi] {
+        let (short, short_rows) = allocations_of(algorithm, 1_000, true);
+        let (long, long_rows) = allocations_of(algorithm, 10_000, true);
+        assert_eq!((short_rows, long_rows), (101, 1001), "{algorithm:?}");
+        assert_eq!(long, short, "{algorithm:?}: {short} allocations for 50 pieces, {long} for 500");
     }
 }
