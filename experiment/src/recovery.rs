@@ -21,7 +21,16 @@ use crate::error::{ExperimentError, Result};
 pub const LEVEL_PSI: f64 = 0.01;
 
 /// Length of a recovery run, s.
-pub const DURATION: f64 = 30.0;
+pub const DURATION: f64 = 40.0;
+
+/// Distance from the hover point within which the vehicle counts as settled, m.
+pub const SETTLE_DISTANCE: f64 = 0.1;
+
+/// Speed below which the vehicle counts as settled, m/s.
+pub const SETTLE_SPEED: f64 = 0.1;
+
+/// How long a run must end settled to count as settled, s.
+pub const SETTLE_HOLD: f64 = 5.0;
 
 /// What one recovery measured.
 #[derive(Clone, Debug, PartialEq)]
@@ -42,6 +51,17 @@ pub struct Recovery {
     pub saturated_fraction: f64,
     /// |x − xd| at the end, m.
     pub final_error: f64,
+    /// Start of the last stretch of the run on which the vehicle stays settled (|x − xd| <
+    /// [`SETTLE_DISTANCE`], |v| < [`SETTLE_SPEED`], Ψ < [`LEVEL_PSI`]), s; None if it is not
+    /// settled at the end.
+    pub time_to_settle: Option<f64>,
+}
+
+impl Recovery {
+    /// Settled, and held so for at least [`SETTLE_HOLD`] before the end of the run.
+    pub fn settled(&self, duration: f64) -> bool {
+        self.time_to_settle.is_some_and(|t| t <= duration - SETTLE_HOLD + 1e-9)
+    }
 }
 
 /// One recorded sample of a recovery, for the figure.
@@ -53,6 +73,8 @@ pub struct Sample {
     pub psi: f64,
     /// Position, m.
     pub x: Vector3<f64>,
+    /// Velocity, m/s.
+    pub v: Vector3<f64>,
     /// Rotor speeds, rad/s.
     pub rotor_speed: Vector4<f64>,
 }
@@ -81,7 +103,7 @@ pub fn fly(name: &str, setup: ClosedLoopSetup) -> Result<(Recovery, Vec<Sample>)
         .run_observing_controller(Some(every), |t, plant, out| {
             let o = plant.outputs();
             saturated += out.saturated as usize;
-            samples.push(Sample { t, psi: out.psi, x: o.x, rotor_speed: o.rotor_speed });
+            samples.push(Sample { t, psi: out.psi, x: o.x, v: o.v, rotor_speed: o.rotor_speed });
         })
         .map_err(|e| native(e.to_string()))?;
     let peak_rotor_speeds = samples.iter().fold(Vector4::zeros(), |m: Vector4<f64>, s| m.sup(&s.rotor_speed));
@@ -95,8 +117,20 @@ pub fn fly(name: &str, setup: ClosedLoopSetup) -> Result<(Recovery, Vec<Sample>)
         peak_rotor_speeds,
         saturated_fraction: saturated as f64 / samples.len().max(1) as f64,
         final_error: last,
+        time_to_settle: settle_time(&samples),
     };
     Ok((recovery, samples))
+}
+
+/// The start of the last stretch on which every sample is settled (the hover point is the
+/// origin); None if the last sample is not.
+fn settle_time(samples: &[Sample]) -> Option<f64> {
+    let settled = |s: &Sample| s.x.norm() < SETTLE_DISTANCE && s.v.norm() < SETTLE_SPEED && s.psi < LEVEL_PSI;
+    let first_unsettled_from_end = samples.iter().rposition(|s| !settled(s));
+    match first_unsettled_from_end {
+        None => samples.first().map(|s| s.t),
+        Some(k) => samples.get(k + 1).map(|s| s.t),
+    }
 }
 
 /// Roll, pitch, yaw of `n` attitudes drawn uniformly on SO(3) (unit quaternions from four

@@ -39,8 +39,9 @@ use super::allocation::allocate;
 use super::attitude_command::{attitude_command, attitude_from_directions, AttitudeCommand, Jet3};
 use super::attitude_error::{angular_velocity_error, attitude_error, attitude_error_function};
 use super::command_filter::CommandFilter;
-use super::position_limits::{limit_position_error, limit_position_error_jet, limit_thrust_vector};
+use super::position_limits::limit_thrust_vector;
 use super::rate_difference::angular_rate;
+use super::recovery_shaping::Shaping;
 use super::sampled::{check_sample_period, DiscreteController};
 use super::{validate_vehicle, ControllerInput};
 use crate::parameter::InvalidParameter;
@@ -173,6 +174,10 @@ pub struct GeometricParameters {
     pub thrust: ThrustLaw,
     /// Integral terms (none by default).
     pub integral: IntegralGains,
+    /// Bounds of the position loop's velocity and acceleration demands far from the reference
+    /// ([`super::recovery_shaping`]); inactive within the thesis' tracking envelope.
+    #[serde(default)]
+    pub shaping: Shaping,
     /// Sample period, s (used by the differences, the filter and the integrals).
     pub sample_period: f64,
 }
@@ -191,6 +196,7 @@ impl Default for GeometricParameters {
             rates: DesiredRates::Analytic,
             thrust: ThrustLaw::Projection,
             integral: IntegralGains::default(),
+            shaping: Shaping::default(),
             sample_period: 0.02,
         }
     }
@@ -223,6 +229,19 @@ impl GeometricParameters {
                     return Err(InvalidParameter::new("dOmega_max", angular_accel_limit, "must be > 0"));
                 }
             }
+        }
+        let s = &self.shaping;
+        for (name, value) in [
+            ("max_speed_horizontal", s.max_speed_horizontal),
+            ("max_speed_vertical", s.max_speed_vertical),
+            ("max_accel_horizontal", s.max_accel_horizontal),
+        ] {
+            if !(value > 0.0) {
+                return Err(InvalidParameter::new(name, value, "must be > 0"));
+            }
+        }
+        if !(s.knee > 0.0 && s.knee < 1.0) {
+            return Err(InvalidParameter::new("shaping_knee", s.knee, "must be in (0, 1)"));
         }
         let i = &self.integral;
         for (name, gain) in [("kIx", &i.kix), ("kIR", &i.kir)] {
@@ -274,6 +293,8 @@ pub struct GeometricOutput {
     pub e_ir: Vector3<f64>,
     /// True if the allocation could not produce f and M within the rotor limits.
     pub saturated: bool,
+    /// True if the recovery shaping bounded the position loop's demand on this sample.
+    pub shaped: bool,
 }
 
 /// What the differenced modes remember from the previous sample: the command and its rate
@@ -351,9 +372,14 @@ impl DiscreteController for GeometricController {
         let e_v = input.v - reference.v;
         let (kx, kv) = self.position_gains();
         let (position_integral, attitude_integral) = self.integral_terms();
-        // The loop acts on a bounded position error (see position_limits); e_x is reported whole.
-        let e_x_loop = limit_position_error(&e_x);
-        let mut a = kx.component_mul(&e_x_loop) + kv.component_mul(&e_v) + m * g * e3 - m * reference.a;
+        // Far from the reference the velocity and acceleration demands are bounded (see
+        // recovery_shaping); inside its knees (all of the thesis' flights) the thesis' law below.
+        let shaped = p.shaping.pd_term(&kx, &kv, m, &[e_x, e_v, Vector3::zeros(), Vector3::zeros()]);
+        let pd = match &shaped {
+            Some(jet) => jet.value,
+            None => kx.component_mul(&e_x) + kv.component_mul(&e_v),
+        };
+        let mut a = pd + m * g * e3 - m * reference.a;
         // Only when active, so that the law without integral action is the thesis' to the bit.
         if p.integral.position_active() {
             a += position_integral;
@@ -383,15 +409,27 @@ impl DiscreteController for GeometricController {
                 // the clamp changes nothing.
                 let f_model = f.clamp(vehicle.min_thrust(), vehicle.max_thrust());
                 let e_a = g * e3 - (f_model / m) * b3 - reference.a;
-                // The shortened position error has derivatives of its own; without them the slow
-                // attitude loop (√kR = 3 rad/s against the position loop's 3.5) loses its
-                // feed-forward and falls into a horizontal limit cycle.
-                let e_x_jet = limit_position_error_jet(&Jet3::new(e_x, e_v, e_a)).unwrap_or(Jet3::new(e_x, e_v, e_a));
-                let da = kx.component_mul(&e_x_jet.d1) + kv.component_mul(&e_a) - m * reference.j;
+                // The shaped demand has derivatives of its own; without them the slow attitude
+                // loop (√kR = 3 rad/s against the position loop's 3.5) loses its feed-forward.
+                let pd_d1 = match &shaped {
+                    Some(_) => p.shaping.pd_term(&kx, &kv, m, &[e_x, e_v, e_a, Vector3::zeros()]).map(|j| j.d1),
+                    None => None,
+                };
+                let da = match pd_d1 {
+                    Some(d1) => d1 - m * reference.j,
+                    None => kx.component_mul(&e_v) + kv.component_mul(&e_a) - m * reference.j,
+                };
                 let db3 = r * hat(omega) * e3;
                 let df = if f_model == f { da.dot(&b3) + a.dot(&db3) } else { 0.0 };
                 let e_j = -(df / m) * b3 - (f_model / m) * db3 - reference.j;
-                let d2a = kx.component_mul(&e_x_jet.d2) + kv.component_mul(&e_j) - m * reference.s;
+                let pd_d2 = match &shaped {
+                    Some(_) => p.shaping.pd_term(&kx, &kv, m, &[e_x, e_v, e_a, e_j]).map(|j| j.d2),
+                    None => None,
+                };
+                let d2a = match pd_d2 {
+                    Some(d2) => d2 - m * reference.s,
+                    None => kx.component_mul(&e_a) + kv.component_mul(&e_j) - m * reference.s,
+                };
                 let (da, d2a) = if a_limited { (Vector3::zeros(), Vector3::zeros()) } else { (da, d2a) };
                 attitude_command(&Jet3::new(a, da, d2a), &Jet3::new(reference.b1, reference.db1, reference.d2b1))
                     .unwrap_or_else(|| AttitudeCommand {
@@ -469,6 +507,7 @@ impl DiscreteController for GeometricController {
             e_ix: self.e_ix,
             e_ir: self.e_ir,
             saturated: allocation.saturated(),
+            shaped: shaped.is_some(),
         }
     }
 

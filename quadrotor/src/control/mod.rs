@@ -17,6 +17,7 @@ pub mod geometric;
 pub mod pid;
 pub mod position_limits;
 pub mod rate_difference;
+pub mod recovery_shaping;
 pub mod sampled;
 pub mod signals;
 
