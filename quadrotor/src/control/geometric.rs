@@ -470,9 +470,15 @@ impl DiscreteController for GeometricController {
         let e_omega = angular_velocity_error(r, omega, &rc, &command.omega);
         let psi = attitude_error_function(r, &rc);
 
+        // Far from Rc the attitude error is steepened (see recovery_shaping); e_r is reported as
+        // the geometric law defines it.
+        let e_r_loop = match p.shaping.attitude_gain(psi) {
+            Some(gain) => e_r * gain,
+            None => e_r,
+        };
         let (kr_er, ko_eo) = match p.gains {
-            GainConvention::Normalised => (j * p.kr.component_mul(&e_r), j * p.komega.component_mul(&e_omega)),
-            GainConvention::ForceTorque => (p.kr.component_mul(&e_r), p.komega.component_mul(&e_omega)),
+            GainConvention::Normalised => (j * p.kr.component_mul(&e_r_loop), j * p.komega.component_mul(&e_omega)),
+            GainConvention::ForceTorque => (p.kr.component_mul(&e_r_loop), p.komega.component_mul(&e_omega)),
         };
         let rtrc = r.transpose() * rc;
         let feed_forward = match p.moment_law {
@@ -507,7 +513,7 @@ impl DiscreteController for GeometricController {
             e_ix: self.e_ix,
             e_ir: self.e_ir,
             saturated: allocation.saturated(),
-            shaped: shaped.is_some(),
+            shaped: shaped.is_some() || p.shaping.attitude_gain(psi).is_some(),
         }
     }
 

@@ -53,6 +53,8 @@ pub struct Shaping {
     pub max_accel_horizontal: f64,
     /// Fraction of each bound up to which the saturation is the identity (0 < knee < 1).
     pub knee: f64,
+    /// Ψ beyond which the attitude error is steepened ([`Shaping::attitude_gain`]).
+    pub attitude_knee_psi: f64,
 }
 
 impl Default for Shaping {
@@ -63,6 +65,7 @@ impl Default for Shaping {
             max_speed_vertical: 5.0,
             max_accel_horizontal: 9.81,
             knee: 0.5,
+            attitude_knee_psi: 1.0,
         }
     }
 }
@@ -102,6 +105,28 @@ impl Shaping {
             return None;
         }
         Some(join(ph_s.as_ref().unwrap_or(&ph), &pz))
+    }
+}
+
+impl Shaping {
+    /// The factor on eR for an attitude error Ψ = 1 − cos θ (θ the angle of Rcᵀ R): 1 up to
+    /// [`Shaping::attitude_knee_psi`] (Ψk = 1 − cos θk), cos(θk/2) / cos(θ/2) beyond, so that
+    /// |eR| = sin θ becomes 2 cos(θk/2) sin(θ/2), which grows up to θ = π instead of vanishing
+    /// there; `None` within the knee or with the shaping off.
+    ///
+    /// Why: near an upside-down start eR = sin θ is small (0.035 at 178°), the geometric law's
+    /// attitude error has a saddle at θ = π, and at the thesis' kR = 9.2, kΩ = 5.6 the vehicle
+    /// leaves it at only (−kΩ + √(kΩ² + 4 kR))/2 = 1.3 /s: 2.5 s to turn from 178° to 120°,
+    /// falling with its thrust pointing down (109 m lost from roll 178°). The steepened error is
+    /// still a gradient (of G(Ψ) with dG/dΨ the factor, as eR is of Ψ), so the attitude loop
+    /// stays a damped mechanical system with the same equilibria, as with the attitude error of
+    /// Lee, Leok and McClamroch 2011 (eR / √(1 + tr Rcᵀ R), here only beyond the knee).
+    pub fn attitude_gain(&self, psi: f64) -> Option<f64> {
+        if !self.enabled || !(psi > self.attitude_knee_psi) {
+            return None;
+        }
+        let half_cos_sq = |psi: f64| (1.0 - 0.5 * psi).max(1e-12);
+        Some((half_cos_sq(self.attitude_knee_psi) / half_cos_sq(psi)).sqrt())
     }
 }
 
