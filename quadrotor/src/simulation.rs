@@ -233,6 +233,51 @@ mod tests {
         assert!(worst < 0.14, "worst tracking error {worst} m");
     }
 
+    /// The thesis' SR condition of section 5.5 (the scenario `geometric_sr.toml`) in the native
+    /// loop: Dryden turbulence (W20 = 15 m/s at 10 ft, through 10x the drag), the disturbance
+    /// torque, noise of 0.005 sampled at 50 Hz and the controller's model 1.2x heavy.
+    fn thesis_sr(seed: i32) -> ClosedLoopSetup {
+        let mut s = ClosedLoopSetup::thesis_ideal();
+        s.plant.wind.enable = true;
+        s.plant.wind.w20 = 15.0;
+        s.plant.wind.altitude = 3.048;
+        s.plant.wind.gain = 10.0;
+        s.plant.torque_dist = Vector3::new(0.02, 0.03, 0.04);
+        let noise = Vector3::repeat(0.005);
+        (s.plant.sensors.noise_x, s.plant.sensors.noise_v) = (noise, noise);
+        (s.plant.sensors.noise_rpy, s.plant.sensors.noise_omega) = (noise, noise);
+        s.plant.sensors.period = 0.02;
+        s.plant.seed = seed;
+        s.controller.vehicle.mass *= 1.2;
+        s.controller.vehicle.inertia *= 1.2;
+        s
+    }
+
+    #[test]
+    fn the_thesis_flights_never_reach_the_recovery_shaping() {
+        // The shaping of the geometric law far from the reference must leave the thesis' runs
+        // to the thesis' law: not one sample shaped, in ideal conditions or in SR (seed 1, the
+        // Table 5.2 run), with or without integral action.
+        use crate::control::geometric::IntegralGains;
+        for (name, mut setup) in [("ideal", ClosedLoopSetup::thesis_ideal()), ("SR", thesis_sr(1))] {
+            for integral in [IntegralGains::default(), IntegralGains::tuned()] {
+                setup.controller.integral = integral;
+                let reference = setup.reference.clone();
+                let (mut shaped, mut worst) = (0, 0.0f64);
+                ClosedLoop::new(setup.clone())
+                    .unwrap()
+                    .run_observing_controller(Some(20), |t, p, out| {
+                        shaped += out.shaped as usize;
+                        worst = worst.max((p.state().x - reference.at(t).x).norm());
+                    })
+                    .unwrap();
+                assert_eq!(shaped, 0, "{name}: {shaped} samples shaped");
+                // The SR run is far from the reference by the measure of the thesis (0.3 m).
+                assert!(worst > 0.01 && (name == "ideal" || worst > 0.1), "{name}: {worst}");
+            }
+        }
+    }
+
     #[test]
     fn the_command_is_held_between_samples_and_applied_at_once() {
         let setup = ClosedLoopSetup::thesis_ideal();

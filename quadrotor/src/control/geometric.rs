@@ -22,10 +22,14 @@
 //! show why they fail: the second difference of Rc feeds the vehicle's own motion back one to
 //! two samples late, with a gain of up to 4/Ts² at 50 Hz).
 //!
-//! The position error the loop acts on and the thrust vector are bounded (error length;
-//! tilt, least and most thrust; [`super::position_limits`]) so that a vehicle far from its
-//! reference is never commanded upside down; inside the bounds, as in all of the thesis'
-//! runs, the law is unchanged.
+//! Far from the reference the law is shaped ([`super::recovery_shaping`], on by default): the
+//! velocity and horizontal acceleration the position loop asks for are bounded smoothly (so
+//! that the approach is slow enough for the attitude loop to follow, without the horizontal
+//! limit cycle the unshaped law flew after a flip), and beyond Ψ = 1 the attitude error is
+//! steepened (so that an upside-down start leaves the saddle at 180° in a second, not in four).
+//! The thrust vector is bounded as well (tilt, least and most thrust;
+//! [`super::position_limits`]) so that the vehicle is never commanded upside down. Inside
+//! these bounds, as in all of the thesis' runs, the law is the thesis' one, bit for bit.
 //!
 //! Optional integral terms (Goodarzi, Lee and Lee 2013, as in the authors' lab code), off by
 //! default: eIx = ∫ (c1 ex + ev) dt adds KIx eIx to A, eIR = ∫ (eΩ + c2 eR) dt adds −KIR eIR
@@ -538,6 +542,7 @@ impl DiscreteController for GeometricController {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::control::position_limits::MAX_TILT;
     use crate::reference::FlatOutput;
     use crate::so3::from_euler_zyx;
 
@@ -555,7 +560,9 @@ mod tests {
 
     #[test]
     fn position_error_tilts_thrust_towards_the_target() {
-        let c = GeometricController::new(GeometricParameters::default());
+        // The thesis' law (a 1 m step from rest is beyond the recovery shaping's knees).
+        let unshaped = Shaping { enabled: false, ..Shaping::default() };
+        let c = GeometricController::new(GeometricParameters { shaping: unshaped, ..Default::default() });
         // Target 1 m ahead (+x): thrust (along −b3c) must lean forward, i.e. b3c gets −x.
         let input =
             ControllerInput { reference: FlatOutput::at_rest(Vector3::new(1.0, 0.0, 0.0), 0.0), ..Default::default() };
@@ -567,6 +574,119 @@ mod tests {
         // Tilting b3 towards −x is a nose-down pitch: a negative moment about b2.
         assert!(out.m.y < 0.0);
         assert!(out.e_x.x == -1.0);
+    }
+
+    /// Inputs near the reference (errors of the thesis' flights and a few times more) on
+    /// consecutive samples along the helix, with tilts and rates.
+    fn inputs_within_the_envelope() -> Vec<ControllerInput> {
+        let helix = crate::reference::analytic::Helix;
+        (0..150)
+            .map(|k| {
+                let t = 0.02 * k as f64;
+                let reference = helix.at(t);
+                let s = (3.0 * t).sin();
+                ControllerInput {
+                    x: reference.x + Vector3::new(0.1 * s, -0.05, 0.2 * s),
+                    v: reference.v + Vector3::new(-0.3 * s, 0.1, 0.4),
+                    r: from_euler_zyx(&Vector3::new(0.2 * s, -0.1, reference.yaw + 0.1 * s)),
+                    omega: Vector3::new(0.5 * s, -0.2, 0.1),
+                    reference,
+                }
+            })
+            .collect()
+    }
+
+    fn shaping_off() -> GeometricParameters {
+        GeometricParameters { shaping: Shaping { enabled: false, ..Shaping::default() }, ..Default::default() }
+    }
+
+    #[test]
+    fn within_the_envelope_the_shaping_leaves_the_thesis_law_bit_for_bit() {
+        for rates in [
+            DesiredRates::Analytic,
+            DesiredRates::Filtered { bandwidth: 10.0 },
+            DesiredRates::RawDifference { angular_accel_limit: 50.0 },
+        ] {
+            let mut on = GeometricController::new(GeometricParameters { rates, ..Default::default() });
+            let mut off = GeometricController::new(GeometricParameters { rates, ..shaping_off() });
+            for input in inputs_within_the_envelope() {
+                let (a, b) = (on.output(&input), off.output(&input));
+                assert!(!a.shaped && !b.shaped, "{rates:?}: {input:?}");
+                assert_eq!(a, b, "{rates:?}");
+                on.commit(&input);
+                off.commit(&input);
+            }
+        }
+    }
+
+    #[test]
+    fn far_from_the_reference_the_tilt_demand_is_bounded() {
+        // 30 m off sideways, level and at rest: the thesis' law asks for 12.6 · 30.4 = 383 m/s²
+        // sideways and is held at the 60° tilt limit; the shaping asks for kv · 3 m/s = 16.8
+        // m/s², brought below 12 m/s²: a tilt below atan(12 / 9.81) = 50.7°.
+        let input = ControllerInput { x: Vector3::new(30.0, 5.0, 0.0), ..Default::default() };
+        let tilt = |out: &GeometricOutput| {
+            let b3c = out.rc.column(2);
+            b3c.xy().norm().atan2(b3c.z)
+        };
+        let on = GeometricController::new(GeometricParameters::default()).output(&input);
+        let off = GeometricController::new(shaping_off()).output(&input);
+        assert!(on.shaped && !off.shaped);
+        assert!((tilt(&off) - MAX_TILT).abs() < 1e-9, "{}", tilt(&off).to_degrees());
+        assert!(tilt(&on) < (12.0f64 / 9.81).atan() && tilt(&on) > 45f64.to_radians(), "{}", tilt(&on).to_degrees());
+        // Leaning back towards the target: thrust (−b3c) towards −x, −y.
+        assert!(on.rc[(0, 2)] > 0.0 && on.rc[(1, 2)] > 0.0);
+        assert!((on.rc.column(2).y / on.rc.column(2).x - 5.0 / 30.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn shaped_analytic_rates_are_the_rate_of_the_command() {
+        // 1.5 m off, moving at (−1, 0.5, 0) m/s, level: the velocity command (3.4 m/s) and the
+        // horizontal demand (11 m/s²) are both past their knees, the thrust vector inside the
+        // hard bounds. Along x(t) = x + v t + ea t²/2 with the model's predicted acceleration ea,
+        // Ωc is the rate of Rc.
+        let c = GeometricController::new(GeometricParameters::default());
+        let start =
+            ControllerInput { x: Vector3::new(1.5, 0.0, 0.0), v: Vector3::new(-1.0, 0.5, 0.0), ..Default::default() };
+        let out = c.output(&start);
+        assert!(out.shaped && !out.saturated);
+        let v = Vehicle::default();
+        let ea = Vector3::z() * (v.gravity - out.f / v.mass);
+        let at = |t: f64| ControllerInput {
+            x: start.x + start.v * t + ea * (t * t / 2.0),
+            v: start.v + ea * t,
+            ..start.clone()
+        };
+        let h = 1e-5;
+        let (before, after) = (c.output(&at(-h)), c.output(&at(h)));
+        let omega = crate::so3::vee(&(out.rc.transpose() * (after.rc - before.rc) / (2.0 * h)));
+        assert!(out.omega_c.norm() > 0.05, "{}", out.omega_c);
+        assert!((omega - out.omega_c).norm() < 1e-6, "{omega} vs {}", out.omega_c);
+        let omega_dot = (after.omega_c - before.omega_c) / (2.0 * h);
+        assert!((omega_dot - out.omega_c_dot).norm() < 1e-4, "{omega_dot} vs {}", out.omega_c_dot);
+    }
+
+    #[test]
+    fn upside_down_the_steepened_attitude_error_turns_the_vehicle_harder() {
+        // Roll 178° in hover: eR = sin 178° = 0.035; steepened by cos 45° / cos 89° = 40.5.
+        let input =
+            ControllerInput { r: from_euler_zyx(&Vector3::new(178f64.to_radians(), 0.0, 0.0)), ..Default::default() };
+        let on = GeometricController::new(GeometricParameters::default()).output(&input);
+        let off = GeometricController::new(shaping_off()).output(&input);
+        assert_eq!(on.e_r, off.e_r);
+        let gain = (0.5f64.sqrt()) / 89f64.to_radians().cos();
+        let j = Vehicle::default().inertia;
+        let kr_er = |e: &Vector3<f64>| j * (e * 9.2);
+        assert!(((on.m - off.m) - (-kr_er(&(off.e_r * (gain - 1.0))))).norm() < 1e-12);
+        assert!(on.m.x.abs() > 30.0 * off.m.x.abs());
+        // Below Ψ = 1 (a 60° roll) nothing changes.
+        let tilted =
+            ControllerInput { r: from_euler_zyx(&Vector3::new(60f64.to_radians(), 0.0, 0.0)), ..Default::default() };
+        let (a, b) = (
+            GeometricController::new(GeometricParameters::default()).output(&tilted),
+            GeometricController::new(shaping_off()).output(&tilted),
+        );
+        assert_eq!(a.m, b.m);
     }
 
     #[test]

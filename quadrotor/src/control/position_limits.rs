@@ -1,17 +1,20 @@
-//! The bounds of the geometric controller's position loop: on the position error it acts on,
-//! and on its thrust vector A (z down: A ≈ m g e3 in hover, thrust along −b3c, b3c = A/|A|).
+//! The hard bounds of the geometric controller's thrust vector A (z down: A ≈ m g e3 in hover,
+//! thrust along −b3c, b3c = A/|A|).
 //!
 //! The geometric law asks for A = Kx ex + Kv ev + m g e3 − m ad without bound. Far from the
 //! reference (a vehicle that has just fallen 50 m turning over) that is many times what the
 //! rotors can give, and whenever it asks to accelerate down by more than g, A points up and
 //! b3c commands the vehicle upside down: the law flips the vehicle to push itself down, and a
-//! recovery from a flip ends in the next flip. Flight stacks bound both instead:
+//! recovery from a flip ends in the next flip. Two layers keep it flyable:
 //!
-//! - the position error is shortened to [`MAX_POSITION_ERROR`] along its direction (as in the
-//!   authors' lab code, and as a cascaded position loop limits its velocity set-point): the
-//!   vehicle then closes a large distance at about kx e_max / kv instead of at the speed an
-//!   unbounded PD would build up and could not brake from;
-//! - the thrust vector (PX4's tilt limit and vertical-priority thrust saturation), in order:
+//! - before A is formed, the velocity and horizontal acceleration the position loop asks for
+//!   are bounded smoothly, with their derivatives ([`super::recovery_shaping`]: a velocity
+//!   command of at most 3 m/s sideways and 5 m/s up or down, a horizontal demand below
+//!   12 m/s², 51° of tilt in hover). This replaced a bound of 5 m on the position error, with
+//!   which the vehicle approached at kx 5 / kv ≈ 11 to 14 m/s and fell into a horizontal limit
+//!   cycle of ±10 to 24 m after levelling;
+//! - the thrust vector itself (PX4's tilt limit and vertical-priority thrust saturation), here,
+//!   in order:
 //!
 //! 1. the vertical part is kept between a tenth of the weight (upright, near free fall, when
 //!    the law asks to fall faster than g) and the rotors' total thrust;
@@ -20,37 +23,13 @@
 //!    so that the vertical part (the height) has priority.
 //!
 //! Within these bounds A is returned unchanged, bit for bit, so flights that stay inside them
-//! (all of the thesis' runs) are the thesis' law exactly.
+//! (all of the thesis' runs) are the thesis' law exactly. While A is clipped here its
+//! derivatives are not known and the analytic desired rates lose their feed-forward; the
+//! shaping keeps A inside these bounds except while the vertical demand is clipped (braking a
+//! fall at full thrust, or asking to fall faster than g).
 
-use super::attitude_command::Jet3;
 use crate::vehicle::Vehicle;
 use nalgebra::Vector3;
-
-/// Longest position error the loop acts on, m (far beyond the thesis' flights: their errors
-/// stay below 0.5 m; at the thesis' gains the vehicle closes a larger distance at
-/// kx e_max / kv = 11 m/s).
-pub const MAX_POSITION_ERROR: f64 = 5.0;
-
-/// The position error the loop acts on: `e` shortened to [`MAX_POSITION_ERROR`], unchanged
-/// (bit for bit) when shorter.
-pub fn limit_position_error(e: &Vector3<f64>) -> Vector3<f64> {
-    let n = e.norm();
-    if n > MAX_POSITION_ERROR {
-        e * (MAX_POSITION_ERROR / n)
-    } else {
-        *e
-    }
-}
-
-/// The same with two time derivatives (the error, velocity error and acceleration error), for
-/// the analytic desired rates; `None` when the error is not shortened.
-pub fn limit_position_error_jet(e: &Jet3) -> Option<Jet3> {
-    if !(e.value.norm() > MAX_POSITION_ERROR) {
-        return None;
-    }
-    e.normalized(0.0)
-        .map(|u| Jet3::new(u.value * MAX_POSITION_ERROR, u.d1 * MAX_POSITION_ERROR, u.d2 * MAX_POSITION_ERROR))
-}
 
 /// Largest angle between b3c and the vertical, rad (60°: beyond the 52° of a one-metre step
 /// at the thesis' gains, well short of the 90° where thrust stops holding the height).
@@ -78,16 +57,6 @@ pub fn limit_thrust_vector(a: &Vector3<f64>, vehicle: &Vehicle) -> (Vector3<f64>
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn long_position_errors_keep_their_direction() {
-        let e = Vector3::new(0.3, -0.2, 0.1);
-        assert_eq!(limit_position_error(&e), e);
-        let long = Vector3::new(30.0, 0.0, -40.0);
-        let limited = limit_position_error(&long);
-        assert!((limited.norm() - MAX_POSITION_ERROR).abs() < 1e-12);
-        assert!((limited.normalize() - long.normalize()).norm() < 1e-15);
-    }
 
     #[test]
     fn within_the_bounds_nothing_changes() {

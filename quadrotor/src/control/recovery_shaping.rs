@@ -30,10 +30,21 @@
 //! separately, so that a vehicle far below its reference still brakes and returns sideways.
 //!
 //! Inside the knees, the law is the thesis' one bit for bit: the caller then evaluates the
-//! unshaped expression. With the defaults the knees are at a velocity command of 1.5 m/s
-//! (0.67 m of horizontal error at the thesis' gains) and at a horizontal demand of 0.6 g; the
-//! thesis' flights, whose position errors stay below a few centimetres (SR: 0.3 m), never reach
-//! them.
+//! unshaped expression. With the defaults the knees are at a horizontal velocity command of
+//! 2.1 m/s (0.93 m of horizontal error at the thesis' gains), a vertical one of 3.5 m/s
+//! (1.56 m), a horizontal demand of 8.4 m/s² (0.86 g) and Ψ = 1 (90°). The thesis' flights
+//! never reach them: ideal, errors of a millimetre; SR (seed 1, native loop) at most 0.30 m,
+//! 0.56 m/s of velocity command, 4.0 m/s² of horizontal demand and Ψ = 0.22. A 1 m step from
+//! rest (12.6 m/s² at the thesis' gains) is shaped.
+//!
+//! The defaults, measured on the recovery runs of the experiment (two 178° flips and 100
+//! random attitudes, 30 s, thesis vehicle and rotor limits): with the 5 m error bound 100 of
+//! 102 starts did not settle; with these bounds all settle (within 0.1 m, 0.1 m/s, Ψ < 0.01),
+//! the last after 21 s, and the result holds from 9.8 to 17 m/s² of horizontal demand and knees
+//! from 0.5 to 0.7; a horizontal speed bound of 2 m/s leaves 9 starts unsettled at 40 s (the
+//! return from 30 m takes too long), 4 m/s settles all but is closer to the limit cycle.
+//! Without the steepened attitude error the flips lose 109 m of height instead of 17 m and
+//! three random starts do not settle within 40 s.
 
 use super::attitude_command::Jet3;
 use nalgebra::Vector3;
@@ -63,8 +74,8 @@ impl Default for Shaping {
             enabled: true,
             max_speed_horizontal: 3.0,
             max_speed_vertical: 5.0,
-            max_accel_horizontal: 9.81,
-            knee: 0.5,
+            max_accel_horizontal: 12.0,
+            knee: 0.7,
             attitude_knee_psi: 1.0,
         }
     }
@@ -77,13 +88,7 @@ impl Shaping {
     /// undefined (a zero velocity gain).
     ///
     /// `kx`, `kv` are the gains in force units (N/m, N s/m), `m` the controller's mass.
-    pub fn pd_term(
-        &self,
-        kx: &Vector3<f64>,
-        kv: &Vector3<f64>,
-        m: f64,
-        e: &[Vector3<f64>; 4],
-    ) -> Option<Jet3> {
+    pub fn pd_term(&self, kx: &Vector3<f64>, kv: &Vector3<f64>, m: f64, e: &[Vector3<f64>; 4]) -> Option<Jet3> {
         if !self.enabled || kv.iter().any(|k| !(*k > 0.0)) {
             return None;
         }
@@ -160,7 +165,11 @@ pub fn soft_limit(u: &Jet3, limit: f64, knee: f64) -> Option<Jet3> {
     let d2phi = -2.0 * t * dphi / b;
     // d/dt φ(n) = φ' ṅ, d²/dt² φ(n) = φ'' ṅ² + φ' n̈.
     let (p1, p2) = (dphi * dn, d2phi * dn * dn + dphi * d2n);
-    Some(Jet3::new(unit.value * phi, unit.d1 * phi + unit.value * p1, unit.d2 * phi + unit.d1 * (2.0 * p1) + unit.value * p2))
+    Some(Jet3::new(
+        unit.value * phi,
+        unit.d1 * phi + unit.value * p1,
+        unit.d2 * phi + unit.d1 * (2.0 * p1) + unit.value * p2,
+    ))
 }
 
 #[cfg(test)]
@@ -187,7 +196,10 @@ mod tests {
         for n in [1.6, 2.0, 5.0, 50.0, 1e6] {
             let u = Jet3::new(Vector3::new(0.6, 0.8, 0.0) * n, Vector3::zeros(), Vector3::zeros());
             let s = soft_limit(&u, 3.0, 0.5).unwrap();
-            assert!(s.value.norm() < 3.0 && s.value.norm() > 1.5 && s.value.norm() <= n);
+            assert!(s.value.norm() <= 3.0 && s.value.norm() > 1.5 && s.value.norm() < n);
+            if n < 10.0 {
+                assert!(s.value.norm() < 3.0);
+            }
             assert!((s.value.normalize() - Vector3::new(0.6, 0.8, 0.0)).norm() < 1e-12);
         }
         // Continuous with the identity at the knee, with slope 1.
@@ -217,9 +229,15 @@ mod tests {
     fn the_pd_term_is_left_to_the_thesis_law_inside_the_envelope() {
         let (kx, kv, m) = thesis_gains();
         let s = Shaping::default();
-        // 0.5 m and 1 m/s off: a velocity command of 1.1 m/s, a horizontal demand of 8 m/s².
-        let e = [Vector3::new(0.3, -0.4, 0.2), Vector3::new(0.6, -0.8, 0.3), Vector3::zeros(), Vector3::zeros()];
+        // 0.25 m and 0.5 m/s off sideways: a velocity command of 0.56 m/s, a horizontal demand of
+        // 12.6 · 0.25 + 5.6 · 0.5 = 5.95 m/s²; vertically 1.5 m low (3.4 m/s of command).
+        let e = [Vector3::new(0.15, -0.2, 1.5), Vector3::new(0.3, -0.4, 0.2), Vector3::zeros(), Vector3::zeros()];
         assert!(s.pd_term(&kx, &kv, m, &e).is_none());
+        // Past a knee: 0.5 m/s more sideways (8.75 m/s²), or 1.6 m low (3.6 m/s).
+        let faster = [e[0], Vector3::new(0.6, -0.8, 0.2), e[2], e[3]];
+        assert!(s.pd_term(&kx, &kv, m, &faster).is_some());
+        let lower = [Vector3::new(0.15, -0.2, 1.6), e[1], e[2], e[3]];
+        assert!(s.pd_term(&kx, &kv, m, &lower).is_some());
         let off = Shaping { enabled: false, ..Shaping::default() };
         let far = [Vector3::new(30.0, 0.0, 100.0), Vector3::zeros(), Vector3::zeros(), Vector3::zeros()];
         assert!(off.pd_term(&kx, &kv, m, &far).is_none());
@@ -234,11 +252,11 @@ mod tests {
         let p = s.pd_term(&kx, &kv, m, &e).unwrap();
         assert!(p.value.xy().norm() < m * s.max_accel_horizontal);
         // The vertical demand is kv times a bounded climb rate: below kv · 5 m/s, well above its knee.
-        assert!(p.value.z < kv.z * s.max_speed_vertical && p.value.z > kv.z * 0.9 * s.max_speed_vertical);
-        // Moving towards the target at the horizontal speed bound, the horizontal demand vanishes:
-        // the bounded velocity command is reached (it lies strictly below the bound).
+        assert!(p.value.z <= kv.z * s.max_speed_vertical && p.value.z > kv.z * 0.9 * s.max_speed_vertical);
+        // 5 m off (11 m/s unshaped) and moving towards the target: the demand changes sign just
+        // below the speed bound, which the velocity command approaches from below.
         let cruise = |speed: f64| {
-            let e = [Vector3::new(30.0, 0.0, 0.0), Vector3::new(-speed, 0.0, 0.0), Vector3::zeros(), Vector3::zeros()];
+            let e = [Vector3::new(5.0, 0.0, 0.0), Vector3::new(-speed, 0.0, 0.0), Vector3::zeros(), Vector3::zeros()];
             s.pd_term(&kx, &kv, m, &e).unwrap().value.x
         };
         assert!(cruise(s.max_speed_horizontal) < 0.0 && cruise(0.99 * s.max_speed_horizontal) > 0.0);
