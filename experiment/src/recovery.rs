@@ -6,8 +6,15 @@
 //! default algorithm, so that a hundred starts take seconds.
 //!
 //! Measured: the time until the attitude error function Ψ first falls below
-//! [`LEVEL_PSI`] (about 8° from the commanded attitude), the height lost (the largest descent
-//! below the start), the fastest rotor speed, and the position error at the end.
+//! [`LEVEL_PSI`] (about 8° from the commanded attitude), the time from which the vehicle stays
+//! settled in hover (within [`SETTLE_DISTANCE`] of the hover point, slower than
+//! [`SETTLE_SPEED`], Ψ < [`LEVEL_PSI`]: the position a hovering vehicle would be asked to hold,
+//! at a speed that could not carry it out of that ball within a second, in the attitude the
+//! level test uses), the height lost (the largest descent below the start), the fastest rotor
+//! speed, and the position error at the end. A start counts as recovered when it is settled
+//! [`SETTLE_HOLD`] before the end of the [`DURATION`] run and stays so to the end: levelling
+//! alone is not enough (before the recovery shaping of the controller nearly every start
+//! levelled and then flew a horizontal limit cycle of ±10 to 24 m).
 
 use nalgebra::{UnitQuaternion, Vector3, Vector4};
 use quadrotor::plant::rng::Rng;
@@ -21,7 +28,7 @@ use crate::error::{ExperimentError, Result};
 pub const LEVEL_PSI: f64 = 0.01;
 
 /// Length of a recovery run, s.
-pub const DURATION: f64 = 40.0;
+pub const DURATION: f64 = 30.0;
 
 /// Distance from the hover point within which the vehicle counts as settled, m.
 pub const SETTLE_DISTANCE: f64 = 0.1;
@@ -151,22 +158,26 @@ pub fn flips() -> [(&'static str, Vector3<f64>); 2] {
     [("roll 178 deg", Vector3::new(a, 0.0, 0.0)), ("pitch 178 deg", Vector3::new(0.0, a, 0.0))]
 }
 
-/// The summary over many starts: the worst time to level, height lost and peak rotor speed,
-/// and the starts that did not level within the run.
+/// The summary over many starts: median and worst of each measure, and the starts that did not
+/// level or did not settle within the run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Summary {
     /// Runs.
     pub runs: usize,
-    /// Median and largest time to level, s.
+    /// Median and largest time to level, s (over the starts that levelled).
     pub time_to_level: (f64, f64),
+    /// Median and largest time to settle, s (over the starts that settled).
+    pub time_to_settle: (f64, f64),
     /// Median and largest height lost, m.
     pub height_lost: (f64, f64),
-    /// Largest rotor speed, rad/s.
-    pub peak_rotor_speed: f64,
+    /// Median and largest peak rotor speed, rad/s.
+    pub peak_rotor_speed: (f64, f64),
     /// Largest final position error, m.
     pub final_error: f64,
     /// The starts that never levelled.
     pub failed: Vec<Vector3<f64>>,
+    /// The starts that were not settled [`SETTLE_HOLD`] before the end and to the end.
+    pub unsettled: Vec<Vector3<f64>>,
 }
 
 fn median_and_max(mut v: Vec<f64>) -> (f64, f64) {
@@ -177,31 +188,44 @@ fn median_and_max(mut v: Vec<f64>) -> (f64, f64) {
     (v[v.len() / 2], v[v.len() - 1])
 }
 
-/// Summarises recoveries.
-pub fn summarise(recoveries: &[Recovery]) -> Summary {
+/// Summarises recoveries of `duration` s.
+pub fn summarise(recoveries: &[Recovery], duration: f64) -> Summary {
     Summary {
         runs: recoveries.len(),
         time_to_level: median_and_max(recoveries.iter().filter_map(|r| r.time_to_level).collect()),
+        time_to_settle: median_and_max(recoveries.iter().filter_map(|r| r.time_to_settle).collect()),
         height_lost: median_and_max(recoveries.iter().map(|r| r.height_lost).collect()),
-        peak_rotor_speed: recoveries.iter().map(|r| r.peak_rotor_speed).fold(0.0, f64::max),
+        peak_rotor_speed: median_and_max(recoveries.iter().map(|r| r.peak_rotor_speed).collect()),
         final_error: recoveries.iter().map(|r| r.final_error).fold(0.0, f64::max),
         failed: recoveries.iter().filter(|r| r.time_to_level.is_none()).map(|r| r.rpy0).collect(),
+        unsettled: recoveries.iter().filter(|r| !r.settled(duration)).map(|r| r.rpy0).collect(),
     }
+}
+
+/// The recoveries of [`random_attitudes`]`(n, RANDOM_SEED)`, [`DURATION`] s each.
+pub fn random_recoveries(n: usize) -> Result<Vec<Recovery>> {
+    random_attitudes(n, RANDOM_SEED)
+        .into_iter()
+        .enumerate()
+        .map(|(k, rpy0)| fly(&format!("random {k}"), setup(rpy0, DURATION)).map(|(r, _)| r))
+        .collect()
 }
 
 /// The report's section: the two flips, the summary of `random` random starts and the figure
 /// of the roll flip (written into `dir`).
 pub fn report_section(dir: &std::path::Path, random: usize) -> Result<String> {
     let rpm = 60.0 / (2.0 * std::f64::consts::PI);
-    let mut s = String::from(
-        "| start | time to Psi < 0.01 (s) | height lost (m) | peak rotor speed (rpm) | saturated samples | |x - xd| at 30 s (m) |\n|---|---:|---:|---:|---:|---:|\n",
+    let time = |t: Option<f64>| t.map(|t| format!("{t:.2}")).unwrap_or_else(|| "never".into());
+    let mut s = format!(
+        "| start | time to Psi < 0.01 (s) | time to settle (s) | height lost (m) | peak rotor speed (rpm) | saturated samples | |x - xd| at {DURATION} s (m) |\n|---|---:|---:|---:|---:|---:|---:|\n"
     );
     let mut figure = None;
     for (name, rpy0) in flips() {
         let (r, samples) = fly(name, setup(rpy0, DURATION))?;
-        let level = r.time_to_level.map(|t| format!("{t:.2}")).unwrap_or_else(|| "never".into());
+        let settle = if r.settled(DURATION) { time(r.time_to_settle) } else { "not settled".into() };
         s.push_str(&format!(
-            "| {name} | {level} | {:.1} | {:.0} | {:.0} % | {:.2} |\n",
+            "| {name} | {} | {settle} | {:.1} | {:.0} | {:.0} % | {:.3} |\n",
+            time(r.time_to_level),
             r.height_lost,
             r.peak_rotor_speed * rpm,
             100.0 * r.saturated_fraction,
@@ -209,18 +233,30 @@ pub fn report_section(dir: &std::path::Path, random: usize) -> Result<String> {
         ));
         figure.get_or_insert(samples);
     }
-    let recoveries: Vec<Recovery> = random_attitudes(random, RANDOM_SEED)
-        .into_iter()
-        .enumerate()
-        .map(|(k, rpy0)| fly(&format!("random {k}"), setup(rpy0, DURATION)).map(|(r, _)| r))
-        .collect::<Result<_>>()?;
-    let sum = summarise(&recoveries);
+    let sum = summarise(&random_recoveries(random)?, DURATION);
     s.push_str(&format!(
-        "| {} random attitudes (seed {RANDOM_SEED}), median / worst | {:.2} / {:.2} | {:.1} / {:.1} | {:.0} | | worst {:.2} |\n",
-        sum.runs, sum.time_to_level.0, sum.time_to_level.1, sum.height_lost.0, sum.height_lost.1, sum.peak_rotor_speed * rpm, sum.final_error
+        "| {} random attitudes (seed {RANDOM_SEED}), median / worst | {:.2} / {:.2} | {:.2} / {:.2} | {:.1} / {:.1} | {:.0} / {:.0} | | worst {:.3} |\n",
+        sum.runs,
+        sum.time_to_level.0,
+        sum.time_to_level.1,
+        sum.time_to_settle.0,
+        sum.time_to_settle.1,
+        sum.height_lost.0,
+        sum.height_lost.1,
+        sum.peak_rotor_speed.0 * rpm,
+        sum.peak_rotor_speed.1 * rpm,
+        sum.final_error
+    ));
+    s.push_str(&format!(
+        "\nSettled: within {SETTLE_DISTANCE} m of the hover point, slower than {SETTLE_SPEED} m/s and Psi < {LEVEL_PSI}, from the time given to the end of the {DURATION} s run, and at least for its last {SETTLE_HOLD} s. {} of the {} random starts settled.\n",
+        sum.runs - sum.unsettled.len(),
+        sum.runs
     ));
     if !sum.failed.is_empty() {
         s.push_str(&format!("\nNever levelled within {DURATION} s: {:?}\n", sum.failed));
+    }
+    if !sum.unsettled.is_empty() {
+        s.push_str(&format!("\nNot settled within {DURATION} s: {:?}\n", sum.unsettled));
     }
     if let Some(samples) = figure {
         let file = "flip_recovery.svg";
@@ -241,31 +277,91 @@ mod tests {
     use quadrotor::vehicle::Vehicle;
 
     #[test]
-    fn flips_of_178_degrees_come_back_to_hover_within_the_rotor_limits() {
-        let w_max = Vehicle::default().w_max;
+    fn flips_of_178_degrees_come_back_to_hover_and_settle_within_the_rotor_limits() {
+        let v = Vehicle::default();
         for (name, rpy0) in flips() {
             let (r, _) = fly(name, setup(rpy0, DURATION)).unwrap();
+            println!("{name}: {r:?}");
             // Ψ = 1 − cos 178° at the start.
             assert!((r.psi0 - (1.0 - 178f64.to_radians().cos())).abs() < 1e-9, "{name}: {}", r.psi0);
+            // Measured 2.1 s: the steepened attitude error turns the vehicle over in about a second
+            // (the thesis' law alone took 4.4 s to leave the saddle at 180°).
             let t = r.time_to_level.unwrap_or_else(|| panic!("{name}: never levelled: {r:?}"));
-            assert!(t < 6.0, "{name}: levelled after {t} s");
-            assert!(r.peak_rotor_speed <= w_max + 1e-9, "{name}: {}", r.peak_rotor_speed);
-            println!("{name}: {r:?}");
+            assert!(t < 3.0, "{name}: levelled after {t} s");
+            // Less than a free fall over the time to level (21.6 m for 2.1 s): the rotors brake
+            // the fall from the moment the thrust points up. Measured 17.3 m (109 m unshaped).
+            assert!(r.height_lost < 0.5 * v.gravity * t * t, "{name}: lost {} m", r.height_lost);
+            // Settled (0.1 m, 0.1 m/s, Ψ < 0.01) for the rest of the run; measured 12.8 s: the climb
+            // back of 17 m at the 5 m/s bound and the braking take about 8 s of it.
+            assert!(r.settled(DURATION), "{name}: not settled: {r:?}");
+            let settle = r.time_to_settle.unwrap();
+            assert!(settle > t + r.height_lost / 5.0 && settle < 15.0, "{name}: settled after {settle} s");
+            assert!(r.final_error < SETTLE_DISTANCE);
+            // The rotors reach their 8000 rpm limit (turning over takes all of it) and no more.
+            assert!(r.peak_rotor_speed <= v.w_max + 1e-9, "{name}: {}", r.peak_rotor_speed);
+            assert!(r.peak_rotor_speed > 0.99 * v.w_max, "{name}: {}", r.peak_rotor_speed);
         }
     }
 
     #[test]
-    fn a_hundred_random_attitudes_all_recover() {
+    fn without_the_recovery_shaping_a_flip_levels_but_does_not_settle() {
+        // The thesis' law with only the hard thrust-vector bounds: it levels, then swings about
+        // the hover point (the limit cycle the shaping removes).
+        let (name, rpy0) = flips()[0];
+        let mut unshaped = setup(rpy0, DURATION);
+        unshaped.controller.shaping.enabled = false;
+        let (r, samples) = fly(name, unshaped).unwrap();
+        assert!(r.time_to_level.is_some(), "{r:?}");
+        assert!(!r.settled(DURATION), "{r:?}");
+        let late_swing = samples.iter().filter(|s| s.t > DURATION - 10.0).map(|s| s.x.xy().norm()).fold(0.0, f64::max);
+        assert!(late_swing > 1.0, "{late_swing}");
+        assert!(r.height_lost > 50.0, "{}", r.height_lost);
+    }
+
+    #[test]
+    fn a_hundred_random_attitudes_all_recover_and_settle() {
+        // 100 x 30 s in the native loop: about 3 s in the test profile.
         let w_max = Vehicle::default().w_max;
-        let mut recoveries = Vec::new();
-        for (k, rpy0) in random_attitudes(100, RANDOM_SEED).into_iter().enumerate() {
-            let (r, _) = fly(&format!("random {k}"), setup(rpy0, DURATION)).unwrap();
-            assert!(r.peak_rotor_speed <= w_max + 1e-9);
-            recoveries.push(r);
+        let recoveries = random_recoveries(100).unwrap();
+        for r in &recoveries {
+            assert!(r.peak_rotor_speed <= w_max + 1e-9, "{r:?}");
         }
-        let s = summarise(&recoveries);
+        let s = summarise(&recoveries, DURATION);
         println!("{s:?}");
-        assert!(s.failed.is_empty(), "{:?}", s.failed);
+        assert!(s.failed.is_empty(), "never levelled: {:?}", s.failed);
+        assert!(s.unsettled.is_empty(), "not settled: {:?}", s.unsettled);
+        // Measured: levelled after 2.1 s (median) and 5.6 s (worst), settled after 12.2 and 21.1 s,
+        // 5.2 and 21.2 m lost.
+        assert!(s.time_to_level.1 < 8.0, "{s:?}");
+        assert!(s.time_to_settle.1 < DURATION - SETTLE_HOLD, "{s:?}");
+        assert!(s.height_lost.1 < 30.0, "{s:?}");
+        assert!(s.final_error < SETTLE_DISTANCE, "{s:?}");
+    }
+
+    #[test]
+    fn settling_is_the_last_stretch_inside_the_ball() {
+        let sample = |t: f64, x: f64, v: f64, psi: f64| Sample {
+            t,
+            psi,
+            x: Vector3::new(x, 0.0, 0.0),
+            v: Vector3::new(v, 0.0, 0.0),
+            rotor_speed: Vector4::zeros(),
+        };
+        // Passing through the ball at 1 s does not count; the stretch from 3 s does.
+        let samples = [
+            sample(0.0, 5.0, 0.0, 0.0),
+            sample(1.0, 0.05, 0.05, 0.0),
+            sample(2.0, 0.2, 0.0, 0.0),
+            sample(3.0, 0.09, 0.09, 0.009),
+            sample(4.0, 0.0, 0.0, 0.0),
+        ];
+        assert_eq!(settle_time(&samples), Some(3.0));
+        // Fast, tilted or out of the ball at the end: not settled.
+        for last in [sample(5.0, 0.0, 0.2, 0.0), sample(5.0, 0.0, 0.0, 0.02), sample(5.0, 0.11, 0.0, 0.0)] {
+            let mut s = samples.to_vec();
+            s.push(last);
+            assert_eq!(settle_time(&s), None);
+        }
     }
 
     #[test]
