@@ -217,7 +217,7 @@ pub fn report_section(dir: &std::path::Path, random: usize) -> Result<String> {
     let rpm = 60.0 / (2.0 * std::f64::consts::PI);
     let time = |t: Option<f64>| t.map(|t| format!("{t:.2}")).unwrap_or_else(|| "never".into());
     let mut s = format!(
-        "| start | time to Psi < 0.01 (s) | time to settle (s) | height lost (m) | peak rotor speed (rpm) | saturated samples | |x - xd| at {DURATION} s (m) |\n|---|---:|---:|---:|---:|---:|---:|\n"
+        "| start | time to Psi < 0.01 (s) | time to settle (s) | height lost (m) | peak rotor speed (rpm) | saturated samples | distance from the hover point at {DURATION} s (m) |\n|---|---:|---:|---:|---:|---:|---:|\n"
     );
     let mut figure = None;
     for (name, rpy0) in flips() {
@@ -291,7 +291,7 @@ mod tests {
             // Less than a free fall over the time to level (21.6 m for 2.1 s): the rotors brake
             // the fall from the moment the thrust points up. Measured 17.3 m (109 m unshaped).
             assert!(r.height_lost < 0.5 * v.gravity * t * t, "{name}: lost {} m", r.height_lost);
-            // Settled (0.1 m, 0.1 m/s, Ψ < 0.01) for the rest of the run; measured 12.8 s: the climb
+            // Settled (0.1 m, 0.1 m/s, Ψ < 0.01) for the rest of the run; measured 12.2 s: the climb
             // back of 17 m at the 5 m/s bound and the braking take about 8 s of it.
             assert!(r.settled(DURATION), "{name}: not settled: {r:?}");
             let settle = r.time_to_settle.unwrap();
@@ -331,7 +331,7 @@ mod tests {
         assert!(s.failed.is_empty(), "never levelled: {:?}", s.failed);
         assert!(s.unsettled.is_empty(), "not settled: {:?}", s.unsettled);
         // Measured: levelled after 2.1 s (median) and 5.6 s (worst), settled after 12.2 and 21.1 s,
-        // 5.2 and 21.2 m lost.
+        // 5.1 and 21.2 m lost.
         assert!(s.time_to_level.1 < 8.0, "{s:?}");
         assert!(s.time_to_settle.1 < DURATION - SETTLE_HOLD, "{s:?}");
         assert!(s.height_lost.1 < 30.0, "{s:?}");
