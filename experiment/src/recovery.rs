@@ -291,11 +291,12 @@ mod tests {
             // Less than a free fall over the time to level (21.6 m for 2.1 s): the rotors brake
             // the fall from the moment the thrust points up. Measured 17.3 m (109 m unshaped).
             assert!(r.height_lost < 0.5 * v.gravity * t * t, "{name}: lost {} m", r.height_lost);
-            // Settled (0.1 m, 0.1 m/s, Ψ < 0.01) for the rest of the run; measured 12.2 s: the climb
-            // back of 17 m at the 5 m/s bound and the braking take about 8 s of it.
+            // Settled (0.1 m, 0.1 m/s, Ψ < 0.01) for the rest of the run; measured 11.5 s. The climb
+            // back at no more than the shaping's vertical speed bound comes after levelling.
             assert!(r.settled(DURATION), "{name}: not settled: {r:?}");
             let settle = r.time_to_settle.unwrap();
-            assert!(settle > t + r.height_lost / 5.0 && settle < 15.0, "{name}: settled after {settle} s");
+            let climb = r.height_lost / quadrotor::control::recovery_shaping::Shaping::default().max_speed_vertical;
+            assert!(settle > t + climb && settle < 14.0, "{name}: settled after {settle} s");
             assert!(r.final_error < SETTLE_DISTANCE);
             // The rotors reach their 8000 rpm limit (turning over takes all of it) and no more.
             assert!(r.peak_rotor_speed <= v.w_max + 1e-9, "{name}: {}", r.peak_rotor_speed);
@@ -330,8 +331,8 @@ mod tests {
         println!("{s:?}");
         assert!(s.failed.is_empty(), "never levelled: {:?}", s.failed);
         assert!(s.unsettled.is_empty(), "not settled: {:?}", s.unsettled);
-        // Measured: levelled after 2.1 s (median) and 5.6 s (worst), settled after 12.2 and 21.1 s,
-        // 5.1 and 21.2 m lost.
+        // Measured: levelled after 2.2 s (median) and 4.4 s (worst), settled after 11.4 and 19.3 s,
+        // 5.2 and 21.2 m lost.
         assert!(s.time_to_level.1 < 8.0, "{s:?}");
         assert!(s.time_to_settle.1 < DURATION - SETTLE_HOLD, "{s:?}");
         assert!(s.height_lost.1 < 30.0, "{s:?}");

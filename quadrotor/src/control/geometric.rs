@@ -642,7 +642,7 @@ mod tests {
     #[test]
     fn shaped_analytic_rates_are_the_rate_of_the_command() {
         // 1.5 m off, moving at (−1, 0.5, 0) m/s, level: the velocity command (3.4 m/s) and the
-        // horizontal demand (11 m/s²) are both past their knees, the thrust vector inside the
+        // horizontal demand (about 11 m/s²) are both past their knees, the thrust vector inside the
         // hard bounds. Along x(t) = x + v t + ea t²/2 with the model's predicted acceleration ea,
         // Ωc is the rate of Rc.
         let c = GeometricController::new(GeometricParameters::default());

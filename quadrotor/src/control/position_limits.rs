@@ -9,7 +9,7 @@
 //!
 //! - before A is formed, the velocity and horizontal acceleration the position loop asks for
 //!   are bounded smoothly, with their derivatives ([`super::recovery_shaping`]: a velocity
-//!   command of at most 3 m/s sideways and 5 m/s up or down, a horizontal demand below
+//!   command of at most 3 m/s sideways and 3 m/s up or down, a horizontal demand below
 //!   12 m/s², 51° of tilt in hover). This replaced a bound of 5 m on the position error, with
 //!   which the vehicle approached at kx 5 / kv ≈ 11 to 14 m/s and fell into a horizontal limit
 //!   cycle of ±10 to 24 m after levelling;

@@ -30,21 +30,33 @@
 //! separately, so that a vehicle far below its reference still brakes and returns sideways.
 //!
 //! Inside the knees, the law is the thesis' one bit for bit: the caller then evaluates the
-//! unshaped expression. With the defaults the knees are at a horizontal velocity command of
-//! 2.1 m/s (0.93 m of horizontal error at the thesis' gains), a vertical one of 3.5 m/s
-//! (1.56 m), a horizontal demand of 8.4 m/s² (0.86 g) and Ψ = 1 (90°). The thesis' flights
-//! never reach them: ideal, errors of a millimetre; SR (seed 1, native loop) at most 0.30 m,
-//! 0.56 m/s of velocity command, 4.0 m/s² of horizontal demand and Ψ = 0.22. A 1 m step from
-//! rest (12.6 m/s² at the thesis' gains) is shaped.
+//! unshaped expression. With the defaults the knees are at a velocity command of 2.1 m/s
+//! (0.93 m of error at the thesis' gains, sideways or vertically), a horizontal demand of
+//! 8.4 m/s² (0.86 g) and Ψ = 1 (90°). The thesis' flights never reach them: ideal, errors of a
+//! millimetre; SR (seed 1, native loop) at most 0.30 m, 0.56 m/s of velocity command, 4.0 m/s²
+//! of horizontal demand and Ψ = 0.22. A 1 m step from rest (12.6 m/s² at the thesis' gains) is
+//! shaped.
 //!
-//! The defaults, measured on the recovery runs of the experiment (two 178° flips and 100
-//! random attitudes, 30 s, thesis vehicle and rotor limits): with the 5 m error bound 100 of
-//! 102 starts did not settle; with these bounds all settle (within 0.1 m, 0.1 m/s, Ψ < 0.01),
-//! the last after 21 s, and the result holds from 9.8 to 17 m/s² of horizontal demand and knees
-//! from 0.5 to 0.7; a horizontal speed bound of 2 m/s leaves 9 starts unsettled at 40 s (the
-//! return from 30 m takes too long), 4 m/s settles all but is closer to the limit cycle.
-//! Without the steepened attitude error the flips lose 109 m of height instead of 17 m and
-//! three random starts do not settle within 40 s.
+//! The defaults, measured in the native loop on the recovery runs of the experiment (two 178°
+//! flips and 100 random attitudes, seed 2010, 30 s, the thesis' vehicle and rotor limits;
+//! settled = within 0.1 m and 0.1 m/s of hover with Ψ < 0.01 over the last 5 s at least):
+//!
+//! - with these bounds all 102 settle, the last after 19.3 s (18.6 to 19.4 s for seeds 1, 7 and
+//!   42; 18.5 s with the QuadSim motor lag of 0.076 s, 19.2 s with the SR sensor noise);
+//! - the horizontal speed bound: 2 m/s leaves one start unsettled (the return from 20 to 30 m
+//!   away is too slow), 2.5 to 6 m/s settle all, 8 m/s leaves one in the limit cycle. 3 m/s is
+//!   kept because a gust upset in the SR condition (the seeds of the robustness sweep on which
+//!   the rotors saturate) is brought back within 3.6 m with it and drifts beyond 10 m on two
+//!   seeds with 4 m/s. The vertical bound matters little (2 to 5 m/s settle all, 3 m/s
+//!   fastest); the horizontal demand may lie between 8 and 13.5 m/s² (at 15 m/s², 55° in
+//!   hover, one start levels only after 18 s and does not settle), the knee between 0.5 and
+//!   0.7 of the bounds. 12 m/s² is 51° of tilt in hover, 9° inside the hard 60° limit, where
+//!   the thrust vector would be clipped and lose its derivatives;
+//! - without the steepened attitude error the flips lose 109 m instead of 17 m and 14 starts do
+//!   not settle; without any shaping (the hard bounds of [`super::position_limits`] only)
+//!   97 do not; with the former 5 m bound on the position error instead of this shaping every
+//!   start levelled but nearly all flew the limit cycle (up to 22 m from the hover point at
+//!   30 s).
 
 use super::attitude_command::Jet3;
 use nalgebra::Vector3;
@@ -73,7 +85,7 @@ impl Default for Shaping {
         Shaping {
             enabled: true,
             max_speed_horizontal: 3.0,
-            max_speed_vertical: 5.0,
+            max_speed_vertical: 3.0,
             max_accel_horizontal: 12.0,
             knee: 0.7,
             attitude_knee_psi: 1.0,
@@ -230,13 +242,13 @@ mod tests {
         let (kx, kv, m) = thesis_gains();
         let s = Shaping::default();
         // 0.25 m and 0.5 m/s off sideways: a velocity command of 0.56 m/s, a horizontal demand of
-        // 12.6 · 0.25 + 5.6 · 0.5 = 5.95 m/s²; vertically 1.5 m low (3.4 m/s of command).
-        let e = [Vector3::new(0.15, -0.2, 1.5), Vector3::new(0.3, -0.4, 0.2), Vector3::zeros(), Vector3::zeros()];
+        // 12.6 · 0.25 + 5.6 · 0.5 = 5.95 m/s²; vertically 0.9 m low (2.03 m/s of command).
+        let e = [Vector3::new(0.15, -0.2, 0.9), Vector3::new(0.3, -0.4, 0.2), Vector3::zeros(), Vector3::zeros()];
         assert!(s.pd_term(&kx, &kv, m, &e).is_none());
-        // Past a knee: 0.5 m/s more sideways (8.75 m/s²), or 1.6 m low (3.6 m/s).
+        // Past a knee: 0.5 m/s more sideways (8.75 m/s²), or 1 m low (2.25 m/s).
         let faster = [e[0], Vector3::new(0.6, -0.8, 0.2), e[2], e[3]];
         assert!(s.pd_term(&kx, &kv, m, &faster).is_some());
-        let lower = [Vector3::new(0.15, -0.2, 1.6), e[1], e[2], e[3]];
+        let lower = [Vector3::new(0.15, -0.2, 1.0), e[1], e[2], e[3]];
         assert!(s.pd_term(&kx, &kv, m, &lower).is_some());
         let off = Shaping { enabled: false, ..Shaping::default() };
         let far = [Vector3::new(30.0, 0.0, 100.0), Vector3::zeros(), Vector3::zeros(), Vector3::zeros()];
@@ -251,7 +263,7 @@ mod tests {
         let e = [Vector3::new(30.0, 0.0, 100.0), Vector3::zeros(), Vector3::zeros(), Vector3::zeros()];
         let p = s.pd_term(&kx, &kv, m, &e).unwrap();
         assert!(p.value.xy().norm() < m * s.max_accel_horizontal);
-        // The vertical demand is kv times a bounded climb rate: below kv · 5 m/s, well above its knee.
+        // The vertical demand is kv times a bounded climb rate: below kv · 3 m/s, well above its knee.
         assert!(p.value.z <= kv.z * s.max_speed_vertical && p.value.z > kv.z * 0.9 * s.max_speed_vertical);
         // 5 m off (11 m/s unshaped) and moving towards the target: the demand changes sign just
         // below the speed bound, which the velocity command approaches from below.
