@@ -247,6 +247,10 @@ impl GeometricParameters {
         if !(s.knee > 0.0 && s.knee < 1.0) {
             return Err(InvalidParameter::new("shaping_knee", s.knee, "must be in (0, 1)"));
         }
+        // Ψ = 1 − cos θ lies in [0, 2].
+        if !(s.attitude_knee_psi > 0.0 && s.attitude_knee_psi < 2.0) {
+            return Err(InvalidParameter::new("shaping_knee_psi", s.attitude_knee_psi, "must be in (0, 2)"));
+        }
         let i = &self.integral;
         for (name, gain) in [("kIx", &i.kix), ("kIR", &i.kir)] {
             if gain.iter().any(|k| !(*k >= 0.0)) {
@@ -297,7 +301,8 @@ pub struct GeometricOutput {
     pub e_ir: Vector3<f64>,
     /// True if the allocation could not produce f and M within the rotor limits.
     pub saturated: bool,
-    /// True if the recovery shaping bounded the position loop's demand on this sample.
+    /// True if the recovery shaping acted on this sample (bounded the position loop's demand or
+    /// steepened the attitude error).
     pub shaped: bool,
 }
 
@@ -786,6 +791,12 @@ mod tests {
         assert_eq!(p.validate().unwrap_err().name, "kv");
         let p = GeometricParameters { sample_period: 0.0, ..Default::default() };
         assert_eq!(p.validate().unwrap_err().name, "sample_period");
+        let mut p = GeometricParameters::default();
+        p.shaping.max_speed_horizontal = 0.0;
+        assert_eq!(p.validate().unwrap_err().name, "max_speed_horizontal");
+        let mut p = GeometricParameters::default();
+        p.shaping.knee = 1.0;
+        assert_eq!(p.validate().unwrap_err().name, "shaping_knee");
         assert!(GeometricParameters::default().validate().is_ok());
     }
 }

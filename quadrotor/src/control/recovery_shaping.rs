@@ -65,8 +65,8 @@ use serde::{Deserialize, Serialize};
 /// The bounds of the shaping.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Shaping {
-    /// Off: the position loop is the thesis' law (only the hard bounds of
-    /// [`super::position_limits`] apply).
+    /// Off: the thesis' law everywhere (only the hard bounds of [`super::position_limits`]
+    /// apply; measured: a 178° flip then levels but is 92 m from the hover point after 30 s).
     pub enabled: bool,
     /// Bound of the horizontal speed the position error asks for, m/s.
     pub max_speed_horizontal: f64,
