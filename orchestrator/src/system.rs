@@ -123,12 +123,13 @@ pub struct System {
     _unpacked: Option<TempDir>,
 }
 
-fn line_of(text: &str, offset: usize) -> usize {
+/// The 1-based line of byte `offset` in `text` (for errors that name a line of a file).
+pub fn line_of(text: &str, offset: usize) -> usize {
     text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
 }
 
 /// Converts a TOML value into values for consecutive elements (nested arrays row-major).
-pub(crate) fn to_values(v: &toml::Value, out: &mut Vec<Value>) -> std::result::Result<(), String> {
+pub fn to_values(v: &toml::Value, out: &mut Vec<Value>) -> std::result::Result<(), String> {
     match v {
         toml::Value::Float(x) => out.push(Value::Float(*x)),
         toml::Value::Integer(i) => out.push(Value::Int(*i)),

@@ -327,7 +327,7 @@ impl Supervisor {
 /// While one lives, SIGINT and SIGTERM are noted ([`interruption`]) instead of ending this
 /// process. Nested guards (a pool's, then each of its runs') share one installation: the
 /// outermost clears the note and installs the handler, and the handler goes with it.
-pub(crate) struct CatchInterruptions(());
+pub struct CatchInterruptions(());
 
 const CAUGHT: [libc::c_int; 2] = [libc::SIGINT, libc::SIGTERM];
 
@@ -335,7 +335,8 @@ const CAUGHT: [libc::c_int; 2] = [libc::SIGINT, libc::SIGTERM];
 static GUARDS: Mutex<(usize, Option<[libc::sigaction; 2]>)> = Mutex::new((0, None));
 
 impl CatchInterruptions {
-    pub(crate) fn install() -> CatchInterruptions {
+    /// Notes SIGINT and SIGTERM until the guard is dropped.
+    pub fn install() -> CatchInterruptions {
         let mut guards = GUARDS.lock().unwrap_or_else(|e| e.into_inner());
         if guards.0 == 0 {
             INTERRUPTED.store(0, Ordering::Relaxed);

@@ -1,0 +1,226 @@
+//! Running cases: one case is one execution of its system with the case's start values,
+//! recorded in memory, then its metrics. Cases run in threads of this process or in worker
+//! processes of `orchestrator::isolation::pool`; a case that errs, crashes or exceeds its
+//! time limit is a row saying so, and the others go on.
+
+use std::path::PathBuf;
+use std::process::Command;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use experiment::flight::Record;
+use orchestrator::isolation::pool::{self, JobEnd, Pool};
+use orchestrator::isolation::rows::announce_units;
+use orchestrator::isolation::supervisor::{interruption, CatchInterruptions};
+use orchestrator::isolation::{Channel, Limits};
+use orchestrator::system::BuildOptions;
+use orchestrator::{CsvRecorder, Error, ErrorKind, MemoryObserver, Observer, Result};
+
+use crate::study::Study;
+use crate::table::{Row, Status};
+
+/// How each case runs.
+#[derive(Clone, Debug, Default)]
+pub struct CaseOptions {
+    /// Stop a case after this much wall time (it is then a `timeout` row).
+    pub timeout: Option<Duration>,
+    /// Where the series of the cases the study keeps are written (`case-<i>.csv`); none
+    /// are kept without it.
+    pub series_dir: Option<PathBuf>,
+}
+
+/// Where cases run.
+pub enum Workers<'a> {
+    /// Threads of this process: no start-up cost, but an FMU that crashes ends the process,
+    /// and a time limit can stop a case only between two recorded rows.
+    Threads(usize),
+    /// Worker processes (each `command`, which must end in [`serve`]): an FMU that crashes
+    /// or hangs costs only its case.
+    Processes {
+        /// Worker processes at once.
+        workers: usize,
+        /// Makes the command that starts one worker.
+        command: &'a (dyn Fn() -> Command + Sync),
+    },
+}
+
+/// Stops a run whose wall time is up, between two rows.
+struct Deadline {
+    at: Option<Instant>,
+    hit: bool,
+}
+
+impl Observer for Deadline {
+    fn start(&mut self, _columns: &[String]) -> Result<()> {
+        Ok(())
+    }
+
+    fn record(&mut self, _time: f64, _values: &[f64]) -> Result<()> {
+        if self.at.is_some_and(|at| Instant::now() > at) {
+            self.hit = true;
+            return Err(Error::new(ErrorKind::Usage, "the time limit of the case is up"));
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+impl Study {
+    /// Runs case `index` in this process and returns its row; never errs (a failure is the
+    /// row's status). `watch` is the channel of a supervised worker.
+    pub fn run_case(&self, index: u64, options: &CaseOptions, watch: Option<Arc<Channel>>) -> Row {
+        let started = Instant::now();
+        let case = match self.case(index) {
+            Ok(c) => c,
+            Err(e) => return Row::failed(index, Vec::new(), Status::Failed, e.to_string(), None),
+        };
+        let build = BuildOptions { stop: self.stop(), starts: case.starts.clone(), watch, ..BuildOptions::default() };
+        let mut memory = MemoryObserver::default();
+        let mut deadline = Deadline { at: options.timeout.map(|t| started + t), hit: false };
+        let series = match (&options.series_dir, self.keeps_series(index)) {
+            (Some(dir), true) => {
+                let created = std::fs::create_dir_all(dir)
+                    .map_err(|e| Error::io(dir, "cannot create", e))
+                    .and_then(|()| CsvRecorder::create(&dir.join(format!("case-{index}.csv"))));
+                match created {
+                    Ok(csv) => Some(csv),
+                    Err(e) => return Row::failed(index, case.values, Status::Failed, e.to_string(), None),
+                }
+            }
+            _ => None,
+        };
+        let system = &self.systems()[case.system];
+        let result = system.instantiate(&build).and_then(|execution| {
+            let mut series = series;
+            let mut observers: Vec<&mut dyn Observer> = vec![&mut memory, &mut deadline];
+            if let Some(csv) = series.as_mut() {
+                observers.push(csv);
+            }
+            execution.run(&mut observers).map(|_| ())
+        });
+        let wall = Some(started.elapsed().as_secs_f64());
+        if let Err(e) = result {
+            let status = if deadline.hit { Status::Timeout } else { Status::Failed };
+            let message = if deadline.hit {
+                format!(
+                    "the case did not finish within {} s (stopped at t = {})",
+                    options.timeout.unwrap_or_default().as_secs_f64(),
+                    memory.times.last().copied().unwrap_or(0.0)
+                )
+            } else {
+                e.to_string()
+            };
+            return Row::failed(index, case.values, status, message, wall);
+        }
+        let record = Record::from(memory);
+        let mut thesis = crate::thesis::Cache::default();
+        let metrics: std::result::Result<Vec<f64>, String> =
+            self.metrics().iter().map(|m| m.of(&record, &mut thesis)).collect();
+        match metrics {
+            Ok(metrics) => Row {
+                case: index,
+                parameters: case.values,
+                metrics,
+                status: Status::Ok,
+                message: String::new(),
+                wall_time: Some(started.elapsed().as_secs_f64()),
+            },
+            Err(m) => Row::failed(index, case.values, Status::Failed, m, wall),
+        }
+    }
+
+    /// Runs `cases` on `workers` and calls `on_row` with each row as it ends (from the
+    /// workers' threads, in any order). Returns the signal (SIGINT, SIGTERM) that stopped
+    /// the run, if one did: the cases that had not ended then get no row. Errs only when the
+    /// workers cannot work at all (a worker process cannot be started).
+    pub fn run_cases(
+        &self,
+        cases: &[u64],
+        workers: &Workers,
+        options: &CaseOptions,
+        on_row: &(dyn Fn(Row) + Sync),
+    ) -> Result<Option<i32>> {
+        match workers {
+            Workers::Threads(n) => Ok(self.run_in_threads(cases, *n, options, on_row)),
+            Workers::Processes { workers, command } => {
+                let pool = Pool {
+                    workers: *workers,
+                    limits: Limits { run: options.timeout, call: options.timeout },
+                    capacity: 1 << 16,
+                };
+                let columns = self.columns();
+                pool.run(cases.iter().map(|c| *c as usize).collect(), *command, &|i, end| {
+                    let case = i as u64;
+                    let row = match end {
+                        JobEnd::Done(bytes) => Row::from_csv(&String::from_utf8_lossy(&bytes), &columns)
+                            .unwrap_or_else(|m| {
+                                self.failed_row(case, Status::Failed, format!("a worker answered a malformed row: {m}"))
+                            }),
+                        // The pool's words for its time limits (see the supervisor's report).
+                        JobEnd::Failed(m)
+                            if m.contains("did not finish within") || m.contains("did not return within") =>
+                        {
+                            self.failed_row(case, Status::Timeout, m)
+                        }
+                        JobEnd::Failed(m) => self.failed_row(case, Status::Failed, m),
+                    };
+                    on_row(row);
+                })
+            }
+        }
+    }
+
+    /// A row for a case that ended without its own answer (its worker died or was stopped).
+    fn failed_row(&self, case: u64, status: Status, message: String) -> Row {
+        let parameters = self.case(case).map(|c| c.values).unwrap_or_default();
+        Row::failed(case, parameters, status, message, None)
+    }
+
+    fn run_in_threads(
+        &self,
+        cases: &[u64],
+        threads: usize,
+        options: &CaseOptions,
+        on_row: &(dyn Fn(Row) + Sync),
+    ) -> Option<i32> {
+        let _signals = CatchInterruptions::install();
+        let queue = Mutex::new(cases.iter());
+        let panicked = AtomicBool::new(false);
+        std::thread::scope(|s| {
+            for _ in 0..threads.clamp(1, cases.len().max(1)) {
+                s.spawn(|| loop {
+                    if interruption().is_some() {
+                        break;
+                    }
+                    let Some(&case) = queue.lock().ok().and_then(|mut q| q.next()) else { break };
+                    let row =
+                        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.run_case(case, options, None)))
+                            .unwrap_or_else(|_| {
+                                panicked.store(true, Ordering::Relaxed);
+                                self.failed_row(case, Status::Failed, format!("case {case} panicked"))
+                            });
+                    // A case stopped by the signal is not finished: it gets no row.
+                    if interruption().is_some() && row.status != Status::Ok {
+                        break;
+                    }
+                    on_row(row);
+                });
+            }
+        });
+        interruption()
+    }
+}
+
+/// A worker process's side of [`Workers::Processes`]: runs the case numbers read from
+/// standard input and answers each with its row as CSV, until the input ends.
+pub fn serve(study: &Study, options: &CaseOptions) -> Result<()> {
+    pool::serve(|i, channel| {
+        let case = study.case(i as u64).map_err(|e| e.to_string())?;
+        announce_units(channel, &study.systems()[case.system].unit_names()).map_err(|e| e.to_string())?;
+        Ok(study.run_case(i as u64, options, Some(channel.clone())).to_csv(&study.columns()).into_bytes())
+    })
+}
