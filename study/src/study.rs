@@ -86,6 +86,20 @@ impl Study {
                 one.map_err(|why| Error::config(path, Some(m.line), format!("metric '{}': {why}", m.name)))?;
             }
         }
+        let mut set_by: std::collections::BTreeMap<String, &str> = Default::default();
+        for f in &definition.factors {
+            let paths: Vec<String> = match &f.target {
+                Target::Variable(p) => vec![p.clone()],
+                Target::Scaled(bases) => bases.iter().map(|(p, _)| p.clone()).collect(),
+                Target::System => Vec::new(),
+            };
+            for p in paths {
+                if let Some(other) = set_by.insert(p.clone(), &f.name) {
+                    let message = format!("factor '{}' sets '{p}', which factor '{other}' sets too", f.name);
+                    return Err(Error::config(path, Some(f.line), message));
+                }
+            }
+        }
         let names: Vec<&str> = definition.metrics.iter().map(|m| m.name.as_str()).collect();
         for f in &definition.factors {
             if names.contains(&f.name.as_str()) || ["case", "status", "message", "wall_time"].contains(&f.name.as_str())

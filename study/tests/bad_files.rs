@@ -1,0 +1,55 @@
+//! Bad study files are refused with the file and the line of the culprit.
+
+mod common;
+
+use common::{shared_fmu, Scratch};
+use study::Study;
+
+fn error(body: &str) -> String {
+    let dir = Scratch::new(&format!("bad-{:x}", body.len() * 31 + body.bytes().map(|b| b as usize).sum::<usize>()));
+    let fmu = shared_fmu("fmi3-reference/Dahlquist.fmu");
+    dir.write(
+        "system.toml",
+        &format!("[master]\nstop = 1.0\n[instances.a]\nfmu = \"{}\"\nperiod = 0.1\n", fmu.display()),
+    );
+    let path = dir.write("study.toml", &format!("system = \"system.toml\"\n{body}"));
+    match Study::load(&path) {
+        Ok(_) => panic!("accepted:\n{body}"),
+        Err(e) => e.to_string().replace(&dir.0.display().to_string(), "DIR"),
+    }
+}
+
+#[test]
+fn each_error_names_file_and_line() {
+    let cases = [
+        ("[factors]\na.k = [1.0]\na.q = [1.0, 2.0]\n", "DIR/study.toml:4: factor 'a.q': unknown variable 'q'"),
+        ("[factors]\n\"a.x\" = { uniform = [0.0, 1.0] }\n", "DIR/study.toml:3: factor 'a.x': 'a.x' is a continuous output: a factor sets a value, so it must be a parameter or an input"),
+        ("[factors]\na.k = []\n", "DIR/study.toml:3: factor 'a.k': has no values"),
+        ("[factors]\na.k = { linspace = [0.0, 1.0, 0] }\n", "DIR/study.toml:3: factor 'a.k': linspace needs finite ends and a count >= 1"),
+        ("\n[factors]\na.k = { from = 5, to = 4 }\n", "DIR/study.toml:4: factor 'a.k': the range from 5 to 4 is empty"),
+        ("[factors]\na.k = { normal = [1.0, -0.5] }\n", "DIR/study.toml:3: factor 'a.k': normal needs a standard deviation > 0, not -0.5"),
+        ("[factors]\na.k = { uniform = [2.0, 1.0] }\n", "DIR/study.toml:3: factor 'a.k': uniform needs low < high"),
+        ("[factors]\na.k = { lognormal = [0.0] }\n", "DIR/study.toml:3: factor 'a.k': lognormal is [mu, sigma of the logarithm]"),
+        // An unknown distribution reads as a variable `k.gamma` (TOML's dotted keys).
+        ("[factors]\na.k = { gamma = [1.0, 2.0] }\n", "DIR/study.toml:3: factor 'a.k.gamma': unknown variable 'k.gamma'"),
+        ("[factors]\na.k = { uniform = [1.0, 2.0], gamma = [1.0] }\n", "DIR/study.toml:3: a factor's table takes only"),
+        ("[metrics]\nz = { final = \"a.y\" }\n", "DIR/study.toml:3: metric 'z': unknown variable 'y'"),
+        ("[metrics]\nz = { final = \"a.x\", min = \"a.x\" }\n", "DIR/study.toml:3: metric 'z': give exactly one of"),
+        ("[metrics]\nz = { thesis = \"IAE w\" }\n", "DIR/study.toml:3: metric 'z': 'IAE w' is not an index of Table 5.2"),
+        ("[factors]\na.k = [1.0]\nm = { values = [1.0], scales = { \"a.k\" = 2.0 } }\n", "DIR/study.toml:4: factor 'm' sets 'a.k', which factor 'a.k' sets too"),
+        ("samples = 0\n", "DIR/study.toml:2: samples 0 must be >= 1"),
+        ("sed = 1\n", "DIR/study.toml:2: unknown field `sed`"),
+    ];
+    for (body, expected) in cases {
+        let e = error(body);
+        assert!(e.starts_with(expected), "for\n{body}got:      {e}\nexpected: {expected}");
+    }
+}
+
+#[test]
+fn an_unknown_system_names_the_line_of_system() {
+    let dir = Scratch::new("bad-system");
+    let path = dir.write("study.toml", "seed = 1\nsystem = \"missing.toml\"\n");
+    let e = Study::load(&path).err().expect("refused").to_string();
+    assert!(e.starts_with(&format!("{}:2: system {}", path.display(), dir.0.join("missing.toml").display())), "{e}");
+}

@@ -1,0 +1,88 @@
+//! What the study tests share: a scratch folder, the third-party FMUs, the misbehaving FMU,
+//! and this test binary as a study's worker process.
+// Each test binary uses a part of it.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+/// A scratch folder, removed when dropped.
+pub struct Scratch(pub PathBuf);
+
+impl Scratch {
+    pub fn new(name: &str) -> Scratch {
+        let dir = std::env::temp_dir().join(format!("study-test-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        Scratch(dir)
+    }
+
+    /// Writes `text` into `name` in the folder; returns its path.
+    pub fn write(&self, name: &str, text: &str) -> PathBuf {
+        let path = self.0.join(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// A third-party FMU below `../shared/fmus/` of the repository.
+pub fn shared_fmu(relative: &str) -> PathBuf {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/fmus").join(relative);
+    assert!(p.is_file(), "third-party FMU missing: {}", p.display());
+    p
+}
+
+/// Builds the misbehaving FMI 2.0 FMU (`tests/fmus/misbehaving`) into `dir`.
+pub fn misbehaving_fmu(dir: &Path) -> PathBuf {
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fmus/misbehaving");
+    let library = dir.join("misbehaving.so");
+    let status = Command::new("cc")
+        .args(["-shared", "-fPIC", "-O1", "-o"])
+        .arg(&library)
+        .arg(source.join("misbehaving.c"))
+        .status()
+        .expect("a C compiler (cc)");
+    assert!(status.success(), "cc failed");
+    let fmu = dir.join("misbehaving.fmu");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+    let options = zip::write::SimpleFileOptions::default();
+    zip.start_file("modelDescription.xml", options).unwrap();
+    std::io::copy(&mut std::fs::File::open(source.join("modelDescription.xml")).unwrap(), &mut zip).unwrap();
+    zip.start_file("binaries/linux64/misbehaving.so", options).unwrap();
+    std::io::copy(&mut std::fs::File::open(&library).unwrap(), &mut zip).unwrap();
+    zip.finish().unwrap();
+    fmu
+}
+
+/// The variable that makes this test binary a worker serving the study it names.
+pub const WORKER: &str = "STUDY_TEST_WORKER";
+
+/// Serves the study named by [`WORKER`], if set (called by a test named `worker_role`).
+pub fn serve_if_worker() {
+    let Ok(path) = std::env::var(WORKER) else { return };
+    let study = study::Study::load(Path::new(&path)).unwrap();
+    let timeout =
+        std::env::var("STUDY_TEST_TIMEOUT").ok().map(|s| std::time::Duration::from_secs_f64(s.parse().unwrap()));
+    study::serve(&study, &study::CaseOptions { timeout, series_dir: None }).unwrap();
+    std::process::exit(0);
+}
+
+/// A command that starts this test binary as a worker for the study at `path`.
+pub fn worker_command(path: &Path, test: &str) -> impl Fn() -> Command + Sync {
+    let path = path.to_path_buf();
+    let test = test.to_string();
+    move || {
+        let mut c = Command::new(std::env::current_exe().unwrap());
+        c.args(["--exact", &test, "--test-threads=1", "--quiet"])
+            .env(WORKER, &path)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null());
+        c
+    }
+}

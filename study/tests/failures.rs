@@ -1,0 +1,57 @@
+//! Failure is a result: a case whose FMU segfaults is a failed row naming the call, one that
+//! hangs past the time limit is a timeout row, and the others are done.
+
+mod common;
+
+use std::sync::Mutex;
+
+use common::{misbehaving_fmu, serve_if_worker, worker_command, Scratch};
+use study::{CaseOptions, Status, Study, Workers};
+
+#[test]
+fn worker_role() {
+    serve_if_worker();
+}
+
+#[test]
+fn a_segfaulting_case_fails_alone_and_a_hanging_one_times_out() {
+    let dir = Scratch::new("failures");
+    let fmu = misbehaving_fmu(&dir.0);
+    dir.write(
+        "system.toml",
+        &format!(
+            "record = [\"bad.y\"]\n[master]\nstop = 2.0\n[instances.bad]\nfmu = \"{}\"\nperiod = 0.1\n",
+            fmu.display()
+        ),
+    );
+    // mode 1 dereferences a bad pointer at t = 1 s, mode 4 never returns from that step.
+    let path = dir.write(
+        "study.toml",
+        "system = \"system.toml\"\n[factors]\nbad.mode = [0, 1, 0, 4, 0]\n[metrics]\ny_end = { final = \"bad.y\" }\n",
+    );
+    let study = Study::load(&path).unwrap();
+    std::env::set_var("STUDY_TEST_TIMEOUT", "1.5");
+    let command = worker_command(&path, "worker_role");
+    let rows = Mutex::new(Vec::new());
+    let options = CaseOptions { timeout: Some(std::time::Duration::from_secs_f64(1.5)), series_dir: None };
+    let signal = study
+        .run_cases(&[0, 1, 2, 3, 4], &Workers::Processes { workers: 2, command: &command }, &options, &|r| {
+            rows.lock().unwrap().push(r)
+        })
+        .unwrap();
+    assert_eq!(signal, None);
+    let mut rows = rows.into_inner().unwrap();
+    rows.sort_by_key(|r| r.case);
+    let statuses: Vec<Status> = rows.iter().map(|r| r.status).collect();
+    assert_eq!(statuses, [Status::Ok, Status::Failed, Status::Ok, Status::Timeout, Status::Ok]);
+    assert_eq!(
+        rows[1].message,
+        "instance 'bad' in fmi2DoStep at t = 0.9: the process crashed (signal 11, SIGSEGV, invalid memory access)"
+    );
+    assert!(rows[3].message.contains("within 1.5 s"), "{}", rows[3].message);
+    // The misbehaving FMU's output is the time: y(2 s) = 2 in the cases that ran through.
+    for r in [&rows[0], &rows[2], &rows[4]] {
+        assert_eq!(r.metrics, vec![2.0]);
+    }
+    assert_eq!(rows[1].parameters, vec![orchestrator::variables::Value::Int(1)], "a failed row keeps its parameters");
+}
