@@ -22,7 +22,8 @@ Examples:
   cosim run system.toml --output out.csv    choose the results file
   cosim run system.toml --algorithm jacobi --stop 2.5 --quiet
   cosim export system.toml -o system.ssp    write the system as an SSP archive
-  cosim inspect BouncingBall.fmu            FMI version, capabilities, variables"
+  cosim inspect BouncingBall.fmu            FMI version, capabilities, variables
+  cosim study scenarios/sr_study.toml       a parameter study: a table of metrics per case"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -41,6 +42,8 @@ enum Command {
     Thesis(commands::thesis::Args),
     /// The SR runs over many seeds (and model errors), with statistics.
     Sweep(commands::sweep::Args),
+    /// A parameter study over any system: factors, cases, a table of metrics (study/README.md).
+    Study(commands::study::Args),
     /// Time the thesis flight through the FMUs against the same models called natively.
     Bench(commands::bench::Args),
 }
@@ -53,6 +56,7 @@ fn main() -> ExitCode {
         Command::Inspect(args) => commands::inspect::run(&args),
         Command::Thesis(args) => commands::thesis::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
+        Command::Study(args) => commands::study::run(&args),
         Command::Bench(args) => commands::bench::run(&args),
     };
     match result {

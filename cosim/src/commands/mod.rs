@@ -5,6 +5,7 @@ pub mod export;
 pub mod inspect;
 pub mod run;
 mod scenario_args;
+pub mod study;
 pub mod sweep;
 pub mod thesis;
 
