@@ -77,7 +77,7 @@ fn a_segfault_is_a_row_ctrl_c_keeps_the_rows_and_resume_and_shards_finish_the_ta
     assert_eq!(kept[1], "0,0,2.0,ok,");
     assert_eq!(
         kept[2],
-        "1,1,,failed,instance 'bad' in fmi2DoStep at t = 0.9: the process crashed (signal 11, SIGSEGV, invalid memory access)"
+        "1,1,,failed,\"instance 'bad' in fmi2DoStep at t = 0.9: the process crashed (signal 11, SIGSEGV, invalid memory access)\""
     );
 
     let resumed =
