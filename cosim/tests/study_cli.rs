@@ -98,7 +98,8 @@ fn a_segfault_is_a_row_ctrl_c_keeps_the_rows_and_resume_and_shards_finish_the_ta
         let s = cosim(&["study.toml", "--shard", &shard, "--quiet", "--out", &out, "--timeout", "1"], &dir)
             .output()
             .unwrap();
-        assert_eq!(s.status.code(), Some(2), "{}", String::from_utf8_lossy(&s.stderr));
+        // Shard 0 holds cases 0, 2, 4, all fine; shard 1 the crash and the hang.
+        assert_eq!(s.status.code(), Some(if k == 0 { 0 } else { 2 }), "{}", String::from_utf8_lossy(&s.stderr));
     }
     let merged = cosim(&["merge", "merged", "shard-0", "shard-1"], &dir).output().unwrap();
     assert!(merged.status.success(), "{}", String::from_utf8_lossy(&merged.stderr));
