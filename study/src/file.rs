@@ -303,7 +303,7 @@ fn levels_of(
     let numbers = |v: &Spanned<toml::Value>, n: usize, what: &str| -> Result<Vec<f64>> {
         let list = v.get_ref().as_array().filter(|a| a.len() == n);
         let parsed: Option<Vec<f64>> =
-            list.map(|a| a.iter().map(|x| x.as_float().or(x.as_integer().map(|i| i as f64))).collect()).flatten();
+            list.and_then(|a| a.iter().map(|x| x.as_float().or(x.as_integer().map(|i| i as f64))).collect());
         parsed.ok_or_else(|| err(v.span(), format!("{} is [{what}]", keys.join(", "))))
     };
     let integer = |v: &Spanned<toml::Value>, key: &str| -> Result<i64> {
