@@ -63,3 +63,15 @@ pub use run::{serve, CaseOptions, Workers};
 pub use selection::Selection;
 pub use study::{Case, Study};
 pub use table::{Columns, Row, Status, Table};
+
+#[cfg(test)]
+mod tests {
+    /// A study and its rows can be shared between threads (the Python package holds one
+    /// across calls).
+    #[test]
+    fn studies_and_rows_are_send_and_sync() {
+        fn send_sync<T: Send + Sync>() {}
+        send_sync::<crate::Study>();
+        send_sync::<crate::Table>();
+    }
+}

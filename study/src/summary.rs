@@ -1,12 +1,14 @@
 //! The Markdown summary of a table: per metric, over the cases that ended ok, the number of
 //! finite values, mean, standard deviation, 5/50/95 % (`experiment::stats`, numpy's default
-//! percentile rule); then the cases that failed or timed out, with their messages.
+//! percentile rule), a table per system (per level of the text factors); then the cases that failed or timed out, with their messages.
 
 use std::fmt::Write as _;
 
 use experiment::stats::Summary;
 
-use crate::table::{Status, Table};
+use orchestrator::variables::Value;
+
+use crate::table::{Kind, Row, Status, Table};
 
 /// Failed cases listed by name; the rest are counted.
 const LISTED: usize = 20;
@@ -23,19 +25,48 @@ pub fn markdown(table: &Table, title: &str) -> String {
         count(Status::Failed),
         count(Status::Timeout)
     );
-    s.push_str("| metric | n | mean | std | p5 | p50 | p95 |\n|---|---:|---:|---:|---:|---:|---:|\n");
-    for (k, name) in table.columns.metrics.iter().enumerate() {
-        let values: Vec<f64> = ok.iter().filter_map(|r| r.metrics.get(k).copied()).filter(|v| v.is_finite()).collect();
-        let m = Summary::of(&values);
-        let _ = writeln!(
-            s,
-            "| {name} | {} | {:.6} | {:.6} | {:.6} | {:.6} | {:.6} |",
-            m.n, m.mean, m.std, m.p5, m.p50, m.p95
-        );
+    // One table per combination of text levels (the system, when there are several): metrics
+    // of different systems pooled would mean little.
+    let text: Vec<usize> =
+        table.columns.factors.iter().enumerate().filter(|(_, (_, k))| *k == Kind::Str).map(|(i, _)| i).collect();
+    let mut groups: Vec<(String, Vec<&Row>)> = Vec::new();
+    for r in &ok {
+        let label: Vec<String> = text
+            .iter()
+            .map(|&i| {
+                format!(
+                    "{} = {}",
+                    table.columns.factors[i].0,
+                    r.parameters.get(i).map(Value::brief).unwrap_or_default()
+                )
+            })
+            .collect();
+        let label = label.join(", ");
+        match groups.iter_mut().find(|(l, _)| *l == label) {
+            Some((_, rows)) => rows.push(r),
+            None => groups.push((label, vec![r])),
+        }
+    }
+    for (label, rows) in &groups {
+        if !label.is_empty() {
+            let _ = writeln!(s, "## {label}\n");
+        }
+        s.push_str("| metric | n | mean | std | p5 | p50 | p95 |\n|---|---:|---:|---:|---:|---:|---:|\n");
+        for (k, name) in table.columns.metrics.iter().enumerate() {
+            let values: Vec<f64> =
+                rows.iter().filter_map(|r| r.metrics.get(k).copied()).filter(|v| v.is_finite()).collect();
+            let m = Summary::of(&values);
+            let _ = writeln!(
+                s,
+                "| {name} | {} | {:.6} | {:.6} | {:.6} | {:.6} | {:.6} |",
+                m.n, m.mean, m.std, m.p5, m.p50, m.p95
+            );
+        }
+        s.push('\n');
     }
     let bad: Vec<_> = table.rows.iter().filter(|r| r.status != Status::Ok).collect();
     if !bad.is_empty() {
-        s.push_str("\n## Cases that did not end ok\n\n");
+        s.push_str("## Cases that did not end ok\n\n");
         for r in bad.iter().take(LISTED) {
             let _ = writeln!(s, "- case {} {}: {}", r.case, r.status.as_str(), r.message.lines().next().unwrap_or(""));
         }
@@ -56,8 +87,7 @@ pub fn markdown(table: &Table, title: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::table::{Columns, Row};
-    use orchestrator::variables::Value;
+    use crate::table::Columns;
 
     #[test]
     fn statistics_are_over_ok_cases_and_failures_are_listed() {

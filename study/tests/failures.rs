@@ -55,3 +55,26 @@ fn a_segfaulting_case_fails_alone_and_a_hanging_one_times_out() {
     }
     assert_eq!(rows[1].parameters, vec![orchestrator::variables::Value::Int(1)], "a failed row keeps its parameters");
 }
+
+#[test]
+fn a_time_limit_stops_a_case_in_a_thread_between_two_rows() {
+    let dir = Scratch::new("thread-timeout");
+    let fmu = common::shared_fmu("fmi3-reference/Dahlquist.fmu");
+    // 10^7 steps of 0.1 s: far more than 0.2 s of computing.
+    dir.write(
+        "system.toml",
+        &format!("[master]\nstop = 1e6\n[instances.a]\nfmu = \"{}\"\nperiod = 0.1\n", fmu.display()),
+    );
+    let path = dir.write("study.toml", "system = \"system.toml\"\n[factors]\na.k = [1.0, 2.0]\n");
+    let study = Study::load(&path).unwrap();
+    let rows = Mutex::new(Vec::new());
+    let options = CaseOptions { timeout: Some(std::time::Duration::from_millis(200)), series_dir: None };
+    let started = std::time::Instant::now();
+    study.run_cases(&[0, 1], &Workers::Threads(2), &options, &|r| rows.lock().unwrap().push(r)).unwrap();
+    assert!(started.elapsed().as_secs_f64() < 5.0);
+    for r in rows.into_inner().unwrap() {
+        assert_eq!(r.status, Status::Timeout, "{}", r.message);
+        assert!(r.message.starts_with("the case did not finish within 0.2 s (stopped at t = "), "{}", r.message);
+        assert!(r.wall_time.unwrap() >= 0.2);
+    }
+}
