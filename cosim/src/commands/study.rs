@@ -188,10 +188,10 @@ pub fn run(args: &Args) -> CommandResult {
     Ok(if bad == 0 { ExitCode::SUCCESS } else { ExitCode::from(2) })
 }
 
-/// `--bench`: the selected cases on 1 and on N workers, each `--repeat` times, into a
-/// scratch folder; prints the cases per second of each run and the median.
+/// `--bench`: the selected cases on 1 and on N workers, each `--repeat` times, rows kept in
+/// memory only (no files: the time is that of the cases, their workers and their metrics);
+/// prints the cases per second of each run and the median.
 fn bench<'a>(study: &Study, cases: &[u64], a: &RunArgs, workers: &dyn Fn(usize) -> Workers<'a>) -> CommandResult {
-    let scratch = orchestrator::import::temp_dir::TempDir::new("cosim-study-bench")?;
     let options = CaseOptions::default();
     let n = a.workers.unwrap_or(2).max(1);
     let kind = if a.threads { "threads" } else { "worker processes" };
@@ -200,14 +200,17 @@ fn bench<'a>(study: &Study, cases: &[u64], a: &RunArgs, workers: &dyn Fn(usize) 
     for w in [1, n] {
         let mut rates = Vec::new();
         for _ in 0..a.repeat.max(1) {
+            let bad = std::sync::atomic::AtomicUsize::new(0);
             let started = Instant::now();
-            let finished = run_into(study, cases, &workers(w), &options, scratch.path(), false, &|_, _| {})?;
-            let rate = cases.len() as f64 / started.elapsed().as_secs_f64();
-            let bad = finished.table.rows.iter().filter(|r| r.status != Status::Ok).count();
-            if bad > 0 {
-                eprintln!("warning: {bad} cases did not end ok");
+            study.run_cases(cases, &workers(w), &options, &|row| {
+                if row.status != Status::Ok {
+                    bad.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                }
+            })?;
+            rates.push(cases.len() as f64 / started.elapsed().as_secs_f64());
+            if bad.into_inner() > 0 {
+                eprintln!("warning: some cases did not end ok");
             }
-            rates.push(rate);
         }
         let mut sorted = rates.clone();
         sorted.sort_by(f64::total_cmp);
