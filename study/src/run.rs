@@ -45,7 +45,7 @@ pub enum Workers<'a> {
     },
 }
 
-/// Stops a run whose wall time is up, between two rows.
+/// Stops a run whose wall time is up, or that Ctrl-C interrupted (in threads), between two rows.
 struct Deadline {
     at: Option<Instant>,
     hit: bool,
@@ -60,6 +60,9 @@ impl Observer for Deadline {
         if self.at.is_some_and(|at| Instant::now() > at) {
             self.hit = true;
             return Err(Error::new(ErrorKind::Usage, "the time limit of the case is up"));
+        }
+        if interruption().is_some() {
+            return Err(Error::new(ErrorKind::Usage, "interrupted"));
         }
         Ok(())
     }
