@@ -6,9 +6,12 @@
 2. two runs in two Python threads at once against the same two runs one after the other
    (the GIL is released for the whole run);
 3. the cost of one call into a unit written in Python (the closed loop with the Reference FMU
-   replaced by a Python hover reference at 50 Hz and at 1 kHz).
+   replaced by a Python hover reference at 50 Hz and at 1 kHz);
+4. with `--study`: cases per second of the thesis' SR study (30 s flights, 100 seeds of each
+   controller) on 1 and 2 local worker processes and on a Dask LocalCluster of 2 worker
+   processes in chunks of 50 cases, and Dask's cost per case against the local workers.
 
-    .venv/bin/python python/bench.py [--repeat 20]
+    .venv/bin/python python/bench.py [--repeat 20] [--study]
 """
 
 from __future__ import annotations
@@ -73,10 +76,42 @@ def with_fmu_reference(period: float) -> cosim.System:
     return system
 
 
+def study_bench(tmp: Path) -> None:
+    text = (REPO / "scenarios" / "sr_study.toml").read_text()
+    text = text.replace("to = 20 }", "to = 100 }").replace("keep_series = [0, 20]", "")
+    text = text.replace('system = ["geometric_sr.toml", "pid_sr.toml"]',
+                        f'system = ["{REPO}/scenarios/geometric_sr.toml", "{REPO}/scenarios/pid_sr.toml"]')
+    path = tmp / "sr_study_200.toml"
+    path.write_text(text)
+    study = cosim.Study(path)
+    n = study.case_count
+    study.run(cases=range(4), workers=2)
+    times = {}
+    for workers in (1, 2):
+        times[workers] = timed(lambda: study.run(workers=workers), 1)[0]
+        print(f"SR study, {n} cases of 30 s, {workers} local worker process(es): {n / times[workers]:.1f} cases/s")
+    print(f"2 workers against 1: {times[1] / times[2]:.2f}x")
+    from dask.distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        study.run(client=client, cases=range(4), chunk_size=2)
+        dask_time = timed(lambda: study.run(client=client, chunk_size=50), 1)[0]
+    print(f"Dask LocalCluster, 2 workers, chunks of 50: {n / dask_time:.1f} cases/s; "
+          f"{(dask_time - times[2]) / n * 1e3:+.2f} ms per case against 2 local workers "
+          f"({(dask_time / times[2] - 1) * 100:+.1f} %)")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeat", type=int, default=20)
+    parser.add_argument("--study", action="store_true", help="also time the SR study locally and on Dask")
     args = parser.parse_args()
+    if args.study:
+        import tempfile
+
+        with tempfile.TemporaryDirectory() as tmp:
+            study_bench(Path(tmp))
     n = args.repeat
     system = cosim.System.load(CLOSED_LOOP)
     for _ in range(3):

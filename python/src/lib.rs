@@ -11,6 +11,7 @@ mod inspect;
 mod rows;
 mod run;
 mod simulation;
+mod study;
 mod system;
 mod thesis;
 mod unit;
@@ -23,6 +24,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_class::<system::NativeSystem>()?;
     m.add_class::<simulation::NativeSimulation>()?;
+    m.add_class::<study::NativeStudy>()?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(inspect::inspect, m)?)?;
     m.add_function(wrap_pyfunction!(thesis::thesis, m)?)?;

@@ -16,6 +16,7 @@ pieces, and a :class:`Unit` written in Python joins a system beside FMU instance
 from ._native import ConfigError, CosimError, FmuError, Interrupted
 from ._result import Result
 from ._run import Simulation, run
+from ._study import Study, StudyResult
 from ._system import System
 from ._tables import inspect, thesis
 from ._unit import Unit
@@ -27,6 +28,8 @@ __all__ = [
     "Interrupted",
     "Result",
     "Simulation",
+    "Study",
+    "StudyResult",
     "System",
     "Unit",
     "inspect",

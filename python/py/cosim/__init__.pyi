@@ -125,3 +125,31 @@ def thesis(
     scenarios: str | os.PathLike[str] | None = ...,
     dist: str | os.PathLike[str] | None = ...,
 ) -> list[dict[str, Any]]: ...
+
+class StudyResult:
+    csv: str
+    csv_without_wall_time: str
+    out: Path | None
+    @property
+    def rows(self) -> list[dict[str, str]]: ...
+    def failed(self) -> list[dict[str, str]]: ...
+    def to_pandas(self) -> Any: ...
+    def __len__(self) -> int: ...
+
+class Study:
+    path: Path
+    def __init__(self, path: str | os.PathLike[str]) -> None: ...
+    @property
+    def case_count(self) -> int: ...
+    def run(
+        self,
+        *,
+        client: Any = ...,
+        cases: range | list[int] | None = ...,
+        chunk_size: int = ...,
+        workers: int | None = ...,
+        processes: bool = ...,
+        timeout: float | None = ...,
+        out: str | os.PathLike[str] | None = ...,
+        retries: int = ...,
+    ) -> StudyResult: ...
