@@ -119,11 +119,12 @@ impl Fmu {
     }
 
     fn unpack(path: &Path, size_limit: u64) -> Result<Arc<Fmu>> {
-        let dir = extract::extract(path, size_limit)?;
-        let md_path = dir.path().join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&md_path).map_err(|e| {
-            Error::new(ErrorKind::Archive, format!("{}: no readable modelDescription.xml ({e})", path.display()))
-        })?;
+        let (dir, xml) = extract::extract_keeping(path, size_limit, Path::new("modelDescription.xml"))?;
+        let unreadable = |why: &dyn std::fmt::Display| {
+            Error::new(ErrorKind::Archive, format!("{}: no readable modelDescription.xml ({why})", path.display()))
+        };
+        let xml = xml.ok_or_else(|| unreadable(&"the archive has none"))?;
+        let xml = String::from_utf8(xml).map_err(|e| unreadable(&e))?;
         let description = ModelDescription::parse(&xml)
             .map_err(|e| Error::new(e.kind(), format!("{}: modelDescription.xml: {}", path.display(), e.message())))?;
         Ok(Arc::new(Fmu { api: Mutex::new(None), description, source: path.to_path_buf(), dir }))
