@@ -5,7 +5,7 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use serde::Deserialize;
 use toml::Spanned;
@@ -121,6 +121,10 @@ pub struct System {
     elements: BTreeMap<usize, String>,
     /// For an SSP archive: its unpacked contents.
     _unpacked: Option<TempDir>,
+    /// The builder validated at load time, laid out, for the first [`System::instantiate`] with
+    /// the file's settings: set-up then lays out once, not twice (2.7 s of a model with 10^6
+    /// outputs). Only a system with a stop time has one.
+    validated: Mutex<Option<ExecutionBuilder>>,
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
@@ -219,11 +223,25 @@ impl System {
                 .map_err(|e| Error::config(path, at, format!("signal '{name}': {e}")))?;
             signals.insert(name.clone(), signal);
         }
-        let system = System { path: path.to_path_buf(), text, raw, fmus, signals, elements, _unpacked: unpacked };
+        let system = System {
+            path: path.to_path_buf(),
+            text,
+            raw,
+            fmus,
+            signals,
+            elements,
+            _unpacked: unpacked,
+            validated: Mutex::new(None),
+        };
         // Validate the whole wiring once, without instantiating, so errors surface at load time.
-        let b = system.builder(&BuildOptions::default(), true)?;
+        let mut b = system.builder(&BuildOptions::default(), true)?;
         let has_stop = system.raw.master.as_ref().is_some_and(|m| m.get_ref().stop.is_some());
-        if has_stop { b.validate() } else { b.validate_without_stop() }.map_err(|e| system.timing_error(e))?;
+        if has_stop {
+            b.validate_and_keep().map_err(|e| system.timing_error(e))?;
+            *system.validated.lock().unwrap_or_else(|poisoned| poisoned.into_inner()) = Some(b);
+        } else {
+            b.validate_without_stop().map_err(|e| system.timing_error(e))?;
+        }
         Ok(system)
     }
 
@@ -274,7 +292,46 @@ impl System {
 
     /// Creates fresh instances and builds an execution.
     pub fn instantiate(&self, options: &BuildOptions) -> Result<Execution> {
-        self.builder(options, false)?.build().map_err(|e| self.timing_error(e))
+        let file_settings = options.algorithm.is_none() && options.stop.is_none() && options.starts.is_empty();
+        let validated = match file_settings {
+            true => self.validated.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take(),
+            false => None,
+        };
+        let b = match validated {
+            Some(b) => self.fill(b, options)?,
+            None => self.builder(options, false)?,
+        };
+        b.build().map_err(|e| self.timing_error(e))
+    }
+
+    /// The validated builder `b` (its FMU instances described, its signals not watched) with
+    /// fresh instances in their places, numbered as [`System::builder`] numbers them.
+    fn fill(&self, mut b: ExecutionBuilder, options: &BuildOptions) -> Result<ExecutionBuilder> {
+        let instance_options =
+            InstanceOptions { debug_logging: options.debug_logging, log_sink: options.log_sink.clone() };
+        let mut units = 0;
+        for (k, (name, inst)) in self.raw.instances.iter().enumerate() {
+            let slave = self.instance(name, inst, &instance_options)?;
+            b.replace_instance(k, watched(slave, &options.watch, &mut units))?;
+        }
+        for (k, name) in self.raw.signals.keys().enumerate() {
+            let signal = watched(Box::new(self.signals[name].clone()), &options.watch, &mut units);
+            b.replace_instance(self.raw.instances.len() + k, signal)?;
+        }
+        Ok(b)
+    }
+
+    /// A fresh instance `name` of its FMU.
+    fn instance(
+        &self,
+        name: &str,
+        inst: &Spanned<RawInstance>,
+        options: &InstanceOptions,
+    ) -> Result<Box<dyn crate::slave::Slave>> {
+        self.fmus[name].instantiate(name, options).map_err(|e| {
+            let line = line_of(&self.text, inst.get_ref().fmu.span().start);
+            e.at_file(&self.path, Some(line))
+        })
     }
 
     /// Errors of the final build concern timing and layout: point at the [master] table.
@@ -410,10 +467,7 @@ impl System {
             if dry_run {
                 b.add_described(name, self.fmus[name].clone(), period).map_err(self.at(span))?;
             } else {
-                let slave = self.fmus[name].instantiate(name, &instance_options).map_err(|e| {
-                    let line = line_of(&self.text, inst.get_ref().fmu.span().start);
-                    e.at_file(&self.path, Some(line))
-                })?;
+                let slave = self.instance(name, inst, &instance_options)?;
                 b.add_slave(watched(slave, &options.watch, &mut units), period).map_err(self.at(span))?;
             }
         }

@@ -64,6 +64,9 @@ pub struct ExecutionBuilder {
     /// have one name.
     recorded: FastMap<String, (UnitId, usize, usize)>,
     clock: Clock,
+    /// The layout of the last [`ExecutionBuilder::validate_and_keep`], until anything but an
+    /// instance changes: a build after validation reuses it rather than laying out twice.
+    validated: Option<Layout>,
 }
 
 /// Everything decided before a run, the units' instances apart.
@@ -117,6 +120,7 @@ impl ExecutionBuilder {
             records: Vec::new(),
             recorded: FastMap::default(),
             clock: Clock { start_ns, base_ns },
+            validated: None,
         })
     }
 
@@ -145,6 +149,7 @@ impl ExecutionBuilder {
     }
 
     fn add(&mut self, name: String, instance: Instance, period: f64) -> Result<UnitId> {
+        self.validated = None;
         if name.is_empty() || name.contains('.') {
             return Err(config(format!("instance name '{name}' must be non-empty and contain no '.'")));
         }
@@ -181,6 +186,7 @@ impl ExecutionBuilder {
     /// Gives `path` (one variable or element, or a vector) a start or parameter value; a list
     /// gives one value per element.
     pub fn set_start(&mut self, path: &str, values: &[Value]) -> Result<()> {
+        self.validated = None;
         let (unit, elements) = self.lookup(path)?;
         if values.len() != elements.len() {
             return Err(config(format!(
@@ -221,6 +227,7 @@ impl ExecutionBuilder {
     /// Real (Float64) variables can be transformed, and the units of the two ends are not
     /// compared (the transform converts them). An identity transform is no transform.
     pub fn connect_with(&mut self, from: &str, to: &str, transform: Option<Affine>) -> Result<usize> {
+        self.validated = None;
         let transform = transform.filter(|a| !a.is_identity());
         if let Some(a) = transform {
             if !a.factor.is_finite() || !a.offset.is_finite() {
@@ -309,6 +316,7 @@ impl ExecutionBuilder {
     /// Records `element` of `unit` unless it is recorded already; an error if another
     /// variable has its column name.
     fn add_record(&mut self, unit: UnitId, element: ElementRef) -> Result<()> {
+        self.validated = None;
         let column = column_name(&self.units[unit.0].name, &element.name);
         let key = (unit, element.var, element.element);
         match self.recorded.get(&column) {
@@ -372,11 +380,37 @@ impl ExecutionBuilder {
         }
     }
 
+    /// Like [`ExecutionBuilder::validate`], keeping the layout for a build that follows (after
+    /// [`ExecutionBuilder::replace_instance`] of the units added by description).
+    pub(crate) fn validate_and_keep(&mut self) -> Result<()> {
+        self.validated = Some(self.lay_out_with_stop()?);
+        Ok(())
+    }
+
+    /// Puts `slave` in place of the unit added `unit`-th (a described instance, or a signal),
+    /// keeping what was validated: the caller guarantees that `slave` has the unit's
+    /// description. An error if the names differ.
+    pub(crate) fn replace_instance(&mut self, unit: usize, slave: Box<dyn Slave>) -> Result<()> {
+        let member = self.units.get_mut(unit).ok_or_else(|| config(format!("no unit #{unit}")))?;
+        if member.name != slave.name() {
+            return Err(config(format!("instance '{}' cannot take the place of '{}'", slave.name(), member.name)));
+        }
+        member.instance = Instance::Live(slave);
+        Ok(())
+    }
+
+    fn lay_out_with_stop(&self) -> Result<Layout> {
+        match self.algorithm {
+            Algorithm::Default => self.lay_out::<DefaultAlgorithm>(true),
+            Algorithm::Jacobi => self.lay_out::<Jacobi>(true),
+        }
+    }
+
     /// Validates everything and lays out the buffers.
-    pub fn build(self) -> Result<Execution> {
-        let layout = match self.algorithm {
-            Algorithm::Default => self.lay_out::<DefaultAlgorithm>(true)?,
-            Algorithm::Jacobi => self.lay_out::<Jacobi>(true)?,
+    pub fn build(mut self) -> Result<Execution> {
+        let layout = match self.validated.take() {
+            Some(layout) => layout,
+            None => self.lay_out_with_stop()?,
         };
         let mut slaves = Vec::with_capacity(self.units.len());
         for member in self.units {
