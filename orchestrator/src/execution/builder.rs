@@ -8,13 +8,13 @@ use std::sync::Arc;
 use super::layout::{merge_links, ty_of, Columns, Link, Place, Ports};
 use super::output_size::{OutputSize, MAX_ROWS};
 use super::plan::{self, AlgebraicLoop};
+use super::recording::Recording;
 use super::run::Execution;
 use super::scheme::{DefaultAlgorithm, Jacobi, Scheme};
 use super::unit::{EventTicks, Unit};
 use super::{Affine, Connection, Recorded, StartValue, Timing, UnitId};
 use crate::algorithm::{self, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
-use crate::hash::FastMap;
 use crate::import::description::{Causality, ModelDescription, VarType, Variability};
 use crate::import::Fmu;
 use crate::slave::Slave;
@@ -59,10 +59,7 @@ pub struct ExecutionBuilder {
     connections: Vec<Connection>,
     /// The inputs already connected, so a second connection to one is refused.
     connected: BTreeSet<(UnitId, usize, usize)>,
-    records: Vec<Recorded>,
-    /// The recorded elements by column name, so each is recorded once and no two columns
-    /// have one name.
-    recorded: FastMap<String, (UnitId, usize, usize)>,
+    recording: Recording,
     clock: Clock,
     /// The layout of the last [`ExecutionBuilder::validate_and_keep`], until anything but an
     /// instance changes: a build after validation reuses it rather than laying out twice.
@@ -83,18 +80,7 @@ struct Layout {
     wanted: Vec<(BTreeSet<u64>, bool)>,
     targets: Vec<Vec<usize>>,
     columns: Vec<Columns>,
-    column_names: Vec<String>,
     output_size: OutputSize,
-}
-
-/// The column `instance.element`, built by two copies into a string of the right size (a
-/// `format!` per column took a sixth of a 10^5-column run).
-fn column_name(instance: &str, element: &str) -> String {
-    let mut column = String::with_capacity(instance.len() + 1 + element.len());
-    column.push_str(instance);
-    column.push('.');
-    column.push_str(element);
-    column
 }
 
 fn config(message: impl Into<String>) -> Error {
@@ -117,8 +103,7 @@ impl ExecutionBuilder {
             starts: Vec::new(),
             connections: Vec::new(),
             connected: BTreeSet::new(),
-            records: Vec::new(),
-            recorded: FastMap::default(),
+            recording: Recording::default(),
             clock: Clock { start_ns, base_ns },
             validated: None,
         })
@@ -307,49 +292,34 @@ impl ExecutionBuilder {
                 return Err(config(format!("'{path}' has type {ty}, which cannot be recorded as a number")));
             }
         }
-        for element in elements {
-            self.add_record(unit, element)?;
+        self.validated = None;
+        let member = &self.units[unit.0];
+        for e in &elements {
+            self.recording.add(&member.name, member.description(), unit, e.var, e.element, &e.name)?;
         }
         Ok(())
     }
 
-    /// Records `element` of `unit` unless it is recorded already; an error if another
-    /// variable has its column name.
-    fn add_record(&mut self, unit: UnitId, element: ElementRef) -> Result<()> {
-        self.validated = None;
-        let column = column_name(&self.units[unit.0].name, &element.name);
-        let key = (unit, element.var, element.element);
-        match self.recorded.get(&column) {
-            Some(&known) if known == key => Ok(()),
-            Some(&(_, other, _)) => {
-                let md = self.units[unit.0].description();
-                Err(config(format!(
-                    "column '{column}' would be recorded twice: variables '{}' and '{}' both give it",
-                    md.variables[other].name, md.variables[element.var].name
-                )))
-            }
-            None => {
-                self.recorded.insert(column, key);
-                self.records.push(Recorded { unit, element });
-                Ok(())
-            }
-        }
-    }
-
     /// Records every numeric output of every unit.
     pub fn record_all_outputs(&mut self) -> Result<()> {
+        self.validated = None;
         for u in 0..self.units.len() {
-            let md = self.units[u].description();
-            let mut wanted = Vec::new();
+            let member = &self.units[u];
+            let md = member.description();
             for (i, v) in md.variables.iter().enumerate() {
-                if v.causality == Causality::Output
-                    && matches!(v.ty, VarType::Float64 | VarType::Int32 | VarType::Boolean)
+                if v.causality != Causality::Output
+                    || !matches!(v.ty, VarType::Float64 | VarType::Int32 | VarType::Boolean)
                 {
-                    wanted.extend(variables::elements_of(md, i).map_err(config)?);
+                    continue;
                 }
-            }
-            for element in wanted {
-                self.add_record(UnitId(u), element)?;
+                // A scalar's element is named as the variable: no list of elements to build.
+                if v.dimensions.is_empty() {
+                    self.recording.add(&member.name, md, UnitId(u), i, 0, &v.name)?;
+                    continue;
+                }
+                for e in variables::elements_of(md, i).map_err(config)? {
+                    self.recording.add(&member.name, md, UnitId(u), e.var, e.element, &e.name)?;
+                }
             }
         }
         Ok(())
@@ -455,10 +425,10 @@ impl ExecutionBuilder {
             starts: layout.starts,
             links: layout.links,
             targets: layout.targets,
-            row: vec![0.0; layout.column_names.len()],
+            row: vec![0.0; self.recording.column_names.len()],
             output_size: layout.output_size,
             columns: layout.columns,
-            column_names: layout.column_names,
+            column_names: self.recording.column_names,
         })
     }
 
@@ -477,7 +447,7 @@ impl ExecutionBuilder {
             )));
         }
         let stop_tick = (span_ns / self.clock.base_ns) as u64;
-        let output_size = OutputSize::of(stop_tick, record_factor, self.records.len());
+        let output_size = OutputSize::of(stop_tick, record_factor, self.recording.records.len());
         if output_size.rows > MAX_ROWS {
             let interval = t.record_interval.unwrap_or(t.base_step);
             return Err(config(format!(
@@ -511,7 +481,7 @@ impl ExecutionBuilder {
         } else {
             self.units.iter().fold(record_factor, |l, m| algorithm::lcm(l, m.factor).min(1 << 40))
         };
-        let output_size = OutputSize::of(stop_tick, record_factor, self.records.len());
+        let output_size = OutputSize::of(stop_tick, record_factor, self.recording.records.len());
         let order = S::order(&self.units, &self.connections)?;
 
         let n = self.units.len();
@@ -522,10 +492,11 @@ impl ExecutionBuilder {
         // Outputs: feedthrough ones first so that reading them is one call on a prefix.
         let mut wanted: Vec<(usize, usize)> = self.connections.iter().map(|c| (c.source.0, c.output.var)).collect();
         wanted.extend(
-            self.records
+            self.recording
+                .records
                 .iter()
-                .filter(|r| self.units[r.unit.0].description().variables[r.element.var].causality == Causality::Output)
-                .map(|r| (r.unit.0, r.element.var)),
+                .filter(|r| self.units[r.unit.0].description().variables[r.var].causality == Causality::Output)
+                .map(|r| (r.unit.0, r.var)),
         );
         let feedthrough: Vec<bool> = wanted
             .iter()
@@ -544,27 +515,28 @@ impl ExecutionBuilder {
             inputs[c.target.0].add(self.units[c.target.0].description(), c.input.var, false)?;
         }
         let mut columns: Vec<Columns> = Vec::new();
-        let mut column_names = Vec::new();
-        for Recorded { unit, element: e } in &self.records {
+        for &Recorded { unit, var, element } in &self.recording.records {
             let u = unit.0;
             let md = self.units[u].description();
-            let (place, slot) = if let Some(s) = outputs[u].slot(e) {
+            let (place, slot) = if let Some(s) = outputs[u].slot(var, element) {
                 (Place::Out, s)
-            } else if let Some(s) = inputs[u].slot(e) {
+            } else if let Some(s) = inputs[u].slot(var, element) {
                 (Place::In, s)
             } else {
-                extras[u].add(md, e.var, false)?;
-                (Place::Extra, extras[u].slot(e).ok_or_else(|| config("internal: extra slot"))?)
+                extras[u].add(md, var, false)?;
+                (Place::Extra, extras[u].slot(var, element).ok_or_else(|| config("internal: extra slot"))?)
             };
             if !columns.last_mut().is_some_and(|c| c.absorb(u, place, slot)) {
                 columns.push(Columns { unit: u, place, ty: slot.0, from: slot.1, len: 1 });
             }
-            column_names.push(column_name(&self.units[u].name, &e.name));
         }
         let mut links: Vec<Vec<Link>> = vec![Vec::new(); n];
         for c in &self.connections {
-            let (ty, from) = outputs[c.source.0].slot(&c.output).ok_or_else(|| config("internal: output slot"))?;
-            let (_, to) = inputs[c.target.0].slot(&c.input).ok_or_else(|| config("internal: input slot"))?;
+            let (ty, from) = outputs[c.source.0]
+                .slot(c.output.var, c.output.element)
+                .ok_or_else(|| config("internal: output slot"))?;
+            let (_, to) =
+                inputs[c.target.0].slot(c.input.var, c.input.element).ok_or_else(|| config("internal: input slot"))?;
             let lcm = algorithm::lcm(self.units[c.source.0].factor, self.units[c.target.0].factor);
             links[c.target.0].push(Link { src: c.source.0, ty, from, to, len: 1, lcm, transform: c.transform });
         }
@@ -575,10 +547,10 @@ impl ExecutionBuilder {
         for StartValue { unit, element: e, value } in &self.starts {
             let u = unit.0;
             starts[u].add(self.units[u].description(), e.var, false)?;
-            if let Some(slot) = starts[u].slot(e) {
+            if let Some(slot) = starts[u].slot(e.var, e.element) {
                 starts[u].set_value(slot, value);
             }
-            if let Some(slot) = inputs[u].slot(e) {
+            if let Some(slot) = inputs[u].slot(e.var, e.element) {
                 inputs[u].set_value(slot, value);
             }
         }
@@ -616,7 +588,6 @@ impl ExecutionBuilder {
             wanted,
             targets: targets.into_iter().map(|t| t.into_iter().collect()).collect(),
             columns,
-            column_names,
             output_size,
         })
     }

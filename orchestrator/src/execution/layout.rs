@@ -6,10 +6,9 @@
 
 use super::Affine;
 use crate::error::{Error, ErrorKind, Result};
-use crate::hash::FastMap;
 use crate::import::description::{ModelDescription, VarType};
 use crate::slave::Slave;
-use crate::variables::{self, ElementRef, Value};
+use crate::variables::{self, Value};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub(super) enum Ty {
@@ -46,8 +45,9 @@ pub(super) struct Ports {
     pub(super) i: Typed<i32>,
     pub(super) b: Typed<bool>,
     pub(super) s: Typed<String>,
-    // Where each variable's values start, by (type, variable index).
-    pub(super) offsets: FastMap<usize, (Ty, usize)>,
+    // Where each variable's values start (type, offset), by variable index: a table as long as
+    // the description once anything is added (a map cost a tenth of a 10^6-output set-up).
+    pub(super) offsets: Vec<Option<(Ty, usize)>>,
 }
 
 impl Ports {
@@ -71,7 +71,7 @@ impl Ports {
 
     /// Adds variable `var` (all its elements) with its initial values; returns nothing if present.
     pub(super) fn add(&mut self, md: &ModelDescription, var: usize, feedthrough: bool) -> Result<()> {
-        if self.offsets.contains_key(&var) {
+        if self.offsets.get(var).is_some_and(Option::is_some) {
             return Ok(());
         }
         let v = &md.variables[var];
@@ -103,12 +103,16 @@ impl Ports {
             Ty::Bool => push!(self.b, variables::parse_start_bool),
             Ty::Str => push!(self.s, |s: Option<&String>| s.cloned().unwrap_or_default()),
         };
-        self.offsets.insert(var, (ty, offset));
+        if self.offsets.len() <= var {
+            self.offsets.resize(md.variables.len().max(var + 1), None);
+        }
+        self.offsets[var] = Some((ty, offset));
         Ok(())
     }
 
-    pub(super) fn slot(&self, e: &ElementRef) -> Option<(Ty, usize)> {
-        self.offsets.get(&e.var).map(|&(ty, off)| (ty, off + e.element))
+    /// Where element `element` of variable `var` is, if the variable is laid out here.
+    pub(super) fn slot(&self, var: usize, element: usize) -> Option<(Ty, usize)> {
+        self.offsets.get(var).copied().flatten().map(|(ty, off)| (ty, off + element))
     }
 
     pub(super) fn set_value(&mut self, slot: (Ty, usize), value: &Value) {

@@ -16,6 +16,7 @@ mod builder;
 mod layout;
 mod output_size;
 mod plan;
+mod recording;
 mod run;
 mod scheme;
 mod summary;
@@ -93,5 +94,6 @@ struct StartValue {
 #[derive(Debug, Clone)]
 struct Recorded {
     unit: UnitId,
-    element: ElementRef,
+    var: usize,
+    element: usize,
 }
