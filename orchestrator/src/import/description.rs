@@ -2,7 +2,6 @@
 //! description. Unknown elements and attributes are ignored; only what the master needs is kept.
 
 use std::borrow::Cow;
-use std::collections::hash_map::Entry;
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
@@ -10,6 +9,7 @@ use quick_xml::events::attributes::{AttrError, Attribute};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::XmlVersion;
 
+use super::name_index::NameIndex;
 use crate::error::{Error, ErrorKind, Result};
 use crate::hash::{fast_map, FastMap};
 
@@ -85,7 +85,8 @@ pub enum Dimension {
 /// a master exchanges values with, far below what exhausts memory.
 pub const MAX_ELEMENTS_PER_VARIABLE: usize = 1 << 24;
 
-/// Most elements the fixed-size arrays of one FMU may have together (2^26, 512 MiB of Float64).
+/// Most elements the arrays of one FMU may have together, those sized by structural
+/// parameters at their start values (2^26, 512 MiB of Float64).
 pub const MAX_ELEMENTS_PER_FMU: usize = 1 << 26;
 
 /// The co-simulation capabilities.
@@ -154,8 +155,8 @@ pub struct ModelDescription {
 #[derive(Debug, Clone, Default)]
 pub struct Index {
     /// Variable index by name: handed over by the parser, which builds it anyway to refuse
-    /// duplicate names (saves hashing and copying every name a second time).
-    names: OnceLock<FastMap<String, usize>>,
+    /// duplicate names (saves hashing every name a second time).
+    names: OnceLock<NameIndex>,
     maps: OnceLock<Maps>,
 }
 
@@ -170,15 +171,6 @@ struct Maps {
     outputs: FastMap<usize, usize>,
     /// Sorted dependencies of each output that lists them.
     dependencies: FastMap<usize, Vec<usize>>,
-}
-
-/// Variable index by name, the first of each name.
-fn names_of(variables: &[Variable]) -> FastMap<String, usize> {
-    let mut names = fast_map(variables.len());
-    for (i, v) in variables.iter().enumerate() {
-        names.entry(v.name.clone()).or_insert(i);
-    }
-    names
 }
 
 impl Maps {
@@ -215,8 +207,8 @@ impl ModelDescription {
 
     /// The variable called `name`.
     pub fn variable(&self, name: &str) -> Option<(usize, &Variable)> {
-        let names = self.index.names.get_or_init(|| names_of(&self.variables));
-        names.get(name).map(|&i| (i, &self.variables[i]))
+        let names = self.index.names.get_or_init(|| NameIndex::of(&self.variables));
+        names.get(&self.variables, name).map(|i| (i, &self.variables[i]))
     }
 
     /// The FMI 2.0 structured variables `name[...]` (as `x[1]`, `x[2]` for `x`), in document order.
@@ -275,12 +267,30 @@ impl ModelDescription {
 
     /// Parses the text of a modelDescription.xml.
     pub fn parse(xml: &str) -> Result<ModelDescription> {
-        Parser::default().run(xml)
+        let variables = Vec::with_capacity(variables_upper_bound(xml));
+        Parser { variables, ..Parser::default() }.run(xml)
     }
+}
+
+/// About the number of variables of `xml`, to size their table once (growing it moved 200 MB
+/// for 10^6 variables): one per `valueReference=`, which FMI 3.0 outputs and dimensions also
+/// have, so at most a few times too many (pages of the table never written take no memory),
+/// and at most 2^21.
+fn variables_upper_bound(xml: &str) -> usize {
+    memchr::memmem::find_iter(xml.as_bytes(), b"valueReference=").take(1 << 21).count()
 }
 
 fn md_error(message: impl Into<String>) -> Error {
     Error::new(ErrorKind::ModelDescription, message)
+}
+
+/// FMI 3.0 requires every dimension to be positive before any configuration ("All initial
+/// dimension sizes ... must be positive integers (i.e. not zero)"): an array of no elements
+/// has no value to exchange.
+fn empty_dimension(variable: &str, why: &str) -> Error {
+    md_error(format!(
+        "variable '{variable}' has no elements: {why}, but the FMI 3.0 standard requires every array dimension to be at least 1"
+    ))
 }
 
 fn too_many_elements(variable: &str, why: &str) -> Error {
@@ -297,21 +307,41 @@ fn is_c_identifier(s: &str) -> bool {
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
+/// How many attributes an element keeps without allocating: more than a variable has.
+const INLINE_ATTRIBUTES: usize = 8;
+
 /// The attributes of one element, in document order (a handful: a scan beats hashing),
 /// borrowed from the document unless a value needs unescaping (saves two allocations per
-/// attribute).
+/// attribute), the first few kept in place (saves an allocation per element).
 #[derive(Debug, Default)]
-struct Attributes<'a>(Vec<(&'a str, Cow<'a, str>)>);
+struct Attributes<'a> {
+    inline: [(&'a str, Cow<'a, str>); INLINE_ATTRIBUTES],
+    len: usize,
+    more: Vec<(&'a str, Cow<'a, str>)>,
+}
 
-impl Attributes<'_> {
+impl<'a> Attributes<'a> {
+    fn push(&mut self, attribute: (&'a str, Cow<'a, str>)) {
+        match self.inline.get_mut(self.len) {
+            Some(slot) => *slot = attribute,
+            None => self.more.push(attribute),
+        }
+        self.len += 1;
+    }
+
     /// The value of attribute `key` (the last one, if it is given twice).
     fn get(&self, key: &str) -> Option<&str> {
-        self.0.iter().rev().find(|(k, _)| *k == key).map(|(_, v)| v.as_ref())
+        let inline = &self.inline[..self.len.min(INLINE_ATTRIBUTES)];
+        self.more.iter().rev().chain(inline.iter().rev()).find(|(k, _)| *k == key).map(|(_, v)| v.as_ref())
     }
 }
 
 fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
-    e.attributes().with_checks(false).map(attribute).collect::<Result<_>>().map(Attributes)
+    let mut attributes = Attributes::default();
+    for a in e.attributes().with_checks(false) {
+        attributes.push(attribute(a)?);
+    }
+    Ok(attributes)
 }
 
 /// Refuses a malformed attribute of `e` as [`attributes`] does, keeping nothing.
@@ -415,7 +445,7 @@ struct Parser<'x> {
     types: HashMap<String, TypeUnits>,
     variables: Vec<Variable>,
     // The variables read so far by name, and (FMI 3.0, where they are unique) by value reference.
-    names: FastMap<String, usize>,
+    names: NameIndex,
     vrs: FastMap<u32, usize>,
     // Raw ModelStructure outputs: FMI2 1-based indices, FMI3 value references.
     raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
@@ -426,8 +456,8 @@ struct Parser<'x> {
     open_fmi2: Option<BytesStart<'x>>,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
-    // Elements of the fixed-size variables read so far, bounded by MAX_ELEMENTS_PER_FMU.
-    fixed_elements: usize,
+    // Elements of the arrays read so far, bounded by MAX_ELEMENTS_PER_FMU.
+    array_elements: usize,
     current_type: Option<String>,
 }
 
@@ -602,10 +632,14 @@ impl<'x> Parser<'x> {
         Ok(())
     }
 
-    /// Adds the fixed-size elements of variable `i` to the FMU's total, refusing a variable or
+    /// Adds the elements of variable `i` (unless a structural parameter sizes it) to the FMU's total, refusing a variable or
     /// a total over the limits.
     fn count_fixed_elements(&mut self, i: usize) -> Result<()> {
         let var = &self.variables[i];
+        // Counted with their structural parameters, once all variables are read.
+        if var.dimensions.iter().any(|d| matches!(d, Dimension::Parameter(_))) {
+            return Ok(());
+        }
         let mut n = 1usize;
         for d in &var.dimensions {
             if let Dimension::Fixed(size) = *d {
@@ -615,11 +649,11 @@ impl<'x> Parser<'x> {
         if n > MAX_ELEMENTS_PER_VARIABLE {
             return Err(too_many_elements(&var.name, &format!("it has {n} elements")));
         }
-        self.fixed_elements += n;
-        if self.fixed_elements > MAX_ELEMENTS_PER_FMU {
+        self.array_elements += n;
+        if self.array_elements > MAX_ELEMENTS_PER_FMU {
             return Err(md_error(format!(
                 "variable '{}' brings the arrays to {} elements in total, more than the limit of {MAX_ELEMENTS_PER_FMU}",
-                var.name, self.fixed_elements
+                var.name, self.array_elements
             )));
         }
         Ok(())
@@ -665,26 +699,21 @@ impl<'x> Parser<'x> {
     fn check_unique(&mut self, name: &str, vr: u32, ty: VarType) -> Result<()> {
         let index = self.variables.len();
         let fmi2 = self.version == Some(FmiVersion::Fmi2);
-        // One probe of the map for both the check and the insertion.
-        let slot = match self.names.entry(name.to_string()) {
-            Entry::Vacant(slot) => slot,
-            Entry::Occupied(known) => {
-                let first = *known.get();
-                let other = self.variables[first].vr;
-                let (a, b) = if fmi2 {
-                    (
-                        format!("ScalarVariable {} (value reference {other})", first + 1),
-                        format!("ScalarVariable {} (value reference {vr})", index + 1),
-                    )
-                } else {
-                    (format!("value reference {other}"), format!("value reference {vr}"))
-                };
-                return Err(md_error(format!(
-                    "two variables are named '{name}', {a} and {b}: the FMI standard requires unique names"
-                )));
-            }
-        };
-        slot.insert(index);
+        // One probe of the index for both the check and the insertion.
+        if let Err(first) = self.names.insert(&self.variables, name, index) {
+            let other = self.variables[first].vr;
+            let (a, b) = if fmi2 {
+                (
+                    format!("ScalarVariable {} (value reference {other})", first + 1),
+                    format!("ScalarVariable {} (value reference {vr})", index + 1),
+                )
+            } else {
+                (format!("value reference {other}"), format!("value reference {vr}"))
+            };
+            return Err(md_error(format!(
+                "two variables are named '{name}', {a} and {b}: the FMI standard requires unique names"
+            )));
+        }
         if !fmi2 {
             if let Some(&first) = self.vrs.get(&vr) {
                 let other = &self.variables[first];
@@ -698,8 +727,62 @@ impl<'x> Parser<'x> {
         Ok(())
     }
 
-    fn finish(self) -> Result<ModelDescription> {
+    /// Refuses an array whose dimension is a structural parameter that does not exist, has no
+    /// start value, or whose start value is 0 or more than [`MAX_ELEMENTS_PER_VARIABLE`] (or
+    /// makes the array larger): at load, not when the array is first exchanged or recorded.
+    fn check_structural_dimensions(&mut self) -> Result<()> {
+        for i in 0..self.variables.len() {
+            let var = &self.variables[i];
+            if !var.dimensions.iter().any(|d| matches!(d, Dimension::Parameter(_))) {
+                continue;
+            }
+            let mut n = 1usize;
+            for d in &var.dimensions {
+                let size = match *d {
+                    Dimension::Fixed(s) => s,
+                    Dimension::Parameter(vr) => {
+                        let p = self.vrs.get(&vr).map(|&k| &self.variables[k]).ok_or_else(|| {
+                            md_error(format!("dimension of '{}' refers to unknown value reference {vr}", var.name))
+                        })?;
+                        let start = p.start.first().map(|s| s.trim());
+                        let size = start.and_then(|s| s.parse::<u64>().ok()).ok_or_else(|| {
+                            md_error(format!(
+                                "dimension of '{}': structural parameter '{}' has no usable start value ({})",
+                                var.name,
+                                p.name,
+                                start.map_or("none".to_string(), |s| format!("\"{s}\"")),
+                            ))
+                        })?;
+                        if size > MAX_ELEMENTS_PER_VARIABLE as u64 {
+                            return Err(too_many_elements(&var.name, &format!("its dimension '{}' is {size}", p.name)));
+                        }
+                        if size == 0 {
+                            return Err(empty_dimension(&var.name, &format!("its dimension '{}' starts at 0", p.name)));
+                        }
+                        size as usize
+                    }
+                };
+                n = n.saturating_mul(size);
+            }
+            if n > MAX_ELEMENTS_PER_VARIABLE {
+                return Err(too_many_elements(&var.name, &format!("it has {n} elements")));
+            }
+            self.array_elements += n;
+            if self.array_elements > MAX_ELEMENTS_PER_FMU {
+                return Err(md_error(format!(
+                    "variable '{}' brings the arrays to {} elements in total, more than the limit of {MAX_ELEMENTS_PER_FMU}",
+                    var.name, self.array_elements
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    fn finish(mut self) -> Result<ModelDescription> {
         let version = self.version.ok_or_else(|| md_error("no <fmiModelDescription> element"))?;
+        if version == FmiVersion::Fmi3 {
+            self.check_structural_dimensions()?;
+        }
         let token_key = if version == FmiVersion::Fmi2 { "guid" } else { "instantiationToken" };
         let root = match &self.root {
             Some(e) => attributes(e)?,
@@ -755,6 +838,9 @@ fn dimension(a: &Attributes, variable: &str) -> Result<Dimension> {
         })?;
         if size > MAX_ELEMENTS_PER_VARIABLE as u64 {
             return Err(too_many_elements(variable, &format!("a dimension has {size} elements")));
+        }
+        if size == 0 {
+            return Err(empty_dimension(variable, "Dimension start=\"0\""));
         }
         Ok(Dimension::Fixed(size as usize))
     } else if let Some(vr) = a.get("valueReference") {

@@ -13,6 +13,7 @@ pub mod extract;
 mod fmi2;
 mod fmi3;
 mod library;
+mod name_index;
 pub mod temp_dir;
 
 use std::collections::HashMap;

@@ -129,13 +129,40 @@ fn huge_array_dimensions_are_errors_naming_the_variable() {
 }
 
 #[test]
-fn a_huge_structural_parameter_dimension_is_an_error_naming_the_variable() {
-    for n in ["4000000000", "18446744073709551615"] {
+fn a_huge_structural_parameter_dimension_is_refused_at_load_naming_the_variable_and_the_limit() {
+    let limit = MAX_ELEMENTS_PER_VARIABLE.to_string();
+    for n in ["4000000000", "18446744073709551615", &(MAX_ELEMENTS_PER_VARIABLE + 1).to_string()] {
         let xml =
             fmi3_with_array("<Dimension valueReference=\"5\"/>").replace("start=\"N\"", &format!("start=\"{n}\""));
-        let md = ModelDescription::parse(&xml).expect("parse");
-        let e = md.element_count(1).expect_err(n);
-        assert!(e.message().contains("'big'") && e.message().contains("'n'"), "{n}: {e}");
+        let e = ModelDescription::parse(&xml).expect_err(n);
+        assert_eq!(e.kind(), ErrorKind::ModelDescription);
+        let m = e.message();
+        assert!(m.contains("'big'") && m.contains("'n'") && m.contains(n) && m.contains(&limit), "{n}: {e}");
+    }
+    // A structural parameter with no number for a start, or none at all.
+    for start in ["start=\"-1\"", "start=\"many\"", ""] {
+        let xml = fmi3_with_array("<Dimension valueReference=\"5\"/>").replace("start=\"N\"", start);
+        let e = ModelDescription::parse(&xml).expect_err(start);
+        assert!(e.message().contains("'big'") && e.message().contains("'n'"), "{start}: {e}");
+    }
+    // The limit itself is accepted, and the array has that many elements.
+    let xml =
+        fmi3_with_array("<Dimension valueReference=\"5\"/>").replace("start=\"N\"", &format!("start=\"{limit}\""));
+    let md = ModelDescription::parse(&xml).expect("at the limit");
+    assert_eq!(md.element_count(1).expect("count"), MAX_ELEMENTS_PER_VARIABLE);
+}
+
+/// FMI 3.0 requires every array dimension to be at least 1 before any configuration ("All
+/// initial dimension sizes ... must be positive integers (i.e. not zero)").
+#[test]
+fn an_array_dimension_of_zero_is_refused_naming_the_variable() {
+    let fixed =
+        fmi3_with_array("<Dimension start=\"3\"/><Dimension start=\"0\"/>").replace("start=\"N\"", "start=\"1\"");
+    let structural = fmi3_with_array("<Dimension valueReference=\"5\"/>").replace("start=\"N\"", "start=\"0\"");
+    for (what, xml) in [("Dimension start", fixed), ("structural parameter", structural)] {
+        let e = ModelDescription::parse(&xml).expect_err(what);
+        assert_eq!(e.kind(), ErrorKind::ModelDescription);
+        assert!(e.message().contains("'big'") && e.message().contains("at least 1"), "{what}: {e}");
     }
 }
 

@@ -1,0 +1,122 @@
+//! Variables by name: a hash table of variable indices whose keys are the names the variables
+//! hold, so that no name is copied (a map of `String`s cost a copy and an allocation per
+//! variable, 10^6 of them and 40 MB for a description of 10^6 variables).
+
+use std::hash::Hasher;
+
+use super::description::Variable;
+use crate::hash::FxHasher;
+
+/// A slot: the variable's index and 32 bits of its name's hash (which place the slot, and
+/// spare most comparisons of names), or `EMPTY`.
+type Slot = (u32, u32);
+
+const EMPTY: Slot = (u32::MAX, 0);
+
+/// The index of the first variable of each name, in a table with open addressing and linear
+/// probing, never more than seven eighths full.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct NameIndex {
+    slots: Vec<Slot>,
+    len: usize,
+}
+
+fn hash(name: &str) -> u32 {
+    let mut h = FxHasher::default();
+    h.write(name.as_bytes());
+    // The low bits are the well-mixed ones (see `FxHasher::finish`).
+    h.finish() as u32
+}
+
+impl NameIndex {
+    /// The index of `variables`, the first of each name.
+    pub(crate) fn of(variables: &[Variable]) -> NameIndex {
+        let mut index = NameIndex::default();
+        for (i, v) in variables.iter().enumerate() {
+            let _ = index.insert(variables, &v.name, i);
+        }
+        index
+    }
+
+    /// The variable of `variables` called `name`.
+    pub(crate) fn get(&self, variables: &[Variable], name: &str) -> Option<usize> {
+        if self.slots.is_empty() {
+            return None;
+        }
+        let h = hash(name);
+        let mask = self.slots.len() - 1;
+        let mut at = h as usize & mask;
+        loop {
+            let (i, slot_hash) = self.slots[at];
+            if (i, slot_hash) == EMPTY {
+                return None;
+            }
+            if slot_hash == h && variables[i as usize].name == name {
+                return Some(i as usize);
+            }
+            at = (at + 1) & mask;
+        }
+    }
+
+    /// Adds variable `index` called `name`, of which `variables` holds those added before;
+    /// if one of them has that name, refuses it with the index of the first.
+    pub(crate) fn insert(&mut self, variables: &[Variable], name: &str, index: usize) -> Result<(), usize> {
+        if (self.len + 1) * 8 > self.slots.len() * 7 {
+            self.grow();
+        }
+        let h = hash(name);
+        let mask = self.slots.len() - 1;
+        let mut at = h as usize & mask;
+        loop {
+            let (i, slot_hash) = self.slots[at];
+            if (i, slot_hash) == EMPTY {
+                let index = u32::try_from(index).ok().filter(|&i| i != EMPTY.0).expect("fewer than 2^32 variables");
+                self.slots[at] = (index, h);
+                self.len += 1;
+                return Ok(());
+            }
+            if slot_hash == h && variables[i as usize].name == name {
+                return Err(i as usize);
+            }
+            at = (at + 1) & mask;
+        }
+    }
+
+    /// Doubles the table, placing every slot again by its hash (no name is read).
+    fn grow(&mut self) {
+        let size = (self.slots.len() * 2).max(16);
+        let old = std::mem::replace(&mut self.slots, vec![EMPTY; size]);
+        let mask = size - 1;
+        for slot in old.into_iter().filter(|&s| s != EMPTY) {
+            let mut at = slot.1 as usize & mask;
+            while self.slots[at] != EMPTY {
+                at = (at + 1) & mask;
+            }
+            self.slots[at] = slot;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::import::description::ModelDescription;
+
+    #[test]
+    fn every_name_is_found_through_growth_and_a_second_name_is_refused() {
+        let xml: String = (0..1000)
+            .map(|i| format!(r#"<ScalarVariable name="y{i}" valueReference="{i}"><Real/></ScalarVariable>"#))
+            .collect();
+        let xml = format!(
+            r#"<fmiModelDescription fmiVersion="2.0"><ModelVariables>{xml}</ModelVariables></fmiModelDescription>"#
+        );
+        let variables = ModelDescription::parse(&xml).expect("md").variables;
+        let index = NameIndex::of(&variables);
+        assert!((0..1000).all(|i| index.get(&variables, &format!("y{i}")) == Some(i)));
+        assert_eq!(index.get(&variables, "y1000"), None);
+        assert_eq!(index.get(&variables, ""), None);
+        let mut again = index.clone();
+        assert_eq!(again.insert(&variables, "y17", 1000), Err(17));
+        assert_eq!(NameIndex::default().get(&variables, "y1"), None);
+    }
+}
