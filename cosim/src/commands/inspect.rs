@@ -19,8 +19,9 @@ pub struct Args {
 
 /// Runs the command.
 pub fn run(args: &Args) -> CommandResult {
-    let fmu = Fmu::load(&args.fmu)?;
-    print!("{}", describe(fmu.description()));
+    // Only the description is shown: nothing of the FMU is unpacked.
+    let description = Fmu::read_description(&args.fmu)?;
+    print!("{}", describe(&description));
     Ok(ExitCode::SUCCESS)
 }
 

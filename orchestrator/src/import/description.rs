@@ -267,8 +267,8 @@ impl ModelDescription {
 
     /// Parses the text of a modelDescription.xml.
     pub fn parse(xml: &str) -> Result<ModelDescription> {
-        let variables = Vec::with_capacity(variables_upper_bound(xml));
-        Parser { variables, ..Parser::default() }.run(xml)
+        let n = variables_upper_bound(xml);
+        Parser { variables: Vec::with_capacity(n), names: NameIndex::with_capacity(n), ..Parser::default() }.run(xml)
     }
 }
 
@@ -344,9 +344,23 @@ fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
     Ok(attributes)
 }
 
-/// Refuses a malformed attribute of `e` as [`attributes`] does, keeping nothing.
-fn check_attributes(e: &BytesStart<'_>) -> Result<()> {
-    e.attributes().with_checks(false).try_for_each(|a| attribute(a).map(drop))
+/// The text of `e` (its name and attributes) as the slice of the document `xml` it was read
+/// from: a reader of a `&str` hands out events borrowed from it, and attributes borrowed from
+/// the document outlive the event.
+fn in_document<'x>(xml: &'x str, e: &BytesStart<'_>) -> Option<&'x str> {
+    let text: &str = e;
+    let start = (text.as_ptr() as usize).checked_sub(xml.as_ptr() as usize)?;
+    xml.get(start..start.checked_add(text.len())?).filter(|s| s.as_ptr() == text.as_ptr())
+}
+
+/// Like [`attributes`], borrowed from the document `xml` that `e` was read from.
+fn document_attributes<'x>(xml: &'x str, e: &BytesStart<'_>) -> Result<Attributes<'x>> {
+    let text = in_document(xml, e).ok_or_else(|| md_error("internal: an element outside the document"))?;
+    let mut attributes = Attributes::default();
+    for a in quick_xml::events::attributes::Attributes::new(text, e.name().as_ref().len()).with_checks(false) {
+        attributes.push(attribute(a)?);
+    }
+    Ok(attributes)
 }
 
 fn attribute(attr: std::result::Result<Attribute<'_>, AttrError>) -> Result<(&str, Cow<'_, str>)> {
@@ -437,6 +451,7 @@ impl Parent {
 
 #[derive(Default)]
 struct Parser<'x> {
+    xml: &'x str,
     version: Option<FmiVersion>,
     root: Option<BytesStart<'x>>,
     co_simulation: Option<CoSimulation>,
@@ -451,9 +466,9 @@ struct Parser<'x> {
     raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
     // The open elements, by what the parser needs to know of them (saves a name copy per element).
     stack: Vec<Parent>,
-    // The FMI 2.0 ScalarVariable being read (its type comes from a child element), kept as
-    // borrowed from the document and its attributes read with the child's.
-    open_fmi2: Option<BytesStart<'x>>,
+    // The attributes of the FMI 2.0 ScalarVariable being read (its type comes from a child
+    // element), borrowed from the document.
+    open_fmi2: Option<Attributes<'x>>,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
     // Elements of the arrays read so far, bounded by MAX_ELEMENTS_PER_FMU.
@@ -463,6 +478,7 @@ struct Parser<'x> {
 
 impl<'x> Parser<'x> {
     fn run(mut self, xml: &'x str) -> Result<ModelDescription> {
+        self.xml = xml;
         let mut reader = quick_xml::Reader::from_str(xml);
         loop {
             let event = reader
@@ -568,12 +584,11 @@ impl<'x> Parser<'x> {
                 }
             }
             (2, "ScalarVariable") if parent == Parent::ModelVariables => {
-                check_attributes(e)?;
-                self.open_fmi2 = Some(e.clone());
+                self.open_fmi2 = Some(document_attributes(self.xml, e)?);
             }
             (3, tag) if parent == Parent::ScalarVariable => {
                 if let (Some(ty), Some(sv)) = (fmi2_type(tag), self.open_fmi2.take()) {
-                    let (sv, a) = (attributes(&sv)?, attributes(e)?);
+                    let a = attributes(e)?;
                     self.push_variable(&sv, &a, ty)?;
                 }
             }
@@ -615,7 +630,7 @@ impl<'x> Parser<'x> {
         match name {
             "ScalarVariable" => {
                 if let Some(sv) = self.open_fmi2.take() {
-                    let n = attributes(&sv)?.get("name").unwrap_or_default().to_string();
+                    let n = sv.get("name").unwrap_or_default().to_string();
                     return Err(md_error(format!("variable '{n}' has no type element")));
                 }
             }

@@ -96,6 +96,32 @@ pub fn extract_keeping(archive: &Path, size_limit: u64, kept: &Path) -> Result<(
     Ok((dir, contents))
 }
 
+/// The contents of the file `wanted` (a relative path) of `archive`, read without unpacking
+/// anything (for a tool that only shows it), refused above `size_limit` bytes; `None` if the
+/// archive has no such file. Of two entries of that path, the last counts, as when unpacking.
+pub fn read_entry(archive: &Path, wanted: &Path, size_limit: u64) -> Result<Option<Vec<u8>>> {
+    let file = std::fs::File::open(archive).map_err(|e| Error::io(archive, "cannot open FMU", e))?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| archive_error(archive, format!("not a valid zip archive ({e})")))?;
+    let names = (0..zip.len()).filter_map(|i| Some((i, zip.name_for_index(i)?.ok()?)));
+    let found = names.filter(|(_, name)| safe_relative_path(name).is_some_and(|p| p == wanted)).map(|(i, _)| i).last();
+    let Some(index) = found else { return Ok(None) };
+    let mut entry =
+        zip.by_index(index).map_err(|e| archive_error(archive, format!("unreadable entry #{index} ({e})")))?;
+    if entry.is_dir() || entry.is_symlink() {
+        return Ok(None);
+    }
+    let mut bytes = Vec::with_capacity(entry.size().min(size_limit + 1).min(1 << 28) as usize);
+    (&mut entry)
+        .take(size_limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| archive_error(archive, format!("cannot read '{}' ({e})", wanted.display())))?;
+    if bytes.len() as u64 > size_limit {
+        return Err(archive_error(archive, format!("unpacked size exceeds the limit of {size_limit} bytes")));
+    }
+    Ok(Some(bytes))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

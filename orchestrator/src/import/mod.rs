@@ -61,6 +61,20 @@ impl std::fmt::Debug for Fmu {
     }
 }
 
+/// The description's place in an FMU.
+const DESCRIPTION: &str = "modelDescription.xml";
+
+/// Parses `xml`, the description of the FMU at `path` if it has one, naming the FMU in errors.
+fn parse_description(path: &Path, xml: Option<Vec<u8>>) -> Result<ModelDescription> {
+    let unreadable = |why: &dyn std::fmt::Display| {
+        Error::new(ErrorKind::Archive, format!("{}: no readable modelDescription.xml ({why})", path.display()))
+    };
+    let xml = xml.ok_or_else(|| unreadable(&"the archive has none"))?;
+    let xml = String::from_utf8(xml).map_err(|e| unreadable(&e))?;
+    ModelDescription::parse(&xml)
+        .map_err(|e| Error::new(e.kind(), format!("{}: modelDescription.xml: {}", path.display(), e.message())))
+}
+
 /// The platform folder name under `binaries/` for the running platform.
 fn platform_folder(version: FmiVersion) -> &'static str {
     match (version, std::env::consts::OS, std::env::consts::ARCH) {
@@ -120,15 +134,19 @@ impl Fmu {
     }
 
     fn unpack(path: &Path, size_limit: u64) -> Result<Arc<Fmu>> {
-        let (dir, xml) = extract::extract_keeping(path, size_limit, Path::new("modelDescription.xml"))?;
-        let unreadable = |why: &dyn std::fmt::Display| {
-            Error::new(ErrorKind::Archive, format!("{}: no readable modelDescription.xml ({why})", path.display()))
-        };
-        let xml = xml.ok_or_else(|| unreadable(&"the archive has none"))?;
-        let xml = String::from_utf8(xml).map_err(|e| unreadable(&e))?;
-        let description = ModelDescription::parse(&xml)
-            .map_err(|e| Error::new(e.kind(), format!("{}: modelDescription.xml: {}", path.display(), e.message())))?;
+        let (dir, xml) = extract::extract_keeping(path, size_limit, Path::new(DESCRIPTION))?;
+        let description = parse_description(path, xml)?;
         Ok(Arc::new(Fmu { api: Mutex::new(None), description, source: path.to_path_buf(), dir }))
+    }
+
+    /// The description of the FMU at `path`, read from the archive without unpacking it: for
+    /// a tool that shows what an FMU is, not for instantiating it.
+    pub fn read_description(path: &Path) -> Result<ModelDescription> {
+        if !path.is_file() {
+            return Err(Error::new(ErrorKind::Io, format!("FMU not found: {}", path.display())));
+        }
+        let xml = extract::read_entry(path, Path::new(DESCRIPTION), extract::DEFAULT_SIZE_LIMIT)?;
+        parse_description(path, xml)
     }
 
     /// The parsed modelDescription.xml.

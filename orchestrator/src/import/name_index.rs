@@ -29,9 +29,15 @@ fn hash(name: &str) -> u32 {
 }
 
 impl NameIndex {
+    /// An empty index with room for `n` names.
+    pub(crate) fn with_capacity(n: usize) -> NameIndex {
+        let size = (n + n / 7 + 1).next_power_of_two().max(16);
+        NameIndex { slots: vec![EMPTY; size], len: 0 }
+    }
+
     /// The index of `variables`, the first of each name.
     pub(crate) fn of(variables: &[Variable]) -> NameIndex {
-        let mut index = NameIndex::default();
+        let mut index = NameIndex::with_capacity(variables.len());
         for (i, v) in variables.iter().enumerate() {
             let _ = index.insert(variables, &v.name, i);
         }

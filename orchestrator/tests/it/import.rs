@@ -88,6 +88,32 @@ fn archives_over_the_size_limit_are_refused() {
     assert!(e.to_string().contains("exceeds the limit"), "{e}");
 }
 
+fn description_named(model: &str) -> String {
+    format!(
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{model}" guid="g"><ModelVariables>
+        <ScalarVariable name="y" valueReference="1" causality="output"><Real/></ScalarVariable>
+        </ModelVariables></fmiModelDescription>"#
+    )
+}
+
+#[test]
+fn a_description_read_without_unpacking_is_the_one_unpacking_reads() {
+    let (first, last) = (description_named("First"), description_named("Last"));
+    // Of two entries of one path the last is unpacked over the first.
+    let (_dir, path) =
+        zip_with(&[("./modelDescription.xml", first.as_bytes()), ("modelDescription.xml", last.as_bytes())]);
+    let read = Fmu::read_description(&path).expect("read");
+    assert_eq!(read.model_name, "Last");
+    assert_eq!(Fmu::load(&path).expect("load").description().model_name, read.model_name);
+    assert_eq!(read.variable("y").map(|(i, _)| i), Some(0));
+    // No description, or one over the size limit, is an error as when unpacking.
+    let (_dir, path) = zip_with(&[("a.txt", b"x")]);
+    let e = Fmu::read_description(&path).expect_err("none");
+    assert!(e.to_string().contains("no readable modelDescription.xml"), "{e}");
+    let e = Fmu::load(&path).expect_err("none");
+    assert!(e.to_string().contains("no readable modelDescription.xml"), "{e}");
+}
+
 #[test]
 fn temporary_folders_are_removed_on_error() {
     let before = count_fmu_dirs();
