@@ -268,7 +268,7 @@ impl ModelDescription {
     /// Parses the text of a modelDescription.xml.
     pub fn parse(xml: &str) -> Result<ModelDescription> {
         let n = variables_upper_bound(xml);
-        Parser { variables: Vec::with_capacity(n), names: NameIndex::with_capacity(n), ..Parser::default() }.run(xml)
+        Parser { variables: Vec::with_capacity(n), ..Parser::default() }.run(xml)
     }
 }
 
@@ -460,7 +460,6 @@ struct Parser<'x> {
     types: HashMap<String, TypeUnits>,
     variables: Vec<Variable>,
     // The variables read so far by name, and (FMI 3.0, where they are unique) by value reference.
-    names: NameIndex,
     vrs: FastMap<u32, usize>,
     // Raw ModelStructure outputs: FMI2 1-based indices, FMI3 value references.
     raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
@@ -681,7 +680,7 @@ impl<'x> Parser<'x> {
         let vr =
             u32::try_from(vr).map_err(|_| md_error(format!("variable '{name}': value reference {vr} too large")))?;
         let declared = ty_attrs.get("declaredType").and_then(|t| self.types.get(t)).cloned().unwrap_or_default();
-        self.check_unique(&name, vr, ty)?;
+        self.check_unique_value_reference(&name, vr, ty)?;
         let start = match (ty, ty_attrs.get("start")) {
             (_, None) => Vec::new(),
             (VarType::String, Some(s)) => vec![s.to_string()],
@@ -709,26 +708,12 @@ impl<'x> Parser<'x> {
         Ok(())
     }
 
-    /// Refuses a second variable called `name`, and in FMI 3.0 a second variable with value
-    /// reference `vr` (FMI 2.0 allows aliases: variables of one type sharing a value reference).
-    fn check_unique(&mut self, name: &str, vr: u32, ty: VarType) -> Result<()> {
+    /// Refuses, in FMI 3.0, a second variable with value reference `vr` (FMI 2.0 allows
+    /// aliases: variables of one type sharing a value reference). Names are checked once all
+    /// variables are read (see [`Parser::names`]).
+    fn check_unique_value_reference(&mut self, name: &str, vr: u32, ty: VarType) -> Result<()> {
         let index = self.variables.len();
         let fmi2 = self.version == Some(FmiVersion::Fmi2);
-        // One probe of the index for both the check and the insertion.
-        if let Err(first) = self.names.insert(&self.variables, name, index) {
-            let other = self.variables[first].vr;
-            let (a, b) = if fmi2 {
-                (
-                    format!("ScalarVariable {} (value reference {other})", first + 1),
-                    format!("ScalarVariable {} (value reference {vr})", index + 1),
-                )
-            } else {
-                (format!("value reference {other}"), format!("value reference {vr}"))
-            };
-            return Err(md_error(format!(
-                "two variables are named '{name}', {a} and {b}: the FMI standard requires unique names"
-            )));
-        }
         if !fmi2 {
             if let Some(&first) = self.vrs.get(&vr) {
                 let other = &self.variables[first];
@@ -793,8 +778,26 @@ impl<'x> Parser<'x> {
         Ok(())
     }
 
+    /// The variables by name, refusing a name given twice: the first such variable in document
+    /// order is named, with the variable that has its name before.
+    fn names(&self) -> Result<NameIndex> {
+        let (names, duplicate) = NameIndex::build(&self.variables);
+        let Some((first, second)) = duplicate else { return Ok(names) };
+        let (name, vr, other) = (&self.variables[second].name, self.variables[second].vr, self.variables[first].vr);
+        let (a, b) = if self.version == Some(FmiVersion::Fmi2) {
+            (
+                format!("ScalarVariable {} (value reference {other})", first + 1),
+                format!("ScalarVariable {} (value reference {vr})", second + 1),
+            )
+        } else {
+            (format!("value reference {other}"), format!("value reference {vr}"))
+        };
+        Err(md_error(format!("two variables are named '{name}', {a} and {b}: the FMI standard requires unique names")))
+    }
+
     fn finish(mut self) -> Result<ModelDescription> {
         let version = self.version.ok_or_else(|| md_error("no <fmiModelDescription> element"))?;
+        let names = self.names()?;
         if version == FmiVersion::Fmi3 {
             self.check_structural_dimensions()?;
         }
@@ -837,7 +840,7 @@ impl<'x> Parser<'x> {
             co_simulation: self.co_simulation,
             default_experiment: self.experiment,
             log_categories: self.categories,
-            index: Index { names: OnceLock::from(self.names), maps: OnceLock::new() },
+            index: Index { names: OnceLock::from(names), maps: OnceLock::new() },
             variables: self.variables,
             outputs,
         })

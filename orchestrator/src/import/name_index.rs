@@ -1,14 +1,18 @@
 //! Variables by name: a hash table of variable indices whose keys are the names the variables
 //! hold, so that no name is copied (a map of `String`s cost a copy and an allocation per
 //! variable, 10^6 of them and 40 MB for a description of 10^6 variables).
+//!
+//! A slot's place is given by the top bits of its hash, so the table is built in one sweep:
+//! the hashes sorted, each slot lands at or just after the previous one (filling the table
+//! in hash order of arrival, each insertion a likely cache miss, took 0.4 s for 10^6 names).
 
 use std::hash::Hasher;
 
 use super::description::Variable;
 use crate::hash::FxHasher;
 
-/// A slot: the variable's index and 32 bits of its name's hash (which place the slot, and
-/// spare most comparisons of names), or `EMPTY`.
+/// A slot: the variable's index and 32 bits of its name's hash (whose top bits place the
+/// slot, and which spare most comparisons of names), or `EMPTY`.
 type Slot = (u32, u32);
 
 const EMPTY: Slot = (u32::MAX, 0);
@@ -24,24 +28,46 @@ pub(crate) struct NameIndex {
 fn hash(name: &str) -> u32 {
     let mut h = FxHasher::default();
     h.write(name.as_bytes());
-    // The low bits are the well-mixed ones (see `FxHasher::finish`).
+    // The low 32 bits are well mixed (see `FxHasher::finish`).
     h.finish() as u32
 }
 
 impl NameIndex {
     /// An empty index with room for `n` names.
-    pub(crate) fn with_capacity(n: usize) -> NameIndex {
+    fn with_capacity(n: usize) -> NameIndex {
         let size = (n + n / 7 + 1).next_power_of_two().max(16);
         NameIndex { slots: vec![EMPTY; size], len: 0 }
     }
 
+    /// Where the probe for hash `h` starts.
+    fn home(&self, h: u32) -> usize {
+        // The top bits: slots sorted by hash are sorted by place.
+        ((u64::from(h) * self.slots.len() as u64) >> 32) as usize
+    }
+
     /// The index of `variables`, the first of each name.
     pub(crate) fn of(variables: &[Variable]) -> NameIndex {
+        NameIndex::build(variables).0
+    }
+
+    /// The index of `variables`, the first of each name, and the first variable whose name an
+    /// earlier one has (with that earlier one), if there is one.
+    pub(crate) fn build(variables: &[Variable]) -> (NameIndex, Option<(usize, usize)>) {
         let mut index = NameIndex::with_capacity(variables.len());
-        for (i, v) in variables.iter().enumerate() {
-            let _ = index.insert(variables, &v.name, i);
+        // (hash, variable index) in one word, so that equal hashes sort in document order.
+        let mut keys: Vec<u64> =
+            variables.iter().enumerate().map(|(i, v)| (u64::from(hash(&v.name)) << 32) | i as u64).collect();
+        keys.sort_unstable();
+        let mut duplicate: Option<(usize, usize)> = None;
+        for key in keys {
+            let i = key as u32 as usize;
+            if let Err(first) = index.insert(variables, &variables[i].name, i) {
+                if duplicate.is_none_or(|(_, second)| i < second) {
+                    duplicate = Some((first, i));
+                }
+            }
         }
-        index
+        (index, duplicate)
     }
 
     /// The variable of `variables` called `name`.
@@ -51,7 +77,7 @@ impl NameIndex {
         }
         let h = hash(name);
         let mask = self.slots.len() - 1;
-        let mut at = h as usize & mask;
+        let mut at = self.home(h);
         loop {
             let (i, slot_hash) = self.slots[at];
             if (i, slot_hash) == EMPTY {
@@ -65,14 +91,14 @@ impl NameIndex {
     }
 
     /// Adds variable `index` called `name`, of which `variables` holds those added before;
-    /// if one of them has that name, refuses it with the index of the first.
+    /// if one of them has that name, refuses it with the index of that one.
     pub(crate) fn insert(&mut self, variables: &[Variable], name: &str, index: usize) -> Result<(), usize> {
         if (self.len + 1) * 8 > self.slots.len() * 7 {
             self.grow();
         }
         let h = hash(name);
         let mask = self.slots.len() - 1;
-        let mut at = h as usize & mask;
+        let mut at = self.home(h);
         loop {
             let (i, slot_hash) = self.slots[at];
             if (i, slot_hash) == EMPTY {
@@ -94,7 +120,7 @@ impl NameIndex {
         let old = std::mem::replace(&mut self.slots, vec![EMPTY; size]);
         let mask = size - 1;
         for slot in old.into_iter().filter(|&s| s != EMPTY) {
-            let mut at = slot.1 as usize & mask;
+            let mut at = self.home(slot.1);
             while self.slots[at] != EMPTY {
                 at = (at + 1) & mask;
             }
@@ -124,5 +150,23 @@ mod tests {
         let mut again = index.clone();
         assert_eq!(again.insert(&variables, "y17", 1000), Err(17));
         assert_eq!(NameIndex::default().get(&variables, "y1"), None);
+        let mut grown = NameIndex::default();
+        assert!((0..1000).all(|i| grown.insert(&variables, &variables[i].name, i).is_ok()));
+        assert!((0..1000).all(|i| grown.get(&variables, &format!("y{i}")) == Some(i)));
+    }
+
+    #[test]
+    fn the_first_name_given_twice_in_document_order_is_the_duplicate() {
+        let names = ["a", "b", "c", "b", "a", "b"];
+        let xml: String = names
+            .iter()
+            .enumerate()
+            .map(|(i, n)| format!(r#"<ScalarVariable name="{n}" valueReference="{i}"><Real/></ScalarVariable>"#))
+            .collect();
+        let xml = format!(
+            r#"<fmiModelDescription fmiVersion="2.0"><ModelVariables>{xml}</ModelVariables></fmiModelDescription>"#
+        );
+        let e = ModelDescription::parse(&xml).expect_err("duplicates");
+        assert!(e.message().contains("'b', ScalarVariable 2 (value reference 1) and ScalarVariable 4"), "{e}");
     }
 }
