@@ -28,8 +28,13 @@ pub(crate) struct NameIndex {
 fn hash(name: &str) -> u32 {
     let mut h = FxHasher::default();
     h.write(name.as_bytes());
-    // The low 32 bits are well mixed (see `FxHasher::finish`).
-    h.finish() as u32
+    // The top bits place a slot, and FxHash leaves some bits of its result alike for names
+    // alike (its top ones all equal for names with one first byte, which piled 10^6 names
+    // into one run of the table): mix every bit into every bit (the splitmix64 finalizer).
+    let mut x = h.finish();
+    x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    ((x ^ (x >> 31)) >> 32) as u32
 }
 
 impl NameIndex {
@@ -153,6 +158,31 @@ mod tests {
         let mut grown = NameIndex::default();
         assert!((0..1000).all(|i| grown.insert(&variables, &variables[i].name, i).is_ok()));
         assert!((0..1000).all(|i| grown.get(&variables, &format!("y{i}")) == Some(i)));
+    }
+
+    /// The longest run of slots a lookup may walk.
+    fn longest_probe(index: &NameIndex) -> usize {
+        let mask = index.slots.len() - 1;
+        let mut longest = 0;
+        for (at, &(_, h)) in index.slots.iter().enumerate().filter(|&(_, &s)| s != EMPTY) {
+            longest = longest.max(((at + index.slots.len() - index.home(h)) & mask) + 1);
+        }
+        longest
+    }
+
+    #[test]
+    fn names_alike_spread_over_the_table() {
+        let xml: String = (0..100_000)
+            .map(|i| format!(r#"<ScalarVariable name="y[{i}]" valueReference="{i}"><Real/></ScalarVariable>"#))
+            .collect();
+        let xml = format!(
+            r#"<fmiModelDescription fmiVersion="2.0"><ModelVariables>{xml}</ModelVariables></fmiModelDescription>"#
+        );
+        let md = ModelDescription::parse(&xml).expect("md");
+        let index = NameIndex::of(&md.variables);
+        // About log2 of the count for a table at most seven eighths full with hashes spread evenly.
+        assert!(longest_probe(&index) < 64, "{}", longest_probe(&index));
+        assert_eq!(md.variable("y[99999]").map(|(i, _)| i), Some(99_999));
     }
 
     #[test]
