@@ -34,9 +34,10 @@ impl Hasher for FxHasher {
         }
         let rest = words.remainder();
         if !rest.is_empty() {
-            let mut last = [0u8; 8];
-            last[..rest.len()].copy_from_slice(rest);
-            self.add(u64::from_le_bytes(last));
+            // The bytes as a little-endian word, gathered one by one: a copy of a length known
+            // only here is a call to `memcpy` (a twentieth of reading 10^6 names).
+            let last = rest.iter().rev().fold(0u64, |word, &b| (word << 8) | u64::from(b));
+            self.add(last);
         }
     }
 
@@ -76,6 +77,11 @@ mod tests {
             h.finish()
         };
         assert_eq!(hash("y123456789"), hash("y123456789"));
+        // The last bytes count as a little-endian word padded with zeros.
+        let mut padded = FxHasher::default();
+        padded.add(u64::from_le_bytes(*b"y1234567"));
+        padded.add(u64::from_le_bytes([b'8', b'9', 0, 0, 0, 0, 0, 0]));
+        assert_eq!(hash("y123456789"), padded.finish());
         assert_ne!(hash("y123456789"), hash("y123456788"));
         let mut map: FastMap<String, usize> = fast_map(4);
         for i in 0..1000 {

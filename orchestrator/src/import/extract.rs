@@ -103,8 +103,9 @@ pub fn read_entry(archive: &Path, wanted: &Path, size_limit: u64) -> Result<Opti
     let file = std::fs::File::open(archive).map_err(|e| Error::io(archive, "cannot open FMU", e))?;
     let mut zip =
         zip::ZipArchive::new(file).map_err(|e| archive_error(archive, format!("not a valid zip archive ({e})")))?;
-    let names = (0..zip.len()).filter_map(|i| Some((i, zip.name_for_index(i)?.ok()?)));
-    let found = names.filter(|(_, name)| safe_relative_path(name).is_some_and(|p| p == wanted)).map(|(i, _)| i).last();
+    let is_wanted = |name: &str| safe_relative_path(name).is_some_and(|p| p == wanted);
+    let found =
+        (0..zip.len()).rev().find(|&i| zip.name_for_index(i).and_then(|n| n.ok()).is_some_and(|n| is_wanted(&n)));
     let Some(index) = found else { return Ok(None) };
     let mut entry =
         zip.by_index(index).map_err(|e| archive_error(archive, format!("unreadable entry #{index} ({e})")))?;
