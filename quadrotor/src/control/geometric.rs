@@ -22,10 +22,14 @@
 //! show why they fail: the second difference of Rc feeds the vehicle's own motion back one to
 //! two samples late, with a gain of up to 4/Ts² at 50 Hz).
 //!
-//! The position error the loop acts on and the thrust vector are bounded (error length;
-//! tilt, least and most thrust; [`super::position_limits`]) so that a vehicle far from its
-//! reference is never commanded upside down; inside the bounds, as in all of the thesis'
-//! runs, the law is unchanged.
+//! Far from the reference the law is shaped ([`super::recovery_shaping`], on by default): the
+//! velocity and horizontal acceleration the position loop asks for are bounded smoothly (so
+//! that the approach is slow enough for the attitude loop to follow, without the horizontal
+//! limit cycle the unshaped law flew after a flip), and beyond Ψ = 1 the attitude error is
+//! steepened (so that an upside-down start leaves the saddle at 180° in a second, not in four).
+//! The thrust vector is bounded as well (tilt, least and most thrust;
+//! [`super::position_limits`]) so that the vehicle is never commanded upside down. Inside
+//! these bounds, as in all of the thesis' runs, the law is the thesis' one, bit for bit.
 //!
 //! Optional integral terms (Goodarzi, Lee and Lee 2013, as in the authors' lab code), off by
 //! default: eIx = ∫ (c1 ex + ev) dt adds KIx eIx to A, eIR = ∫ (eΩ + c2 eR) dt adds −KIR eIR
@@ -39,8 +43,9 @@ use super::allocation::allocate;
 use super::attitude_command::{attitude_command, attitude_from_directions, AttitudeCommand, Jet3};
 use super::attitude_error::{angular_velocity_error, attitude_error, attitude_error_function};
 use super::command_filter::CommandFilter;
-use super::position_limits::{limit_position_error, limit_position_error_jet, limit_thrust_vector};
+use super::position_limits::limit_thrust_vector;
 use super::rate_difference::angular_rate;
+use super::recovery_shaping::Shaping;
 use super::sampled::{check_sample_period, DiscreteController};
 use super::{validate_vehicle, ControllerInput};
 use crate::parameter::InvalidParameter;
@@ -173,6 +178,10 @@ pub struct GeometricParameters {
     pub thrust: ThrustLaw,
     /// Integral terms (none by default).
     pub integral: IntegralGains,
+    /// Bounds of the position loop's velocity and acceleration demands far from the reference
+    /// ([`super::recovery_shaping`]); inactive within the thesis' tracking envelope.
+    #[serde(default)]
+    pub shaping: Shaping,
     /// Sample period, s (used by the differences, the filter and the integrals).
     pub sample_period: f64,
 }
@@ -191,6 +200,7 @@ impl Default for GeometricParameters {
             rates: DesiredRates::Analytic,
             thrust: ThrustLaw::Projection,
             integral: IntegralGains::default(),
+            shaping: Shaping::default(),
             sample_period: 0.02,
         }
     }
@@ -223,6 +233,23 @@ impl GeometricParameters {
                     return Err(InvalidParameter::new("dOmega_max", angular_accel_limit, "must be > 0"));
                 }
             }
+        }
+        let s = &self.shaping;
+        for (name, value) in [
+            ("max_speed_horizontal", s.max_speed_horizontal),
+            ("max_speed_vertical", s.max_speed_vertical),
+            ("max_accel_horizontal", s.max_accel_horizontal),
+        ] {
+            if !(value > 0.0) {
+                return Err(InvalidParameter::new(name, value, "must be > 0"));
+            }
+        }
+        if !(s.knee > 0.0 && s.knee < 1.0) {
+            return Err(InvalidParameter::new("shaping_knee", s.knee, "must be in (0, 1)"));
+        }
+        // Ψ = 1 − cos θ lies in [0, 2].
+        if !(s.attitude_knee_psi > 0.0 && s.attitude_knee_psi < 2.0) {
+            return Err(InvalidParameter::new("shaping_knee_psi", s.attitude_knee_psi, "must be in (0, 2)"));
         }
         let i = &self.integral;
         for (name, gain) in [("kIx", &i.kix), ("kIR", &i.kir)] {
@@ -274,6 +301,9 @@ pub struct GeometricOutput {
     pub e_ir: Vector3<f64>,
     /// True if the allocation could not produce f and M within the rotor limits.
     pub saturated: bool,
+    /// True if the recovery shaping acted on this sample (bounded the position loop's demand or
+    /// steepened the attitude error).
+    pub shaped: bool,
 }
 
 /// What the differenced modes remember from the previous sample: the command and its rate
@@ -351,9 +381,14 @@ impl DiscreteController for GeometricController {
         let e_v = input.v - reference.v;
         let (kx, kv) = self.position_gains();
         let (position_integral, attitude_integral) = self.integral_terms();
-        // The loop acts on a bounded position error (see position_limits); e_x is reported whole.
-        let e_x_loop = limit_position_error(&e_x);
-        let mut a = kx.component_mul(&e_x_loop) + kv.component_mul(&e_v) + m * g * e3 - m * reference.a;
+        // Far from the reference the velocity and acceleration demands are bounded (see
+        // recovery_shaping); inside its knees (all of the thesis' flights) the thesis' law below.
+        let shaped = p.shaping.pd_term(&kx, &kv, m, &[e_x, e_v, Vector3::zeros(), Vector3::zeros()]);
+        let pd = match &shaped {
+            Some(jet) => jet.value,
+            None => kx.component_mul(&e_x) + kv.component_mul(&e_v),
+        };
+        let mut a = pd + m * g * e3 - m * reference.a;
         // Only when active, so that the law without integral action is the thesis' to the bit.
         if p.integral.position_active() {
             a += position_integral;
@@ -383,15 +418,27 @@ impl DiscreteController for GeometricController {
                 // the clamp changes nothing.
                 let f_model = f.clamp(vehicle.min_thrust(), vehicle.max_thrust());
                 let e_a = g * e3 - (f_model / m) * b3 - reference.a;
-                // The shortened position error has derivatives of its own; without them the slow
-                // attitude loop (√kR = 3 rad/s against the position loop's 3.5) loses its
-                // feed-forward and falls into a horizontal limit cycle.
-                let e_x_jet = limit_position_error_jet(&Jet3::new(e_x, e_v, e_a)).unwrap_or(Jet3::new(e_x, e_v, e_a));
-                let da = kx.component_mul(&e_x_jet.d1) + kv.component_mul(&e_a) - m * reference.j;
+                // The shaped demand has derivatives of its own; without them the slow attitude
+                // loop (√kR = 3 rad/s against the position loop's 3.5) loses its feed-forward.
+                let pd_d1 = match &shaped {
+                    Some(_) => p.shaping.pd_term(&kx, &kv, m, &[e_x, e_v, e_a, Vector3::zeros()]).map(|j| j.d1),
+                    None => None,
+                };
+                let da = match pd_d1 {
+                    Some(d1) => d1 - m * reference.j,
+                    None => kx.component_mul(&e_v) + kv.component_mul(&e_a) - m * reference.j,
+                };
                 let db3 = r * hat(omega) * e3;
                 let df = if f_model == f { da.dot(&b3) + a.dot(&db3) } else { 0.0 };
                 let e_j = -(df / m) * b3 - (f_model / m) * db3 - reference.j;
-                let d2a = kx.component_mul(&e_x_jet.d2) + kv.component_mul(&e_j) - m * reference.s;
+                let pd_d2 = match &shaped {
+                    Some(_) => p.shaping.pd_term(&kx, &kv, m, &[e_x, e_v, e_a, e_j]).map(|j| j.d2),
+                    None => None,
+                };
+                let d2a = match pd_d2 {
+                    Some(d2) => d2 - m * reference.s,
+                    None => kx.component_mul(&e_a) + kv.component_mul(&e_j) - m * reference.s,
+                };
                 let (da, d2a) = if a_limited { (Vector3::zeros(), Vector3::zeros()) } else { (da, d2a) };
                 attitude_command(&Jet3::new(a, da, d2a), &Jet3::new(reference.b1, reference.db1, reference.d2b1))
                     .unwrap_or_else(|| AttitudeCommand {
@@ -432,9 +479,15 @@ impl DiscreteController for GeometricController {
         let e_omega = angular_velocity_error(r, omega, &rc, &command.omega);
         let psi = attitude_error_function(r, &rc);
 
+        // Far from Rc the attitude error is steepened (see recovery_shaping); e_r is reported as
+        // the geometric law defines it.
+        let e_r_loop = match p.shaping.attitude_gain(psi) {
+            Some(gain) => e_r * gain,
+            None => e_r,
+        };
         let (kr_er, ko_eo) = match p.gains {
-            GainConvention::Normalised => (j * p.kr.component_mul(&e_r), j * p.komega.component_mul(&e_omega)),
-            GainConvention::ForceTorque => (p.kr.component_mul(&e_r), p.komega.component_mul(&e_omega)),
+            GainConvention::Normalised => (j * p.kr.component_mul(&e_r_loop), j * p.komega.component_mul(&e_omega)),
+            GainConvention::ForceTorque => (p.kr.component_mul(&e_r_loop), p.komega.component_mul(&e_omega)),
         };
         let rtrc = r.transpose() * rc;
         let feed_forward = match p.moment_law {
@@ -469,6 +522,7 @@ impl DiscreteController for GeometricController {
             e_ix: self.e_ix,
             e_ir: self.e_ir,
             saturated: allocation.saturated(),
+            shaped: shaped.is_some() || p.shaping.attitude_gain(psi).is_some(),
         }
     }
 
@@ -493,6 +547,7 @@ impl DiscreteController for GeometricController {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::control::position_limits::MAX_TILT;
     use crate::reference::FlatOutput;
     use crate::so3::from_euler_zyx;
 
@@ -510,7 +565,9 @@ mod tests {
 
     #[test]
     fn position_error_tilts_thrust_towards_the_target() {
-        let c = GeometricController::new(GeometricParameters::default());
+        // The thesis' law (a 1 m step from rest is beyond the recovery shaping's knees).
+        let unshaped = Shaping { enabled: false, ..Shaping::default() };
+        let c = GeometricController::new(GeometricParameters { shaping: unshaped, ..Default::default() });
         // Target 1 m ahead (+x): thrust (along −b3c) must lean forward, i.e. b3c gets −x.
         let input =
             ControllerInput { reference: FlatOutput::at_rest(Vector3::new(1.0, 0.0, 0.0), 0.0), ..Default::default() };
@@ -522,6 +579,119 @@ mod tests {
         // Tilting b3 towards −x is a nose-down pitch: a negative moment about b2.
         assert!(out.m.y < 0.0);
         assert!(out.e_x.x == -1.0);
+    }
+
+    /// Inputs near the reference (errors of the thesis' flights and a few times more) on
+    /// consecutive samples along the helix, with tilts and rates.
+    fn inputs_within_the_envelope() -> Vec<ControllerInput> {
+        let helix = crate::reference::analytic::Helix;
+        (0..150)
+            .map(|k| {
+                let t = 0.02 * k as f64;
+                let reference = helix.at(t);
+                let s = (3.0 * t).sin();
+                ControllerInput {
+                    x: reference.x + Vector3::new(0.1 * s, -0.05, 0.2 * s),
+                    v: reference.v + Vector3::new(-0.3 * s, 0.1, 0.4),
+                    r: from_euler_zyx(&Vector3::new(0.2 * s, -0.1, reference.yaw + 0.1 * s)),
+                    omega: Vector3::new(0.5 * s, -0.2, 0.1),
+                    reference,
+                }
+            })
+            .collect()
+    }
+
+    fn shaping_off() -> GeometricParameters {
+        GeometricParameters { shaping: Shaping { enabled: false, ..Shaping::default() }, ..Default::default() }
+    }
+
+    #[test]
+    fn within_the_envelope_the_shaping_leaves_the_thesis_law_bit_for_bit() {
+        for rates in [
+            DesiredRates::Analytic,
+            DesiredRates::Filtered { bandwidth: 10.0 },
+            DesiredRates::RawDifference { angular_accel_limit: 50.0 },
+        ] {
+            let mut on = GeometricController::new(GeometricParameters { rates, ..Default::default() });
+            let mut off = GeometricController::new(GeometricParameters { rates, ..shaping_off() });
+            for input in inputs_within_the_envelope() {
+                let (a, b) = (on.output(&input), off.output(&input));
+                assert!(!a.shaped && !b.shaped, "{rates:?}: {input:?}");
+                assert_eq!(a, b, "{rates:?}");
+                on.commit(&input);
+                off.commit(&input);
+            }
+        }
+    }
+
+    #[test]
+    fn far_from_the_reference_the_tilt_demand_is_bounded() {
+        // 30 m off sideways, level and at rest: the thesis' law asks for 12.6 · 30.4 = 383 m/s²
+        // sideways and is held at the 60° tilt limit; the shaping asks for kv · 3 m/s = 16.8
+        // m/s², brought below 12 m/s²: a tilt below atan(12 / 9.81) = 50.7°.
+        let input = ControllerInput { x: Vector3::new(30.0, 5.0, 0.0), ..Default::default() };
+        let tilt = |out: &GeometricOutput| {
+            let b3c = out.rc.column(2);
+            b3c.xy().norm().atan2(b3c.z)
+        };
+        let on = GeometricController::new(GeometricParameters::default()).output(&input);
+        let off = GeometricController::new(shaping_off()).output(&input);
+        assert!(on.shaped && !off.shaped);
+        assert!((tilt(&off) - MAX_TILT).abs() < 1e-9, "{}", tilt(&off).to_degrees());
+        assert!(tilt(&on) < (12.0f64 / 9.81).atan() && tilt(&on) > 45f64.to_radians(), "{}", tilt(&on).to_degrees());
+        // Leaning back towards the target: thrust (−b3c) towards −x, −y.
+        assert!(on.rc[(0, 2)] > 0.0 && on.rc[(1, 2)] > 0.0);
+        assert!((on.rc.column(2).y / on.rc.column(2).x - 5.0 / 30.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn shaped_analytic_rates_are_the_rate_of_the_command() {
+        // 1.5 m off, moving at (−1, 0.5, 0) m/s, level: the velocity command (3.4 m/s) and the
+        // horizontal demand (about 11 m/s²) are both past their knees, the thrust vector inside the
+        // hard bounds. Along x(t) = x + v t + ea t²/2 with the model's predicted acceleration ea,
+        // Ωc is the rate of Rc.
+        let c = GeometricController::new(GeometricParameters::default());
+        let start =
+            ControllerInput { x: Vector3::new(1.5, 0.0, 0.0), v: Vector3::new(-1.0, 0.5, 0.0), ..Default::default() };
+        let out = c.output(&start);
+        assert!(out.shaped && !out.saturated);
+        let v = Vehicle::default();
+        let ea = Vector3::z() * (v.gravity - out.f / v.mass);
+        let at = |t: f64| ControllerInput {
+            x: start.x + start.v * t + ea * (t * t / 2.0),
+            v: start.v + ea * t,
+            ..start.clone()
+        };
+        let h = 1e-5;
+        let (before, after) = (c.output(&at(-h)), c.output(&at(h)));
+        let omega = crate::so3::vee(&(out.rc.transpose() * (after.rc - before.rc) / (2.0 * h)));
+        assert!(out.omega_c.norm() > 0.05, "{}", out.omega_c);
+        assert!((omega - out.omega_c).norm() < 1e-6, "{omega} vs {}", out.omega_c);
+        let omega_dot = (after.omega_c - before.omega_c) / (2.0 * h);
+        assert!((omega_dot - out.omega_c_dot).norm() < 1e-4, "{omega_dot} vs {}", out.omega_c_dot);
+    }
+
+    #[test]
+    fn upside_down_the_steepened_attitude_error_turns_the_vehicle_harder() {
+        // Roll 178° in hover: eR = sin 178° = 0.035; steepened by cos 45° / cos 89° = 40.5.
+        let input =
+            ControllerInput { r: from_euler_zyx(&Vector3::new(178f64.to_radians(), 0.0, 0.0)), ..Default::default() };
+        let on = GeometricController::new(GeometricParameters::default()).output(&input);
+        let off = GeometricController::new(shaping_off()).output(&input);
+        assert_eq!(on.e_r, off.e_r);
+        let gain = (0.5f64.sqrt()) / 89f64.to_radians().cos();
+        let j = Vehicle::default().inertia;
+        let kr_er = |e: &Vector3<f64>| j * (e * 9.2);
+        assert!(((on.m - off.m) - (-kr_er(&(off.e_r * (gain - 1.0))))).norm() < 1e-12);
+        assert!(on.m.x.abs() > 30.0 * off.m.x.abs());
+        // Below Ψ = 1 (a 60° roll) nothing changes.
+        let tilted =
+            ControllerInput { r: from_euler_zyx(&Vector3::new(60f64.to_radians(), 0.0, 0.0)), ..Default::default() };
+        let (a, b) = (
+            GeometricController::new(GeometricParameters::default()).output(&tilted),
+            GeometricController::new(shaping_off()).output(&tilted),
+        );
+        assert_eq!(a.m, b.m);
     }
 
     #[test]
@@ -621,6 +791,12 @@ mod tests {
         assert_eq!(p.validate().unwrap_err().name, "kv");
         let p = GeometricParameters { sample_period: 0.0, ..Default::default() };
         assert_eq!(p.validate().unwrap_err().name, "sample_period");
+        let mut p = GeometricParameters::default();
+        p.shaping.max_speed_horizontal = 0.0;
+        assert_eq!(p.validate().unwrap_err().name, "max_speed_horizontal");
+        let mut p = GeometricParameters::default();
+        p.shaping.knee = 1.0;
+        assert_eq!(p.validate().unwrap_err().name, "shaping_knee");
         assert!(GeometricParameters::default().validate().is_ok());
     }
 }
