@@ -158,6 +158,9 @@ pub struct Index {
     /// duplicate names (saves hashing every name a second time).
     names: OnceLock<NameIndex>,
     maps: OnceLock<Maps>,
+    /// Whether any variable is an input: asked of every recorded output, and without inputs
+    /// no output depends on one, so the maps need not be built (100 MB for 10^6 outputs).
+    has_inputs: OnceLock<bool>,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -233,6 +236,11 @@ impl ModelDescription {
 
     /// Whether output `index` depends directly on any input.
     pub fn output_depends_on_an_input(&self, index: usize) -> bool {
+        let has_inputs =
+            *self.index.has_inputs.get_or_init(|| self.variables.iter().any(|v| v.causality == Causality::Input));
+        if !has_inputs {
+            return false;
+        }
         match self.maps().dependencies.get(&index) {
             Some(deps) => deps.iter().any(|&d| self.variables[d].causality == Causality::Input),
             None => self.maps().has_inputs,
@@ -851,7 +859,7 @@ impl<'x> Parser<'x> {
             co_simulation: self.co_simulation,
             default_experiment: self.experiment,
             log_categories: self.categories,
-            index: Index { names: OnceLock::from(names), maps: OnceLock::new() },
+            index: Index { names: OnceLock::from(names), ..Index::default() },
             variables: self.variables,
             outputs,
         })
