@@ -86,20 +86,25 @@ def study_bench(tmp: Path) -> None:
     study = cosim.Study(path)
     n = study.case_count
     study.run(cases=range(4), workers=2)
-    times = {}
-    for workers in (1, 2):
-        times[workers] = timed(lambda: study.run(workers=workers), 1)[0]
-        print(f"SR study, {n} cases of 30 s, {workers} local worker process(es): {n / times[workers]:.1f} cases/s")
-    print(f"2 workers against 1: {times[1] / times[2]:.2f}x")
     from dask.distributed import Client, LocalCluster
 
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster, Client(cluster) as client:
-        study.run(client=client, cases=range(4), chunk_size=2)
-        dask_time = timed(lambda: study.run(client=client, chunk_size=50), 1)[0]
-    print(f"Dask LocalCluster, 2 workers, chunks of 50: {n / dask_time:.1f} cases/s; "
-          f"{(dask_time - times[2]) / n * 1e3:+.2f} ms per case against 2 local workers "
-          f"({(dask_time / times[2] - 1) * 100:+.1f} %)")
+        # Every Dask worker imports the package and loads the study before the timed runs.
+        study.run(client=client, cases=range(8), chunk_size=1)
+        # Taking turns, so that each meets the same state of the machine; the best of three.
+        times: dict[str, list[float]] = {"1 local worker": [], "2 local workers": [], "Dask, 2 workers": []}
+        for _ in range(3):
+            times["1 local worker"] += timed(lambda: study.run(workers=1), 1)
+            times["2 local workers"] += timed(lambda: study.run(workers=2), 1)
+            times["Dask, 2 workers"] += timed(lambda: study.run(client=client, chunk_size=50), 1)
+    best = {k: min(v) for k, v in times.items()}
+    for k, t in best.items():
+        print(f"SR study, {n} cases of 30 s, {k}: {n / t:.1f} cases/s (best of 3)")
+    print(f"2 local workers against 1: {best['1 local worker'] / best['2 local workers']:.2f}x")
+    extra = best["Dask, 2 workers"] - best["2 local workers"]
+    print(f"Dask in chunks of 50 against 2 local workers: {extra / n * 1e3:+.2f} ms per case "
+          f"({extra / best['2 local workers'] * 100:+.1f} %)")
 
 
 def main() -> None:

@@ -14,9 +14,21 @@ from typing import Any
 from . import _native
 
 
+# A worker process of a study: Python without site packages loads the native module from its
+# file and serves the cases a pool sends it. Importing the package instead (numpy with it) took
+# 0.25 s against 0.04 s per worker, a tenth of a chunk of 50 cases.
+_WORKER = """
+import importlib.util, sys
+spec = importlib.util.spec_from_file_location("cosim._native", sys.argv[1])
+native = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(native)
+native.NativeStudy.load(sys.argv[2]).serve(float(sys.argv[3]) if sys.argv[3] else None)
+"""
+
+
 def _worker_command(path: str, timeout: float | None) -> list[str]:
-    """A worker process of a study: this Python serving it (see ``cosim._study_worker``)."""
-    return [sys.executable, "-m", "cosim._study_worker", path, "" if timeout is None else repr(timeout)]
+    """The command line of a worker process serving the study at ``path``."""
+    return [sys.executable, "-S", "-c", _WORKER, _native.__file__, path, "" if timeout is None else repr(timeout)]
 
 
 @functools.lru_cache(maxsize=8)
