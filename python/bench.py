@@ -155,7 +155,8 @@ def main() -> None:
         parallel += timed(two_in_threads, 1)
     ratio = statistics.median(parallel) / statistics.median(sequence)
     print(f"two runs: in two threads median {statistics.median(parallel) * 1e3:.2f} ms, one after the other "
-          f"{statistics.median(sequence) * 1e3:.2f} ms: ratio {ratio:.2f}")
+          f"{statistics.median(sequence) * 1e3:.2f} ms: ratio {ratio:.2f} (of the fastest: "
+          f"{min(parallel) / min(sequence):.2f})")
 
     # 3. A unit written in Python: the extra time per call, against the Reference FMU.
     for period in (0.02, 0.001):
