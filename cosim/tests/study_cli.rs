@@ -2,30 +2,12 @@
 //! study keeping the finished rows, `--resume` runs the rest (a hanging case then times out),
 //! and two shards merged give the same table.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 
-/// Builds the misbehaving FMI 2.0 FMU (`tests/fmus/misbehaving`) into `dir`.
-fn misbehaving_fmu(dir: &Path) -> PathBuf {
-    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fmus/misbehaving");
-    let library = dir.join("misbehaving.so");
-    let status = Command::new("cc")
-        .args(["-shared", "-fPIC", "-O1", "-o"])
-        .arg(&library)
-        .arg(source.join("misbehaving.c"))
-        .status()
-        .expect("a C compiler (cc)");
-    assert!(status.success(), "cc failed");
-    let fmu = dir.join("misbehaving.fmu");
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-    let options = zip::write::SimpleFileOptions::default();
-    zip.start_file("modelDescription.xml", options).unwrap();
-    std::io::copy(&mut std::fs::File::open(source.join("modelDescription.xml")).unwrap(), &mut zip).unwrap();
-    zip.start_file("binaries/linux64/misbehaving.so", options).unwrap();
-    std::io::copy(&mut std::fs::File::open(&library).unwrap(), &mut zip).unwrap();
-    zip.finish().unwrap();
-    fmu
-}
+#[path = "../../tests/fmus/misbehaving/pack.rs"]
+mod misbehaving;
+use misbehaving::misbehaving_fmu;
 
 /// The table's lines without the last field (the wall time).
 fn without_wall_time(path: &Path) -> Vec<String> {

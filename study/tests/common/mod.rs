@@ -38,27 +38,10 @@ pub fn shared_fmu(relative: &str) -> PathBuf {
     p
 }
 
-/// Builds the misbehaving FMI 2.0 FMU (`tests/fmus/misbehaving`) into `dir`.
-pub fn misbehaving_fmu(dir: &Path) -> PathBuf {
-    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fmus/misbehaving");
-    let library = dir.join("misbehaving.so");
-    let status = Command::new("cc")
-        .args(["-shared", "-fPIC", "-O1", "-o"])
-        .arg(&library)
-        .arg(source.join("misbehaving.c"))
-        .status()
-        .expect("a C compiler (cc)");
-    assert!(status.success(), "cc failed");
-    let fmu = dir.join("misbehaving.fmu");
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-    let options = zip::write::SimpleFileOptions::default();
-    zip.start_file("modelDescription.xml", options).unwrap();
-    std::io::copy(&mut std::fs::File::open(source.join("modelDescription.xml")).unwrap(), &mut zip).unwrap();
-    zip.start_file("binaries/linux64/misbehaving.so", options).unwrap();
-    std::io::copy(&mut std::fs::File::open(&library).unwrap(), &mut zip).unwrap();
-    zip.finish().unwrap();
-    fmu
-}
+#[path = "../../../tests/fmus/misbehaving/pack.rs"]
+mod misbehaving;
+#[allow(unused_imports)] // Not every test binary builds the FMU.
+pub use misbehaving::misbehaving_fmu;
 
 /// The variable that makes this test binary a worker serving the study it names.
 pub const WORKER: &str = "STUDY_TEST_WORKER";
