@@ -170,6 +170,27 @@ fn a_well_behaved_run_is_unchanged_by_supervision() {
 }
 
 #[test]
+fn a_value_past_its_limit_ends_the_run_with_every_row_up_to_it() {
+    // y = t: the first row beyond 0.45 is t = 0.5, the sixth.
+    for extra in [&["--limit", "bad.y=0.45"][..], &["--limit", "bad.y=-1,0.45", "--in-process"]] {
+        let case = Case::new("limit");
+        let out = case.run(0, extra);
+        assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+        let lines: Vec<String> = stderr(&out).lines().map(str::to_string).collect();
+        assert!(lines[0].starts_with("error: instance 'bad' at t = 0.5: 'bad.y' = 0.5 left its limit ["), "{lines:?}");
+        assert!(lines[1].ends_with("out.csv (6 rows, up to t = 0.5)"), "{lines:?}");
+        let rows = case.rows();
+        assert_eq!(rows.len(), 6, "{rows:?}");
+        assert_eq!(rows.last(), Some(&(0.5, 0.5)));
+        case.assert_clean();
+    }
+    let case = Case::new("bad-limit");
+    let out = case.run(0, &["--limit", "bad.y=0"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("a limit given as one number is a bound on the magnitude, > 0, got 0.0"));
+}
+
+#[test]
 fn folders_of_killed_runs_are_removed_by_the_next_run() {
     let case = Case::new("stale");
     let mut gone = Command::new("true").spawn().unwrap();

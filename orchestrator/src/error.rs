@@ -27,6 +27,8 @@ pub enum ErrorKind {
     Signal,
     /// A caller broke the call order or passed inconsistent arguments.
     Usage,
+    /// A recorded value left the limit the system sets for it.
+    Limit,
 }
 
 /// A failure, with everything known about where it happened. Boxed so that `Result`s stay small.

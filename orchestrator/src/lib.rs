@@ -87,7 +87,8 @@ pub mod variables;
 pub use algorithm::Algorithm;
 pub use error::{Error, ErrorKind, Result};
 pub use execution::{
-    Advance, Affine, AlgebraicLoop, Execution, ExecutionBuilder, OutputSize, RunSummary, Timing, UnitId, VariableRef,
+    Advance, Affine, AlgebraicLoop, Execution, ExecutionBuilder, Limit, OutputSize, RunSummary, Timing, UnitId,
+    VariableRef,
 };
 pub use fmi_types::FmiVersion;
 pub use import::{Fmu, InstanceOptions};

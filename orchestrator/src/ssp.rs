@@ -325,7 +325,7 @@ impl Reader<'_> {
     }
 
     /// Our annotation of the default experiment ([`COSIM_ANNOTATION`]): the master settings SSP
-    /// has no place for, and the recorded variables.
+    /// has no place for, the recorded variables and their limits.
     fn cosim_annotation(&mut self, tags: &[(usize, Tag)], master: &mut RawMaster, raw: &mut RawSystem) -> Result<()> {
         for (_, t) in &tags[1..] {
             match t.name.as_str() {
@@ -348,6 +348,14 @@ impl Reader<'_> {
                     let name = t.get("name").ok_or_else(|| self.err(t, "name is missing"))?.to_string();
                     let span = self.span(t, format!("<cosim:Variable name=\"{name}\">"));
                     raw.record.get_or_insert_with(Vec::new).push(Spanned::new(span, name));
+                }
+                "Limit" => {
+                    let name = t.get("name").ok_or_else(|| self.err(t, "name is missing"))?.to_string();
+                    let min = self.number(t, "min")?.unwrap_or(f64::NEG_INFINITY);
+                    let max = self.number(t, "max")?.unwrap_or(f64::INFINITY);
+                    let span = self.span(t, format!("<cosim:Limit name=\"{name}\">"));
+                    let range = toml::Value::Array(vec![toml::Value::Float(min), toml::Value::Float(max)]);
+                    raw.limits.insert(name, Spanned::new(span, range));
                 }
                 _ => {}
             }

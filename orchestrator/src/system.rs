@@ -12,7 +12,7 @@ use toml::Spanned;
 
 use crate::algorithm::{gcd, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
-use crate::execution::{Affine, AlgebraicLoop, Execution, ExecutionBuilder, Timing};
+use crate::execution::{Affine, AlgebraicLoop, Execution, ExecutionBuilder, Limit, Timing};
 use crate::import::description::ModelDescription;
 use crate::import::temp_dir::TempDir;
 use crate::import::{Fmu, InstanceOptions};
@@ -34,6 +34,9 @@ pub(crate) struct RawSystem {
     #[serde(default)]
     pub(crate) connection: Vec<Spanned<RawConnection>>,
     pub(crate) record: Option<Vec<Spanned<String>>>,
+    /// `"instance.variable" = bound` or `= [min, max]`: see [`crate::Limit`].
+    #[serde(default)]
+    pub(crate) limits: BTreeMap<String, Spanned<toml::Value>>,
     pub(crate) output: Option<Spanned<String>>,
     pub(crate) master: Option<Spanned<RawMaster>>,
     #[serde(default)]
@@ -107,6 +110,9 @@ pub struct BuildOptions {
     pub record: Option<Vec<String>>,
     /// Use this record interval instead of the file's.
     pub record_interval: Option<f64>,
+    /// Limits on recorded variables (`instance.variable` → range), each in place of the file's
+    /// limit on the same path, if it has one.
+    pub limits: Vec<(String, Limit)>,
     /// Where FMU log messages go.
     pub log_sink: Option<LogSink>,
     /// Ask FMUs for debug logging.
@@ -336,7 +342,8 @@ impl System {
             && options.stop.is_none()
             && options.starts.is_empty()
             && options.record.is_none()
-            && options.record_interval.is_none();
+            && options.record_interval.is_none()
+            && options.limits.is_empty();
         let validated = match file_settings {
             true => self.validated.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take(),
             false => None,
@@ -582,21 +589,56 @@ impl System {
                     .at_file(&self.path, line));
             }
         }
-        if let Some(list) = &options.record {
-            for r in list {
-                b.record(r).map_err(|e| e.at_file(&self.path, None))?;
+        match (&options.record, &self.raw.record) {
+            (Some(list), _) => {
+                for r in list {
+                    b.record(r).map_err(|e| e.at_file(&self.path, None))?;
+                }
             }
-            return Ok(b);
-        }
-        match &self.raw.record {
-            None => b.record_all_outputs().map_err(|e| e.at_file(&self.path, None))?,
-            Some(list) => {
+            (None, None) => b.record_all_outputs().map_err(|e| e.at_file(&self.path, None))?,
+            (None, Some(list)) => {
                 for r in list {
                     b.record(r.get_ref()).map_err(self.at(r.span()))?;
                 }
             }
         }
+        for (path, value) in &self.raw.limits {
+            if options.limits.iter().any(|(p, _)| p == path) {
+                continue;
+            }
+            let limit = to_limit(value.get_ref()).map_err(|m| format!("limit on '{path}': {m}"));
+            let limit = match limit {
+                Ok(limit) => limit,
+                Err(m) => return self.err(value.span(), m),
+            };
+            b.limit(path, limit).map_err(self.at(value.span()))?;
+        }
+        for (path, limit) in &options.limits {
+            b.limit(path, *limit).map_err(|e| e.at_file(&self.path, None))?;
+        }
         Ok(b)
+    }
+}
+
+/// A limit written as one number (a bound on the magnitude) or as `[min, max]`.
+pub(crate) fn to_limit(value: &toml::Value) -> std::result::Result<Limit, String> {
+    let number = |v: &toml::Value| match v {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    };
+    match value {
+        toml::Value::Array(pair) => match pair.as_slice() {
+            [min, max] => match (number(min), number(max)) {
+                (Some(min), Some(max)) => Limit::new(min, max),
+                _ => Err(format!("[min, max] must hold two numbers, got {value}")),
+            },
+            _ => Err(format!("a limit is one number or [min, max], got a list of {}", pair.len())),
+        },
+        other => match number(other) {
+            Some(bound) => Limit::symmetric(bound),
+            None => Err(format!("a limit is one number or [min, max], got {other}")),
+        },
     }
 }
 

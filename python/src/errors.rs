@@ -1,6 +1,7 @@
 //! The Python exceptions: `CosimError`, and below it `ConfigError` (the system, a file or an
-//! FMU archive is wrong: found before or while setting up) and `FmuError` (a unit failed while
-//! running, with its instance, time, FMI call and log lines). Each carries the message the
+//! FMU archive is wrong: found before or while setting up), `FmuError` (a unit failed while
+//! running, with its instance, time, FMI call and log lines) and `LimitError` (a recorded
+//! value left its limit). Each carries the message the
 //! command line prints after `error: `, and the rows recorded before the failure.
 
 use orchestrator::{Error, ErrorKind};
@@ -11,6 +12,7 @@ use pyo3::prelude::*;
 create_exception!(cosim, CosimError, PyException, "A failure of the co-simulation master.");
 create_exception!(cosim, ConfigError, CosimError, "The system, one of its files or an FMU archive is wrong.");
 create_exception!(cosim, FmuError, CosimError, "A unit failed during the run.");
+create_exception!(cosim, LimitError, CosimError, "A recorded value left its limit; the rows up to it are kept.");
 create_exception!(cosim, Interrupted, PyKeyboardInterrupt, "Ctrl-C stopped the run; the rows so far are kept.");
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -18,6 +20,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CosimError", py.get_type::<CosimError>())?;
     m.add("ConfigError", py.get_type::<ConfigError>())?;
     m.add("FmuError", py.get_type::<FmuError>())?;
+    m.add("LimitError", py.get_type::<LimitError>())?;
     m.add("Interrupted", py.get_type::<Interrupted>())?;
     Ok(())
 }
@@ -28,6 +31,7 @@ pub fn to_py(py: Python<'_>, e: &Error, partial: Option<Py<PyAny>>) -> PyErr {
     let message = e.to_string();
     let err = match e.kind() {
         ErrorKind::Fmu => FmuError::new_err(message),
+        ErrorKind::Limit => LimitError::new_err(message),
         _ if e.instance().is_some() && e.time().is_some() => FmuError::new_err(message),
         _ => ConfigError::new_err(message),
     };

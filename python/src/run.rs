@@ -2,7 +2,7 @@
 
 use orchestrator::log::{stderr_sink, LogStatus};
 use orchestrator::system::BuildOptions;
-use orchestrator::{Algorithm, Error, Observer, RunSummary};
+use orchestrator::{Algorithm, Error, Limit, Observer, RunSummary};
 use pyo3::exceptions::PyKeyboardInterrupt;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -24,6 +24,7 @@ impl Overrides {
         start: Vec<(String, Vec<Bound<'_, PyAny>>)>,
         record: Option<Vec<String>>,
         record_interval: Option<f64>,
+        limits: Vec<(String, Bound<'_, PyAny>)>,
     ) -> PyResult<Self> {
         let algorithm = match algorithm {
             None => None,
@@ -37,11 +38,25 @@ impl Overrides {
             starts: starts_of(start)?,
             record,
             record_interval,
+            limits: limits
+                .iter()
+                .map(|(path, range)| Ok((path.clone(), limit_of(path, range)?)))
+                .collect::<PyResult<_>>()?,
             log_sink: Some(stderr_sink(LogStatus::Warning)),
             ..BuildOptions::default()
         };
         Ok(Overrides { options })
     }
+}
+
+/// The limit `range` on `path`: a number (a bound on the magnitude) or a pair `(min, max)`.
+fn limit_of(path: &str, range: &Bound<'_, PyAny>) -> PyResult<Limit> {
+    let limit = match (range.extract::<f64>(), range.extract::<(f64, f64)>()) {
+        (Ok(bound), _) => Limit::symmetric(bound),
+        (_, Ok((min, max))) => Limit::new(min, max),
+        _ => Err(format!("a limit is one number or (min, max), got {range}")),
+    };
+    limit.map_err(|m| crate::errors::ConfigError::new_err(format!("limit on '{path}': {m}")))
 }
 
 /// The Python exception of a failed run, with the rows recorded before it.
@@ -86,7 +101,7 @@ pub fn summary_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py,
 /// Runs `system` whole; returns `(columns, rows, summary)` where `rows` has shape
 /// `(n, 1 + len(columns))`, time first.
 #[pyfunction]
-#[pyo3(signature = (system, stop=None, algorithm=None, start=Vec::new(), record=None, record_interval=None, progress=None))]
+#[pyo3(signature = (system, stop=None, algorithm=None, start=Vec::new(), record=None, record_interval=None, limits=Vec::new(), progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn run(
     py: Python<'_>,
@@ -96,9 +111,10 @@ pub fn run(
     start: Vec<(String, Vec<Bound<'_, PyAny>>)>,
     record: Option<Vec<String>>,
     record_interval: Option<f64>,
+    limits: Vec<(String, Bound<'_, PyAny>)>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
-    let overrides = Overrides::new(stop, algorithm, start, record, record_interval)?;
+    let overrides = Overrides::new(stop, algorithm, start, record, record_interval, limits)?;
     let mut rows = Rows::new(progress);
     let system = system.system.clone();
     let result = py.detach(|| {

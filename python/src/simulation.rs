@@ -58,7 +58,8 @@ impl Inner {
 impl NativeSimulation {
     /// Instantiates and initialises `system`; the run then stands at its start time.
     #[new]
-    #[pyo3(signature = (system, stop=None, algorithm=None, start=Vec::new(), record=None, record_interval=None))]
+    #[pyo3(signature = (system, stop=None, algorithm=None, start=Vec::new(), record=None, record_interval=None, limits=Vec::new()))]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
         system: &NativeSystem,
@@ -67,8 +68,9 @@ impl NativeSimulation {
         start: Vec<(String, Vec<Bound<'_, PyAny>>)>,
         record: Option<Vec<String>>,
         record_interval: Option<f64>,
+        limits: Vec<(String, Bound<'_, PyAny>)>,
     ) -> PyResult<Self> {
-        let overrides = Overrides::new(stop, algorithm, start, record, record_interval)?;
+        let overrides = Overrides::new(stop, algorithm, start, record, record_interval, limits)?;
         let system = system.system.clone();
         let mut rows = Rows::new(None);
         let started = py.detach(|| {

@@ -90,9 +90,8 @@ impl NativeStudy {
         });
         match ran {
             Ok(None) => Ok(lines.into_inner().unwrap_or_default()),
-            Ok(Some(signal)) => Err(crate::errors::interrupted(py, None)).map_err(|e| {
+            Ok(Some(signal)) => Err(crate::errors::interrupted(py, None)).inspect_err(|e| {
                 let _ = e.value(py).setattr("signal", signal);
-                e
             }),
             Err(e) => Err(to_py(py, &e, None)),
         }

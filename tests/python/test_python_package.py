@@ -164,6 +164,38 @@ def test_an_fmu_failing_mid_run_raises_fmu_error_with_the_rows_before_it(cosim_b
     assert np.all(np.isfinite(e.partial.values))
 
 
+def test_a_finite_divergence_runs_to_the_end_unless_a_limit_stops_it(cosim_bin, dist, tmp_path):
+    # 10 g under the thesis' controller: the hover thrust lifts it away (kilometres up by 30 s)
+    # while every state stays inside the plant's physical bounds, so only a limit can stop it.
+    free = cosim.run(CLOSED_LOOP, start={"plant.m": 0.01})
+    assert free.time[-1] == 30.0 and free["plant.x"][-1, 2] < -1e3
+    with pytest.raises(cosim.LimitError) as raised:
+        cosim.run(CLOSED_LOOP, start={"plant.m": 0.01}, limits={"plant.x": 100, "plant.v": (-1e9, 1e9)})
+    e = raised.value
+    first = int(np.argmax(np.abs(free["plant.x"]).max(axis=1) > 100))
+    assert 0 < first < len(free) - 1
+    assert (e.instance, e.time, e.call) == ("plant", free.time[first], None)
+    assert f"'plant.x[3]' = {float(free['plant.x'][first, 2])!r} left its limit [-100.0, 100.0]" in str(e), str(e)
+    # Every row up to the one outside the limit, bit for bit.
+    assert np.array_equal(e.partial.values, free.values[: first + 1])
+    # The same limit in a system file, saved from code, read by the command line.
+    system = cosim.System.load(CLOSED_LOOP)
+    system.set_start("plant.m", 0.01)
+    system.limit("plant.x", 100)
+    saved = system.save(tmp_path / "light.toml")
+    assert '[limits]\n"plant.x" = 100\n' in saved.read_text()
+    done = subprocess.run([str(cosim_bin), "run", str(saved), "-o", str(tmp_path / "light.csv"), "--quiet"],
+                          capture_output=True, text=True)
+    assert done.returncode == 1
+    assert done.stderr.splitlines()[0] == f"error: {e}"
+    header, values = read_csv(tmp_path / "light.csv")
+    assert np.array_equal(values, free.values[: first + 1])
+    # A bad limit is a ConfigError with the command line's message.
+    with pytest.raises(cosim.ConfigError, match=r"limit on 'plant.x': a limit given as one number is a bound on "
+                                                r"the magnitude, > 0, got -1.0"):
+        cosim.run(CLOSED_LOOP, limits={"plant.x": -1})
+
+
 def test_step_wise_in_20_ms_pieces_with_the_controller_fed_from_python_equals_the_whole_run(dist):
     whole = cosim.run(closed_loop_in_code(dist))
     sim = cosim.Simulation(closed_loop_in_code(dist, open_loop=True))

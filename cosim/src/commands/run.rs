@@ -11,7 +11,7 @@ use orchestrator::isolation::rows::{announce_units, RingObserver};
 use orchestrator::isolation::{Call, Channel};
 use orchestrator::log::{stderr_sink, LogStatus};
 use orchestrator::system::{is_ssp, BuildOptions, SspOptions, System};
-use orchestrator::{Algorithm, CsvRecorder, Observer};
+use orchestrator::{Algorithm, CsvRecorder, Limit, Observer};
 
 use super::CommandResult;
 use crate::progress::ProgressBar;
@@ -24,6 +24,7 @@ Examples:
   cosim run examples/bouncing_ball.toml
   cosim run truck.toml --algorithm jacobi --output truck.csv
   cosim run system.toml --stop 10 --quiet --timeout 60
+  cosim run scenarios/geometric_sr.toml --limit plant.x=100 --limit plant.omega=0,1000
   cosim run demo.ssp --ssd SystemStructure2 --parameter-set initialValues")]
 pub struct Args {
     /// The system description: TOML, or SSP (an .ssp archive, an .ssd file or a folder holding one).
@@ -43,6 +44,10 @@ pub struct Args {
     /// Stop time in seconds, overriding the system file.
     #[arg(long)]
     stop: Option<f64>,
+    /// End the run with an error when a recorded variable leaves a range: `PATH=BOUND` for
+    /// [-BOUND, BOUND], `PATH=MIN,MAX` otherwise; in place of the file's limit on PATH.
+    #[arg(long = "limit", value_name = "PATH=RANGE", value_parser = parse_limit)]
+    limits: Vec<(String, Limit)>,
     /// No progress bar and no summary.
     #[arg(short, long)]
     quiet: bool,
@@ -67,6 +72,17 @@ pub fn positive_seconds(text: &str) -> Result<f64, String> {
         Ok(s) if s > 0.0 && s.is_finite() && s < 1e9 => Ok(s),
         _ => Err(format!("'{text}' is not a time limit in seconds (a number > 0)")),
     }
+}
+
+/// `instance.variable=BOUND` or `instance.variable=MIN,MAX`.
+fn parse_limit(text: &str) -> Result<(String, Limit), String> {
+    let (path, range) = text.split_once('=').ok_or_else(|| format!("'{text}' is not PATH=BOUND or PATH=MIN,MAX"))?;
+    let number = |s: &str| s.trim().parse::<f64>().map_err(|_| format!("'{s}' in '{text}' is not a number"));
+    let limit = match range.split_once(',') {
+        Some((min, max)) => Limit::new(number(min)?, number(max)?),
+        None => Limit::symmetric(number(range)?),
+    };
+    Ok((path.trim().to_string(), limit.map_err(|m| format!("'{text}': {m}"))?))
 }
 
 /// Results larger than this (1 GiB) are announced with a warning before the run.
@@ -115,6 +131,7 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         algorithm: args.algorithm.as_deref().and_then(Algorithm::parse),
         stop: args.stop,
         starts: Vec::new(),
+        limits: args.limits.clone(),
         log_sink: Some(stderr_sink(if args.verbose { LogStatus::Ok } else { LogStatus::Warning })),
         debug_logging: args.verbose,
         watch: channel.cloned(),

@@ -6,6 +6,7 @@ use std::collections::{BTreeSet, HashMap};
 use std::sync::Arc;
 
 use super::layout::{merge_links, ty_of, Columns, Link, Place, Ports};
+use super::limit::{ColumnLimit, Limit};
 use super::output_size::{OutputSize, MAX_ROWS};
 use super::plan::{self, AlgebraicLoop};
 use super::recording::Recording;
@@ -63,6 +64,8 @@ pub struct ExecutionBuilder {
     /// The inputs already connected, so a second connection to one is refused.
     connected: BTreeSet<(UnitId, usize, usize)>,
     recording: Recording,
+    /// The limits on recorded values, by column.
+    limits: Vec<ColumnLimit>,
     clock: Clock,
     /// The layout of the last [`ExecutionBuilder::validate_and_keep`], until anything but an
     /// instance changes: a build after validation reuses it rather than laying out twice.
@@ -107,6 +110,7 @@ impl ExecutionBuilder {
             connections: Vec::new(),
             connected: BTreeSet::new(),
             recording: Recording::default(),
+            limits: Vec::new(),
             clock: Clock { start_ns, base_ns },
             validated: None,
         })
@@ -309,6 +313,28 @@ impl ExecutionBuilder {
         Ok(())
     }
 
+    /// Ends the run with an error at the first row where an element of `path` (every element
+    /// of a vector) lies outside `limit`. The elements must be recorded already.
+    pub fn limit(&mut self, path: &str, limit: Limit) -> Result<()> {
+        let (unit, elements) = self.lookup(path)?;
+        let records = &self.recording.records;
+        let mut limits = Vec::with_capacity(elements.len());
+        for e in &elements {
+            // A scan of the columns: limits are few, and the builder keeps no map of them.
+            let column = records.iter().position(|r| (r.unit, r.var, r.element) == (unit, e.var, e.element));
+            let Some(column) = column else {
+                return Err(config(format!(
+                    "the limit on '{path}' applies to recorded values, but '{}.{}' is not recorded",
+                    self.units[unit.0].name, e.name
+                )));
+            };
+            limits.push(ColumnLimit { column, limit });
+        }
+        self.validated = None;
+        self.limits.extend(limits);
+        Ok(())
+    }
+
     /// Records every numeric output of every unit.
     pub fn record_all_outputs(&mut self) -> Result<()> {
         self.validated = None;
@@ -438,6 +464,7 @@ impl ExecutionBuilder {
             row: vec![0.0; self.recording.column_names.len()],
             output_size: layout.output_size,
             columns: layout.columns,
+            limits: self.limits,
             column_names: self.recording.column_names,
             connected,
             stage: Stage::Built,

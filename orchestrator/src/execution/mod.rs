@@ -11,11 +11,12 @@
 //! - `scheme`: what differs between the master algorithms (`default`, `jacobi`);
 //! - `run`: [`Execution`], the loop, whole or piece by piece; `access`: reading and
 //!   writing variables of a paused run; `summary`: what a run reports; `output_size`: how large
-//!   its results will be.
+//!   its results will be; `limit`: the ranges recorded values must stay in.
 
 mod access;
 mod builder;
 mod layout;
+mod limit;
 mod output_size;
 mod plan;
 mod recording;
@@ -26,6 +27,7 @@ mod unit;
 
 pub use access::VariableRef;
 pub use builder::ExecutionBuilder;
+pub use limit::Limit;
 pub use output_size::{OutputSize, BYTES_PER_VALUE, MAX_ROWS};
 pub use plan::AlgebraicLoop;
 pub use run::{Advance, Execution};

@@ -10,6 +10,7 @@ use std::collections::BTreeSet;
 use std::time::Instant;
 
 use super::layout::{get_all, set_all, transfer, Columns, Link, Part, Place, Ports};
+use super::limit::{self, ColumnLimit};
 use super::output_size::OutputSize;
 use super::scheme::{DefaultAlgorithm, Jacobi, Scheme};
 use super::summary::{RunSummary, UnitSummary};
@@ -54,6 +55,7 @@ pub struct Execution {
     pub(super) targets: Vec<Vec<usize>>,
     pub(super) columns: Vec<Columns>,
     pub(super) column_names: Vec<String>,
+    pub(super) limits: Vec<ColumnLimit>,
     pub(super) row: Vec<f64>,
     pub(super) output_size: OutputSize,
     /// The input elements fed by a connection, as (unit, variable, element).
@@ -378,7 +380,7 @@ impl Execution {
         for o in observers.iter_mut() {
             o.record(t, &self.row)?;
         }
-        Ok(())
+        limit::check(&self.limits, &self.row, &self.column_names, t)
     }
 
     /// Steps 1 and 2 of tick `k` (time `t`): read the outputs of the units whose step ended,

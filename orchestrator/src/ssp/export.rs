@@ -21,7 +21,7 @@ use crate::algorithm::Algorithm;
 use crate::error::{Error, ErrorKind, Result};
 use crate::execution::Affine;
 use crate::import::description::{ModelDescription, VarType};
-use crate::system::{to_values, RawMaster, System};
+use crate::system::{to_limit, to_values, RawMaster, System};
 use crate::variables::{self, Value};
 
 /// The `type` of the SSD annotation holding the master settings SSP has no place for.
@@ -403,17 +403,35 @@ impl System {
             master_attrs.push_str(&format!(" tolerance=\"{}\"", real(*t.get_ref())));
         }
         // An annotation holds one element (the SSP schema says so): cosim:Master.
-        if !master_attrs.is_empty() || raw.record.is_some() {
+        if !master_attrs.is_empty() || raw.record.is_some() || !raw.limits.is_empty() {
             ssd.push_str(&format!("      <ssc:Annotation type=\"{COSIM_ANNOTATION}\">\n"));
-            match &raw.record {
-                None => ssd.push_str(&format!("        <cosim:Master{master_attrs}/>\n")),
-                Some(record) => {
-                    ssd.push_str(&format!("        <cosim:Master{master_attrs}>\n          <cosim:Record>\n"));
+            if raw.record.is_none() && raw.limits.is_empty() {
+                ssd.push_str(&format!("        <cosim:Master{master_attrs}/>\n"));
+            } else {
+                ssd.push_str(&format!("        <cosim:Master{master_attrs}>\n"));
+                if let Some(record) = &raw.record {
+                    ssd.push_str("          <cosim:Record>\n");
                     for r in record {
                         ssd.push_str(&format!("            <cosim:Variable name=\"{}\"/>\n", esc(r.get_ref())));
                     }
-                    ssd.push_str("          </cosim:Record>\n        </cosim:Master>\n");
+                    ssd.push_str("          </cosim:Record>\n");
                 }
+                for (path, value) in &raw.limits {
+                    let limit = to_limit(value.get_ref())
+                        .map_err(|m| Error::config(self.path(), None, format!("limit on '{path}': {m}")))?;
+                    // An infinite end is left out (xs:double's INF is not a number to readers).
+                    let end = |key: &str, x: f64| match x.is_finite() {
+                        true => format!(" {key}=\"{}\"", real(x)),
+                        false => String::new(),
+                    };
+                    ssd.push_str(&format!(
+                        "          <cosim:Limit name=\"{}\"{}{}/>\n",
+                        esc(path),
+                        end("min", limit.min),
+                        end("max", limit.max)
+                    ));
+                }
+                ssd.push_str("        </cosim:Master>\n");
             }
             ssd.push_str("      </ssc:Annotation>\n");
         }

@@ -9,6 +9,7 @@ mod fmu_errors;
 mod fmu_sharing;
 mod hostile_fmus;
 mod import;
+mod limits;
 mod multirate;
 mod no_alloc;
 mod output_size;

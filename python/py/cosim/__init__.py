@@ -13,7 +13,7 @@ A run releases the GIL for its whole length; runs in several Python threads go i
 pieces, and a :class:`Unit` written in Python joins a system beside FMU instances.
 """
 
-from ._native import ConfigError, CosimError, FmuError, Interrupted
+from ._native import ConfigError, CosimError, FmuError, Interrupted, LimitError
 from ._result import Result
 from ._run import Simulation, run
 from ._study import Study, StudyResult
@@ -26,6 +26,7 @@ __all__ = [
     "CosimError",
     "FmuError",
     "Interrupted",
+    "LimitError",
     "Result",
     "Simulation",
     "Study",

@@ -26,6 +26,10 @@ def _records(record: "str | list[str] | None") -> list[str] | None:
     return [record] if isinstance(record, str) else None if record is None else list(record)
 
 
+def _limits(limits: "dict[str, float | tuple[float, float]] | None") -> list:
+    return [(path, tuple(r) if isinstance(r, (list, tuple)) else r) for path, r in (limits or {}).items()]
+
+
 class _ProgressBar:
     """A one-line bar with the time left, on stderr."""
 
@@ -58,17 +62,21 @@ def _with_partial(e: BaseException) -> BaseException:
 
 def run(system: "System | str | os.PathLike", *, stop: float | None = None, algorithm: str | None = None,
         start: dict[str, Any] | None = None, record: "str | list[str] | None" = None,
-        record_interval: float | None = None, progress: "bool | Callable[[float], Any]" = False) -> Result:
+        record_interval: float | None = None, limits: "dict[str, float | tuple[float, float]] | None" = None,
+        progress: "bool | Callable[[float], Any]" = False) -> Result:
     """Runs a system (a :class:`System`, or the path of a TOML or SSP file) from start to stop.
 
     ``start`` overrides start values (``{"plant.m": 1.2, "plant.x0": [0, 0, -1]}``), ``record``
-    replaces the recorded variables, the others override the system's master options.
+    replaces the recorded variables, ``limits`` bounds recorded variables (``{"plant.x": 100}``
+    for |x| <= 100 m, ``{"ctrl.Psi": (0, 1)}``; each in place of the system's limit on the same
+    variable), the others override the system's master options.
     ``progress=True`` shows a bar on stderr; a callable gets the fraction done. The GIL is
     released for the whole run.
 
     Raises :class:`ConfigError` for a wrong system or override, :class:`FmuError` when a unit
     fails (``e.instance``, ``e.time``, ``e.call``, ``e.log``, and ``e.partial``, the
-    :class:`Result` recorded before it); Ctrl-C raises :class:`Interrupted` (a
+    :class:`Result` recorded before it), :class:`LimitError` when a recorded value leaves its
+    limit (``e.partial`` ends with the row outside it); Ctrl-C raises :class:`Interrupted` (a
     ``KeyboardInterrupt``) with ``e.partial``.
     """
     native = _system(system).native()
@@ -76,7 +84,7 @@ def run(system: "System | str | os.PathLike", *, stop: float | None = None, algo
     callback = bar if bar is not None else (progress or None)
     try:
         (columns, rows), summary = _native.run(native, stop, algorithm, _starts(start), _records(record),
-                                               record_interval, callback)
+                                               record_interval, _limits(limits), callback)
     except (_native.CosimError, KeyboardInterrupt) as e:
         raise _with_partial(e)
     finally:
@@ -103,11 +111,12 @@ class Simulation:
 
     def __init__(self, system: "System | str | os.PathLike", *, stop: float | None = None,
                  algorithm: str | None = None, start: dict[str, Any] | None = None,
-                 record: "str | list[str] | None" = None, record_interval: float | None = None):
+                 record: "str | list[str] | None" = None, record_interval: float | None = None,
+                 limits: "dict[str, float | tuple[float, float]] | None" = None):
         native = _system(system).native()
         try:
             self._sim = _native.NativeSimulation(native, stop, algorithm, _starts(start), _records(record),
-                                                 record_interval)
+                                                 record_interval, _limits(limits))
         except (_native.CosimError, KeyboardInterrupt) as e:
             raise _with_partial(e)
         self.ended = False

@@ -54,6 +54,7 @@ class System:
         self.units: dict[str, tuple[Unit, float]] = {}
         self.connections: list[dict[str, Any]] = []
         self.records: list[str] | None = None
+        self.limits: dict[str, Any] = {}
         self.signals: dict[str, dict[str, Any]] = {}
         self.output = output
         self.base_dir = Path(base_dir) if base_dir is not None else Path.cwd()
@@ -86,6 +87,7 @@ class System:
         for table in raw.get("connection", []):
             system.connections.append(dict(table))
         system.records = list(raw["record"]) if "record" in raw else None
+        system.limits = dict(raw.get("limits", {}))
         system.signals = {k: dict(v) for k, v in raw.get("signals", {}).items()}
         system.output = raw.get("output")
         system._native_text = system.to_toml()
@@ -97,7 +99,7 @@ class System:
         if self._ssp is not None:
             raise _native.ConfigError(
                 f"{self._path}: a system read from SSP is changed through the run's overrides "
-                "(start, stop, algorithm, record, record_interval), not edited")
+                "(start, stop, algorithm, record, record_interval, limits), not edited")
 
     def add(self, name: str, fmu: "str | os.PathLike | Unit", period: float | None = None,
             start: dict[str, Any] | None = None) -> "System":
@@ -144,6 +146,13 @@ class System:
         self.records = (self.records or []) + list(names)
         return self
 
+    def limit(self, path: str, bound: "float | tuple[float, float]") -> "System":
+        """Ends a run with :class:`LimitError` at the first row where recorded variable
+        ``path`` leaves ``[-bound, bound]`` (or ``[min, max]`` for a pair)."""
+        self._editable()
+        self.limits[path] = list(bound) if isinstance(bound, (list, tuple)) else bound
+        return self
+
     # Writing
 
     def to_toml(self) -> str:
@@ -162,6 +171,8 @@ class System:
         for c in self.connections:
             if set(c) != {"from", "to"}:
                 lines += ["", "[[connection]]"] + [f"{k(key)} = {v(val)}" for key, val in c.items()]
+        if self.limits:
+            lines += ["", "[limits]"] + [f"{k(path)} = {v(val)}" for path, val in self.limits.items()]
         if self.master:
             lines += ["", "[master]"] + [f"{k(key)} = {v(val)}" for key, val in self.master.items()]
         for name, inst in self.instances.items():
@@ -196,6 +207,7 @@ class System:
 
         copy = System(base_dir=folder)
         copy.master, copy.connections, copy.records = dict(self.master), list(self.connections), self.records
+        copy.limits = dict(self.limits)
         copy.output = self.output
         copy.instances = {name: {**inst, "fmu": moved(inst["fmu"])} for name, inst in self.instances.items()}
         copy.signals = {name: {**s, "file": moved(s["file"])} for name, s in self.signals.items()}
