@@ -1,6 +1,8 @@
 //! A minimal XML element tree with deterministic output: attributes in insertion order,
 //! two-space indentation, every attribute value escaped.
 
+use fmi_types::xml::escape;
+
 /// One element with attributes and children.
 #[derive(Clone, Debug)]
 pub struct Element {
@@ -67,26 +69,6 @@ impl Element {
     }
 }
 
-/// Escapes text for an attribute value; control characters become character references so
-/// that no whitespace normalisation changes them.
-pub fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\t' | '\n' | '\r' => out.push_str(&format!("&#{};", c as u32)),
-            // Not representable in XML 1.0 at all.
-            c if (c as u32) < 0x20 => out.push('\u{FFFD}'),
-            c => out.push(c),
-        }
-    }
-    out
-}
-
 /// A complete document with the XML declaration.
 pub fn document(root: &Element) -> String {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -99,11 +81,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn escapes_markup_and_control_characters() {
-        assert_eq!(escape(r#"a<b & "c" 'd'>"#), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
-        assert_eq!(escape("x\ny\u{1}"), "x&#10;y\u{FFFD}");
-    }
-
     #[test]
     fn writes_nested_elements() {
         let root = Element::new("a").attr("k", 1).child(Element::new("b").opt_attr("v", Some("x")));

@@ -2,8 +2,9 @@
 //! the importing side: the [`FmiVersion`], a variable's [`Causality`], [`Variability`],
 //! [`Initial`] and value type ([`VarType`]), the [`Status`] of a call, and the C typedefs of
 //! `fmi2FunctionTypes.h` / `fmi2TypesPlatform.h` ([`fmi2`]) and `fmi3FunctionTypes.h` /
-//! `fmi3PlatformTypes.h` ([`fmi3`]). No logic beyond naming: the rules of the standard live
-//! with the side that applies them.
+//! `fmi3PlatformTypes.h` ([`fmi3`]), and the escaping of attribute text both sides' XML
+//! files need ([`xml`]). No logic beyond naming: the rules of the standard live with the side
+//! that applies them.
 //!
 //! Switching an importer to this crate: its version enum becomes [`FmiVersion`] (`V2` is
 //! [`FmiVersion::Fmi2`], `V3` is [`FmiVersion::Fmi3`]; `Display` gives "2.0"/"3.0"); its
@@ -23,6 +24,7 @@ pub mod fmi3;
 mod status;
 mod variable;
 mod version;
+pub mod xml;
 
 pub use status::Status;
 pub use variable::{Causality, Initial, VarType, Variability};

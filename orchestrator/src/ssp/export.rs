@@ -23,6 +23,7 @@ use crate::execution::Affine;
 use crate::import::description::{ModelDescription, VarType};
 use crate::system::{to_limit, to_values, RawMaster, System};
 use crate::variables::{self, Value};
+use fmi_types::xml::escape;
 
 /// The `type` of the SSD annotation holding the master settings SSP has no place for.
 pub const COSIM_ANNOTATION: &str = "org.quadrotor-fmi.cosim";
@@ -55,25 +56,6 @@ struct Connector {
     unit: Option<String>,
 }
 
-/// XML attribute text.
-fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\n' => out.push_str("&#10;"),
-            '\r' => out.push_str("&#13;"),
-            '\t' => out.push_str("&#9;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
-
 /// A real as xs:double text that reads back to the same bits.
 pub(crate) fn real(x: f64) -> String {
     if x.is_nan() {
@@ -104,7 +86,7 @@ fn ssv_value(ty: VarType, value: &Value) -> Option<String> {
         (VarType::String, Value::Str(s)) => ("String", s.clone()),
         _ => return None,
     };
-    Some(format!("<ssv:{kind} value=\"{}\"/>", esc(&text)))
+    Some(format!("<ssv:{kind} value=\"{}\"/>", escape(&text)))
 }
 
 /// A file name made of the characters of `name` that are safe in any file system.
@@ -282,7 +264,7 @@ impl System {
             ));
             ssv.push_str("  <ssv:Parameters>\n");
             for (_, pname, typed) in &values {
-                ssv.push_str(&format!("    <ssv:Parameter name=\"{}\">{typed}</ssv:Parameter>\n", esc(pname)));
+                ssv.push_str(&format!("    <ssv:Parameter name=\"{}\">{typed}</ssv:Parameter>\n", escape(pname)));
             }
             ssv.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
             ssv_entries.insert(name.clone(), (entry, ssv));
@@ -310,23 +292,23 @@ impl System {
         ssd.push_str(&format!(
             "<ssd:SystemStructureDescription xmlns:ssd=\"{SSD_NS}\" xmlns:ssc=\"{SSC_NS}\" xmlns:ssv=\"{SSV_NS}\" \
              xmlns:osp=\"{OSP_NS}\" xmlns:cosim=\"{COSIM_NAMESPACE}\" version=\"1.0\" name=\"{}\">\n",
-            esc(&stem)
+            escape(&stem)
         ));
-        ssd.push_str(&format!("  <ssd:System name=\"{}\">\n    <ssd:Elements>\n", esc(&stem)));
+        ssd.push_str(&format!("  <ssd:System name=\"{}\">\n    <ssd:Elements>\n", escape(&stem)));
         for name in raw.instances.keys() {
             ssd.push_str(&format!(
                 "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"{}\">\n",
-                esc(name),
-                esc(&fmu_entry[name])
+                escape(name),
+                escape(&fmu_entry[name])
             ));
             if let Some(list) = connectors.get(name) {
                 ssd.push_str("        <ssd:Connectors>\n");
                 for c in list {
                     let ty = ssc_type(c.ty).unwrap_or("Real");
-                    let unit = c.unit.as_ref().map(|u| format!(" unit=\"{}\"", esc(u))).unwrap_or_default();
+                    let unit = c.unit.as_ref().map(|u| format!(" unit=\"{}\"", escape(u))).unwrap_or_default();
                     ssd.push_str(&format!(
                         "          <ssd:Connector name=\"{}\" kind=\"{}\"><ssc:{ty}{unit}/></ssd:Connector>\n",
-                        esc(&c.name),
+                        escape(&c.name),
                         c.kind
                     ));
                 }
@@ -336,7 +318,7 @@ impl System {
                 ssd.push_str("        <ssd:ParameterBindings>\n");
                 ssd.push_str(&format!(
                     "          <ssd:ParameterBinding type=\"application/x-ssp-parameter-set\" source=\"{}\"/>\n",
-                    esc(entry)
+                    escape(entry)
                 ));
                 ssd.push_str("        </ssd:ParameterBindings>\n");
             }
@@ -355,10 +337,10 @@ impl System {
                 let open = format!(
                     "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" \
                      endConnector=\"{}\"",
-                    esc(a),
-                    esc(ac),
-                    esc(b),
-                    esc(bc)
+                    escape(a),
+                    escape(ac),
+                    escape(b),
+                    escape(bc)
                 );
                 match transform {
                     None => ssd.push_str(&format!("{open}/>\n")),
@@ -376,8 +358,8 @@ impl System {
         if !units.is_empty() {
             ssd.push_str("  <ssd:Units>\n");
             for (u, base) in &units {
-                let attrs: String = base.iter().map(|(k, v)| format!(" {k}=\"{}\"", esc(v))).collect();
-                ssd.push_str(&format!("    <ssc:Unit name=\"{}\"><ssc:BaseUnit{attrs}/></ssc:Unit>\n", esc(u)));
+                let attrs: String = base.iter().map(|(k, v)| format!(" {k}=\"{}\"", escape(v))).collect();
+                ssd.push_str(&format!("    <ssc:Unit name=\"{}\"><ssc:BaseUnit{attrs}/></ssc:Unit>\n", escape(u)));
             }
             ssd.push_str("  </ssd:Units>\n");
         }
@@ -412,7 +394,7 @@ impl System {
                 if let Some(record) = &raw.record {
                     ssd.push_str("          <cosim:Record>\n");
                     for r in record {
-                        ssd.push_str(&format!("            <cosim:Variable name=\"{}\"/>\n", esc(r.get_ref())));
+                        ssd.push_str(&format!("            <cosim:Variable name=\"{}\"/>\n", escape(r.get_ref())));
                     }
                     ssd.push_str("          </cosim:Record>\n");
                 }
@@ -426,7 +408,7 @@ impl System {
                     };
                     ssd.push_str(&format!(
                         "          <cosim:Limit name=\"{}\"{}{}/>\n",
-                        esc(path),
+                        escape(path),
                         end("min", limit.min),
                         end("max", limit.max)
                     ));
