@@ -1,0 +1,6 @@
+//! The tests every controller FMU passes (`fmu-controller/tests/shared/mod.rs`).
+
+#[path = "../../fmu-controller/tests/shared/mod.rs"]
+mod shared;
+
+controller_tests!(fmu_pid::PidControllerFmu);
