@@ -107,7 +107,11 @@ impl Study {
         });
         let wall = Some(started.elapsed().as_secs_f64());
         if let Err(e) = result {
-            let status = if deadline.hit { Status::Timeout } else { Status::Failed };
+            let status = match (deadline.hit, e.kind()) {
+                (true, _) => Status::Timeout,
+                (false, ErrorKind::Limit) => Status::Limit,
+                (false, _) => Status::Failed,
+            };
             let message = if deadline.hit {
                 format!(
                     "the case did not finish within {} s (stopped at t = {})",

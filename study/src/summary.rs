@@ -18,12 +18,13 @@ pub fn markdown(table: &Table, title: &str) -> String {
     let ok: Vec<_> = table.rows.iter().filter(|r| r.status == Status::Ok).collect();
     let count = |s: Status| table.rows.iter().filter(|r| r.status == s).count();
     let mut s = format!(
-        "# {title}\n\n{} of {} cases in this table: {} ok, {} failed, {} timed out.\n\n",
+        "# {title}\n\n{} of {} cases in this table: {} ok, {} failed, {} timed out, {} left a limit.\n\n",
         table.rows.len(),
         table.case_count,
         ok.len(),
         count(Status::Failed),
-        count(Status::Timeout)
+        count(Status::Timeout),
+        count(Status::Limit)
     );
     // One table per combination of text levels (the system, when there are several): metrics
     // of different systems pooled would mean little.
@@ -103,12 +104,14 @@ mod tests {
             })
             .collect();
         rows.push(Row::failed(10, Vec::<Value>::new(), Status::Failed, "boom\nmore".into(), None));
-        let t = Table::from_rows(columns, 0, 12, rows).unwrap();
+        rows.push(Row::failed(11, Vec::<Value>::new(), Status::Limit, "'a.x' = 11 left its limit".into(), None));
+        let t = Table::from_rows(columns, 0, 13, rows).unwrap();
         let md = markdown(&t, "T");
         // numpy.percentile(range(1, 11), [5, 50, 95]) = 1.45, 5.5, 9.55; std (n-1) = 3.02765.
         assert!(md.contains("| z | 10 | 5.500000 | 3.027650 | 1.450000 | 5.500000 | 9.550000 |"), "{md}");
-        assert!(md.contains("11 of 12 cases in this table: 10 ok, 1 failed, 0 timed out."));
+        assert!(md.contains("12 of 13 cases in this table: 10 ok, 1 failed, 0 timed out, 1 left a limit."), "{md}");
         assert!(md.contains("- case 10 failed: boom\n"));
+        assert!(md.contains("- case 11 limit: 'a.x' = 11 left its limit\n"), "{md}");
         assert!(md.contains("1 cases have no row yet"));
     }
 }

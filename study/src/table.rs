@@ -115,20 +115,23 @@ pub enum Status {
     Failed,
     /// It exceeded its time limit and was stopped.
     Timeout,
+    /// A recorded value left its limit (the system's `[limits]`): the flight diverged.
+    Limit,
 }
 
 impl Status {
-    /// `ok`, `failed` or `timeout`.
+    /// `ok`, `failed`, `timeout` or `limit`.
     pub fn as_str(self) -> &'static str {
         match self {
             Status::Ok => "ok",
             Status::Failed => "failed",
             Status::Timeout => "timeout",
+            Status::Limit => "limit",
         }
     }
 
     fn parse(text: &str) -> Option<Status> {
-        [Status::Ok, Status::Failed, Status::Timeout].into_iter().find(|s| s.as_str() == text)
+        [Status::Ok, Status::Failed, Status::Timeout, Status::Limit].into_iter().find(|s| s.as_str() == text)
     }
 }
 

@@ -78,3 +78,35 @@ fn a_time_limit_stops_a_case_in_a_thread_between_two_rows() {
         assert!(r.wall_time.unwrap() >= 0.2);
     }
 }
+
+#[test]
+fn a_case_whose_value_leaves_a_limit_of_its_system_is_a_limit_row() {
+    let dir = Scratch::new("limit");
+    let fmu = common::shared_fmu("fmi3-reference/Dahlquist.fmu");
+    // Explicit Euler with h = 0.1 on x' = -k x, x(0) = 1: with k = -5, x = 1.5^n passes 10 at
+    // n = 6 (11.390625); with k = 1 it decays.
+    dir.write(
+        "system.toml",
+        &format!(
+            "record = [\"a.x\"]\n[limits]\n\"a.x\" = 10\n[master]\nstop = 1.0\n[instances.a]\nfmu = \"{}\"\nperiod = 0.1\n",
+            fmu.display()
+        ),
+    );
+    let path = dir.write(
+        "study.toml",
+        "system = \"system.toml\"\n[factors]\na.k = [1.0, -5.0]\n[metrics]\nx_end = { final = \"a.x\" }\n",
+    );
+    let study = Study::load(&path).unwrap();
+    let rows = Mutex::new(Vec::new());
+    let options = CaseOptions { timeout: None, series_dir: None };
+    study.run_cases(&[0, 1], &Workers::Threads(2), &options, &|r| rows.lock().unwrap().push(r)).unwrap();
+    let mut rows = rows.into_inner().unwrap();
+    rows.sort_by_key(|r| r.case);
+    assert_eq!((rows[0].status, rows[1].status), (Status::Ok, Status::Limit), "{}", rows[1].message);
+    let x_end = (0..10).fold(1.0f64, |x, _| x + 0.1 * (-1.0 * x));
+    assert_eq!(rows[0].metrics, vec![x_end]);
+    assert_eq!(
+        rows[1].message,
+        "instance 'a' at t = 0.6: 'a.x' = 11.390625 left its limit [-10.0, 10.0]; the run stops at this row"
+    );
+}

@@ -60,7 +60,7 @@ class StudyResult:
         return list(csv.DictReader(io.StringIO(self.csv)))
 
     def failed(self) -> list[dict[str, str]]:
-        """The rows of cases that did not finish well (failed or timed out)."""
+        """The rows of cases that did not finish well (failed, timed out or left a limit)."""
         return [r for r in self.rows if r["status"] != "ok"]
 
     def to_pandas(self):
