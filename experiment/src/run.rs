@@ -104,7 +104,9 @@ pub fn fly_with(system: &System, run: &str, options: &RunOptions, watch: Option<
     let (record, error) = record_with(system, options, watch);
     if let Some(e) = error {
         return match e.kind() {
-            orchestrator::ErrorKind::Fmu => Ok(Outcome::Diverged { reason: e.to_string(), time: e.time() }),
+            orchestrator::ErrorKind::Fmu | orchestrator::ErrorKind::Limit => {
+                Ok(Outcome::Diverged { reason: e.to_string(), time: e.time() })
+            }
             _ => Err(ExperimentError::Simulation { run: run.to_string(), source: e }),
         };
     }

@@ -27,7 +27,7 @@ pub enum ErrorKind {
     Signal,
     /// A caller broke the call order or passed inconsistent arguments.
     Usage,
-    /// A recorded value left the limit the system sets for it.
+    /// A value left the limit the system sets for it.
     Limit,
 }
 

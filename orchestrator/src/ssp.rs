@@ -325,7 +325,7 @@ impl Reader<'_> {
     }
 
     /// Our annotation of the default experiment ([`COSIM_ANNOTATION`]): the master settings SSP
-    /// has no place for, the recorded variables and their limits.
+    /// has no place for, the recorded variables and the limits.
     fn cosim_annotation(&mut self, tags: &[(usize, Tag)], master: &mut RawMaster, raw: &mut RawSystem) -> Result<()> {
         for (_, t) in &tags[1..] {
             match t.name.as_str() {

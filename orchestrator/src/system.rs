@@ -110,7 +110,7 @@ pub struct BuildOptions {
     pub record: Option<Vec<String>>,
     /// Use this record interval instead of the file's.
     pub record_interval: Option<f64>,
-    /// Limits on recorded variables (`instance.variable` → range), each in place of the file's
+    /// Limits on variables (`instance.variable` → range), each in place of the file's
     /// limit on the same path, if it has one.
     pub limits: Vec<(String, Limit)>,
     /// Where FMU log messages go.

@@ -1,7 +1,7 @@
 //! The Python exceptions: `CosimError`, and below it `ConfigError` (the system, a file or an
 //! FMU archive is wrong: found before or while setting up), `FmuError` (a unit failed while
-//! running, with its instance, time, FMI call and log lines) and `LimitError` (a recorded
-//! value left its limit). Each carries the message the
+//! running, with its instance, time, FMI call and log lines) and `LimitError` (a value left
+//! its limit). Each carries the message the
 //! command line prints after `error: `, and the rows recorded before the failure.
 
 use orchestrator::{Error, ErrorKind};
@@ -12,7 +12,7 @@ use pyo3::prelude::*;
 create_exception!(cosim, CosimError, PyException, "A failure of the co-simulation master.");
 create_exception!(cosim, ConfigError, CosimError, "The system, one of its files or an FMU archive is wrong.");
 create_exception!(cosim, FmuError, CosimError, "A unit failed during the run.");
-create_exception!(cosim, LimitError, CosimError, "A recorded value left its limit; the rows up to it are kept.");
+create_exception!(cosim, LimitError, CosimError, "A value left its limit; the rows up to it are kept.");
 create_exception!(cosim, Interrupted, PyKeyboardInterrupt, "Ctrl-C stopped the run; the rows so far are kept.");
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

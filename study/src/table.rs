@@ -115,7 +115,7 @@ pub enum Status {
     Failed,
     /// It exceeded its time limit and was stopped.
     Timeout,
-    /// A recorded value left its limit (the system's `[limits]`): the flight diverged.
+    /// A value left its limit (the system's `[limits]`): the flight diverged.
     Limit,
 }
 

@@ -44,8 +44,8 @@ pub struct Args {
     /// Stop time in seconds, overriding the system file.
     #[arg(long)]
     stop: Option<f64>,
-    /// End the run with an error when a recorded variable leaves a range: `PATH=BOUND` for
-    /// [-BOUND, BOUND], `PATH=MIN,MAX` otherwise; in place of the file's limit on PATH.
+    /// End the run with an error at the first recorded row where a variable is outside a range:
+    /// `PATH=BOUND` for [-BOUND, BOUND], `PATH=MIN,MAX` otherwise; in place of the file's limit on PATH.
     #[arg(long = "limit", value_name = "PATH=RANGE", value_parser = parse_limit)]
     limits: Vec<(String, Limit)>,
     /// No progress bar and no summary.

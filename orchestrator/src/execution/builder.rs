@@ -6,7 +6,7 @@ use std::collections::{BTreeSet, HashMap};
 use std::sync::Arc;
 
 use super::layout::{merge_links, ty_of, Columns, Link, Place, Ports};
-use super::limit::{ColumnLimit, Limit};
+use super::limit::{ElementLimit, Limit};
 use super::output_size::{OutputSize, MAX_ROWS};
 use super::plan::{self, AlgebraicLoop};
 use super::recording::Recording;
@@ -64,8 +64,8 @@ pub struct ExecutionBuilder {
     /// The inputs already connected, so a second connection to one is refused.
     connected: BTreeSet<(UnitId, usize, usize)>,
     recording: Recording,
-    /// The limits on recorded values, by column.
-    limits: Vec<ColumnLimit>,
+    /// The limits on variables: each element with its name `instance.element` and range.
+    limits: Vec<(Recorded, String, Limit)>,
     clock: Clock,
     /// The layout of the last [`ExecutionBuilder::validate_and_keep`], until anything but an
     /// instance changes: a build after validation reuses it rather than laying out twice.
@@ -86,6 +86,7 @@ struct Layout {
     wanted: Vec<(BTreeSet<u64>, bool)>,
     targets: Vec<Vec<usize>>,
     columns: Vec<Columns>,
+    limits: Vec<ElementLimit>,
     output_size: OutputSize,
 }
 
@@ -313,25 +314,20 @@ impl ExecutionBuilder {
         Ok(())
     }
 
-    /// Ends the run with an error at the first row where an element of `path` (every element
-    /// of a vector) lies outside `limit`. The elements must be recorded already.
+    /// Ends the run with an error at the first recorded row where an element of `path` (every
+    /// element of a vector) lies outside `limit`; the variable need not be recorded.
     pub fn limit(&mut self, path: &str, limit: Limit) -> Result<()> {
         let (unit, elements) = self.lookup(path)?;
-        let records = &self.recording.records;
-        let mut limits = Vec::with_capacity(elements.len());
-        for e in &elements {
-            // A scan of the columns: limits are few, and the builder keeps no map of them.
-            let column = records.iter().position(|r| (r.unit, r.var, r.element) == (unit, e.var, e.element));
-            let Some(column) = column else {
-                return Err(config(format!(
-                    "the limit on '{path}' applies to recorded values, but '{}.{}' is not recorded",
-                    self.units[unit.0].name, e.name
-                )));
-            };
-            limits.push(ColumnLimit { column, limit });
+        let member = &self.units[unit.0];
+        let ty = member.description().variables[elements[0].var].ty;
+        if !matches!(ty, VarType::Float64 | VarType::Int32 | VarType::Boolean) {
+            return Err(config(format!("'{path}' has type {ty}, which a limit cannot bound")));
         }
         self.validated = None;
-        self.limits.extend(limits);
+        for e in elements {
+            let name = format!("{}.{}", member.name, e.name);
+            self.limits.push((Recorded { unit, var: e.var, element: e.element }, name, limit));
+        }
         Ok(())
     }
 
@@ -464,7 +460,7 @@ impl ExecutionBuilder {
             row: vec![0.0; self.recording.column_names.len()],
             output_size: layout.output_size,
             columns: layout.columns,
-            limits: self.limits,
+            limits: layout.limits,
             column_names: self.recording.column_names,
             connected,
             stage: Stage::Built,
@@ -570,6 +566,21 @@ impl ExecutionBuilder {
                 columns.push(Columns { unit: u, place, ty: slot.0, from: slot.1, len: 1 });
             }
         }
+        // Limits: where each limited value is, like a column of its own (not in the row).
+        let mut limits = Vec::with_capacity(self.limits.len());
+        for (Recorded { unit, var, element }, name, limit) in &self.limits {
+            let u = unit.0;
+            let (place, (ty, from)) = match (outputs[u].slot(*var, *element), inputs[u].slot(*var, *element)) {
+                (Some(s), _) => (Place::Out, s),
+                (None, Some(s)) => (Place::In, s),
+                (None, None) => {
+                    extras[u].add(self.units[u].description(), *var, false)?;
+                    (Place::Extra, extras[u].slot(*var, *element).ok_or_else(|| config("internal: extra slot"))?)
+                }
+            };
+            let at = Columns { unit: u, place, ty, from, len: 1 };
+            limits.push(ElementLimit { at, name: name.clone(), limit: *limit });
+        }
         let mut links: Vec<Vec<Link>> = vec![Vec::new(); n];
         for c in &self.connections {
             let (ty, from) = outputs[c.source.0]
@@ -604,7 +615,7 @@ impl ExecutionBuilder {
                 wanted[l.src].1 |= at_stop;
             }
         }
-        for c in &columns {
+        for c in columns.iter().chain(limits.iter().map(|l| &l.at)) {
             if c.place == Place::Out {
                 wanted[c.unit].0.insert(record_factor);
                 wanted[c.unit].1 = true;
@@ -628,6 +639,7 @@ impl ExecutionBuilder {
             wanted,
             targets: targets.into_iter().map(|t| t.into_iter().collect()).collect(),
             columns,
+            limits,
             output_size,
         })
     }

@@ -257,6 +257,15 @@ impl Columns {
         continues
     }
 
+    /// The buffer these columns are part of, of the units' `outputs`, `inputs` and `extras`.
+    pub(super) fn buffer<'a>(&self, outputs: &'a [Ports], inputs: &'a [Ports], extras: &'a [Ports]) -> &'a Ports {
+        match self.place {
+            Place::Out => &outputs[self.unit],
+            Place::In => &inputs[self.unit],
+            Place::Extra => &extras[self.unit],
+        }
+    }
+
     /// Writes the recorded values into `row` (as long as the columns), as numbers.
     pub(super) fn write(&self, ports: &Ports, row: &mut [f64]) {
         let values = self.from..self.from + self.len;

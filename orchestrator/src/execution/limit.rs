@@ -1,10 +1,12 @@
-//! Limits on recorded values: a run whose recorded value leaves its range (or is NaN) ends with
-//! an error at that row, after the row is recorded, so that a diverging system that stays
-//! finite (a vehicle flying off to -100 km) is not reported as a success.
+//! Limits on variables: a run where a limited value, looked at with every recorded row, leaves
+//! its range (or is NaN) ends with an error at that row, after the row is recorded, so that a
+//! diverging system that stays finite (a vehicle flying off to -100 km) is not reported as a
+//! success. The limited variables need not be recorded.
 
+use super::layout::Columns;
 use crate::error::{Error, ErrorKind, Result};
 
-/// The range a recorded variable must stay in, both ends included.
+/// The range a variable must stay in, both ends included.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limit {
     /// The lowest value allowed.
@@ -43,33 +45,36 @@ impl std::fmt::Display for Limit {
     }
 }
 
-/// A limit on one column of the recorded row.
-#[derive(Debug, Clone, Copy)]
-pub(super) struct ColumnLimit {
-    pub(super) column: usize,
+/// A limit on one element of a unit, where the run finds its value at a recorded row.
+#[derive(Debug, Clone)]
+pub(super) struct ElementLimit {
+    /// The element's value: one value of one of its unit's buffers.
+    pub(super) at: Columns,
+    /// `instance.element`.
+    pub(super) name: String,
     pub(super) limit: Limit,
 }
 
-/// The first column of `row` (recorded at `t`) outside its limit, as an error naming it; the
-/// columns are named by `names`.
-pub(super) fn check(limits: &[ColumnLimit], row: &[f64], names: &[String], t: f64) -> Result<()> {
-    match limits.iter().find(|l| !l.limit.holds(row[l.column])) {
-        None => Ok(()),
-        Some(l) => {
-            let name = &names[l.column];
-            let instance = name.split_once('.').map_or(name.as_str(), |(i, _)| i);
-            Err(Error::new(
-                ErrorKind::Limit,
-                format!("'{name}' = {:?} left its limit {}; the run stops at this row", row[l.column], l.limit),
-            )
-            .with_instance(instance)
-            .at_time(t))
+impl ElementLimit {
+    /// An error naming the element, its value `value` at time `t` and the limit, unless the
+    /// value is within it.
+    pub(super) fn check(&self, value: f64, t: f64) -> Result<()> {
+        if self.limit.holds(value) {
+            return Ok(());
         }
+        let instance = self.name.split_once('.').map_or(self.name.as_str(), |(i, _)| i);
+        Err(Error::new(
+            ErrorKind::Limit,
+            format!("'{}' = {value:?} left its limit {}; the run stops at this row", self.name, self.limit),
+        )
+        .with_instance(instance)
+        .at_time(t))
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::layout::{Place, Ty};
     use super::*;
 
     #[test]
@@ -86,14 +91,11 @@ mod tests {
     }
 
     #[test]
-    fn the_first_column_outside_its_limit_is_named_with_its_value_instance_and_time() {
-        let names = vec!["plant.x[1]".to_string(), "plant.x[3]".to_string()];
-        let limits = [
-            ColumnLimit { column: 0, limit: Limit::symmetric(10.0).unwrap() },
-            ColumnLimit { column: 1, limit: Limit::symmetric(10.0).unwrap() },
-        ];
-        assert!(check(&limits, &[10.0, -10.0], &names, 0.5).is_ok());
-        let err = check(&limits, &[1.0, -10.5], &names, 0.5).expect_err("outside");
+    fn a_value_outside_its_limit_is_named_with_its_value_instance_and_time() {
+        let at = Columns { unit: 0, place: Place::Out, ty: Ty::F64, from: 0, len: 1 };
+        let l = ElementLimit { at, name: "plant.x[3]".into(), limit: Limit::symmetric(10.0).unwrap() };
+        assert!(l.check(-10.0, 0.5).is_ok());
+        let err = l.check(-10.5, 0.5).expect_err("outside");
         assert_eq!(err.kind(), ErrorKind::Limit);
         assert_eq!(
             err.to_string(),

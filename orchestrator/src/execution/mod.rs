@@ -11,7 +11,7 @@
 //! - `scheme`: what differs between the master algorithms (`default`, `jacobi`);
 //! - `run`: [`Execution`], the loop, whole or piece by piece; `access`: reading and
 //!   writing variables of a paused run; `summary`: what a run reports; `output_size`: how large
-//!   its results will be; `limit`: the ranges recorded values must stay in.
+//!   its results will be; `limit`: the ranges variables must stay in.
 
 mod access;
 mod builder;

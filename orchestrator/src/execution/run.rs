@@ -9,8 +9,8 @@
 use std::collections::BTreeSet;
 use std::time::Instant;
 
-use super::layout::{get_all, set_all, transfer, Columns, Link, Part, Place, Ports};
-use super::limit::{self, ColumnLimit};
+use super::layout::{get_all, set_all, transfer, Columns, Link, Part, Ports};
+use super::limit::ElementLimit;
 use super::output_size::OutputSize;
 use super::scheme::{DefaultAlgorithm, Jacobi, Scheme};
 use super::summary::{RunSummary, UnitSummary};
@@ -55,7 +55,8 @@ pub struct Execution {
     pub(super) targets: Vec<Vec<usize>>,
     pub(super) columns: Vec<Columns>,
     pub(super) column_names: Vec<String>,
-    pub(super) limits: Vec<ColumnLimit>,
+    /// The limits, looked at with every recorded row.
+    pub(super) limits: Vec<ElementLimit>,
     pub(super) row: Vec<f64>,
     pub(super) output_size: OutputSize,
     /// The input elements fed by a connection, as (unit, variable, element).
@@ -369,18 +370,18 @@ impl Execution {
         }
         let mut at = 0;
         for c in &self.columns {
-            let ports = match c.place {
-                Place::Out => &self.outputs[c.unit],
-                Place::In => &self.inputs[c.unit],
-                Place::Extra => &self.extras[c.unit],
-            };
-            c.write(ports, &mut self.row[at..at + c.len]);
+            c.write(c.buffer(&self.outputs, &self.inputs, &self.extras), &mut self.row[at..at + c.len]);
             at += c.len;
         }
         for o in observers.iter_mut() {
             o.record(t, &self.row)?;
         }
-        limit::check(&self.limits, &self.row, &self.column_names, t)
+        for l in &self.limits {
+            let mut value = [0.0];
+            l.at.write(l.at.buffer(&self.outputs, &self.inputs, &self.extras), &mut value);
+            l.check(value[0], t)?;
+        }
+        Ok(())
     }
 
     /// Steps 1 and 2 of tick `k` (time `t`): read the outputs of the units whose step ended,

@@ -1,5 +1,6 @@
-//! Limits on recorded values: the run ends with an error at the first row outside a limit,
-//! naming the column, its value, the limit and the time, with every row up to it kept.
+//! Limits on variables: the run ends with an error at the first recorded row where a limited
+//! value is outside its limit, naming the element, its value, the limit and the time, with
+//! every row up to it kept; the limited variable need not be recorded.
 
 use crate::util::{system_error, system_file};
 use orchestrator::import::extract::{extract, DEFAULT_SIZE_LIMIT};
@@ -84,7 +85,6 @@ fn a_bad_limit_is_an_error_naming_file_line_and_variable() {
         ("\"ball.h\" = \"high\"", "limit on 'ball.h': a limit is one number or [min, max], got \"high\""),
         ("\"ball.h\" = [0, 1, 2]", "limit on 'ball.h': a limit is one number or [min, max], got a list of 3"),
         ("\"ball.height\" = 1", "unknown variable 'height' in instance 'ball'"),
-        ("\"ball.g\" = 1", "the limit on 'ball.g' applies to recorded values, but 'ball.g' is not recorded"),
         ("\"nobody.h\" = 1", "unknown instance 'nobody' in 'nobody.h'"),
     ] {
         let e = system_error(&ball(&format!("\n[limits]\n{limit}\n")));
@@ -112,4 +112,23 @@ fn limits_are_carried_by_an_exported_ssp_archive() {
     let from_toml = ended(&toml);
     assert_eq!(from_toml.1, ErrorKind::Limit);
     assert_eq!(ended(&System::load(&ssp).expect("ssp")), from_toml);
+}
+
+#[test]
+fn a_limit_on_a_variable_that_is_not_recorded_stops_the_run_at_the_same_row() {
+    let options = |limit| BuildOptions { limits: vec![("ball.v".into(), limit)], ..Default::default() };
+    let bound = Limit::symmetric(2.0).unwrap();
+    let (recorded, err) = run(&ball(""), &options(bound));
+    let err = err.expect("|v| > 2");
+    let (unrecorded, other) =
+        run(&ball("").replace(r#"record = ["ball.h", "ball.v"]"#, r#"record = ["ball.h"]"#), &options(bound));
+    let other = other.expect("|v| > 2 unrecorded");
+    assert_eq!((other.to_string(), other.kind()), (err.to_string(), ErrorKind::Limit));
+    assert_eq!(unrecorded.columns, ["ball.h"]);
+    assert_eq!(unrecorded.series("ball.h"), recorded.series("ball.h"));
+    // A parameter can be bounded too: g = -9.81 is outside [-9, 0] from the first row.
+    let g = BuildOptions { limits: vec![("ball.g".into(), Limit::new(-9.0, 0.0).unwrap())], ..Default::default() };
+    let (rows, err) = run(&ball(""), &g);
+    assert_eq!(rows.rows.len(), 1);
+    assert!(err.expect("g").to_string().contains("at t = 0: 'ball.g' = -9.81 left its limit [-9.0, 0.0]"));
 }

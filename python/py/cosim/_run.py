@@ -67,15 +67,15 @@ def run(system: "System | str | os.PathLike", *, stop: float | None = None, algo
     """Runs a system (a :class:`System`, or the path of a TOML or SSP file) from start to stop.
 
     ``start`` overrides start values (``{"plant.m": 1.2, "plant.x0": [0, 0, -1]}``), ``record``
-    replaces the recorded variables, ``limits`` bounds recorded variables (``{"plant.x": 100}``
-    for |x| <= 100 m, ``{"ctrl.Psi": (0, 1)}``; each in place of the system's limit on the same
-    variable), the others override the system's master options.
+    replaces the recorded variables, ``limits`` bounds variables at every recorded row
+    (``{"plant.x": 100}`` for |x| <= 100 m, ``{"ctrl.Psi": (0, 1)}``; each in place of the
+    system's limit on the same variable), the others override the system's master options.
     ``progress=True`` shows a bar on stderr; a callable gets the fraction done. The GIL is
     released for the whole run.
 
     Raises :class:`ConfigError` for a wrong system or override, :class:`FmuError` when a unit
     fails (``e.instance``, ``e.time``, ``e.call``, ``e.log``, and ``e.partial``, the
-    :class:`Result` recorded before it), :class:`LimitError` when a recorded value leaves its
+    :class:`Result` recorded before it), :class:`LimitError` when a value leaves its
     limit (``e.partial`` ends with the row outside it); Ctrl-C raises :class:`Interrupted` (a
     ``KeyboardInterrupt``) with ``e.partial``.
     """

@@ -147,8 +147,8 @@ class System:
         return self
 
     def limit(self, path: str, bound: "float | tuple[float, float]") -> "System":
-        """Ends a run with :class:`LimitError` at the first row where recorded variable
-        ``path`` leaves ``[-bound, bound]`` (or ``[min, max]`` for a pair)."""
+        """Ends a run with :class:`LimitError` at the first recorded row where variable
+        ``path`` is outside ``[-bound, bound]`` (or ``[min, max]`` for a pair)."""
         self._editable()
         self.limits[path] = list(bound) if isinstance(bound, (list, tuple)) else bound
         return self
