@@ -214,17 +214,23 @@ impl<M: Model> Instance<M> {
         body: impl FnOnce(&mut Self) -> CallResult<Status>,
     ) -> Status {
         let state = self.core.state;
-        let result = if !allowed(function, state) {
-            Err(Failure::error(format!("not allowed in state {state:?} (illegal call sequence)")))
-        } else {
-            match catch_unwind(AssertUnwindSafe(|| body(self))) {
-                Ok(result) => result,
-                Err(payload) => {
-                    Err(Failure::error(format!("internal error (panic): {}", panic_message(payload.as_ref()))))
-                }
+        if !allowed(function, state) {
+            let failure = Failure::error(format!("not allowed in state {state:?} (illegal call sequence)"));
+            return self.fail(name, failure);
+        }
+        // The result is applied inside the catch, so that only the status crosses it: a result
+        // passed out of `catch_unwind` is read back wider than it was written, which stalls
+        // every call.
+        match catch_unwind(AssertUnwindSafe(|| {
+            let result = body(self);
+            self.finish(name, result)
+        })) {
+            Ok(status) => status,
+            Err(payload) => {
+                let failure = Failure::error(format!("internal error (panic): {}", panic_message(payload.as_ref())));
+                self.fail(name, failure)
             }
-        };
-        self.finish(name, result)
+        }
     }
 
     /// Applies a call's result to the state machine and logs a failure.
