@@ -6,9 +6,10 @@
 use crate::spec::refused;
 use crate::{ControllerSpec, ControllerVar};
 use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use nalgebra::{Matrix3, Vector3};
 use quadrotor::control::sampled::{check_sample_period, MAX_SAMPLES_PER_STEP};
 use quadrotor::control::signals::RotorCommand;
-use quadrotor::control::{ControllerInput, SampleClock, Sampled};
+use quadrotor::control::{ControllerInput, InputSignal, SampleClock, Sampled};
 use quadrotor::vehicle::Layout;
 use serde::{Deserialize, Serialize};
 
@@ -43,6 +44,13 @@ impl<S: ControllerSpec> SampledControllerFmu<S> {
             self.sampled.set_controller(law);
         }
     }
+}
+
+/// Where [`ControllerInput`] keeps one input signal.
+enum Place<'a> {
+    Vector(&'a mut Vector3<f64>),
+    Matrix(&'a mut Matrix3<f64>),
+    Scalar(&'a mut f64),
 }
 
 /// The refusal of a step that would commit more than [`MAX_SAMPLES_PER_STEP`] samples.
@@ -129,13 +137,41 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
 
     fn f64_inputs_written(&mut self, layout: &BlockLayout<Self::Var>) -> ModelResult<()> {
         let input = self.sampled.input_mut();
-        for (var, values) in layout.parts(&self.input_block) {
-            let ControllerVar::Input(signal) = var else {
-                return Err(ModelError::error(format!("{var:?} is not an input signal")));
+        let ControllerInput { x, v, r, omega, reference: f } = input;
+        // Every input in table order with its place (a test checks it): the inputs are taken
+        // over in one pass, without looking each one up, whose dispatch the processor failed
+        // to predict.
+        let places: [(InputSignal, Place); 13] = [
+            (InputSignal::X, Place::Vector(x)),
+            (InputSignal::V, Place::Vector(v)),
+            (InputSignal::R, Place::Matrix(r)),
+            (InputSignal::Omega, Place::Vector(omega)),
+            (InputSignal::Xd, Place::Vector(&mut f.x)),
+            (InputSignal::Vd, Place::Vector(&mut f.v)),
+            (InputSignal::Ad, Place::Vector(&mut f.a)),
+            (InputSignal::Jd, Place::Vector(&mut f.j)),
+            (InputSignal::Sd, Place::Vector(&mut f.s)),
+            (InputSignal::B1d, Place::Vector(&mut f.b1)),
+            (InputSignal::Db1d, Place::Vector(&mut f.db1)),
+            (InputSignal::D2b1d, Place::Vector(&mut f.d2b1)),
+            (InputSignal::Yawd, Place::Scalar(&mut f.yaw)),
+        ];
+        let mut parts = layout.parts(&self.input_block);
+        for (signal, place) in places {
+            let Some((ControllerVar::Input(var), values)) = parts.next() else {
+                return Err(ModelError::error(format!("{signal:?} is not the input signal in its place")));
             };
-            signal.set_elements(input, 0, values);
+            match (var == signal, place, values) {
+                (true, Place::Vector(to), &[x, y, z]) => *to = [x, y, z].into(),
+                (true, Place::Matrix(to), values) if values.len() == 9 => *to = Matrix3::from_row_slice(values),
+                (true, Place::Scalar(to), &[value]) => *to = value,
+                _ => return Err(ModelError::error(format!("{var:?} is not the input signal in its place"))),
+            }
         }
-        Ok(())
+        match parts.next() {
+            None => Ok(()),
+            Some((var, _)) => Err(ModelError::error(format!("{var:?} is not an input signal"))),
+        }
     }
 
     fn get_i32(&mut self, var: Self::Var, _i: usize) -> ModelResult<i32> {

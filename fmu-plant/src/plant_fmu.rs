@@ -74,32 +74,36 @@ fn not_of_type(var: Var, ty: &str) -> ModelError {
     ModelError::error(format!("{var:?} is not a {ty} variable"))
 }
 
-/// Where `outputs` keeps output `var` (nalgebra's column-major order for the 3×3 matrices,
-/// flagged by `true`); `None` if `var` is not a Float64 output (a test checks it against the
-/// table).
+/// Every Float64 output in table order, with where `o` keeps it (nalgebra's column-major order
+/// for the 3×3 matrices, flagged by `true`); a test checks it against the table.
 #[inline(always)]
-fn output_part(o: &PlantOutputs, var: Var) -> Option<(&[f64], bool)> {
+fn output_parts(o: &PlantOutputs) -> [(Var, &[f64], bool); 16] {
     use Var::*;
     let m = &o.measured;
-    Some(match var {
-        X => (o.x.as_slice(), false),
-        V => (o.v.as_slice(), false),
-        R => (o.r.as_slice(), true),
-        Q => (o.q.as_slice(), false),
-        Rpy => (o.rpy.as_slice(), false),
-        Omega => (o.omega.as_slice(), false),
-        RotorSpeed => (o.rotor_speed.as_slice(), false),
-        RotorThrust => (o.rotor_thrust.as_slice(), false),
-        Thrust => (std::slice::from_ref(&o.thrust), false),
-        Wind => (o.wind.as_slice(), false),
-        WindForce => (o.wind_force.as_slice(), false),
-        XMeas => (m.x.as_slice(), false),
-        VMeas => (m.v.as_slice(), false),
-        RMeas => (m.r.as_slice(), true),
-        RpyMeas => (m.rpy.as_slice(), false),
-        OmegaMeas => (m.omega.as_slice(), false),
-        _ => return None,
-    })
+    [
+        (X, o.x.as_slice(), false),
+        (V, o.v.as_slice(), false),
+        (R, o.r.as_slice(), true),
+        (Q, o.q.as_slice(), false),
+        (Rpy, o.rpy.as_slice(), false),
+        (Omega, o.omega.as_slice(), false),
+        (RotorSpeed, o.rotor_speed.as_slice(), false),
+        (RotorThrust, o.rotor_thrust.as_slice(), false),
+        (Thrust, std::slice::from_ref(&o.thrust), false),
+        (Wind, o.wind.as_slice(), false),
+        (WindForce, o.wind_force.as_slice(), false),
+        (XMeas, m.x.as_slice(), false),
+        (VMeas, m.v.as_slice(), false),
+        (RMeas, m.r.as_slice(), true),
+        (RpyMeas, m.rpy.as_slice(), false),
+        (OmegaMeas, m.omega.as_slice(), false),
+    ]
+}
+
+/// Where `outputs` keeps output `var` (see [`output_parts`]); `None` if `var` is not a Float64
+/// output.
+fn output_part(o: &PlantOutputs, var: Var) -> Option<(&[f64], bool)> {
+    output_parts(o).into_iter().find(|&(id, _, _)| id == var).map(|(_, storage, matrix)| (storage, matrix))
 }
 
 /// Whether `var` is an output, as the table says (a search, for the element path only).
@@ -231,15 +235,25 @@ impl PlantFmu {
         self.output_block_filled = false;
     }
 
-    /// Lays the current outputs out in `block` as `layout` says.
-    fn fill_outputs(&mut self, layout: &BlockLayout<Var>, block: &mut Vec<f64>) -> ModelResult<()> {
-        let values = self.outputs()?;
-        for (var, slot) in layout.parts_mut(layout.sized(block)) {
-            match output_part(values, var) {
-                // The table and `output_part` agree on every length (a test checks it).
-                Some((storage, false)) => copy_values(storage, slot),
-                Some(matrix) => read_output(matrix, 0, slot)?,
-                None => return Err(not_of_type(var, "Float64 output")),
+    /// Lays the current outputs out in the block of outputs as `layout` says.
+    fn fill_outputs(&mut self, layout: &BlockLayout<Var>) -> ModelResult<()> {
+        self.outputs()?;
+        let (Some(values), block) = (&self.outputs, &mut self.output_block) else {
+            return Err(ModelError::error("the outputs could not be computed"));
+        };
+        let parts = output_parts(values);
+        // With the names compared below, equal lengths mean the same outputs.
+        if layout.len() != parts.iter().map(|(_, storage, _)| storage.len()).sum::<usize>() {
+            return Err(ModelError::error("the Float64 outputs differ from those of the table"));
+        }
+        // Both in table order (a test checks it): the outputs are copied in one pass, without
+        // looking each one up, whose dispatch the processor failed to predict.
+        for ((var, slot), (id, storage, matrix)) in layout.parts_mut(layout.sized(block)).zip(parts) {
+            match (var == id, matrix) {
+                // The table and `output_parts` agree on every length (a test checks it).
+                (true, false) => copy_values(storage, slot),
+                (true, true) => read_output((storage, true), 0, slot)?,
+                (false, _) => return Err(not_of_type(var, "Float64 output in table order")),
             }
         }
         Ok(())
@@ -347,10 +361,7 @@ impl Model for PlantFmu {
 
     fn f64_outputs(&mut self, layout: &BlockLayout<Var>) -> ModelResult<Option<&[f64]>> {
         if !self.output_block_filled {
-            let mut block = std::mem::take(&mut self.output_block);
-            let filled = self.fill_outputs(layout, &mut block);
-            self.output_block = block;
-            filled?;
+            self.fill_outputs(layout)?;
             self.output_block_filled = true;
         }
         Ok(Some(&self.output_block))
@@ -461,5 +472,11 @@ mod part_tests {
                 assert_eq!(part(&mut PlantInputs::default()).len(), v.len(), "{:?}", v.id);
             }
         }
+        // The block is filled in table order.
+        let outputs = PlantFmu::new(&InstanceContext::default()).and_then(|mut m| m.outputs().cloned()).unwrap();
+        let listed: Vec<Var> = output_parts(&outputs).iter().map(|&(id, _, _)| id).collect();
+        let layout = BlockLayout::new(VARIABLES, Causality::Output);
+        let table: Vec<Var> = layout.parts(&vec![0.0; layout.len()]).map(|(var, _)| var).collect();
+        assert_eq!(listed, table);
     }
 }
