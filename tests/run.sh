@@ -18,8 +18,9 @@ cargo fmt --all --check --manifest-path tests/rust-fmi/Cargo.toml
 echo "== Rust tests"
 cargo test --workspace --quiet
 
-echo "== Every unsafe block of the orchestrator says why it is sound"
-cargo clippy -p orchestrator --all-targets --quiet -- -D clippy::undocumented_unsafe_blocks
+echo "== Clippy finds nothing, and every unsafe block of the orchestrator says why it is sound"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+cargo clippy -p orchestrator --all-targets --quiet -- -D warnings -D clippy::undocumented_unsafe_blocks
 
 echo "== Packing the FMUs into dist/ and building cosim"
 cargo run --release --quiet -p fmu-package -- --out dist

@@ -81,7 +81,6 @@ mod tests {
     use super::*;
 
     #[test]
-    #[test]
     fn writes_nested_elements() {
         let root = Element::new("a").attr("k", 1).child(Element::new("b").opt_attr("v", Some("x")));
         assert_eq!(document(&root), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a k=\"1\">\n  <b v=\"x\"/>\n</a>\n");

@@ -261,13 +261,13 @@ impl Model for ReferenceFmu {
         let k = i.min(2);
         // Bounds that hold whatever the trajectory, refused as they are set.
         match var {
-            Var::AccelMax if !(value > 0.0) => {
+            Var::AccelMax if value.is_nan() || value <= 0.0 => {
                 return Err(ModelError::invalid_parameter("a_max", value, "must be > 0"))
             }
-            Var::YawAccelMax if !(value > 0.0) => {
+            Var::YawAccelMax if value.is_nan() || value <= 0.0 => {
                 return Err(ModelError::invalid_parameter("yaw_accel_max", value, "must be > 0"))
             }
-            Var::Radius if !(value >= 0.0) => {
+            Var::Radius if value.is_nan() || value < 0.0 => {
                 return Err(ModelError::invalid_parameter("radius", value, "must be >= 0"))
             }
             _ => {}

@@ -376,7 +376,7 @@ mod tests {
         assert!(filtered < 2.0 * analytic, "filtered {filtered}, analytic {analytic}");
         // The thesis' raw differences at the default clip diverge on the same path.
         let raw = ideal_iaes(DesiredRates::RawDifference { angular_accel_limit: 50.0 });
-        assert!(!(raw < 10.0 * analytic), "raw {raw}");
+        assert!(raw.is_nan() || raw >= 10.0 * analytic, "raw {raw}");
     }
 
     #[test]

@@ -103,7 +103,7 @@ fn a_case_whose_value_leaves_a_limit_of_its_system_is_a_limit_row() {
     let mut rows = rows.into_inner().unwrap();
     rows.sort_by_key(|r| r.case);
     assert_eq!((rows[0].status, rows[1].status), (Status::Ok, Status::Limit), "{}", rows[1].message);
-    let x_end = (0..10).fold(1.0f64, |x, _| x + 0.1 * (-1.0 * x));
+    let x_end = (0..10).fold(1.0f64, |x, _| x + 0.1 * -x);
     assert_eq!(rows[0].metrics, vec![x_end]);
     assert_eq!(
         rows[1].message,
