@@ -2,8 +2,8 @@
 //! classifying the outcome: a flight, or a divergence.
 //!
 //! Divergence: the run failed (an FMU returned Error, e.g. the plant refusing a non-finite
-//! state, or the orchestrator stopped), a recorded value is not finite, or the position error
-//! norm exceeded [`DIVERGENCE_ERROR`] at some sample.
+//! state, or the orchestrator stopped), a value left a limit of the system, a recorded value
+//! is not finite, or the position error norm exceeded [`DIVERGENCE_ERROR`] at some sample.
 
 use std::sync::Arc;
 
@@ -103,10 +103,15 @@ pub fn fly(system: &System, run: &str, options: &RunOptions) -> Result<Outcome> 
 pub fn fly_with(system: &System, run: &str, options: &RunOptions, watch: Option<Arc<Channel>>) -> Result<Outcome> {
     let (record, error) = record_with(system, options, watch);
     if let Some(e) = error {
+        let diverged = Outcome::Diverged { reason: e.to_string(), time: e.time() };
         return match e.kind() {
-            orchestrator::ErrorKind::Fmu | orchestrator::ErrorKind::Limit => {
-                Ok(Outcome::Diverged { reason: e.to_string(), time: e.time() })
-            }
+            orchestrator::ErrorKind::Fmu => Ok(diverged),
+            // A limit of the system stopped the flight: it diverged where the rule says if it
+            // did so before (the rule's time, as for a flight that ran to its end).
+            orchestrator::ErrorKind::Limit => match Flight::from_record(&record, run).map(classify) {
+                Ok(by_rule @ Outcome::Diverged { .. }) => Ok(by_rule),
+                _ => Ok(diverged),
+            },
             _ => Err(ExperimentError::Simulation { run: run.to_string(), source: e }),
         };
     }
