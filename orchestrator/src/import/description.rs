@@ -1,6 +1,8 @@
 //! A lenient reader of `modelDescription.xml` for FMI 2.0 and 3.0, producing one version-neutral
 //! description. Unknown elements and attributes are ignored; only what the master needs is kept.
 
+mod plain_attributes;
+
 use std::borrow::Cow;
 use std::collections::HashMap;
 use std::sync::OnceLock;
@@ -356,6 +358,9 @@ impl<'a> Attributes<'a> {
 }
 
 fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
+    if let Some(plain) = plain_attributes::read(e, e.name().as_ref().len()) {
+        return Ok(plain);
+    }
     let mut attributes = Attributes::default();
     for a in e.attributes().with_checks(false) {
         attributes.push(attribute(a)?);
@@ -375,6 +380,9 @@ fn in_document<'x>(xml: &'x str, e: &BytesStart<'_>) -> Option<&'x str> {
 /// Like [`attributes`], borrowed from the document `xml` that `e` was read from.
 fn document_attributes<'x>(xml: &'x str, e: &BytesStart<'_>) -> Result<Attributes<'x>> {
     let text = in_document(xml, e).ok_or_else(|| md_error("internal: an element outside the document"))?;
+    if let Some(plain) = plain_attributes::read(text, e.name().as_ref().len()) {
+        return Ok(plain);
+    }
     let mut attributes = Attributes::default();
     for a in quick_xml::events::attributes::Attributes::new(text, e.name().as_ref().len()).with_checks(false) {
         attributes.push(attribute(a)?);

@@ -66,7 +66,9 @@ impl NameIndex {
         let mut duplicate: Option<(usize, usize)> = None;
         for key in keys {
             let i = key as u32 as usize;
-            if let Err(first) = index.insert(variables, &variables[i].name, i) {
+            // The hash as sorted: hashing again would read every name in hash order, each
+            // read of a variable and its name a cache miss (0.4 s for 10^6 names).
+            if let Err(first) = index.insert_hashed(variables, (key >> 32) as u32, || &variables[i].name, i) {
                 if duplicate.is_none_or(|(_, second)| i < second) {
                     duplicate = Some((first, i));
                 }
@@ -98,10 +100,21 @@ impl NameIndex {
     /// Adds variable `index` called `name`, of which `variables` holds those added before;
     /// if one of them has that name, refuses it with the index of that one.
     pub(crate) fn insert(&mut self, variables: &[Variable], name: &str, index: usize) -> Result<(), usize> {
+        self.insert_hashed(variables, hash(name), || name, index)
+    }
+
+    /// Like [`NameIndex::insert`] for a name hashing to `h`, read (by `name`) only when a slot
+    /// has that hash.
+    fn insert_hashed<'a>(
+        &mut self,
+        variables: &[Variable],
+        h: u32,
+        name: impl Fn() -> &'a str,
+        index: usize,
+    ) -> Result<(), usize> {
         if (self.len + 1) * 8 > self.slots.len() * 7 {
             self.grow();
         }
-        let h = hash(name);
         let mask = self.slots.len() - 1;
         let mut at = self.home(h);
         loop {
@@ -112,7 +125,7 @@ impl NameIndex {
                 self.len += 1;
                 return Ok(());
             }
-            if slot_hash == h && variables[i as usize].name == name {
+            if slot_hash == h && variables[i as usize].name == name() {
                 return Err(i as usize);
             }
             at = (at + 1) & mask;

@@ -1,0 +1,109 @@
+//! The attributes of an element when all are written plainly, `key="value"` with no value
+//! needing normalization (no `&`, tab or line break), read in one scan: quick-xml's iterator
+//! and its normalization of each value took a fifth of parsing 10^6 variables. Anything else
+//! goes to quick-xml, so that both read alike and quick-xml alone reports malformed attributes.
+
+use std::borrow::Cow;
+
+use super::Attributes;
+
+/// XML white space, as quick-xml has it.
+fn is_whitespace(b: u8) -> bool {
+    matches!(b, b' ' | b'\r' | b'\n' | b'\t')
+}
+
+/// The attributes of `text` (an element's name of `name_len` bytes and its attributes, as the
+/// reader hands them out), keyed by local name; `None` unless every one is written plainly.
+pub(super) fn read(text: &str, name_len: usize) -> Option<Attributes<'_>> {
+    let bytes = text.as_bytes();
+    let mut at = name_len;
+    let mut attributes = Attributes::default();
+    loop {
+        while bytes.get(at).copied().is_some_and(is_whitespace) {
+            at += 1;
+        }
+        if at == bytes.len() {
+            return Some(attributes);
+        }
+        let key_start = at;
+        while bytes.get(at).is_some_and(|&b| b != b'=' && !is_whitespace(b)) {
+            at += 1;
+        }
+        // No key, a key without `=`, or white space around it: quick-xml.
+        if at == key_start || bytes.get(at) != Some(&b'=') {
+            return None;
+        }
+        let key = &text[key_start..at];
+        let quote = *bytes.get(at + 1).filter(|&&q| q == b'"' || q == b'\'')?;
+        let value_start = at + 2;
+        let value_len = memchr::memchr(quote, &bytes[value_start..])?;
+        let value = &text[value_start..value_start + value_len];
+        let plain = memchr::memchr3(b'&', b'\t', b'\n', value.as_bytes()).is_none() && !value.contains('\r');
+        if !plain {
+            return None;
+        }
+        // The local name, as quick-xml's: after the first `:`.
+        let local = key.find(':').map_or(key, |i| &key[i + 1..]);
+        attributes.push((local, Cow::Borrowed(value)));
+        at = value_start + value_len + 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The attributes quick-xml reads from `text` (an element `e` and its attributes).
+    fn general(text: &str) -> Vec<(String, String)> {
+        quick_xml::events::attributes::Attributes::new(text, 1)
+            .with_checks(false)
+            .map(|a| {
+                let a = a.expect("attribute");
+                let value = a.normalized_value(quick_xml::XmlVersion::Implicit1_0).expect("value").into_owned();
+                (a.key.local_name().into_inner().to_string(), value)
+            })
+            .collect()
+    }
+
+    fn plain(text: &str) -> Option<Vec<(String, String)>> {
+        let a = read(text, 1)?;
+        let inline = a.inline.iter().take(a.len);
+        Some(inline.chain(&a.more).map(|(k, v)| (k.to_string(), v.to_string())).collect())
+    }
+
+    #[test]
+    fn plain_attributes_read_as_quick_xml_reads_them() {
+        for text in [
+            "e",
+            "e ",
+            "e a=\"1\"",
+            "e a=\"1\" b='x y' c=\"\"",
+            "e\n\ta=\"1\"\r\n  b=\"2\"  ",
+            "e a=\"1\"b=\"2\"",
+            "e xsi:a=\"1\" b:c:d='2'",
+            "e name=\"y[1]\" valueReference=\"1\" causality=\"output\" description=\"an 'x'\"",
+            "e a=\"1\" b=\"2\" c=\"3\" d=\"4\" e=\"5\" f=\"6\" g=\"7\" h=\"8\" i=\"9\" j=\"10\"",
+            "e é=\"ü\"",
+        ] {
+            assert_eq!(plain(text).as_ref(), Some(&general(text)), "{text:?}");
+        }
+    }
+
+    #[test]
+    fn anything_else_is_left_to_quick_xml() {
+        for text in [
+            "e a",
+            "e a =\"1\"",
+            "e a= \"1\"",
+            "e a=1",
+            "e a=\"1",
+            "e a=\"&lt;\"",
+            "e a=\"1\tb\"",
+            "e a=\"1\nb\"",
+            "e a=\"1\rb\"",
+            "e =\"1\"",
+        ] {
+            assert!(plain(text).is_none(), "{text:?}");
+        }
+    }
+}
