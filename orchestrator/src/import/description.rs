@@ -358,11 +358,16 @@ impl<'a> Attributes<'a> {
 }
 
 fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
-    if let Some(plain) = plain_attributes::read(e, e.name().as_ref().len()) {
+    text_attributes(e, e.name().as_ref().len())
+}
+
+/// The attributes of `text`, an element's name of `name_len` bytes and its attributes.
+fn text_attributes(text: &str, name_len: usize) -> Result<Attributes<'_>> {
+    if let Some(plain) = plain_attributes::read(text, name_len) {
         return Ok(plain);
     }
     let mut attributes = Attributes::default();
-    for a in e.attributes().with_checks(false) {
+    for a in quick_xml::events::attributes::Attributes::new(text, name_len).with_checks(false) {
         attributes.push(attribute(a)?);
     }
     Ok(attributes)
@@ -371,23 +376,13 @@ fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
 /// The text of `e` (its name and attributes) as the slice of the document `xml` it was read
 /// from: a reader of a `&str` hands out events borrowed from it, and attributes borrowed from
 /// the document outlive the event.
-fn in_document<'x>(xml: &'x str, e: &BytesStart<'_>) -> Option<&'x str> {
+fn in_document<'x>(xml: &'x str, e: &BytesStart<'_>) -> Result<&'x str> {
     let text: &str = e;
-    let start = (text.as_ptr() as usize).checked_sub(xml.as_ptr() as usize)?;
-    xml.get(start..start.checked_add(text.len())?).filter(|s| s.as_ptr() == text.as_ptr())
-}
-
-/// Like [`attributes`], borrowed from the document `xml` that `e` was read from.
-fn document_attributes<'x>(xml: &'x str, e: &BytesStart<'_>) -> Result<Attributes<'x>> {
-    let text = in_document(xml, e).ok_or_else(|| md_error("internal: an element outside the document"))?;
-    if let Some(plain) = plain_attributes::read(text, e.name().as_ref().len()) {
-        return Ok(plain);
-    }
-    let mut attributes = Attributes::default();
-    for a in quick_xml::events::attributes::Attributes::new(text, e.name().as_ref().len()).with_checks(false) {
-        attributes.push(attribute(a)?);
-    }
-    Ok(attributes)
+    let inside = || {
+        let start = (text.as_ptr() as usize).checked_sub(xml.as_ptr() as usize)?;
+        xml.get(start..start.checked_add(text.len())?).filter(|s| s.as_ptr() == text.as_ptr())
+    };
+    inside().ok_or_else(|| md_error("internal: an element outside the document"))
 }
 
 fn attribute(attr: std::result::Result<Attribute<'_>, AttrError>) -> Result<(&str, Cow<'_, str>)> {
@@ -492,9 +487,9 @@ struct Parser<'x> {
     raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
     // The open elements, by what the parser needs to know of them (saves a name copy per element).
     stack: Vec<Parent>,
-    // The attributes of the FMI 2.0 ScalarVariable being read (its type comes from a child
-    // element), borrowed from the document.
-    open_fmi2: Option<Attributes<'x>>,
+    // The text and name length of the FMI 2.0 ScalarVariable being read (its type comes from
+    // a child element), its attributes read with the child's (saves two copies of them).
+    open_fmi2: Option<(&'x str, usize)>,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
     // Elements of the arrays read so far, bounded by MAX_ELEMENTS_PER_FMU.
@@ -610,10 +605,11 @@ impl<'x> Parser<'x> {
                 }
             }
             (2, "ScalarVariable") if parent == Parent::ModelVariables => {
-                self.open_fmi2 = Some(document_attributes(self.xml, e)?);
+                self.open_fmi2 = Some((in_document(self.xml, e)?, e.name().as_ref().len()));
             }
             (3, tag) if parent == Parent::ScalarVariable => {
-                if let (Some(ty), Some(sv)) = (fmi2_type(tag), self.open_fmi2.take()) {
+                if let (Some(ty), Some((text, name_len))) = (fmi2_type(tag), self.open_fmi2.take()) {
+                    let sv = text_attributes(text, name_len)?;
                     let a = attributes(e)?;
                     self.push_variable(&sv, &a, ty)?;
                 }
@@ -655,8 +651,8 @@ impl<'x> Parser<'x> {
     fn close(&mut self, name: &str) -> Result<()> {
         match name {
             "ScalarVariable" => {
-                if let Some(sv) = self.open_fmi2.take() {
-                    let n = sv.get("name").unwrap_or_default().to_string();
+                if let Some((text, name_len)) = self.open_fmi2.take() {
+                    let n = text_attributes(text, name_len)?.get("name").unwrap_or_default().to_string();
                     return Err(md_error(format!("variable '{n}' has no type element")));
                 }
             }
@@ -833,7 +829,7 @@ impl<'x> Parser<'x> {
             Some(e) => attributes(e)?,
             None => Attributes::default(),
         };
-        let mut outputs = Vec::new();
+        let mut outputs = Vec::with_capacity(self.raw_outputs.len());
         for (key, deps) in &self.raw_outputs {
             let resolve = |k: u64| -> Result<usize> {
                 match version {

@@ -36,19 +36,26 @@ fn safe_relative_path(name: &str) -> Option<PathBuf> {
 /// Unpacks `archive` into a new temporary folder, refusing unsafe entries and archives
 /// larger than `size_limit` bytes once unpacked. The folder is removed again on any error.
 pub fn extract(archive: &Path, size_limit: u64) -> Result<TempDir> {
-    extract_keeping(archive, size_limit, Path::new("")).map(|(dir, _)| dir)
+    extract_reading(archive, size_limit, Path::new(""), |_| ()).map(|(dir, ())| dir)
 }
 
-/// Like [`extract`], also returning the contents of the entry `kept` (a relative path, as
-/// `modelDescription.xml`) if the archive has it: read once while unpacking rather than read
-/// back from the folder (saves 0.2 s for a description of 140 MB).
-pub fn extract_keeping(archive: &Path, size_limit: u64, kept: &Path) -> Result<(TempDir, Option<Vec<u8>>)> {
+/// Like [`extract`], also handing the contents of the entry `kept` (a relative path, as
+/// `modelDescription.xml`; `None` if the archive has none) to `read`: read once while
+/// unpacking rather than read back from the folder (saves 0.2 s for a description of 140 MB),
+/// and read while another thread writes its file (saves another 0.15 s).
+pub fn extract_reading<T>(
+    archive: &Path,
+    size_limit: u64,
+    kept: &Path,
+    read: impl FnOnce(Option<&[u8]>) -> T,
+) -> Result<(TempDir, T)> {
     let file = std::fs::File::open(archive).map_err(|e| Error::io(archive, "cannot open FMU", e))?;
     let mut zip =
         zip::ZipArchive::new(file).map_err(|e| archive_error(archive, format!("not a valid zip archive ({e})")))?;
     let dir = TempDir::new(FOLDER_PREFIX)?;
     let mut total: u64 = 0;
-    let mut contents = None;
+    // The contents of `kept` and its file, created in turn with the others but written last.
+    let mut contents: Option<(Vec<u8>, std::fs::File, PathBuf)> = None;
     for index in 0..zip.len() {
         let mut entry =
             zip.by_index(index).map_err(|e| archive_error(archive, format!("unreadable entry #{index} ({e})")))?;
@@ -81,9 +88,8 @@ pub fn extract_keeping(archive: &Path, size_limit: u64, kept: &Path) -> Result<(
             // (the buffer grows past a lie).
             let mut bytes = Vec::with_capacity(claimed.min(remaining + 1).min(1 << 28) as usize);
             limited.read_to_end(&mut bytes).map_err(unpack_error)?;
-            out.write_all(&bytes).map_err(|e| Error::io(&target, "cannot write", e))?;
             let written = bytes.len() as u64;
-            contents = Some(bytes);
+            contents = Some((bytes, out, target));
             written
         } else {
             std::io::copy(&mut limited, &mut out).map_err(unpack_error)?
@@ -93,7 +99,17 @@ pub fn extract_keeping(archive: &Path, size_limit: u64, kept: &Path) -> Result<(
             return Err(archive_error(archive, format!("unpacked size exceeds the limit of {size_limit} bytes")));
         }
     }
-    Ok((dir, contents))
+    let Some((bytes, out, target)) = contents else { return Ok((dir, read(None))) };
+    let write = || (&out).write_all(&bytes).map_err(|e| Error::io(&target, "cannot write", e));
+    let read = std::thread::scope(|scope| match std::thread::Builder::new().spawn_scoped(scope, write) {
+        Ok(writer) => {
+            let read = read(Some(&bytes));
+            writer.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)).map(|()| read)
+        }
+        // Without a thread to spare, the file is written first.
+        Err(_) => write().map(|()| read(Some(&bytes))),
+    })?;
+    Ok((dir, read))
 }
 
 /// The contents of the file `wanted` (a relative path) of `archive`, read without unpacking

@@ -65,13 +65,13 @@ impl std::fmt::Debug for Fmu {
 const DESCRIPTION: &str = "modelDescription.xml";
 
 /// Parses `xml`, the description of the FMU at `path` if it has one, naming the FMU in errors.
-fn parse_description(path: &Path, xml: Option<Vec<u8>>) -> Result<ModelDescription> {
+fn parse_description(path: &Path, xml: Option<&[u8]>) -> Result<ModelDescription> {
     let unreadable = |why: &dyn std::fmt::Display| {
         Error::new(ErrorKind::Archive, format!("{}: no readable modelDescription.xml ({why})", path.display()))
     };
     let xml = xml.ok_or_else(|| unreadable(&"the archive has none"))?;
-    let xml = String::from_utf8(xml).map_err(|e| unreadable(&e))?;
-    ModelDescription::parse(&xml)
+    let xml = std::str::from_utf8(xml).map_err(|e| unreadable(&e))?;
+    ModelDescription::parse(xml)
         .map_err(|e| Error::new(e.kind(), format!("{}: modelDescription.xml: {}", path.display(), e.message())))
 }
 
@@ -134,8 +134,9 @@ impl Fmu {
     }
 
     fn unpack(path: &Path, size_limit: u64) -> Result<Arc<Fmu>> {
-        let (dir, xml) = extract::extract_keeping(path, size_limit, Path::new(DESCRIPTION))?;
-        let description = parse_description(path, xml)?;
+        let (dir, description) =
+            extract::extract_reading(path, size_limit, Path::new(DESCRIPTION), |xml| parse_description(path, xml))?;
+        let description = description?;
         Ok(Arc::new(Fmu { api: Mutex::new(None), description, source: path.to_path_buf(), dir }))
     }
 
@@ -146,7 +147,7 @@ impl Fmu {
             return Err(Error::new(ErrorKind::Io, format!("FMU not found: {}", path.display())));
         }
         let xml = extract::read_entry(path, Path::new(DESCRIPTION), extract::DEFAULT_SIZE_LIMIT)?;
-        parse_description(path, xml)
+        parse_description(path, xml.as_deref())
     }
 
     /// The parsed modelDescription.xml.

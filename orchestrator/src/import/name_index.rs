@@ -99,6 +99,7 @@ impl NameIndex {
 
     /// Adds variable `index` called `name`, of which `variables` holds those added before;
     /// if one of them has that name, refuses it with the index of that one.
+    #[cfg(test)]
     pub(crate) fn insert(&mut self, variables: &[Variable], name: &str, index: usize) -> Result<(), usize> {
         self.insert_hashed(variables, hash(name), || name, index)
     }

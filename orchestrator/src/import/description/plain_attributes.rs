@@ -38,12 +38,12 @@ pub(super) fn read(text: &str, name_len: usize) -> Option<Attributes<'_>> {
         let value_start = at + 2;
         let value_len = memchr::memchr(quote, &bytes[value_start..])?;
         let value = &text[value_start..value_start + value_len];
-        let plain = memchr::memchr3(b'&', b'\t', b'\n', value.as_bytes()).is_none() && !value.contains('\r');
-        if !plain {
+        // A byte loop: values are short, and a search costs its set-up.
+        if value.bytes().any(|b| matches!(b, b'&' | b'\t' | b'\n' | b'\r')) {
             return None;
         }
         // The local name, as quick-xml's: after the first `:`.
-        let local = key.find(':').map_or(key, |i| &key[i + 1..]);
+        let local = key.bytes().position(|b| b == b':').map_or(key, |i| &key[i + 1..]);
         attributes.push((local, Cow::Borrowed(value)));
         at = value_start + value_len + 1;
     }
