@@ -333,27 +333,32 @@ const INLINE_ATTRIBUTES: usize = 8;
 
 /// The attributes of one element, in document order (a handful: a scan beats hashing),
 /// borrowed from the document unless a value needs unescaping (saves two allocations per
-/// attribute), the first few kept in place (saves an allocation per element).
+/// attribute). When none does, the first few are kept in place (saves an allocation per
+/// element) as plain slices (a smaller value to move, with nothing to drop).
 #[derive(Debug, Default)]
 struct Attributes<'a> {
-    inline: [(&'a str, Cow<'a, str>); INLINE_ATTRIBUTES],
+    inline: [(&'a str, &'a str); INLINE_ATTRIBUTES],
     len: usize,
+    // Those past the first few, or all of them when one needed unescaping.
     more: Vec<(&'a str, Cow<'a, str>)>,
 }
 
 impl<'a> Attributes<'a> {
-    fn push(&mut self, attribute: (&'a str, Cow<'a, str>)) {
-        match self.inline.get_mut(self.len) {
-            Some(slot) => *slot = attribute,
-            None => self.more.push(attribute),
+    /// Adds a plain attribute.
+    fn push(&mut self, (key, value): (&'a str, &'a str)) {
+        match self.inline.get_mut(self.len).filter(|_| self.more.is_empty()) {
+            Some(slot) => {
+                *slot = (key, value);
+                self.len += 1;
+            }
+            None => self.more.push((key, Cow::Borrowed(value))),
         }
-        self.len += 1;
     }
 
     /// The value of attribute `key` (the last one, if it is given twice).
     fn get(&self, key: &str) -> Option<&str> {
-        let inline = &self.inline[..self.len.min(INLINE_ATTRIBUTES)];
-        self.more.iter().rev().chain(inline.iter().rev()).find(|(k, _)| *k == key).map(|(_, v)| v.as_ref())
+        let more = self.more.iter().rev().find(|(k, _)| *k == key).map(|(_, v)| v.as_ref());
+        more.or_else(|| self.inline[..self.len].iter().rev().find(|(k, _)| *k == key).map(|&(_, v)| v))
     }
 }
 
@@ -368,7 +373,7 @@ fn text_attributes(text: &str, name_len: usize) -> Result<Attributes<'_>> {
     }
     let mut attributes = Attributes::default();
     for a in quick_xml::events::attributes::Attributes::new(text, name_len).with_checks(false) {
-        attributes.push(attribute(a)?);
+        attributes.more.push(attribute(a)?);
     }
     Ok(attributes)
 }
@@ -391,6 +396,12 @@ fn attribute(attr: std::result::Result<Attribute<'_>, AttrError>) -> Result<(&st
         .normalized_value(XmlVersion::Implicit1_0)
         .map_err(|err| md_error(format!("malformed attribute value: {err}")))?;
     Ok((attr.key.local_name().into_inner(), value))
+}
+
+/// The name `qname` without its prefix, as quick-xml's `local_name` (after the first `:`) by
+/// a byte loop: a `str` search costs its set-up on every element.
+fn local_name(qname: &str) -> &str {
+    qname.bytes().position(|b| b == b':').map_or(qname, |i| &qname[i + 1..])
 }
 
 fn flag(attrs: &Attributes, key: &str) -> bool {
@@ -507,18 +518,18 @@ impl<'x> Parser<'x> {
                 .map_err(|e| md_error(format!("malformed XML at byte {}: {e}", reader.buffer_position())))?;
             match event {
                 Event::Start(e) => {
-                    let name = e.local_name().into_inner();
+                    let name = local_name(e.name().into_inner());
                     self.element(name, &e)?;
                     self.stack.push(Parent::of(name));
                 }
                 Event::Empty(e) => {
-                    let name = e.local_name().into_inner();
+                    let name = local_name(e.name().into_inner());
                     self.element(name, &e)?;
                     self.close(name)?;
                 }
                 Event::End(e) => {
                     self.stack.pop();
-                    self.close(e.local_name().as_ref())?;
+                    self.close(local_name(e.name().into_inner()))?;
                 }
                 Event::Eof => break,
                 _ => {}

@@ -3,8 +3,6 @@
 //! and its normalization of each value took a fifth of parsing 10^6 variables. Anything else
 //! goes to quick-xml, so that both read alike and quick-xml alone reports malformed attributes.
 
-use std::borrow::Cow;
-
 use super::Attributes;
 
 /// XML white space, as quick-xml has it.
@@ -42,9 +40,7 @@ pub(super) fn read(text: &str, name_len: usize) -> Option<Attributes<'_>> {
         if value.bytes().any(|b| matches!(b, b'&' | b'\t' | b'\n' | b'\r')) {
             return None;
         }
-        // The local name, as quick-xml's: after the first `:`.
-        let local = key.bytes().position(|b| b == b':').map_or(key, |i| &key[i + 1..]);
-        attributes.push((local, Cow::Borrowed(value)));
+        attributes.push((super::local_name(key), value));
         at = value_start + value_len + 1;
     }
 }
@@ -67,8 +63,8 @@ mod tests {
 
     fn plain(text: &str) -> Option<Vec<(String, String)>> {
         let a = read(text, 1)?;
-        let inline = a.inline.iter().take(a.len);
-        Some(inline.chain(&a.more).map(|(k, v)| (k.to_string(), v.to_string())).collect())
+        let inline = a.inline.iter().take(a.len).map(|&(k, v)| (k.to_string(), v.to_string()));
+        Some(inline.chain(a.more.iter().map(|(k, v)| (k.to_string(), v.to_string()))).collect())
     }
 
     #[test]
