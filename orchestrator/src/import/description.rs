@@ -288,8 +288,9 @@ impl ModelDescription {
 
     /// Parses the text of a modelDescription.xml.
     pub fn parse(xml: &str) -> Result<ModelDescription> {
-        let n = variables_upper_bound(xml);
-        Parser { variables: Vec::with_capacity(n), ..Parser::default() }.run(xml)
+        let variables = Vec::with_capacity(variables_upper_bound(xml));
+        super::huge_pages::advise(&variables);
+        Parser { variables, ..Parser::default() }.run(xml)
     }
 }
 

@@ -87,6 +87,7 @@ pub fn extract_reading<T>(
             // The size the archive claims only sizes the buffer, within the budget and 256 MiB
             // (the buffer grows past a lie).
             let mut bytes = Vec::with_capacity(claimed.min(remaining + 1).min(1 << 28) as usize);
+            super::huge_pages::advise(&bytes);
             limited.read_to_end(&mut bytes).map_err(unpack_error)?;
             let written = bytes.len() as u64;
             contents = Some((bytes, out, target));
@@ -129,6 +130,7 @@ pub fn read_entry(archive: &Path, wanted: &Path, size_limit: u64) -> Result<Opti
         return Ok(None);
     }
     let mut bytes = Vec::with_capacity(entry.size().min(size_limit + 1).min(1 << 28) as usize);
+    super::huge_pages::advise(&bytes);
     (&mut entry)
         .take(size_limit + 1)
         .read_to_end(&mut bytes)

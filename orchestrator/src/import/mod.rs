@@ -12,6 +12,7 @@ mod early_return;
 pub mod extract;
 mod fmi2;
 mod fmi3;
+mod huge_pages;
 mod library;
 mod name_index;
 pub mod temp_dir;
