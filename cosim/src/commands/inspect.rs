@@ -94,12 +94,20 @@ pub fn describe(md: &ModelDescription) -> String {
     };
     let header = ["name", "vr", "type", "causality", "variability", "unit", "start"];
     let mut width = header.map(str::len);
+    // Bytes beyond one per character, and of the unpadded last column: with the widths, the
+    // size of the table, reserved at once (growing it by doubling took a tenth of inspecting
+    // 10^6 variables).
+    let mut extra = 0;
     for i in 0..md.variables.len() {
         fill(&mut cells, i);
-        for (w, c) in width.iter_mut().zip(&cells) {
-            *w = (*w).max(c.chars().count());
+        for (k, (w, c)) in width.iter_mut().zip(&cells).enumerate() {
+            let chars = c.chars().count();
+            *w = (*w).max(chars);
+            extra += if k == 6 { c.len() } else { c.len() - chars };
         }
     }
+    let padded: usize = width[..6].iter().map(|w| w + 2).sum();
+    s.reserve((md.variables.len() + 1) * (padded + 3) + extra + width[6]);
     let _ = writeln!(s, "\nvariables ({}):", md.variables.len());
     // Each cell left-aligned in its column and two spaces apart, the line's trailing blanks cut.
     let line = |s: &mut String, cells: [&str; 7]| {
