@@ -499,9 +499,9 @@ struct Parser<'x> {
     raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
     // The open elements, by what the parser needs to know of them (saves a name copy per element).
     stack: Vec<Parent>,
-    // The text and name length of the FMI 2.0 ScalarVariable being read (its type comes from
-    // a child element), its attributes read with the child's (saves two copies of them).
-    open_fmi2: Option<(&'x str, usize)>,
+    // The attributes of the FMI 2.0 ScalarVariable being read (its type comes from a child
+    // element), borrowed from the document.
+    open_fmi2: Option<Attributes<'x>>,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
     // Elements of the arrays read so far, bounded by MAX_ELEMENTS_PER_FMU.
@@ -617,11 +617,10 @@ impl<'x> Parser<'x> {
                 }
             }
             (2, "ScalarVariable") if parent == Parent::ModelVariables => {
-                self.open_fmi2 = Some((in_document(self.xml, e)?, e.name().as_ref().len()));
+                self.open_fmi2 = Some(text_attributes(in_document(self.xml, e)?, e.name().as_ref().len())?);
             }
             (3, tag) if parent == Parent::ScalarVariable => {
-                if let (Some(ty), Some((text, name_len))) = (fmi2_type(tag), self.open_fmi2.take()) {
-                    let sv = text_attributes(text, name_len)?;
+                if let (Some(ty), Some(sv)) = (fmi2_type(tag), self.open_fmi2.take()) {
                     let a = attributes(e)?;
                     self.push_variable(&sv, &a, ty)?;
                 }
@@ -663,8 +662,8 @@ impl<'x> Parser<'x> {
     fn close(&mut self, name: &str) -> Result<()> {
         match name {
             "ScalarVariable" => {
-                if let Some((text, name_len)) = self.open_fmi2.take() {
-                    let n = text_attributes(text, name_len)?.get("name").unwrap_or_default().to_string();
+                if let Some(sv) = self.open_fmi2.take() {
+                    let n = sv.get("name").unwrap_or_default().to_string();
                     return Err(md_error(format!("variable '{n}' has no type element")));
                 }
             }
