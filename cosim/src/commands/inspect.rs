@@ -95,8 +95,8 @@ pub fn describe(md: &ModelDescription) -> String {
     let header = ["name", "vr", "type", "causality", "variability", "unit", "start"];
     let mut width = header.map(str::len);
     // Bytes beyond one per character, and of the unpadded last column: with the widths, the
-    // size of the table, reserved at once (growing it by doubling took a tenth of inspecting
-    // 10^6 variables).
+    // size of the table, reserved at once (growing it by doubling copies all of it once more,
+    // 50 MB for 10^6 variables).
     let mut extra = 0;
     for i in 0..md.variables.len() {
         fill(&mut cells, i);

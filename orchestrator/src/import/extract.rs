@@ -42,7 +42,7 @@ pub fn extract(archive: &Path, size_limit: u64) -> Result<TempDir> {
 /// Like [`extract`], also handing the contents of the entry `kept` (a relative path, as
 /// `modelDescription.xml`; `None` if the archive has none) to `read`: read once while
 /// unpacking rather than read back from the folder (saves 0.2 s for a description of 140 MB),
-/// and read while another thread writes its file (saves another 0.15 s).
+/// and read while another thread writes its file (writing 140 MB took 0.2 s of CPU).
 pub fn extract_reading<T>(
     archive: &Path,
     size_limit: u64,
