@@ -1,6 +1,8 @@
 //! A lenient reader of `modelDescription.xml` for FMI 2.0 and 3.0, producing one version-neutral
 //! description. Unknown elements and attributes are ignored; only what the master needs is kept.
 
+mod plain_attributes;
+
 use std::borrow::Cow;
 use std::collections::HashMap;
 use std::sync::OnceLock;
@@ -286,8 +288,9 @@ impl ModelDescription {
 
     /// Parses the text of a modelDescription.xml.
     pub fn parse(xml: &str) -> Result<ModelDescription> {
-        let n = variables_upper_bound(xml);
-        Parser { variables: Vec::with_capacity(n), ..Parser::default() }.run(xml)
+        let variables = Vec::with_capacity(variables_upper_bound(xml));
+        super::huge_pages::advise(&variables);
+        Parser { variables, ..Parser::default() }.run(xml)
     }
 }
 
@@ -331,34 +334,47 @@ const INLINE_ATTRIBUTES: usize = 8;
 
 /// The attributes of one element, in document order (a handful: a scan beats hashing),
 /// borrowed from the document unless a value needs unescaping (saves two allocations per
-/// attribute), the first few kept in place (saves an allocation per element).
+/// attribute). When none does, the first few are kept in place (saves an allocation per
+/// element) as plain slices (a smaller value to move, with nothing to drop).
 #[derive(Debug, Default)]
 struct Attributes<'a> {
-    inline: [(&'a str, Cow<'a, str>); INLINE_ATTRIBUTES],
+    inline: [(&'a str, &'a str); INLINE_ATTRIBUTES],
     len: usize,
+    // Those past the first few, or all of them when one needed unescaping.
     more: Vec<(&'a str, Cow<'a, str>)>,
 }
 
 impl<'a> Attributes<'a> {
-    fn push(&mut self, attribute: (&'a str, Cow<'a, str>)) {
-        match self.inline.get_mut(self.len) {
-            Some(slot) => *slot = attribute,
-            None => self.more.push(attribute),
+    /// Adds a plain attribute.
+    fn push(&mut self, (key, value): (&'a str, &'a str)) {
+        match self.inline.get_mut(self.len).filter(|_| self.more.is_empty()) {
+            Some(slot) => {
+                *slot = (key, value);
+                self.len += 1;
+            }
+            None => self.more.push((key, Cow::Borrowed(value))),
         }
-        self.len += 1;
     }
 
     /// The value of attribute `key` (the last one, if it is given twice).
     fn get(&self, key: &str) -> Option<&str> {
-        let inline = &self.inline[..self.len.min(INLINE_ATTRIBUTES)];
-        self.more.iter().rev().chain(inline.iter().rev()).find(|(k, _)| *k == key).map(|(_, v)| v.as_ref())
+        let more = self.more.iter().rev().find(|(k, _)| *k == key).map(|(_, v)| v.as_ref());
+        more.or_else(|| self.inline[..self.len].iter().rev().find(|(k, _)| *k == key).map(|&(_, v)| v))
     }
 }
 
 fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
+    text_attributes(e, e.name().as_ref().len())
+}
+
+/// The attributes of `text`, an element's name of `name_len` bytes and its attributes.
+fn text_attributes(text: &str, name_len: usize) -> Result<Attributes<'_>> {
+    if let Some(plain) = plain_attributes::read(text, name_len) {
+        return Ok(plain);
+    }
     let mut attributes = Attributes::default();
-    for a in e.attributes().with_checks(false) {
-        attributes.push(attribute(a)?);
+    for a in quick_xml::events::attributes::Attributes::new(text, name_len).with_checks(false) {
+        attributes.more.push(attribute(a)?);
     }
     Ok(attributes)
 }
@@ -366,20 +382,13 @@ fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
 /// The text of `e` (its name and attributes) as the slice of the document `xml` it was read
 /// from: a reader of a `&str` hands out events borrowed from it, and attributes borrowed from
 /// the document outlive the event.
-fn in_document<'x>(xml: &'x str, e: &BytesStart<'_>) -> Option<&'x str> {
+fn in_document<'x>(xml: &'x str, e: &BytesStart<'_>) -> Result<&'x str> {
     let text: &str = e;
-    let start = (text.as_ptr() as usize).checked_sub(xml.as_ptr() as usize)?;
-    xml.get(start..start.checked_add(text.len())?).filter(|s| s.as_ptr() == text.as_ptr())
-}
-
-/// Like [`attributes`], borrowed from the document `xml` that `e` was read from.
-fn document_attributes<'x>(xml: &'x str, e: &BytesStart<'_>) -> Result<Attributes<'x>> {
-    let text = in_document(xml, e).ok_or_else(|| md_error("internal: an element outside the document"))?;
-    let mut attributes = Attributes::default();
-    for a in quick_xml::events::attributes::Attributes::new(text, e.name().as_ref().len()).with_checks(false) {
-        attributes.push(attribute(a)?);
-    }
-    Ok(attributes)
+    let inside = || {
+        let start = (text.as_ptr() as usize).checked_sub(xml.as_ptr() as usize)?;
+        xml.get(start..start.checked_add(text.len())?).filter(|s| s.as_ptr() == text.as_ptr())
+    };
+    inside().ok_or_else(|| md_error("internal: an element outside the document"))
 }
 
 fn attribute(attr: std::result::Result<Attribute<'_>, AttrError>) -> Result<(&str, Cow<'_, str>)> {
@@ -388,6 +397,12 @@ fn attribute(attr: std::result::Result<Attribute<'_>, AttrError>) -> Result<(&st
         .normalized_value(XmlVersion::Implicit1_0)
         .map_err(|err| md_error(format!("malformed attribute value: {err}")))?;
     Ok((attr.key.local_name().into_inner(), value))
+}
+
+/// The name `qname` without its prefix, as quick-xml's `local_name` (after the first `:`) by
+/// a byte loop: a `str` search costs its set-up on every element.
+fn local_name(qname: &str) -> &str {
+    qname.bytes().position(|b| b == b':').map_or(qname, |i| &qname[i + 1..])
 }
 
 fn flag(attrs: &Attributes, key: &str) -> bool {
@@ -504,18 +519,18 @@ impl<'x> Parser<'x> {
                 .map_err(|e| md_error(format!("malformed XML at byte {}: {e}", reader.buffer_position())))?;
             match event {
                 Event::Start(e) => {
-                    let name = e.local_name().into_inner();
+                    let name = local_name(e.name().into_inner());
                     self.element(name, &e)?;
                     self.stack.push(Parent::of(name));
                 }
                 Event::Empty(e) => {
-                    let name = e.local_name().into_inner();
+                    let name = local_name(e.name().into_inner());
                     self.element(name, &e)?;
                     self.close(name)?;
                 }
                 Event::End(e) => {
                     self.stack.pop();
-                    self.close(e.local_name().as_ref())?;
+                    self.close(local_name(e.name().into_inner()))?;
                 }
                 Event::Eof => break,
                 _ => {}
@@ -602,7 +617,7 @@ impl<'x> Parser<'x> {
                 }
             }
             (2, "ScalarVariable") if parent == Parent::ModelVariables => {
-                self.open_fmi2 = Some(document_attributes(self.xml, e)?);
+                self.open_fmi2 = Some(text_attributes(in_document(self.xml, e)?, e.name().as_ref().len())?);
             }
             (3, tag) if parent == Parent::ScalarVariable => {
                 if let (Some(ty), Some(sv)) = (fmi2_type(tag), self.open_fmi2.take()) {
@@ -825,7 +840,7 @@ impl<'x> Parser<'x> {
             Some(e) => attributes(e)?,
             None => Attributes::default(),
         };
-        let mut outputs = Vec::new();
+        let mut outputs = Vec::with_capacity(self.raw_outputs.len());
         for (key, deps) in &self.raw_outputs {
             let resolve = |k: u64| -> Result<usize> {
                 match version {
