@@ -64,8 +64,8 @@ pub struct ExecutionBuilder {
     /// The inputs already connected, so a second connection to one is refused.
     connected: BTreeSet<(UnitId, usize, usize)>,
     recording: Recording,
-    /// The limits on variables: each element with its name `instance.element` and range.
-    limits: Vec<(Recorded, String, Limit)>,
+    /// The limits on variables: each element of a unit with its range.
+    limits: Vec<(UnitId, ElementRef, Limit)>,
     clock: Clock,
     /// The layout of the last [`ExecutionBuilder::validate_and_keep`], until anything but an
     /// instance changes: a build after validation reuses it rather than laying out twice.
@@ -324,10 +324,7 @@ impl ExecutionBuilder {
             return Err(config(format!("'{path}' has type {ty}, which a limit cannot bound")));
         }
         self.validated = None;
-        for e in elements {
-            let name = format!("{}.{}", member.name, e.name);
-            self.limits.push((Recorded { unit, var: e.var, element: e.element }, name, limit));
-        }
+        self.limits.extend(elements.into_iter().map(|e| (unit, e, limit)));
         Ok(())
     }
 
@@ -568,18 +565,19 @@ impl ExecutionBuilder {
         }
         // Limits: where each limited value is, like a column of its own (not in the row).
         let mut limits = Vec::with_capacity(self.limits.len());
-        for (Recorded { unit, var, element }, name, limit) in &self.limits {
+        for (unit, e, limit) in &self.limits {
             let u = unit.0;
-            let (place, (ty, from)) = match (outputs[u].slot(*var, *element), inputs[u].slot(*var, *element)) {
+            let (place, (ty, from)) = match (outputs[u].slot(e.var, e.element), inputs[u].slot(e.var, e.element)) {
                 (Some(s), _) => (Place::Out, s),
                 (None, Some(s)) => (Place::In, s),
                 (None, None) => {
-                    extras[u].add(self.units[u].description(), *var, false)?;
-                    (Place::Extra, extras[u].slot(*var, *element).ok_or_else(|| config("internal: extra slot"))?)
+                    extras[u].add(self.units[u].description(), e.var, false)?;
+                    (Place::Extra, extras[u].slot(e.var, e.element).ok_or_else(|| config("internal: extra slot"))?)
                 }
             };
             let at = Columns { unit: u, place, ty, from, len: 1 };
-            limits.push(ElementLimit { at, name: name.clone(), limit: *limit });
+            let name = format!("{}.{}", self.units[u].name, e.name);
+            limits.push(ElementLimit { at, name, limit: *limit });
         }
         let mut links: Vec<Vec<Link>> = vec![Vec::new(); n];
         for c in &self.connections {
