@@ -619,10 +619,14 @@ impl<'x> Parser<'x> {
             (2, "ScalarVariable") if parent == Parent::ModelVariables => {
                 self.open_fmi2 = Some(text_attributes(in_document(self.xml, e)?, e.name().as_ref().len())?);
             }
+            // The type element; another child (Annotations, which the schema puts after it)
+            // leaves the variable open for its type.
             (3, tag) if parent == Parent::ScalarVariable => {
-                if let (Some(ty), Some(sv)) = (fmi2_type(tag), self.open_fmi2.take()) {
-                    let a = attributes(e)?;
-                    self.push_variable(&sv, &a, ty)?;
+                if let Some(ty) = fmi2_type(tag) {
+                    if let Some(sv) = self.open_fmi2.take() {
+                        let a = attributes(e)?;
+                        self.push_variable(&sv, &a, ty)?;
+                    }
                 }
             }
             (2, tag) if parent == Parent::ModelVariables => {
@@ -924,6 +928,21 @@ fn parse_list(s: Option<&str>) -> Result<Option<Vec<u64>>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_annotation_before_the_type_element_leaves_the_variable_as_it_is() {
+        let xml = r#"<fmiModelDescription fmiVersion="2.0" modelName="M" guid="g"><ModelVariables>
+    <ScalarVariable name="a" valueReference="0" causality="output"><Annotations><Tool name="t"/></Annotations><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="b" valueReference="1" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="c" valueReference="2" causality="output"><Annotations/></ScalarVariable>
+    </ModelVariables></fmiModelDescription>"#;
+        let err = ModelDescription::parse(xml).expect_err("c has no type");
+        assert!(err.to_string().contains("variable 'c' has no type element"), "{err}");
+        let md = ModelDescription::parse(&xml.replace("<Annotations/>", "<Real/>")).expect("md");
+        let names: Vec<&str> = md.variables.iter().map(|v| v.name.as_str()).collect();
+        assert_eq!(names, ["a", "b", "c"]);
+        assert_eq!(md.variables[0].unit.as_deref(), Some("m"));
+    }
 
     const FMI2: &str = r#"<?xml version="1.0"?>
 <fmiModelDescription fmiVersion="2.0" modelName="M" guid="{g}" unknownAttr="1">
