@@ -205,3 +205,44 @@ impl Slave for MockSlave {
         Err(unsupported())
     }
 }
+
+/// A sampled loop of two mocks: a plant (input `u`, output `y` starting at 1, no feedthrough),
+/// stepped by `plant_step(h, u, y)` → the next y, every base step, and a controller (input
+/// `x`, feedthrough output `u = law(x)`) every `ctrl_steps` base steps. `ctrl.u` feeds
+/// `plant.u`, and `plant.y` feeds `ctrl.x` unless `open`. The caller records and builds.
+pub fn sampled_loop(
+    timing: orchestrator::Timing,
+    algorithm: orchestrator::Algorithm,
+    ctrl_steps: f64,
+    plant_step: fn(f64, f64, f64) -> f64,
+    law: fn(f64) -> f64,
+    open: bool,
+) -> orchestrator::ExecutionBuilder {
+    let plant_vars = [input("u"), Var { name: "y", causality: Causality::Output, depends_on: &[], start: 1.0 }];
+    let plant = MockSlave::new(
+        "plant",
+        &plant_vars,
+        Box::new(move |_t, h, v| {
+            v[1] = plant_step(h, v[0], v[1]);
+            Ok(())
+        }),
+        Box::new(|_| {}),
+    )
+    .without_call_log();
+    let ctrl = MockSlave::new(
+        "ctrl",
+        &[input("x"), output("u", &["x"])],
+        Box::new(|_, _, _| Ok(())),
+        Box::new(move |v| v[1] = law(v[0])),
+    )
+    .without_call_log();
+    let h = timing.base_step;
+    let mut b = orchestrator::ExecutionBuilder::new(timing, algorithm).expect("builder");
+    b.add_slave(Box::new(plant), h).expect("plant");
+    b.add_slave(Box::new(ctrl), ctrl_steps * h).expect("ctrl");
+    if !open {
+        b.connect("plant.y", "ctrl.x").expect("connect");
+    }
+    b.connect("ctrl.u", "plant.u").expect("connect");
+    b
+}

@@ -6,9 +6,9 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use orchestrator::{Algorithm, ExecutionBuilder, Observer, Timing};
+use orchestrator::{Algorithm, Observer, Timing};
 
-use crate::mock_slave::{input, output, MockSlave, Var};
+use crate::mock_slave::sampled_loop;
 
 /// The system allocator, counting the calling thread's allocations.
 pub struct CountingAllocator;
@@ -74,34 +74,7 @@ fn allocations_of(algorithm: Algorithm, ticks: u32, in_pieces: bool) -> (u64, u6
     let h = 0.001;
     let timing =
         Timing { start: 0.0, stop: f64::from(ticks) * h, base_step: h, record_interval: Some(0.01), tolerance: None };
-    let plant_vars = [
-        input("u"),
-        Var { name: "y", causality: orchestrator::import::description::Causality::Output, depends_on: &[], start: 1.0 },
-    ];
-    let plant = MockSlave::new(
-        "plant",
-        &plant_vars,
-        Box::new(|_t, h, v| {
-            v[1] += h * (v[0] - v[1]);
-            Ok(())
-        }),
-        Box::new(|_| {}),
-    )
-    .without_call_log();
-    let ctrl = MockSlave::new(
-        "ctrl",
-        &[input("x"), output("u", &["x"])],
-        Box::new(|_, _, _| Ok(())),
-        Box::new(|v| v[1] = 2.0 - v[0]),
-    )
-    .without_call_log();
-    let mut b = ExecutionBuilder::new(timing, algorithm).expect("builder");
-    b.add_slave(Box::new(plant), h).expect("plant");
-    b.add_slave(Box::new(ctrl), 20.0 * h).expect("ctrl");
-    if !in_pieces {
-        b.connect("plant.y", "ctrl.x").expect("connect");
-    }
-    b.connect("ctrl.u", "plant.u").expect("connect");
+    let mut b = sampled_loop(timing, algorithm, 20.0, |h, u, y| y + h * (u - y), |x| 2.0 - x, in_pieces);
     b.record("plant.y").expect("record");
     b.record("ctrl.u").expect("record");
     let mut execution = b.build().expect("build");

@@ -2,10 +2,9 @@
 //! the same run made whole: a caller that closes a loop itself (a controller prototyped
 //! outside the master, a learning agent) gets the numbers the master's own connection gives.
 
-use orchestrator::import::description::Causality;
-use orchestrator::{Advance, Algorithm, ErrorKind, Execution, ExecutionBuilder, MemoryObserver, Observer, Timing};
+use orchestrator::{Advance, Algorithm, ErrorKind, Execution, MemoryObserver, Observer, Timing};
 
-use crate::mock_slave::{input, output, MockSlave, Var};
+use crate::mock_slave::sampled_loop;
 
 const H: f64 = 0.01;
 const TICKS: u64 = 30;
@@ -18,31 +17,7 @@ fn tk(k: u64) -> f64 {
 /// 3 base steps, its input connected from the plant unless `open`.
 fn build(algorithm: Algorithm, open: bool) -> Execution {
     let timing = Timing { start: 0.0, stop: TICKS as f64 * H, base_step: H, record_interval: None, tolerance: None };
-    let plant_vars = [input("u"), Var { name: "y", causality: Causality::Output, depends_on: &[], start: 1.0 }];
-    let plant = MockSlave::new(
-        "plant",
-        &plant_vars,
-        Box::new(|_t, h, v| {
-            v[1] += h * v[0];
-            Ok(())
-        }),
-        Box::new(|_| {}),
-    )
-    .without_call_log();
-    let ctrl = MockSlave::new(
-        "ctrl",
-        &[input("x"), output("u", &["x"])],
-        Box::new(|_, _, _| Ok(())),
-        Box::new(|v| v[1] = -2.0 * v[0]),
-    )
-    .without_call_log();
-    let mut b = ExecutionBuilder::new(timing, algorithm).expect("builder");
-    b.add_slave(Box::new(plant), H).expect("plant");
-    b.add_slave(Box::new(ctrl), 3.0 * H).expect("ctrl");
-    if !open {
-        b.connect("plant.y", "ctrl.x").expect("connect");
-    }
-    b.connect("ctrl.u", "plant.u").expect("connect");
+    let mut b = sampled_loop(timing, algorithm, 3.0, |h, u, y| y + h * u, |x| -2.0 * x, open);
     b.record("plant.y").expect("record");
     b.record("plant.u").expect("record");
     b.build().expect("build")
