@@ -190,6 +190,13 @@ def test_a_finite_divergence_runs_to_the_end_unless_a_limit_stops_it(cosim_bin, 
     assert done.stderr.splitlines()[0] == f"error: {e}"
     header, values = read_csv(tmp_path / "light.csv")
     assert np.array_equal(values, free.values[: first + 1])
+    # Step-wise, the piece that passes the limit raises it, with the same rows.
+    sim = cosim.Simulation(CLOSED_LOOP, start={"plant.m": 0.01}, limits={"plant.x": 100})
+    with pytest.raises(cosim.LimitError) as stepwise:
+        while not sim.ended:
+            sim.advance(sim.time + 0.25)
+    assert str(stepwise.value) == str(e) and sim.time == e.time, "the time reached is where it failed"
+    assert np.array_equal(stepwise.value.partial.values, free.values[: first + 1])
     # A bad limit is a ConfigError with the command line's message.
     with pytest.raises(cosim.ConfigError, match=r"limit on 'plant.x': a limit given as one number is a bound on "
                                                 r"the magnitude, > 0, got -1.0"):

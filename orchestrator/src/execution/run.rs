@@ -74,8 +74,9 @@ pub(super) enum Stage {
     Running(Cursor),
     /// It reached its stop time or a unit ended it.
     Ended(Ended),
-    /// A call failed; the run cannot go on.
-    Failed,
+    /// A call failed, at this time if it is known (else where the run stood); the run cannot
+    /// go on.
+    Failed(f64),
 }
 
 /// The tick to do next and its time, the rows recorded so far, and the next tick of each
@@ -153,7 +154,7 @@ impl Execution {
             return Err(Error::new(ErrorKind::Usage, "the run has already started"));
         }
         let wall = Instant::now();
-        self.stage = Stage::Failed;
+        self.stage = Stage::Failed(self.timing.start);
         for o in observers.iter_mut() {
             o.start(&self.column_names)?;
         }
@@ -180,12 +181,13 @@ impl Execution {
         self.timing.stop
     }
 
-    /// The time the run has reached: where it is paused, or where it ended.
+    /// The time the run has reached: where it is paused, where it ended, or where it failed.
     pub fn time(&self) -> f64 {
         match &self.stage {
             Stage::Running(c) => c.t,
             Stage::Ended(e) => e.end_time,
-            Stage::Built | Stage::Failed => self.timing.start,
+            Stage::Failed(t) => *t,
+            Stage::Built => self.timing.start,
         }
     }
 
@@ -214,13 +216,18 @@ impl Execution {
                 })
             }
             Stage::Built => return Err(Error::new(ErrorKind::Usage, "the run has not started")),
-            Stage::Failed => return Err(Error::new(ErrorKind::Usage, "the run failed and cannot go on")),
+            Stage::Failed(_) => return Err(Error::new(ErrorKind::Usage, "the run failed and cannot go on")),
         };
-        self.stage = Stage::Failed;
-        let ended = match self.algorithm {
-            Algorithm::Default => self.run_loop::<DefaultAlgorithm>(&mut cursor, target, observers)?,
-            Algorithm::Jacobi => self.run_loop::<Jacobi>(&mut cursor, target, observers)?,
+        self.stage = Stage::Failed(cursor.t);
+        let result = match self.algorithm {
+            Algorithm::Default => self.run_loop::<DefaultAlgorithm>(&mut cursor, target, observers),
+            Algorithm::Jacobi => self.run_loop::<Jacobi>(&mut cursor, target, observers),
         };
+        let ended = result.inspect_err(|e| {
+            if let Some(t) = e.time() {
+                self.stage = Stage::Failed(t);
+            }
+        })?;
         match ended {
             None => {
                 self.stage = Stage::Running(cursor);
@@ -272,7 +279,7 @@ impl Execution {
         let ended = match std::mem::take(&mut self.stage) {
             Stage::Ended(e) => e,
             Stage::Running(c) => Ended { end_time: c.t, rows: c.rows, terminated_by: None, wall: c.wall },
-            Stage::Built | Stage::Failed => return Err(Error::new(ErrorKind::Usage, "the run has not started")),
+            Stage::Built | Stage::Failed(_) => return Err(Error::new(ErrorKind::Usage, "the run has not started")),
         };
         let end_time = ended.end_time;
         // Terminate politely; a failing terminate after a good run is still an error.

@@ -132,3 +132,18 @@ fn a_limit_on_a_variable_that_is_not_recorded_stops_the_run_at_the_same_row() {
     assert_eq!(rows.rows.len(), 1);
     assert!(err.expect("g").to_string().contains("at t = 0: 'ball.g' = -9.81 left its limit [-9.0, 0.0]"));
 }
+
+#[test]
+fn a_run_advanced_in_pieces_stands_where_its_limit_stopped_it() {
+    let file = system_file(&ball("\n[limits]\n\"ball.h\" = [0.5, 2]\n"));
+    let system = System::load(&file.path).expect("load");
+    let mut exec = system.instantiate(&BuildOptions::default()).expect("instantiate");
+    let mut memory = MemoryObserver::default();
+    let observers: &mut [&mut dyn Observer] = &mut [&mut memory];
+    exec.start(observers).expect("start");
+    exec.advance_to(0.2, observers).expect("to 0.2 s, above 0.5 m");
+    let err = exec.advance_to(0.5, observers).expect_err("below 0.5 m on the way");
+    assert_eq!(err.kind(), ErrorKind::Limit);
+    assert_eq!(Some(exec.time()), err.time(), "the time reached is where it failed");
+    assert!(exec.time() > 0.2 && exec.time() < 0.5);
+}
