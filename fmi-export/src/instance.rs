@@ -213,10 +213,8 @@ impl<M: Model> Instance<M> {
         function: Function,
         body: impl FnOnce(&mut Self) -> CallResult<Status>,
     ) -> Status {
-        let state = self.core.state;
-        if !allowed(function, state) {
-            let failure = Failure::error(format!("not allowed in state {state:?} (illegal call sequence)"));
-            return self.fail(name, failure);
+        if !allowed(function, self.core.state) {
+            return self.refuse_in_state(name);
         }
         // The result is applied inside the catch, so that only the status crosses it: a result
         // passed out of `catch_unwind` is read back wider than it was written, which stalls
@@ -231,6 +229,14 @@ impl<M: Model> Instance<M> {
                 self.fail(name, failure)
             }
         }
+    }
+
+    /// Refuses a call that the state machine does not allow now.
+    #[cold]
+    #[inline(never)]
+    fn refuse_in_state(&mut self, name: &str) -> Status {
+        let state = self.core.state;
+        self.fail(name, Failure::error(format!("not allowed in state {state:?} (illegal call sequence)")))
     }
 
     /// Applies a call's result to the state machine and logs a failure.
