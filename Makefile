@@ -1,5 +1,5 @@
 # The two commands a newcomer needs, and the steps behind them.
-.PHONY: thesis test fmus bench python
+.PHONY: thesis test fmus bench python wheel
 
 # The thesis experiment: Table 5.2, the open questions and the report folder (report/).
 thesis: fmus
@@ -21,3 +21,8 @@ bench: fmus
 python:
 	bash tests/setup.sh
 	bash python/install.sh
+
+# The wheel of the Python package `cosim`, for machines without the checkout, into dist/python/.
+wheel:
+	bash tests/setup.sh
+	bash python/wheel.sh dist/python
