@@ -23,7 +23,7 @@ use crate::failure::{panic_message, CallResult, Failure};
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model, ModelError, ModelResult};
 use crate::registry;
-use crate::resolved::Resolved;
+use crate::resolved::{LastTwo, Resolved};
 use crate::rules::{settable, SetPhase};
 use crate::state::{allowed, Function, State};
 use crate::value_refs::ValueRefs;
@@ -93,8 +93,8 @@ pub struct Instance<M: Model> {
     /// Previous values of the elements a set call writes, kept to write them back if the
     /// model refuses one (reused, so setting values does not allocate).
     previous: Previous,
-    /// What the value references of the last get and of the last set stood for.
-    last_get: Resolved<M::Var>,
+    /// What the value references of the last two gets and of the last set stood for.
+    last_gets: LastTwo<M::Var>,
     last_set: Resolved<M::Var>,
     /// Per variable, the set phases in which the importer may set it (bits of [`phase_bit`]).
     settable_in: Vec<u8>,
@@ -143,7 +143,7 @@ impl<M: Model> Instance<M> {
             refs: ValueRefs::new(M::variables()),
             strings: Vec::new(),
             previous: Previous::default(),
-            last_get: Resolved::default(),
+            last_gets: LastTwo::default(),
             last_set: Resolved::default(),
             settable_in: M::variables()
                 .iter()

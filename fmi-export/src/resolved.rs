@@ -1,6 +1,6 @@
 //! Value references resolved once. A master passes the same value references call after call,
-//! so an instance keeps what the references of its last get and of its last set stood for, and
-//! looks them up again only when they change.
+//! so an instance keeps what the references of its last two gets and of its last set stood
+//! for, and looks them up again only when they change.
 
 use crate::failure::CallResult;
 use crate::model::Elements;
@@ -88,6 +88,11 @@ impl<V> Default for Resolved<V> {
 }
 
 impl<V: Copy + 'static> Resolved<V> {
+    /// Whether these are the resolved `vrs` of type `ty`.
+    fn holds(&self, vrs: &[u32], ty: VarType) -> bool {
+        self.ty == Some(ty) && self.vrs == vrs
+    }
+
     /// Resolves `vrs` of type `ty`, one value reference at a time with `span`, unless they are
     /// the ones resolved last; `variables` is the model's table and `settable_in` its
     /// settability per variable and `block_offset` where each variable starts in the model's
@@ -102,7 +107,7 @@ impl<V: Copy + 'static> Resolved<V> {
         settable_in: &[u8],
         block_offset: &[Option<usize>],
     ) -> CallResult<()> {
-        if self.ty == Some(ty) && self.vrs == vrs {
+        if self.holds(vrs, ty) {
             return Ok(());
         }
         self.ty = None;
@@ -193,6 +198,48 @@ impl<V: Copy + 'static> Resolved<V> {
     }
 }
 
+/// The last two lists resolved, the older one replaced by a new list. A master whose algorithm
+/// reads a unit's feedthrough outputs apart from the others (after setting its inputs) and the
+/// rest after the step alternates between two lists at every step; with one list kept, every
+/// such call would look its references up again.
+#[derive(Clone, Debug)]
+pub struct LastTwo<V> {
+    lists: [Resolved<V>; 2],
+    /// Which of `lists` was resolved last.
+    newest: usize,
+}
+
+impl<V> Default for LastTwo<V> {
+    fn default() -> Self {
+        LastTwo { lists: [Resolved::default(), Resolved::default()], newest: 0 }
+    }
+}
+
+impl<V: Copy + 'static> LastTwo<V> {
+    /// [`Resolved::resolve`] into whichever list holds `vrs`, or else into the older one;
+    /// returns the list.
+    pub fn resolve(
+        &mut self,
+        vrs: &[u32],
+        ty: VarType,
+        span: impl Fn(u32) -> CallResult<Span>,
+        variables: &[Variable<V>],
+        settable_in: &[u8],
+        block_offset: &[Option<usize>],
+    ) -> CallResult<&Resolved<V>> {
+        let at = match self.lists.iter().position(|list| list.holds(vrs, ty)) {
+            Some(at) => at,
+            None => {
+                let older = 1 - self.newest;
+                self.lists[older].resolve(vrs, ty, span, variables, settable_in, block_offset)?;
+                self.newest = older;
+                older
+            }
+        };
+        Ok(&self.lists[at])
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -248,6 +295,34 @@ mod tests {
         assert!(r.resolve(&[2, 9], VarType::Int32, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
         assert!(r.resolve(&[2, 9], VarType::Int32, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
         assert_eq!(lookups.get(), 11);
+    }
+
+    #[test]
+    fn two_lists_taken_in_turns_are_resolved_once_each() {
+        let lookups = Cell::new(0);
+        let span = |vr: u32| {
+            lookups.set(lookups.get() + 1);
+            Ok(Span::Elements { var: vr as usize, first: 0, count: 1 })
+        };
+        let mut last = LastTwo::default();
+        let mut count = |vrs: &[u32]| {
+            last.resolve(vrs, VarType::Float64, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).map(|r| r.spans().len())
+        };
+        for _ in 0..10 {
+            assert_eq!(count(&[0, 3]).unwrap(), 2);
+            assert_eq!(count(&[1]).unwrap(), 1);
+        }
+        assert_eq!(lookups.get(), 3);
+        // A third list takes the place of the older one (here [0, 3]), which is looked up again.
+        assert_eq!(count(&[2, 4, 1]).unwrap(), 3);
+        assert_eq!(count(&[1]).unwrap(), 1);
+        assert_eq!(lookups.get(), 6);
+        assert_eq!(count(&[0, 3]).unwrap(), 2);
+        assert_eq!(lookups.get(), 8);
+        // A failed list is not kept.
+        let failing = |_: u32| Err(Failure::error("unknown value reference 9"));
+        assert!(last.resolve(&[9], VarType::Float64, failing, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
+        assert!(last.resolve(&[9], VarType::Float64, failing, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
     }
 
     #[test]

@@ -45,48 +45,26 @@ impl<M: Model> Instance<M> {
     pub fn get_into<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult<()> {
         let (refs, version) = (&self.refs, self.version);
         let span = |vr| span_of::<M>(refs, version, vr, T::TYPE);
-        self.last_get.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in, self.outputs.offsets())?;
-        let count = self.last_get.count();
+        let get =
+            self.last_gets.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in, self.outputs.offsets())?;
+        let count = get.count();
         if count != out.len() {
             return Err(Failure::error(format!(
                 "nValues = {}, but the value references have {count} elements",
                 out.len()
             )));
         }
-        if let Some(runs) = self.last_get.runs() {
-            let read = T::read_block(&mut self.core.model, &self.outputs, runs, out);
-            if read.map_err(|e| list_failed::<M>("reading", self.last_get.spans(), e))? {
+        let model = &mut self.core.model;
+        if let Some(runs) = get.runs() {
+            let read = T::read_block(model, &self.outputs, runs, out);
+            if read.map_err(|e| list_failed::<M>("reading", get.spans(), e))? {
                 return Ok(());
             }
         }
-        match self.last_get.elements() {
-            Some(list) => T::get_list(&mut self.core.model, list, out)
-                .map_err(|e| list_failed::<M>("reading", self.last_get.spans(), e)),
-            None => self.read_with_time(out),
+        match get.elements() {
+            Some(list) => T::get_list(model, list, out).map_err(|e| list_failed::<M>("reading", get.spans(), e)),
+            None => read_with_time(model, self.core.time, get.spans(), out),
         }
-    }
-
-    /// [`Instance::get_into`] for references that include `time`: span by span.
-    fn read_with_time<T: Scalar>(&mut self, out: &mut [T]) -> CallResult<()> {
-        let variables = M::variables();
-        let mut position = 0;
-        for span in self.last_get.spans() {
-            let slots = &mut out[position..position + span.len()];
-            match *span {
-                Span::Time => {
-                    slots[0] =
-                        T::from_time(self.core.time).ok_or_else(|| Failure::error("time is a Float64 variable"))?;
-                }
-                Span::Elements { var, first, count } => {
-                    let variable = &variables[var];
-                    let list = [Elements { var: variable.id, first, len: count }];
-                    T::get_list(&mut self.core.model, &list, slots)
-                        .map_err(|e| list_failed::<M>("reading", std::slice::from_ref(span), e))?;
-                }
-            }
-            position += span.len();
-        }
-        Ok(())
     }
 
     /// Reads every element behind `vrs` into a new vector.
@@ -102,4 +80,27 @@ impl<M: Model> Instance<M> {
         self.strings = values.into_iter().map(|s| CString::new(s.replace('\0', " ")).unwrap_or_default()).collect();
         Ok(&self.strings)
     }
+}
+
+/// [`Instance::get_into`] for references that include `time` (the instance's `time`): span by
+/// span.
+fn read_with_time<M: Model, T: Scalar>(model: &mut M, time: f64, spans: &[Span], out: &mut [T]) -> CallResult<()> {
+    let variables = M::variables();
+    let mut position = 0;
+    for span in spans {
+        let slots = &mut out[position..position + span.len()];
+        match *span {
+            Span::Time => {
+                slots[0] = T::from_time(time).ok_or_else(|| Failure::error("time is a Float64 variable"))?;
+            }
+            Span::Elements { var, first, count } => {
+                let variable = &variables[var];
+                let list = [Elements { var: variable.id, first, len: count }];
+                T::get_list(model, &list, slots)
+                    .map_err(|e| list_failed::<M>("reading", std::slice::from_ref(span), e))?;
+            }
+        }
+        position += span.len();
+    }
+    Ok(())
 }
