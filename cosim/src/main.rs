@@ -2,7 +2,6 @@
 //! the library together; each subcommand lives in its own module under `commands/`.
 #![deny(missing_docs)]
 
-mod allocator;
 mod commands;
 mod progress;
 mod supervised;
@@ -50,7 +49,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    allocator::keep_freed_memory();
+    orchestrator::allocator::keep_freed_memory();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => commands::run::run(&args),

@@ -68,6 +68,7 @@
 #![deny(clippy::undocumented_unsafe_blocks)]
 
 pub mod algorithm;
+pub mod allocator;
 pub mod error;
 pub mod execution;
 mod hash;

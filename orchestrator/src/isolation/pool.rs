@@ -146,6 +146,7 @@ pub fn serve(mut job: impl FnMut(usize, &Arc<Channel>) -> std::result::Result<Ve
         Error::new(ErrorKind::Usage, format!("a worker needs {CHANNEL_ENV} (it is started by a pool)"))
     })?;
     let channel = Arc::new(Channel::open(std::path::Path::new(&path))?);
+    crate::allocator::keep_freed_memory();
     for line in std::io::stdin().lock().lines() {
         let line = line.map_err(|e| Error::new(ErrorKind::Io, format!("cannot read the next job: {e}")))?;
         let index: u64 =
