@@ -13,28 +13,37 @@ use quadrotor::so3::{euler_zyx, from_euler_zyx};
 
 use crate::error::{ExperimentError, Result};
 
-/// Rows of a run as recorded: column names, times and values.
+/// A run as recorded, column by column: names, times and the values of each column. Kept by
+/// column because everything after the run reads whole columns (a case of a study reads some
+/// thirty of them), each then one contiguous copy instead of a pass over every row.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Record {
     /// Column names, without the time column.
     pub columns: Vec<String>,
     /// Row times, s.
     pub times: Vec<f64>,
-    /// One value per column per row.
-    pub rows: Vec<Vec<f64>>,
+    /// The values of each column of `columns`, one per row.
+    pub values: Vec<Vec<f64>>,
 }
 
 impl Record {
+    /// The record of `rows`, one value per column each (NaN where a row is short).
+    pub fn from_rows(columns: Vec<String>, times: Vec<f64>, rows: &[Vec<f64>]) -> Record {
+        let values =
+            (0..columns.len()).map(|c| rows.iter().map(|r| r.get(c).copied().unwrap_or(f64::NAN)).collect()).collect();
+        Record { columns, times, values }
+    }
+
     /// The column `name`, if recorded.
     pub fn series(&self, name: &str) -> Option<Vec<f64>> {
         let c = self.columns.iter().position(|n| n == name)?;
-        Some(self.rows.iter().map(|r| r.get(c).copied().unwrap_or(f64::NAN)).collect())
+        Some(self.values[c].clone())
     }
 }
 
 impl From<orchestrator::MemoryObserver> for Record {
     fn from(m: orchestrator::MemoryObserver) -> Self {
-        Record { columns: m.columns, times: m.times, rows: m.rows }
+        Record::from_rows(m.columns, m.times, &m.rows)
     }
 }
 
@@ -215,8 +224,18 @@ mod tests {
                 }
                 r
             })
-            .collect();
-        Record { columns, times, rows }
+            .collect::<Vec<_>>();
+        Record::from_rows(columns, times, &rows)
+    }
+
+    #[test]
+    fn a_record_is_kept_by_column() {
+        let rows = [vec![1.0, 2.0], vec![3.0]];
+        let r = Record::from_rows(vec!["a".into(), "b".into()], vec![0.0, 0.1], &rows);
+        assert_eq!(r.series("a"), Some(vec![1.0, 3.0]));
+        let b = r.series("b").expect("b");
+        assert!(b[0] == 2.0 && b[1].is_nan(), "a short row reads as NaN: {b:?}");
+        assert_eq!(r.series("c"), None);
     }
 
     #[test]

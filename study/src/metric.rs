@@ -153,8 +153,8 @@ mod tests {
     /// x = sin(2π t) sampled at 1 ms for 2 s.
     fn sine() -> Record {
         let times: Vec<f64> = (0..=2000).map(|k| k as f64 / 1000.0).collect();
-        let rows = times.iter().map(|t| vec![(2.0 * std::f64::consts::PI * t).sin()]).collect();
-        Record { columns: vec!["a.x".into()], times, rows }
+        let x = times.iter().map(|t| (2.0 * std::f64::consts::PI * t).sin()).collect();
+        Record { columns: vec!["a.x".into()], times, values: vec![x] }
     }
 
     fn metric(kind: MetricKind) -> f64 {
