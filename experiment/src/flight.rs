@@ -13,9 +13,10 @@ use quadrotor::so3::{euler_zyx, from_euler_zyx};
 
 use crate::error::{ExperimentError, Result};
 
-/// A run as recorded, column by column: names, times and the values of each column. Kept by
-/// column because everything after the run reads whole columns (a case of a study reads some
-/// thirty of them), each then one contiguous copy instead of a pass over every row.
+/// A run as recorded, column by column: names, times and the values of each column. It is the
+/// run's observer, and keeps the values by column because everything after the run reads whole
+/// columns (a case of a study some thirty of them): each is one contiguous copy, and a row
+/// costs no allocation of its own.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Record {
     /// Column names, without the time column.
@@ -41,9 +42,23 @@ impl Record {
     }
 }
 
-impl From<orchestrator::MemoryObserver> for Record {
-    fn from(m: orchestrator::MemoryObserver) -> Self {
-        Record::from_rows(m.columns, m.times, &m.rows)
+impl orchestrator::Observer for Record {
+    fn start(&mut self, columns: &[String]) -> orchestrator::Result<()> {
+        self.columns = columns.to_vec();
+        self.values = vec![Vec::new(); columns.len()];
+        Ok(())
+    }
+
+    fn record(&mut self, time: f64, values: &[f64]) -> orchestrator::Result<()> {
+        self.times.push(time);
+        for (c, column) in self.values.iter_mut().enumerate() {
+            column.push(values.get(c).copied().unwrap_or(f64::NAN));
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> orchestrator::Result<()> {
+        Ok(())
     }
 }
 
@@ -236,6 +251,16 @@ mod tests {
         let b = r.series("b").expect("b");
         assert!(b[0] == 2.0 && b[1].is_nan(), "a short row reads as NaN: {b:?}");
         assert_eq!(r.series("c"), None);
+        // The same, recorded as a run records it.
+        use orchestrator::Observer;
+        let mut observed = Record::default();
+        observed.start(&r.columns).unwrap();
+        for (t, row) in r.times.iter().zip(&rows) {
+            observed.record(*t, row).unwrap();
+        }
+        observed.finish().unwrap();
+        assert_eq!((&observed.columns, &observed.times, &observed.values[0]), (&r.columns, &r.times, &r.values[0]));
+        assert!(observed.values[1][0] == 2.0 && observed.values[1][1].is_nan());
     }
 
     #[test]

@@ -10,7 +10,7 @@ use std::sync::Arc;
 use orchestrator::isolation::Channel;
 use orchestrator::system::BuildOptions;
 use orchestrator::variables::Value;
-use orchestrator::{MemoryObserver, Observer, System};
+use orchestrator::{Observer, System};
 
 use crate::error::{ExperimentError, Result};
 use crate::flight::{Flight, Record};
@@ -84,12 +84,12 @@ pub fn record_with(
     watch: Option<Arc<Channel>>,
 ) -> (Record, Option<orchestrator::Error>) {
     let build = BuildOptions { stop: options.stop, starts: options.starts.clone(), watch, ..BuildOptions::default() };
-    let mut memory = MemoryObserver::default();
+    let mut record = Record::default();
     let result = system.instantiate(&build).and_then(|execution| {
-        let mut observers: [&mut dyn Observer; 1] = [&mut memory];
+        let mut observers: [&mut dyn Observer; 1] = [&mut record];
         execution.run(&mut observers)
     });
-    (Record::from(memory), result.err())
+    (record, result.err())
 }
 
 /// Runs a scenario and classifies the outcome. Errors that are not the flight's fault (a

@@ -15,7 +15,7 @@ use orchestrator::isolation::rows::announce_units;
 use orchestrator::isolation::supervisor::{interruption, CatchInterruptions};
 use orchestrator::isolation::{Channel, Limits};
 use orchestrator::system::BuildOptions;
-use orchestrator::{CsvRecorder, Error, ErrorKind, MemoryObserver, Observer, Result};
+use orchestrator::{CsvRecorder, Error, ErrorKind, Observer, Result};
 
 use crate::study::Study;
 use crate::table::{Row, Status};
@@ -82,7 +82,7 @@ impl Study {
             Err(e) => return Row::failed(index, Vec::new(), Status::Failed, e.to_string(), None),
         };
         let build = BuildOptions { stop: self.stop(), starts: case.starts.clone(), watch, ..BuildOptions::default() };
-        let mut memory = MemoryObserver::default();
+        let mut record = Record::default();
         let mut deadline = Deadline { at: options.timeout.map(|t| started + t), hit: false };
         let series = match (&options.series_dir, self.keeps_series(index)) {
             (Some(dir), true) => {
@@ -99,7 +99,7 @@ impl Study {
         let system = &self.systems()[case.system];
         let result = system.instantiate(&build).and_then(|execution| {
             let mut series = series;
-            let mut observers: Vec<&mut dyn Observer> = vec![&mut memory, &mut deadline];
+            let mut observers: Vec<&mut dyn Observer> = vec![&mut record, &mut deadline];
             if let Some(csv) = series.as_mut() {
                 observers.push(csv);
             }
@@ -116,14 +116,13 @@ impl Study {
                 format!(
                     "the case did not finish within {} s (stopped at t = {})",
                     options.timeout.unwrap_or_default().as_secs_f64(),
-                    memory.times.last().copied().unwrap_or(0.0)
+                    record.times.last().copied().unwrap_or(0.0)
                 )
             } else {
                 e.to_string()
             };
             return Row::failed(index, case.values, status, message, wall);
         }
-        let record = Record::from(memory);
         let mut thesis = crate::thesis::Cache::default();
         let metrics: std::result::Result<Vec<f64>, String> =
             self.metrics().iter().map(|m| m.of(&record, &mut thesis)).collect();
