@@ -198,14 +198,14 @@ impl<V: Copy + 'static> Resolved<V> {
     }
 }
 
-/// The last two lists resolved, the older one replaced by a new list. A master whose algorithm
-/// reads a unit's feedthrough outputs apart from the others (after setting its inputs) and the
-/// rest after the step alternates between two lists at every step; with one list kept, every
-/// such call would look its references up again.
+/// The last two lists used, a new list taking the place of the one used less recently. A
+/// master whose algorithm reads a unit's feedthrough outputs apart from the others (after
+/// setting its inputs) and the rest after the step alternates between two lists at every step;
+/// with one list kept, every such call would look its references up again.
 #[derive(Clone, Debug)]
 pub struct LastTwo<V> {
     lists: [Resolved<V>; 2],
-    /// Which of `lists` was resolved last.
+    /// Which of `lists` was used last.
     newest: usize,
 }
 
@@ -216,8 +216,8 @@ impl<V> Default for LastTwo<V> {
 }
 
 impl<V: Copy + 'static> LastTwo<V> {
-    /// [`Resolved::resolve`] into whichever list holds `vrs`, or else into the older one;
-    /// returns the list.
+    /// [`Resolved::resolve`] into whichever list holds `vrs`, or else into the one used less
+    /// recently; returns the list.
     pub fn resolve(
         &mut self,
         vrs: &[u32],
@@ -232,10 +232,10 @@ impl<V: Copy + 'static> LastTwo<V> {
             None => {
                 let older = 1 - self.newest;
                 self.lists[older].resolve(vrs, ty, span, variables, settable_in, block_offset)?;
-                self.newest = older;
                 older
             }
         };
+        self.newest = at;
         Ok(&self.lists[at])
     }
 }
@@ -313,12 +313,16 @@ mod tests {
             assert_eq!(count(&[1]).unwrap(), 1);
         }
         assert_eq!(lookups.get(), 3);
-        // A third list takes the place of the older one (here [0, 3]), which is looked up again.
+        // A third list takes the place of the one used less recently (here [0, 3]), which is
+        // then looked up again; it replaces [2, 4, 1], as [1] was used after it.
         assert_eq!(count(&[2, 4, 1]).unwrap(), 3);
         assert_eq!(count(&[1]).unwrap(), 1);
         assert_eq!(lookups.get(), 6);
         assert_eq!(count(&[0, 3]).unwrap(), 2);
+        assert_eq!(count(&[1]).unwrap(), 1);
         assert_eq!(lookups.get(), 8);
+        assert_eq!(count(&[2, 4, 1]).unwrap(), 3);
+        assert_eq!(lookups.get(), 11);
         // A failed list is not kept.
         let failing = |_: u32| Err(Failure::error("unknown value reference 9"));
         assert!(last.resolve(&[9], VarType::Float64, failing, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
