@@ -216,22 +216,19 @@ impl<V> Default for LastTwo<V> {
 }
 
 impl<V: Copy + 'static> LastTwo<V> {
-    /// [`Resolved::resolve`] into whichever list holds `vrs`, or else into the one used less
-    /// recently; returns the list.
-    pub fn resolve(
+    /// The list that holds `vrs` of type `ty`, or else the one used less recently after
+    /// `resolve` (a [`Resolved::resolve`] of them) filled it.
+    pub fn find_or(
         &mut self,
         vrs: &[u32],
         ty: VarType,
-        span: impl Fn(u32) -> CallResult<Span>,
-        variables: &[Variable<V>],
-        settable_in: &[u8],
-        block_offset: &[Option<usize>],
+        resolve: impl FnOnce(&mut Resolved<V>) -> CallResult<()>,
     ) -> CallResult<&Resolved<V>> {
         let at = match self.lists.iter().position(|list| list.holds(vrs, ty)) {
             Some(at) => at,
             None => {
                 let older = 1 - self.newest;
-                self.lists[older].resolve(vrs, ty, span, variables, settable_in, block_offset)?;
+                resolve(&mut self.lists[older])?;
                 older
             }
         };
@@ -306,7 +303,10 @@ mod tests {
         };
         let mut last = LastTwo::default();
         let mut count = |vrs: &[u32]| {
-            last.resolve(vrs, VarType::Float64, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).map(|r| r.spans().len())
+            last.find_or(vrs, VarType::Float64, |r| {
+                r.resolve(vrs, VarType::Float64, span, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK)
+            })
+            .map(|r| r.spans().len())
         };
         for _ in 0..10 {
             assert_eq!(count(&[0, 3]).unwrap(), 2);
@@ -325,8 +325,10 @@ mod tests {
         assert_eq!(lookups.get(), 11);
         // A failed list is not kept.
         let failing = |_: u32| Err(Failure::error("unknown value reference 9"));
-        assert!(last.resolve(&[9], VarType::Float64, failing, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
-        assert!(last.resolve(&[9], VarType::Float64, failing, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK).is_err());
+        let resolve =
+            |r: &mut Resolved<char>| r.resolve(&[9], VarType::Float64, failing, TABLE, &SETTABLE_IN, &NOT_IN_A_BLOCK);
+        assert!(last.find_or(&[9], VarType::Float64, resolve).is_err());
+        assert!(last.find_or(&[9], VarType::Float64, resolve).is_err());
     }
 
     #[test]

@@ -45,8 +45,10 @@ impl<M: Model> Instance<M> {
     pub fn get_into<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> CallResult<()> {
         let (refs, version) = (&self.refs, self.version);
         let span = |vr| span_of::<M>(refs, version, vr, T::TYPE);
-        let get =
-            self.last_gets.resolve(vrs, T::TYPE, span, M::variables(), &self.settable_in, self.outputs.offsets())?;
+        let (settable_in, offsets) = (&self.settable_in, self.outputs.offsets());
+        let get = self
+            .last_gets
+            .find_or(vrs, T::TYPE, |list| list.resolve(vrs, T::TYPE, span, M::variables(), settable_in, offsets))?;
         let count = get.count();
         if count != out.len() {
             return Err(Failure::error(format!(

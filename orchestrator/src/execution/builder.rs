@@ -5,7 +5,7 @@
 use std::collections::{BTreeSet, HashMap};
 use std::sync::Arc;
 
-use super::layout::{merge_links, ty_of, Columns, Link, Place, Ports};
+use super::layout::{merge_links, ty_of, Columns, Link, Place, Ports, Ty};
 use super::limit::{ElementLimit, Limit};
 use super::output_size::{OutputSize, MAX_ROWS};
 use super::plan::{self, AlgebraicLoop};
@@ -547,18 +547,22 @@ impl ExecutionBuilder {
         for c in &self.connections {
             inputs[c.target.0].add(self.units[c.target.0].description(), c.input.var, false)?;
         }
+        // Where the value of element `element` of variable `var` of unit `u` is read from: its
+        // output or input slot, or else a slot of its own among the unit's extras.
+        let mut place_of = |u: usize, var: usize, element: usize| -> Result<(Place, (Ty, usize))> {
+            if let Some(s) = outputs[u].slot(var, element) {
+                return Ok((Place::Out, s));
+            }
+            if let Some(s) = inputs[u].slot(var, element) {
+                return Ok((Place::In, s));
+            }
+            extras[u].add(self.units[u].description(), var, false)?;
+            Ok((Place::Extra, extras[u].slot(var, element).ok_or_else(|| config("internal: extra slot"))?))
+        };
         let mut columns: Vec<Columns> = Vec::new();
         for &Recorded { unit, var, element } in &self.recording.records {
             let u = unit.0;
-            let md = self.units[u].description();
-            let (place, slot) = if let Some(s) = outputs[u].slot(var, element) {
-                (Place::Out, s)
-            } else if let Some(s) = inputs[u].slot(var, element) {
-                (Place::In, s)
-            } else {
-                extras[u].add(md, var, false)?;
-                (Place::Extra, extras[u].slot(var, element).ok_or_else(|| config("internal: extra slot"))?)
-            };
+            let (place, slot) = place_of(u, var, element)?;
             if !columns.last_mut().is_some_and(|c| c.absorb(u, place, slot)) {
                 columns.push(Columns { unit: u, place, ty: slot.0, from: slot.1, len: 1 });
             }
@@ -567,14 +571,7 @@ impl ExecutionBuilder {
         let mut limits = Vec::with_capacity(self.limits.len());
         for (unit, e, limit) in &self.limits {
             let u = unit.0;
-            let (place, (ty, from)) = match (outputs[u].slot(e.var, e.element), inputs[u].slot(e.var, e.element)) {
-                (Some(s), _) => (Place::Out, s),
-                (None, Some(s)) => (Place::In, s),
-                (None, None) => {
-                    extras[u].add(self.units[u].description(), e.var, false)?;
-                    (Place::Extra, extras[u].slot(e.var, e.element).ok_or_else(|| config("internal: extra slot"))?)
-                }
-            };
+            let (place, (ty, from)) = place_of(u, e.var, e.element)?;
             let at = Columns { unit: u, place, ty, from, len: 1 };
             let name = format!("{}.{}", self.units[u].name, e.name);
             limits.push(ElementLimit { at, name, limit: *limit });
