@@ -239,7 +239,7 @@ impl DiscreteController for PidCascade {
     fn output(&self, input: &ControllerInput) -> CascadeOutput {
         let p = &self.params;
         let le = self.loop_errors(input);
-        let u: Vec<(f64, bool)> = (0..4).map(|i| self.loops[i].output(le.errors[i], le.rates[i])).collect();
+        let u: [(f64, bool); 4] = std::array::from_fn(|i| self.loops[i].output(le.errors[i], le.rates[i]));
         let alpha = Vector3::new(u[0].0, u[1].0, u[2].0);
         let m = p.vehicle.inertia * alpha;
         let f = (p.vehicle.mass * (p.vehicle.gravity + u[3].0)).clamp(0.0, p.max_thrust);
@@ -255,7 +255,7 @@ impl DiscreteController for PidCascade {
         }
     }
 
-    fn commit(&mut self, input: &ControllerInput) {
+    fn commit(&mut self, input: &ControllerInput, _output: &CascadeOutput) {
         let le = self.loop_errors(input);
         let dt = self.params.sample_period;
         for (i, pid) in self.loops.iter_mut().enumerate() {
@@ -331,7 +331,7 @@ mod tests {
             ..Default::default()
         };
         for _ in 0..100_000 {
-            c.commit(&far);
+            c.commit(&far, &c.output(&far));
         }
         for (i, integral) in c.integrals().iter().enumerate() {
             assert!(integral.abs() <= params.integral_limit[i], "loop {i}: {integral}");

@@ -526,8 +526,7 @@ impl DiscreteController for GeometricController {
         }
     }
 
-    fn commit(&mut self, input: &ControllerInput) {
-        let out = self.output(input);
+    fn commit(&mut self, _input: &ControllerInput, out: &GeometricOutput) {
         self.previous = Some(PreviousCommand { rc: out.rc, omega_c: out.omega_c });
         let i = &self.params.integral;
         // Conditional integration: nothing is integrated while the rotors cannot deliver.
@@ -618,8 +617,8 @@ mod tests {
                 let (a, b) = (on.output(&input), off.output(&input));
                 assert!(!a.shaped && !b.shaped, "{rates:?}: {input:?}");
                 assert_eq!(a, b, "{rates:?}");
-                on.commit(&input);
-                off.commit(&input);
+                on.commit(&input, &a);
+                off.commit(&input, &b);
             }
         }
     }
@@ -745,7 +744,7 @@ mod tests {
         let at = |t: f64| ControllerInput { reference: helix.at(t), ..Default::default() };
         let first = c.output(&at(0.0));
         assert_eq!(first.omega_c, Vector3::zeros());
-        c.commit(&at(0.0));
+        c.commit(&at(0.0), &first);
         let second = c.output(&at(0.02));
         assert!((second.omega_c - angular_rate(&first.rc, &second.rc, 0.02)).norm() < 1e-15);
         assert!((second.omega_c_dot - second.omega_c / 0.02).norm() < 1e-12);
@@ -754,7 +753,7 @@ mod tests {
             rates: DesiredRates::RawDifference { angular_accel_limit: 0.5 },
             ..Default::default()
         });
-        clipped.commit(&at(0.0));
+        clipped.commit(&at(0.0), &clipped.output(&at(0.0)));
         assert!(clipped.output(&at(0.02)).omega_c_dot.amax() <= 0.5);
     }
 

@@ -43,8 +43,10 @@ pub trait DiscreteController {
     type Output: Clone + std::fmt::Debug;
     /// The output g(state, input); must not change the state.
     fn output(&self, input: &Self::Input) -> Self::Output;
-    /// Advances the state by one sample, from the inputs at that sample.
-    fn commit(&mut self, input: &Self::Input);
+    /// Advances the state by one sample, from the inputs at that sample and `output`, the
+    /// output they give in this state (`output(input)`, which the sample has computed
+    /// already: a law need not compute it twice).
+    fn commit(&mut self, input: &Self::Input, output: &Self::Output);
 }
 
 /// Relative tolerance (in samples) within which a time counts as a sample instant.
@@ -190,7 +192,7 @@ impl<C: DiscreteController> Sampled<C> {
         while self.next_sample < stop {
             // The cached output, if any, is g of this very state and input.
             let u = self.live.take().unwrap_or_else(|| self.controller.output(&self.input));
-            self.controller.commit(&self.input);
+            self.controller.commit(&self.input, &u);
             self.held = Some(u);
             self.next_sample += 1;
         }
@@ -216,7 +218,7 @@ mod tests {
         fn output(&self, input: &f64) -> f64 {
             self.state + input
         }
-        fn commit(&mut self, input: &f64) {
+        fn commit(&mut self, input: &f64, _output: &f64) {
             self.state += input;
             self.commits.push(*input);
         }
