@@ -174,18 +174,10 @@ impl CsvSignal {
         let variables: Vec<Variable> = names
             .iter()
             .enumerate()
-            .map(|(i, n)| Variable {
-                name: n.clone(),
-                vr: i as u32,
-                ty: VarType::Float64,
-                causality: Causality::Output,
-                variability,
-                initial: None,
-                start: vec![columns[i][0].to_string()],
-                unit: None,
-                display_unit: None,
-                description: Some(format!("column '{n}' of {}", path.display())),
-                dimensions: Vec::new(),
+            .map(|(i, n)| {
+                Variable::new(n, i as u32, VarType::Float64, Causality::Output, variability)
+                    .with_start([columns[i][0].to_string()])
+                    .with_description(format!("column '{n}' of {}", path.display()))
             })
             .collect();
         let outputs = (0..variables.len()).map(|i| (i, Some(Vec::new()))).collect();

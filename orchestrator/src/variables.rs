@@ -19,13 +19,13 @@ fn array_dims(md: &ModelDescription, var: usize) -> Result<Vec<usize>, String> {
     let v = &md.variables[var];
     let total = md.element_count(var).map_err(|e| e.message().to_string())?;
     let mut dims = Vec::new();
-    for d in &v.dimensions {
+    for d in v.dimensions() {
         dims.push(match *d {
             crate::import::description::Dimension::Fixed(n) => n,
             crate::import::description::Dimension::Parameter(_) => {
                 // Only one parameter-sized dimension can be inferred from the total.
                 let fixed: usize = v
-                    .dimensions
+                    .dimensions()
                     .iter()
                     .filter_map(|d| match d {
                         crate::import::description::Dimension::Fixed(n) => Some(*n),
@@ -52,8 +52,8 @@ fn element_name(base: &str, dims: &[usize], mut flat: usize) -> String {
 /// All elements of variable `var`.
 pub fn elements_of(md: &ModelDescription, var: usize) -> Result<Vec<ElementRef>, String> {
     let v = &md.variables[var];
-    if v.dimensions.is_empty() {
-        return Ok(vec![ElementRef { var, element: 0, name: v.name.clone() }]);
+    if v.dimensions().is_empty() {
+        return Ok(vec![ElementRef { var, element: 0, name: v.name.to_string() }]);
     }
     let dims = array_dims(md, var)?;
     let total: usize = dims.iter().product();
@@ -70,7 +70,7 @@ pub fn resolve(md: &ModelDescription, name: &str) -> Result<Vec<ElementRef>, Str
         if name.ends_with(']') {
             let base = &name[..open];
             if let Some((i, v)) = md.variable(base) {
-                if v.dimensions.is_empty() {
+                if v.dimensions().is_empty() {
                     return Err(format!("variable '{base}' is a scalar and cannot be indexed"));
                 }
                 let dims = array_dims(md, i)?;
@@ -95,7 +95,7 @@ pub fn resolve(md: &ModelDescription, name: &str) -> Result<Vec<ElementRef>, Str
     let found: Vec<ElementRef> = md
         .structured(name)
         .iter()
-        .map(|&i| ElementRef { var: i, element: 0, name: md.variables[i].name.clone() })
+        .map(|&i| ElementRef { var: i, element: 0, name: md.variables[i].name.to_string() })
         .collect();
     if found.is_empty() {
         Err(format!("unknown variable '{name}'"))

@@ -18,20 +18,20 @@ pub fn inspect(py: Python<'_>, path: PathBuf) -> PyResult<Vec<Py<PyDict>>> {
     let mut out = Vec::with_capacity(md.variables.len());
     for (i, v) in md.variables.iter().enumerate() {
         let d = PyDict::new(py);
-        d.set_item("name", &v.name)?;
+        d.set_item("name", v.name.as_str())?;
         d.set_item("value_reference", v.vr)?;
         d.set_item("causality", v.causality.as_str())?;
         d.set_item("variability", v.variability.as_str())?;
         d.set_item("type", v.ty.to_string())?;
-        d.set_item("unit", v.unit.as_deref())?;
-        d.set_item("display_unit", v.display_unit.as_deref())?;
-        match v.start.as_slice() {
+        d.set_item("unit", v.unit())?;
+        d.set_item("display_unit", v.display_unit())?;
+        match &*v.start {
             [] => d.set_item("start", py.None())?,
-            [one] if v.dimensions.is_empty() => d.set_item("start", one)?,
+            [one] if v.dimensions().is_empty() => d.set_item("start", one)?,
             many => d.set_item("start", many.to_vec())?,
         }
         let shape: Vec<Option<usize>> = v
-            .dimensions
+            .dimensions()
             .iter()
             .map(|dim| match dim {
                 Dimension::Fixed(n) => Some(*n),
@@ -43,7 +43,7 @@ pub fn inspect(py: Python<'_>, path: PathBuf) -> PyResult<Vec<Py<PyDict>>> {
         } else {
             d.set_item("shape", shape.into_iter().flatten().collect::<Vec<_>>())?;
         }
-        d.set_item("description", v.description.as_deref())?;
+        d.set_item("description", v.description())?;
         out.push(d.unbind());
     }
     Ok(out)

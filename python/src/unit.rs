@@ -59,19 +59,11 @@ fn ports_of(object: &Bound<'_, PyAny>, attribute: &str) -> PyResult<Vec<Port>> {
 }
 
 fn variable(port: &Port, vr: u32, causality: Causality) -> Variable {
-    Variable {
-        name: port.name.clone(),
-        vr,
-        ty: VarType::Float64,
-        causality,
-        variability: if causality == Causality::Input { Variability::Continuous } else { Variability::Discrete },
-        initial: None,
-        start: if causality == Causality::Input { vec!["0".into(); port.len] } else { Vec::new() },
-        unit: None,
-        display_unit: None,
-        description: None,
-        dimensions: port.shape.iter().map(|&n| Dimension::Fixed(n)).collect(),
-    }
+    let variability = if causality == Causality::Input { Variability::Continuous } else { Variability::Discrete };
+    let start = if causality == Causality::Input { vec!["0".into(); port.len] } else { Vec::new() };
+    Variable::new(&port.name, vr, VarType::Float64, causality, variability)
+        .with_start(start)
+        .with_dimensions(port.shape.iter().map(|&n| Dimension::Fixed(n)).collect())
 }
 
 fn description(name: &str, ports: &Ports, feedthrough: bool) -> ModelDescription {

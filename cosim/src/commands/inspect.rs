@@ -77,14 +77,14 @@ pub fn describe(md: &ModelDescription) -> String {
         let v = &md.variables[i];
         cells.iter_mut().for_each(String::clear);
         cells[0].push_str(&v.name);
-        if let Some(n) = md.element_count(i).ok().filter(|_| !v.dimensions.is_empty()) {
+        if let Some(n) = md.element_count(i).ok().filter(|_| !v.dimensions().is_empty()) {
             let _ = write!(cells[0], "[{n}]");
         }
         let _ = write!(cells[1], "{}", v.vr);
         let _ = write!(cells[2], "{}", v.ty);
         cells[3].push_str(v.causality.as_str());
         cells[4].push_str(v.variability.as_str());
-        cells[5].push_str(v.unit.as_deref().unwrap_or_default());
+        cells[5].push_str(v.unit().unwrap_or_default());
         for (k, start) in v.start.iter().enumerate() {
             if k > 0 {
                 cells[6].push(' ');

@@ -279,7 +279,7 @@ impl ExecutionBuilder {
                     )));
                 }
             }
-            if let (Some(a), Some(b), None) = (&sv.unit, &dv.unit, transform) {
+            if let (Some(a), Some(b), None) = (sv.unit(), dv.unit(), transform) {
                 if a != b {
                     return Err(config(format!("unit mismatch: '{from}' is in {a} but '{to}' is in {b}")));
                 }
@@ -341,7 +341,7 @@ impl ExecutionBuilder {
                     continue;
                 }
                 // A scalar's element is named as the variable: no list of elements to build.
-                if v.dimensions.is_empty() {
+                if v.dimensions().is_empty() {
                     self.recording.add(&member.name, md, UnitId(u), i, 0, &v.name)?;
                     continue;
                 }

@@ -86,7 +86,7 @@ impl Recording {
             self.units.resize_with(unit + 1, UnitRecords::default);
         }
         let records = &mut self.units[unit];
-        let is_scalar = |i: usize| md.variables[i].dimensions.is_empty();
+        let is_scalar = |i: usize| md.variables[i].dimensions().is_empty();
         if is_scalar(var) {
             if records.scalars.is_empty() {
                 records.scalars = vec![false; md.variables.len()];

@@ -1,6 +1,7 @@
 //! A lenient reader of `modelDescription.xml` for FMI 2.0 and 3.0, producing one version-neutral
 //! description. Unknown elements and attributes are ignored; only what the master needs is kept.
 
+mod name;
 mod plain_attributes;
 
 use std::borrow::Cow;
@@ -16,6 +17,7 @@ use crate::error::{Error, ErrorKind, Result};
 use crate::hash::{fast_map, FastMap};
 
 pub use fmi_types::{Causality, FmiVersion, Variability};
+pub use name::Name;
 
 /// The data type of a variable, named as in FMI 3.0 (FMI 2.0 `Real` is `Float64`, `Integer` is
 /// `Int32`).
@@ -31,7 +33,7 @@ pub enum VarType {
     String,
     /// Any other FMI 3.0 type (Float32, Int8, UInt64, Binary, Clock, Enumeration, ...), which the
     /// master lists but does not exchange.
-    Unsupported(&'static str),
+    Unsupported(OtherType),
 }
 
 impl std::fmt::Display for VarType {
@@ -41,16 +43,81 @@ impl std::fmt::Display for VarType {
             VarType::Int32 => "Int32",
             VarType::Boolean => "Boolean",
             VarType::String => "String",
-            VarType::Unsupported(name) => name,
+            VarType::Unsupported(other) => other.name(),
         })
     }
 }
 
+/// A type the master lists but does not exchange: an enum of one byte rather than its name
+/// (a `&'static str` made every variable 16 bytes larger).
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub enum OtherType {
+    /// FMI 3.0 `Float32`.
+    Float32,
+    /// FMI 3.0 `Int8`.
+    Int8,
+    /// FMI 3.0 `UInt8`.
+    UInt8,
+    /// FMI 3.0 `Int16`.
+    Int16,
+    /// FMI 3.0 `UInt16`.
+    UInt16,
+    /// FMI 3.0 `UInt32`.
+    UInt32,
+    /// FMI 3.0 `Int64`.
+    Int64,
+    /// FMI 3.0 `UInt64`.
+    UInt64,
+    /// FMI 3.0 `Binary`.
+    Binary,
+    /// FMI 3.0 `Clock`.
+    Clock,
+    /// `Enumeration` (FMI 2.0 and 3.0).
+    Enumeration,
+}
+
+impl OtherType {
+    /// The element name of the type, as the standard spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            OtherType::Float32 => "Float32",
+            OtherType::Int8 => "Int8",
+            OtherType::UInt8 => "UInt8",
+            OtherType::Int16 => "Int16",
+            OtherType::UInt16 => "UInt16",
+            OtherType::UInt32 => "UInt32",
+            OtherType::Int64 => "Int64",
+            OtherType::UInt64 => "UInt64",
+            OtherType::Binary => "Binary",
+            OtherType::Clock => "Clock",
+            OtherType::Enumeration => "Enumeration",
+        }
+    }
+}
+
+impl std::fmt::Display for OtherType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+// As the name it stands for, which it once was.
+impl std::fmt::Debug for OtherType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        std::fmt::Debug::fmt(self.name(), f)
+    }
+}
+
 /// One `ScalarVariable` (FMI 2.0) or typed variable (FMI 3.0).
+///
+/// Kept to 56 bytes with nothing on the heap for a variable with a short name and no start
+/// value, unit or description (nearly every variable of a large generated model): a
+/// description of 10^6 variables is mostly its variables, and on first touch fresh memory
+/// costs more than parsing what goes into it.
 #[derive(Debug, Clone)]
 pub struct Variable {
     /// Full name, for FMI 2.0 possibly structured (`x[1]`, `R[1,2]`).
-    pub name: String,
+    pub name: Name,
     /// Value reference (unique per type in FMI 2.0, unique in FMI 3.0).
     pub vr: u32,
     /// Data type.
@@ -59,19 +126,90 @@ pub struct Variable {
     pub causality: Causality,
     /// Variability.
     pub variability: Variability,
-    /// `initial` attribute, if given.
-    pub initial: Option<String>,
-    /// Start value(s) as written (an FMI 3.0 array lists several).
-    pub start: Vec<String>,
+    /// Start value(s) as written (an FMI 3.0 array lists several): a boxed slice, as it does
+    /// not grow once read and takes no allocation when empty.
+    pub start: Box<[String]>,
+    /// What few variables have, on the heap only when there is any.
+    details: Option<Box<Details>>,
+}
+
+/// The attributes of a variable that are rarely given.
+#[derive(Debug, Clone, Default)]
+struct Details {
+    initial: Option<String>,
+    unit: Option<String>,
+    display_unit: Option<String>,
+    description: Option<String>,
+    dimensions: Vec<Dimension>,
+}
+
+impl Variable {
+    /// A scalar variable with no start value, unit or description.
+    pub fn new(
+        name: impl Into<Name>,
+        vr: u32,
+        ty: VarType,
+        causality: Causality,
+        variability: Variability,
+    ) -> Variable {
+        Variable { name: name.into(), vr, ty, causality, variability, start: Box::default(), details: None }
+    }
+
+    /// With start value(s) `start`.
+    pub fn with_start(mut self, start: impl Into<Box<[String]>>) -> Variable {
+        self.start = start.into();
+        self
+    }
+
+    /// With unit `unit`.
+    pub fn with_unit(mut self, unit: impl Into<String>) -> Variable {
+        self.details_mut().unit = Some(unit.into());
+        self
+    }
+
+    /// With description `description`.
+    pub fn with_description(mut self, description: impl Into<String>) -> Variable {
+        self.details_mut().description = Some(description.into());
+        self
+    }
+
+    /// With array dimensions `dimensions` (none: a scalar).
+    pub fn with_dimensions(mut self, dimensions: Vec<Dimension>) -> Variable {
+        if !dimensions.is_empty() {
+            self.details_mut().dimensions = dimensions;
+        }
+        self
+    }
+
+    /// The `initial` attribute, if given.
+    pub fn initial(&self) -> Option<&str> {
+        self.details.as_ref()?.initial.as_deref()
+    }
+
     /// Unit, from the variable or its declared type.
-    pub unit: Option<String>,
+    pub fn unit(&self) -> Option<&str> {
+        self.details.as_ref()?.unit.as_deref()
+    }
+
     /// Display unit, from the variable or its declared type.
-    pub display_unit: Option<String>,
+    pub fn display_unit(&self) -> Option<&str> {
+        self.details.as_ref()?.display_unit.as_deref()
+    }
+
     /// Description.
-    pub description: Option<String>,
+    pub fn description(&self) -> Option<&str> {
+        self.details.as_ref()?.description.as_deref()
+    }
+
     /// Array dimensions (FMI 3.0); empty for a scalar. Each is a fixed size, or the value
     /// reference of the structural parameter that holds it.
-    pub dimensions: Vec<Dimension>,
+    pub fn dimensions(&self) -> &[Dimension] {
+        self.details.as_ref().map_or(&[], |d| d.dimensions.as_slice())
+    }
+
+    fn details_mut(&mut self) -> &mut Details {
+        self.details.get_or_insert_with(Box::default)
+    }
 }
 
 /// The size of one array dimension.
@@ -262,7 +400,7 @@ impl ModelDescription {
     pub fn element_count(&self, index: usize) -> Result<usize> {
         let var = &self.variables[index];
         let mut n = 1usize;
-        for d in &var.dimensions {
+        for d in var.dimensions() {
             let size = match *d {
                 Dimension::Fixed(s) => s,
                 Dimension::Parameter(vr) => {
@@ -424,17 +562,17 @@ fn fmi3_type(tag: &str) -> Option<VarType> {
         "Int32" => VarType::Int32,
         "Boolean" => VarType::Boolean,
         "String" => VarType::String,
-        "Float32" => VarType::Unsupported("Float32"),
-        "Int8" => VarType::Unsupported("Int8"),
-        "UInt8" => VarType::Unsupported("UInt8"),
-        "Int16" => VarType::Unsupported("Int16"),
-        "UInt16" => VarType::Unsupported("UInt16"),
-        "UInt32" => VarType::Unsupported("UInt32"),
-        "Int64" => VarType::Unsupported("Int64"),
-        "UInt64" => VarType::Unsupported("UInt64"),
-        "Binary" => VarType::Unsupported("Binary"),
-        "Clock" => VarType::Unsupported("Clock"),
-        "Enumeration" => VarType::Unsupported("Enumeration"),
+        "Float32" => VarType::Unsupported(OtherType::Float32),
+        "Int8" => VarType::Unsupported(OtherType::Int8),
+        "UInt8" => VarType::Unsupported(OtherType::UInt8),
+        "Int16" => VarType::Unsupported(OtherType::Int16),
+        "UInt16" => VarType::Unsupported(OtherType::UInt16),
+        "UInt32" => VarType::Unsupported(OtherType::UInt32),
+        "Int64" => VarType::Unsupported(OtherType::Int64),
+        "UInt64" => VarType::Unsupported(OtherType::UInt64),
+        "Binary" => VarType::Unsupported(OtherType::Binary),
+        "Clock" => VarType::Unsupported(OtherType::Clock),
+        "Enumeration" => VarType::Unsupported(OtherType::Enumeration),
         _ => return None,
     })
 }
@@ -445,7 +583,7 @@ fn fmi2_type(tag: &str) -> Option<VarType> {
         "Integer" => VarType::Int32,
         "Boolean" => VarType::Boolean,
         "String" => VarType::String,
-        "Enumeration" => VarType::Unsupported("Enumeration"),
+        "Enumeration" => VarType::Unsupported(OtherType::Enumeration),
         _ => return None,
     })
 }
@@ -504,6 +642,9 @@ struct Parser<'x> {
     open_fmi2: Option<Attributes<'x>>,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
+    // Its start values once a <Start> child is read, set on it when it closes (a boxed slice
+    // grown by one each time is copied each time).
+    open_start: Option<Vec<String>>,
     // Elements of the arrays read so far, bounded by MAX_ELEMENTS_PER_FMU.
     array_elements: usize,
     current_type: Option<String>,
@@ -639,12 +780,15 @@ impl<'x> Parser<'x> {
             (3, "Dimension") => {
                 if let Some(i) = self.open_fmi3 {
                     let dim = dimension(&attributes(e)?, &self.variables[i].name)?;
-                    self.variables[i].dimensions.push(dim);
+                    self.variables[i].details_mut().dimensions.push(dim);
                 }
             }
             (3, "Start") if self.open_fmi3.is_some() => {
                 if let (Some(i), Some(v)) = (self.open_fmi3, attributes(e)?.get("value")) {
-                    self.variables[i].start.push(v.to_string());
+                    let variables = &mut self.variables;
+                    let start =
+                        self.open_start.get_or_insert_with(|| std::mem::take(&mut variables[i].start).into_vec());
+                    start.push(v.to_string());
                 }
             }
             // FMI 2.0: <ModelStructure><Outputs><Unknown index=".." dependencies=".."/></Outputs>
@@ -673,6 +817,7 @@ impl<'x> Parser<'x> {
             }
             _ if fmi3_type(name).is_some() && self.stack.len() == 2 => {
                 if let Some(i) = self.open_fmi3.take() {
+                    self.set_open_start(i);
                     self.count_fixed_elements(i)?;
                 }
             }
@@ -684,16 +829,23 @@ impl<'x> Parser<'x> {
         Ok(())
     }
 
+    /// Sets the start values read from <Start> children on variable `i`.
+    fn set_open_start(&mut self, i: usize) {
+        if let Some(start) = self.open_start.take() {
+            self.variables[i].start = start.into_boxed_slice();
+        }
+    }
+
     /// Adds the elements of variable `i` (unless a structural parameter sizes it) to the FMU's total, refusing a variable or
     /// a total over the limits.
     fn count_fixed_elements(&mut self, i: usize) -> Result<()> {
         let var = &self.variables[i];
         // Counted with their structural parameters, once all variables are read.
-        if var.dimensions.iter().any(|d| matches!(d, Dimension::Parameter(_))) {
+        if var.dimensions().iter().any(|d| matches!(d, Dimension::Parameter(_))) {
             return Ok(());
         }
         let mut n = 1usize;
-        for d in &var.dimensions {
+        for d in var.dimensions() {
             if let Dimension::Fixed(size) = *d {
                 n = n.saturating_mul(size);
             }
@@ -712,16 +864,30 @@ impl<'x> Parser<'x> {
     }
 
     fn push_variable(&mut self, var: &Attributes, ty_attrs: &Attributes, ty: VarType) -> Result<()> {
-        let name = var.get("name").ok_or_else(|| md_error("a variable has no name"))?.to_string();
+        let name = Name::from(var.get("name").ok_or_else(|| md_error("a variable has no name"))?);
         let vr = parse_u64(var.get("valueReference"), "valueReference")
             .map_err(|e| md_error(format!("variable '{name}': {}", e.message())))?;
         let vr =
             u32::try_from(vr).map_err(|_| md_error(format!("variable '{name}': value reference {vr} too large")))?;
-        let declared = ty_attrs.get("declaredType").and_then(|t| self.types.get(t)).cloned().unwrap_or_default();
+        let declared = ty_attrs.get("declaredType").and_then(|t| self.types.get(t));
+        let details = Details {
+            initial: var.get("initial").map(str::to_string),
+            unit: ty_attrs.get("unit").or(declared.and_then(|d| d.unit.as_deref())).map(str::to_string),
+            display_unit: ty_attrs
+                .get("displayUnit")
+                .or(declared.and_then(|d| d.display_unit.as_deref()))
+                .map(str::to_string),
+            description: var.get("description").map(str::to_string),
+            dimensions: Vec::new(),
+        };
+        let has_details = details.initial.is_some()
+            || details.unit.is_some()
+            || details.display_unit.is_some()
+            || details.description.is_some();
         self.check_unique_value_reference(&name, vr, ty)?;
         let start = match (ty, ty_attrs.get("start")) {
-            (_, None) => Vec::new(),
-            (VarType::String, Some(s)) => vec![s.to_string()],
+            (_, None) => Box::default(),
+            (VarType::String, Some(s)) => Box::new([s.to_string()]) as Box<[String]>,
             (_, Some(s)) => s.split_whitespace().map(str::to_string).collect(),
         };
         self.variables.push(Variable {
@@ -736,12 +902,8 @@ impl<'x> Parser<'x> {
                 if matches!(ty, VarType::Float64) { Variability::Continuous } else { Variability::Discrete },
                 |v| Variability::from_name(v).unwrap_or(Variability::Continuous),
             ),
-            initial: var.get("initial").map(str::to_string),
             start,
-            unit: ty_attrs.get("unit").map(str::to_string).or(declared.unit),
-            display_unit: ty_attrs.get("displayUnit").map(str::to_string).or(declared.display_unit),
-            description: var.get("description").map(str::to_string),
-            dimensions: Vec::new(),
+            details: has_details.then(|| Box::new(details)),
         });
         Ok(())
     }
@@ -771,11 +933,11 @@ impl<'x> Parser<'x> {
     fn check_structural_dimensions(&mut self) -> Result<()> {
         for i in 0..self.variables.len() {
             let var = &self.variables[i];
-            if !var.dimensions.iter().any(|d| matches!(d, Dimension::Parameter(_))) {
+            if !var.dimensions().iter().any(|d| matches!(d, Dimension::Parameter(_))) {
                 continue;
             }
             let mut n = 1usize;
-            for d in &var.dimensions {
+            for d in var.dimensions() {
                 let size = match *d {
                     Dimension::Fixed(s) => s,
                     Dimension::Parameter(vr) => {
@@ -835,6 +997,9 @@ impl<'x> Parser<'x> {
 
     fn finish(mut self) -> Result<ModelDescription> {
         let version = self.version.ok_or_else(|| md_error("no <fmiModelDescription> element"))?;
+        if let Some(i) = self.open_fmi3 {
+            self.set_open_start(i);
+        }
         let names = self.names()?;
         if version == FmiVersion::Fmi3 {
             self.check_structural_dimensions()?;
@@ -941,7 +1106,7 @@ mod tests {
         let md = ModelDescription::parse(&xml.replace("<Annotations/>", "<Real/>")).expect("md");
         let names: Vec<&str> = md.variables.iter().map(|v| v.name.as_str()).collect();
         assert_eq!(names, ["a", "b", "c"]);
-        assert_eq!(md.variables[0].unit.as_deref(), Some("m"));
+        assert_eq!(md.variables[0].unit(), Some("m"));
     }
 
     const FMI2: &str = r#"<?xml version="1.0"?>
@@ -965,9 +1130,9 @@ mod tests {
         assert_eq!(md.token, "{g}");
         assert_eq!(md.variables.len(), 4);
         let (_, u) = md.variable("u").expect("u");
-        assert_eq!(u.unit.as_deref(), Some("m"));
-        assert_eq!(u.display_unit.as_deref(), Some("mm"));
-        assert_eq!(u.start, vec!["1".to_string()]);
+        assert_eq!(u.unit(), Some("m"));
+        assert_eq!(u.display_unit(), Some("mm"));
+        assert_eq!(*u.start, ["1"]);
         assert_eq!(md.variables[3].ty, VarType::Int32);
         assert_eq!(md.variables[3].variability, Variability::Fixed);
         assert!(md.output_depends_on(1, 0));
@@ -994,12 +1159,49 @@ mod tests {
         assert_eq!(cs.fixed_internal_step_size, Some(1e-3));
         assert!(cs.might_return_early);
         let (i, a) = md.variable("A").expect("A");
-        assert_eq!(a.unit.as_deref(), Some("m"));
+        assert_eq!(a.unit(), Some("m"));
         assert_eq!(a.start.len(), 6);
         assert_eq!(md.element_count(i).expect("count"), 6);
-        assert_eq!(md.variables[3].start, vec!["a b".to_string()]);
+        assert_eq!(*md.variables[3].start, ["a b"]);
         // No dependencies attribute: depends on everything.
         assert!(md.output_depends_on(i, 0));
+    }
+
+    #[test]
+    fn a_plain_variable_is_small_and_keeps_nothing_on_the_heap() {
+        assert!(std::mem::size_of::<Variable>() <= 64, "{}", std::mem::size_of::<Variable>());
+        let md = ModelDescription::parse(FMI2).expect("parse");
+        let x = &md.variables[1];
+        assert!(x.details.is_none() && x.start.is_empty());
+        assert_eq!(
+            (x.unit(), x.display_unit(), x.description(), x.initial(), x.dimensions()),
+            (None, None, None, None, &[][..])
+        );
+        let u = Variable::new("u", 0, VarType::Float64, Causality::Input, Variability::Continuous)
+            .with_unit("m")
+            .with_description("d")
+            .with_dimensions(vec![Dimension::Fixed(2)]);
+        assert_eq!((u.unit(), u.description(), u.dimensions()), (Some("m"), Some("d"), &[Dimension::Fixed(2)][..]));
+    }
+
+    #[test]
+    fn other_types_print_as_their_element_names() {
+        let more =
+            r#"<Clock name="c" valueReference="9"/><Enumeration name="e" valueReference="10"/></ModelVariables>"#;
+        let xml = FMI3.replace("</ModelVariables>", more);
+        let md = ModelDescription::parse(&xml).expect("parse");
+        let types: Vec<String> = md.variables.iter().map(|v| v.ty.to_string()).collect();
+        assert_eq!(types, ["Float64", "UInt64", "Float64", "String", "Clock", "Enumeration"]);
+        assert_eq!(format!("{:?}", md.variables[1].ty), r#"Unsupported("UInt64")"#);
+    }
+
+    #[test]
+    fn start_children_follow_a_start_attribute() {
+        let xml = FMI3
+            .replace(r#"<Start value="a b"/>"#, r#"<Start value="a b"/><Start value="c"/>"#)
+            .replace(r#"<String name="s" valueReference="2""#, r#"<String name="s" valueReference="2" start="z""#);
+        let md = ModelDescription::parse(&xml).expect("parse");
+        assert_eq!(*md.variables[3].start, ["z", "a b", "c"]);
     }
 
     #[test]

@@ -217,7 +217,12 @@ impl System {
                     let var = &description(inst)?.variables[e.var];
                     let list = connectors.entry(inst.clone()).or_default();
                     if !list.iter().any(|c| c.name == e.name) {
-                        list.push(Connector { name: e.name.clone(), kind, ty: var.ty, unit: var.unit.clone() });
+                        list.push(Connector {
+                            name: e.name.clone(),
+                            kind,
+                            ty: var.ty,
+                            unit: var.unit().map(str::to_string),
+                        });
                     }
                 }
                 connections.push((source.clone(), o.name.clone(), target.clone(), i.name.clone(), transform));

@@ -44,18 +44,9 @@ impl MockSlave {
         let variables: Vec<Variable> = vars
             .iter()
             .enumerate()
-            .map(|(i, v)| Variable {
-                name: v.name.to_string(),
-                vr: i as u32,
-                ty: VarType::Float64,
-                causality: v.causality,
-                variability: Variability::Continuous,
-                initial: None,
-                start: vec![v.start.to_string()],
-                unit: None,
-                display_unit: None,
-                description: None,
-                dimensions: Vec::new(),
+            .map(|(i, v)| {
+                Variable::new(v.name, i as u32, VarType::Float64, v.causality, Variability::Continuous)
+                    .with_start([v.start.to_string()])
             })
             .collect();
         let outputs = vars
