@@ -633,8 +633,11 @@ struct Parser<'x> {
     variables: Vec<Variable>,
     // The variables read so far by name, and (FMI 3.0, where they are unique) by value reference.
     vrs: FastMap<u32, usize>,
-    // Raw ModelStructure outputs: FMI2 1-based indices, FMI3 value references.
-    raw_outputs: Vec<(u64, Option<Vec<u64>>)>,
+    // ModelStructure outputs, resolved as they are read (the variables come first).
+    outputs: Vec<(usize, Option<Vec<usize>>)>,
+    // Those of a document that lists an output before its variable: a place in `outputs`, the
+    // FMI 2.0 1-based index or FMI 3.0 value reference, and the dependencies so written.
+    unresolved: Vec<(usize, u64, Option<Vec<u64>>)>,
     // The open elements, by what the parser needs to know of them (saves a name copy per element).
     stack: Vec<Parent>,
     // The attributes of the FMI 2.0 ScalarVariable being read (its type comes from a child
@@ -795,12 +798,12 @@ impl<'x> Parser<'x> {
             (3, "Unknown") if parent == Parent::Outputs && self.stack.get(1) == Some(&Parent::ModelStructure) => {
                 let a = attributes(e)?;
                 let index = parse_u64(a.get("index"), "Unknown index")?;
-                self.raw_outputs.push((index, parse_list(a.get("dependencies"))?));
+                self.push_output(index, parse_list(a.get("dependencies"))?);
             }
             (2, "Output") if parent == Parent::ModelStructure => {
                 let a = attributes(e)?;
                 let vr = parse_u64(a.get("valueReference"), "Output valueReference")?;
-                self.raw_outputs.push((vr, parse_list(a.get("dependencies"))?));
+                self.push_output(vr, parse_list(a.get("dependencies"))?);
             }
             _ => {}
         }
@@ -833,6 +836,34 @@ impl<'x> Parser<'x> {
     fn set_open_start(&mut self, i: usize) {
         if let Some(start) = self.open_start.take() {
             self.variables[i].start = start.into_boxed_slice();
+        }
+    }
+
+    /// The variable that ModelStructure refers to as `key` (FMI 2.0: 1-based index; FMI 3.0:
+    /// value reference), among those read so far.
+    fn resolve(&self, key: u64) -> Option<usize> {
+        match self.version {
+            Some(FmiVersion::Fmi2) => {
+                usize::try_from(key).ok().filter(|&i| i >= 1 && i <= self.variables.len()).map(|i| i - 1)
+            }
+            _ => u32::try_from(key).ok().and_then(|vr| self.vrs.get(&vr).copied()),
+        }
+    }
+
+    /// Adds output `key` with dependencies `deps`, resolved now if every one is among the
+    /// variables read so far (variables are only ever added, so later that stays so), else
+    /// once all are read.
+    fn push_output(&mut self, key: u64, deps: Option<Vec<u64>>) {
+        let resolved = self.resolve(key).filter(|_| deps.iter().flatten().all(|&k| self.resolve(k).is_some()));
+        match resolved {
+            Some(index) => {
+                let deps = deps.map(|list| list.into_iter().map(|k| self.resolve(k).unwrap_or_default()).collect());
+                self.outputs.push((index, deps));
+            }
+            None => {
+                self.unresolved.push((self.outputs.len(), key, deps));
+                self.outputs.push((0, None));
+            }
         }
     }
 
@@ -1009,30 +1040,25 @@ impl<'x> Parser<'x> {
             Some(e) => attributes(e)?,
             None => Attributes::default(),
         };
-        let mut outputs = Vec::with_capacity(self.raw_outputs.len());
-        for (key, deps) in &self.raw_outputs {
+        for (at, key, deps) in std::mem::take(&mut self.unresolved) {
             let resolve = |k: u64| -> Result<usize> {
-                match version {
-                    FmiVersion::Fmi2 => usize::try_from(k)
-                        .ok()
-                        .filter(|&i| i >= 1 && i <= self.variables.len())
-                        .map(|i| i - 1)
-                        .ok_or_else(|| {
-                            md_error(format!("ModelStructure refers to variable index {k}, which does not exist"))
-                        }),
-                    FmiVersion::Fmi3 => {
-                        u32::try_from(k).ok().and_then(|vr| self.vrs.get(&vr).copied()).ok_or_else(|| {
-                            md_error(format!("ModelStructure refers to value reference {k}, which does not exist"))
-                        })
-                    }
-                }
+                self.resolve(k).ok_or_else(|| {
+                    md_error(match version {
+                        FmiVersion::Fmi2 => {
+                            format!("ModelStructure refers to variable index {k}, which does not exist")
+                        }
+                        FmiVersion::Fmi3 => {
+                            format!("ModelStructure refers to value reference {k}, which does not exist")
+                        }
+                    })
+                })
             };
-            let index = resolve(*key)?;
+            let index = resolve(key)?;
             let deps = match deps {
                 None => None,
-                Some(list) => Some(list.iter().map(|&k| resolve(k)).collect::<Result<Vec<_>>>()?),
+                Some(list) => Some(list.into_iter().map(resolve).collect::<Result<Vec<_>>>()?),
             };
-            outputs.push((index, deps));
+            self.outputs[at] = (index, deps);
         }
         Ok(ModelDescription {
             fmi_version: version,
@@ -1045,7 +1071,7 @@ impl<'x> Parser<'x> {
             log_categories: self.categories,
             index: Index { names: OnceLock::from(names), ..Index::default() },
             variables: self.variables,
-            outputs,
+            outputs: self.outputs,
         })
     }
 }
@@ -1202,6 +1228,28 @@ mod tests {
             .replace(r#"<String name="s" valueReference="2""#, r#"<String name="s" valueReference="2" start="z""#);
         let md = ModelDescription::parse(&xml).expect("parse");
         assert_eq!(*md.variables[3].start, ["z", "a b", "c"]);
+    }
+
+    #[test]
+    fn outputs_listed_before_their_variables_are_resolved_once_all_are_read() {
+        let early = r#"<ModelStructure><Outputs><Unknown index="2" dependencies="1"/><Unknown index="3" dependencies=""/></Outputs></ModelStructure>"#;
+        let xml = FMI2.replace(early, "").replace("<ModelVariables>", &format!("{early}<ModelVariables>"));
+        let md = ModelDescription::parse(&xml).expect("parse");
+        assert_eq!(md.outputs, [(1, Some(vec![0])), (2, Some(vec![]))]);
+        let both = FMI2.replace(
+            "<ModelVariables>",
+            r#"<ModelStructure><Outputs><Unknown index="4"/></Outputs></ModelStructure><ModelVariables>"#,
+        );
+        let md = ModelDescription::parse(&both).expect("parse");
+        assert_eq!(md.outputs, [(3, None), (1, Some(vec![0])), (2, Some(vec![]))]);
+        let unknown = FMI2.replace(r#"dependencies="1""#, r#"dependencies="1 5""#);
+        let e = ModelDescription::parse(&unknown).expect_err("index 5");
+        assert_eq!(e.message(), "ModelStructure refers to variable index 5, which does not exist");
+        let e = ModelDescription::parse(
+            &FMI3.replace(r#"<Output valueReference="1"/>"#, r#"<Output valueReference="7"/>"#),
+        )
+        .expect_err("vr 7");
+        assert_eq!(e.message(), "ModelStructure refers to value reference 7, which does not exist");
     }
 
     #[test]
