@@ -494,6 +494,23 @@ impl<'a> Attributes<'a> {
         }
     }
 
+    /// Reads the attributes of `text`, an element's name of `name_len` bytes and its
+    /// attributes, in place of those held (in place: returned by value, these 288 bytes were
+    /// copied several times per element, 6% of parsing 10^6 variables).
+    fn read(&mut self, text: &'a str, name_len: usize) -> Result<()> {
+        self.len = 0;
+        self.more.clear();
+        if plain_attributes::read(text, name_len, self) {
+            return Ok(());
+        }
+        self.len = 0;
+        self.more.clear();
+        for a in quick_xml::events::attributes::Attributes::new(text, name_len).with_checks(false) {
+            self.more.push(attribute(a)?);
+        }
+        Ok(())
+    }
+
     /// The value of attribute `key` (the last one, if it is given twice).
     fn get(&self, key: &str) -> Option<&str> {
         let more = self.more.iter().rev().find(|(k, _)| *k == key).map(|(_, v)| v.as_ref());
@@ -501,20 +518,26 @@ impl<'a> Attributes<'a> {
     }
 }
 
+/// The attributes of `e`, for an element met once or a few times.
 fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
-    text_attributes(e, e.name().as_ref().len())
+    let mut attributes = Attributes::default();
+    attributes.read(e, e.name().as_ref().len())?;
+    Ok(attributes)
 }
 
-/// The attributes of `text`, an element's name of `name_len` bytes and its attributes.
-fn text_attributes(text: &str, name_len: usize) -> Result<Attributes<'_>> {
-    if let Some(plain) = plain_attributes::read(text, name_len) {
-        return Ok(plain);
-    }
-    let mut attributes = Attributes::default();
-    for a in quick_xml::events::attributes::Attributes::new(text, name_len).with_checks(false) {
-        attributes.more.push(attribute(a)?);
-    }
-    Ok(attributes)
+/// The attributes of elements met once per variable or output, each read in place of the
+/// last one's.
+#[derive(Default)]
+struct Scratch<'x> {
+    /// Those of the FMI 2.0 ScalarVariable being read (its type comes from a child element).
+    variable: Attributes<'x>,
+    /// Those of the element being read.
+    element: Attributes<'x>,
+}
+
+/// Reads the attributes of `e`, an element of the document `xml`, into `into`.
+fn read_attributes<'x>(into: &mut Attributes<'x>, xml: &'x str, e: &BytesStart<'_>) -> Result<()> {
+    into.read(in_document(xml, e)?, e.name().as_ref().len())
 }
 
 /// The text of `e` (its name and attributes) as the slice of the document `xml` it was read
@@ -640,9 +663,9 @@ struct Parser<'x> {
     unresolved: Vec<(usize, u64, Option<Vec<u64>>)>,
     // The open elements, by what the parser needs to know of them (saves a name copy per element).
     stack: Vec<Parent>,
-    // The attributes of the FMI 2.0 ScalarVariable being read (its type comes from a child
-    // element), borrowed from the document.
-    open_fmi2: Option<Attributes<'x>>,
+    // Whether an FMI 2.0 ScalarVariable is being read and has no type element yet (its
+    // attributes: `Scratch::variable`).
+    open_fmi2: bool,
     // The FMI 3.0 variable being read (children: Dimension, Start).
     open_fmi3: Option<usize>,
     // Its start values once a <Start> child is read, set on it when it closes (a boxed slice
@@ -657,6 +680,7 @@ impl<'x> Parser<'x> {
     fn run(mut self, xml: &'x str) -> Result<ModelDescription> {
         self.xml = xml;
         let mut reader = quick_xml::Reader::from_str(xml);
+        let mut scratch = Scratch::default();
         loop {
             let event = reader
                 .read_event()
@@ -664,17 +688,17 @@ impl<'x> Parser<'x> {
             match event {
                 Event::Start(e) => {
                     let name = local_name(e.name().into_inner());
-                    self.element(name, &e)?;
+                    self.element(name, &e, &mut scratch)?;
                     self.stack.push(Parent::of(name));
                 }
                 Event::Empty(e) => {
                     let name = local_name(e.name().into_inner());
-                    self.element(name, &e)?;
-                    self.close(name)?;
+                    self.element(name, &e, &mut scratch)?;
+                    self.close(name, &scratch)?;
                 }
                 Event::End(e) => {
                     self.stack.pop();
-                    self.close(local_name(e.name().into_inner()))?;
+                    self.close(local_name(e.name().into_inner()), &scratch)?;
                 }
                 Event::Eof => break,
                 _ => {}
@@ -683,7 +707,7 @@ impl<'x> Parser<'x> {
         self.finish()
     }
 
-    fn element(&mut self, name: &str, e: &BytesStart<'x>) -> Result<()> {
+    fn element(&mut self, name: &str, e: &BytesStart<'x>, scratch: &mut Scratch<'x>) -> Result<()> {
         if self.stack.is_empty() {
             if name != "fmiModelDescription" {
                 return Err(md_error(format!("root element is <{name}>, expected <fmiModelDescription>")));
@@ -761,22 +785,23 @@ impl<'x> Parser<'x> {
                 }
             }
             (2, "ScalarVariable") if parent == Parent::ModelVariables => {
-                self.open_fmi2 = Some(text_attributes(in_document(self.xml, e)?, e.name().as_ref().len())?);
+                read_attributes(&mut scratch.variable, self.xml, e)?;
+                self.open_fmi2 = true;
             }
             // The type element; another child (Annotations, which the schema puts after it)
             // leaves the variable open for its type.
             (3, tag) if parent == Parent::ScalarVariable => {
                 if let Some(ty) = fmi2_type(tag) {
-                    if let Some(sv) = self.open_fmi2.take() {
-                        let a = attributes(e)?;
-                        self.push_variable(&sv, &a, ty)?;
+                    if std::mem::take(&mut self.open_fmi2) {
+                        read_attributes(&mut scratch.element, self.xml, e)?;
+                        self.push_variable(&scratch.variable, &scratch.element, ty)?;
                     }
                 }
             }
             (2, tag) if parent == Parent::ModelVariables => {
                 if let Some(ty) = fmi3_type(tag) {
-                    let a = attributes(e)?;
-                    self.push_variable(&a, &a, ty)?;
+                    read_attributes(&mut scratch.element, self.xml, e)?;
+                    self.push_variable(&scratch.element, &scratch.element, ty)?;
                     self.open_fmi3 = Some(self.variables.len() - 1);
                 }
             }
@@ -796,12 +821,14 @@ impl<'x> Parser<'x> {
             }
             // FMI 2.0: <ModelStructure><Outputs><Unknown index=".." dependencies=".."/></Outputs>
             (3, "Unknown") if parent == Parent::Outputs && self.stack.get(1) == Some(&Parent::ModelStructure) => {
-                let a = attributes(e)?;
+                read_attributes(&mut scratch.element, self.xml, e)?;
+                let a = &scratch.element;
                 let index = parse_u64(a.get("index"), "Unknown index")?;
                 self.push_output(index, parse_list(a.get("dependencies"))?);
             }
             (2, "Output") if parent == Parent::ModelStructure => {
-                let a = attributes(e)?;
+                read_attributes(&mut scratch.element, self.xml, e)?;
+                let a = &scratch.element;
                 let vr = parse_u64(a.get("valueReference"), "Output valueReference")?;
                 self.push_output(vr, parse_list(a.get("dependencies"))?);
             }
@@ -810,13 +837,11 @@ impl<'x> Parser<'x> {
         Ok(())
     }
 
-    fn close(&mut self, name: &str) -> Result<()> {
+    fn close(&mut self, name: &str, scratch: &Scratch<'x>) -> Result<()> {
         match name {
-            "ScalarVariable" => {
-                if let Some(sv) = self.open_fmi2.take() {
-                    let n = sv.get("name").unwrap_or_default().to_string();
-                    return Err(md_error(format!("variable '{n}' has no type element")));
-                }
+            "ScalarVariable" if self.open_fmi2 => {
+                let n = scratch.variable.get("name").unwrap_or_default().to_string();
+                return Err(md_error(format!("variable '{n}' has no type element")));
             }
             _ if fmi3_type(name).is_some() && self.stack.len() == 2 => {
                 if let Some(i) = self.open_fmi3.take() {

@@ -10,18 +10,18 @@ fn is_whitespace(b: u8) -> bool {
     matches!(b, b' ' | b'\r' | b'\n' | b'\t')
 }
 
-/// The attributes of `text` (an element's name of `name_len` bytes and its attributes, as the
-/// reader hands them out), keyed by local name; `None` unless every one is written plainly.
-pub(super) fn read(text: &str, name_len: usize) -> Option<Attributes<'_>> {
+/// Reads into `attributes` (empty) those of `text` (an element's name of `name_len` bytes and
+/// its attributes, as the reader hands them out), keyed by local name; false, with some read,
+/// unless every one is written plainly.
+pub(super) fn read<'a>(text: &'a str, name_len: usize, attributes: &mut Attributes<'a>) -> bool {
     let bytes = text.as_bytes();
     let mut at = name_len;
-    let mut attributes = Attributes::default();
     loop {
         while bytes.get(at).copied().is_some_and(is_whitespace) {
             at += 1;
         }
         if at == bytes.len() {
-            return Some(attributes);
+            return true;
         }
         let key_start = at;
         while bytes.get(at).is_some_and(|&b| b != b'=' && !is_whitespace(b)) {
@@ -29,16 +29,16 @@ pub(super) fn read(text: &str, name_len: usize) -> Option<Attributes<'_>> {
         }
         // No key, a key without `=`, or white space around it: quick-xml.
         if at == key_start || bytes.get(at) != Some(&b'=') {
-            return None;
+            return false;
         }
         let key = &text[key_start..at];
-        let quote = *bytes.get(at + 1).filter(|&&q| q == b'"' || q == b'\'')?;
+        let Some(&quote) = bytes.get(at + 1).filter(|&&q| q == b'"' || q == b'\'') else { return false };
         let value_start = at + 2;
-        let value_len = memchr::memchr(quote, &bytes[value_start..])?;
+        let Some(value_len) = memchr::memchr(quote, &bytes[value_start..]) else { return false };
         let value = &text[value_start..value_start + value_len];
         // A byte loop: values are short, and a search costs its set-up.
         if value.bytes().any(|b| matches!(b, b'&' | b'\t' | b'\n' | b'\r')) {
-            return None;
+            return false;
         }
         attributes.push((super::local_name(key), value));
         at = value_start + value_len + 1;
@@ -62,7 +62,10 @@ mod tests {
     }
 
     fn plain(text: &str) -> Option<Vec<(String, String)>> {
-        let a = read(text, 1)?;
+        let mut a = Attributes::default();
+        if !read(text, 1, &mut a) {
+            return None;
+        }
         let inline = a.inline.iter().take(a.len).map(|&(k, v)| (k.to_string(), v.to_string()));
         Some(inline.chain(a.more.iter().map(|(k, v)| (k.to_string(), v.to_string()))).collect())
     }
