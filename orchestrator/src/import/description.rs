@@ -518,6 +518,48 @@ impl<'a> Attributes<'a> {
     }
 }
 
+/// The attributes of a variable that the parser reads, found in one pass over an element's
+/// attributes: looked up one by one, every key was compared again (5% of parsing).
+#[derive(Debug, Clone, Copy, Default)]
+struct VariableKeys<'a> {
+    // Of the variable element.
+    name: Option<&'a str>,
+    value_reference: Option<&'a str>,
+    causality: Option<&'a str>,
+    variability: Option<&'a str>,
+    initial: Option<&'a str>,
+    description: Option<&'a str>,
+    // Of the type element (FMI 2.0) or the variable element (FMI 3.0).
+    declared_type: Option<&'a str>,
+    unit: Option<&'a str>,
+    display_unit: Option<&'a str>,
+    start: Option<&'a str>,
+}
+
+impl<'a> VariableKeys<'a> {
+    /// Those of `a`, each the last one given, as [`Attributes::get`] has it.
+    fn of(a: &'a Attributes<'a>) -> VariableKeys<'a> {
+        let mut keys = VariableKeys::default();
+        for (key, value) in a.inline[..a.len].iter().copied().chain(a.more.iter().map(|(k, v)| (*k, v.as_ref()))) {
+            let slot = match key {
+                "name" => &mut keys.name,
+                "valueReference" => &mut keys.value_reference,
+                "causality" => &mut keys.causality,
+                "variability" => &mut keys.variability,
+                "initial" => &mut keys.initial,
+                "description" => &mut keys.description,
+                "declaredType" => &mut keys.declared_type,
+                "unit" => &mut keys.unit,
+                "displayUnit" => &mut keys.display_unit,
+                "start" => &mut keys.start,
+                _ => continue,
+            };
+            *slot = Some(value);
+        }
+        keys
+    }
+}
+
 /// The attributes of `e`, for an element met once or a few times.
 fn attributes<'a>(e: &'a BytesStart<'_>) -> Result<Attributes<'a>> {
     let mut attributes = Attributes::default();
@@ -794,14 +836,14 @@ impl<'x> Parser<'x> {
                 if let Some(ty) = fmi2_type(tag) {
                     if std::mem::take(&mut self.open_fmi2) {
                         read_attributes(&mut scratch.element, self.xml, e)?;
-                        self.push_variable(&scratch.variable, &scratch.element, ty)?;
+                        self.push_variable(&scratch.variable, Some(&scratch.element), ty)?;
                     }
                 }
             }
             (2, tag) if parent == Parent::ModelVariables => {
                 if let Some(ty) = fmi3_type(tag) {
                     read_attributes(&mut scratch.element, self.xml, e)?;
-                    self.push_variable(&scratch.element, &scratch.element, ty)?;
+                    self.push_variable(&scratch.element, None, ty)?;
                     self.open_fmi3 = Some(self.variables.len() - 1);
                 }
             }
@@ -919,21 +961,22 @@ impl<'x> Parser<'x> {
         Ok(())
     }
 
-    fn push_variable(&mut self, var: &Attributes, ty_attrs: &Attributes, ty: VarType) -> Result<()> {
-        let name = Name::from(var.get("name").ok_or_else(|| md_error("a variable has no name"))?);
-        let vr = parse_u64(var.get("valueReference"), "valueReference")
+    /// Adds the variable of attributes `var` and those of its type element `ty_attrs` (FMI 2.0;
+    /// FMI 3.0 has one element, `var`).
+    fn push_variable(&mut self, var: &Attributes, ty_attrs: Option<&Attributes>, ty: VarType) -> Result<()> {
+        let v = VariableKeys::of(var);
+        let t = ty_attrs.map_or(v, VariableKeys::of);
+        let name = Name::from(v.name.ok_or_else(|| md_error("a variable has no name"))?);
+        let vr = parse_u64(v.value_reference, "valueReference")
             .map_err(|e| md_error(format!("variable '{name}': {}", e.message())))?;
         let vr =
             u32::try_from(vr).map_err(|_| md_error(format!("variable '{name}': value reference {vr} too large")))?;
-        let declared = ty_attrs.get("declaredType").and_then(|t| self.types.get(t));
+        let declared = t.declared_type.and_then(|t| self.types.get(t));
         let details = Details {
-            initial: var.get("initial").map(str::to_string),
-            unit: ty_attrs.get("unit").or(declared.and_then(|d| d.unit.as_deref())).map(str::to_string),
-            display_unit: ty_attrs
-                .get("displayUnit")
-                .or(declared.and_then(|d| d.display_unit.as_deref()))
-                .map(str::to_string),
-            description: var.get("description").map(str::to_string),
+            initial: v.initial.map(str::to_string),
+            unit: t.unit.or(declared.and_then(|d| d.unit.as_deref())).map(str::to_string),
+            display_unit: t.display_unit.or(declared.and_then(|d| d.display_unit.as_deref())).map(str::to_string),
+            description: v.description.map(str::to_string),
             dimensions: Vec::new(),
         };
         let has_details = details.initial.is_some()
@@ -941,7 +984,7 @@ impl<'x> Parser<'x> {
             || details.display_unit.is_some()
             || details.description.is_some();
         self.check_unique_value_reference(&name, vr, ty)?;
-        let start = match (ty, ty_attrs.get("start")) {
+        let start = match (ty, t.start) {
             (_, None) => Box::default(),
             (VarType::String, Some(s)) => Box::new([s.to_string()]) as Box<[String]>,
             (_, Some(s)) => s.split_whitespace().map(str::to_string).collect(),
@@ -951,10 +994,8 @@ impl<'x> Parser<'x> {
             vr,
             ty,
             // Lenient: an unknown causality reads as local, an unknown variability as continuous.
-            causality: var
-                .get("causality")
-                .map_or(Causality::Local, |c| Causality::from_name(c).unwrap_or(Causality::Local)),
-            variability: var.get("variability").map_or(
+            causality: v.causality.map_or(Causality::Local, |c| Causality::from_name(c).unwrap_or(Causality::Local)),
+            variability: v.variability.map_or(
                 if matches!(ty, VarType::Float64) { Variability::Continuous } else { Variability::Discrete },
                 |v| Variability::from_name(v).unwrap_or(Variability::Continuous),
             ),
@@ -1275,6 +1316,19 @@ mod tests {
         )
         .expect_err("vr 7");
         assert_eq!(e.message(), "ModelStructure refers to value reference 7, which does not exist");
+    }
+
+    #[test]
+    fn an_attribute_given_twice_reads_as_its_last_value_escaped_or_not() {
+        for description in ["plain", "x &amp; y"] {
+            let xml = FMI2.replace(
+                r#"<ScalarVariable name="n" valueReference="0""#,
+                &format!(r#"<ScalarVariable name="m" valueReference="0" name="n" description="{description}""#),
+            );
+            let md = ModelDescription::parse(&xml).expect("parse");
+            let n = &md.variables[3];
+            assert_eq!((n.name.as_str(), n.description()), ("n", Some(description.replace("&amp;", "&").as_str())));
+        }
     }
 
     #[test]
