@@ -49,7 +49,7 @@ impl std::fmt::Display for VarType {
 }
 
 /// A type the master lists but does not exchange: an enum of one byte rather than its name
-/// (a `&'static str` made every variable 16 bytes larger).
+/// (a `&'static str` would make every variable 16 bytes larger).
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub enum OtherType {
     /// FMI 3.0 `Float32`.
@@ -101,7 +101,7 @@ impl std::fmt::Display for OtherType {
     }
 }
 
-// As the name it stands for, which it once was.
+// As its quoted name: `Unsupported("Float32")`.
 impl std::fmt::Debug for OtherType {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         std::fmt::Debug::fmt(self.name(), f)
@@ -495,8 +495,8 @@ impl<'a> Attributes<'a> {
     }
 
     /// Reads the attributes of `text`, an element's name of `name_len` bytes and its
-    /// attributes, in place of those held (in place: returned by value, these 288 bytes were
-    /// copied several times per element, 6% of parsing 10^6 variables).
+    /// attributes, in place of those held (returned by value, these 288 bytes would be copied
+    /// several times per element, 6% of parsing 10^6 variables).
     fn read(&mut self, text: &'a str, name_len: usize) -> Result<()> {
         self.len = 0;
         self.more.clear();
@@ -519,7 +519,8 @@ impl<'a> Attributes<'a> {
 }
 
 /// The attributes of a variable that the parser reads, found in one pass over an element's
-/// attributes: looked up one by one, every key was compared again (5% of parsing).
+/// attributes: looked up one by one, every key would be compared again for each (5% of
+/// parsing).
 #[derive(Debug, Clone, Copy, Default)]
 struct VariableKeys<'a> {
     // Of the variable element.

@@ -1,6 +1,7 @@
 //! A variable's name, kept inside the variable when it is short (as nearly every name of a
-//! large generated model is): a `String` per variable cost an allocation and its first touch of
-//! fresh memory, 10^6 of them for a description of 10^6 variables.
+//! large generated model is): a `String` per variable costs an allocation and its first touch
+//! of fresh memory, 10^6 of them for a description of 10^6 variables. A type of its own rather
+//! than a crate's: a name is never changed once read, which takes a few lines.
 
 use std::borrow::Borrow;
 use std::fmt;
