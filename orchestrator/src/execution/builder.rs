@@ -16,7 +16,7 @@ use super::unit::{EventTicks, Unit};
 use super::{Affine, Connection, Recorded, StartValue, Timing, UnitId};
 use crate::algorithm::{self, Algorithm};
 use crate::error::{Error, ErrorKind, Result};
-use crate::import::description::{Causality, ModelDescription, VarType, Variability};
+use crate::import::description::{Causality, ModelDescription, VarType, Variability, Variable};
 use crate::import::Fmu;
 use crate::slave::Slave;
 use crate::time::{to_nanoseconds, Clock};
@@ -331,13 +331,18 @@ impl ExecutionBuilder {
     /// Records every numeric output of every unit.
     pub fn record_all_outputs(&mut self) -> Result<()> {
         self.validated = None;
+        let recordable = |v: &Variable| {
+            v.causality == Causality::Output && matches!(v.ty, VarType::Float64 | VarType::Int32 | VarType::Boolean)
+        };
+        // Room for a column per recordable variable at once: growing the lists copied them
+        // (a twentieth of the set-up of 10^6 outputs).
+        let columns = self.units.iter().map(|m| m.description().variables.iter().filter(|v| recordable(v)).count());
+        self.recording.reserve(columns.sum());
         for u in 0..self.units.len() {
             let member = &self.units[u];
             let md = member.description();
             for (i, v) in md.variables.iter().enumerate() {
-                if v.causality != Causality::Output
-                    || !matches!(v.ty, VarType::Float64 | VarType::Int32 | VarType::Boolean)
-                {
+                if !recordable(v) {
                     continue;
                 }
                 // A scalar's element is named as the variable: no list of elements to build.

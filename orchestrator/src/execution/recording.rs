@@ -41,6 +41,12 @@ struct UnitRecords {
 }
 
 impl Recording {
+    /// Room for `columns` more columns.
+    pub(super) fn reserve(&mut self, columns: usize) {
+        self.records.reserve(columns);
+        self.column_names.reserve(columns);
+    }
+
     /// Records element `element` (named `name`) of variable `var` of unit `unit`, the instance
     /// `instance` described by `md`, unless it is recorded already; an error if another
     /// variable has its column name.
