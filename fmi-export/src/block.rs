@@ -53,6 +53,17 @@ impl<V: Copy + PartialEq + 'static> BlockLayout<V> {
         self.parts.iter().find(|(id, _)| *id == var).map(|(_, range)| range.clone())
     }
 
+    /// The parts of `block` (which must be [`BlockLayout::len`] long) to read in table order
+    /// (see [`InOrder`]).
+    pub fn in_order<'a>(&'a self, block: &'a [f64]) -> InOrder<'a, V, &'a [f64]> {
+        InOrder { parts: self.parts.iter(), block }
+    }
+
+    /// [`BlockLayout::in_order`] to fill.
+    pub fn in_order_mut<'a>(&'a self, block: &'a mut [f64]) -> InOrder<'a, V, &'a mut [f64]> {
+        InOrder { parts: self.parts.iter(), block }
+    }
+
     /// Each variable of the block with its values in `block` (which must be [`BlockLayout::len`]
     /// long), in table order.
     pub fn parts<'a>(&'a self, block: &'a [f64]) -> impl Iterator<Item = (V, &'a [f64])> + 'a {
@@ -73,6 +84,47 @@ impl<V: Copy + PartialEq + 'static> BlockLayout<V> {
     pub fn sized<'a>(&self, block: &'a mut Vec<f64>) -> &'a mut [f64] {
         block.resize(self.len, 0.0);
         block
+    }
+}
+
+/// The parts of a block, taken in table order by a model that lists the block's variables in
+/// that order in straight-line code: each take names the variable and the length the model
+/// expects next and gets that part where the layout puts it. The model's list is checked as it
+/// is walked, and its copies, each of a length known where it is written, need no loop whose
+/// dispatch the processor would have to predict.
+pub struct InOrder<'a, V: 'static, B> {
+    parts: std::slice::Iter<'a, (V, Range<usize>)>,
+    block: B,
+}
+
+impl<V: Copy + PartialEq, B> InOrder<'_, V, B> {
+    #[inline(always)]
+    fn next_range(&mut self, var: V, len: usize) -> Option<Range<usize>> {
+        let (id, range) = self.parts.next()?;
+        (*id == var && range.len() == len).then(|| range.clone())
+    }
+
+    /// Whether every part has been taken.
+    pub fn is_done(&self) -> bool {
+        self.parts.len() == 0
+    }
+}
+
+impl<'a, V: Copy + PartialEq> InOrder<'a, V, &'a [f64]> {
+    /// The values of the next part, if it is `var` with `len` values.
+    #[inline(always)]
+    pub fn take(&mut self, var: V, len: usize) -> Option<&'a [f64]> {
+        let range = self.next_range(var, len)?;
+        self.block.get(range)
+    }
+}
+
+impl<V: Copy + PartialEq> InOrder<'_, V, &mut [f64]> {
+    /// The values of the next part to fill, if it is `var` with `len` values.
+    #[inline(always)]
+    pub fn take(&mut self, var: V, len: usize) -> Option<&mut [f64]> {
+        let range = self.next_range(var, len)?;
+        self.block.get_mut(range)
     }
 }
 
@@ -113,6 +165,13 @@ mod tests {
         }
         let y = f64::from(b'y');
         assert_eq!(block, [y, y, y, y, f64::from(b'z')]);
+        let mut in_order = outputs.in_order_mut(&mut block);
+        assert_eq!(in_order.take('y', 4).map(|values| values.len()), Some(4));
+        assert!(!in_order.is_done());
+        assert_eq!(in_order.take('z', 2), None, "z has one value");
+        assert!(in_order.is_done());
+        let mut in_order = outputs.in_order(&block);
+        assert_eq!((in_order.take('z', 1), in_order.take('y', 4)), (None, None), "y comes first");
         let lens: Vec<(char, usize)> = outputs.parts(&block).map(|(var, v)| (var, v.len())).collect();
         assert_eq!(lens, [('y', 4), ('z', 1)]);
         for len in 0..10 {

@@ -74,36 +74,45 @@ fn not_of_type(var: Var, ty: &str) -> ModelError {
     ModelError::error(format!("{var:?} is not a {ty} variable"))
 }
 
-/// Every Float64 output in table order, with where `o` keeps it (nalgebra's column-major order
-/// for the 3×3 matrices, flagged by `true`); a test checks it against the table.
+/// Hands every Float64 output in table order to `each`, with where `o` keeps it (nalgebra's
+/// column-major order for the 3×3 matrices, flagged by `true`); a test checks it against the
+/// table. Straight-line, so that each part's length is known where it is copied.
 #[inline(always)]
-fn output_parts(o: &PlantOutputs) -> [(Var, &[f64], bool); 16] {
+fn each_output<'o>(
+    o: &'o PlantOutputs,
+    mut each: impl FnMut(Var, &'o [f64], bool) -> ModelResult<()>,
+) -> ModelResult<()> {
     use Var::*;
     let m = &o.measured;
-    [
-        (X, o.x.as_slice(), false),
-        (V, o.v.as_slice(), false),
-        (R, o.r.as_slice(), true),
-        (Q, o.q.as_slice(), false),
-        (Rpy, o.rpy.as_slice(), false),
-        (Omega, o.omega.as_slice(), false),
-        (RotorSpeed, o.rotor_speed.as_slice(), false),
-        (RotorThrust, o.rotor_thrust.as_slice(), false),
-        (Thrust, std::slice::from_ref(&o.thrust), false),
-        (Wind, o.wind.as_slice(), false),
-        (WindForce, o.wind_force.as_slice(), false),
-        (XMeas, m.x.as_slice(), false),
-        (VMeas, m.v.as_slice(), false),
-        (RMeas, m.r.as_slice(), true),
-        (RpyMeas, m.rpy.as_slice(), false),
-        (OmegaMeas, m.omega.as_slice(), false),
-    ]
+    each(X, o.x.as_slice(), false)?;
+    each(V, o.v.as_slice(), false)?;
+    each(R, o.r.as_slice(), true)?;
+    each(Q, o.q.as_slice(), false)?;
+    each(Rpy, o.rpy.as_slice(), false)?;
+    each(Omega, o.omega.as_slice(), false)?;
+    each(RotorSpeed, o.rotor_speed.as_slice(), false)?;
+    each(RotorThrust, o.rotor_thrust.as_slice(), false)?;
+    each(Thrust, std::slice::from_ref(&o.thrust), false)?;
+    each(Wind, o.wind.as_slice(), false)?;
+    each(WindForce, o.wind_force.as_slice(), false)?;
+    each(XMeas, m.x.as_slice(), false)?;
+    each(VMeas, m.v.as_slice(), false)?;
+    each(RMeas, m.r.as_slice(), true)?;
+    each(RpyMeas, m.rpy.as_slice(), false)?;
+    each(OmegaMeas, m.omega.as_slice(), false)
 }
 
-/// Where `outputs` keeps output `var` (see [`output_parts`]); `None` if `var` is not a Float64
+/// Where `outputs` keeps output `var` (see [`each_output`]); `None` if `var` is not a Float64
 /// output.
 fn output_part(o: &PlantOutputs, var: Var) -> Option<(&[f64], bool)> {
-    output_parts(o).into_iter().find(|&(id, _, _)| id == var).map(|(_, storage, matrix)| (storage, matrix))
+    let mut found = None;
+    let _ = each_output(o, |id, storage, matrix| {
+        if id == var {
+            found = Some((storage, matrix));
+        }
+        Ok(())
+    });
+    found
 }
 
 /// Whether `var` is an output, as the table says (a search, for the element path only).
@@ -241,20 +250,20 @@ impl PlantFmu {
         let (Some(values), block) = (&self.outputs, &mut self.output_block) else {
             return Err(ModelError::error("the outputs could not be computed"));
         };
-        let parts = output_parts(values);
-        // With the names compared below, equal lengths mean the same outputs.
-        if layout.len() != parts.iter().map(|(_, storage, _)| storage.len()).sum::<usize>() {
+        let mut parts = layout.in_order_mut(layout.sized(block));
+        // Taken in table order: looking each output up, or walking a list of them in a loop,
+        // cost several times the copies.
+        each_output(
+            values,
+            #[inline(always)]
+            |var, storage, matrix| {
+                let slot =
+                    parts.take(var, storage.len()).ok_or_else(|| not_of_type(var, "Float64 output in table order"))?;
+                read_output((storage, matrix), 0, slot)
+            },
+        )?;
+        if !parts.is_done() {
             return Err(ModelError::error("the Float64 outputs differ from those of the table"));
-        }
-        // Both in table order (a test checks it): the outputs are copied in one pass, without
-        // looking each one up, whose dispatch the processor failed to predict.
-        for ((var, slot), (id, storage, matrix)) in layout.parts_mut(layout.sized(block)).zip(parts) {
-            match (var == id, matrix) {
-                // The table and `output_parts` agree on every length (a test checks it).
-                (true, false) => copy_values(storage, slot),
-                (true, true) => read_output((storage, true), 0, slot)?,
-                (false, _) => return Err(not_of_type(var, "Float64 output in table order")),
-            }
         }
         Ok(())
     }
@@ -474,7 +483,8 @@ mod part_tests {
         }
         // The block is filled in table order.
         let outputs = PlantFmu::new(&InstanceContext::default()).and_then(|mut m| m.outputs().cloned()).unwrap();
-        let listed: Vec<Var> = output_parts(&outputs).iter().map(|&(id, _, _)| id).collect();
+        let mut listed = Vec::new();
+        each_output(&outputs, |id, _, _| Ok(listed.push(id))).unwrap();
         let layout = BlockLayout::new(VARIABLES, Causality::Output);
         let table: Vec<Var> = layout.parts(&vec![0.0; layout.len()]).map(|(var, _)| var).collect();
         assert_eq!(listed, table);

@@ -239,18 +239,22 @@ impl Model for ReferenceFmu {
         // A new time calls for a new block.
         self.evaluated()?;
         if let (false, Some(Evaluated { flat, .. })) = (self.output_block_filled, &self.cache) {
-            let parts = flat_parts(flat);
-            // With the names compared below, equal lengths mean the same outputs.
-            if layout.len() != parts.iter().map(|(_, part)| part.len()).sum::<usize>() {
+            let mut parts = layout.in_order_mut(layout.sized(&mut self.output_block));
+            // Taken in table order: looking each output up, or walking a list of them in a loop,
+            // cost several times the copies.
+            each_flat_part(
+                flat,
+                #[inline(always)]
+                |var, part| {
+                    let values = parts
+                        .take(var, part.len())
+                        .ok_or_else(|| ModelError::error(format!("{var:?} is not the flat output in its place")))?;
+                    copy_values(part, values);
+                    Ok(())
+                },
+            )?;
+            if !parts.is_done() {
                 return Err(ModelError::error("the outputs differ from those of the table"));
-            }
-            // Both in table order: the outputs are copied in one pass, without looking each one
-            // up, whose dispatch the processor failed to predict.
-            for ((var, values), (id, part)) in layout.parts_mut(layout.sized(&mut self.output_block)).zip(parts) {
-                if var != id {
-                    return Err(ModelError::error(format!("{var:?} is not the flat output in its place")));
-                }
-                copy_values(part, values);
             }
             self.output_block_filled = true;
         }
@@ -328,26 +332,32 @@ impl Model for ReferenceFmu {
     }
 }
 
-/// Every output with the part of the flat output `f` it reads, in table order (a test checks
-/// it against the table).
+/// Hands every output to `each` with the part of the flat output `f` it reads, in table order
+/// (a test checks it against the table); straight-line, so that each part's length is known
+/// where it is copied.
 #[inline(always)]
-fn flat_parts(f: &FlatOutput) -> [(Var, &[f64]); 9] {
-    [
-        (Var::Xd, f.x.as_slice()),
-        (Var::Vd, f.v.as_slice()),
-        (Var::Ad, f.a.as_slice()),
-        (Var::Jd, f.j.as_slice()),
-        (Var::Sd, f.s.as_slice()),
-        (Var::B1d, f.b1.as_slice()),
-        (Var::Db1d, f.db1.as_slice()),
-        (Var::D2b1d, f.d2b1.as_slice()),
-        (Var::Yawd, std::slice::from_ref(&f.yaw)),
-    ]
+fn each_flat_part<'f>(f: &'f FlatOutput, mut each: impl FnMut(Var, &'f [f64]) -> ModelResult<()>) -> ModelResult<()> {
+    each(Var::Xd, f.x.as_slice())?;
+    each(Var::Vd, f.v.as_slice())?;
+    each(Var::Ad, f.a.as_slice())?;
+    each(Var::Jd, f.j.as_slice())?;
+    each(Var::Sd, f.s.as_slice())?;
+    each(Var::B1d, f.b1.as_slice())?;
+    each(Var::Db1d, f.db1.as_slice())?;
+    each(Var::D2b1d, f.d2b1.as_slice())?;
+    each(Var::Yawd, std::slice::from_ref(&f.yaw))
 }
 
 /// The part of the flat output `f` that `var` reads, if it is one of the outputs.
 fn flat_part(f: &FlatOutput, var: Var) -> Option<&[f64]> {
-    flat_parts(f).into_iter().find(|&(id, _)| id == var).map(|(_, part)| part)
+    let mut found = None;
+    let _ = each_flat_part(f, |id, part| {
+        if id == var {
+            found = Some(part);
+        }
+        Ok(())
+    });
+    found
 }
 
 /// Whether `var` is an output, as the table says (a search, for the element path only).
