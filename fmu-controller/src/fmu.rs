@@ -5,6 +5,7 @@
 
 use crate::spec::refused;
 use crate::{ControllerSpec, ControllerVar};
+use fmi_export::block::InOrder;
 use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::{Matrix3, Vector3};
 use quadrotor::control::sampled::{check_sample_period, MAX_SAMPLES_PER_STEP};
@@ -46,11 +47,28 @@ impl<S: ControllerSpec> SampledControllerFmu<S> {
     }
 }
 
-/// Where [`ControllerInput`] keeps one input signal.
-enum Place<'a> {
-    Vector(&'a mut Vector3<f64>),
-    Matrix(&'a mut Matrix3<f64>),
-    Scalar(&'a mut f64),
+/// The values of input `signal`, next in table order in the block of inputs, `len` of them.
+#[inline(always)]
+fn next_input<'a, V: Copy + PartialEq>(
+    parts: &mut InOrder<'a, ControllerVar<V>, &'a [f64]>,
+    signal: InputSignal,
+    len: usize,
+) -> ModelResult<&'a [f64]> {
+    parts.take(ControllerVar::Input(signal), len).ok_or_else(|| misplaced(signal))
+}
+
+/// [`next_input`] of a vector input.
+#[inline(always)]
+fn vector<'a, V: Copy + PartialEq>(
+    parts: &mut InOrder<'a, ControllerVar<V>, &'a [f64]>,
+    signal: InputSignal,
+) -> ModelResult<Vector3<f64>> {
+    next_input(parts, signal, 3).map(Vector3::from_column_slice)
+}
+
+#[cold]
+fn misplaced(signal: InputSignal) -> ModelError {
+    ModelError::error(format!("{signal:?} is not the input signal in its place"))
 }
 
 /// The refusal of a step that would commit more than [`MAX_SAMPLES_PER_STEP`] samples.
@@ -136,42 +154,28 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
     }
 
     fn f64_inputs_written(&mut self, layout: &BlockLayout<Self::Var>) -> ModelResult<()> {
-        let input = self.sampled.input_mut();
-        let ControllerInput { x, v, r, omega, reference: f } = input;
-        // Every input in table order with its place (a test checks it): the inputs are taken
-        // over in one pass, without looking each one up, whose dispatch the processor failed
-        // to predict.
-        let places: [(InputSignal, Place); 13] = [
-            (InputSignal::X, Place::Vector(x)),
-            (InputSignal::V, Place::Vector(v)),
-            (InputSignal::R, Place::Matrix(r)),
-            (InputSignal::Omega, Place::Vector(omega)),
-            (InputSignal::Xd, Place::Vector(&mut f.x)),
-            (InputSignal::Vd, Place::Vector(&mut f.v)),
-            (InputSignal::Ad, Place::Vector(&mut f.a)),
-            (InputSignal::Jd, Place::Vector(&mut f.j)),
-            (InputSignal::Sd, Place::Vector(&mut f.s)),
-            (InputSignal::B1d, Place::Vector(&mut f.b1)),
-            (InputSignal::Db1d, Place::Vector(&mut f.db1)),
-            (InputSignal::D2b1d, Place::Vector(&mut f.d2b1)),
-            (InputSignal::Yawd, Place::Scalar(&mut f.yaw)),
-        ];
-        let mut parts = layout.parts(&self.input_block);
-        for (signal, place) in places {
-            let Some((ControllerVar::Input(var), values)) = parts.next() else {
-                return Err(ModelError::error(format!("{signal:?} is not the input signal in its place")));
-            };
-            match (var == signal, place, values) {
-                (true, Place::Vector(to), &[x, y, z]) => *to = [x, y, z].into(),
-                (true, Place::Matrix(to), values) if values.len() == 9 => *to = Matrix3::from_row_slice(values),
-                (true, Place::Scalar(to), &[value]) => *to = value,
-                _ => return Err(ModelError::error(format!("{var:?} is not the input signal in its place"))),
-            }
+        let ControllerInput { x, v, r, omega, reference: f } = self.sampled.input_mut();
+        let mut parts = layout.in_order(&self.input_block);
+        let p = &mut parts;
+        // Every input in table order (a test checks it), taken over in straight-line code: a loop
+        // over a list of their places cost several times the copies.
+        *x = vector(p, InputSignal::X)?;
+        *v = vector(p, InputSignal::V)?;
+        *r = next_input(p, InputSignal::R, 9).map(Matrix3::from_row_slice)?;
+        *omega = vector(p, InputSignal::Omega)?;
+        f.x = vector(p, InputSignal::Xd)?;
+        f.v = vector(p, InputSignal::Vd)?;
+        f.a = vector(p, InputSignal::Ad)?;
+        f.j = vector(p, InputSignal::Jd)?;
+        f.s = vector(p, InputSignal::Sd)?;
+        f.b1 = vector(p, InputSignal::B1d)?;
+        f.db1 = vector(p, InputSignal::Db1d)?;
+        f.d2b1 = vector(p, InputSignal::D2b1d)?;
+        f.yaw = next_input(p, InputSignal::Yawd, 1)?[0];
+        if !parts.is_done() {
+            return Err(ModelError::error("the block of inputs holds more than the input signals"));
         }
-        match parts.next() {
-            None => Ok(()),
-            Some((var, _)) => Err(ModelError::error(format!("{var:?} is not an input signal"))),
-        }
+        Ok(())
     }
 
     fn get_i32(&mut self, var: Self::Var, _i: usize) -> ModelResult<i32> {
