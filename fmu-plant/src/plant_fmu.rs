@@ -120,15 +120,34 @@ fn is_output(var: Var) -> bool {
     VARIABLES.iter().any(|v| v.id == var && v.causality == Causality::Output)
 }
 
-/// Where the plant's inputs keep input `var`; `None` if `var` is not an input (a test checks
-/// it against the table).
-fn input_part(var: Var) -> Option<fn(&mut PlantInputs) -> &mut [f64]> {
-    Some(match var {
-        Var::RotorSpeedCmd => |i| i.rotor_speed_cmd.as_mut_slice(),
-        Var::ForceExt => |i| i.force_ext.as_mut_slice(),
-        Var::TorqueExt => |i| i.torque_ext.as_mut_slice(),
-        _ => return None,
-    })
+/// Hands every Float64 input in table order to `each`, with where the plant's inputs keep it
+/// (a test checks it against the table).
+#[inline(always)]
+fn each_input<'i>(
+    i: &'i mut PlantInputs,
+    mut each: impl FnMut(Var, &'i mut [f64]) -> ModelResult<()>,
+) -> ModelResult<()> {
+    each(Var::RotorSpeedCmd, i.rotor_speed_cmd.as_mut_slice())?;
+    each(Var::ForceExt, i.force_ext.as_mut_slice())?;
+    each(Var::TorqueExt, i.torque_ext.as_mut_slice())
+}
+
+/// Where the plant's inputs keep input `var` (see [`each_input`]); `None` if `var` is not an
+/// input.
+fn input_values(i: &mut PlantInputs, var: Var) -> Option<&mut [f64]> {
+    let mut found = None;
+    let _ = each_input(i, |id, values| {
+        if id == var {
+            found = Some(values);
+        }
+        Ok(())
+    });
+    found
+}
+
+/// Whether `var` is an input, as the table says (a search, for the element path only).
+fn is_input(var: Var) -> bool {
+    VARIABLES.iter().any(|v| v.id == var && v.causality == Causality::Input)
 }
 
 /// Reads elements `first..first + values.len()` (row-major for matrices) of an output kept as
@@ -171,8 +190,8 @@ fn float_slot<'a>(
     i: usize,
 ) -> ModelResult<&'a mut f64> {
     use Var::*;
-    if let Some(part) = input_part(var) {
-        return part(inputs).get_mut(i).ok_or_else(|| out_of_range(i));
+    if let Some(values) = input_values(inputs, var) {
+        return values.get_mut(i).ok_or_else(|| out_of_range(i));
     }
     let v = &mut params.vehicle;
     let w = &mut params.wind;
@@ -290,9 +309,25 @@ impl PlantFmu {
         Ok((layout, spec))
     }
 
+    /// [`PlantFmu::changed`] for the inputs, all at once.
+    fn inputs_changed(&mut self) -> ModelResult<()> {
+        self.forget_outputs();
+        if !self.initialized {
+            self.plant = None;
+            return Ok(());
+        }
+        let plant =
+            self.plant.as_mut().ok_or_else(|| ModelError::error("the plant is missing after initialisation"))?;
+        plant.inputs = self.inputs.clone();
+        Ok(())
+    }
+
     /// Something was set: before initialisation ends the plant is rebuilt on the next read;
     /// afterwards inputs and tunable parameters go straight to the running plant.
     fn changed(&mut self, var: Var) -> ModelResult<()> {
+        if is_input(var) {
+            return self.inputs_changed();
+        }
         self.forget_outputs();
         if !self.initialized {
             self.plant = None;
@@ -302,7 +337,6 @@ impl PlantFmu {
             return Err(ModelError::error("the plant is missing after initialisation"));
         };
         match var {
-            input if input_part(input).is_some() => plant.inputs = self.inputs.clone(),
             Var::WindGain => plant
                 .set_wind_gain(self.params.wind.gain)
                 .map_err(|e| ModelError::invalid_parameter(&e.name, &e.value, e.why))?,
@@ -381,23 +415,30 @@ impl Model for PlantFmu {
         // set call then copies only the values it writes, not every input twice.
         if self.input_block.is_empty() {
             let mut block = std::mem::take(&mut self.input_block);
-            for (var, slot) in layout.parts_mut(layout.sized(&mut block)) {
-                copy_values(input_part(var)?(&mut self.inputs), slot);
-            }
+            let mut parts = layout.in_order_mut(layout.sized(&mut block));
+            let filled = each_input(&mut self.inputs, |var, values| {
+                copy_values(values, parts.take(var, values.len()).ok_or_else(|| not_of_type(var, "Float64 input"))?);
+                Ok(())
+            });
+            (filled.is_ok() && parts.is_done()).then_some(())?;
             self.input_block = block;
         }
         Some(&mut self.input_block)
     }
 
     fn f64_inputs_written(&mut self, layout: &BlockLayout<Var>) -> ModelResult<()> {
-        let mut last = None;
-        for (var, values) in layout.parts(&self.input_block) {
-            let part = input_part(var).ok_or_else(|| not_of_type(var, "Float64 input"))?;
-            copy_values(values, part(&mut self.inputs));
-            last = Some(var);
+        let mut parts = layout.in_order(&self.input_block);
+        // Taken in table order in straight-line code: looking each input up cost an indirect
+        // call per input.
+        each_input(&mut self.inputs, |var, values| {
+            copy_values(parts.take(var, values.len()).ok_or_else(|| not_of_type(var, "Float64 input"))?, values);
+            Ok(())
+        })?;
+        if !parts.is_done() {
+            return Err(ModelError::error("the Float64 inputs differ from those of the table"));
         }
         // Every input goes to the plant the same way: one pass for them all.
-        last.map_or(Ok(()), |var| self.changed(var))
+        self.inputs_changed()
     }
 
     fn get_i32(&mut self, var: Var, _index: usize) -> ModelResult<i32> {
@@ -476,16 +517,21 @@ mod part_tests {
             let part = outputs.as_ref().ok().and_then(|o| output_part(o, v.id)).map(|(part, _)| part.len());
             assert_eq!(part, (float && v.causality == Causality::Output).then(|| v.len()), "{:?}", v.id);
             assert_eq!(is_output(v.id), v.causality == Causality::Output, "{:?}", v.id);
-            assert_eq!(input_part(v.id).is_some(), float && v.causality == Causality::Input, "{:?}", v.id);
-            if let Some(part) = input_part(v.id) {
-                assert_eq!(part(&mut PlantInputs::default()).len(), v.len(), "{:?}", v.id);
-            }
+            let mut inputs = PlantInputs::default();
+            let part = input_values(&mut inputs, v.id).map(|part| part.len());
+            assert_eq!(part, (float && v.causality == Causality::Input).then(|| v.len()), "{:?}", v.id);
+            assert_eq!(is_input(v.id), v.causality == Causality::Input, "{:?}", v.id);
         }
         // The block is filled in table order.
         let outputs = PlantFmu::new(&InstanceContext::default()).and_then(|mut m| m.outputs().cloned()).unwrap();
         let mut listed = Vec::new();
         each_output(&outputs, |id, _, _| Ok(listed.push(id))).unwrap();
         let layout = BlockLayout::new(VARIABLES, Causality::Output);
+        let table: Vec<Var> = layout.parts(&vec![0.0; layout.len()]).map(|(var, _)| var).collect();
+        assert_eq!(listed, table);
+        let mut listed = Vec::new();
+        each_input(&mut PlantInputs::default(), |id, _| Ok(listed.push(id))).unwrap();
+        let layout = BlockLayout::new(VARIABLES, Causality::Input);
         let table: Vec<Var> = layout.parts(&vec![0.0; layout.len()]).map(|(var, _)| var).collect();
         assert_eq!(listed, table);
     }
