@@ -525,12 +525,20 @@ mod part_tests {
         // The block is filled in table order.
         let outputs = PlantFmu::new(&InstanceContext::default()).and_then(|mut m| m.outputs().cloned()).unwrap();
         let mut listed = Vec::new();
-        each_output(&outputs, |id, _, _| Ok(listed.push(id))).unwrap();
+        each_output(&outputs, |id, _, _| {
+            listed.push(id);
+            Ok(())
+        })
+        .unwrap();
         let layout = BlockLayout::new(VARIABLES, Causality::Output);
         let table: Vec<Var> = layout.parts(&vec![0.0; layout.len()]).map(|(var, _)| var).collect();
         assert_eq!(listed, table);
         let mut listed = Vec::new();
-        each_input(&mut PlantInputs::default(), |id, _| Ok(listed.push(id))).unwrap();
+        each_input(&mut PlantInputs::default(), |id, _| {
+            listed.push(id);
+            Ok(())
+        })
+        .unwrap();
         let layout = BlockLayout::new(VARIABLES, Causality::Input);
         let table: Vec<Var> = layout.parts(&vec![0.0; layout.len()]).map(|(var, _)| var).collect();
         assert_eq!(listed, table);
