@@ -98,6 +98,12 @@ pub struct InOrder<'a, V: 'static, B> {
 }
 
 impl<V: Copy + PartialEq, B> InOrder<'_, V, B> {
+    /// Whether the next part is `var` with `len` values (skipping it).
+    #[inline(always)]
+    pub fn next_is(&mut self, var: V, len: usize) -> bool {
+        self.next_range(var, len).is_some()
+    }
+
     #[inline(always)]
     fn next_range(&mut self, var: V, len: usize) -> Option<Range<usize>> {
         let (id, range) = self.parts.next()?;

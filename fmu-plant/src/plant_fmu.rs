@@ -55,6 +55,9 @@ pub struct PlantFmu {
     output_block: Vec<f64>,
     #[serde(skip)]
     output_block_filled: bool,
+    /// Whether the outputs, as [`each_output`] lists them, were found to be the block's parts.
+    #[serde(skip)]
+    outputs_in_order: bool,
     /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]); empty
     /// until filled from the inputs, emptied when an input is set element by element.
     #[serde(skip)]
@@ -269,21 +272,32 @@ impl PlantFmu {
         let (Some(values), block) = (&self.outputs, &mut self.output_block) else {
             return Err(ModelError::error("the outputs could not be computed"));
         };
-        let mut parts = layout.in_order_mut(layout.sized(block));
-        // Taken in table order: looking each output up, or walking a list of them in a loop,
-        // cost several times the copies.
+        let block = layout.sized(block);
+        // Checked once: the layout of the table never changes, and checking each part at every
+        // fill cost more than the copies.
+        if !self.outputs_in_order {
+            let mut parts = layout.in_order(block);
+            each_output(values, |var, storage, _| {
+                parts
+                    .next_is(var, storage.len())
+                    .then_some(())
+                    .ok_or_else(|| not_of_type(var, "Float64 output in table order"))
+            })?;
+            if !parts.is_done() {
+                return Err(ModelError::error("the Float64 outputs differ from those of the table"));
+            }
+            self.outputs_in_order = true;
+        }
+        let mut rest = block;
         each_output(
             values,
             #[inline(always)]
-            |var, storage, matrix| {
-                let slot =
-                    parts.take(var, storage.len()).ok_or_else(|| not_of_type(var, "Float64 output in table order"))?;
+            |_, storage, matrix| {
+                let (slot, tail) = std::mem::take(&mut rest).split_at_mut(storage.len());
+                rest = tail;
                 read_output((storage, matrix), 0, slot)
             },
         )?;
-        if !parts.is_done() {
-            return Err(ModelError::error("the Float64 outputs differ from those of the table"));
-        }
         Ok(())
     }
 
@@ -373,6 +387,7 @@ impl Model for PlantFmu {
             outputs: None,
             output_block: Vec::new(),
             output_block_filled: false,
+            outputs_in_order: false,
             input_block: Vec::new(),
         })
     }
