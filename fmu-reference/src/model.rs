@@ -56,6 +56,10 @@ pub struct ReferenceFmu {
     output_block: Vec<f64>,
     #[serde(skip)]
     output_block_filled: bool,
+    /// Whether the outputs, as [`each_flat_part`] lists them, were found to be the block's
+    /// parts.
+    #[serde(skip)]
+    outputs_in_order: bool,
 }
 
 /// The flat outputs at time `at`.
@@ -211,6 +215,7 @@ impl Model for ReferenceFmu {
             cache: None,
             output_block: Vec::new(),
             output_block_filled: false,
+            outputs_in_order: false,
         })
     }
 
@@ -239,23 +244,33 @@ impl Model for ReferenceFmu {
         // A new time calls for a new block.
         self.evaluated()?;
         if let (false, Some(Evaluated { flat, .. })) = (self.output_block_filled, &self.cache) {
-            let mut parts = layout.in_order_mut(layout.sized(&mut self.output_block));
-            // Taken in table order: looking each output up, or walking a list of them in a loop,
-            // cost several times the copies.
+            let block = layout.sized(&mut self.output_block);
+            // Checked once: the layout of the table never changes, and checking each part at
+            // every fill cost more than the copies.
+            if !self.outputs_in_order {
+                let mut parts = layout.in_order(block);
+                each_flat_part(flat, |var, part| {
+                    parts
+                        .next_is(var, part.len())
+                        .then_some(())
+                        .ok_or_else(|| ModelError::error(format!("{var:?} is not the flat output in its place")))
+                })?;
+                if !parts.is_done() {
+                    return Err(ModelError::error("the outputs differ from those of the table"));
+                }
+                self.outputs_in_order = true;
+            }
+            let mut rest = block;
             each_flat_part(
                 flat,
                 #[inline(always)]
-                |var, part| {
-                    let values = parts
-                        .take(var, part.len())
-                        .ok_or_else(|| ModelError::error(format!("{var:?} is not the flat output in its place")))?;
+                |_, part| {
+                    let (values, tail) = std::mem::take(&mut rest).split_at_mut(part.len());
+                    rest = tail;
                     copy_values(part, values);
                     Ok(())
                 },
             )?;
-            if !parts.is_done() {
-                return Err(ModelError::error("the outputs differ from those of the table"));
-            }
             self.output_block_filled = true;
         }
         Ok(Some(&self.output_block))
