@@ -56,12 +56,19 @@ impl<V: Copy + PartialEq + 'static> BlockLayout<V> {
     /// The parts of `block` (which must be [`BlockLayout::len`] long) to read in table order
     /// (see [`InOrder`]).
     pub fn in_order<'a>(&'a self, block: &'a [f64]) -> InOrder<'a, V, &'a [f64]> {
-        InOrder { parts: self.parts.iter(), block }
+        InOrder { parts: self.parts.iter(), block, known: false }
+    }
+
+    /// [`BlockLayout::in_order`] for a model that found its list to be the layout's before
+    /// ([`InOrder::is_done`] after taking every part): the parts are taken one after another
+    /// without checking each again.
+    pub fn in_order_known<'a>(&'a self, block: &'a [f64]) -> InOrder<'a, V, &'a [f64]> {
+        InOrder { parts: [].iter(), block, known: true }
     }
 
     /// [`BlockLayout::in_order`] to fill.
     pub fn in_order_mut<'a>(&'a self, block: &'a mut [f64]) -> InOrder<'a, V, &'a mut [f64]> {
-        InOrder { parts: self.parts.iter(), block }
+        InOrder { parts: self.parts.iter(), block, known: false }
     }
 
     /// Each variable of the block with its values in `block` (which must be [`BlockLayout::len`]
@@ -95,6 +102,8 @@ impl<V: Copy + PartialEq + 'static> BlockLayout<V> {
 pub struct InOrder<'a, V: 'static, B> {
     parts: std::slice::Iter<'a, (V, Range<usize>)>,
     block: B,
+    /// Whether the parts are known to be the ones taken, the next at the front of `block`.
+    known: bool,
 }
 
 impl<V: Copy + PartialEq, B> InOrder<'_, V, B> {
@@ -120,6 +129,11 @@ impl<'a, V: Copy + PartialEq> InOrder<'a, V, &'a [f64]> {
     /// The values of the next part, if it is `var` with `len` values.
     #[inline(always)]
     pub fn take(&mut self, var: V, len: usize) -> Option<&'a [f64]> {
+        if self.known {
+            let (values, rest) = self.block.split_at_checked(len)?;
+            self.block = rest;
+            return Some(values);
+        }
         let range = self.next_range(var, len)?;
         self.block.get(range)
     }

@@ -29,6 +29,10 @@ pub struct SampledControllerFmu<S: ControllerSpec> {
     /// until filled from the inputs, emptied when an input is set element by element.
     #[serde(skip)]
     input_block: Vec<f64>,
+    /// Whether the input signals, as [`Model::f64_inputs_written`] takes them, were found to be
+    /// the block's parts.
+    #[serde(skip)]
+    inputs_in_order: bool,
 }
 
 impl<S: ControllerSpec> SampledControllerFmu<S> {
@@ -103,6 +107,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
             start_time: 0.0,
             sampled,
             input_block: Vec::new(),
+            inputs_in_order: false,
         })
     }
 
@@ -155,7 +160,12 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
 
     fn f64_inputs_written(&mut self, layout: &BlockLayout<Self::Var>) -> ModelResult<()> {
         let ControllerInput { x, v, r, omega, reference: f } = self.sampled.input_mut();
-        let mut parts = layout.in_order(&self.input_block);
+        // Checked at the first call only: the layout of the table never changes, and checking
+        // each part at every set call cost more than the copies.
+        let mut parts = match self.inputs_in_order {
+            true => layout.in_order_known(&self.input_block),
+            false => layout.in_order(&self.input_block),
+        };
         let p = &mut parts;
         // Every input in table order (a test checks it), taken over in straight-line code: a loop
         // over a list of their places cost several times the copies.
@@ -175,6 +185,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
         if !parts.is_done() {
             return Err(ModelError::error("the block of inputs holds more than the input signals"));
         }
+        self.inputs_in_order = true;
         Ok(())
     }
 
