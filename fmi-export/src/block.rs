@@ -192,6 +192,12 @@ mod tests {
         assert!(in_order.is_done());
         let mut in_order = outputs.in_order(&block);
         assert_eq!((in_order.take('z', 1), in_order.take('y', 4)), (None, None), "y comes first");
+        let mut in_order = outputs.in_order(&block);
+        assert!(in_order.next_is('y', 4) && in_order.next_is('z', 1) && in_order.is_done());
+        // Once known, the parts follow each other from the start.
+        let mut known = outputs.in_order_known(&block);
+        assert_eq!((known.take('y', 4), known.take('z', 1)), (Some(&block[..4]), Some(&block[4..])));
+        assert_eq!(known.take('z', 1), None, "nothing is left");
         let lens: Vec<(char, usize)> = outputs.parts(&block).map(|(var, v)| (var, v.len())).collect();
         assert_eq!(lens, [('y', 4), ('z', 1)]);
         for len in 0..10 {
