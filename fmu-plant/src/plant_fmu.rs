@@ -58,6 +58,9 @@ pub struct PlantFmu {
     /// Whether the outputs, as [`each_output`] lists them, were found to be the block's parts.
     #[serde(skip)]
     outputs_in_order: bool,
+    /// Whether the inputs, as [`each_input`] lists them, were found to be the block's parts.
+    #[serde(skip)]
+    inputs_in_order: bool,
     /// The inputs lent to the layer to write a set call into ([`Model::f64_inputs`]); empty
     /// until filled from the inputs, emptied when an input is set element by element.
     #[serde(skip)]
@@ -388,6 +391,7 @@ impl Model for PlantFmu {
             output_block: Vec::new(),
             output_block_filled: false,
             outputs_in_order: false,
+            inputs_in_order: false,
             input_block: Vec::new(),
         })
     }
@@ -442,9 +446,13 @@ impl Model for PlantFmu {
     }
 
     fn f64_inputs_written(&mut self, layout: &BlockLayout<Var>) -> ModelResult<()> {
-        let mut parts = layout.in_order(&self.input_block);
-        // Taken in table order in straight-line code: looking each input up cost an indirect
-        // call per input.
+        // Taken in table order in straight-line code, checked at the first call only: looking
+        // each input up cost an indirect call per input, checking each at every call more than
+        // the copies.
+        let mut parts = match self.inputs_in_order {
+            true => layout.in_order_known(&self.input_block),
+            false => layout.in_order(&self.input_block),
+        };
         each_input(&mut self.inputs, |var, values| {
             copy_values(parts.take(var, values.len()).ok_or_else(|| not_of_type(var, "Float64 input"))?, values);
             Ok(())
@@ -452,6 +460,7 @@ impl Model for PlantFmu {
         if !parts.is_done() {
             return Err(ModelError::error("the Float64 inputs differ from those of the table"));
         }
+        self.inputs_in_order = true;
         // Every input goes to the plant the same way: one pass for them all.
         self.inputs_changed()
     }
