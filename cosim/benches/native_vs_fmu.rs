@@ -11,39 +11,14 @@
 //! The FMUs are read from `dist/` at the repository root (`cargo run --release -p
 //! fmu-package` writes them), or from the folder in `FMU_DIST`.
 
-use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
 use cosim::flight_bench::{self, BenchError, FlightFmus, FmiVersion, Rows, Stats};
 
-/// The system allocator, counting allocations.
-struct CountingAllocator;
-
-static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
-
-// SAFETY: forwards to the system allocator; counting touches no heap memory.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        // SAFETY: forwarded.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        // SAFETY: forwarded.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
 #[global_allocator]
-static ALLOCATOR: CountingAllocator = CountingAllocator;
+static ALLOCATOR: counting_allocator::CountingAllocator = counting_allocator::CountingAllocator;
 
 const WARMUP: usize = 5;
 const REPEAT: usize = 30;
@@ -63,11 +38,11 @@ fn report(label: &str, s: &Stats) {
     );
 }
 
-/// Allocations made by `run`.
+/// Allocations made by `run` (on this thread, where it runs).
 fn allocations_of(run: impl FnOnce() -> Result<(), BenchError>) -> Result<u64, BenchError> {
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = counting_allocator::allocations();
     run()?;
-    Ok(ALLOCATIONS.load(Ordering::Relaxed) - before)
+    Ok(counting_allocator::allocations() - before)
 }
 
 fn bench() -> Result<(), Box<dyn std::error::Error>> {

@@ -2,8 +2,7 @@
 //! stepping loop, which must not allocate. Counted by this test binary's global allocator, per
 //! thread, so tests running in parallel do not disturb the count.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use counting_allocator::allocations;
 
 use nalgebra::Vector3;
 use quadrotor::control::{
@@ -12,38 +11,8 @@ use quadrotor::control::{
 };
 use quadrotor::reference::analytic::Helix;
 
-/// The system allocator, counting the calling thread's allocations.
-pub struct CountingAllocator;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards to the system allocator; the counter is a const-initialised thread-local
-// without destructor, so touching it never allocates.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
 #[global_allocator]
-static COUNTING: CountingAllocator = CountingAllocator;
-
-fn allocations() -> u64 {
-    ALLOCATIONS.with(Cell::get)
-}
+static ALLOCATOR: counting_allocator::CountingAllocator = counting_allocator::CountingAllocator;
 
 /// Allocations of 200 samples of `law` at 50 Hz following the helix from a point off it:
 /// inputs set, output read, step, as an FMU does each communication step.
@@ -60,14 +29,6 @@ fn allocations_of_samples<C: DiscreteController<Input = ControllerInput>>(law: C
         sampled.step(period);
     }
     allocations() - before
-}
-
-#[test]
-fn the_counter_sees_allocations() {
-    let before = allocations();
-    let v = std::hint::black_box(vec![1u8; 10]);
-    assert_eq!(allocations() - before, 1);
-    drop(v);
 }
 
 #[test]

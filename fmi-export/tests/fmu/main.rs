@@ -19,4 +19,4 @@ mod threads;
 fmi_export::export_fmu!(model::Dahlquist);
 
 #[global_allocator]
-static ALLOCATOR: no_alloc::CountingAllocator = no_alloc::CountingAllocator;
+static ALLOCATOR: counting_allocator::CountingAllocator = counting_allocator::CountingAllocator;

@@ -3,8 +3,7 @@
 //! Counted by the test binary's global allocator, per thread, so parallel tests do not
 //! disturb the count. Also: a set call the model refuses halfway changes no variable.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use counting_allocator::allocations;
 
 use fmi_export::fmi2::Fmi2Status;
 use fmi_export::fmi3::Fmi3Status;
@@ -12,44 +11,6 @@ use fmi_export::fmi3::Fmi3Status;
 use crate::drive::*;
 use crate::importer::Log;
 use crate::*;
-
-/// The system allocator, counting allocations of the calling thread.
-pub struct CountingAllocator;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards to the system allocator; the counter is a const-initialised thread-local
-// without destructor, so touching it never allocates.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-fn allocations() -> u64 {
-    ALLOCATIONS.with(Cell::get)
-}
-
-#[test]
-fn the_counter_sees_allocations() {
-    let before = allocations();
-    let v = std::hint::black_box(vec![1u8; 10]);
-    assert_eq!(allocations() - before, 1);
-    drop(v);
-}
 
 #[test]
 fn fmi3_stepping_does_not_allocate() {

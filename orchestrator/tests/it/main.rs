@@ -20,4 +20,4 @@ mod stepwise;
 mod unique_names;
 
 #[global_allocator]
-static ALLOCATOR: no_alloc::CountingAllocator = no_alloc::CountingAllocator;
+static ALLOCATOR: counting_allocator::CountingAllocator = counting_allocator::CountingAllocator;

@@ -3,42 +3,11 @@
 //! initialisation and the summary). Counted by this test binary's global allocator, per
 //! thread, so tests running in parallel do not disturb the count.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use counting_allocator::allocations;
 
 use orchestrator::{Algorithm, Observer, Timing};
 
 use crate::mock_slave::sampled_loop;
-
-/// The system allocator, counting the calling thread's allocations.
-pub struct CountingAllocator;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards to the system allocator; the counter is a const-initialised thread-local
-// without destructor, so touching it never allocates.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        // SAFETY: forwarded.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-fn allocations() -> u64 {
-    ALLOCATIONS.with(Cell::get)
-}
 
 /// Keeps the last row only, in a buffer sized at the start.
 #[derive(Default)]
@@ -102,14 +71,6 @@ fn allocations_of(algorithm: Algorithm, ticks: u32, in_pieces: bool) -> (u64, u6
         execution.finish(Ok(()), &mut observers).expect("finish");
     }
     (allocations() - before, last.rows)
-}
-
-#[test]
-fn the_counter_sees_allocations() {
-    let before = allocations();
-    let v = std::hint::black_box(vec![1u8; 10]);
-    assert_eq!(allocations() - before, 1);
-    drop(v);
 }
 
 #[test]
