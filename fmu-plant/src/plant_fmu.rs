@@ -326,16 +326,24 @@ impl PlantFmu {
         Ok((layout, spec))
     }
 
-    /// [`PlantFmu::changed`] for the inputs, all at once.
-    fn inputs_changed(&mut self) -> ModelResult<()> {
+    /// Forgets the outputs, and hands out the running plant for a change to go straight to
+    /// it; `None` before initialisation ends, when the plant is dropped to be rebuilt on the
+    /// next read.
+    fn running_plant(&mut self) -> ModelResult<Option<&mut Plant>> {
         self.forget_outputs();
         if !self.initialized {
             self.plant = None;
-            return Ok(());
+            return Ok(None);
         }
-        let plant =
-            self.plant.as_mut().ok_or_else(|| ModelError::error("the plant is missing after initialisation"))?;
-        plant.inputs = self.inputs.clone();
+        self.plant.as_mut().map(Some).ok_or_else(|| ModelError::error("the plant is missing after initialisation"))
+    }
+
+    /// [`PlantFmu::changed`] for the inputs, all at once.
+    fn inputs_changed(&mut self) -> ModelResult<()> {
+        let inputs = self.inputs.clone();
+        if let Some(plant) = self.running_plant()? {
+            plant.inputs = inputs;
+        }
         Ok(())
     }
 
@@ -345,20 +353,16 @@ impl PlantFmu {
         if is_input(var) {
             return self.inputs_changed();
         }
-        self.forget_outputs();
-        if !self.initialized {
-            self.plant = None;
+        let (wind_gain, torque_dist) = (self.params.wind.gain, self.params.torque_dist);
+        let Some(plant) = self.running_plant()? else {
             return self.check_alone(var);
-        }
-        let Some(plant) = self.plant.as_mut() else {
-            return Err(ModelError::error("the plant is missing after initialisation"));
         };
         match var {
-            Var::WindGain => plant
-                .set_wind_gain(self.params.wind.gain)
-                .map_err(|e| ModelError::invalid_parameter(&e.name, &e.value, e.why))?,
+            Var::WindGain => {
+                plant.set_wind_gain(wind_gain).map_err(|e| ModelError::invalid_parameter(&e.name, &e.value, e.why))?
+            }
             Var::TorqueDist => plant
-                .set_torque_dist(self.params.torque_dist)
+                .set_torque_dist(torque_dist)
                 .map_err(|e| ModelError::invalid_parameter(&e.name, &e.value, e.why))?,
             other => return Err(ModelError::error(format!("{other:?} cannot change after initialisation"))),
         }
