@@ -1,13 +1,38 @@
-//! Any text as a modelDescription.xml: an error or a description, never a panic, and every
-//! array size it accepts within the documented limits.
+//! Any text as a modelDescription.xml: an error or a description, never a panic, every array
+//! size it accepts within the documented limits, and the same result when its lists are read
+//! on two threads from the middle one of its elements on.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
 use orchestrator::import::description::{ModelDescription, MAX_ELEMENTS_PER_VARIABLE};
 
+/// A parse's result as text: the description (all of it but its lookups), or the message.
+fn outcome(result: &orchestrator::Result<ModelDescription>) -> String {
+    match result {
+        Ok(md) => format!(
+            "{:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
+            md.fmi_version,
+            md.model_name,
+            md.token,
+            md.description,
+            md.co_simulation,
+            md.default_experiment,
+            md.log_categories,
+            md.variables,
+            md.outputs
+        ),
+        Err(e) => format!("error: {}", e.message()),
+    }
+}
+
 fuzz_target!(|data: &[u8]| {
     let Ok(xml) = std::str::from_utf8(data) else { return };
-    if let Ok(md) = ModelDescription::parse(xml) {
+    let parsed = ModelDescription::parse(xml);
+    let elements: Vec<usize> = xml.match_indices('<').map(|(at, _)| at).collect();
+    if let Some(&middle) = elements.get(elements.len() / 2) {
+        assert_eq!(outcome(&ModelDescription::parse_split_at(xml, middle)), outcome(&parsed), "split at byte {middle}");
+    }
+    if let Ok(md) = parsed {
         for i in 0..md.variables.len() {
             if let Ok(n) = md.element_count(i) {
                 assert!(n <= MAX_ELEMENTS_PER_VARIABLE);

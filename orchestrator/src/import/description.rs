@@ -1,11 +1,13 @@
 //! A lenient reader of `modelDescription.xml` for FMI 2.0 and 3.0, producing one version-neutral
 //! description. Unknown elements and attributes are ignored; only what the master needs is kept.
 
+mod ahead;
 mod name;
 mod plain_attributes;
 
 use std::borrow::Cow;
 use std::collections::HashMap;
+use std::sync::atomic::AtomicUsize;
 use std::sync::OnceLock;
 
 use quick_xml::events::attributes::{AttrError, Attribute};
@@ -16,6 +18,7 @@ use super::name_index::NameIndex;
 use crate::error::{Error, ErrorKind, Result};
 use crate::hash::{fast_map, FastMap};
 
+use ahead::{ReadAhead, Split};
 pub use fmi_types::{Causality, FmiVersion, Variability};
 pub use name::Name;
 
@@ -426,18 +429,26 @@ impl ModelDescription {
 
     /// Parses the text of a modelDescription.xml.
     pub fn parse(xml: &str) -> Result<ModelDescription> {
-        let variables = Vec::with_capacity(variables_upper_bound(xml));
-        super::huge_pages::advise(&variables);
-        Parser { variables, ..Parser::default() }.run(xml)
+        Parser { variables: table_for(xml), ..Parser::default() }.run(xml, Split::Auto)
+    }
+
+    /// Parses `xml` as [`ModelDescription::parse`] does, but with the variables or outputs
+    /// from byte `at` on (if it begins an element of their list) read by a second thread,
+    /// whatever the document's length: to check that both readings give one result.
+    #[doc(hidden)]
+    pub fn parse_split_at(xml: &str, at: usize) -> Result<ModelDescription> {
+        Parser { variables: table_for(xml), ..Parser::default() }.run(xml, Split::At(at))
     }
 }
 
-/// About the number of variables of `xml`, to size their table once (growing it moved 200 MB
-/// for 10^6 variables): one per `valueReference=`, which FMI 3.0 outputs and dimensions also
-/// have, so at most a few times too many (pages of the table never written take no memory),
-/// and at most 2^21.
-fn variables_upper_bound(xml: &str) -> usize {
-    memchr::memmem::find_iter(xml.as_bytes(), b"valueReference=").take(1 << 21).count()
+/// An empty table of variables with room for those of `xml`, to size it once (growing it moved
+/// 200 MB for 10^6 variables): a variable element with its name and value reference takes more
+/// than 32 bytes, so room for one per 32 bytes, up to 2^21 (pages of the table never written
+/// take no memory; counting the variables took 30 ms for 10^6).
+fn table_for(xml: &str) -> Vec<Variable> {
+    let table = Vec::with_capacity((xml.len() / 32).min(1 << 21));
+    super::huge_pages::advise(&table);
+    table
 }
 
 fn md_error(message: impl Into<String>) -> Error {
@@ -717,37 +728,70 @@ struct Parser<'x> {
     // Elements of the arrays read so far, bounded by MAX_ELEMENTS_PER_FMU.
     array_elements: usize,
     current_type: Option<String>,
+    // For a part read ahead on another thread: its outputs as written, left for the parser to
+    // resolve.
+    raw_outputs: Option<Vec<(u64, Option<Vec<u64>>)>>,
 }
 
 impl<'x> Parser<'x> {
-    fn run(mut self, xml: &'x str) -> Result<ModelDescription> {
+    fn run(mut self, xml: &'x str, split: Split) -> Result<ModelDescription> {
         self.xml = xml;
         let mut reader = quick_xml::Reader::from_str(xml);
         let mut scratch = Scratch::default();
-        loop {
-            let event = reader
-                .read_event()
-                .map_err(|e| md_error(format!("malformed XML at byte {}: {e}", reader.buffer_position())))?;
-            match event {
-                Event::Start(e) => {
-                    let name = local_name(e.name().into_inner());
-                    self.element(name, &e, &mut scratch)?;
-                    self.stack.push(Parent::of(name));
+        // The bytes the reader was moved past, read by the other thread.
+        let mut skipped = 0;
+        let wanted = AtomicUsize::new(0);
+        std::thread::scope(|scope| {
+            let mut ahead = None;
+            let mut split = Some(split);
+            loop {
+                let at = reader.buffer_position() as usize + skipped;
+                if let Some(ahead) = ahead.as_mut().filter(|a: &&mut ReadAhead| a.next_from().is_some_and(|f| at >= f))
+                {
+                    if let Some(to) = ahead.hand_over(&mut self, at) {
+                        *reader.get_mut() = &xml.as_bytes()[to..];
+                        skipped += to - at;
+                    }
                 }
-                Event::Empty(e) => {
-                    let name = local_name(e.name().into_inner());
-                    self.element(name, &e, &mut scratch)?;
-                    self.close(name, &scratch)?;
+                let event = reader.read_event().map_err(|e| {
+                    md_error(format!("malformed XML at byte {}: {e}", reader.buffer_position() as usize + skipped))
+                })?;
+                if self.handle(event, &mut scratch)? {
+                    break;
                 }
-                Event::End(e) => {
-                    self.stack.pop();
-                    self.close(local_name(e.name().into_inner()), &scratch)?;
+                if self.stack.len() == 2 && self.stack[1] == Parent::ModelVariables {
+                    if let Some(split) = split.take() {
+                        let at = reader.buffer_position() as usize + skipped;
+                        ahead = ReadAhead::start(scope, &wanted, &self, at, split);
+                    }
                 }
-                Event::Eof => break,
-                _ => {}
             }
+            drop(ahead);
+            self.finish()
+        })
+    }
+
+    /// Reads `event`; true at the document's end.
+    fn handle(&mut self, event: Event<'x>, scratch: &mut Scratch<'x>) -> Result<bool> {
+        match event {
+            Event::Start(e) => {
+                let name = local_name(e.name().into_inner());
+                self.element(name, &e, scratch)?;
+                self.stack.push(Parent::of(name));
+            }
+            Event::Empty(e) => {
+                let name = local_name(e.name().into_inner());
+                self.element(name, &e, scratch)?;
+                self.close(name, scratch)?;
+            }
+            Event::End(e) => {
+                self.stack.pop();
+                self.close(local_name(e.name().into_inner()), scratch)?;
+            }
+            Event::Eof => return Ok(true),
+            _ => {}
         }
-        self.finish()
+        Ok(false)
     }
 
     fn element(&mut self, name: &str, e: &BytesStart<'x>, scratch: &mut Scratch<'x>) -> Result<()> {
@@ -922,6 +966,9 @@ impl<'x> Parser<'x> {
     /// variables read so far (variables are only ever added, so later that stays so), else
     /// once all are read.
     fn push_output(&mut self, key: u64, deps: Option<Vec<u64>>) {
+        if let Some(raw) = &mut self.raw_outputs {
+            return raw.push((key, deps));
+        }
         let resolved = self.resolve(key).filter(|_| deps.iter().flatten().all(|&k| self.resolve(k).is_some()));
         match resolved {
             Some(index) => {
