@@ -1,6 +1,8 @@
 //! CSV results streamed to disk: a header `time,<columns>` and one line per record instant,
 //! written through a `BufWriter` and flushed at the end, also when the run failed.
 
+mod float_text;
+
 use std::borrow::Cow;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -56,12 +58,12 @@ impl Observer for CsvRecorder {
     }
 
     fn record(&mut self, time: f64, values: &[f64]) -> Result<()> {
-        use std::fmt::Write as _;
         self.line.clear();
-        // `{}` prints the shortest text that reads back to the same double.
-        let _ = write!(self.line, "{time}");
-        for v in values {
-            let _ = write!(self.line, ",{v}");
+        // The shortest text that reads back to the same double, as `{}` prints it.
+        float_text::push(&mut self.line, time);
+        for &v in values {
+            self.line.push(',');
+            float_text::push(&mut self.line, v);
         }
         self.line.push('\n');
         self.out.write_all(self.line.as_bytes()).map_err(|e| Error::io(&self.path, "cannot write", e))

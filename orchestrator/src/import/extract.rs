@@ -41,8 +41,7 @@ pub fn extract(archive: &Path, size_limit: u64) -> Result<TempDir> {
 
 /// Like [`extract`], also handing the contents of the entry `kept` (a relative path, as
 /// `modelDescription.xml`; `None` if the archive has none) to `read`: read once while
-/// unpacking rather than read back from the folder (saves 0.2 s for a description of 140 MB),
-/// and read while another thread writes its file (writing 140 MB took 0.2 s of CPU).
+/// unpacking rather than read back from the folder (saves 0.2 s for a description of 140 MB).
 pub fn extract_reading<T>(
     archive: &Path,
     size_limit: u64,
@@ -54,8 +53,7 @@ pub fn extract_reading<T>(
         zip::ZipArchive::new(file).map_err(|e| archive_error(archive, format!("not a valid zip archive ({e})")))?;
     let dir = TempDir::new(FOLDER_PREFIX)?;
     let mut total: u64 = 0;
-    // The contents of `kept` and its file, created in turn with the others but written last.
-    let mut contents: Option<(Vec<u8>, std::fs::File, PathBuf)> = None;
+    let mut contents: Option<Vec<u8>> = None;
     for index in 0..zip.len() {
         let mut entry =
             zip.by_index(index).map_err(|e| archive_error(archive, format!("unreadable entry #{index} ({e})")))?;
@@ -86,11 +84,10 @@ pub fn extract_reading<T>(
         let written = if relative == kept && !kept.as_os_str().is_empty() {
             // The size the archive claims only sizes the buffer, within the budget and 256 MiB
             // (the buffer grows past a lie).
-            let mut bytes = Vec::with_capacity(claimed.min(remaining + 1).min(1 << 28) as usize);
-            super::huge_pages::advise(&bytes);
-            limited.read_to_end(&mut bytes).map_err(unpack_error)?;
+            let capacity = claimed.min(remaining + 1).min(1 << 28) as usize;
+            let bytes = read_writing(&mut limited, &out, capacity).map_err(unpack_error)?;
             let written = bytes.len() as u64;
-            contents = Some((bytes, out, target));
+            contents = Some(bytes);
             written
         } else {
             std::io::copy(&mut limited, &mut out).map_err(unpack_error)?
@@ -100,17 +97,68 @@ pub fn extract_reading<T>(
             return Err(archive_error(archive, format!("unpacked size exceeds the limit of {size_limit} bytes")));
         }
     }
-    let Some((bytes, out, target)) = contents else { return Ok((dir, read(None))) };
-    let write = || (&out).write_all(&bytes).map_err(|e| Error::io(&target, "cannot write", e));
-    let read = std::thread::scope(|scope| match std::thread::Builder::new().spawn_scoped(scope, write) {
-        Ok(writer) => {
-            let read = read(Some(&bytes));
-            writer.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)).map(|()| read)
-        }
-        // Without a thread to spare, the file is written first.
-        Err(_) => write().map(|()| read(Some(&bytes))),
-    })?;
+    let read = read(contents.as_deref());
     Ok((dir, read))
+}
+
+/// All of `entry`, of about `capacity` bytes, read into memory while another thread writes
+/// what is read so far to `file` (writing 140 MB took 0.15 s of CPU, now beside inflating
+/// instead of beside parsing).
+fn read_writing(entry: &mut impl Read, file: &std::fs::File, capacity: usize) -> std::io::Result<Vec<u8>> {
+    /// The bytes handed to the writer at a time.
+    const CHUNK: usize = 1 << 20;
+    let mut bytes = vec![0u8; capacity];
+    super::huge_pages::advise(&bytes);
+    let mut len = 0;
+    let mut full = true;
+    std::thread::scope(|scope| {
+        let (chunks, received) = std::sync::mpsc::channel::<&[u8]>();
+        let write = move || received.into_iter().try_for_each(|chunk| (&*file).write_all(chunk));
+        let writer = std::thread::Builder::new().name("unpack".into()).spawn_scoped(scope, write);
+        let mut rest = bytes.as_mut_slice();
+        while !rest.is_empty() {
+            let want = CHUNK.min(rest.len());
+            let n = fill(entry, &mut rest[..want])?;
+            let (chunk, tail) = std::mem::take(&mut rest).split_at_mut(n);
+            len += n;
+            match &writer {
+                Ok(_) => chunks.send(chunk).unwrap_or(()),
+                // Without a thread to spare, written here.
+                Err(_) => (&*file).write_all(chunk)?,
+            }
+            rest = tail;
+            if n < want {
+                full = false;
+                break;
+            }
+        }
+        drop(chunks);
+        match writer {
+            Ok(writer) => writer.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+            Err(_) => Ok(()),
+        }
+    })?;
+    bytes.truncate(len);
+    // Longer than the archive claimed.
+    if full {
+        entry.read_to_end(&mut bytes)?;
+        (&*file).write_all(&bytes[len..])?;
+    }
+    Ok(bytes)
+}
+
+/// Reads from `source` until `buffer` is full or the source ends; the bytes read.
+fn fill(source: &mut impl Read, buffer: &mut [u8]) -> std::io::Result<usize> {
+    let mut n = 0;
+    while n < buffer.len() {
+        match source.read(&mut buffer[n..]) {
+            Ok(0) => break,
+            Ok(k) => n += k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(n)
 }
 
 /// The contents of the file `wanted` (a relative path) of `archive`, read without unpacking
@@ -144,6 +192,19 @@ pub fn read_entry(archive: &Path, wanted: &Path, size_limit: u64) -> Result<Opti
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_entry_is_read_and_written_whatever_size_the_archive_claims() {
+        let dir = TempDir::new("read-writing").expect("dir");
+        let content: Vec<u8> = (0..(3 << 20) + 7).map(|i: u32| (i % 251) as u8).collect();
+        for claimed in [0, 10, 1 << 20, content.len(), content.len() + 1, 8 << 20] {
+            let path = dir.path().join(format!("entry-{claimed}"));
+            let file = std::fs::File::create(&path).expect("create");
+            let read = read_writing(&mut content.as_slice(), &file, claimed).expect("read");
+            assert!(read == content, "read back, {claimed} bytes claimed");
+            assert!(std::fs::read(&path).expect("file") == content, "written, {claimed} bytes claimed");
+        }
+    }
 
     #[test]
     fn relative_paths_pass_and_escaping_ones_are_refused() {

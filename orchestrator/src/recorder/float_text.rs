@@ -1,0 +1,181 @@
+//! The text Rust's `{}` gives a double: the shortest digits that read back to it, in plain
+//! decimal notation (`0.000001`, `100000000000000000000`, `-0`). Written from ryu's digits,
+//! laid out as `{}` lays them out: about three times faster than `{}`, whose formatting took a
+//! sixth of a run recording 10^6 outputs.
+//!
+//! Both find the shortest digits and, of those, the ones nearest the double. They differ only
+//! when two are equally near, a tie, which ryu breaks to even and `{}` upwards: then the double
+//! is written by `{}`. A tie needs an exact decimal value one digit longer than the shortest
+//! digits and ending in 5, so it is recognized from the double's bits.
+
+use std::fmt::Write;
+
+/// Appends to `out` the text `format!("{v}")` gives.
+pub(crate) fn push(out: &mut String, v: f64) {
+    if !v.is_finite() {
+        let _ = write!(out, "{v}");
+        return;
+    }
+    let mut buffer = ryu::Buffer::new();
+    // ryu writes `-`, then digits with a `.`, and `e` and an exponent for large and small values.
+    let text = buffer.format_finite(v);
+    let (negative, text) = match text.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, text),
+    };
+    let (mantissa, exponent) = match text.split_once('e') {
+        Some((mantissa, exponent)) => (mantissa, exponent.parse::<i32>().unwrap_or(0)),
+        None => (text, 0),
+    };
+    let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    // The digits, and where the decimal point falls among them.
+    let mut digits = [0u8; 40];
+    let n = whole.len() + fraction.len();
+    let Some(all) = digits.get_mut(..n) else {
+        let _ = write!(out, "{v}");
+        return;
+    };
+    all[..whole.len()].copy_from_slice(whole.as_bytes());
+    all[whole.len()..].copy_from_slice(fraction.as_bytes());
+    let mut point = whole.len() as i32 + exponent;
+    let leading = all.iter().take_while(|&&d| d == b'0').count();
+    point -= leading as i32;
+    let all = &all[leading..];
+    let all = &all[..all.len() - all.iter().rev().take_while(|&&d| d == b'0').count()];
+    if exact_digits_ending_in_five(v).is_some_and(|exact| exact > all.len()) {
+        let _ = write!(out, "{v}");
+        return;
+    }
+    if negative {
+        out.push('-');
+    }
+    // Only ASCII digits from here on.
+    let digits = std::str::from_utf8(all).unwrap_or_default();
+    if digits.is_empty() {
+        out.push('0');
+    } else if point <= 0 {
+        out.push_str("0.");
+        (0..-point).for_each(|_| out.push('0'));
+        out.push_str(digits);
+    } else if point as usize >= digits.len() {
+        out.push_str(digits);
+        (digits.len()..point as usize).for_each(|_| out.push('0'));
+    } else {
+        out.push_str(&digits[..point as usize]);
+        out.push('.');
+        out.push_str(&digits[point as usize..]);
+    }
+}
+
+/// The number of significant digits of the exact decimal value of `v` if the last is 5 and
+/// there are at most 18 (more than the 17 a shortest text has); `None` otherwise.
+fn exact_digits_ending_in_five(v: f64) -> Option<usize> {
+    let bits = v.to_bits() & !(1 << 63);
+    // v = m * 2^e, m odd.
+    let (mut m, mut e) = match bits >> 52 {
+        0 => (bits, -1074),
+        biased => ((bits & ((1 << 52) - 1)) | (1 << 52), biased as i32 - 1075),
+    };
+    if m == 0 {
+        return None;
+    }
+    e += m.trailing_zeros() as i32;
+    m >>= m.trailing_zeros();
+    let mut exact = match e {
+        // An integer whose last significant digit is odd has no factor 2 past its factors 5,
+        // at most 22 in a 53-bit m.
+        0..=22 => u128::from(m) << e,
+        // m * 5^k / 10^k: more than 18 digits for k > 25.
+        -25..=-1 => u128::from(m) * 5u128.pow(e.unsigned_abs()),
+        _ => return None,
+    };
+    while exact % 10 == 0 {
+        exact /= 10;
+    }
+    let digits = exact.checked_ilog10().unwrap_or(0) as usize + 1;
+    (exact % 10 == 5 && digits <= 18).then_some(digits)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(v: f64) -> String {
+        let mut out = String::new();
+        push(&mut out, v);
+        out
+    }
+
+    /// A small deterministic generator (xorshift64*), so that a failure names a value that
+    /// comes again.
+    fn bits(state: &mut u64) -> u64 {
+        *state ^= *state >> 12;
+        *state ^= *state << 25;
+        *state ^= *state >> 27;
+        state.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+
+    #[test]
+    fn special_and_boundary_values_read_as_with_display() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.1,
+            0.30000000000000004,
+            1.0 / 3.0,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            f64::MIN,
+            f64::EPSILON,
+            5e-324,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            9007199254740992.0,
+            9007199254740993.0,
+            123456789012345680000.0,
+        ];
+        for e in -325..=308 {
+            values.push(format!("1e{e}").parse().expect("power of ten"));
+            values.push(format!("9.999999999999999e{e}").parse().expect("below a power of ten"));
+        }
+        for e in -1074..=1023 {
+            values.push(2f64.powi(e));
+        }
+        for v in values {
+            assert_eq!(text(v), format!("{v}"), "bits {:#x}", v.to_bits());
+        }
+    }
+
+    #[test]
+    fn ties_are_recognized_from_the_bits() {
+        // 2^-25 = 0.0000000298023223876953125: 18 digits, ryu's even 17 end in 2, `{}`'s in 3.
+        assert_eq!(exact_digits_ending_in_five(2f64.powi(-25)), Some(18));
+        assert_eq!(exact_digits_ending_in_five(-0.5), Some(1));
+        assert_eq!(exact_digits_ending_in_five(0.1), None);
+        assert_eq!(exact_digits_ending_in_five(3.0), None);
+        assert_eq!(exact_digits_ending_in_five(5.0 * 2f64.powi(40)), None);
+        assert_eq!(exact_digits_ending_in_five(0.0), None);
+    }
+
+    #[test]
+    fn random_doubles_read_as_with_display() {
+        let mut state = 0x9e37_79b9_7f4a_7c15;
+        for _ in 0..200_000 {
+            // Any bit pattern: every exponent, subnormals, NaNs.
+            let v = f64::from_bits(bits(&mut state));
+            assert_eq!(text(v), format!("{v}"), "bits {:#x}", v.to_bits());
+            // A decimal of a few digits at any scale, as results mostly are.
+            let digits = bits(&mut state) % 100_000;
+            let scale = (bits(&mut state) % 40) as i32 - 20;
+            let v = digits as f64 * 10f64.powi(scale);
+            assert_eq!(text(v), format!("{v}"), "bits {:#x}", v.to_bits());
+            // A double of a short exact decimal value, where ties come from.
+            let odd = (bits(&mut state) >> 11) | 1;
+            let v = odd as f64 * 2f64.powi((bits(&mut state) % 48) as i32 - 25);
+            assert_eq!(text(v), format!("{v}"), "bits {:#x}", v.to_bits());
+        }
+    }
+}
