@@ -1,7 +1,7 @@
 //! The text Rust's `{}` gives a double: the shortest digits that read back to it, in plain
-//! decimal notation (`0.000001`, `100000000000000000000`, `-0`). Written from ryu's digits,
-//! laid out as `{}` lays them out: about three times faster than `{}`, whose formatting took a
-//! sixth of a run recording 10^6 outputs.
+//! decimal notation (`0.000001`, `100000000000000000000`, `-0`). Written from ryu's text, laid
+//! out as `{}` lays it out, in a quarter less time than `{}` (whose formatting took a sixth of
+//! a run recording 10^6 outputs).
 //!
 //! Both find the shortest digits and, of those, the ones nearest the double. They differ only
 //! when two are equally near, a tie, which ryu breaks to even and `{}` upwards: then the double
@@ -17,43 +17,44 @@ pub(crate) fn push(out: &mut String, v: f64) {
         return;
     }
     let mut buffer = ryu::Buffer::new();
-    // ryu writes `-`, then digits with a `.`, and `e` and an exponent for large and small values.
+    // ryu writes `-`, then digits with a `.` (`1.0` for one), and `e` and an exponent for
+    // large and small values.
     let text = buffer.format_finite(v);
+    if exact_digits_ending_in_five(v).is_some_and(|exact| exact > significant_digits(text)) {
+        let _ = write!(out, "{v}");
+    } else if !text.as_bytes().contains(&b'e') {
+        out.push_str(text.strip_suffix(".0").unwrap_or(text));
+    } else {
+        push_plain(out, text);
+    }
+}
+
+/// The significant digits of ryu's text `text`, without leading or trailing zeros.
+fn significant_digits(text: &str) -> usize {
+    let mantissa = text.split('e').next().unwrap_or_default();
+    let digits = mantissa.trim_start_matches(['-', '0', '.']).trim_end_matches(['0', '.']);
+    digits.bytes().filter(u8::is_ascii_digit).count()
+}
+
+/// Appends to `out` ryu's text `text` of a large or small double (`1.2345e-7`, `1e16`) in
+/// plain decimal notation.
+fn push_plain(out: &mut String, text: &str) {
     let (negative, text) = match text.strip_prefix('-') {
         Some(rest) => (true, rest),
         None => (false, text),
     };
-    let (mantissa, exponent) = match text.split_once('e') {
-        Some((mantissa, exponent)) => (mantissa, exponent.parse::<i32>().unwrap_or(0)),
-        None => (text, 0),
-    };
+    let (mantissa, exponent) = text.split_once('e').unwrap_or((text, "0"));
+    let exponent = exponent.parse::<i32>().unwrap_or(0);
     let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
-    // The digits, and where the decimal point falls among them.
-    let mut digits = [0u8; 40];
-    let n = whole.len() + fraction.len();
-    let Some(all) = digits.get_mut(..n) else {
-        let _ = write!(out, "{v}");
-        return;
-    };
-    all[..whole.len()].copy_from_slice(whole.as_bytes());
-    all[whole.len()..].copy_from_slice(fraction.as_bytes());
-    let mut point = whole.len() as i32 + exponent;
-    let leading = all.iter().take_while(|&&d| d == b'0').count();
-    point -= leading as i32;
-    let all = &all[leading..];
-    let all = &all[..all.len() - all.iter().rev().take_while(|&&d| d == b'0').count()];
-    if exact_digits_ending_in_five(v).is_some_and(|exact| exact > all.len()) {
-        let _ = write!(out, "{v}");
-        return;
-    }
+    // The digits without trailing zeros (ryu writes no leading ones in this form), and where
+    // the decimal point falls among them.
+    let digits = format!("{whole}{fraction}");
+    let digits = digits.trim_end_matches('0');
+    let point = whole.len() as i32 + exponent;
     if negative {
         out.push('-');
     }
-    // Only ASCII digits from here on.
-    let digits = std::str::from_utf8(all).unwrap_or_default();
-    if digits.is_empty() {
-        out.push('0');
-    } else if point <= 0 {
+    if point <= 0 {
         out.push_str("0.");
         (0..-point).for_each(|_| out.push('0'));
         out.push_str(digits);
