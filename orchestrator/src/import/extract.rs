@@ -4,6 +4,7 @@ use std::io::{Read, Write};
 use std::path::{Component, Path, PathBuf};
 
 use crate::error::{Error, ErrorKind, Result};
+use crate::import::mapped_file::MappedFile;
 use crate::import::temp_dir::TempDir;
 
 /// Largest total unpacked size accepted by default (2 GiB).
@@ -40,8 +41,8 @@ pub fn extract(archive: &Path, size_limit: u64) -> Result<TempDir> {
 }
 
 /// Like [`extract`], also handing the contents of the entry `kept` (a relative path, as
-/// `modelDescription.xml`; `None` if the archive has none) to `read`: read once while
-/// unpacking rather than read back from the folder (saves 0.2 s for a description of 140 MB).
+/// `modelDescription.xml`; `None` if the archive has none) to `read`: its file as written,
+/// mapped into memory (see [`MappedFile`]).
 pub fn extract_reading<T>(
     archive: &Path,
     size_limit: u64,
@@ -53,7 +54,10 @@ pub fn extract_reading<T>(
         zip::ZipArchive::new(file).map_err(|e| archive_error(archive, format!("not a valid zip archive ({e})")))?;
     let dir = TempDir::new(FOLDER_PREFIX)?;
     let mut total: u64 = 0;
-    let mut contents: Option<Vec<u8>> = None;
+    // The file of `kept` and its length (of two entries of that path, the last counts).
+    let mut contents: Option<(std::fs::File, u64)> = None;
+    // Entries are inflated through it: a buffer used again stays in the processor's cache.
+    let mut buffer = vec![0u8; 1 << 20];
     for index in 0..zip.len() {
         let mut entry =
             zip.by_index(index).map_err(|e| archive_error(archive, format!("unreadable entry #{index} ({e})")))?;
@@ -74,91 +78,60 @@ pub fn extract_reading<T>(
         if let Some(parent) = target.parent() {
             std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, "cannot create folder", e))?;
         }
-        let remaining = size_limit.saturating_sub(total);
-        let mut out = std::fs::File::create(&target).map_err(|e| Error::io(&target, "cannot create", e))?;
+        let is_kept = relative == kept && !kept.as_os_str().is_empty();
+        // The kept file is read back, through its mapping.
+        let mut out = std::fs::OpenOptions::new()
+            .read(is_kept)
+            .write(true)
+            .create(true)
+            .truncate(true)
+            .open(&target)
+            .map_err(|e| Error::io(&target, "cannot create", e))?;
         // Read one byte past the remaining budget to notice an oversized entry without trusting
         // the size the archive claims.
-        let claimed = entry.size();
+        let remaining = size_limit.saturating_sub(total);
         let mut limited = (&mut entry).take(remaining + 1);
-        let unpack_error = |e: std::io::Error| archive_error(archive, format!("cannot unpack '{name}' ({e})"));
-        let written = if relative == kept && !kept.as_os_str().is_empty() {
-            // The size the archive claims only sizes the buffer, within the budget and 256 MiB
-            // (the buffer grows past a lie).
-            let capacity = claimed.min(remaining + 1).min(1 << 28) as usize;
-            let bytes = read_writing(&mut limited, &out, capacity).map_err(unpack_error)?;
-            let written = bytes.len() as u64;
-            contents = Some(bytes);
-            written
-        } else {
-            std::io::copy(&mut limited, &mut out).map_err(unpack_error)?
-        };
+        let written = copy(&mut limited, &mut out, &mut buffer)
+            .map_err(|e| archive_error(archive, format!("cannot unpack '{name}' ({e})")))?;
         total += written;
         if total > size_limit {
             return Err(archive_error(archive, format!("unpacked size exceeds the limit of {size_limit} bytes")));
         }
+        if is_kept {
+            contents = Some((out, written));
+        }
     }
-    let read = read(contents.as_deref());
+    let read = match contents {
+        None => read(None),
+        Some((file, len)) => {
+            let target = dir.path().join(kept);
+            let mapped = MappedFile::new(&file, len as usize).map_err(|e| Error::io(&target, "cannot read", e))?;
+            read(Some(mapped.bytes()))
+        }
+    };
     Ok((dir, read))
 }
 
-/// All of `entry`, of about `capacity` bytes, read into memory while another thread writes
-/// what is read so far to `file` (writing 140 MB took 0.15 s of CPU, now beside inflating
-/// instead of beside parsing).
-fn read_writing(entry: &mut impl Read, file: &std::fs::File, capacity: usize) -> std::io::Result<Vec<u8>> {
-    /// The bytes handed to the writer at a time.
-    const CHUNK: usize = 1 << 20;
-    let mut bytes = vec![0u8; capacity];
-    super::huge_pages::advise(&bytes);
-    let mut len = 0;
-    let mut full = true;
-    std::thread::scope(|scope| {
-        let (chunks, received) = std::sync::mpsc::channel::<&[u8]>();
-        let write = move || received.into_iter().try_for_each(|chunk| (&*file).write_all(chunk));
-        let writer = std::thread::Builder::new().name("unpack".into()).spawn_scoped(scope, write);
-        let mut rest = bytes.as_mut_slice();
-        while !rest.is_empty() {
-            let want = CHUNK.min(rest.len());
-            let n = fill(entry, &mut rest[..want])?;
-            let (chunk, tail) = std::mem::take(&mut rest).split_at_mut(n);
-            len += n;
-            match &writer {
-                Ok(_) => chunks.send(chunk).unwrap_or(()),
-                // Without a thread to spare, written here.
-                Err(_) => (&*file).write_all(chunk)?,
-            }
-            rest = tail;
-            if n < want {
-                full = false;
-                break;
+/// Copies all of `source` to `file` through `buffer`, written a full buffer at a time (the
+/// inflater hands out a few kilobytes per read); the bytes copied.
+fn copy(source: &mut impl Read, file: &mut std::fs::File, buffer: &mut [u8]) -> std::io::Result<u64> {
+    let mut total = 0;
+    loop {
+        let mut n = 0;
+        while n < buffer.len() {
+            match source.read(&mut buffer[n..]) {
+                Ok(0) => break,
+                Ok(k) => n += k,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(e) => return Err(e),
             }
         }
-        drop(chunks);
-        match writer {
-            Ok(writer) => writer.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
-            Err(_) => Ok(()),
-        }
-    })?;
-    bytes.truncate(len);
-    // Longer than the archive claimed.
-    if full {
-        entry.read_to_end(&mut bytes)?;
-        (&*file).write_all(&bytes[len..])?;
-    }
-    Ok(bytes)
-}
-
-/// Reads from `source` until `buffer` is full or the source ends; the bytes read.
-fn fill(source: &mut impl Read, buffer: &mut [u8]) -> std::io::Result<usize> {
-    let mut n = 0;
-    while n < buffer.len() {
-        match source.read(&mut buffer[n..]) {
-            Ok(0) => break,
-            Ok(k) => n += k,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-            Err(e) => return Err(e),
+        file.write_all(&buffer[..n])?;
+        total += n as u64;
+        if n < buffer.len() {
+            return Ok(total);
         }
     }
-    Ok(n)
 }
 
 /// The contents of the file `wanted` (a relative path) of `archive`, read without unpacking
@@ -192,19 +165,6 @@ pub fn read_entry(archive: &Path, wanted: &Path, size_limit: u64) -> Result<Opti
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn an_entry_is_read_and_written_whatever_size_the_archive_claims() {
-        let dir = TempDir::new("read-writing").expect("dir");
-        let content: Vec<u8> = (0..(3 << 20) + 7).map(|i: u32| (i % 251) as u8).collect();
-        for claimed in [0, 10, 1 << 20, content.len(), content.len() + 1, 8 << 20] {
-            let path = dir.path().join(format!("entry-{claimed}"));
-            let file = std::fs::File::create(&path).expect("create");
-            let read = read_writing(&mut content.as_slice(), &file, claimed).expect("read");
-            assert!(read == content, "read back, {claimed} bytes claimed");
-            assert!(std::fs::read(&path).expect("file") == content, "written, {claimed} bytes claimed");
-        }
-    }
 
     #[test]
     fn relative_paths_pass_and_escaping_ones_are_refused() {

@@ -14,6 +14,7 @@ mod fmi2;
 mod fmi3;
 mod huge_pages;
 mod library;
+mod mapped_file;
 mod name_index;
 pub mod temp_dir;
 

@@ -22,7 +22,12 @@ impl TempDir {
         for _ in 0..100 {
             let n = COUNTER.fetch_add(1, Ordering::Relaxed);
             let path = base.join(format!("{prefix}-{}-{nanos:08x}-{n}", std::process::id()));
-            match std::fs::create_dir(&path) {
+            // Only this user may enter it (an unpacked description is read through a mapping
+            // of its file).
+            let mut folder = std::fs::DirBuilder::new();
+            #[cfg(unix)]
+            std::os::unix::fs::DirBuilderExt::mode(&mut folder, 0o700);
+            match folder.create(&path) {
                 Ok(()) => return Ok(TempDir { path }),
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
                 Err(e) => return Err(Error::io(&path, "cannot create temporary folder", e)),
