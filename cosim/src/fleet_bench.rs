@@ -59,7 +59,7 @@ pub fn fleet_system(dir: &Path, version: FmiVersion, vehicles: usize) -> String 
 pub struct LastRow(pub Vec<f64>);
 
 impl Observer for LastRow {
-    fn start(&mut self, columns: &[String]) -> orchestrator::Result<()> {
+    fn start(&mut self, columns: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
         self.0 = vec![0.0; columns.len()];
         Ok(())
     }

@@ -99,7 +99,7 @@ impl Rows {
 }
 
 impl Observer for Rows {
-    fn start(&mut self, columns: &[String]) -> orchestrator::Result<()> {
+    fn start(&mut self, columns: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
         if columns.len() + 1 != std::mem::size_of::<Row>() / std::mem::size_of::<f64>() {
             return Err(orchestrator::Error::new(
                 orchestrator::ErrorKind::Usage,

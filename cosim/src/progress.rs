@@ -68,7 +68,7 @@ fn clock(seconds: f64) -> String {
 }
 
 impl Observer for ProgressBar {
-    fn start(&mut self, _columns: &[String]) -> Result<()> {
+    fn start(&mut self, _columns: &orchestrator::ColumnNames) -> Result<()> {
         Ok(())
     }
 

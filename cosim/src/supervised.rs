@@ -51,7 +51,7 @@ struct ResultsFile {
 }
 
 impl Observer for ResultsFile {
-    fn start(&mut self, columns: &[String]) -> orchestrator::Result<()> {
+    fn start(&mut self, columns: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
         let path = self.path.clone().unwrap_or_else(|| PathBuf::from("results.csv"));
         let mut csv = CsvRecorder::create(&path)?;
         csv.start(columns)?;
@@ -128,7 +128,7 @@ pub struct RowCount {
 }
 
 impl Observer for RowCount {
-    fn start(&mut self, _columns: &[String]) -> orchestrator::Result<()> {
+    fn start(&mut self, _columns: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
         self.started = true;
         Ok(())
     }

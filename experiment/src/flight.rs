@@ -43,7 +43,7 @@ impl Record {
 }
 
 impl orchestrator::Observer for Record {
-    fn start(&mut self, columns: &[String]) -> orchestrator::Result<()> {
+    fn start(&mut self, columns: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
         self.columns = columns.to_vec();
         self.values = vec![Vec::new(); columns.len()];
         Ok(())
@@ -254,7 +254,7 @@ mod tests {
         // The same, recorded as a run records it.
         use orchestrator::Observer;
         let mut observed = Record::default();
-        observed.start(&r.columns).unwrap();
+        observed.start(&r.columns.iter().collect()).unwrap();
         for (t, row) in r.times.iter().zip(&rows) {
             observed.record(*t, row).unwrap();
         }

@@ -69,6 +69,7 @@
 
 pub mod algorithm;
 pub mod allocator;
+pub mod column_names;
 pub mod error;
 pub mod execution;
 mod hash;
@@ -86,6 +87,7 @@ pub mod time;
 pub mod variables;
 
 pub use algorithm::Algorithm;
+pub use column_names::ColumnNames;
 pub use error::{Error, ErrorKind, Result};
 pub use execution::{
     Advance, Affine, AlgebraicLoop, Execution, ExecutionBuilder, Limit, OutputSize, RunSummary, Timing, UnitId,

@@ -1,12 +1,13 @@
 //! Observers receive the recorded rows of a run as it goes. Recording is a push model: the
 //! execution calls [`Observer::record`] at every record instant with all recorded values.
 
+use crate::column_names::ColumnNames;
 use crate::error::Result;
 
 /// Receives recorded values and progress from an execution.
 pub trait Observer {
     /// Called once before the first row with the column names (without the time column).
-    fn start(&mut self, columns: &[String]) -> Result<()>;
+    fn start(&mut self, columns: &ColumnNames) -> Result<()>;
 
     /// One row: the time and one value per column (Booleans as 0/1).
     fn record(&mut self, time: f64, values: &[f64]) -> Result<()>;
@@ -45,7 +46,7 @@ impl MemoryObserver {
 }
 
 impl Observer for MemoryObserver {
-    fn start(&mut self, columns: &[String]) -> Result<()> {
+    fn start(&mut self, columns: &ColumnNames) -> Result<()> {
         self.columns = columns.to_vec();
         Ok(())
     }

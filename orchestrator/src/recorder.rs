@@ -7,6 +7,7 @@ use std::borrow::Cow;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use crate::column_names::ColumnNames;
 use crate::error::{Error, Result};
 use crate::observer::Observer;
 
@@ -87,7 +88,7 @@ fn quote(name: &str) -> Cow<'_, str> {
 }
 
 impl Observer for CsvRecorder {
-    fn start(&mut self, columns: &[String]) -> Result<()> {
+    fn start(&mut self, columns: &ColumnNames) -> Result<()> {
         let mut header = String::from("time");
         for c in columns {
             header.push(',');
@@ -124,7 +125,7 @@ mod tests {
         let dir = TempDir::new("recorder-test").expect("dir");
         let path = dir.path().join("out.csv");
         let mut rec = CsvRecorder::create(&path).expect("create");
-        rec.start(&["a.x".into(), "b,y".into()]).expect("start");
+        rec.start(&["a.x", "b,y"].into_iter().collect()).expect("start");
         rec.record(0.1, &[1.0 / 3.0, -2.5]).expect("row");
         rec.finish().expect("finish");
         let text = std::fs::read_to_string(&path).expect("read");
@@ -143,7 +144,7 @@ mod tests {
             .into_iter()
             .map(|n| (0..n).map(|i| i as f64 * 0.1 - 7.0).collect())
             .collect();
-        let columns: Vec<String> = (0..rows[0].len()).map(|i| format!("y{i}")).collect();
+        let columns: ColumnNames = (0..rows[0].len()).map(|i| format!("y{i}")).collect();
         rec.start(&columns).expect("start");
         for (k, row) in rows.iter().enumerate() {
             rec.record(k as f64, row).expect("row");

@@ -57,7 +57,7 @@ impl Rows {
 }
 
 impl Observer for Rows {
-    fn start(&mut self, columns: &[String]) -> orchestrator::Result<()> {
+    fn start(&mut self, columns: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
         self.columns = columns.to_vec();
         Ok(())
     }

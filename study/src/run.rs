@@ -52,7 +52,7 @@ struct Deadline {
 }
 
 impl Observer for Deadline {
-    fn start(&mut self, _columns: &[String]) -> Result<()> {
+    fn start(&mut self, _columns: &orchestrator::ColumnNames) -> Result<()> {
         Ok(())
     }
 

@@ -10,6 +10,7 @@
 //! Across units, columns differ by the instance name, which holds no `.`.
 
 use super::{Recorded, UnitId};
+use crate::column_names::ColumnNames;
 use crate::error::{Error, ErrorKind, Result};
 use crate::hash::FastMap;
 use crate::import::description::ModelDescription;
@@ -18,18 +19,8 @@ use crate::import::description::ModelDescription;
 #[derive(Debug, Default)]
 pub(super) struct Recording {
     pub(super) records: Vec<Recorded>,
-    pub(super) column_names: Vec<String>,
+    pub(super) column_names: ColumnNames,
     units: Vec<UnitRecords>,
-}
-
-/// The column `instance.element`, built by two copies into a string of the right size (a
-/// `format!` per column took a sixth of a 10^5-column run).
-fn column_name(instance: &str, element: &str) -> String {
-    let mut column = String::with_capacity(instance.len() + 1 + element.len());
-    column.push_str(instance);
-    column.push('.');
-    column.push_str(element);
-    column
 }
 
 #[derive(Debug, Default)]
@@ -63,16 +54,14 @@ impl Recording {
             Ok(false) => Ok(()),
             Ok(true) => {
                 self.records.push(Recorded { unit, var, element });
-                self.column_names.push(column_name(instance, name));
+                self.column_names.push_joined(&[instance, ".", name]);
                 Ok(())
             }
             Err(other) => Err(Error::new(
                 ErrorKind::Config,
                 format!(
-                    "column '{}' would be recorded twice: variables '{}' and '{}' both give it",
-                    column_name(instance, name),
-                    md.variables[other].name,
-                    md.variables[var].name
+                    "column '{instance}.{name}' would be recorded twice: variables '{}' and '{}' both give it",
+                    md.variables[other].name, md.variables[var].name
                 ),
             )),
         }
@@ -142,7 +131,7 @@ mod tests {
         recording.add("a", &md, UnitId(0), 0, 0, "x[1]").expect("x[1] again");
         // Another instance has its own columns.
         recording.add("b", &md, UnitId(1), 1, 0, "x[2]").expect("b.x[2]");
-        assert_eq!(recording.column_names, ["a.y", "a.x[1]", "b.x[2]"]);
+        assert_eq!(recording.column_names.to_vec(), ["a.y", "a.x[1]", "b.x[2]"]);
         // Element 2 of array x after scalar x[2], and the other way round.
         recording.add("a", &md, UnitId(0), 1, 0, "x[2]").expect("scalar x[2]");
         let err = recording.add("a", &md, UnitId(0), 0, 1, "x[2]").expect_err("clash");

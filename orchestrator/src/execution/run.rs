@@ -17,6 +17,7 @@ use super::summary::{RunSummary, UnitSummary};
 use super::unit::{EventTicks, Unit};
 use super::Timing;
 use crate::algorithm::Algorithm;
+use crate::column_names::ColumnNames;
 use crate::error::{Error, ErrorKind, Result};
 use crate::observer::Observer;
 use crate::slave::StepOutcome;
@@ -54,7 +55,7 @@ pub struct Execution {
     /// Per unit, the units its outputs feed.
     pub(super) targets: Vec<Vec<usize>>,
     pub(super) columns: Vec<Columns>,
-    pub(super) column_names: Vec<String>,
+    pub(super) column_names: ColumnNames,
     /// The limits, looked at with every recorded row.
     pub(super) limits: Vec<ElementLimit>,
     pub(super) row: Vec<f64>,
@@ -126,7 +127,7 @@ impl Execution {
     }
 
     /// Names of the recorded columns, in order.
-    pub fn column_names(&self) -> &[String] {
+    pub fn column_names(&self) -> &ColumnNames {
         &self.column_names
     }
 

@@ -94,7 +94,7 @@ impl Pool {
             let report =
                 supervisor.run(&mut cmd, self.limits, format!("{job}\n").as_bytes(), &mut |tag, payload, input| {
                     match tag {
-                        UNITS => units = decode_names(payload)?,
+                        UNITS => units = decode_names(payload)?.to_vec(),
                         JOB_DONE | JOB_FAILED => {
                             let (index, rest) =
                                 payload.split_first_chunk::<8>().ok_or_else(|| bad_answer("too short"))?;

@@ -3,6 +3,7 @@
 //! ([`RowReader`]). Tags below [`FIRST_USER_TAG`] are this module's and the worker pool's
 //! ([`super::pool`]); callers may send their own from it on.
 
+use crate::column_names::ColumnNames;
 use crate::error::{Error, ErrorKind, Result};
 use crate::observer::Observer;
 
@@ -19,8 +20,8 @@ pub const ROW: u32 = 3;
 pub const FIRST_USER_TAG: u32 = 16;
 
 /// Encodes a list of names: each as its length (u32) and its UTF-8 bytes.
-pub fn encode_names(names: &[String]) -> Vec<u8> {
-    let mut out = Vec::with_capacity(names.iter().map(|n| n.len() + 4).sum());
+pub fn encode_names<'a>(names: impl IntoIterator<Item = &'a str>) -> Vec<u8> {
+    let mut out = Vec::new();
     for name in names {
         out.extend_from_slice(&(name.len() as u32).to_le_bytes());
         out.extend_from_slice(name.as_bytes());
@@ -29,14 +30,14 @@ pub fn encode_names(names: &[String]) -> Vec<u8> {
 }
 
 /// Decodes [`encode_names`]; an error for anything malformed.
-pub fn decode_names(mut bytes: &[u8]) -> Result<Vec<String>> {
+pub fn decode_names(mut bytes: &[u8]) -> Result<ColumnNames> {
     let malformed = || Error::new(ErrorKind::Usage, "a malformed list of names came from the child process");
-    let mut names = Vec::new();
+    let mut names = ColumnNames::new();
     while !bytes.is_empty() {
         let (len, rest) = bytes.split_first_chunk::<4>().ok_or_else(malformed)?;
         let len = u32::from_le_bytes(*len) as usize;
         let (name, rest) = rest.split_at_checked(len).ok_or_else(malformed)?;
-        names.push(String::from_utf8(name.to_vec()).map_err(|_| malformed())?);
+        names.push(std::str::from_utf8(name).map_err(|_| malformed())?);
         bytes = rest;
     }
     Ok(names)
@@ -45,7 +46,7 @@ pub fn decode_names(mut bytes: &[u8]) -> Result<Vec<String>> {
 /// Announces the units' instance names through `channel`, in the order the breadcrumb
 /// numbers them (see [`super::Watched`]).
 pub fn announce_units(channel: &Channel, names: &[String]) -> Result<()> {
-    Producer::new(channel).push(UNITS, &[&encode_names(names)])
+    Producer::new(channel).push(UNITS, &[&encode_names(names.iter().map(String::as_str))])
 }
 
 fn f64_bytes(values: &[f64]) -> &[u8] {
@@ -79,7 +80,7 @@ impl<'a> RingObserver<'a> {
 }
 
 impl Observer for RingObserver<'_> {
-    fn start(&mut self, columns: &[String]) -> Result<()> {
+    fn start(&mut self, columns: &ColumnNames) -> Result<()> {
         self.producer.push(COLUMNS, &[&encode_names(columns)])
     }
 
@@ -125,7 +126,7 @@ impl<O: Observer> RowReader<O> {
     /// Takes one message; `false` if the tag is not one of this module's.
     pub fn take(&mut self, tag: u32, payload: &[u8]) -> Result<bool> {
         match tag {
-            UNITS => self.units = decode_names(payload)?,
+            UNITS => self.units = decode_names(payload)?.to_vec(),
             COLUMNS => {
                 let names = decode_names(payload)?;
                 self.columns = Some(names.len());
@@ -171,7 +172,7 @@ mod tests {
         let rows = [(0.0, [1.0 / 3.0, -0.0, f64::MIN_POSITIVE]), (0.001, [f64::MAX, 1e-310, 2.5])];
         let mut sent = RingObserver::new(&channel);
         sent.announce_units(&["plant".into(), "ctrl".into()]).unwrap();
-        sent.start(&columns).unwrap();
+        sent.start(&columns.iter().collect()).unwrap();
         for (t, v) in &rows {
             sent.record(*t, v).unwrap();
         }
@@ -201,7 +202,7 @@ mod tests {
         assert!(decode_names(&[1, 0, 0, 0, 0xff]).is_err());
         let mut reader = RowReader::new(MemoryObserver::default());
         assert!(reader.take(ROW, &[0; 8]).is_err(), "a row before the columns");
-        reader.take(COLUMNS, &encode_names(&["a".into()])).unwrap();
+        reader.take(COLUMNS, &encode_names(["a"])).unwrap();
         assert!(reader.take(ROW, &[0; 8]).is_err(), "a row of the wrong width");
         assert!(!reader.take(FIRST_USER_TAG, &[]).unwrap());
     }

@@ -393,7 +393,7 @@ mod tests {
         let channel = Channel::open(Path::new(&std::env::var(CHANNEL).unwrap())).unwrap();
         let mut rows = RingObserver::new(&channel);
         rows.announce_units(&["plant".into(), "ctrl".into()]).unwrap();
-        rows.start(&["y".into()]).unwrap();
+        rows.start(&["y"].into_iter().collect()).unwrap();
         for k in 0..10 {
             channel.enter(Some(1), 3, Call::DoStep, k as f64 * 0.1);
             channel.leave();

@@ -296,7 +296,7 @@ fn a_unit_ending_the_run_between_events_ends_it_where_it_stopped() {
 struct Progress(Vec<(u64, u64)>);
 
 impl Observer for Progress {
-    fn start(&mut self, _: &[String]) -> orchestrator::Result<()> {
+    fn start(&mut self, _: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
         Ok(())
     }
     fn record(&mut self, _: f64, _: &[f64]) -> orchestrator::Result<()> {

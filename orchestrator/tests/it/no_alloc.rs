@@ -17,7 +17,7 @@ struct LastRow {
 }
 
 impl Observer for LastRow {
-    fn start(&mut self, columns: &[String]) -> orchestrator::Result<()> {
+    fn start(&mut self, columns: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
         self.row = vec![0.0; columns.len()];
         Ok(())
     }
