@@ -1,10 +1,10 @@
 //! The text Rust's `{}` gives a double: the shortest digits that read back to it, in plain
-//! decimal notation (`0.000001`, `100000000000000000000`, `-0`). Written from ryu's text, laid
-//! out as `{}` lays it out, in a quarter less time than `{}` (whose formatting took a sixth of
-//! a run recording 10^6 outputs).
+//! decimal notation (`0.000001`, `100000000000000000000`, `-0`). Written from zmij's text, laid
+//! out as `{}` lays it out, in half the time of `{}` (whose formatting took a sixth of a run
+//! recording 10^6 outputs).
 //!
 //! Both find the shortest digits and, of those, the ones nearest the double. They differ only
-//! when two are equally near, a tie, which ryu breaks to even and `{}` upwards: then the double
+//! when two are equally near, a tie, which zmij breaks to even and `{}` upwards: then the double
 //! is written by `{}`. A tie needs an exact decimal value one digit longer than the shortest
 //! digits and ending in 5, so it is recognized from the double's bits.
 
@@ -16,9 +16,9 @@ pub(crate) fn push(out: &mut String, v: f64) {
         let _ = write!(out, "{v}");
         return;
     }
-    let mut buffer = ryu::Buffer::new();
-    // ryu writes `-`, then digits with a `.` (`1.0` for one), and `e` and an exponent for
-    // large and small values.
+    let mut buffer = zmij::Buffer::new();
+    // zmij writes `-`, then digits with a `.` (`1.0` for one), and `e` and a signed exponent
+    // for large and small values (`1e+16`, `1e-7`).
     let text = buffer.format_finite(v);
     if exact_digits_ending_in_five(v).is_some_and(|exact| exact > significant_digits(text)) {
         let _ = write!(out, "{v}");
@@ -29,14 +29,14 @@ pub(crate) fn push(out: &mut String, v: f64) {
     }
 }
 
-/// The significant digits of ryu's text `text`, without leading or trailing zeros.
+/// The significant digits of zmij's text `text`, without leading or trailing zeros.
 fn significant_digits(text: &str) -> usize {
     let mantissa = text.split('e').next().unwrap_or_default();
     let digits = mantissa.trim_start_matches(['-', '0', '.']).trim_end_matches(['0', '.']);
     digits.bytes().filter(u8::is_ascii_digit).count()
 }
 
-/// Appends to `out` ryu's text `text` of a large or small double (`1.2345e-7`, `1e16`) in
+/// Appends to `out` zmij's text `text` of a large or small double (`1.2345e-7`, `1e+16`) in
 /// plain decimal notation.
 fn push_plain(out: &mut String, text: &str) {
     let (negative, text) = match text.strip_prefix('-') {
@@ -46,7 +46,7 @@ fn push_plain(out: &mut String, text: &str) {
     let (mantissa, exponent) = text.split_once('e').unwrap_or((text, "0"));
     let exponent = exponent.parse::<i32>().unwrap_or(0);
     let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
-    // The digits without trailing zeros (ryu writes no leading ones in this form), and where
+    // The digits without trailing zeros (zmij writes no leading ones in this form), and where
     // the decimal point falls among them.
     let digits = format!("{whole}{fraction}");
     let digits = digits.trim_end_matches('0');
@@ -152,7 +152,7 @@ mod tests {
 
     #[test]
     fn ties_are_recognized_from_the_bits() {
-        // 2^-25 = 0.0000000298023223876953125: 18 digits, ryu's even 17 end in 2, `{}`'s in 3.
+        // 2^-25 = 0.0000000298023223876953125: 18 digits, zmij's even 17 end in 2, `{}`'s in 3.
         assert_eq!(exact_digits_ending_in_five(2f64.powi(-25)), Some(18));
         assert_eq!(exact_digits_ending_in_five(-0.5), Some(1));
         assert_eq!(exact_digits_ending_in_five(0.1), None);
