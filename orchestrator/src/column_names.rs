@@ -59,6 +59,20 @@ impl ColumnNames {
         Iter { names: self, next: 0 }
     }
 
+    /// The names one after another, and where each ends in that text.
+    pub fn as_parts(&self) -> (&str, &[usize]) {
+        (&self.text, &self.ends)
+    }
+
+    /// The names of [`ColumnNames::as_parts`]; `None` unless `ends` never fall, each lies at
+    /// the start of a character and the last is `text`'s length.
+    pub fn from_parts(text: String, ends: Vec<usize>) -> Option<ColumnNames> {
+        let rising = ends.windows(2).all(|pair| pair[0] <= pair[1]);
+        let whole = ends.last().map_or(text.is_empty(), |&end| end == text.len());
+        let on_characters = ends.iter().all(|&end| text.is_char_boundary(end));
+        (rising && whole && on_characters).then_some(ColumnNames { text, ends })
+    }
+
     /// The names as strings of their own.
     pub fn to_vec(&self) -> Vec<String> {
         self.iter().map(str::to_string).collect()
@@ -126,5 +140,20 @@ mod tests {
         assert_eq!((columns.position("b.é"), columns.position("c")), (Some(2), None));
         assert_eq!(columns, ["a.x[1]", "", "b.é"].into_iter().collect::<ColumnNames>());
         assert_eq!(columns.to_vec(), ["a.x[1]", "", "b.é"]);
+    }
+
+    #[test]
+    fn parts_make_the_same_names_only_when_they_fit() {
+        let columns: ColumnNames = ["a.x", "", "b.é"].into_iter().collect();
+        let (text, ends) = columns.as_parts();
+        assert_eq!((text, ends), ("a.xb.é", &[3, 3, 7][..]));
+        assert_eq!(ColumnNames::from_parts(text.to_string(), ends.to_vec()), Some(columns));
+        assert_eq!(ColumnNames::from_parts(String::new(), vec![]), Some(ColumnNames::new()));
+        let refused = |text: &str, ends: &[usize]| ColumnNames::from_parts(text.to_string(), ends.to_vec()).is_none();
+        assert!(refused("ab", &[2, 1, 2]), "falling");
+        assert!(refused("ab", &[1]), "text left over");
+        assert!(refused("ab", &[3]), "past the end");
+        assert!(refused("ab", &[]), "text without names");
+        assert!(refused("é", &[1, 2]), "inside a character");
     }
 }
