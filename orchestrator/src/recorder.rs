@@ -78,21 +78,25 @@ fn push_fields(line: &mut String, values: &[f64]) {
     }
 }
 
-/// `name` as a CSV field, borrowed unless it needs quoting (saves a copy per column).
-fn quote(name: &str) -> Cow<'_, str> {
-    if name.contains(',') || name.contains('"') {
-        Cow::Owned(format!("\"{}\"", name.replace('"', "\"\"")))
+/// `field` as a field of the results' CSV (RFC 4180): quoted, with its quotes doubled, when it
+/// holds a comma, a quote or a line break or begins or ends with a space (which readers trim).
+pub fn quote(field: &str) -> Cow<'_, str> {
+    let special = field.bytes().any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r'));
+    let space = |c: Option<char>| c.is_some_and(char::is_whitespace);
+    if special || space(field.chars().next()) || space(field.chars().next_back()) {
+        Cow::Owned(format!("\"{}\"", field.replace('"', "\"\"")))
     } else {
-        Cow::Borrowed(name)
+        Cow::Borrowed(field)
     }
 }
 
 impl Observer for CsvRecorder {
     fn start(&mut self, columns: &ColumnNames) -> Result<()> {
-        let mut header = String::from("time");
-        for c in columns {
+        let mut header = String::with_capacity(columns.as_parts().0.len() + columns.len() + 6);
+        header.push_str("time");
+        for name in columns {
             header.push(',');
-            header.push_str(&quote(c));
+            header.push_str(&quote(name));
         }
         header.push('\n');
         self.out.write_all(header.as_bytes()).map_err(|e| Error::io(&self.path, "cannot write", e))
@@ -133,6 +137,17 @@ mod tests {
         assert_eq!(lines.next(), Some("time,a.x,\"b,y\""));
         let row: Vec<f64> = lines.next().expect("row").split(',').map(|s| s.parse().expect("num")).collect();
         assert_eq!(row, vec![0.1, 1.0 / 3.0, -2.5]);
+    }
+
+    #[test]
+    fn names_with_quotes_line_breaks_or_edge_spaces_are_quoted() {
+        let dir = TempDir::new("recorder-test").expect("dir");
+        let path = dir.path().join("out.csv");
+        let mut rec = CsvRecorder::create(&path).expect("create");
+        rec.start(&["say \"hi\"", "two\nlines", "cr\r", " padded", "plain"].into_iter().collect()).expect("start");
+        rec.finish().expect("finish");
+        let text = std::fs::read_to_string(&path).expect("read");
+        assert_eq!(text, "time,\"say \"\"hi\"\"\",\"two\nlines\",\"cr\r\",\" padded\",plain\n");
     }
 
     #[test]

@@ -1,17 +1,7 @@
-//! The CSV dialect of the results (RFC 4180): a field is quoted when it holds a comma, a
-//! quote, a line break or surrounding spaces; quotes inside are doubled.
+//! The CSV dialect of the results (RFC 4180), the recorder's: a field is quoted when it holds
+//! a comma, a quote, a line break or surrounding spaces; quotes inside are doubled.
 
-use std::borrow::Cow;
-
-/// `field` as a CSV field.
-pub fn quote(field: &str) -> Cow<'_, str> {
-    let needs = field.contains([',', '"', '\n', '\r']) || field.trim() != field;
-    if needs {
-        Cow::Owned(format!("\"{}\"", field.replace('"', "\"\"")))
-    } else {
-        Cow::Borrowed(field)
-    }
-}
+pub use orchestrator::recorder::quote;
 
 /// The records of a CSV text, each a list of fields, with the line each starts on.
 pub fn records(text: &str) -> Result<Vec<(usize, Vec<String>)>, String> {
