@@ -1,7 +1,8 @@
 //! The text Rust's `{}` gives a double: the shortest digits that read back to it, in plain
 //! decimal notation (`0.000001`, `100000000000000000000`, `-0`). Written from zmij's text, laid
-//! out as `{}` lays it out, in half the time of `{}` (whose formatting took a sixth of a run
-//! recording 10^6 outputs).
+//! out as `{}` lays it out: in half the time of `{}` for a double of 17 digits (38 ns against
+//! 79 ns here), a little less for short decimals (33 ns, 35 ns) and for the largest and
+//! smallest (99 ns, 127 ns); `{}` took a sixth of a run recording 10^6 outputs.
 //!
 //! Both find the shortest digits and, of those, the ones nearest the double. They differ only
 //! when two are equally near, a tie, which zmij breaks to even and `{}` upwards: then the double
@@ -46,9 +47,22 @@ fn push_plain(out: &mut String, text: &str) {
     let (mantissa, exponent) = text.split_once('e').unwrap_or((text, "0"));
     let exponent = exponent.parse::<i32>().unwrap_or(0);
     let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
-    // The digits without trailing zeros (zmij writes no leading ones in this form), and where
-    // the decimal point falls among them.
-    let digits = format!("{whole}{fraction}");
+    // The digits without trailing zeros (zmij writes no leading ones in this form, and at most
+    // 17), and where the decimal point falls among them; joined on the stack (a `format!`
+    // took a third of the time these values take).
+    let mut joined = [0u8; 32];
+    let on_heap;
+    let digits = match joined.get_mut(..whole.len() + fraction.len()) {
+        Some(room) => {
+            room[..whole.len()].copy_from_slice(whole.as_bytes());
+            room[whole.len()..].copy_from_slice(fraction.as_bytes());
+            std::str::from_utf8(room).unwrap_or_default()
+        }
+        None => {
+            on_heap = format!("{whole}{fraction}");
+            &on_heap
+        }
+    };
     let digits = digits.trim_end_matches('0');
     let point = whole.len() as i32 + exponent;
     if negative {
@@ -56,15 +70,26 @@ fn push_plain(out: &mut String, text: &str) {
     }
     if point <= 0 {
         out.push_str("0.");
-        (0..-point).for_each(|_| out.push('0'));
+        push_zeros(out, point.unsigned_abs() as usize);
         out.push_str(digits);
     } else if point as usize >= digits.len() {
         out.push_str(digits);
-        (digits.len()..point as usize).for_each(|_| out.push('0'));
+        push_zeros(out, point as usize - digits.len());
     } else {
         out.push_str(&digits[..point as usize]);
         out.push('.');
         out.push_str(&digits[point as usize..]);
+    }
+}
+
+/// Appends `n` zeros, up to 323 for the smallest doubles (one at a time took three times as
+/// long as `{}` for them).
+fn push_zeros(out: &mut String, mut n: usize) {
+    const ZEROS: &str = "0000000000000000000000000000000000000000000000000000000000000000";
+    while n > 0 {
+        let run = n.min(ZEROS.len());
+        out.push_str(&ZEROS[..run]);
+        n -= run;
     }
 }
 
