@@ -1,10 +1,11 @@
 //! `cosim run` of an FMU with 10^5 outputs: set-up is linear in the number of variables, so
 //! recording every output (no `record` list) and recording a structured vector by its base
-//! name both finish, with one column per output, in document order, each holding the time.
+//! name both finish, with one column per output, in document order, each holding the time;
+//! and `cosim inspect` of such an FMU piped into a reader that stops early ends quietly.
 
-use std::io::Write;
+use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
 
 /// A folder removed when the test ends.
 struct Dir(PathBuf);
@@ -123,4 +124,25 @@ fn a_structured_vector_of_100000_elements_is_recorded_by_its_name() {
     let csv = run(&dir.0, &fmu, "record = [\"w.y\"]");
     let columns: Vec<String> = (1..=OUTPUTS).map(|i| format!("w.y[{i}]")).collect();
     assert_every_column_holds_the_time(&csv, &columns);
+}
+
+#[test]
+fn inspect_piped_into_a_reader_that_stops_early_ends_quietly() {
+    let dir = Dir::new("inspect-head");
+    // A listing of 10^4 variables: far more than a pipe holds, so `cosim` is still writing
+    // when the reader goes.
+    let fmu = wide_fmu(&dir.0, 10_000, |i| format!("y{i}"));
+    let mut inspect = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .arg("inspect")
+        .arg(&fmu)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    BufReader::new(inspect.stdout.take().unwrap()).read_line(&mut first).unwrap();
+    let out = inspect.wait_with_output().unwrap();
+    assert!(first.starts_with("model:"), "{first}");
+    assert!(out.status.success(), "{:?}: {}", out.status, String::from_utf8_lossy(&out.stderr));
+    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
 }

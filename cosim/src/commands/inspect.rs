@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use orchestrator::import::description::ModelDescription;
 use orchestrator::Fmu;
 
-use super::CommandResult;
+use super::{print_out, CommandResult};
 
 /// Arguments of `cosim inspect`.
 #[derive(clap::Args)]
@@ -21,7 +21,7 @@ pub struct Args {
 pub fn run(args: &Args) -> CommandResult {
     // Only the description is shown: nothing of the FMU is unpacked.
     let description = Fmu::read_description(&args.fmu)?;
-    print!("{}", describe(&description));
+    print_out(&describe(&description))?;
     Ok(ExitCode::SUCCESS)
 }
 

@@ -27,7 +27,7 @@ use orchestrator::isolation::supervisor::signal_name;
 use orchestrator::{Observer, System};
 
 use super::scenario_args::ScenarioArgs;
-use super::CommandResult;
+use super::{print_out, CommandResult};
 use crate::progress::ProgressBar;
 
 /// Arguments of `cosim sweep`.
@@ -130,7 +130,7 @@ pub fn run(args: &Args) -> CommandResult {
         b.clear();
     }
     let markdown = to_markdown(&groups);
-    print!("{markdown}");
+    print_out(&markdown)?;
     std::fs::create_dir_all(&args.out)?;
     let header = format!(
         "# Robustness sweep\n\nThe SR runs over seeds {}..={} ({} {}, {:.1} s). Divergence: an FMU error (e.g. a non-finite state), a non-finite signal, or a position error above {} m. Failed: a run that could not be flown (an FMU crashed or hung, or the run could not be set up).\n\n",
