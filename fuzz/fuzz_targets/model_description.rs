@@ -6,31 +6,17 @@
 use libfuzzer_sys::fuzz_target;
 use orchestrator::import::description::{ModelDescription, MAX_ELEMENTS_PER_VARIABLE};
 
-/// A parse's result as text: the description (all of it but its lookups), or the message.
-fn outcome(result: &orchestrator::Result<ModelDescription>) -> String {
-    match result {
-        Ok(md) => format!(
-            "{:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
-            md.fmi_version,
-            md.model_name,
-            md.token,
-            md.description,
-            md.co_simulation,
-            md.default_experiment,
-            md.log_categories,
-            md.variables,
-            md.outputs
-        ),
-        Err(e) => format!("error: {}", e.message()),
-    }
-}
-
 fuzz_target!(|data: &[u8]| {
     let Ok(xml) = std::str::from_utf8(data) else { return };
     let parsed = ModelDescription::parse(xml);
     let elements: Vec<usize> = xml.match_indices('<').map(|(at, _)| at).collect();
     if let Some(&middle) = elements.get(elements.len() / 2) {
-        assert_eq!(outcome(&ModelDescription::parse_split_at(xml, middle)), outcome(&parsed), "split at byte {middle}");
+        let split = ModelDescription::parse_split_at(xml, middle);
+        assert_eq!(
+            ModelDescription::reading_text(&split),
+            ModelDescription::reading_text(&parsed),
+            "split at byte {middle}"
+        );
     }
     if let Ok(md) = parsed {
         for i in 0..md.variables.len() {

@@ -439,6 +439,28 @@ impl ModelDescription {
     pub fn parse_split_at(xml: &str, at: usize) -> Result<ModelDescription> {
         Parser { variables: table_for(xml), ..Parser::default() }.run(xml, Split::At(at))
     }
+
+    /// What a reading gave, as text: all of the description but its lookups, or the error's
+    /// message. [`ModelDescription::parse`] and [`ModelDescription::parse_split_at`] of one
+    /// document must give the same (the tests and the fuzz target compare them).
+    #[doc(hidden)]
+    pub fn reading_text(reading: &Result<ModelDescription>) -> String {
+        match reading {
+            Ok(md) => format!(
+                "{:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
+                md.fmi_version,
+                md.model_name,
+                md.token,
+                md.description,
+                md.co_simulation,
+                md.default_experiment,
+                md.log_categories,
+                md.variables,
+                md.outputs
+            ),
+            Err(e) => format!("error: {}", e.message()),
+        }
+    }
 }
 
 /// An empty table of variables with room for those of `xml`, to size it once (growing it moved

@@ -243,24 +243,10 @@ mod tests {
         TAKEN_OVER.with(Cell::get)
     }
 
-    /// A parse's result as text: the description (all of it but its lookups), or the message.
+    /// A parse's result as text, with a lookup by name.
     fn outcome(result: Result<ModelDescription>) -> String {
-        match result {
-            Ok(md) => format!(
-                "{:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
-                md.fmi_version,
-                md.model_name,
-                md.token,
-                md.description,
-                md.co_simulation,
-                md.default_experiment,
-                md.log_categories,
-                md.variables,
-                md.outputs,
-                md.variable("b").map(|(i, _)| i)
-            ),
-            Err(e) => format!("error: {}", e.message()),
-        }
+        let lookup = result.as_ref().ok().map(|md| md.variable("b").map(|(i, _)| i));
+        format!("{} {lookup:?}", ModelDescription::reading_text(&result))
     }
 
     const FMI2: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
