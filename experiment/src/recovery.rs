@@ -17,6 +17,7 @@
 //! levelled and then flew a horizontal limit cycle of ±10 to 24 m).
 
 use nalgebra::{UnitQuaternion, Vector3, Vector4};
+use quadrotor::control::GeometricParameters;
 use quadrotor::plant::rng::Rng;
 use quadrotor::reference::{Hover, Trajectory};
 use quadrotor::simulation::{ClosedLoop, ClosedLoopSetup, Schedule};
@@ -87,9 +88,14 @@ pub struct Sample {
 }
 
 /// The thesis' ideal setup (vehicle, gains, 1 kHz plant, 50 Hz controller, real rotor limits
-/// 0 to 8000 rpm), hovering at the origin from rest there in attitude `rpy0`.
+/// 0 to 8000 rpm) with the controller's recovery augmentations on (the recovery shaping, the
+/// thrust-vector limits and the moment-priority allocation:
+/// [`GeometricParameters::recovery`]), hovering at the origin from rest there in attitude
+/// `rpy0`.
 pub fn setup(rpy0: Vector3<f64>, duration: f64) -> ClosedLoopSetup {
     let mut setup = ClosedLoopSetup::thesis_ideal();
+    let GeometricParameters { shaping, limits, allocation, .. } = GeometricParameters::recovery();
+    (setup.controller.shaping, setup.controller.limits, setup.controller.allocation) = (shaping, limits, allocation);
     setup.plant.rpy0 = rpy0;
     setup.reference = Trajectory::Hover(Hover { position: Vector3::zeros(), yaw: 0.0 });
     let ticks = (duration * 1e9 / setup.schedule.base_ns as f64).round() as u64;
@@ -284,19 +290,20 @@ mod tests {
             println!("{name}: {r:?}");
             // Ψ = 1 − cos 178° at the start.
             assert!((r.psi0 - (1.0 - 178f64.to_radians().cos())).abs() < 1e-9, "{name}: {}", r.psi0);
-            // Measured 2.1 s: the steepened attitude error turns the vehicle over in about a second
+            // Measured 1.96 s: the steepened attitude error turns the vehicle over in about a second
             // (the thesis' law alone took 4.4 s to leave the saddle at 180°).
             let t = r.time_to_level.unwrap_or_else(|| panic!("{name}: never levelled: {r:?}"));
-            assert!(t < 3.0, "{name}: levelled after {t} s");
-            // Less than a free fall over the time to level (21.6 m for 2.1 s): the rotors brake
-            // the fall from the moment the thrust points up. Measured 17.3 m (109 m unshaped).
+            assert!(t < 2.5, "{name}: levelled after {t} s");
+            // Less than a free fall over the time to level (18.8 m for 1.96 s): the rotors brake
+            // the fall from the moment the thrust points up. Measured 14.7 m (109 m unshaped).
             assert!(r.height_lost < 0.5 * v.gravity * t * t, "{name}: lost {} m", r.height_lost);
-            // Settled (0.1 m, 0.1 m/s, Ψ < 0.01) for the rest of the run; measured 11.5 s. The climb
+            // Settled (0.1 m, 0.1 m/s, Ψ < 0.01) for the rest of the run; measured 10.7 s (11.5 s
+            // with the attitude knee at Ψ = 1). The climb
             // back at no more than the shaping's vertical speed bound comes after levelling.
             assert!(r.settled(DURATION), "{name}: not settled: {r:?}");
             let settle = r.time_to_settle.unwrap();
-            let climb = r.height_lost / quadrotor::control::recovery_shaping::Shaping::default().max_speed_vertical;
-            assert!(settle > t + climb && settle < 14.0, "{name}: settled after {settle} s");
+            let climb = r.height_lost / quadrotor::control::recovery_shaping::Shaping::recovery().max_speed_vertical;
+            assert!(settle > t + climb && settle < 11.2, "{name}: settled after {settle} s");
             assert!(r.final_error < SETTLE_DISTANCE);
             // The rotors reach their 8000 rpm limit (turning over takes all of it) and no more.
             assert!(r.peak_rotor_speed <= v.w_max + 1e-9, "{name}: {}", r.peak_rotor_speed);
@@ -331,8 +338,8 @@ mod tests {
         println!("{s:?}");
         assert!(s.failed.is_empty(), "never levelled: {:?}", s.failed);
         assert!(s.unsettled.is_empty(), "not settled: {:?}", s.unsettled);
-        // Measured: levelled after 2.2 s (median) and 4.4 s (worst), settled after 11.4 and 19.3 s,
-        // 5.2 and 21.2 m lost.
+        // Measured: levelled after 2.1 s (median) and 4.4 s (worst), settled after 10.9 and
+        // 18.5 s, 4.3 and 18.6 m lost.
         assert!(s.time_to_level.1 < 8.0, "{s:?}");
         assert!(s.time_to_settle.1 < DURATION - SETTLE_HOLD, "{s:?}");
         assert!(s.height_lost.1 < 30.0, "{s:?}");

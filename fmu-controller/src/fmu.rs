@@ -8,6 +8,7 @@ use crate::{ControllerSpec, ControllerVar};
 use fmi_export::block::InOrder;
 use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::{Matrix3, Vector3};
+use quadrotor::control::allocation::AllocationMode;
 use quadrotor::control::sampled::{check_sample_period, MAX_SAMPLES_PER_STEP};
 use quadrotor::control::signals::RotorCommand;
 use quadrotor::control::{ControllerInput, InputSignal, SampleClock, Sampled};
@@ -22,6 +23,8 @@ pub struct SampledControllerFmu<S: ControllerSpec> {
     settings: S,
     /// Kept as set, so that an invalid code waits for initialisation to be refused.
     layout: i32,
+    /// The allocation mode's code, kept as set for the same reason.
+    allocation: i32,
     computation_delay: bool,
     start_time: f64,
     sampled: Sampled<S::Law>,
@@ -40,7 +43,9 @@ impl<S: ControllerSpec> SampledControllerFmu<S> {
     fn law(&self) -> ModelResult<S::Law> {
         let layout = Layout::from_code(self.layout)
             .ok_or_else(|| ModelError::invalid_parameter("layout", self.layout, "must be 0 or 1"))?;
-        self.settings.law(layout)
+        let allocation = AllocationMode::from_code(self.allocation)
+            .ok_or_else(|| ModelError::invalid_parameter("allocation", self.allocation, "must be 0 or 1"))?;
+        self.settings.law(layout, allocation)
     }
 
     /// Puts a valid parameter set into effect (an invalid one waits for initialisation to be refused).
@@ -99,10 +104,12 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
         let mut settings = S::default();
         let layout = settings.vehicle_mut().layout;
         let clock = SampleClock { start: 0.0, period: *settings.sample_period_mut() };
-        let sampled = Sampled::new(settings.law(layout)?, ControllerInput::default(), clock, false);
+        let allocation = AllocationMode::default();
+        let sampled = Sampled::new(settings.law(layout, allocation)?, ControllerInput::default(), clock, false);
         Ok(SampledControllerFmu {
             settings,
             layout: layout.code(),
+            allocation: allocation.code(),
             computation_delay: false,
             start_time: 0.0,
             sampled,
@@ -192,6 +199,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
     fn get_i32(&mut self, var: Self::Var, _i: usize) -> ModelResult<i32> {
         match var {
             ControllerVar::Layout => Ok(self.layout),
+            ControllerVar::Allocation => Ok(self.allocation),
             ControllerVar::Own(own) => self.settings.get_i32(own),
             other => Err(ModelError::error(format!("{other:?} is not an Int32 variable"))),
         }
@@ -200,6 +208,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
     fn set_i32(&mut self, var: Self::Var, _i: usize, value: i32) -> ModelResult<()> {
         match var {
             ControllerVar::Layout => self.layout = value,
+            ControllerVar::Allocation => self.allocation = value,
             ControllerVar::Own(own) => self.settings.set_i32(own, value)?,
             other => return Err(ModelError::error(format!("{other:?} is not an Int32 variable"))),
         }
@@ -211,6 +220,7 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
         match var {
             ControllerVar::ComputationDelay => Ok(self.computation_delay),
             ControllerVar::Saturated => Ok(self.sampled.output().saturated()),
+            ControllerVar::Own(own) => self.settings.get_bool(own),
             other => Err(ModelError::error(format!("{other:?} is not a Boolean variable"))),
         }
     }
@@ -219,6 +229,10 @@ impl<S: ControllerSpec> Model for SampledControllerFmu<S> {
         match var {
             // Takes effect when initialisation restarts the grid.
             ControllerVar::ComputationDelay => self.computation_delay = value,
+            ControllerVar::Own(own) => {
+                self.settings.set_bool(own, value)?;
+                self.refresh();
+            }
             other => return Err(ModelError::error(format!("{other:?} cannot be set as Boolean"))),
         }
         Ok(())

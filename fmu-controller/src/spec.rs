@@ -3,6 +3,7 @@
 
 use crate::ControllerVar;
 use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
+use quadrotor::control::allocation::AllocationMode;
 use quadrotor::control::signals::RotorCommand;
 use quadrotor::control::{ControllerInput, DiscreteController, Sampled};
 use quadrotor::vehicle::{Layout, Vehicle};
@@ -39,8 +40,9 @@ pub trait ControllerSpec: Clone + Debug + Default + Send + Serialize + Deseriali
     fn vehicle_mut(&mut self) -> &mut Vehicle;
     /// The sample period, s.
     fn sample_period_mut(&mut self) -> &mut f64;
-    /// The law the settings describe with rotor layout `layout`, or the first invalid parameter.
-    fn law(&self, layout: Layout) -> ModelResult<Self::Law>;
+    /// The law the settings describe with rotor layout `layout` and allocation mode
+    /// `allocation`, or the first invalid parameter.
+    fn law(&self, layout: Layout, allocation: AllocationMode) -> ModelResult<Self::Law>;
 
     /// Reads one of the own Float64 variables; outputs come from `sampled`.
     fn get_f64(&self, var: Self::Var, index: usize, sampled: &mut Sampled<Self::Law>) -> ModelResult<f64>;
@@ -54,6 +56,14 @@ pub trait ControllerSpec: Clone + Debug + Default + Send + Serialize + Deseriali
     /// Writes one of the own Int32 parameters.
     fn set_i32(&mut self, var: Self::Var, _value: i32) -> ModelResult<()> {
         Err(ModelError::error(format!("{var:?} is not an Int32 variable")))
+    }
+    /// Reads one of the own Boolean parameters.
+    fn get_bool(&self, var: Self::Var) -> ModelResult<bool> {
+        Err(ModelError::error(format!("{var:?} is not a Boolean variable")))
+    }
+    /// Writes one of the own Boolean parameters.
+    fn set_bool(&mut self, var: Self::Var, _value: bool) -> ModelResult<()> {
+        Err(ModelError::error(format!("{var:?} is not a Boolean variable")))
     }
     /// Reads one of the own String parameters.
     fn get_string(&self, var: Self::Var) -> ModelResult<String> {

@@ -1,7 +1,7 @@
 //! The variable table of a controller FMU: the entries every controller has, in the same
 //! order and wording, around the entries a controller adds ([`OwnVariables`]).
 //!
-//! Order: vehicle model, sampling, own parameters, inputs, `rotor_speed_cmd`, own outputs,
+//! Order: vehicle model, sampling, allocation, own parameters, inputs, `rotor_speed_cmd`, own outputs,
 //! `saturated`. Every output is computed at once from the inputs at a sample, so each
 //! declares the same direct feedthrough.
 
@@ -54,8 +54,8 @@ pub const fn table_len<S>(own: &OwnVariables<S>) -> usize {
     SHARED_PARAMETERS + INPUTS + SHARED_OUTPUTS + own.parameters.len() + own.outputs.len()
 }
 
-/// The parameters every controller has: its vehicle model and sampling.
-const SHARED_PARAMETERS: usize = 9 + 2;
+/// The parameters every controller has: its vehicle model, sampling and allocation.
+const SHARED_PARAMETERS: usize = 9 + 2 + 1;
 /// The inputs every controller has.
 const INPUTS: usize = 13;
 /// `rotor_speed_cmd` and `saturated`.
@@ -75,6 +75,7 @@ pub fn assemble<S: Copy + 'static>(own: &OwnVariables<S>) -> Vec<Variable<Contro
     let mut table = Vec::new();
     table.extend(vehicle_model());
     table.extend(sampling());
+    table.push(allocation());
     table.extend_from_slice(own.parameters);
     table.extend(inputs(own.input_descriptions));
     table.push(rotor_speed_cmd());
@@ -129,6 +130,17 @@ fn sampling<S: Copy>() -> [Variable<ControllerVar<S>>; 2] {
         Variable::of_type(ControllerVar::ComputationDelay, "computation_delay", VarType::Boolean, Causality::Parameter)
             .describe("publish each sample's output one sample later"),
     ]
+}
+
+/// How the rotor commands give way when the rotors cannot deliver f and M.
+fn allocation<S: Copy>() -> Variable<ControllerVar<S>> {
+    Variable::of_type(ControllerVar::Allocation, "allocation", VarType::Int32, Causality::Parameter)
+        .describe(
+            "when the mixer inverse of (f, M) leaves the rotor limits: 0 = each rotor clipped to its limits (the \
+             thesis); 1 = moment priority (the moment kept first with the collective closest to f, yaw gives \
+             first, then roll and pitch scaled together)",
+        )
+        .range(0.0, 1.0)
 }
 
 fn input<S: Copy>(id: In, name: &'static str) -> Variable<ControllerVar<S>> {
@@ -195,10 +207,12 @@ mod tests {
         let table = assemble(&OWN);
         let names: Vec<&str> = table.iter().map(|v| v.name).collect();
         let at = |name: &str| names.iter().position(|n| *n == name).unwrap();
-        // 9 vehicle-model and 2 sampling parameters come first, then the controller's own.
-        assert_eq!(at("k"), 11);
-        assert_eq!(at("x"), 12);
-        assert_eq!(at("yawd"), 12 + 12);
+        // 9 vehicle-model, 2 sampling parameters and the allocation come first, then the
+        // controller's own.
+        assert_eq!(at("allocation"), 11);
+        assert_eq!(at("k"), 12);
+        assert_eq!(at("x"), 13);
+        assert_eq!(at("yawd"), 13 + 12);
         assert_eq!(&names[names.len() - 3..], &["rotor_speed_cmd", "e", "saturated"]);
         let mut unique = names.clone();
         unique.sort();

@@ -9,6 +9,8 @@ pub enum ControllerVar<S> {
     Vehicle(VehicleParameter),
     /// Rotor layout code.
     Layout,
+    /// Allocation mode code.
+    Allocation,
     /// Sample period.
     SamplePeriod,
     /// One-sample computation delay.

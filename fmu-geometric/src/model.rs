@@ -5,6 +5,7 @@
 use crate::table::{self, GeometricVar, Var};
 use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
 use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
+use quadrotor::control::allocation::AllocationMode;
 use quadrotor::control::command_filter::DEFAULT_BANDWIDTH;
 use quadrotor::control::geometric::{DesiredRates, GainConvention, MomentLaw, ThrustLaw};
 use quadrotor::control::{GeometricController, GeometricParameters, Sampled};
@@ -75,10 +76,11 @@ impl ControllerSpec for GeometricSettings {
         &mut self.config.sample_period
     }
 
-    fn law(&self, layout: Layout) -> ModelResult<GeometricController> {
+    fn law(&self, layout: Layout, allocation: AllocationMode) -> ModelResult<GeometricController> {
         let code = |name: &str, value: i32| ModelError::invalid_parameter(name, value, "must be 0 or 1");
         let mut p = self.config.clone();
         p.vehicle.layout = layout;
+        p.allocation = allocation;
         p.gains = match self.gain_convention {
             0 => GainConvention::Normalised,
             1 => GainConvention::ForceTorque,
@@ -125,6 +127,13 @@ impl ControllerSpec for GeometricSettings {
             KIR => c.integral.kir[i.min(2)],
             C2 => c.integral.c2,
             SigmaR => c.integral.sigma_r,
+            MaxSpeedHorizontal => c.shaping.max_speed_horizontal,
+            MaxSpeedVertical => c.shaping.max_speed_vertical,
+            MaxAccelHorizontal => c.shaping.max_accel_horizontal,
+            ShapingKnee => c.shaping.knee,
+            ShapingKneePsi => c.shaping.attitude_knee_psi,
+            MaxTilt => c.limits.max_tilt,
+            MinThrustFraction => c.limits.min_vertical,
             F => sampled.output().f,
             M => sampled.output().m[i.min(2)],
             FAlloc => sampled.output().f_alloc,
@@ -156,6 +165,13 @@ impl ControllerSpec for GeometricSettings {
             KIR => c.integral.kir[i.min(2)] = value,
             C2 => c.integral.c2 = value,
             SigmaR => c.integral.sigma_r = value,
+            MaxSpeedHorizontal => c.shaping.max_speed_horizontal = value,
+            MaxSpeedVertical => c.shaping.max_speed_vertical = value,
+            MaxAccelHorizontal => c.shaping.max_accel_horizontal = value,
+            ShapingKnee => c.shaping.knee = value,
+            ShapingKneePsi => c.shaping.attitude_knee_psi = value,
+            MaxTilt => c.limits.max_tilt = value,
+            MinThrustFraction => c.limits.min_vertical = value,
             other => return Err(ModelError::error(format!("{other:?} cannot be set as Float64"))),
         }
         Ok(())
@@ -176,6 +192,23 @@ impl ControllerSpec for GeometricSettings {
             MomentLaw => self.moment_law = value,
             ThrustLaw => self.thrust_law = value,
             other => return Err(ModelError::error(format!("{other:?} is not an Int32 variable"))),
+        }
+        Ok(())
+    }
+
+    fn get_bool(&self, var: GeometricVar) -> ModelResult<bool> {
+        match var {
+            RecoveryShaping => Ok(self.config.shaping.enabled),
+            ThrustLimits => Ok(self.config.limits.enabled),
+            other => Err(ModelError::error(format!("{other:?} is not a Boolean variable"))),
+        }
+    }
+
+    fn set_bool(&mut self, var: GeometricVar, value: bool) -> ModelResult<()> {
+        match var {
+            RecoveryShaping => self.config.shaping.enabled = value,
+            ThrustLimits => self.config.limits.enabled = value,
+            other => return Err(ModelError::error(format!("{other:?} is not a Boolean variable"))),
         }
         Ok(())
     }

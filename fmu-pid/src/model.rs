@@ -3,6 +3,7 @@
 use crate::table::{self, PidVar, Var};
 use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
 use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
+use quadrotor::control::allocation::AllocationMode;
 use quadrotor::control::pid::PidGains;
 use quadrotor::control::{CascadeParameters, PidCascade, Sampled};
 use quadrotor::vehicle::{Layout, Vehicle};
@@ -52,9 +53,10 @@ impl ControllerSpec for PidSettings {
         &mut self.config.sample_period
     }
 
-    fn law(&self, layout: Layout) -> ModelResult<PidCascade> {
+    fn law(&self, layout: Layout, allocation: AllocationMode) -> ModelResult<PidCascade> {
         let mut p = self.config.clone();
         p.vehicle.layout = layout;
+        p.allocation = allocation;
         p.validate().map_err(refused)?;
         Ok(PidCascade::new(p))
     }

@@ -62,21 +62,33 @@ const OWN: OwnVariables<PidVar> = OwnVariables {
             .min(0.0),
         parameter(RollPid, "roll_pid")
             .describe("roll PID (kp, ki, kd), output a body angular-acceleration command, M = J alpha")
-            .shape(&[3]),
+            .shape(&[3])
+            .min(0.0),
         parameter(PitchPid, "pitch_pid")
             .describe("pitch PID (kp, ki, kd), output a body angular-acceleration command")
-            .shape(&[3]),
+            .shape(&[3])
+            .min(0.0),
         parameter(YawPid, "yaw_pid")
             .describe("yaw PID (kp, ki, kd), output a body angular-acceleration command")
-            .shape(&[3]),
+            .shape(&[3])
+            .min(0.0),
         parameter(AltitudePid, "altitude_pid")
             .describe("altitude PID (kp, ki, kd), output a vertical acceleration around hover, f = m (g + u)")
-            .shape(&[3]),
+            .shape(&[3])
+            .min(0.0),
         parameter(IntegralLimit, "integral_limit")
-            .describe("bounds on the integrals of the roll, pitch, yaw (rad.s) and altitude (m.s) PIDs")
-            .shape(&[4]),
-        parameter(MaxTilt, "max_tilt").describe("largest roll and pitch command").unit("rad").display("deg").min(0.0),
-        parameter(MaxThrust, "max_thrust").describe("largest thrust command").unit("N").min(0.0),
+            .describe("limit (QuadSim's anti-windup): bounds on the integrals of the roll, pitch, yaw (rad.s) and altitude (m.s) PIDs")
+            .shape(&[4])
+            .min(0.0),
+        parameter(MaxTilt, "max_tilt")
+            .describe("limit (QuadSim's): largest roll and pitch command, in (0, pi/2)")
+            .unit("rad")
+            .display("deg")
+            .range(0.0, std::f64::consts::FRAC_PI_2),
+        parameter(MaxThrust, "max_thrust")
+            .describe("limit (QuadSim's): largest thrust command, also the altitude PID's output limit")
+            .unit("N")
+            .min(0.0),
     ],
     input_descriptions: &[
         (In::Ad, "desired acceleration (not used by the cascade)"),
@@ -92,5 +104,5 @@ const OWN: OwnVariables<PidVar> = OwnVariables {
         output(MAlloc, "M_alloc").describe("body torque the rotor commands produce (M unless the allocation saturated)").unit("N.m").shape(&[3]),
         output(RpyCmd, "rpy_cmd").describe("roll, pitch, yaw commands").unit("rad").display("deg").shape(&[3]),
     ],
-    saturated: "a tilt or thrust limit was hit, or the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)",
+    saturated: "a tilt or thrust limit was hit, or the rotor limits did not allow f and M (see allocation)",
 };

@@ -255,11 +255,13 @@ mod tests {
 
     #[test]
     fn the_thesis_flights_never_reach_the_recovery_shaping() {
-        // The shaping of the geometric law far from the reference must leave the thesis' runs
-        // to the thesis' law: not one sample shaped, in ideal conditions or in SR (seed 1, the
-        // Table 5.2 run), with or without integral action.
+        // Turned on, the shaping of the geometric law far from the reference must leave the
+        // thesis' runs to the thesis' law: not one sample shaped, in ideal conditions or in SR
+        // (seed 1, the Table 5.2 run), with or without integral action.
         use crate::control::geometric::IntegralGains;
+        use crate::control::recovery_shaping::Shaping;
         for (name, mut setup) in [("ideal", ClosedLoopSetup::thesis_ideal()), ("SR", thesis_sr(1))] {
+            setup.controller.shaping = Shaping::recovery();
             for integral in [IntegralGains::default(), IntegralGains::tuned()] {
                 setup.controller.integral = integral;
                 let reference = setup.reference.clone();

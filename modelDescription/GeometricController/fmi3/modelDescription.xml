@@ -75,10 +75,10 @@
     <Float64Type name="1/s" unit="1/s"/>
     <Float64Type name="Angle" quantity="Angle" unit="rad"/>
     <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
+    <Float64Type name="Angle.deg" quantity="Angle" unit="rad" displayUnit="deg"/>
     <Float64Type name="Jerk" quantity="Jerk" unit="m/s3"/>
     <Float64Type name="Snap" quantity="Snap" unit="m/s4"/>
     <Float64Type name="1/s2" unit="1/s2"/>
-    <Float64Type name="Angle.deg" quantity="Angle" unit="rad" displayUnit="deg"/>
     <Float64Type name="Force" quantity="Force" unit="N"/>
     <Float64Type name="Torque" quantity="Torque" unit="N.m"/>
   </TypeDefinitions>
@@ -106,138 +106,148 @@
     <Int32 name="layout" valueReference="9" description="rotor layout: 0 = plus, 1 = X" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
     <Float64 name="sample_period" valueReference="10" description="controller sample period" causality="parameter" variability="fixed" declaredType="Time" min="0.0" start="0.02"/>
     <Boolean name="computation_delay" valueReference="11" description="publish each sample&apos;s output one sample later" causality="parameter" variability="fixed" start="false"/>
-    <Float64 name="kx" valueReference="12" description="position gain per axis (units per gain_convention)" causality="parameter" variability="fixed" start="12.6 12.6 12.6">
+    <Int32 name="allocation" valueReference="12" description="when the mixer inverse of (f, M) leaves the rotor limits: 0 = each rotor clipped to its limits (the thesis); 1 = moment priority (the moment kept first with the collective closest to f, yaw gives first, then roll and pitch scaled together)" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Float64 name="kx" valueReference="13" description="position gain per axis (units per gain_convention)" causality="parameter" variability="fixed" min="0.0" start="12.6 12.6 12.6">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="kv" valueReference="13" description="velocity gain per axis (units per gain_convention)" causality="parameter" variability="fixed" start="5.6 5.6 5.6">
+    <Float64 name="kv" valueReference="14" description="velocity gain per axis (units per gain_convention)" causality="parameter" variability="fixed" min="0.0" start="5.6 5.6 5.6">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="kR" valueReference="14" description="attitude gain per axis (units per gain_convention)" causality="parameter" variability="fixed" start="9.2 9.2 9.2">
+    <Float64 name="kR" valueReference="15" description="attitude gain per axis (units per gain_convention)" causality="parameter" variability="fixed" min="0.0" start="9.2 9.2 9.2">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="kOmega" valueReference="15" description="angular-velocity gain per axis (units per gain_convention)" causality="parameter" variability="fixed" start="5.6 5.6 5.6">
+    <Float64 name="kOmega" valueReference="16" description="angular-velocity gain per axis (units per gain_convention)" causality="parameter" variability="fixed" min="0.0" start="5.6 5.6 5.6">
       <Dimension start="3"/>
     </Float64>
-    <Int32 name="gain_convention" valueReference="16" description="0 = normalised (thesis: position gains times m, attitude gains times J, 1/s2 and 1/s); 1 = Lee 2010 units (N/m, N.s/m, N.m/rad, N.m.s/rad)" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
-    <Int32 name="moment_law" valueReference="17" description="0 = Lee 2010 eq. 16; 1 = feed-forward in the desired rate (R^T Rc Omegac)^ J (R^T Rc Omegac) + J R^T Rc dOmegac" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
-    <String name="desired_rates" valueReference="18" description="&apos;analytic&apos; (from jerk, snap and the heading&apos;s derivatives), &apos;finite_difference&apos; (Rc through a critically damped filter on SO(3) of bandwidth rate_bandwidth; its rate and acceleration) or &apos;raw_difference&apos; (the thesis&apos; backward differences of Rc across samples)" causality="parameter" variability="fixed">
+    <Int32 name="gain_convention" valueReference="17" description="0 = normalised (thesis: position gains times m, attitude gains times J, 1/s2 and 1/s); 1 = Lee 2010 units (N/m, N.s/m, N.m/rad, N.m.s/rad)" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Int32 name="moment_law" valueReference="18" description="0 = Lee 2010 eq. 16; 1 = feed-forward in the desired rate (R^T Rc Omegac)^ J (R^T Rc Omegac) + J R^T Rc dOmegac" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <String name="desired_rates" valueReference="19" description="&apos;analytic&apos; (from jerk, snap and the heading&apos;s derivatives), &apos;finite_difference&apos; (Rc through a critically damped filter on SO(3) of bandwidth rate_bandwidth; its rate and acceleration) or &apos;raw_difference&apos; (the thesis&apos; backward differences of Rc across samples)" causality="parameter" variability="fixed">
       <Start value="analytic"/>
     </String>
-    <Float64 name="dOmega_max" valueReference="19" description="clip of each component of the differenced dOmegac (raw_difference only)" causality="parameter" variability="fixed" declaredType="AngularAcceleration" min="0.0" start="50.0"/>
-    <Float64 name="rate_bandwidth" valueReference="20" description="natural frequency of the attitude command filter (finite_difference only), at most 1/sample_period" causality="parameter" variability="fixed" declaredType="AngularVelocity" min="0.0" start="10.0"/>
-    <Int32 name="thrust_law" valueReference="21" description="0 = projection f = A . R e3; 1 = thesis eq. 3.51, f = cos(alpha) A . R e3" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
-    <Float64 name="kIx" valueReference="22" description="position integral gain per axis, on eIx = int(c1 ex + ev) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0 0.0 0.0">
+    <Float64 name="dOmega_max" valueReference="20" description="clip of each component of the differenced dOmegac (raw_difference only)" causality="parameter" variability="fixed" declaredType="AngularAcceleration" min="0.0" start="50.0"/>
+    <Float64 name="rate_bandwidth" valueReference="21" description="natural frequency of the attitude command filter (finite_difference only), at most 1/sample_period" causality="parameter" variability="fixed" declaredType="AngularVelocity" min="0.0" start="10.0"/>
+    <Int32 name="thrust_law" valueReference="22" description="0 = projection f = A . R e3; 1 = thesis eq. 3.51, f = cos(alpha) A . R e3" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Float64 name="kIx" valueReference="23" description="augmentation, off at 0: position integral gain per axis, on eIx = int(c1 ex + ev) (units per gain_convention)" causality="parameter" variability="fixed" min="0.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="c1" valueReference="23" description="weight of ex in the position integrand" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="2.0"/>
-    <Float64 name="sigma_x" valueReference="24" description="bound of each component of the position integral" causality="parameter" variability="fixed" declaredType="Length" min="0.0" start="1.0"/>
-    <Float64 name="kIR" valueReference="25" description="attitude integral gain per axis, on eIR = int(eOmega + c2 eR) (units per gain_convention; 0 = no integral)" causality="parameter" variability="fixed" start="0.0 0.0 0.0">
+    <Float64 name="c1" valueReference="24" description="weight of ex in the position integrand" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="2.0"/>
+    <Float64 name="sigma_x" valueReference="25" description="bound of each component of the position integral" causality="parameter" variability="fixed" declaredType="Length" min="0.0" start="1.0"/>
+    <Float64 name="kIR" valueReference="26" description="augmentation, off at 0: attitude integral gain per axis, on eIR = int(eOmega + c2 eR) (units per gain_convention)" causality="parameter" variability="fixed" min="0.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="c2" valueReference="26" description="weight of eR in the attitude integrand" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="2.0"/>
-    <Float64 name="sigma_R" valueReference="27" description="bound of each component of the attitude integral" causality="parameter" variability="fixed" declaredType="Angle" min="0.0" start="0.5"/>
-    <Float64 name="x" valueReference="28" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
+    <Float64 name="c2" valueReference="27" description="weight of eR in the attitude integrand" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="2.0"/>
+    <Float64 name="sigma_R" valueReference="28" description="bound of each component of the attitude integral" causality="parameter" variability="fixed" declaredType="Angle" min="0.0" start="0.5"/>
+    <Boolean name="recovery_shaping" valueReference="29" description="augmentation, off by default: far from the reference, bound the velocity command and the horizontal acceleration demand smoothly (tanh beyond shaping_knee of each bound) and steepen the attitude error beyond shaping_knee_psi" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="max_speed_horizontal" valueReference="30" description="recovery shaping: bound of the horizontal speed the position error asks for" causality="parameter" variability="fixed" declaredType="Velocity" min="0.0" start="3.0"/>
+    <Float64 name="max_speed_vertical" valueReference="31" description="recovery shaping: bound of the vertical speed the position error asks for" causality="parameter" variability="fixed" declaredType="Velocity" min="0.0" start="3.0"/>
+    <Float64 name="max_accel_horizontal" valueReference="32" description="recovery shaping: bound of the horizontal acceleration the position loop asks for" causality="parameter" variability="fixed" declaredType="Acceleration" min="0.0" start="12.0"/>
+    <Float64 name="shaping_knee" valueReference="33" description="recovery shaping: fraction of each bound up to which the demand is unchanged, in (0, 1)" causality="parameter" variability="fixed" min="0.0" max="1.0" start="0.7"/>
+    <Float64 name="shaping_knee_psi" valueReference="34" description="recovery shaping: attitude error function Psi beyond which eR is steepened, in (0, 2)" causality="parameter" variability="fixed" min="0.0" max="2.0" start="0.7"/>
+    <Boolean name="thrust_limits" valueReference="35" description="augmentation, off by default: bound the thrust vector (vertical part between min_thrust_fraction of the weight and the rotors&apos; total thrust, tilt at most max_tilt, length at most the rotors&apos; total thrust) and predict the acceleration in the analytic rates from the thrust the rotors can give" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="max_tilt" valueReference="36" description="thrust limits: largest angle between the thrust direction and the vertical, in (0, pi/2)" causality="parameter" variability="fixed" declaredType="Angle.deg" min="0.0" max="1.5707963267948966" start="1.0471975511965979"/>
+    <Float64 name="min_thrust_fraction" valueReference="37" description="thrust limits: least vertical part of the thrust vector, as a fraction of the weight m g" causality="parameter" variability="fixed" min="0.0" max="1.0" start="0.1"/>
+    <Float64 name="x" valueReference="38" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="v" valueReference="29" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
+    <Float64 name="v" valueReference="39" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="R" valueReference="30" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0">
+    <Float64 name="R" valueReference="40" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Omega" valueReference="31" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0 0.0 0.0">
+    <Float64 name="Omega" valueReference="41" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="xd" valueReference="32" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
+    <Float64 name="xd" valueReference="42" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="vd" valueReference="33" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
+    <Float64 name="vd" valueReference="43" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="ad" valueReference="34" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0 0.0 0.0">
+    <Float64 name="ad" valueReference="44" description="desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="jd" valueReference="35" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0 0.0 0.0">
+    <Float64 name="jd" valueReference="45" description="desired jerk" causality="input" variability="continuous" declaredType="Jerk" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="sd" valueReference="36" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0 0.0 0.0">
+    <Float64 name="sd" valueReference="46" description="desired snap" causality="input" variability="continuous" declaredType="Snap" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="b1d" valueReference="37" description="desired heading direction" causality="input" variability="continuous" start="1.0 0.0 0.0">
+    <Float64 name="b1d" valueReference="47" description="desired heading direction" causality="input" variability="continuous" start="1.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="db1d" valueReference="38" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="-0.0 0.0 0.0">
+    <Float64 name="db1d" valueReference="48" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="-0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="d2b1d" valueReference="39" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="-0.0 0.0 0.0">
+    <Float64 name="d2b1d" valueReference="49" description="second derivative of b1d" causality="input" variability="continuous" declaredType="1/s2" start="-0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="yawd" valueReference="40" description="desired yaw (not used: the heading comes from b1d)" causality="input" variability="continuous" declaredType="Angle.deg" start="0.0"/>
-    <Float64 name="rotor_speed_cmd" valueReference="41" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm">
+    <Float64 name="yawd" valueReference="50" description="desired yaw (not used: the heading comes from b1d)" causality="input" variability="continuous" declaredType="Angle.deg" start="0.0"/>
+    <Float64 name="rotor_speed_cmd" valueReference="51" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="f" valueReference="42" description="commanded thrust, before rotor limits" causality="output" variability="continuous" declaredType="Force"/>
-    <Float64 name="M" valueReference="43" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque">
+    <Float64 name="f" valueReference="52" description="commanded thrust, before rotor limits" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M" valueReference="53" description="commanded body torque, before rotor limits" causality="output" variability="continuous" declaredType="Torque">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="f_alloc" valueReference="44" description="thrust the rotor commands produce (f unless saturated)" causality="output" variability="continuous" declaredType="Force"/>
-    <Float64 name="M_alloc" valueReference="45" description="body torque the rotor commands produce (M unless saturated)" causality="output" variability="continuous" declaredType="Torque">
+    <Float64 name="f_alloc" valueReference="54" description="thrust the rotor commands produce (f unless saturated)" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M_alloc" valueReference="55" description="body torque the rotor commands produce (M unless saturated)" causality="output" variability="continuous" declaredType="Torque">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Rc" valueReference="46" description="commanded attitude, row-major" causality="output" variability="continuous">
+    <Float64 name="Rc" valueReference="56" description="commanded attitude, row-major" causality="output" variability="continuous">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Omegac" valueReference="47" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity">
+    <Float64 name="Omegac" valueReference="57" description="commanded angular velocity" causality="output" variability="continuous" declaredType="AngularVelocity">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="dOmegac" valueReference="48" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration">
+    <Float64 name="dOmegac" valueReference="58" description="commanded angular acceleration" causality="output" variability="continuous" declaredType="AngularAcceleration">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="eR" valueReference="49" description="attitude error" causality="output" variability="continuous">
+    <Float64 name="eR" valueReference="59" description="attitude error" causality="output" variability="continuous">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="eOmega" valueReference="50" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity">
+    <Float64 name="eOmega" valueReference="60" description="angular-velocity error" causality="output" variability="continuous" declaredType="AngularVelocity">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="ex" valueReference="51" description="position error x - xd" causality="output" variability="continuous" declaredType="Length">
+    <Float64 name="ex" valueReference="61" description="position error x - xd" causality="output" variability="continuous" declaredType="Length">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="ev" valueReference="52" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity">
+    <Float64 name="ev" valueReference="62" description="velocity error v - vd" causality="output" variability="continuous" declaredType="Velocity">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Psi" valueReference="53" description="attitude error function 0.5 tr(I - Rc^T R)" causality="output" variability="continuous"/>
-    <Boolean name="saturated" valueReference="54" description="the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)" causality="output" variability="discrete"/>
+    <Float64 name="Psi" valueReference="63" description="attitude error function 0.5 tr(I - Rc^T R)" causality="output" variability="continuous"/>
+    <Boolean name="saturated" valueReference="64" description="the rotor limits did not allow f and M (see allocation)" causality="output" variability="discrete"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="41" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="42" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="43" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="44" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="45" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="46" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="47" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="48" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="49" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="50" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="51" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="52" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="53" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <Output valueReference="54" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
-    <InitialUnknown valueReference="41"/>
-    <InitialUnknown valueReference="42"/>
-    <InitialUnknown valueReference="43"/>
-    <InitialUnknown valueReference="44"/>
-    <InitialUnknown valueReference="45"/>
-    <InitialUnknown valueReference="46"/>
-    <InitialUnknown valueReference="47"/>
-    <InitialUnknown valueReference="48"/>
-    <InitialUnknown valueReference="49"/>
-    <InitialUnknown valueReference="50"/>
+    <Output valueReference="51" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="52" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="53" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="54" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="55" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="56" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="57" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="58" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="59" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="60" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="61" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="62" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="63" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
+    <Output valueReference="64" dependencies="38 39 40 41 42 43 44 45 46 47 48 49"/>
     <InitialUnknown valueReference="51"/>
     <InitialUnknown valueReference="52"/>
     <InitialUnknown valueReference="53"/>
     <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="64"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -100,93 +100,94 @@
     <Int32 name="layout" valueReference="9" description="rotor layout: 0 = plus, 1 = X" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
     <Float64 name="sample_period" valueReference="10" description="controller sample period" causality="parameter" variability="fixed" declaredType="Time" min="0.0" start="0.02"/>
     <Boolean name="computation_delay" valueReference="11" description="publish each sample&apos;s output one sample later" causality="parameter" variability="fixed" start="false"/>
-    <Float64 name="position_kp" valueReference="12" description="position PD: tilt command per metre of body-frame position error (rad/m)" causality="parameter" variability="fixed" min="0.0" start="0.32"/>
-    <Float64 name="position_kd" valueReference="13" description="position PD: tilt command per m/s of body-frame velocity error (rad.s/m)" causality="parameter" variability="fixed" min="0.0" start="0.11"/>
-    <Float64 name="roll_pid" valueReference="14" description="roll PID (kp, ki, kd), output a body angular-acceleration command, M = J alpha" causality="parameter" variability="fixed" start="6.4 1.1 4.4">
+    <Int32 name="allocation" valueReference="12" description="when the mixer inverse of (f, M) leaves the rotor limits: 0 = each rotor clipped to its limits (the thesis); 1 = moment priority (the moment kept first with the collective closest to f, yaw gives first, then roll and pitch scaled together)" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Float64 name="position_kp" valueReference="13" description="position PD: tilt command per metre of body-frame position error (rad/m)" causality="parameter" variability="fixed" min="0.0" start="0.32"/>
+    <Float64 name="position_kd" valueReference="14" description="position PD: tilt command per m/s of body-frame velocity error (rad.s/m)" causality="parameter" variability="fixed" min="0.0" start="0.11"/>
+    <Float64 name="roll_pid" valueReference="15" description="roll PID (kp, ki, kd), output a body angular-acceleration command, M = J alpha" causality="parameter" variability="fixed" min="0.0" start="6.4 1.1 4.4">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="pitch_pid" valueReference="15" description="pitch PID (kp, ki, kd), output a body angular-acceleration command" causality="parameter" variability="fixed" start="6.4 1.1 4.6">
+    <Float64 name="pitch_pid" valueReference="16" description="pitch PID (kp, ki, kd), output a body angular-acceleration command" causality="parameter" variability="fixed" min="0.0" start="6.4 1.1 4.6">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="yaw_pid" valueReference="16" description="yaw PID (kp, ki, kd), output a body angular-acceleration command" causality="parameter" variability="fixed" start="4.0 0.5 3.5">
+    <Float64 name="yaw_pid" valueReference="17" description="yaw PID (kp, ki, kd), output a body angular-acceleration command" causality="parameter" variability="fixed" min="0.0" start="4.0 0.5 3.5">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="altitude_pid" valueReference="17" description="altitude PID (kp, ki, kd), output a vertical acceleration around hover, f = m (g + u)" causality="parameter" variability="fixed" start="6.0 1.1 4.8">
+    <Float64 name="altitude_pid" valueReference="18" description="altitude PID (kp, ki, kd), output a vertical acceleration around hover, f = m (g + u)" causality="parameter" variability="fixed" min="0.0" start="6.0 1.1 4.8">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="integral_limit" valueReference="18" description="bounds on the integrals of the roll, pitch, yaw (rad.s) and altitude (m.s) PIDs" causality="parameter" variability="fixed" start="0.5 0.5 0.5 2.0">
+    <Float64 name="integral_limit" valueReference="19" description="limit (QuadSim&apos;s anti-windup): bounds on the integrals of the roll, pitch, yaw (rad.s) and altitude (m.s) PIDs" causality="parameter" variability="fixed" min="0.0" start="0.5 0.5 0.5 2.0">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="max_tilt" valueReference="19" description="largest roll and pitch command" causality="parameter" variability="fixed" declaredType="Angle.deg" min="0.0" start="0.5235987755982988"/>
-    <Float64 name="max_thrust" valueReference="20" description="largest thrust command" causality="parameter" variability="fixed" declaredType="Force" min="0.0" start="38.054399999999994"/>
-    <Float64 name="x" valueReference="21" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
+    <Float64 name="max_tilt" valueReference="20" description="limit (QuadSim&apos;s): largest roll and pitch command, in (0, pi/2)" causality="parameter" variability="fixed" declaredType="Angle.deg" min="0.0" max="1.5707963267948966" start="0.5235987755982988"/>
+    <Float64 name="max_thrust" valueReference="21" description="limit (QuadSim&apos;s): largest thrust command, also the altitude PID&apos;s output limit" causality="parameter" variability="fixed" declaredType="Force" min="0.0" start="38.054399999999994"/>
+    <Float64 name="x" valueReference="22" description="measured position, inertial, z down" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="v" valueReference="22" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
+    <Float64 name="v" valueReference="23" description="measured inertial velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="R" valueReference="23" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0">
+    <Float64 name="R" valueReference="24" description="measured attitude, body to inertial, row-major" causality="input" variability="continuous" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Omega" valueReference="24" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0 0.0 0.0">
+    <Float64 name="Omega" valueReference="25" description="measured body angular velocity" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="xd" valueReference="25" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
+    <Float64 name="xd" valueReference="26" description="desired position" causality="input" variability="continuous" declaredType="Length" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="vd" valueReference="26" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
+    <Float64 name="vd" valueReference="27" description="desired velocity" causality="input" variability="continuous" declaredType="Velocity" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="ad" valueReference="27" description="desired acceleration (not used by the cascade)" causality="input" variability="continuous" declaredType="Acceleration" start="0.0 0.0 0.0">
+    <Float64 name="ad" valueReference="28" description="desired acceleration (not used by the cascade)" causality="input" variability="continuous" declaredType="Acceleration" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="jd" valueReference="28" description="desired jerk (not used by the cascade)" causality="input" variability="continuous" declaredType="Jerk" start="0.0 0.0 0.0">
+    <Float64 name="jd" valueReference="29" description="desired jerk (not used by the cascade)" causality="input" variability="continuous" declaredType="Jerk" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="sd" valueReference="29" description="desired snap (not used by the cascade)" causality="input" variability="continuous" declaredType="Snap" start="0.0 0.0 0.0">
+    <Float64 name="sd" valueReference="30" description="desired snap (not used by the cascade)" causality="input" variability="continuous" declaredType="Snap" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="b1d" valueReference="30" description="desired heading direction (its rate gives the yaw-rate command)" causality="input" variability="continuous" start="1.0 0.0 0.0">
+    <Float64 name="b1d" valueReference="31" description="desired heading direction (its rate gives the yaw-rate command)" causality="input" variability="continuous" start="1.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="db1d" valueReference="31" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="-0.0 0.0 0.0">
+    <Float64 name="db1d" valueReference="32" description="derivative of b1d" causality="input" variability="continuous" declaredType="1/s" start="-0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="d2b1d" valueReference="32" description="second derivative of b1d (not used by the cascade)" causality="input" variability="continuous" declaredType="1/s2" start="-0.0 0.0 0.0">
+    <Float64 name="d2b1d" valueReference="33" description="second derivative of b1d (not used by the cascade)" causality="input" variability="continuous" declaredType="1/s2" start="-0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="yawd" valueReference="33" description="desired yaw" causality="input" variability="continuous" declaredType="Angle.deg" start="0.0"/>
-    <Float64 name="rotor_speed_cmd" valueReference="34" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm">
+    <Float64 name="yawd" valueReference="34" description="desired yaw" causality="input" variability="continuous" declaredType="Angle.deg" start="0.0"/>
+    <Float64 name="rotor_speed_cmd" valueReference="35" description="commanded rotor speeds" causality="output" variability="continuous" declaredType="AngularVelocity.rpm">
       <Dimension start="4"/>
     </Float64>
-    <Float64 name="f" valueReference="35" description="commanded thrust" causality="output" variability="continuous" declaredType="Force"/>
-    <Float64 name="M" valueReference="36" description="commanded body torque" causality="output" variability="continuous" declaredType="Torque">
+    <Float64 name="f" valueReference="36" description="commanded thrust" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M" valueReference="37" description="commanded body torque" causality="output" variability="continuous" declaredType="Torque">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="f_alloc" valueReference="37" description="thrust the rotor commands produce (f unless the allocation saturated)" causality="output" variability="continuous" declaredType="Force"/>
-    <Float64 name="M_alloc" valueReference="38" description="body torque the rotor commands produce (M unless the allocation saturated)" causality="output" variability="continuous" declaredType="Torque">
+    <Float64 name="f_alloc" valueReference="38" description="thrust the rotor commands produce (f unless the allocation saturated)" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="M_alloc" valueReference="39" description="body torque the rotor commands produce (M unless the allocation saturated)" causality="output" variability="continuous" declaredType="Torque">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="rpy_cmd" valueReference="39" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg">
+    <Float64 name="rpy_cmd" valueReference="40" description="roll, pitch, yaw commands" causality="output" variability="continuous" declaredType="Angle.deg">
       <Dimension start="3"/>
     </Float64>
-    <Boolean name="saturated" valueReference="40" description="a tilt or thrust limit was hit, or the rotor limits did not allow f and M (the moment is kept first, then the thrust; yaw gives first)" causality="output" variability="discrete"/>
+    <Boolean name="saturated" valueReference="41" description="a tilt or thrust limit was hit, or the rotor limits did not allow f and M (see allocation)" causality="output" variability="discrete"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="34" dependencies="21 22 23 24 25 26 30 31 33"/>
-    <Output valueReference="35" dependencies="21 22 23 24 25 26 30 31 33"/>
-    <Output valueReference="36" dependencies="21 22 23 24 25 26 30 31 33"/>
-    <Output valueReference="37" dependencies="21 22 23 24 25 26 30 31 33"/>
-    <Output valueReference="38" dependencies="21 22 23 24 25 26 30 31 33"/>
-    <Output valueReference="39" dependencies="21 22 23 24 25 26 30 31 33"/>
-    <Output valueReference="40" dependencies="21 22 23 24 25 26 30 31 33"/>
-    <InitialUnknown valueReference="34"/>
+    <Output valueReference="35" dependencies="22 23 24 25 26 27 31 32 34"/>
+    <Output valueReference="36" dependencies="22 23 24 25 26 27 31 32 34"/>
+    <Output valueReference="37" dependencies="22 23 24 25 26 27 31 32 34"/>
+    <Output valueReference="38" dependencies="22 23 24 25 26 27 31 32 34"/>
+    <Output valueReference="39" dependencies="22 23 24 25 26 27 31 32 34"/>
+    <Output valueReference="40" dependencies="22 23 24 25 26 27 31 32 34"/>
+    <Output valueReference="41" dependencies="22 23 24 25 26 27 31 32 34"/>
     <InitialUnknown valueReference="35"/>
     <InitialUnknown valueReference="36"/>
     <InitialUnknown valueReference="37"/>
     <InitialUnknown valueReference="38"/>
     <InitialUnknown valueReference="39"/>
     <InitialUnknown valueReference="40"/>
+    <InitialUnknown valueReference="41"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,10 +2,16 @@
 //! the mixer of [`Vehicle::mixer`] (thesis section 4.4), within the rotors' limits
 //! T_i ∈ [cT w_min², cT w_max²].
 //!
-//! When the exact inverse fits the limits it is the answer, unchanged. When it does not, the
-//! moment has priority over the collective thrust, as in flight stacks (PX4's mixer, Betaflight's
-//! "air mode"): the attitude loop is what keeps the vehicle controllable, and a vehicle that
-//! keeps its attitude can correct its thrust later, while one that loses it cannot. In order:
+//! When the exact inverse fits the limits it is the answer, unchanged, in either
+//! [`AllocationMode`]. When it does not:
+//!
+//! - [`AllocationMode::MixerClip`] (the thesis', the default): each squared speed of the exact
+//!   inverse is clipped to its limits on its own, so a saturated command changes f and all
+//!   three moments, and a negative thrust demand becomes w_min on every rotor;
+//! - [`AllocationMode::MomentPriority`]: the moment has priority over the collective thrust, as
+//!   in flight stacks (PX4's mixer, Betaflight's "air mode"): the attitude loop is what keeps the
+//!   vehicle controllable, and a vehicle that keeps its attitude can correct its thrust later,
+//!   while one that loses it cannot. In order:
 //!
 //! 1. the whole moment M, with the collective closest to f among those that keep every
 //!    rotor within its limits;
@@ -23,6 +29,36 @@
 
 use crate::vehicle::Vehicle;
 use nalgebra::{Matrix4, Vector3, Vector4};
+use serde::{Deserialize, Serialize};
+
+/// What the allocation does when the exact inverse of the mixer leaves the rotor limits.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum AllocationMode {
+    /// The thesis' mixer inverse, each rotor clipped to its limits on its own.
+    #[default]
+    MixerClip,
+    /// The moment first, then the thrust; yaw gives first (see the module documentation).
+    MomentPriority,
+}
+
+impl AllocationMode {
+    /// The mode of an FMU code: 0 the thesis' clipping, 1 moment priority.
+    pub fn from_code(code: i32) -> Option<AllocationMode> {
+        match code {
+            0 => Some(AllocationMode::MixerClip),
+            1 => Some(AllocationMode::MomentPriority),
+            _ => None,
+        }
+    }
+
+    /// The FMU code of the mode.
+    pub fn code(self) -> i32 {
+        match self {
+            AllocationMode::MixerClip => 0,
+            AllocationMode::MomentPriority => 1,
+        }
+    }
+}
 
 /// What the allocation had to give up to stay within the rotor limits, mildest first.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -35,6 +71,9 @@ pub enum AllocationLimit {
     Yaw,
     /// The roll and pitch moments are reduced too, and no yaw moment is produced.
     RollPitch,
+    /// Some rotor was clipped to its limits on its own ([`AllocationMode::MixerClip`]): f and
+    /// all three moments may differ from the demand.
+    Clipped,
 }
 
 /// Rotor speed commands and what they produce.
@@ -58,9 +97,9 @@ impl Allocation {
 }
 
 /// Rotor speeds that produce thrust `f` (N) and body torque `m` (N m) on `vehicle`, as far as
-/// its speed limits allow (see the module documentation for the order). A singular mixer (zero
-/// arm or coefficients) or a non-finite demand commands w_min.
-pub fn allocate(vehicle: &Vehicle, f: f64, m: &Vector3<f64>) -> Allocation {
+/// its speed limits allow, giving way as `mode` says (see the module documentation). A
+/// singular mixer (zero arm or coefficients) or a non-finite demand commands w_min.
+pub fn allocate(vehicle: &Vehicle, f: f64, m: &Vector3<f64>, mode: AllocationMode) -> Allocation {
     let wrench = Vector4::new(f, m.x, m.y, m.z);
     let (lo, hi) = (vehicle.w_min * vehicle.w_min, vehicle.w_max * vehicle.w_max);
     let idle = || {
@@ -79,7 +118,18 @@ pub fn allocate(vehicle: &Vehicle, f: f64, m: &Vector3<f64>) -> Allocation {
     if squared.iter().all(|w2| (lo..=hi).contains(w2)) {
         return Allocation { rotor_speed: squared.map(f64::sqrt), limit: AllocationLimit::None, thrust: f, moment: *m };
     }
-    prioritised(vehicle, &inverse, f, m, lo, hi)
+    match mode {
+        AllocationMode::MixerClip => clipped(vehicle, &squared, lo, hi),
+        AllocationMode::MomentPriority => prioritised(vehicle, &inverse, f, m, lo, hi),
+    }
+}
+
+/// The thesis' allocation when the exact inverse leaves the limits: each squared speed clipped
+/// to [lo, hi] on its own.
+fn clipped(vehicle: &Vehicle, squared: &Vector4<f64>, lo: f64, hi: f64) -> Allocation {
+    let squared = squared.map(|w2| w2.clamp(lo, hi));
+    let (thrust, moment) = vehicle.thrust_and_torque(&squared.map(|w2| vehicle.c_t * w2));
+    Allocation { rotor_speed: squared.map(f64::sqrt), limit: AllocationLimit::Clipped, thrust, moment }
 }
 
 /// The allocation when the exact inverse leaves the limits [lo, hi] (squared speeds).
@@ -148,6 +198,9 @@ mod tests {
     use super::*;
     use crate::vehicle::Layout;
 
+    const PRIORITY: AllocationMode = AllocationMode::MomentPriority;
+    const MODES: [AllocationMode; 2] = [AllocationMode::MixerClip, AllocationMode::MomentPriority];
+
     fn achieved(vehicle: &Vehicle, a: &Allocation) -> (f64, Vector3<f64>) {
         vehicle.thrust_and_torque(&a.rotor_speed.map(|w| vehicle.c_t * w * w))
     }
@@ -169,9 +222,9 @@ mod tests {
 
     #[test]
     fn feasible_commands_reproduce_f_and_m() {
-        for vehicle in vehicles() {
+        for (vehicle, mode) in vehicles().into_iter().flat_map(|v| MODES.map(|m| (v.clone(), m))) {
             for (f, m) in [(16.0, Vector3::new(0.3, -0.2, 0.05)), (25.0, Vector3::new(-0.3, 0.2, -0.05))] {
-                let a = allocate(&vehicle, f, &m);
+                let a = allocate(&vehicle, f, &m, mode);
                 assert_eq!(a.limit, AllocationLimit::None);
                 assert!(!a.saturated());
                 assert_eq!((a.thrust, a.moment), (f, m));
@@ -186,10 +239,11 @@ mod tests {
         // Bit for bit what inverting the mixer gives, so flights that never saturate are unchanged.
         let v = Vehicle::default();
         let (f, m) = (15.2, Vector3::new(0.01, -0.02, 0.003));
-        let a = allocate(&v, f, &m);
+        let a = allocate(&v, f, &m, AllocationMode::MixerClip);
         let expected = ((v.mixer().try_inverse().unwrap() * Vector4::new(f, m.x, m.y, m.z)) / v.c_t).map(f64::sqrt);
         assert_eq!(a.rotor_speed, expected);
-        let hover = allocate(&v, v.mass * v.gravity, &Vector3::zeros());
+        assert_eq!(allocate(&v, f, &m, AllocationMode::MomentPriority), a);
+        let hover = allocate(&v, v.mass * v.gravity, &Vector3::zeros(), AllocationMode::MixerClip);
         assert!((hover.rotor_speed - Vector4::repeat(v.hover_speed())).norm() < 1e-9);
     }
 
@@ -198,7 +252,7 @@ mod tests {
         for vehicle in vehicles() {
             // Upside down: f < 0, a roll moment to turn over.
             let m = Vector3::new(0.4, -0.1, 0.02);
-            let a = allocate(&vehicle, -14.7, &m);
+            let a = allocate(&vehicle, -14.7, &m, PRIORITY);
             assert_eq!(a.limit, AllocationLimit::Thrust);
             assert!(within_limits(&vehicle, &a));
             let (f2, m2) = achieved(&vehicle, &a);
@@ -213,7 +267,7 @@ mod tests {
     fn too_much_thrust_keeps_the_moment_and_lowers_the_collective() {
         for vehicle in vehicles() {
             let m = Vector3::new(-0.5, 0.3, 0.05);
-            let a = allocate(&vehicle, 100.0, &m);
+            let a = allocate(&vehicle, 100.0, &m, PRIORITY);
             assert_eq!(a.limit, AllocationLimit::Thrust);
             assert!(within_limits(&vehicle, &a));
             let (f2, m2) = achieved(&vehicle, &a);
@@ -231,18 +285,18 @@ mod tests {
             let k = vehicle.c_q / vehicle.c_t;
             // Roll and pitch fit, the full yaw moment (more than 4 Tmax k / 2) cannot.
             let m = Vector3::new(0.5, -0.3, 3.0 * tmax * k);
-            let a = allocate(&vehicle, 19.0, &m);
+            let a = allocate(&vehicle, 19.0, &m, PRIORITY);
             assert_eq!(a.limit, AllocationLimit::Yaw);
             assert!(within_limits(&vehicle, &a));
             let (_, m2) = achieved(&vehicle, &a);
             assert!((m2.xy() - m.xy()).norm() < 1e-9, "{m2}");
             assert!(m2.z > 0.0 && m2.z < m.z);
             // The largest yaw that fits: a bit more would leave the limits.
-            let more = allocate(&vehicle, a.thrust, &Vector3::new(m.x, m.y, m2.z * 1.001));
+            let more = allocate(&vehicle, a.thrust, &Vector3::new(m.x, m.y, m2.z * 1.001), PRIORITY);
             assert_ne!(more.limit, AllocationLimit::None);
             // Roll beyond what the arm can give: scaled along its direction, yaw dropped.
             let m = Vector3::new(4.0 * tmax * vehicle.arm, 2.0 * tmax * vehicle.arm, 0.1);
-            let a = allocate(&vehicle, 19.0, &m);
+            let a = allocate(&vehicle, 19.0, &m, PRIORITY);
             assert_eq!(a.limit, AllocationLimit::RollPitch);
             assert!(within_limits(&vehicle, &a));
             let (_, m2) = achieved(&vehicle, &a);
@@ -259,7 +313,7 @@ mod tests {
                 let mut r = || rng.uniform() * 2.0 - 1.0;
                 let f = 60.0 * r();
                 let m = Vector3::new(4.0 * r(), 4.0 * r(), 1.0 * r());
-                let a = allocate(&vehicle, f, &m);
+                let a = allocate(&vehicle, f, &m, PRIORITY);
                 assert!(within_limits(&vehicle, &a), "{f} {m} -> {}", a.rotor_speed);
                 let (f2, m2) = achieved(&vehicle, &a);
                 assert!((a.thrust - f2).abs() < 1e-9 && (a.moment - m2).norm() < 1e-9);
@@ -269,6 +323,45 @@ mod tests {
             }
         }
         let v = Vehicle::default();
-        assert_eq!(allocate(&v, f64::NAN, &Vector3::zeros()).rotor_speed, Vector4::repeat(v.w_min));
+        for mode in MODES {
+            assert_eq!(allocate(&v, f64::NAN, &Vector3::zeros(), mode).rotor_speed, Vector4::repeat(v.w_min));
+        }
+    }
+
+    #[test]
+    fn the_thesis_allocation_clips_each_rotor_on_its_own() {
+        for vehicle in vehicles() {
+            let (lo, hi) = (vehicle.w_min * vehicle.w_min, vehicle.w_max * vehicle.w_max);
+            let inverse = vehicle.mixer().try_inverse().unwrap();
+            // Too much roll for hover thrust, a negative demand with a moment, too much thrust.
+            for (f, m) in [
+                (14.7, Vector3::new(2.0, -0.3, 0.1)),
+                (-14.7, Vector3::new(0.4, -0.1, 0.02)),
+                (100.0, Vector3::new(-0.5, 0.3, 0.05)),
+            ] {
+                let a = allocate(&vehicle, f, &m, AllocationMode::MixerClip);
+                assert_eq!(a.limit, AllocationLimit::Clipped);
+                assert!(a.saturated());
+                let exact = (inverse * Vector4::new(f, m.x, m.y, m.z)) / vehicle.c_t;
+                assert_eq!(a.rotor_speed, exact.map(|w2| w2.clamp(lo, hi).sqrt()));
+                let (f2, m2) = achieved(&vehicle, &a);
+                assert!((a.thrust - f2).abs() < 1e-12 && (a.moment - m2).norm() < 1e-12);
+            }
+            // Upside down the thesis' clipping gives no moment at all, the priority keeps it.
+            let m = Vector3::new(0.4, -0.1, 0.02);
+            let clip = allocate(&vehicle, -14.7, &m, AllocationMode::MixerClip);
+            assert_eq!(clip.rotor_speed, Vector4::repeat(vehicle.w_min));
+            assert!(clip.moment.norm() < 1e-12);
+            assert!((allocate(&vehicle, -14.7, &m, PRIORITY).moment - m).norm() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn modes_have_codes() {
+        for mode in MODES {
+            assert_eq!(AllocationMode::from_code(mode.code()), Some(mode));
+        }
+        assert_eq!(AllocationMode::from_code(2), None);
+        assert_eq!(AllocationMode::default(), AllocationMode::MixerClip);
     }
 }

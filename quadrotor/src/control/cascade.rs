@@ -17,11 +17,12 @@
 //! 3. Altitude PID on e_h = z − zd (altitude error, z down), ė_h = v_z − vd_z, giving a
 //!    vertical-acceleration correction around hover: f = m (g + u_h), clipped to [0, f_max]
 //!    (the PID's output limits, so its integral does not wind up against them).
-//! 4. Allocation of (f, M) to rotor speeds by the inverse mixer.
+//! 4. Allocation of (f, M) to rotor speeds by the inverse mixer, each rotor clipped to its
+//!    limits (the thesis'), or with the moment first ([`super::allocation`], a parameter).
 //!
 //! The integrals of every PID are bounded (clamping anti-windup, see [`super::pid`]).
 
-use super::allocation::allocate;
+use super::allocation::{allocate, AllocationMode};
 use super::pid::{Pid, PidGains};
 use super::sampled::{check_sample_period, DiscreteController};
 use super::{validate_vehicle, ControllerInput};
@@ -55,6 +56,10 @@ pub struct CascadeParameters {
     pub max_tilt: f64,
     /// Largest thrust command, N.
     pub max_thrust: f64,
+    /// What the allocation gives up when the rotors cannot deliver f and M (the thesis'
+    /// clipping by default).
+    #[serde(default)]
+    pub allocation: AllocationMode,
     /// Sample period, s (the integrals' step).
     pub sample_period: f64,
 }
@@ -76,6 +81,7 @@ impl Default for CascadeParameters {
             integral_limit: [0.5, 0.5, 0.5, 2.0],
             max_tilt: PI / 6.0,
             max_thrust,
+            allocation: AllocationMode::MixerClip,
             sample_period: 0.02,
         }
     }
@@ -243,7 +249,7 @@ impl DiscreteController for PidCascade {
         let alpha = Vector3::new(u[0].0, u[1].0, u[2].0);
         let m = p.vehicle.inertia * alpha;
         let f = (p.vehicle.mass * (p.vehicle.gravity + u[3].0)).clamp(0.0, p.max_thrust);
-        let allocation = allocate(&p.vehicle, f, &m);
+        let allocation = allocate(&p.vehicle, f, &m, p.allocation);
         CascadeOutput {
             rotor_speed_cmd: allocation.rotor_speed,
             f,

@@ -22,28 +22,38 @@
 //! show why they fail: the second difference of Rc feeds the vehicle's own motion back one to
 //! two samples late, with a gain of up to 4/Ts² at 50 Hz).
 //!
-//! Far from the reference the law is shaped ([`super::recovery_shaping`], on by default): the
-//! velocity and horizontal acceleration the position loop asks for are bounded smoothly (so
-//! that the approach is slow enough for the attitude loop to follow, without the horizontal
-//! limit cycle the unshaped law flew after a flip), and beyond Ψ = 1 the attitude error is
-//! steepened (so that an upside-down start leaves the saddle at 180° in a second, not in four).
-//! The thrust vector is bounded as well (tilt, least and most thrust;
-//! [`super::position_limits`]) so that the vehicle is never commanded upside down. Inside
-//! these bounds, as in all of the thesis' runs, the law is the thesis' one, bit for bit.
+//! With every parameter at its default this is the published law and nothing else, for any
+//! state however far from the reference: the rotor commands are the thesis' mixer inverse of
+//! (f, M), clipped to the rotor limits. Each augmentation is a parameter, off by default, and
+//! the recovery runs turn on the first three ([`GeometricParameters::recovery`]):
+//!
+//! - the recovery shaping ([`super::recovery_shaping`]): far from the reference the velocity
+//!   and horizontal acceleration the position loop asks for are bounded smoothly (so that the
+//!   approach is slow enough for the attitude loop to follow, without the horizontal limit
+//!   cycle the unshaped law flew after a flip), and beyond Ψ = 0.7 the attitude error is
+//!   steepened (so that an upside-down start leaves the saddle at 180° in a second, not in
+//!   four);
+//! - the thrust-vector limits ([`super::position_limits`]: tilt, least and most thrust), so
+//!   that the vehicle is never commanded upside down, with which the analytic rates predict
+//!   the acceleration from the thrust the rotors can give;
+//! - the moment-priority allocation ([`super::allocation`]);
+//! - the integral terms below.
+//!
+//! Inside their bounds, as in all of the thesis' runs, the first two leave the law the thesis'
+//! one, bit for bit.
 //!
 //! Optional integral terms (Goodarzi, Lee and Lee 2013, as in the authors' lab code), off by
 //! default: eIx = ∫ (c1 ex + ev) dt adds KIx eIx to A, eIR = ∫ (eΩ + c2 eR) dt adds −KIR eIR
 //! to M, each integral clamped per component to ±σ (bounded windup) and frozen while the
 //! allocation saturates (what the rotors cannot deliver is not integrated). Allocation
 //! ([`super::allocation`]) uses the controller's own vehicle model, a separate set of
-//! parameters from the plant's (so a model error is a parameter change), and gives the moment
-//! priority over the thrust.
+//! parameters from the plant's (so a model error is a parameter change).
 
-use super::allocation::allocate;
+use super::allocation::{allocate, AllocationMode};
 use super::attitude_command::{attitude_command, attitude_from_directions, AttitudeCommand, Jet3};
 use super::attitude_error::{angular_velocity_error, attitude_error, attitude_error_function};
 use super::command_filter::CommandFilter;
-use super::position_limits::limit_thrust_vector;
+use super::position_limits::{limit_thrust_vector, ThrustLimits};
 use super::rate_difference::angular_rate;
 use super::recovery_shaping::Shaping;
 use super::sampled::{check_sample_period, DiscreteController};
@@ -179,9 +189,17 @@ pub struct GeometricParameters {
     /// Integral terms (none by default).
     pub integral: IntegralGains,
     /// Bounds of the position loop's velocity and acceleration demands far from the reference
-    /// ([`super::recovery_shaping`]); inactive within the thesis' tracking envelope.
+    /// ([`super::recovery_shaping`]; off by default, inactive within the thesis' tracking
+    /// envelope when on).
     #[serde(default)]
     pub shaping: Shaping,
+    /// Bounds of the thrust vector ([`super::position_limits`]; off by default).
+    #[serde(default)]
+    pub limits: ThrustLimits,
+    /// What the allocation gives up when the rotors cannot deliver f and M (the thesis'
+    /// clipping by default).
+    #[serde(default)]
+    pub allocation: AllocationMode,
     /// Sample period, s (used by the differences, the filter and the integrals).
     pub sample_period: f64,
 }
@@ -201,12 +219,26 @@ impl Default for GeometricParameters {
             thrust: ThrustLaw::Projection,
             integral: IntegralGains::default(),
             shaping: Shaping::default(),
+            limits: ThrustLimits::default(),
+            allocation: AllocationMode::MixerClip,
             sample_period: 0.02,
         }
     }
 }
 
 impl GeometricParameters {
+    /// The thesis' controller with the augmentations that bring a vehicle back from any
+    /// attitude (the recovery runs'): the recovery shaping, the thrust-vector limits and the
+    /// moment-priority allocation, each with its tuned bounds.
+    pub fn recovery() -> Self {
+        GeometricParameters {
+            shaping: Shaping::recovery(),
+            limits: ThrustLimits::recovery(),
+            allocation: AllocationMode::MomentPriority,
+            ..GeometricParameters::default()
+        }
+    }
+
     /// Checks every parameter, naming the first bad one.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         validate_vehicle(&self.vehicle)?;
@@ -234,23 +266,8 @@ impl GeometricParameters {
                 }
             }
         }
-        let s = &self.shaping;
-        for (name, value) in [
-            ("max_speed_horizontal", s.max_speed_horizontal),
-            ("max_speed_vertical", s.max_speed_vertical),
-            ("max_accel_horizontal", s.max_accel_horizontal),
-        ] {
-            if !(value > 0.0) {
-                return Err(InvalidParameter::new(name, value, "must be > 0"));
-            }
-        }
-        if !(s.knee > 0.0 && s.knee < 1.0) {
-            return Err(InvalidParameter::new("shaping_knee", s.knee, "must be in (0, 1)"));
-        }
-        // Ψ = 1 − cos θ lies in [0, 2].
-        if !(s.attitude_knee_psi > 0.0 && s.attitude_knee_psi < 2.0) {
-            return Err(InvalidParameter::new("shaping_knee_psi", s.attitude_knee_psi, "must be in (0, 2)"));
-        }
+        self.shaping.validate()?;
+        self.limits.validate()?;
         let i = &self.integral;
         for (name, gain) in [("kIx", &i.kix), ("kIR", &i.kir)] {
             if gain.iter().any(|k| !(*k >= 0.0)) {
@@ -395,7 +412,7 @@ impl DiscreteController for GeometricController {
         }
         // The thrust vector the rotors can follow without turning over (see position_limits);
         // while it is limited, A is held on the bound and has no derivatives of its own.
-        let (a, a_limited) = limit_thrust_vector(&a, vehicle);
+        let (a, a_limited) = limit_thrust_vector(&a, vehicle, &p.limits);
 
         let b3 = r * e3;
         let projection = a.dot(&b3);
@@ -410,13 +427,16 @@ impl DiscreteController for GeometricController {
 
         let command = match p.rates {
             DesiredRates::Analytic => {
-                // Predicted acceleration error and its derivative from the model (Lee 2010),
-                // with the thrust the rotors can produce: Lee's rotors could push both ways,
-                // ours cannot. Upside down f = A · R e3 is negative; predicting that push made
-                // Rc turn with the vehicle and held it inverted (an equilibrium of the
-                // coupled loop at roll 178°). Within the limits, as in the thesis' flights,
-                // the clamp changes nothing.
-                let f_model = f.clamp(vehicle.min_thrust(), vehicle.max_thrust());
+                // Predicted acceleration error and its derivative from the model (Lee 2010).
+                // With the thrust limits on, from the thrust the rotors can produce: Lee's
+                // rotors could push both ways, ours cannot. Upside down f = A · R e3 is
+                // negative; predicting that push made Rc turn with the vehicle and held it
+                // inverted (an equilibrium of the coupled loop at roll 178°). Within the
+                // limits, as in the thesis' flights, the clamp changes nothing.
+                let f_model = match p.limits.enabled {
+                    true => f.clamp(vehicle.min_thrust(), vehicle.max_thrust()),
+                    false => f,
+                };
                 let e_a = g * e3 - (f_model / m) * b3 - reference.a;
                 // The shaped demand has derivatives of its own; without them the slow attitude
                 // loop (√kR = 3 rad/s against the position loop's 3.5) loses its feed-forward.
@@ -504,7 +524,7 @@ impl DiscreteController for GeometricController {
             moment -= attitude_integral;
         }
 
-        let allocation = allocate(vehicle, f, &moment);
+        let allocation = allocate(vehicle, f, &moment, p.allocation);
         GeometricOutput {
             rotor_speed_cmd: allocation.rotor_speed,
             f,
@@ -564,9 +584,8 @@ mod tests {
 
     #[test]
     fn position_error_tilts_thrust_towards_the_target() {
-        // The thesis' law (a 1 m step from rest is beyond the recovery shaping's knees).
-        let unshaped = Shaping { enabled: false, ..Shaping::default() };
-        let c = GeometricController::new(GeometricParameters { shaping: unshaped, ..Default::default() });
+        // The published law (a 1 m step from rest is beyond the recovery shaping's knees).
+        let c = GeometricController::new(GeometricParameters::default());
         // Target 1 m ahead (+x): thrust (along −b3c) must lean forward, i.e. b3c gets −x.
         let input =
             ControllerInput { reference: FlatOutput::at_rest(Vector3::new(1.0, 0.0, 0.0), 0.0), ..Default::default() };
@@ -578,6 +597,29 @@ mod tests {
         // Tilting b3 towards −x is a nose-down pitch: a negative moment about b2.
         assert!(out.m.y < 0.0);
         assert!(out.e_x.x == -1.0);
+    }
+
+    #[test]
+    fn by_default_far_from_the_reference_the_law_is_the_published_one() {
+        // 40 m off, 20 m/s, tilted 150° and spinning: nothing bounds A, f = A · R e3, and the
+        // rotor commands are the mixer inverse of (f, M), each clipped to its limits.
+        let v = Vehicle::default();
+        let input = ControllerInput {
+            x: Vector3::new(30.0, -20.0, 18.0),
+            v: Vector3::new(-12.0, 15.0, 5.0),
+            r: from_euler_zyx(&Vector3::new(150f64.to_radians(), -0.4, 2.0)),
+            omega: Vector3::new(3.0, -2.0, 1.0),
+            reference: crate::reference::analytic::Helix.at(1.3),
+        };
+        let out = GeometricController::new(GeometricParameters::default()).output(&input);
+        let (e_x, e_v) = (input.x - input.reference.x, input.v - input.reference.v);
+        let a = (e_x * 12.6 + e_v * 5.6 + Vector3::z() * v.gravity - input.reference.a) * v.mass;
+        assert_eq!(out.f, a.dot(&(input.r * Vector3::z())));
+        assert!(!out.shaped && out.saturated);
+        assert!((out.rc.column(2) - a.normalize()).norm() < 1e-15);
+        let exact = (v.mixer().try_inverse().unwrap() * Vector4::new(out.f, out.m.x, out.m.y, out.m.z)) / v.c_t;
+        let (lo, hi) = (v.w_min * v.w_min, v.w_max * v.w_max);
+        assert_eq!(out.rotor_speed_cmd, exact.map(|w2| w2.clamp(lo, hi).sqrt()));
     }
 
     /// Inputs near the reference (errors of the thesis' flights and a few times more) on
@@ -600,19 +642,26 @@ mod tests {
             .collect()
     }
 
+    /// The recovery set without its shaping (the thrust limits and moment priority only).
     fn shaping_off() -> GeometricParameters {
-        GeometricParameters { shaping: Shaping { enabled: false, ..Shaping::default() }, ..Default::default() }
+        GeometricParameters { shaping: Shaping::default(), ..GeometricParameters::recovery() }
     }
 
     #[test]
-    fn within_the_envelope_the_shaping_leaves_the_thesis_law_bit_for_bit() {
+    fn within_the_envelope_the_shaping_and_thrust_limits_leave_the_published_law_bit_for_bit() {
         for rates in [
             DesiredRates::Analytic,
             DesiredRates::Filtered { bandwidth: 10.0 },
             DesiredRates::RawDifference { angular_accel_limit: 50.0 },
         ] {
-            let mut on = GeometricController::new(GeometricParameters { rates, ..Default::default() });
-            let mut off = GeometricController::new(GeometricParameters { rates, ..shaping_off() });
+            // The allocation mode is the same on both sides: it acts when the rotors saturate,
+            // which some of these samples do (its own tests check it).
+            let mut on = GeometricController::new(GeometricParameters { rates, ..GeometricParameters::recovery() });
+            let mut off = GeometricController::new(GeometricParameters {
+                rates,
+                allocation: AllocationMode::MomentPriority,
+                ..Default::default()
+            });
             for input in inputs_within_the_envelope() {
                 let (a, b) = (on.output(&input), off.output(&input));
                 assert!(!a.shaped && !b.shaped, "{rates:?}: {input:?}");
@@ -633,7 +682,7 @@ mod tests {
             let b3c = out.rc.column(2);
             b3c.xy().norm().atan2(b3c.z)
         };
-        let on = GeometricController::new(GeometricParameters::default()).output(&input);
+        let on = GeometricController::new(GeometricParameters::recovery()).output(&input);
         let off = GeometricController::new(shaping_off()).output(&input);
         assert!(on.shaped && !off.shaped);
         assert!((tilt(&off) - MAX_TILT).abs() < 1e-9, "{}", tilt(&off).to_degrees());
@@ -649,7 +698,7 @@ mod tests {
         // horizontal demand (about 11 m/s²) are both past their knees, the thrust vector inside the
         // hard bounds. Along x(t) = x + v t + ea t²/2 with the model's predicted acceleration ea,
         // Ωc is the rate of Rc.
-        let c = GeometricController::new(GeometricParameters::default());
+        let c = GeometricController::new(GeometricParameters::recovery());
         let start =
             ControllerInput { x: Vector3::new(1.5, 0.0, 0.0), v: Vector3::new(-1.0, 0.5, 0.0), ..Default::default() };
         let out = c.output(&start);
@@ -672,22 +721,24 @@ mod tests {
 
     #[test]
     fn upside_down_the_steepened_attitude_error_turns_the_vehicle_harder() {
-        // Roll 178° in hover: eR = sin 178° = 0.035; steepened by cos 45° / cos 89° = 40.5.
+        // Roll 178° in hover: eR = sin 178° = 0.035; steepened by cos(θk/2) / cos 89° = 46.0 with
+        // the knee at Ψk = 1 − cos θk = 0.7.
         let input =
             ControllerInput { r: from_euler_zyx(&Vector3::new(178f64.to_radians(), 0.0, 0.0)), ..Default::default() };
-        let on = GeometricController::new(GeometricParameters::default()).output(&input);
+        let on = GeometricController::new(GeometricParameters::recovery()).output(&input);
         let off = GeometricController::new(shaping_off()).output(&input);
         assert_eq!(on.e_r, off.e_r);
-        let gain = (0.5f64.sqrt()) / 89f64.to_radians().cos();
+        let knee = (1.0f64 - 0.7).acos();
+        let gain = (knee / 2.0).cos() / 89f64.to_radians().cos();
         let j = Vehicle::default().inertia;
         let kr_er = |e: &Vector3<f64>| j * (e * 9.2);
         assert!(((on.m - off.m) - (-kr_er(&(off.e_r * (gain - 1.0))))).norm() < 1e-12);
-        assert!(on.m.x.abs() > 30.0 * off.m.x.abs());
-        // Below Ψ = 1 (a 60° roll) nothing changes.
+        assert!(on.m.x.abs() > 40.0 * off.m.x.abs());
+        // Below Ψ = 0.7 (a 60° roll, Ψ = 0.5) nothing changes.
         let tilted =
             ControllerInput { r: from_euler_zyx(&Vector3::new(60f64.to_radians(), 0.0, 0.0)), ..Default::default() };
         let (a, b) = (
-            GeometricController::new(GeometricParameters::default()).output(&tilted),
+            GeometricController::new(GeometricParameters::recovery()).output(&tilted),
             GeometricController::new(shaping_off()).output(&tilted),
         );
         assert_eq!(a.m, b.m);
@@ -796,6 +847,9 @@ mod tests {
         let mut p = GeometricParameters::default();
         p.shaping.knee = 1.0;
         assert_eq!(p.validate().unwrap_err().name, "shaping_knee");
+        let mut p = GeometricParameters::default();
+        p.limits.max_tilt = 0.0;
+        assert_eq!(p.validate().unwrap_err().name, "max_tilt");
         assert!(GeometricParameters::default().validate().is_ok());
     }
 }

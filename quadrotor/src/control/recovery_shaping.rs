@@ -1,6 +1,7 @@
 //! Shaping of the geometric controller's position loop far from the reference, so that a
 //! vehicle recovering from a large attitude error comes back to hover instead of swinging
-//! about it.
+//! about it. An augmentation of the published law, off by default ([`Shaping::enabled`]);
+//! [`Shaping::recovery`] is the tuned set the recovery runs use.
 //!
 //! The thesis' law asks for the thrust vector A = Kx ex + Kv ev + m g e3 − m ad. Written as a
 //! velocity loop, Kx ex + Kv ev = Kv (ev − vc) with the velocity command vc = −Kv⁻¹ Kx ex: the
@@ -30,19 +31,30 @@
 //! separately, so that a vehicle far below its reference still brakes and returns sideways.
 //!
 //! Inside the knees, the law is the thesis' one bit for bit: the caller then evaluates the
-//! unshaped expression. With the defaults the knees are at a velocity command of 2.1 m/s
+//! unshaped expression. With the tuned bounds the knees are at a velocity command of 2.1 m/s
 //! (0.93 m of error at the thesis' gains, sideways or vertically), a horizontal demand of
-//! 8.4 m/s² (0.86 g) and Ψ = 1 (90°). The thesis' flights never reach them: ideal, errors of a
+//! 8.4 m/s² (0.86 g) and Ψ = 0.7 (72.5°). The thesis' flights never reach them: ideal, errors of a
 //! millimetre; SR (seed 1, native loop) at most 0.30 m, 0.56 m/s of velocity command, 4.0 m/s²
 //! of horizontal demand and Ψ = 0.22. A 1 m step from rest (12.6 m/s² at the thesis' gains) is
 //! shaped.
 //!
-//! The defaults, measured in the native loop on the recovery runs of the experiment (two 178°
+//! The tuned bounds, measured in the native loop on the recovery runs of the experiment (two 178°
 //! flips and 100 random attitudes, seed 2010, 30 s, the thesis' vehicle and rotor limits;
 //! settled = within 0.1 m and 0.1 m/s of hover with Ψ < 0.01 over the last 5 s at least):
 //!
-//! - with these bounds all 102 settle, the last after 19.3 s (18.6 to 19.4 s for seeds 1, 7 and
-//!   42; 18.5 s with the QuadSim motor lag of 0.076 s, 19.2 s with the SR sensor noise);
+//! - with these bounds all 102 settle: the flips after 10.7 s (level after 1.96 s, 14.7 m
+//!   lost), the random starts after 10.9 s (median) and 18.5 s (worst), levelled after 2.1 s
+//!   and 4.4 s, with 4.3 m and 18.6 m lost;
+//! - the attitude knee: at Ψ = 1 (90°, the earlier default) the flips settle after 11.5 s
+//!   (level after 2.1 s, 17.3 m lost), the random starts after 11.3 s and 19.3 s (levelled
+//!   after 2.2 s and 4.4 s, 5.1 m and 21.2 m lost). A lower knee turns the vehicle over
+//!   sooner and loses less height: 0.5, 0.4, 0.3 and 0.25 settle the flips after 10.2, 9.9,
+//!   9.6 and 9.5 s and the last random start after 17.8, 17.4, 17.0 and 16.8 s, but some
+//!   random start then takes longer to level (6.6, 5.3, 8.4 and 5.0 s at worst). 0.7 is the
+//!   lowest knee measured that is no worse than 1 on any of these numbers. What is left of the
+//!   10.7 s is the fall while the thrust still points down (14.7 m at the thesis' kR, kΩ and
+//!   thrust-to-weight of 2.6) and the climb back at the 3 m/s bound; a faster climb (4 to
+//!   8 m/s) overshoots the hover point at the thesis' kx, kv and settles later;
 //! - the horizontal speed bound: 2 m/s leaves one start unsettled (the return from 20 to 30 m
 //!   away is too slow), 2.5 to 6 m/s settle all, 8 m/s leaves one in the limit cycle. 3 m/s is
 //!   kept because a gust upset in the SR condition (the seeds of the robustness sweep on which
@@ -59,14 +71,17 @@
 //!   30 s).
 
 use super::attitude_command::Jet3;
+use crate::parameter::InvalidParameter;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 /// The bounds of the shaping.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Shaping {
-    /// Off: the thesis' law everywhere (only the hard bounds of [`super::position_limits`]
-    /// apply; measured: a 178° flip then levels but is 92 m from the hover point after 30 s).
+    /// On: the demands are bounded as the module documentation says. Off (the default): the
+    /// published law everywhere (measured: with only the hard bounds of
+    /// [`super::position_limits`], a 178° flip then levels but is 92 m from the hover point
+    /// after 30 s).
     pub enabled: bool,
     /// Bound of the horizontal speed the position error asks for, m/s.
     pub max_speed_horizontal: f64,
@@ -81,15 +96,44 @@ pub struct Shaping {
 }
 
 impl Default for Shaping {
+    /// Off, with the bounds [`Shaping::recovery`] uses.
     fn default() -> Self {
         Shaping {
-            enabled: true,
+            enabled: false,
             max_speed_horizontal: 3.0,
             max_speed_vertical: 3.0,
             max_accel_horizontal: 12.0,
             knee: 0.7,
-            attitude_knee_psi: 1.0,
+            attitude_knee_psi: 0.7,
         }
+    }
+}
+
+impl Shaping {
+    /// On, with the tuned bounds of the module documentation.
+    pub fn recovery() -> Self {
+        Shaping { enabled: true, ..Shaping::default() }
+    }
+
+    /// Checks the bounds and knees, naming the first bad one.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        for (name, value) in [
+            ("max_speed_horizontal", self.max_speed_horizontal),
+            ("max_speed_vertical", self.max_speed_vertical),
+            ("max_accel_horizontal", self.max_accel_horizontal),
+        ] {
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(InvalidParameter::new(name, value, "must be > 0"));
+            }
+        }
+        if !(self.knee > 0.0 && self.knee < 1.0) {
+            return Err(InvalidParameter::new("shaping_knee", self.knee, "must be in (0, 1)"));
+        }
+        // Ψ = 1 − cos θ lies in [0, 2].
+        if !(self.attitude_knee_psi > 0.0 && self.attitude_knee_psi < 2.0) {
+            return Err(InvalidParameter::new("shaping_knee_psi", self.attitude_knee_psi, "must be in (0, 2)"));
+        }
+        Ok(())
     }
 }
 
@@ -240,7 +284,7 @@ mod tests {
     #[test]
     fn the_pd_term_is_left_to_the_thesis_law_inside_the_envelope() {
         let (kx, kv, m) = thesis_gains();
-        let s = Shaping::default();
+        let s = Shaping::recovery();
         // 0.25 m and 0.5 m/s off sideways: a velocity command of 0.56 m/s, a horizontal demand of
         // 12.6 · 0.25 + 5.6 · 0.5 = 5.95 m/s²; vertically 0.9 m low (2.03 m/s of command).
         let e = [Vector3::new(0.15, -0.2, 0.9), Vector3::new(0.3, -0.4, 0.2), Vector3::zeros(), Vector3::zeros()];
@@ -250,7 +294,7 @@ mod tests {
         assert!(s.pd_term(&kx, &kv, m, &faster).is_some());
         let lower = [Vector3::new(0.15, -0.2, 1.0), e[1], e[2], e[3]];
         assert!(s.pd_term(&kx, &kv, m, &lower).is_some());
-        let off = Shaping { enabled: false, ..Shaping::default() };
+        let off = Shaping::default();
         let far = [Vector3::new(30.0, 0.0, 100.0), Vector3::zeros(), Vector3::zeros(), Vector3::zeros()];
         assert!(off.pd_term(&kx, &kv, m, &far).is_none());
     }
@@ -258,7 +302,7 @@ mod tests {
     #[test]
     fn far_away_the_demand_is_a_bounded_velocity_and_a_bounded_tilt() {
         let (kx, kv, m) = thesis_gains();
-        let s = Shaping::default();
+        let s = Shaping::recovery();
         // 30 m to the side and 100 m low, at rest: the unshaped law asks for 378 m/s² sideways.
         let e = [Vector3::new(30.0, 0.0, 100.0), Vector3::zeros(), Vector3::zeros(), Vector3::zeros()];
         let p = s.pd_term(&kx, &kv, m, &e).unwrap();
