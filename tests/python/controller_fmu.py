@@ -23,6 +23,26 @@ from fmpy.logging import addLoggerProxy
 
 INPUTS = ["x", "v", "R", "Omega", "xd", "vd", "ad", "jd", "sd", "b1d", "db1d", "d2b1d"]
 
+# FMI 2.0 messages come through fmpy's native proxy, which formats them and keeps one logger
+# for the whole process: a logger freed with its FMU would crash every later FMU that logs.
+# So there is one logger for the life of the process, and each instance's messages are told
+# apart by its componentEnvironment.
+_SINKS: dict[int, list[str]] = {}
+
+
+def _dispatch(env, instance, status, category, message):
+    sink = _SINKS.get(env or 0)
+    text = message.decode(errors="replace")
+    if sink is None:
+        print(f"[{instance.decode(errors='replace')}] {text}")
+    else:
+        sink.append(text)
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_dispatch)
+_ALLOCATE = fmi2CallbackAllocateMemoryTYPE(calloc)
+_FREE = fmi2CallbackFreeMemoryTYPE(free)
+
 
 class Refused(Exception):
     """An FMI call returned an error; the message is what the FMU logged for it."""
@@ -42,10 +62,13 @@ class ControllerFmu:
         if self.version == 3:
             self.fmu.instantiate(loggingOn=True, logMessage=self._log3)
         else:
+            key = id(self.messages)
+            _SINKS[key] = self.messages
             self.callbacks = fmi2CallbackFunctions()
-            self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log2)
-            self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-            self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+            self.callbacks.logger = _LOGGER
+            self.callbacks.allocateMemory = _ALLOCATE
+            self.callbacks.freeMemory = _FREE
+            self.callbacks.componentEnvironment = key
             addLoggerProxy(byref(self.callbacks))
             self.fmu.instantiate(callbacks=self.callbacks, loggingOn=True)
             self.fmu.setupExperiment(startTime=0.0)
@@ -53,9 +76,6 @@ class ControllerFmu:
             self.set(name, value)
 
     def _log3(self, env, status, category, message):
-        self.messages.append(message.decode(errors="replace"))
-
-    def _log2(self, env, instance, status, category, message):
         self.messages.append(message.decode(errors="replace"))
 
     def _call(self, function, *args):
@@ -139,3 +159,4 @@ class ControllerFmu:
             self.fmu.terminate()
         finally:
             self.fmu.freeInstance()
+            _SINKS.pop(id(self.messages), None)
