@@ -32,5 +32,5 @@ pub mod table;
 pub mod thesis;
 
 pub use error::{ExperimentError, Result};
-pub use scenario::{Condition, Controller, Scenario, INTEGRAL_RUNS, THESIS_RUNS};
+pub use scenario::{Augmentation, Condition, Controller, Scenario, EXTRA_RUNS, THESIS_RUNS};
 pub use setup::{FmiVersion, Setup};

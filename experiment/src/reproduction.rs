@@ -10,7 +10,7 @@ use quadrotor::metrics::Table52Row;
 use crate::error::{ExperimentError, Result};
 use crate::flight::Flight;
 use crate::run::{fly, Outcome, RunOptions};
-use crate::scenario::{Condition, Controller, Scenario, INTEGRAL_RUNS, THESIS_RUNS};
+use crate::scenario::{Condition, Controller, Scenario, EXTRA_RUNS, THESIS_RUNS};
 use crate::setup::Setup;
 use crate::table::Comparison;
 
@@ -25,9 +25,9 @@ pub struct Reproduction {
     pub wall_time: Duration,
 }
 
-/// Loads the four scenarios and the geometric runs with integral action.
+/// Loads the four scenarios and the geometric runs with an augmentation.
 pub fn load_all(setup: &Setup) -> Result<Vec<(Scenario, System)>> {
-    THESIS_RUNS.iter().chain(INTEGRAL_RUNS.iter()).map(|s| setup.load(s).map(|sys| (*s, sys))).collect()
+    THESIS_RUNS.iter().chain(EXTRA_RUNS.iter()).map(|s| setup.load(s).map(|sys| (*s, sys))).collect()
 }
 
 /// Runs the four scenarios (stopping at `stop`, if given). A run that diverges is an error:

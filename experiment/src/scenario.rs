@@ -18,6 +18,28 @@ pub enum Condition {
     SimulatedReality,
 }
 
+/// What a run adds to the published law (each an FMU parameter of the geometric controller).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Augmentation {
+    /// None: the thesis' run.
+    None,
+    /// The integral terms of Goodarzi, Lee and Lee 2013.
+    Integral,
+    /// The moment-priority allocation in place of the thesis' clipping.
+    MomentPriority,
+}
+
+impl Augmentation {
+    /// How the report and the Python rows name it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Augmentation::None => "none",
+            Augmentation::Integral => "integral",
+            Augmentation::MomentPriority => "moment priority",
+        }
+    }
+}
+
 /// One of the thesis' runs: a system file in the scenarios folder.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Scenario {
@@ -27,8 +49,8 @@ pub struct Scenario {
     pub controller: Controller,
     /// The condition.
     pub condition: Condition,
-    /// With the geometric controller's integral terms (not a thesis run).
-    pub integral: bool,
+    /// What the run adds to the published law (`None` for the thesis' runs).
+    pub augmentation: Augmentation,
 }
 
 impl Scenario {
@@ -39,11 +61,12 @@ impl Scenario {
 
     /// The label of Table 5.2: "geometric, ideal".
     pub fn label(&self) -> &'static str {
-        if self.integral {
-            return match self.condition {
-                Condition::Ideal => "geometric + integral, ideal",
-                Condition::SimulatedReality => "geometric + integral, SR",
-            };
+        match (self.augmentation, self.condition) {
+            (Augmentation::None, _) => {}
+            (Augmentation::Integral, Condition::Ideal) => return "geometric + integral, ideal",
+            (Augmentation::Integral, Condition::SimulatedReality) => return "geometric + integral, SR",
+            (Augmentation::MomentPriority, Condition::Ideal) => return "geometric + moment priority, ideal",
+            (Augmentation::MomentPriority, Condition::SimulatedReality) => return "geometric + moment priority, SR",
         }
         match (self.controller, self.condition) {
             (Controller::Geometric, Condition::Ideal) => "geometric, ideal",
@@ -67,32 +90,45 @@ pub const THESIS_RUNS: [Scenario; 4] = [
         name: "geometric_ideal",
         controller: Controller::Geometric,
         condition: Condition::Ideal,
-        integral: false,
+        augmentation: Augmentation::None,
     },
-    Scenario { name: "pid_ideal", controller: Controller::Pid, condition: Condition::Ideal, integral: false },
+    Scenario { name: "pid_ideal", controller: Controller::Pid, condition: Condition::Ideal, augmentation: Augmentation::None },
     Scenario {
         name: "geometric_sr",
         controller: Controller::Geometric,
         condition: Condition::SimulatedReality,
-        integral: false,
+        augmentation: Augmentation::None,
     },
-    Scenario { name: "pid_sr", controller: Controller::Pid, condition: Condition::SimulatedReality, integral: false },
+    Scenario { name: "pid_sr", controller: Controller::Pid, condition: Condition::SimulatedReality, augmentation: Augmentation::None },
 ];
 
-/// The geometric runs again with integral action (Goodarzi, Lee and Lee 2013), as extra
-/// columns of Table 5.2; compared with the thesis' geometric runs.
-pub const INTEGRAL_RUNS: [Scenario; 2] = [
+/// The geometric runs again with one augmentation each, as extra columns of Table 5.2,
+/// compared with the thesis' geometric runs: integral action (Goodarzi, Lee and Lee 2013), and
+/// the moment-priority allocation.
+pub const EXTRA_RUNS: [Scenario; 4] = [
     Scenario {
         name: "geometric_ideal_integral",
         controller: Controller::Geometric,
         condition: Condition::Ideal,
-        integral: true,
+        augmentation: Augmentation::Integral,
     },
     Scenario {
         name: "geometric_sr_integral",
         controller: Controller::Geometric,
         condition: Condition::SimulatedReality,
-        integral: true,
+        augmentation: Augmentation::Integral,
+    },
+    Scenario {
+        name: "geometric_ideal_priority",
+        controller: Controller::Geometric,
+        condition: Condition::Ideal,
+        augmentation: Augmentation::MomentPriority,
+    },
+    Scenario {
+        name: "geometric_sr_priority",
+        controller: Controller::Geometric,
+        condition: Condition::SimulatedReality,
+        augmentation: Augmentation::MomentPriority,
     },
 ];
 

@@ -1,4 +1,4 @@
-//! `thesis`: the thesis' Table 5.2 (and the geometric runs with integral action), as
+//! `thesis`: the thesis' Table 5.2 (and the geometric runs with an augmentation), as
 //! `cosim thesis` computes it, in rows of dicts.
 
 use std::path::PathBuf;
@@ -12,8 +12,9 @@ use pyo3::types::PyDict;
 
 use crate::errors::ConfigError;
 
-/// One dict per run and index: `run`, `controller`, `condition`, `integral`, `index`, `unit`,
-/// `ours`, `thesis` (`None` where the thesis gives none).
+/// One dict per run and index: `run`, `controller`, `condition`, `augmentation` (`"none"`,
+/// `"integral"`, `"moment priority"`), `index`, `unit`, `ours`, `thesis` (`None` where the
+/// thesis gives none).
 #[pyfunction]
 #[pyo3(signature = (duration=None, fmi=3, scenarios=None, dist=None))]
 pub fn thesis(
@@ -42,7 +43,7 @@ pub fn thesis(
             d.set_item("run", scenario.name)?;
             d.set_item("controller", format!("{:?}", scenario.controller).to_lowercase())?;
             d.set_item("condition", format!("{:?}", scenario.condition).to_lowercase())?;
-            d.set_item("integral", scenario.integral)?;
+            d.set_item("augmentation", scenario.augmentation.name())?;
             d.set_item("index", &cell.index)?;
             d.set_item("unit", cell.unit)?;
             d.set_item("ours", cell.ours)?;

@@ -145,14 +145,23 @@ class ControllerFmu:
         self._call(self.fmu.exitInitializationMode)
 
     def sample(self, inputs):
-        """Sets every input at t = 0 and returns the outputs the controller computed from them."""
+        """Sets every input at t = 0 and returns the outputs the controller computed from them
+        (those of the geometric controller that the controller has)."""
         for name in INPUTS:
             self.set(name, inputs[name])
-        out = {name: self.get(name) for name in ("f", "M", "Omegac", "dOmegac", "eR", "eOmega", "rotor_speed_cmd",
-                                                  "f_alloc", "M_alloc")}
-        out["Rc"] = self.get("Rc").reshape(3, 3)
+        names = ("f", "M", "Omegac", "dOmegac", "eR", "eOmega", "rotor_speed_cmd", "f_alloc", "M_alloc", "Rc")
+        out = {name: self.get(name) for name in names if self.has(name)}
+        if "Rc" in out:
+            out["Rc"] = out["Rc"].reshape(3, 3)
         out["saturated"] = bool(self.get("saturated"))
         return out
+
+    def has(self, name):
+        try:
+            self.elements(name)
+            return True
+        except KeyError:
+            return False
 
     def close(self):
         try:

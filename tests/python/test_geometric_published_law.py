@@ -271,6 +271,35 @@ def test_the_allocation_mode_keeps_the_moment_first(dist, fmi, tmp_path):
         priority.close()
 
 
+def test_the_pid_allocates_as_the_thesis_unless_told_otherwise(dist, fmi, tmp_path):
+    # Rolled 178 deg at hover: the roll PID asks for more moment than the rotors can give.
+    rolled = with_changes(FAR, x=np.zeros(3), R=[[1, 0, 0], [0, math.cos(3.1), -math.sin(3.1)],
+                                                [0, math.sin(3.1), math.cos(3.1)]])
+    path = dist / f"PidController-fmi{fmi}.fmu"
+    clip = ControllerFmu(path, tmp_path / "clip")
+    priority = ControllerFmu(path, tmp_path / "priority", {"allocation": 1})
+    try:
+        for c in (clip, priority):
+            c.initialise()
+        a, b = clip.sample(rolled), priority.sample(rolled)
+        assert np.array_equal(a["M"], b["M"]) and a["saturated"] and b["saturated"]
+        vehicle = vehicle_of(clip)
+        assert np.allclose(a["rotor_speed_cmd"], vehicle.rotor_speeds(a["f"], a["M"]), rtol=1e-12, atol=0)
+        # Moment first: roll and pitch kept (a part of the yaw moment at most given up).
+        assert not np.allclose(b["rotor_speed_cmd"], a["rotor_speed_cmd"])
+        assert np.max(np.abs(b["M_alloc"][:2] - b["M"][:2])) < 1e-9 * np.max(np.abs(b["M"]))
+        assert np.max(np.abs(a["M_alloc"][:2] - a["M"][:2])) > 1e-3
+    finally:
+        clip.close()
+        priority.close()
+    fmu = ControllerFmu(path, tmp_path / "refused")
+    try:
+        with pytest.raises(Refused, match="'allocation'"):
+            fmu.set("allocation", 2)
+    finally:
+        fmu.fmu.freeInstance()
+
+
 @pytest.mark.parametrize("name, value, when", [
     ("max_tilt", 2.0, "set"),
     ("min_thrust_fraction", -0.1, "set"),

@@ -52,7 +52,7 @@ def test_simulated_reality_degrades_both(reports, controller, index):
 def test_fmi2_and_fmi3_give_the_same_numbers(reports):
     fmi3, fmi2 = reports["3"][1], reports["2"][1]
     assert fmi3.keys() == fmi2.keys()
-    assert len(fmi3) == 6 * 19  # the four thesis runs and the two geometric runs with integral action
+    assert len(fmi3) == 8 * 19  # the four thesis runs and four geometric runs with an augmentation
     for key, value in fmi3.items():
         assert fmi2[key] == pytest.approx(value, rel=1e-12, abs=1e-15), key
 
@@ -62,9 +62,9 @@ def test_report_links_resolve(reports):
     readme = (out / "README.md").read_text()
     links = re.findall(r"\]\(([^)]+)\)", readme)
     svgs = [l for l in links if l.endswith(".svg")]
-    # Seven figures for each of the six runs (the four thesis runs, two with integral action),
+    # Seven figures for each of the eight runs (the four thesis runs, four with an augmentation),
     # and the flip recovery.
-    assert len(set(svgs)) == 6 * 7 + 1
+    assert len(set(svgs)) == 8 * 7 + 1
     for link in set(links):
         assert (out / link).is_file(), link
     for svg in set(svgs):

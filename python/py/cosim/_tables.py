@@ -18,7 +18,8 @@ def inspect(fmu: str | os.PathLike) -> list[dict[str, Any]]:
 def thesis(duration: float | None = None, *, fmi: int = 3, scenarios: str | os.PathLike | None = None,
            dist: str | os.PathLike | None = None) -> list[dict[str, Any]]:
     """The thesis' Table 5.2 as ``cosim thesis`` computes it: one dict per run and index with
-    ``run``, ``controller``, ``condition``, ``integral``, ``index`` (``"IAE x"``, ``"IAES"``,
+    ``run``, ``controller``, ``condition``, ``augmentation`` (``"none"``, ``"integral"``,
+    ``"moment priority"``), ``index`` (``"IAE x"``, ``"IAES"``,
     ``"TPG 1"``, ...), ``unit``, ``ours`` and ``thesis`` (``None`` where the thesis gives none).
 
     ``duration`` shortens the 30 s runs; ``scenarios`` and ``dist`` locate the system files and
