@@ -10,6 +10,7 @@ mod fmu_sharing;
 mod hostile_fmus;
 mod import;
 mod limits;
+mod linear_setup;
 mod multirate;
 mod no_alloc;
 mod output_size;

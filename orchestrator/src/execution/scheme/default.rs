@@ -35,7 +35,10 @@ impl Scheme for DefaultAlgorithm {
                 ex.exchange_into(u, None)?;
                 ex.read_outputs(u, Part::All, t0)?;
             }
-            let settled = ex.outputs.iter().zip(&before).all(|(p, b)| p.f.values == *b);
+            // A NaN that stays the same bits is settled too: else every sweep would run.
+            let same = |a: &f64, b: &f64| a == b || a.to_bits() == b.to_bits();
+            let settled =
+                ex.outputs.iter().zip(&before).all(|(p, b)| p.f.values.iter().zip(b).all(|(a, b)| same(a, b)));
             if sweep > 0 && settled {
                 break;
             }

@@ -1,7 +1,8 @@
 //! libcosim's fixed-step algorithm: every due unit steps with the inputs it holds (Jacobi),
 //! and a value crosses a connection only at ticks that are multiples of the lcm of the
 //! periods of both ends. Initialisation: N rounds (N = number of units) of "set inputs, get
-//! outputs" for every unit, each followed by a transfer along every connection.
+//! outputs" for every unit, each followed by a transfer along every connection; a round
+//! after the first takes only the units whose inputs the one before changed.
 
 use super::Scheme;
 use crate::error::Result;
@@ -37,13 +38,39 @@ impl Scheme for Jacobi {
     }
 
     fn initialize(ex: &mut Execution, t0: f64) -> Result<()> {
+        // A unit whose inputs did not change since its last read would give the same outputs,
+        // so each round takes only the units whose inputs the last transfer changed: the
+        // values of libcosim's N full rounds, in time linear in the units when they settle
+        // (N full rounds of 10^5 units are 10^10 reads).
         let n = ex.units.len();
+        let mut round: Vec<usize> = (0..n).collect();
+        let mut seen = vec![false; n];
         for _ in 0..n {
-            for u in 0..n {
+            if round.is_empty() {
+                break;
+            }
+            for &u in &round {
                 ex.set_inputs(u, t0)?;
                 ex.read_outputs(u, Part::All, t0)?;
             }
-            Jacobi::transfer_all(ex, None);
+            // Only the targets of the units just read can get a new value.
+            let mut targets = Vec::new();
+            for &u in &round {
+                for &t in &ex.targets[u] {
+                    if !std::mem::replace(&mut seen[t], true) {
+                        targets.push(t);
+                    }
+                }
+            }
+            targets.sort_unstable();
+            round.clear();
+            for t in targets {
+                seen[t] = false;
+                if transfer(&ex.links[t], &ex.outputs, &mut ex.inputs[t], None) {
+                    ex.units[t].inputs_changed = true;
+                    round.push(t);
+                }
+            }
         }
         Ok(())
     }
