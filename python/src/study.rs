@@ -73,7 +73,7 @@ impl NativeStudy {
         };
         let study = &self.study;
         let ran = py.detach(|| match &worker {
-            None => study.run_cases(&cases, &Workers::Threads(workers.max(1)), &options, &on_row),
+            None => study.run_cases(cases.iter().copied(), &Workers::Threads(workers.max(1)), &options, &on_row),
             Some(argv) => {
                 let command = || {
                     let mut c = Command::new(&argv[0]);
@@ -81,7 +81,7 @@ impl NativeStudy {
                     c
                 };
                 study.run_cases(
-                    &cases,
+                    cases.iter().copied(),
                     &Workers::Processes { workers: workers.max(1), command: &command },
                     &options,
                     &on_row,

@@ -33,6 +33,9 @@ struct RawStudy {
     metrics: BTreeMap<String, Spanned<RawMetric>>,
 }
 
+/// The most levels a grid factor may have: they are held as values (24 bytes each).
+pub const MAX_LEVELS: u64 = 100_000_000;
+
 /// The keys of a factor's table; any other key is an instance (`plant.m = [...]` is read by
 /// TOML as `plant = { m = [...] }`).
 const FACTOR_KEYS: [&str; 10] =
@@ -328,6 +331,9 @@ fn levels_of(
             if !(lo.is_finite() && hi.is_finite()) || n < 1.0 || n.fract() != 0.0 {
                 return Err(err(v.span(), format!("linspace needs finite ends and a count >= 1, not [{lo}, {hi}, {n}]")));
             }
+            if n > MAX_LEVELS as f64 {
+                return Err(err(v.span(), format!("a grid of {n} levels, more than the limit of {MAX_LEVELS}")));
+            }
             let n = n as usize;
             let at = |k: usize| if n == 1 { lo } else { lo + (hi - lo) * k as f64 / (n - 1) as f64 };
             Ok(Levels::Grid((0..n).map(|k| Value::Float(at(k))).collect()))
@@ -346,8 +352,10 @@ fn levels_of(
             if to < from {
                 return Err(err(to_v.span(), format!("the range from {from} to {to} is empty")));
             }
-            if (to - from) / step >= 100_000_000 {
-                return Err(err(span, "a grid of more than 10^8 levels".into()));
+            // In 128 bits: the span of two 64-bit ends does not fit in 64.
+            let levels = (to as i128 - from as i128) / step as i128 + 1;
+            if levels > MAX_LEVELS as i128 {
+                return Err(err(span, format!("a grid of {levels} levels, more than the limit of {MAX_LEVELS}")));
             }
             Ok(Levels::Grid((from..=to).step_by(step as usize).map(Value::Int).collect()))
         }

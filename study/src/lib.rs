@@ -15,7 +15,7 @@
 //! let chunk: Vec<u64> = (0..50).collect();
 //! // In a Dask task: run a chunk, return its rows as CSV lines.
 //! let rows = std::sync::Mutex::new(Vec::new());
-//! study.run_cases(&chunk, &Workers::Threads(1), &CaseOptions::default(), &|row| {
+//! study.run_cases(chunk.iter().copied(), &Workers::Threads(1), &CaseOptions::default(), &|row| {
 //!     rows.lock().unwrap().push(row.to_csv(&study.columns()))
 //! })?;
 //! // On the client: lines back into rows, rows into one table.
@@ -60,7 +60,7 @@ pub mod thesis;
 
 pub use output::{merge_into, run_into, Finished};
 pub use run::{serve, CaseOptions, Workers};
-pub use selection::Selection;
+pub use selection::{Cases, Selection};
 pub use study::{Case, Study};
 pub use table::{Columns, Row, Status, Table};
 

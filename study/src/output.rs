@@ -13,6 +13,7 @@ use orchestrator::{Error, ErrorKind, Result};
 use serde::Deserialize;
 
 use crate::run::{CaseOptions, Workers};
+use crate::selection::Cases;
 use crate::study::Study;
 use crate::table::{Columns, Kind, Row, Table};
 
@@ -112,7 +113,7 @@ pub fn write_outputs(table: &Table, dir: &Path, title: &str) -> Result<()> {
 /// gets (finished, to run) after each case.
 pub fn run_into(
     study: &Study,
-    cases: &[u64],
+    cases: Cases,
     workers: &Workers,
     options: &CaseOptions,
     out: &Path,
@@ -140,7 +141,8 @@ pub fn run_into(
     old.dedup_by_key(|r| r.case);
     let mut seen = std::collections::BTreeSet::new();
     old.retain(|r| seen.insert(r.case));
-    let to_run: Vec<u64> = cases.iter().copied().filter(|c| !done.contains(c)).collect();
+    let total = (cases.len() as usize).saturating_sub(done.iter().filter(|c| cases.contains(**c)).count());
+    let to_run = cases.filter(|c| !done.contains(c));
     std::fs::write(out.join(INFO), info_text(study)).map_err(|e| Error::io(&out.join(INFO), "cannot write", e))?;
     let journal_path = out.join(JOURNAL);
     let mut journal = std::fs::OpenOptions::new()
@@ -157,8 +159,7 @@ pub fn run_into(
         writeln!(journal, "{}", columns.header()).map_err(|e| Error::io(&journal_path, "cannot write", e))?;
     }
     let new: Mutex<(Vec<Row>, std::fs::File)> = Mutex::new((Vec::new(), journal));
-    let total = to_run.len();
-    let interrupted = study.run_cases(&to_run, workers, options, &|row| {
+    let interrupted = study.run_cases(to_run, workers, options, &|row| {
         let finished = match new.lock() {
             Ok(mut guard) => {
                 let (rows, file) = &mut *guard;

@@ -30,18 +30,39 @@ fn name_key(name: &str) -> u64 {
     name.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| (h ^ b as u64).wrapping_mul(0x100_0000_01b3))
 }
 
+/// The most cases a study may have: its table holds a row per case.
+pub const MAX_CASES: u64 = 1_000_000_000;
+
+/// The most strata a Latin hypercube may hold, samples times random factors (4 bytes each).
+pub const MAX_STRATA: u64 = 100_000_000;
+
 impl Plan {
-    /// The plan of `factors` with `samples` samples per grid point; errs if the number of
-    /// cases does not fit in 64 bits or a Latin hypercube would be too large to hold.
+    /// The plan of `factors` with `samples` samples per grid point; errs if the study has
+    /// more than [`MAX_CASES`] cases or a Latin hypercube more than [`MAX_STRATA`] strata.
     pub fn new(factors: Vec<Factor>, samples: u64, seed: u64, latin_hypercube: bool) -> Result<Plan, String> {
         let mut count = samples;
+        let mut sizes = Vec::new();
         for f in &factors {
             if let Levels::Grid(values) = &f.levels {
-                count = count.checked_mul(values.len() as u64).ok_or("the study has more than 2^64 cases")?;
+                count = count.saturating_mul(values.len() as u64);
+                sizes.push(values.len().to_string());
             }
         }
-        if latin_hypercube && samples > u32::MAX as u64 {
-            return Err(format!("a Latin hypercube of {samples} samples is too large (at most 2^32 - 1)"));
+        if count > MAX_CASES {
+            sizes.push(format!("{samples} samples"));
+            let total = if count == u64::MAX { "over 2^64".to_string() } else { count.to_string() };
+            return Err(format!(
+                "the study has {total} cases ({}), more than the limit of {MAX_CASES}",
+                sizes.join(" x ")
+            ));
+        }
+        let random = factors.iter().filter(|f| matches!(f.levels, Levels::Random(_))).count() as u64;
+        if latin_hypercube && samples.saturating_mul(random) > MAX_STRATA {
+            return Err(format!(
+                "a Latin hypercube of {samples} samples of {random} random factor{} holds {} strata, more than the limit of {MAX_STRATA}",
+                if random == 1 { "" } else { "s" },
+                samples.saturating_mul(random)
+            ));
         }
         let strata = factors
             .iter()
@@ -158,5 +179,19 @@ mod tests {
         }
         assert!(uniform_hits.iter().all(|&h| h == 1), "uniform strata: {uniform_hits:?}");
         assert!(normal_hits.iter().all(|&h| h == 1), "normal strata");
+    }
+
+    #[test]
+    fn too_many_cases_or_strata_are_refused_with_the_limit() {
+        let d = Distribution::Uniform { low: 0.0, high: 1.0 };
+        let e = Plan::new(vec![random("a.r", d.clone())], 1_000_000_000_000, 0, false).unwrap_err();
+        assert_eq!(e, "the study has 1000000000000 cases (1000000000000 samples), more than the limit of 1000000000");
+        let e = Plan::new(vec![grid("a.p", &[1, 2, 3, 4])], 1 << 62, 0, false).unwrap_err();
+        assert_eq!(
+            e,
+            "the study has over 2^64 cases (4 x 4611686018427387904 samples), more than the limit of 1000000000"
+        );
+        let e = Plan::new(vec![random("a.r", d.clone()), random("a.s", d)], 400_000_000, 0, true).unwrap_err();
+        assert_eq!(e, "a Latin hypercube of 400000000 samples of 2 random factors holds 800000000 strata, more than the limit of 100000000");
     }
 }

@@ -139,13 +139,13 @@ impl Study {
         }
     }
 
-    /// Runs `cases` on `workers` and calls `on_row` with each row as it ends (from the
+    /// Runs `cases` (taken one by one as workers are free) on `workers` and calls `on_row` with each row as it ends (from the
     /// workers' threads, in any order). Returns the signal (SIGINT, SIGTERM) that stopped
     /// the run, if one did: the cases that had not ended then get no row. Errs only when the
     /// workers cannot work at all (a worker process cannot be started).
     pub fn run_cases(
         &self,
-        cases: &[u64],
+        cases: impl Iterator<Item = u64> + Send,
         workers: &Workers,
         options: &CaseOptions,
         on_row: &(dyn Fn(Row) + Sync),
@@ -159,7 +159,7 @@ impl Study {
                     capacity: 1 << 16,
                 };
                 let columns = self.columns();
-                pool.run(cases.iter().map(|c| *c as usize).collect(), *command, &|i, end| {
+                pool.run(cases.map(|c| c as usize), *command, &|i, end| {
                     let case = i as u64;
                     let row = match end {
                         JobEnd::Done(bytes) => Row::from_csv(&String::from_utf8_lossy(&bytes), &columns)
@@ -188,21 +188,22 @@ impl Study {
 
     fn run_in_threads(
         &self,
-        cases: &[u64],
+        cases: impl Iterator<Item = u64> + Send,
         threads: usize,
         options: &CaseOptions,
         on_row: &(dyn Fn(Row) + Sync),
     ) -> Option<i32> {
         let _signals = CatchInterruptions::install();
-        let queue = Mutex::new(cases.iter());
+        let left = cases.size_hint().1.unwrap_or(usize::MAX);
+        let queue = Mutex::new(cases);
         let panicked = AtomicBool::new(false);
         std::thread::scope(|s| {
-            for _ in 0..threads.clamp(1, cases.len().max(1)) {
+            for _ in 0..threads.clamp(1, left.max(1)) {
                 s.spawn(|| loop {
                     if interruption().is_some() {
                         break;
                     }
-                    let Some(&case) = queue.lock().ok().and_then(|mut q| q.next()) else { break };
+                    let Some(case) = queue.lock().ok().and_then(|mut q| q.next()) else { break };
                     let row =
                         std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.run_case(case, options, None)))
                             .unwrap_or_else(|_| {

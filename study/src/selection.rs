@@ -65,14 +65,73 @@ pub fn shard_from_env(var: impl Fn(&str) -> Option<String>, count: Option<u64>) 
     Ok(Some((index, n)))
 }
 
+/// The case numbers of a selection, made one by one as they are taken (a study may have
+/// 10^9 cases): `next`, `next + step`, ... below `end`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Cases {
+    next: u64,
+    end: u64,
+    step: u64,
+}
+
+impl Cases {
+    /// Cases `0..count`.
+    pub fn all(count: u64) -> Cases {
+        Cases { next: 0, end: count, step: 1 }
+    }
+
+    /// How many are left.
+    pub fn len(&self) -> u64 {
+        if self.next >= self.end {
+            0
+        } else {
+            (self.end - self.next).div_ceil(self.step)
+        }
+    }
+
+    /// Whether none are left.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Whether case `case` is among those left.
+    pub fn contains(&self, case: u64) -> bool {
+        case >= self.next && case < self.end && (case - self.next) % self.step == 0
+    }
+}
+
+impl Iterator for Cases {
+    type Item = u64;
+
+    fn next(&mut self) -> Option<u64> {
+        if self.next >= self.end {
+            return None;
+        }
+        let case = self.next;
+        self.next = case.saturating_add(self.step);
+        Some(case)
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let n = usize::try_from(self.len()).unwrap_or(usize::MAX);
+        (n, Some(n))
+    }
+}
+
 impl Selection {
-    /// The selected case numbers of a study of `count` cases, in order.
-    pub fn cases(&self, count: u64) -> Vec<u64> {
-        let (start, end) = self.range.map_or((0, count), |(a, b)| (a.min(count), b.min(count)));
+    /// The selected case numbers of a study of `count` cases, in order; a range that starts
+    /// at or past the end is an error (it would run nothing), one that ends past it is cut.
+    pub fn cases(&self, count: u64) -> Result<Cases, String> {
+        let (start, end) = self.range.unwrap_or((0, count));
+        if start >= count {
+            return Err(format!(
+                "the range {start}..{end} starts past the last case: the study has {count} cases (0..{count})"
+            ));
+        }
         let (k, n) = self.shard.unwrap_or((0, 1));
         // The first case of the range in shard k, then every n-th.
         let first = start + (k + n - start % n) % n;
-        (first..end).step_by(n as usize).collect()
+        Ok(Cases { next: first, end: end.min(count), step: n })
     }
 }
 
@@ -92,10 +151,22 @@ mod tests {
     #[test]
     fn shards_partition_the_cases() {
         let range = Some((3, 20));
-        let mut all: Vec<u64> = (0..4).flat_map(|k| Selection { range, shard: Some((k, 4)) }.cases(17)).collect();
+        let mut all: Vec<u64> =
+            (0..4).flat_map(|k| Selection { range, shard: Some((k, 4)) }.cases(17).expect("cases")).collect();
         all.sort_unstable();
         assert_eq!(all, (3..17).collect::<Vec<_>>());
-        assert_eq!(Selection { range: None, shard: Some((1, 4)) }.cases(10), vec![1, 5, 9]);
+        let shard = Selection { range: None, shard: Some((1, 4)) }.cases(10).expect("cases");
+        assert_eq!((shard.len(), shard.contains(5), shard.contains(6)), (3, true, false));
+        assert_eq!(shard.collect::<Vec<_>>(), vec![1, 5, 9]);
+    }
+
+    #[test]
+    fn a_range_past_the_end_is_an_error_and_many_cases_cost_nothing() {
+        let past = Selection { range: Some((5, 10)), shard: None }.cases(2).unwrap_err();
+        assert_eq!(past, "the range 5..10 starts past the last case: the study has 2 cases (0..2)");
+        let all = Selection::default().cases(1 << 62).expect("cases");
+        assert_eq!(all.len(), 1 << 62);
+        assert_eq!(all.skip(3).next(), Some(3));
     }
 
     #[test]

@@ -39,6 +39,13 @@ fn each_error_names_file_and_line() {
         ("[factors]\na.k = [1.0]\nm = { values = [1.0], scales = { \"a.k\" = 2.0 } }\n", "DIR/study.toml:4: factor 'm' sets 'a.k', which factor 'a.k' sets too"),
         ("samples = 0\n", "DIR/study.toml:2: samples 0 must be >= 1"),
         ("sed = 1\n", "DIR/study.toml:2: unknown field `sed`"),
+        // Studies larger than what can be held are refused, naming the limit.
+        ("[factors]\na.k = { linspace = [0.5, 1.0, 1000000000] }\n", "DIR/study.toml:3: factor 'a.k': a grid of 1000000000 levels, more than the limit of 100000000"),
+        ("[factors]\na.k = { from = -9223372036854775808, to = 9223372036854775807 }\n", "DIR/study.toml:3: factor 'a.k': a grid of 18446744073709551616 levels, more than the limit of 100000000"),
+        ("samples = 1000000000000\n[factors]\na.k = { uniform = [0.5, 1.0] }\n", "DIR/study.toml: the study has 1000000000000 cases (1000000000000 samples), more than the limit of 1000000000"),
+        ("samples = 4611686018427387904\n[factors]\na.k = [1.0, 2.0, 3.0, 4.0]\n", "DIR/study.toml: the study has over 2^64 cases (4 x 4611686018427387904 samples), more than the limit of 1000000000"),
+        ("samples = 4000000000\nlatin_hypercube = true\n[factors]\na.k = { uniform = [0.5, 1.0] }\n", "DIR/study.toml: the study has 4000000000 cases (4000000000 samples), more than the limit of 1000000000"),
+        ("samples = 200000000\nlatin_hypercube = true\n[factors]\na.k = { uniform = [0.5, 1.0] }\n", "DIR/study.toml: a Latin hypercube of 200000000 samples of 1 random factor holds 200000000 strata, more than the limit of 100000000"),
     ];
     for (body, expected) in cases {
         let e = error(body);

@@ -35,7 +35,7 @@ fn a_segfaulting_case_fails_alone_and_a_hanging_one_times_out() {
     let rows = Mutex::new(Vec::new());
     let options = CaseOptions { timeout: Some(std::time::Duration::from_secs_f64(1.5)), series_dir: None };
     let signal = study
-        .run_cases(&[0, 1, 2, 3, 4], &Workers::Processes { workers: 2, command: &command }, &options, &|r| {
+        .run_cases(0..5, &Workers::Processes { workers: 2, command: &command }, &options, &|r| {
             rows.lock().unwrap().push(r)
         })
         .unwrap();
@@ -70,7 +70,7 @@ fn a_time_limit_stops_a_case_in_a_thread_between_two_rows() {
     let rows = Mutex::new(Vec::new());
     let options = CaseOptions { timeout: Some(std::time::Duration::from_millis(200)), series_dir: None };
     let started = std::time::Instant::now();
-    study.run_cases(&[0, 1], &Workers::Threads(2), &options, &|r| rows.lock().unwrap().push(r)).unwrap();
+    study.run_cases(0..2, &Workers::Threads(2), &options, &|r| rows.lock().unwrap().push(r)).unwrap();
     assert!(started.elapsed().as_secs_f64() < 5.0);
     for r in rows.into_inner().unwrap() {
         assert_eq!(r.status, Status::Timeout, "{}", r.message);
@@ -99,7 +99,7 @@ fn a_case_whose_value_leaves_a_limit_of_its_system_is_a_limit_row() {
     let study = Study::load(&path).unwrap();
     let rows = Mutex::new(Vec::new());
     let options = CaseOptions { timeout: None, series_dir: None };
-    study.run_cases(&[0, 1], &Workers::Threads(2), &options, &|r| rows.lock().unwrap().push(r)).unwrap();
+    study.run_cases(0..2, &Workers::Threads(2), &options, &|r| rows.lock().unwrap().push(r)).unwrap();
     let mut rows = rows.into_inner().unwrap();
     rows.sort_by_key(|r| r.case);
     assert_eq!((rows[0].status, rows[1].status), (Status::Ok, Status::Limit), "{}", rows[1].message);

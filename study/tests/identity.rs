@@ -33,7 +33,9 @@ fn study(dir: &Scratch) -> std::path::PathBuf {
 
 fn run(study: &Study, cases: &[u64], workers: &Workers) -> Table {
     let rows = Mutex::new(Vec::new());
-    let signal = study.run_cases(cases, workers, &CaseOptions::default(), &|r| rows.lock().unwrap().push(r)).unwrap();
+    let signal = study
+        .run_cases(cases.iter().copied(), workers, &CaseOptions::default(), &|r| rows.lock().unwrap().push(r))
+        .unwrap();
     assert_eq!(signal, None);
     Table::from_rows(study.columns(), study.hash(), study.case_count(), rows.into_inner().unwrap()).unwrap()
 }
@@ -84,8 +86,8 @@ fn one_thread_two_workers_four_shards_and_a_resume_give_one_table() {
     // Four shards, each into its own folder, merged.
     let shards: Vec<_> = (0..4).map(|k| dir.0.join(format!("shard-{k}"))).collect();
     for (k, out) in shards.iter().enumerate() {
-        let cases = Selection { range: None, shard: Some((k as u64, 4)) }.cases(study.case_count());
-        run_into(&study, &cases, &Workers::Threads(1), &CaseOptions::default(), out, false, &|_, _| {}).unwrap();
+        let cases = Selection { range: None, shard: Some((k as u64, 4)) }.cases(study.case_count()).unwrap();
+        run_into(&study, cases, &Workers::Threads(1), &CaseOptions::default(), out, false, &|_, _| {}).unwrap();
     }
     let merged = merge_into(&dir.0.join("merged"), &shards).unwrap();
     assert_eq!(merged.to_csv_without_wall_time(), reference, "4 shards merged");
@@ -101,13 +103,23 @@ fn one_thread_two_workers_four_shards_and_a_resume_give_one_table() {
 
     // An interrupted run leaves only its journal: five rows. A resume runs the other seven.
     let out = dir.0.join("resumed");
-    run_into(&study, &all[..5], &Workers::Threads(1), &CaseOptions::default(), &out, false, &|_, _| {}).unwrap();
+    run_into(
+        &study,
+        Selection { range: Some((0, 5)), shard: None }.cases(12).unwrap(),
+        &Workers::Threads(1),
+        &CaseOptions::default(),
+        &out,
+        false,
+        &|_, _| {},
+    )
+    .unwrap();
     std::fs::rename(out.join("results.csv"), out.join("results.partial.csv")).unwrap();
     let ran = Mutex::new(0);
-    let finished = run_into(&study, &all, &Workers::Threads(2), &CaseOptions::default(), &out, true, &|_, _| {
-        *ran.lock().unwrap() += 1
-    })
-    .unwrap();
+    let finished =
+        run_into(&study, study::Cases::all(12), &Workers::Threads(2), &CaseOptions::default(), &out, true, &|_, _| {
+            *ran.lock().unwrap() += 1
+        })
+        .unwrap();
     assert_eq!((finished.resumed, *ran.lock().unwrap()), (5, 7));
     assert_eq!(finished.table.to_csv_without_wall_time(), reference, "resumed");
     assert!(!out.join("results.partial.csv").exists(), "the journal goes when the run ends");

@@ -17,7 +17,7 @@ use std::time::{Duration, Instant};
 use orchestrator::isolation::pool;
 use orchestrator::isolation::supervisor::signal_name;
 use study::selection::{parse_range, parse_shard, shard_from_env};
-use study::{merge_into, run_into, CaseOptions, Selection, Status, Study, Workers};
+use study::{merge_into, run_into, CaseOptions, Cases, Selection, Status, Study, Workers};
 
 use super::CommandResult;
 use crate::progress::ProgressBar;
@@ -132,7 +132,9 @@ pub fn run(args: &Args) -> CommandResult {
         Some(s) => Some(s),
         None => shard_from_env(|k| std::env::var(k).ok(), a.shard_count)?,
     };
-    let cases = Selection { range: a.cases, shard }.cases(study.case_count());
+    let cases = Selection { range: a.cases, shard }
+        .cases(study.case_count())
+        .map_err(|m| format!("{}: {m}", path.display()))?;
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     let exe = std::env::current_exe()?;
     let command = || {
@@ -143,13 +145,13 @@ pub fn run(args: &Args) -> CommandResult {
     let workers =
         |n: usize| if a.threads { Workers::Threads(n) } else { Workers::Processes { workers: n, command: &command } };
     if a.bench {
-        return bench(&study, &cases, a, &workers);
+        return bench(&study, cases, a, &workers);
     }
     let bar = Mutex::new(ProgressBar::new(!a.quiet && std::io::stderr().is_terminal()));
     let started = Instant::now();
     let finished = run_into(
         &study,
-        &cases,
+        cases,
         &workers(a.workers.unwrap_or(cores).max(1)),
         &options,
         &out,
@@ -191,7 +193,7 @@ pub fn run(args: &Args) -> CommandResult {
 /// `--bench`: the selected cases on 1 and on N workers, each `--repeat` times, rows kept in
 /// memory only (no files: the time is that of the cases, their workers and their metrics);
 /// prints the cases per second of each run and the median.
-fn bench<'a>(study: &Study, cases: &[u64], a: &RunArgs, workers: &dyn Fn(usize) -> Workers<'a>) -> CommandResult {
+fn bench<'a>(study: &Study, cases: Cases, a: &RunArgs, workers: &dyn Fn(usize) -> Workers<'a>) -> CommandResult {
     let options = CaseOptions::default();
     let n = a.workers.unwrap_or(2).max(1);
     let kind = if a.threads { "threads" } else { "worker processes" };

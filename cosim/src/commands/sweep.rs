@@ -240,7 +240,7 @@ fn run_in_workers(
         c.args(std::env::args_os().skip(1));
         c
     };
-    let signal = workers.run((0..all.len()).collect(), &command, &|i, end| {
+    let signal = workers.run(0..all.len(), &command, &|i, end| {
         let result = match end {
             JobEnd::Done(bytes) => CaseResult::decode(&bytes),
             JobEnd::Failed(message) => CaseResult::Failed(message),

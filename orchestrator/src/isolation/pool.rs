@@ -49,14 +49,14 @@ pub struct Pool {
 }
 
 impl Pool {
-    /// Runs `jobs` in worker processes made by `command` (which must end up calling
-    /// [`serve`]) and calls `on_end` once per job, from the pool's threads, as each ends.
+    /// Runs `jobs` (taken one by one as workers are free) in worker processes made by
+    /// `command` (which must end up calling [`serve`]) and calls `on_end` once per job, from the pool's threads, as each ends.
     /// Returns the signal (SIGINT or SIGTERM) that interrupted the pool, if one did: then
     /// `on_end` was not called for the jobs that were running or had not started. Errs only
     /// when the pool itself cannot work (a worker cannot be started).
     pub fn run(
         &self,
-        jobs: Vec<usize>,
+        jobs: impl IntoIterator<Item = usize, IntoIter: Send>,
         command: &(dyn Fn() -> Command + Sync),
         on_end: &(dyn Fn(usize, JobEnd) + Sync),
     ) -> Result<Option<i32>> {
@@ -213,7 +213,7 @@ mod tests {
                 .stderr(Stdio::null());
             c
         };
-        assert_eq!(pool.run((0..8).collect(), &command, &|i, end| ends.lock().unwrap().push((i, end))).unwrap(), None);
+        assert_eq!(pool.run(0..8, &command, &|i, end| ends.lock().unwrap().push((i, end))).unwrap(), None);
         let mut ends = ends.into_inner().unwrap();
         ends.sort_by_key(|(i, _)| *i);
         ends
