@@ -166,7 +166,7 @@ mod tests {
         assert_eq!(past, "the range 5..10 starts past the last case: the study has 2 cases (0..2)");
         let all = Selection::default().cases(1 << 62).expect("cases");
         assert_eq!(all.len(), 1 << 62);
-        assert_eq!(all.skip(3).next(), Some(3));
+        assert_eq!(all.clone().nth(3), Some(3));
     }
 
     #[test]
