@@ -352,7 +352,33 @@ impl System {
             Some(b) => self.fill(b, options)?,
             None => self.builder(options, false)?,
         };
-        b.build().map_err(|e| self.timing_error(e))
+        b.build().map_err(|e| self.build_error(e, options))
+    }
+
+    /// Checks `options` against the system without instantiating anything: the errors that
+    /// [`System::instantiate`] would give for them (the FMUs' own apart), naming the file.
+    pub fn check_options(&self, options: &BuildOptions) -> Result<()> {
+        let b = self.builder(options, true)?;
+        match options.stop.is_some() || self.raw.master.as_ref().is_some_and(|m| m.get_ref().stop.is_some()) {
+            true => b.validate(),
+            false => b.validate_without_stop(),
+        }
+        .map_err(|e| e.at_file(&self.path, None))
+    }
+
+    /// An error of the final build: of the stop time or record interval given in place of the
+    /// file's, when one is (the file's own were checked at load time), else of the [master]
+    /// table.
+    fn build_error(&self, e: Error, options: &BuildOptions) -> Error {
+        let given: Vec<String> = [("stop", options.stop), ("record_interval", options.record_interval)]
+            .into_iter()
+            .filter_map(|(key, value)| value.map(|v| format!("{key} = {v}")))
+            .collect();
+        if given.is_empty() {
+            return self.timing_error(e);
+        }
+        e.with_prefix(&format!("with {} given in place of the system's: ", given.join(" and ")))
+            .at_file(&self.path, None)
     }
 
     /// The validated builder `b` (its FMU instances described, its signals not watched) with
@@ -507,6 +533,11 @@ impl System {
         let (periods, base_step) = self.periods(master_spanned)?;
         let record_interval = options.record_interval.or(master.record_interval.as_ref().map(|r| *r.get_ref()));
         let tolerance = master.tolerance.as_ref().map(|t| *t.get_ref());
+        if let Some(t) = &master.tolerance {
+            if !(*t.get_ref() > 0.0 && t.get_ref().is_finite()) {
+                return self.err(t.span(), format!("tolerance {} must be a number > 0", t.get_ref()));
+            }
+        }
         self.check_master_times(master, options.stop.is_none(), base_step)?;
         // Without a stop time, a validation lays out one base step and skips the checks of the
         // stop time (see `ExecutionBuilder::validate_without_stop`).

@@ -7,8 +7,8 @@
 use std::path::PathBuf;
 use std::process::Command;
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
 
+use orchestrator::isolation::Limits;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use study::{CaseOptions, Row, Study, Table, Workers};
@@ -22,12 +22,8 @@ pub struct NativeStudy {
 }
 
 fn options(timeout: Option<f64>) -> PyResult<CaseOptions> {
-    let timeout = match timeout {
-        Some(s) if !(s > 0.0 && s.is_finite()) => {
-            return Err(PyValueError::new_err(format!("timeout {s} must be > 0")))
-        }
-        t => t.map(Duration::from_secs_f64),
-    };
+    let timeout =
+        timeout.map(|s| Limits::seconds(s).map_err(|m| PyValueError::new_err(format!("timeout: {m}")))).transpose()?;
     Ok(CaseOptions { timeout, series_dir: None })
 }
 

@@ -116,6 +116,8 @@ pub struct Definition {
     pub latin_hypercube: bool,
     /// Stop time instead of the systems'.
     pub stop: Option<f64>,
+    /// The line of `stop`.
+    pub stop_line: Option<usize>,
     /// Cases whose full time series are kept.
     pub keep_series: Vec<u64>,
     /// The factors, in file order, the system first when there are several.
@@ -163,6 +165,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Definition> {
         }
         s => s.as_ref().map(|s| *s.get_ref()),
     };
+    let stop_line = raw.stop.as_ref().map(|s| at(s.span()));
     let mut keep_series = Vec::new();
     for k in raw.keep_series.iter().flatten() {
         if *k.get_ref() < 0 {
@@ -203,6 +206,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Definition> {
         samples,
         latin_hypercube,
         stop,
+        stop_line,
         keep_series,
         factors,
         metrics: metrics.into_iter().map(|(_, m)| m).collect(),

@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use orchestrator::system::BuildOptions;
 use orchestrator::variables::Value;
 use orchestrator::{Error, Result, System};
 
@@ -60,6 +61,16 @@ impl Study {
                 hash = fnv(hash, &bytes);
             }
             systems.push(loaded);
+        }
+        // The stop time replaces each system's: its errors are the study's, on its line.
+        if let Some(stop) = definition.stop {
+            for system in &systems {
+                let options = BuildOptions { stop: Some(stop), ..BuildOptions::default() };
+                system.check_options(&options).map_err(|e| {
+                    let message = format!("stop {stop}: {} (system {})", e.message(), system.path().display());
+                    Error::config(path, definition.stop_line, message)
+                })?;
+            }
         }
         for f in &definition.factors {
             for system in &systems {

@@ -39,6 +39,8 @@ fn each_error_names_file_and_line() {
         ("[factors]\na.k = [1.0]\nm = { values = [1.0], scales = { \"a.k\" = 2.0 } }\n", "DIR/study.toml:4: factor 'm' sets 'a.k', which factor 'a.k' sets too"),
         ("samples = 0\n", "DIR/study.toml:2: samples 0 must be >= 1"),
         ("sed = 1\n", "DIR/study.toml:2: unknown field `sed`"),
+        // The stop time replaces the system's: its errors name the study's line.
+        ("stop = 0.05\n", "DIR/study.toml:2: stop 0.05: the span from start 0 to stop 0.05 is not a multiple of the base step 0.1 (system DIR/system.toml)"),
         // Studies larger than what can be held are refused, naming the limit.
         ("[factors]\na.k = { linspace = [0.5, 1.0, 1000000000] }\n", "DIR/study.toml:3: factor 'a.k': a grid of 1000000000 levels, more than the limit of 100000000"),
         ("[factors]\na.k = { from = -9223372036854775808, to = 9223372036854775807 }\n", "DIR/study.toml:3: factor 'a.k': a grid of 18446744073709551616 levels, more than the limit of 100000000"),

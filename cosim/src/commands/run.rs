@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use std::sync::Arc;
 
 use orchestrator::isolation::rows::{announce_units, RingObserver};
-use orchestrator::isolation::{Call, Channel};
+use orchestrator::isolation::{Call, Channel, Limits};
 use orchestrator::log::{stderr_sink, LogStatus};
 use orchestrator::system::{is_ssp, BuildOptions, SspOptions, System};
 use orchestrator::{Algorithm, CsvRecorder, Limit, Observer};
@@ -66,12 +66,10 @@ pub struct Args {
     in_process: bool,
 }
 
-/// A time limit in seconds: finite and positive.
+/// A time limit in seconds: a number > 0 and below 1e9 ([`Limits::seconds`]).
 pub fn positive_seconds(text: &str) -> Result<f64, String> {
-    match text.trim().parse::<f64>() {
-        Ok(s) if s > 0.0 && s.is_finite() && s < 1e9 => Ok(s),
-        _ => Err(format!("'{text}' is not a time limit in seconds (a number > 0)")),
-    }
+    let seconds = text.trim().parse::<f64>().map_err(|_| format!("'{text}' is not a number of seconds"))?;
+    Limits::seconds(seconds).map(|_| seconds)
 }
 
 /// `instance.variable=BOUND` or `instance.variable=MIN,MAX`.

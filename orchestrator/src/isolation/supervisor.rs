@@ -25,6 +25,20 @@ pub struct Limits {
     pub call: Option<Duration>,
 }
 
+impl Limits {
+    /// The longest limit, 1e9 s (about 31 years): a limit is added to the clock's instants,
+    /// which hold later ones only on some systems.
+    pub const MAX_SECONDS: f64 = 1e9;
+
+    /// A limit of `seconds`, which must be a number > 0 and below [`Limits::MAX_SECONDS`].
+    pub fn seconds(seconds: f64) -> std::result::Result<Duration, String> {
+        if seconds > 0.0 && seconds < Limits::MAX_SECONDS {
+            return Ok(Duration::from_secs_f64(seconds));
+        }
+        Err(format!("a time limit is a number of seconds > 0 and below 1e9, not {seconds:?}"))
+    }
+}
+
 /// How the child ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Ending {
@@ -383,6 +397,16 @@ mod tests {
     use super::*;
     use crate::isolation::rows::{RingObserver, RowReader};
     use crate::observer::{MemoryObserver, Observer};
+
+    #[test]
+    fn a_time_limit_is_positive_and_below_a_billion_seconds() {
+        assert_eq!(Limits::seconds(60.0), Ok(Duration::from_secs(60)));
+        for bad in [0.0, -1.0, 1e9, 1e308, f64::INFINITY, f64::NAN] {
+            let e = Limits::seconds(bad).unwrap_err();
+            assert!(e.starts_with("a time limit is a number of seconds > 0 and below 1e9, not "), "{e}");
+        }
+        assert!(Limits::seconds(1e308).unwrap_err().ends_with("not 1e308"));
+    }
 
     const ROLE: &str = "ISOLATION_TEST_ROLE";
     const CHANNEL: &str = "ISOLATION_TEST_CHANNEL";

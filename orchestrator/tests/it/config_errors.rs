@@ -219,3 +219,35 @@ fn every_master_key_names_its_own_line() {
     );
     assert_names(&system_error(&table("0.0", "1.0", "1e308")), 6, "record interval = 1e308 s is out of range");
 }
+
+#[test]
+fn a_tolerance_that_is_not_a_positive_number_names_its_line() {
+    for bad in ["nan", "-1e-6", "0.0", "inf"] {
+        let text =
+            with_connections("").replacen("base_step = 1e-3\n", &format!("base_step = 1e-3\ntolerance = {bad}\n"), 1);
+        let e = system_error(&text);
+        assert_names(&e, 5, "must be a number > 0");
+    }
+}
+
+/// A stop time or record interval given in place of the file's (`--stop`, a study's `stop`,
+/// Python's `stop=` and `record_interval=`) is named in its errors, not a line of the file.
+#[test]
+fn an_error_of_an_override_names_the_override_not_a_line_of_the_file() {
+    use orchestrator::system::BuildOptions;
+    let file = system_file(&with_connections(""));
+    let system = System::load(&file.path).expect("load");
+    let cases = [
+        (BuildOptions { stop: Some(0.0005), ..BuildOptions::default() }, "with stop = 0.0005 given in place of the system's: the span from start 0 to stop 0.0005 is not a multiple of the base step 0.001"),
+        (BuildOptions { stop: Some(f64::NAN), ..BuildOptions::default() }, "with stop = NaN given in place of the system's: stop time"),
+        (BuildOptions { record_interval: Some(0.0015), ..BuildOptions::default() }, "with record_interval = 0.0015 given in place of the system's: record interval 0.0015 s is not a positive multiple of the base step 0.001 s"),
+    ];
+    for (options, expected) in cases {
+        let e = system.instantiate(&options).err().expect("refused");
+        assert!(e.message().starts_with(expected), "got {e}\nexpected {expected}");
+        assert_eq!(e.line(), None, "{e}");
+        assert!(e.file().is_some_and(|f| f.ends_with("system.toml")), "{e}");
+        let checked = system.check_options(&options).expect_err("checked");
+        assert!(checked.message().ends_with(e.message().split_once("system's: ").expect("prefix").1), "{checked}");
+    }
+}
