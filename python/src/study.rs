@@ -7,8 +7,8 @@
 use std::path::PathBuf;
 use std::process::Command;
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
 
+use orchestrator::isolation::Limits;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use study::{CaseOptions, Row, Study, Table, Workers};
@@ -22,12 +22,8 @@ pub struct NativeStudy {
 }
 
 fn options(timeout: Option<f64>) -> PyResult<CaseOptions> {
-    let timeout = match timeout {
-        Some(s) if !(s > 0.0 && s.is_finite()) => {
-            return Err(PyValueError::new_err(format!("timeout {s} must be > 0")))
-        }
-        t => t.map(Duration::from_secs_f64),
-    };
+    let timeout =
+        timeout.map(|s| Limits::seconds(s).map_err(|m| PyValueError::new_err(format!("timeout: {m}")))).transpose()?;
     Ok(CaseOptions { timeout, series_dir: None })
 }
 
@@ -73,7 +69,7 @@ impl NativeStudy {
         };
         let study = &self.study;
         let ran = py.detach(|| match &worker {
-            None => study.run_cases(&cases, &Workers::Threads(workers.max(1)), &options, &on_row),
+            None => study.run_cases(cases.iter().copied(), &Workers::Threads(workers.max(1)), &options, &on_row),
             Some(argv) => {
                 let command = || {
                     let mut c = Command::new(&argv[0]);
@@ -81,7 +77,7 @@ impl NativeStudy {
                     c
                 };
                 study.run_cases(
-                    &cases,
+                    cases.iter().copied(),
                     &Workers::Processes { workers: workers.max(1), command: &command },
                     &options,
                     &on_row,
