@@ -150,13 +150,14 @@ def test_configuration_errors_raise_config_error_with_the_command_lines_message(
 
 
 def test_an_fmu_failing_mid_run_raises_fmu_error_with_the_rows_before_it(cosim_bin, dist):
-    # A vehicle of 0.1 g under the thesis' controller: the plant's speed passes its 1e4 m/s
-    # bound and the step fails (the plant FMU says so).
+    # A disturbance torque of 1000 N m about x, some 500 times what the rotors can oppose: the
+    # roll rate grows at 1000 / Jxx = 1.2e4 rad/s^2 and passes the plant's 1e4 rad/s bound after
+    # about 0.82 s, where the step fails (the plant FMU says so).
     with pytest.raises(cosim.FmuError) as raised:
-        cosim.run(CLOSED_LOOP, start={"plant.m": 1e-4})
+        cosim.run(CLOSED_LOOP, start={"plant.torque_dist": [1000.0, 0.0, 0.0]})
     e = raised.value
     assert (e.instance, e.call) == ("plant", "fmi3DoStep")
-    assert 0 < e.time < 30.0
+    assert e.time == pytest.approx(1e4 * 0.082 / 1000.0, abs=0.01)
     assert "1e4" in str(e) or "10000" in str(e), str(e)
     assert isinstance(e.partial, cosim.Result)
     assert 0 < len(e.partial) < 3001
@@ -165,17 +166,19 @@ def test_an_fmu_failing_mid_run_raises_fmu_error_with_the_rows_before_it(cosim_b
 
 
 def test_a_finite_divergence_runs_to_the_end_unless_a_limit_stops_it(cosim_bin, dist, tmp_path):
-    # 10 g under the thesis' controller: the hover thrust lifts it away (kilometres up by 30 s)
-    # while every state stays inside the plant's physical bounds, so only a limit can stop it.
+    # 10 g under the thesis' controller, which believes 1.5 kg: its thrust, 150 times the
+    # weight, throws the vehicle kilometres from the path by 30 s while every state stays
+    # inside the plant's physical bounds, so only a limit can stop it.
     free = cosim.run(CLOSED_LOOP, start={"plant.m": 0.01})
-    assert free.time[-1] == 30.0 and free["plant.x"][-1, 2] < -1e3
+    assert free.time[-1] == 30.0 and np.abs(free["plant.x"][-1]).max() > 1e3
     with pytest.raises(cosim.LimitError) as raised:
         cosim.run(CLOSED_LOOP, start={"plant.m": 0.01}, limits={"plant.x": 100, "plant.v": (-1e9, 1e9)})
     e = raised.value
     first = int(np.argmax(np.abs(free["plant.x"]).max(axis=1) > 100))
     assert 0 < first < len(free) - 1
     assert (e.instance, e.time, e.call) == ("plant", free.time[first], None)
-    assert f"'plant.x[3]' = {float(free['plant.x'][first, 2])!r} left its limit [-100.0, 100.0]" in str(e), str(e)
+    k = int(np.argmax(np.abs(free["plant.x"][first]) > 100))  # the first element past the limit
+    assert f"'plant.x[{k + 1}]' = {float(free['plant.x'][first, k])!r} left its limit [-100.0, 100.0]" in str(e), str(e)
     # Every row up to the one outside the limit, bit for bit.
     assert np.array_equal(e.partial.values, free.values[: first + 1])
     # The same limit in a system file, saved from code, read by the command line.
