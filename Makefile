@@ -3,7 +3,7 @@
 
 # The thesis experiment: Table 5.2, the open questions and the report folder (report/).
 thesis: fmus
-	cargo run --release -p cosim -- thesis --questions
+	cargo run --release -p quadfmi -- thesis --questions
 
 # Every test: Rust, then the Python tests with third-party FMI tools.
 test:
@@ -11,18 +11,18 @@ test:
 
 # Packs every FMU as FMI 2.0 and FMI 3.0 into dist/.
 fmus:
-	cargo run --release -p fmu-package -- --out dist
+	cargo run --release -p quadfmi-fmu-package -- --out dist
 
 # The FMU-versus-native benchmark and the 1-versus-2-thread sweep.
 bench: fmus
-	cargo run --release -p cosim -- bench
+	cargo run --release -p quadfmi -- bench
 
-# The Python package `cosim`, built (release) and installed into .venv.
+# The Python package `quadfmi`, built (release) and installed into .venv.
 python:
 	bash tests/setup.sh
 	bash python/install.sh
 
-# The wheel of the Python package `cosim`, for machines without the checkout, into dist/python/.
+# The wheel of the Python package `quadfmi`, for machines without the checkout, into dist/python/.
 wheel:
 	bash tests/setup.sh
 	bash python/wheel.sh dist/python

@@ -10,15 +10,15 @@ from pathlib import Path
 
 import numpy as np
 
-import cosim
+import quadfmi
 
 SYSTEM = Path(__file__).resolve().parents[1] / "scenarios" / "geometric_sr.toml"
 
-system = cosim.System.load(SYSTEM)
-nominal = cosim.run(system)
+system = quadfmi.System.load(SYSTEM)
+nominal = quadfmi.run(system)
 plant_fmu = system.base_dir / system.instances["plant"]["fmu"]
-mass = float(next(v["start"] for v in cosim.inspect(plant_fmu) if v["name"] == "m"))
-heavy = cosim.run(system, start={"plant.m": 1.3 * mass}, progress=True)
+mass = float(next(v["start"] for v in quadfmi.inspect(plant_fmu) if v["name"] == "m"))
+heavy = quadfmi.run(system, start={"plant.m": 1.3 * mass}, progress=True)
 
 for label, result in (("thesis vehicle", nominal), ("30 % heavier", heavy)):
     error = result["plant.x"] - result["ref.xd"]

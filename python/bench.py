@@ -1,7 +1,7 @@
 """Speed of the Python package, measured side by side in one run:
 
-1. the 30 s closed loop (tests/systems/closed_loop.toml) through `cosim.run()` against the same
-   run through the Rust API (`orchestrator`'s `time_run` example, rows into memory), and
+1. the 30 s closed loop (tests/systems/closed_loop.toml) through `quadfmi.run()` against the same
+   run through the Rust API (`quadfmi-orchestrator`'s `time_run` example, rows into memory), and
    against the independent fmpy master of the tests (tests/python/fmpy_master.py);
 2. two runs in two Python threads at once against the same two runs one after the other
    (the GIL is released for the whole run);
@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-import cosim
+import quadfmi
 
 REPO = Path(__file__).resolve().parents[1]
 CLOSED_LOOP = REPO / "tests" / "systems" / "closed_loop.toml"
@@ -47,7 +47,7 @@ def rust_api(repeat: int) -> list[float]:
     return [float(line) for line in done.stdout.split()]
 
 
-class Hover(cosim.Unit):
+class Hover(quadfmi.Unit):
     outputs = {"xd": 3, "vd": 3, "ad": 3, "jd": 3, "sd": 3, "b1d": 3, "db1d": 3, "d2b1d": 3, "yawd": ()}
 
     def __init__(self):
@@ -62,15 +62,15 @@ class Hover(cosim.Unit):
         return self.values
 
 
-def with_python_reference(period: float) -> cosim.System:
-    system = cosim.System.load(CLOSED_LOOP)
+def with_python_reference(period: float) -> quadfmi.System:
+    system = quadfmi.System.load(CLOSED_LOOP)
     del system.instances["ref"]
     system.add("ref", Hover(), period=period)
     return system
 
 
-def with_fmu_reference(period: float) -> cosim.System:
-    system = cosim.System.load(CLOSED_LOOP)
+def with_fmu_reference(period: float) -> quadfmi.System:
+    system = quadfmi.System.load(CLOSED_LOOP)
     system.instances["ref"] = {"fmu": system.instances["ref"]["fmu"], "period": period,
                                "start": {"trajectory": "hover"}}
     return system
@@ -83,7 +83,7 @@ def study_bench(tmp: Path) -> None:
                         f'system = ["{REPO}/scenarios/geometric_sr.toml", "{REPO}/scenarios/pid_sr.toml"]')
     path = tmp / "sr_study_200.toml"
     path.write_text(text)
-    study = cosim.Study(path)
+    study = quadfmi.Study(path)
     n = study.case_count
     study.run(cases=range(4), workers=2)
     from dask.distributed import Client, LocalCluster
@@ -118,32 +118,32 @@ def main() -> None:
         with tempfile.TemporaryDirectory() as tmp:
             study_bench(Path(tmp))
     n = args.repeat
-    system = cosim.System.load(CLOSED_LOOP)
+    system = quadfmi.System.load(CLOSED_LOOP)
     for _ in range(3):
-        cosim.run(system)
+        quadfmi.run(system)
 
     # 1. run() against the Rust API and fmpy, taking turns so that both meet the same machine.
     python, rust = [], []
     for _ in range(5):
         rust += rust_api(max(1, n // 5))
-        python += timed(lambda: cosim.run(system), max(1, n // 5))
+        python += timed(lambda: quadfmi.run(system), max(1, n // 5))
     sys.path.insert(0, str(REPO / "tests" / "python"))
     from fmpy_master import run_system
 
     fmpy_time = timed(lambda: run_system(CLOSED_LOOP), 1)[0]
     py_med, rust_med = statistics.median(python), statistics.median(rust)
-    print(f"30 s closed loop: cosim.run() median {py_med * 1e3:.2f} ms (min {min(python) * 1e3:.2f}), "
+    print(f"30 s closed loop: quadfmi.run() median {py_med * 1e3:.2f} ms (min {min(python) * 1e3:.2f}), "
           f"Rust API median {rust_med * 1e3:.2f} ms (min {min(rust) * 1e3:.2f}): ratio {py_med / rust_med:.3f} "
           f"(min {min(python) / min(rust):.3f})")
-    print(f"fmpy master: {fmpy_time:.2f} s, {fmpy_time / py_med:.0f}x the time of cosim.run()")
+    print(f"fmpy master: {fmpy_time:.2f} s, {fmpy_time / py_med:.0f}x the time of quadfmi.run()")
 
     # 2. Two threads at once against one after the other.
     def two_in_sequence():
-        cosim.run(system)
-        cosim.run(system)
+        quadfmi.run(system)
+        quadfmi.run(system)
 
     def two_in_threads():
-        threads = [threading.Thread(target=cosim.run, args=(system,)) for _ in range(2)]
+        threads = [threading.Thread(target=quadfmi.run, args=(system,)) for _ in range(2)]
         for t in threads:
             t.start()
         for t in threads:
@@ -162,9 +162,9 @@ def main() -> None:
     for period in (0.02, 0.001):
         calls = round(30.0 / period)
         fmu_sys, py_sys = with_fmu_reference(period), with_python_reference(period)
-        assert np.array_equal(cosim.run(fmu_sys).values, cosim.run(py_sys).values)
-        fmu_t = statistics.median(timed(lambda: cosim.run(fmu_sys), max(3, n // 4)))
-        py_t = statistics.median(timed(lambda: cosim.run(py_sys), max(3, n // 4)))
+        assert np.array_equal(quadfmi.run(fmu_sys).values, quadfmi.run(py_sys).values)
+        fmu_t = statistics.median(timed(lambda: quadfmi.run(fmu_sys), max(3, n // 4)))
+        py_t = statistics.median(timed(lambda: quadfmi.run(py_sys), max(3, n // 4)))
         print(f"Python reference at {1 / period:.0f} Hz: {py_t * 1e3:.1f} ms against {fmu_t * 1e3:.1f} ms with the FMU:"
               f" {(py_t - fmu_t) / calls * 1e6:.1f} us more per step call ({calls} calls)")
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the Python package `cosim` (release) and installs it, editable, into the virtual
+# Builds the Python package `quadfmi` (release) and installs it, editable, into the virtual
 # environment of the given Python (default: the repository's .venv), with maturin from it.
 set -euo pipefail
 cd "$(dirname "$0")/.."

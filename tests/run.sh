@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of the project: the Rust tests, then the Python tests that drive the packed
-# FMUs and the `cosim` binary through third-party FMI tools (fmpy, fmu-manipulation-toolbox,
-# libcosimpy, ecospy) and the Python package `cosim`. Installs what is missing first (tests/setup.sh).
+# FMUs and the `quadfmi` binary through third-party FMI tools (fmpy, fmu-manipulation-toolbox,
+# libcosimpy, ecospy) and the Python package `quadfmi`. Installs what is missing first (tests/setup.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -20,13 +20,13 @@ cargo test --workspace --quiet
 
 echo "== Clippy finds nothing, and every unsafe block of the orchestrator says why it is sound"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
-cargo clippy -p orchestrator --all-targets --quiet -- -D warnings -D clippy::undocumented_unsafe_blocks
+cargo clippy -p quadfmi-orchestrator --all-targets --quiet -- -D warnings -D clippy::undocumented_unsafe_blocks
 
-echo "== Packing the FMUs into dist/ and building cosim"
-cargo run --release --quiet -p fmu-package -- --out dist
-cargo build --release --quiet -p cosim
+echo "== Packing the FMUs into dist/ and building quadfmi"
+cargo run --release --quiet -p quadfmi-fmu-package -- --out dist
+cargo build --release --quiet -p quadfmi
 
-echo "== Building the Python package cosim into .venv (python/, maturin, release)"
+echo "== Building the Python package quadfmi into .venv (python/, maturin, release)"
 bash python/install.sh "$python"
 
 echo "== Importing every packed FMU with rust-fmi (its own workspace; needs libclang)"

@@ -3,7 +3,7 @@
 # the FMI 2.0 FMUs under valgrind, and the fmi_calls fuzz seeds (FMI call sequences through the
 # C ABI, freeing an instance twice among them) replayed under valgrind. Fails on any invalid
 # read or write, use of uninitialised memory, or definitely lost block; runs every check first.
-# Expects target/release/cosim, dist/ and the fuzz build of tests/fuzz.sh.
+# Expects target/release/quadfmi, dist/ and the fuzz build of tests/fuzz.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,8 +18,8 @@ check=(valgrind --quiet --error-exitcode=99 --leak-check=full --errors-for-leak-
 sed 's/-fmi3\.fmu/-fmi2.fmu/' tests/systems/closed_loop.toml > "$fmi2_system"
 failed=()
 for system in tests/systems/closed_loop.toml "$fmi2_system"; do
-    echo "-- cosim run $system --stop $seconds"
-    "${check[@]}" target/release/cosim run "$system" --stop "$seconds" --quiet --output "$scratch/out.csv" \
+    echo "-- quadfmi run $system --stop $seconds"
+    "${check[@]}" target/release/quadfmi run "$system" --stop "$seconds" --quiet --output "$scratch/out.csv" \
         || failed+=("$system")
 done
 

@@ -21,7 +21,7 @@ pub enum ExperimentError {
         /// The run.
         run: String,
         /// The orchestrator's error.
-        source: orchestrator::Error,
+        source: quadfmi_orchestrator::Error,
     },
     /// A recorded column the analysis needs is absent.
     MissingColumn {

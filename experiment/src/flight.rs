@@ -8,8 +8,8 @@
 //! command and the true attitude.
 
 use nalgebra::{Matrix3, Vector3};
-use quadrotor::metrics::Table52Row;
-use quadrotor::so3::{euler_zyx, from_euler_zyx};
+use quadfmi_quadrotor::metrics::Table52Row;
+use quadfmi_quadrotor::so3::{euler_zyx, from_euler_zyx};
 
 use crate::error::{ExperimentError, Result};
 
@@ -42,14 +42,14 @@ impl Record {
     }
 }
 
-impl orchestrator::Observer for Record {
-    fn start(&mut self, columns: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
+impl quadfmi_orchestrator::Observer for Record {
+    fn start(&mut self, columns: &quadfmi_orchestrator::ColumnNames) -> quadfmi_orchestrator::Result<()> {
         self.columns = columns.to_vec();
         self.values = vec![Vec::new(); columns.len()];
         Ok(())
     }
 
-    fn record(&mut self, time: f64, values: &[f64]) -> orchestrator::Result<()> {
+    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_orchestrator::Result<()> {
         self.times.push(time);
         for (c, column) in self.values.iter_mut().enumerate() {
             column.push(values.get(c).copied().unwrap_or(f64::NAN));
@@ -57,7 +57,7 @@ impl orchestrator::Observer for Record {
         Ok(())
     }
 
-    fn finish(&mut self) -> orchestrator::Result<()> {
+    fn finish(&mut self) -> quadfmi_orchestrator::Result<()> {
         Ok(())
     }
 }
@@ -252,7 +252,7 @@ mod tests {
         assert!(b[0] == 2.0 && b[1].is_nan(), "a short row reads as NaN: {b:?}");
         assert_eq!(r.series("c"), None);
         // The same, recorded as a run records it.
-        use orchestrator::Observer;
+        use quadfmi_orchestrator::Observer;
         let mut observed = Record::default();
         observed.start(&r.columns.iter().collect()).unwrap();
         for (t, row) in r.times.iter().zip(&rows) {

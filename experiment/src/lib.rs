@@ -4,8 +4,8 @@
 //! questions measured.
 //!
 //! The library knows the scenario files' names and the FMUs' variable names; the
-//! co-simulation itself is the `orchestrator`'s, the indices are `quadrotor::metrics`'. The
-//! `cosim thesis` and `cosim sweep` commands only parse arguments and call into here.
+//! co-simulation itself is the `quadfmi-orchestrator`'s, the indices are `quadfmi_quadrotor::metrics`'. The
+//! `quadfmi thesis` and `quadfmi sweep` commands only parse arguments and call into here.
 //!
 //! - [`setup`]: finding `scenarios/` and `dist/`, choosing the FMI version;
 //! - [`scenario`]: the four runs; [`run`]: running one, divergence;

@@ -2,7 +2,7 @@
 //! Leok and McClamroch 2010 recover from a nearly upside-down start): the thesis' vehicle,
 //! gains and rotor limits, analytic desired rates, asked to hover at the origin from rest at
 //! the origin in a given attitude. Flown in the native closed loop of
-//! [`quadrotor::simulation`], whose trajectories equal those of the FMUs under the master's
+//! [`quadfmi_quadrotor::simulation`], whose trajectories equal those of the FMUs under the master's
 //! default algorithm, so that a hundred starts take seconds.
 //!
 //! Measured: the time until the attitude error function Ψ first falls below
@@ -17,11 +17,11 @@
 //! levelled and then flew a horizontal limit cycle of ±10 to 24 m).
 
 use nalgebra::{UnitQuaternion, Vector3, Vector4};
-use quadrotor::control::GeometricParameters;
-use quadrotor::plant::rng::Rng;
-use quadrotor::reference::{Hover, Trajectory};
-use quadrotor::simulation::{ClosedLoop, ClosedLoopSetup, Schedule};
-use quadrotor::so3::euler_zyx;
+use quadfmi_quadrotor::control::GeometricParameters;
+use quadfmi_quadrotor::plant::rng::Rng;
+use quadfmi_quadrotor::reference::{Hover, Trajectory};
+use quadfmi_quadrotor::simulation::{ClosedLoop, ClosedLoopSetup, Schedule};
+use quadfmi_quadrotor::so3::euler_zyx;
 
 use crate::error::{ExperimentError, Result};
 
@@ -280,7 +280,7 @@ pub const RANDOM_SEED: i32 = 2010;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use quadrotor::vehicle::Vehicle;
+    use quadfmi_quadrotor::vehicle::Vehicle;
 
     #[test]
     fn flips_of_178_degrees_come_back_to_hover_and_settle_within_the_rotor_limits() {
@@ -302,7 +302,8 @@ mod tests {
             // back at no more than the shaping's vertical speed bound comes after levelling.
             assert!(r.settled(DURATION), "{name}: not settled: {r:?}");
             let settle = r.time_to_settle.unwrap();
-            let climb = r.height_lost / quadrotor::control::recovery_shaping::Shaping::recovery().max_speed_vertical;
+            let climb =
+                r.height_lost / quadfmi_quadrotor::control::recovery_shaping::Shaping::recovery().max_speed_vertical;
             assert!(settle > t + climb && settle < 11.2, "{name}: settled after {settle} s");
             assert!(r.final_error < SETTLE_DISTANCE);
             // The rotors reach their 8000 rpm limit (turning over takes all of it) and no more.
@@ -378,7 +379,7 @@ mod tests {
         let angles: Vec<f64> = random_attitudes(2000, 1)
             .iter()
             .map(|rpy| {
-                let r = quadrotor::so3::from_euler_zyx(rpy);
+                let r = quadfmi_quadrotor::so3::from_euler_zyx(rpy);
                 ((r.trace() - 1.0) / 2.0).clamp(-1.0, 1.0).acos()
             })
             .collect();

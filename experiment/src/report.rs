@@ -133,7 +133,7 @@ pub fn write_report(
     };
     let questions_text = match answers {
         Some(a) => format!("## The thesis' open questions, measured\n\n{}\n{}\n", questions::to_markdown(a), QUESTION_NOTES.trim()),
-        None => "The open questions (reference trajectories, desired rates, noise levels) are measured by `cosim thesis --questions`.".to_string(),
+        None => "The open questions (reference trajectories, desired rates, noise levels) are measured by `quadfmi thesis --questions`.".to_string(),
     };
     let readme = fill(
         TEMPLATE,

@@ -4,8 +4,8 @@
 
 use std::time::{Duration, Instant};
 
-use orchestrator::System;
-use quadrotor::metrics::Table52Row;
+use quadfmi_orchestrator::System;
+use quadfmi_quadrotor::metrics::Table52Row;
 
 use crate::error::{ExperimentError, Result};
 use crate::flight::Flight;
@@ -109,7 +109,7 @@ pub fn shape(rows: &[(Scenario, Table52Row)]) -> Vec<ShapeCheck> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use quadrotor::metrics::{AxisIndices, RotorIndices};
+    use quadfmi_quadrotor::metrics::{AxisIndices, RotorIndices};
 
     fn row(iae: f64, ise: f64) -> Table52Row {
         let a = AxisIndices { iae, ise, mae: 0.0 };

@@ -7,10 +7,10 @@
 
 use std::sync::Arc;
 
-use orchestrator::isolation::Channel;
-use orchestrator::system::BuildOptions;
-use orchestrator::variables::Value;
-use orchestrator::{Observer, System};
+use quadfmi_orchestrator::isolation::Channel;
+use quadfmi_orchestrator::system::BuildOptions;
+use quadfmi_orchestrator::variables::Value;
+use quadfmi_orchestrator::{Observer, System};
 
 use crate::error::{ExperimentError, Result};
 use crate::flight::{Flight, Record};
@@ -73,7 +73,7 @@ impl Outcome {
 
 /// Runs `system` with `options` and returns the record, or the orchestrator's error with the
 /// rows recorded until then.
-pub fn record(system: &System, options: &RunOptions) -> (Record, Option<orchestrator::Error>) {
+pub fn record(system: &System, options: &RunOptions) -> (Record, Option<quadfmi_orchestrator::Error>) {
     record_with(system, options, None)
 }
 
@@ -82,7 +82,7 @@ pub fn record_with(
     system: &System,
     options: &RunOptions,
     watch: Option<Arc<Channel>>,
-) -> (Record, Option<orchestrator::Error>) {
+) -> (Record, Option<quadfmi_orchestrator::Error>) {
     let build = BuildOptions { stop: options.stop, starts: options.starts.clone(), watch, ..BuildOptions::default() };
     let mut record = Record::default();
     let result = system.instantiate(&build).and_then(|execution| {
@@ -105,10 +105,10 @@ pub fn fly_with(system: &System, run: &str, options: &RunOptions, watch: Option<
     if let Some(e) = error {
         let diverged = Outcome::Diverged { reason: e.to_string(), time: e.time() };
         return match e.kind() {
-            orchestrator::ErrorKind::Fmu => Ok(diverged),
+            quadfmi_orchestrator::ErrorKind::Fmu => Ok(diverged),
             // A limit of the system stopped the flight: it diverged where the rule says if it
             // did so before (the rule's time, as for a flight that ran to its end).
-            orchestrator::ErrorKind::Limit => match Flight::from_record(&record, run).map(classify) {
+            quadfmi_orchestrator::ErrorKind::Limit => match Flight::from_record(&record, run).map(classify) {
                 Ok(by_rule @ Outcome::Diverged { .. }) => Ok(by_rule),
                 _ => Ok(diverged),
             },

@@ -92,14 +92,24 @@ pub const THESIS_RUNS: [Scenario; 4] = [
         condition: Condition::Ideal,
         augmentation: Augmentation::None,
     },
-    Scenario { name: "pid_ideal", controller: Controller::Pid, condition: Condition::Ideal, augmentation: Augmentation::None },
+    Scenario {
+        name: "pid_ideal",
+        controller: Controller::Pid,
+        condition: Condition::Ideal,
+        augmentation: Augmentation::None,
+    },
     Scenario {
         name: "geometric_sr",
         controller: Controller::Geometric,
         condition: Condition::SimulatedReality,
         augmentation: Augmentation::None,
     },
-    Scenario { name: "pid_sr", controller: Controller::Pid, condition: Condition::SimulatedReality, augmentation: Augmentation::None },
+    Scenario {
+        name: "pid_sr",
+        controller: Controller::Pid,
+        condition: Condition::SimulatedReality,
+        augmentation: Augmentation::None,
+    },
 ];
 
 /// The geometric runs again with one augmentation each, as extra columns of Table 5.2,

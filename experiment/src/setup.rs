@@ -1,14 +1,14 @@
 //! Where the scenarios and FMUs are, and loading a scenario with the FMUs of a chosen FMI
 //! version from a chosen folder.
 //!
-//! The scenario files name their FMUs as `../dist/<Model>-fmi3.fmu`, so `cosim run` works on
+//! The scenario files name their FMUs as `../dist/<Model>-fmi3.fmu`, so `quadfmi run` works on
 //! them as they are. The experiment rewrites those paths (and only those, line for line, so
 //! error line numbers stay right) to the FMU folder and FMI version asked for.
 
 use std::path::{Path, PathBuf};
 
-pub use orchestrator::FmiVersion;
-use orchestrator::System;
+pub use quadfmi_orchestrator::FmiVersion;
+use quadfmi_orchestrator::System;
 
 use crate::error::{ExperimentError, Result};
 use crate::scenario::Scenario;
@@ -24,7 +24,7 @@ pub struct Setup {
     pub fmi: FmiVersion,
 }
 
-const PACK_HINT: &str = "run `make fmus` (cargo run --release -p fmu-package -- --out dist) first";
+const PACK_HINT: &str = "run `make fmus` (cargo run --release -p quadfmi-fmu-package -- --out dist) first";
 
 /// The first of `start` and its ancestors that has a `scenarios` folder.
 fn root_with_scenarios(start: &Path) -> Option<PathBuf> {

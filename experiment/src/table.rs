@@ -2,7 +2,7 @@
 //! their ratio; as plain text for the terminal and as Markdown for the report; and the list of
 //! cells that differ by more than a factor.
 
-use quadrotor::metrics::Table52Row;
+use quadfmi_quadrotor::metrics::Table52Row;
 
 use crate::scenario::Scenario;
 use crate::thesis::{thesis_row, ThesisRow};
@@ -182,7 +182,7 @@ impl Comparison {
 mod tests {
     use super::*;
     use crate::scenario::THESIS_RUNS;
-    use quadrotor::metrics::{AxisIndices, RotorIndices};
+    use quadfmi_quadrotor::metrics::{AxisIndices, RotorIndices};
 
     fn row(scale: f64) -> Table52Row {
         // The thesis' geometric ideal row, scaled.

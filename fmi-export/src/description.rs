@@ -16,7 +16,7 @@ use crate::value_refs::{element_name, ValueRefs, FMI3_SCALAR_BASE};
 use crate::variable::{Causality, Initial, VarType, Variability, Variable};
 use crate::xml::{document, Element};
 
-const GENERATION_TOOL: &str = "fmi-export";
+const GENERATION_TOOL: &str = "quadfmi-fmi-export";
 
 /// One start value element.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,7 +1,7 @@
 //! The outcome of an exported function's body: the [`Status`] it returns, or a [`Failure`]
 //! with the message to log. Below every other module of the layer.
 
-use fmi_types::Status;
+use quadfmi_fmi_types::Status;
 
 /// A failed call: the status to return and the message to log.
 #[derive(Clone, Debug, PartialEq)]

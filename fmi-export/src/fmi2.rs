@@ -10,7 +10,7 @@ use std::ffi::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 
-use fmi_types::FmiVersion;
+use quadfmi_fmi_types::FmiVersion;
 
 use crate::c_args::{opt_str, out, req_str, slice_in, slice_out, str_array};
 use crate::failure::{CallResult, Failure};
@@ -19,7 +19,7 @@ use crate::instance::{refuse_freed, Instance, Scalar};
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
-pub use fmi_types::fmi2::*;
+pub use quadfmi_fmi_types::fmi2::*;
 
 use crate::state::{Function, State};
 

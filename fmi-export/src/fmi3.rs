@@ -8,7 +8,7 @@ use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 
-use fmi_types::FmiVersion;
+use quadfmi_fmi_types::FmiVersion;
 
 use crate::c_args::{opt_str, req_str, slice_in, slice_out, str_array};
 use crate::failure::{CallResult, Failure};
@@ -17,7 +17,7 @@ use crate::instance::{refuse_freed, Instance, Scalar};
 use crate::logger::{Logger, Status};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
-pub use fmi_types::fmi3::*;
+pub use quadfmi_fmi_types::fmi3::*;
 
 use crate::state::Function;
 

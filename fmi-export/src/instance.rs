@@ -16,7 +16,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use serde::{Deserialize, Serialize};
 
-use fmi_types::FmiVersion;
+use quadfmi_fmi_types::FmiVersion;
 
 use crate::block::BlockLayout;
 use crate::failure::{panic_message, CallResult, Failure};

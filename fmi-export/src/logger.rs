@@ -3,9 +3,9 @@
 
 use std::ffi::{c_int, c_void, CString};
 
-pub use fmi_types::fmi2::Fmi2Logger;
-pub use fmi_types::fmi3::Fmi3Logger;
-pub use fmi_types::Status;
+pub use quadfmi_fmi_types::fmi2::Fmi2Logger;
+pub use quadfmi_fmi_types::fmi3::Fmi3Logger;
+pub use quadfmi_fmi_types::Status;
 
 /// The log categories, in the order of `<LogCategories>`.
 pub const CATEGORIES: [(&str, &str); 5] = [

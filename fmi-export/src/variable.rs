@@ -5,7 +5,7 @@
 //! elements in row-major order). FMI 2.0 sees one scalar variable per element, named with the
 //! structured convention (`R[1,1]`, `x[2]`); FMI 3.0 sees one array variable.
 
-pub use fmi_types::{Causality, Initial, VarType, Variability};
+pub use quadfmi_fmi_types::{Causality, Initial, VarType, Variability};
 
 /// One entry of a model's variable table. `V` is the model's own identifier type
 /// (usually a fieldless enum), handed back to the model on every get and set.

@@ -1,7 +1,7 @@
 //! A minimal XML element tree with deterministic output: attributes in insertion order,
 //! two-space indentation, every attribute value escaped.
 
-use fmi_types::xml::escape;
+use quadfmi_fmi_types::xml::escape;
 
 /// One element with attributes and children.
 #[derive(Clone, Debug)]

@@ -5,14 +5,14 @@
 
 use crate::spec::refused;
 use crate::{ControllerSpec, ControllerVar};
-use fmi_export::block::InOrder;
-use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::{Matrix3, Vector3};
-use quadrotor::control::allocation::AllocationMode;
-use quadrotor::control::sampled::{check_sample_period, MAX_SAMPLES_PER_STEP};
-use quadrotor::control::signals::RotorCommand;
-use quadrotor::control::{ControllerInput, InputSignal, SampleClock, Sampled};
-use quadrotor::vehicle::Layout;
+use quadfmi_fmi_export::block::InOrder;
+use quadfmi_fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use quadfmi_quadrotor::control::allocation::AllocationMode;
+use quadfmi_quadrotor::control::sampled::{check_sample_period, MAX_SAMPLES_PER_STEP};
+use quadfmi_quadrotor::control::signals::RotorCommand;
+use quadfmi_quadrotor::control::{ControllerInput, InputSignal, SampleClock, Sampled};
+use quadfmi_quadrotor::vehicle::Layout;
 use serde::{Deserialize, Serialize};
 
 /// A controller FMU instance: the controller's settings `S` and its law on a sample grid.

@@ -1,6 +1,6 @@
 //! The static facts of a controller FMU.
 
-use fmi_export::ModelInfo;
+use quadfmi_fmi_export::ModelInfo;
 
 /// The facts of the controller FMU `name` (also its library's name). Its default experiment
 /// is the thesis' 30 s flight, communicating every 0.02 s (the controllers' default sample
@@ -19,6 +19,6 @@ pub const fn controller_info(
         default_stop: 30.0,
         default_step: 0.02,
         fixed_internal_step: None,
-        provenance: fmi_export::provenance!(),
+        provenance: quadfmi_fmi_export::provenance!(),
     }
 }

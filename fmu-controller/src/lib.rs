@@ -1,6 +1,6 @@
 //! What the controller FMUs share: the variables every controller has (its vehicle model,
 //! sampling, the measured state and reference inputs, the rotor speed commands) and the
-//! [`fmi_export::Model`] for a [`quadrotor::control::Sampled`] law, [`SampledControllerFmu`].
+//! [`quadfmi_fmi_export::Model`] for a [`quadfmi_quadrotor::control::Sampled`] law, [`SampledControllerFmu`].
 //!
 //! A controller FMU crate implements [`ControllerSpec`] for its own settings: its variable
 //! ids, its part of the table ([`table::OwnVariables`]), how its settings become a law, and

@@ -2,12 +2,12 @@
 //! its static facts, its variables, and its settings with the law they build.
 
 use crate::ControllerVar;
-use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
-use quadrotor::control::allocation::AllocationMode;
-use quadrotor::control::signals::RotorCommand;
-use quadrotor::control::{ControllerInput, DiscreteController, Sampled};
-use quadrotor::vehicle::{Layout, Vehicle};
-use quadrotor::InvalidParameter;
+use quadfmi_fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
+use quadfmi_quadrotor::control::allocation::AllocationMode;
+use quadfmi_quadrotor::control::signals::RotorCommand;
+use quadfmi_quadrotor::control::{ControllerInput, DiscreteController, Sampled};
+use quadfmi_quadrotor::vehicle::{Layout, Vehicle};
+use quadfmi_quadrotor::InvalidParameter;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use std::fmt::Debug;

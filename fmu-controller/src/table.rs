@@ -6,8 +6,8 @@
 //! declares the same direct feedthrough.
 
 use crate::ControllerVar;
-use fmi_export::{Causality, VarType, Variable};
-use quadrotor::control::{InputSignal as In, VehicleParameter as Veh};
+use quadfmi_fmi_export::{Causality, VarType, Variable};
+use quadfmi_quadrotor::control::{InputSignal as In, VehicleParameter as Veh};
 
 /// What one controller adds to the shared entries.
 pub struct OwnVariables<S: 'static> {

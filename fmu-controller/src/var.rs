@@ -1,6 +1,6 @@
 //! The variable ids of a controller FMU: the shared ones, and the controller's own.
 
-use quadrotor::control::{InputSignal, VehicleParameter};
+use quadfmi_quadrotor::control::{InputSignal, VehicleParameter};
 
 /// A variable of a controller FMU; `S` names the controller's own variables.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

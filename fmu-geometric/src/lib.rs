@@ -1,8 +1,8 @@
 //! The GeometricController FMU: the geometric SE(3) tracking controller of
-//! [`quadrotor::control::geometric`] on its own sample grid ([`quadrotor::control::sampled`]).
+//! [`quadfmi_quadrotor::control::geometric`] on its own sample grid ([`quadfmi_quadrotor::control::sampled`]).
 //!
 //! This crate only holds the controller's own variables and maps them onto the pure model;
-//! the variables and FMU behaviour both controllers share come from [`fmu_controller`]. The
+//! the variables and FMU behaviour both controllers share come from [`quadfmi_fmu_controller`]. The
 //! outputs feed through directly from the inputs at a sample instant (declared in
 //! ModelStructure), and are held between samples.
 #![deny(missing_docs)]
@@ -13,4 +13,4 @@ mod table;
 pub use model::{GeometricControllerFmu, GeometricSettings};
 pub use table::{GeometricVar, Var};
 
-fmi_export::export_fmu!(GeometricControllerFmu);
+quadfmi_fmi_export::export_fmu!(GeometricControllerFmu);

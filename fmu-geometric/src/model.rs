@@ -3,13 +3,13 @@
 //! parameters whenever the FMU builds the law.
 
 use crate::table::{self, GeometricVar, Var};
-use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
-use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
-use quadrotor::control::allocation::AllocationMode;
-use quadrotor::control::command_filter::DEFAULT_BANDWIDTH;
-use quadrotor::control::geometric::{DesiredRates, GainConvention, MomentLaw, ThrustLaw};
-use quadrotor::control::{GeometricController, GeometricParameters, Sampled};
-use quadrotor::vehicle::{Layout, Vehicle};
+use quadfmi_fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
+use quadfmi_fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
+use quadfmi_quadrotor::control::allocation::AllocationMode;
+use quadfmi_quadrotor::control::command_filter::DEFAULT_BANDWIDTH;
+use quadfmi_quadrotor::control::geometric::{DesiredRates, GainConvention, MomentLaw, ThrustLaw};
+use quadfmi_quadrotor::control::{GeometricController, GeometricParameters, Sampled};
+use quadfmi_quadrotor::vehicle::{Layout, Vehicle};
 use serde::{Deserialize, Serialize};
 use GeometricVar::*;
 
@@ -232,15 +232,15 @@ impl ControllerSpec for GeometricSettings {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_export::{BlockLayout, InstanceContext, Model};
-    use quadrotor::control::{ControllerInput, DiscreteController};
-    use quadrotor::reference::{analytic::Helix, FlatOutput};
+    use quadfmi_fmi_export::{BlockLayout, InstanceContext, Model};
+    use quadfmi_quadrotor::control::{ControllerInput, DiscreteController};
+    use quadfmi_quadrotor::reference::{analytic::Helix, FlatOutput};
     use std::path::Path;
 
     #[test]
     fn committed_model_description_is_current() {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/GeometricController");
-        fmi_export::description::check_committed::<GeometricControllerFmu>(&dir).unwrap();
+        quadfmi_fmi_export::description::check_committed::<GeometricControllerFmu>(&dir).unwrap();
     }
 
     fn initialised() -> GeometricControllerFmu {
@@ -257,7 +257,7 @@ mod tests {
     }
 
     fn reference_inputs(fmu: &mut GeometricControllerFmu, f: &FlatOutput) {
-        use quadrotor::control::InputSignal as In;
+        use quadfmi_quadrotor::control::InputSignal as In;
         for (signal, v) in [
             (In::Xd, f.x),
             (In::Vd, f.v),
@@ -275,7 +275,7 @@ mod tests {
     #[test]
     fn the_block_of_inputs_is_the_inputs_of_the_table_in_order() {
         let inputs: Vec<_> =
-            table::variables().iter().filter(|v| v.causality == fmi_export::Causality::Input).collect();
+            table::variables().iter().filter(|v| v.causality == quadfmi_fmi_export::Causality::Input).collect();
         // Distinct values written element by element appear in the block in table order...
         let mut fmu = initialised();
         let mut expected = Vec::new();
@@ -286,7 +286,7 @@ mod tests {
                 expected.push(value);
             }
         }
-        let layout = BlockLayout::new(table::variables(), fmi_export::Causality::Input);
+        let layout = BlockLayout::new(table::variables(), quadfmi_fmi_export::Causality::Input);
         assert_eq!(fmu.f64_inputs(&layout).map(|block| block.to_vec()), Some(expected.clone()));
         // ... and values written into it reach the same elements.
         let mut lent = initialised();
@@ -306,7 +306,7 @@ mod tests {
 
     #[test]
     fn outputs_read_before_do_step_are_the_control_of_the_inputs_just_set() {
-        use quadrotor::control::InputSignal as In;
+        use quadfmi_quadrotor::control::InputSignal as In;
         let mut fmu = initialised();
         let reference = Helix.at(0.3);
         let reference_x = reference.x.x;
@@ -337,14 +337,14 @@ mod tests {
 
     #[test]
     fn block_writes_agree_with_element_access() {
-        use quadrotor::control::InputSignal as In;
-        let rotation = quadrotor::so3::from_euler_zyx(&nalgebra::Vector3::new(0.2, -0.1, 0.7));
+        use quadfmi_quadrotor::control::InputSignal as In;
+        let rotation = quadfmi_quadrotor::so3::from_euler_zyx(&nalgebra::Vector3::new(0.2, -0.1, 0.7));
         let row_major: Vec<f64> = (0..9).map(|i| rotation[(i / 3, i % 3)]).collect();
         let (mut whole, mut single) = (initialised(), initialised());
         for fmu in [&mut whole, &mut single] {
             reference_inputs(fmu, &Helix.at(0.3));
         }
-        let layout = BlockLayout::new(table::variables(), fmi_export::Causality::Input);
+        let layout = BlockLayout::new(table::variables(), quadfmi_fmi_export::Causality::Input);
         let block = whole.f64_inputs(&layout).unwrap();
         block[layout.range(Var::Input(In::R)).unwrap()].copy_from_slice(&row_major);
         block[layout.range(Var::Input(In::X)).unwrap()].copy_from_slice(&[0.0, -0.1, 0.2]);
@@ -356,14 +356,14 @@ mod tests {
         assert_eq!(speeds.as_slice(), expected.as_slice());
         assert_eq!(whole.get_f64(Var::Input(In::R), 1).unwrap(), rotation[(0, 1)]);
         // A hover command would mean the rotation had not arrived.
-        let hover = quadrotor::vehicle::Vehicle::default().hover_speed();
+        let hover = quadfmi_quadrotor::vehicle::Vehicle::default().hover_speed();
         assert!(speeds.iter().any(|w| (w - hover).abs() > 1.0), "{speeds:?}");
     }
 
     #[test]
     fn hover_commands_the_hover_speed() {
         let mut fmu = initialised();
-        let hover = quadrotor::vehicle::Vehicle::default().hover_speed();
+        let hover = quadfmi_quadrotor::vehicle::Vehicle::default().hover_speed();
         for i in 0..4 {
             assert!((fmu.get_f64(Var::RotorSpeedCmd, i).unwrap() - hover).abs() < 1e-9);
         }
@@ -378,7 +378,7 @@ mod tests {
         let e = fmu.exit_initialization().unwrap_err();
         assert!(e.message.contains("desired_rates"), "{e}");
         let mut fmu = GeometricControllerFmu::new(&InstanceContext::default()).unwrap();
-        fmu.set_f64(Var::Vehicle(quadrotor::control::VehicleParameter::Mass), 0, 0.0).unwrap();
+        fmu.set_f64(Var::Vehicle(quadfmi_quadrotor::control::VehicleParameter::Mass), 0, 0.0).unwrap();
         let e = fmu.exit_initialization().unwrap_err();
         assert!(e.message.starts_with("parameter 'm' = 0"), "{e}");
         let mut fmu = GeometricControllerFmu::new(&InstanceContext::default()).unwrap();
@@ -390,8 +390,8 @@ mod tests {
     fn model_mass_error_is_a_parameter() {
         // The controller believing 1.2 m commands 1.2 times the hover thrust.
         let mut fmu = GeometricControllerFmu::new(&InstanceContext::default()).unwrap();
-        let v = quadrotor::vehicle::Vehicle::default();
-        fmu.set_f64(Var::Vehicle(quadrotor::control::VehicleParameter::Mass), 0, 1.2 * v.mass).unwrap();
+        let v = quadfmi_quadrotor::vehicle::Vehicle::default();
+        fmu.set_f64(Var::Vehicle(quadfmi_quadrotor::control::VehicleParameter::Mass), 0, 1.2 * v.mass).unwrap();
         fmu.enter_initialization(0.0, None).unwrap();
         fmu.exit_initialization().unwrap();
         assert!((fmu.get_f64(Var::Own(F), 0).unwrap() - 1.2 * v.mass * v.gravity).abs() < 1e-12);

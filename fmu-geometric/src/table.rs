@@ -1,12 +1,12 @@
 //! The variable table of the GeometricController FMU: its gains and law choices, and the
 //! commanded attitude and tracking errors it reports besides the shared entries.
 
-use fmi_export::{VarType, Variable};
-use fmu_controller::table::{
+use quadfmi_fmi_export::{VarType, Variable};
+use quadfmi_fmu_controller::table::{
     assemble_array, inputs_named, output, parameter, parameter_of_type, table_len, OwnVariables,
 };
-use fmu_controller::ControllerVar;
-use quadrotor::control::InputSignal as In;
+use quadfmi_fmu_controller::ControllerVar;
+use quadfmi_quadrotor::control::InputSignal as In;
 use std::sync::OnceLock;
 use GeometricVar::*;
 

@@ -4,4 +4,4 @@
 #[path = "../../fmu-controller/tests/shared/mod.rs"]
 mod shared;
 
-table_memory_test!(fmu_geometric::GeometricControllerFmu);
+table_memory_test!(quadfmi_fmu_geometric::GeometricControllerFmu);

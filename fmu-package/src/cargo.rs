@@ -99,7 +99,10 @@ mod tests {
         let layout = Layout::from_json(json).unwrap();
         assert_eq!(layout.workspace_root, PathBuf::from("/w/a\"b\\c"));
         assert_eq!(layout.target_directory, PathBuf::from("/w/target dir"));
-        assert_eq!(layout.release_library("fmu-plant"), PathBuf::from("/w/target dir/release/libfmu_plant.so"));
+        assert_eq!(
+            layout.release_library("quadfmi-fmu-plant"),
+            PathBuf::from("/w/target dir/release/libquadfmi_fmu_plant.so")
+        );
         assert!(Layout::from_json("{}").is_err());
     }
 }

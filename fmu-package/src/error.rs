@@ -3,7 +3,7 @@
 use std::fmt;
 use std::path::PathBuf;
 
-/// A failure of `fmu-package`.
+/// A failure of `quadfmi-fmu-package`.
 #[derive(Debug)]
 pub enum PackageError {
     /// A cargo command could not run or failed.

@@ -1,4 +1,4 @@
-//! `fmu-package`: builds the project's FMU crates in release mode and packs each as an
+//! `quadfmi-fmu-package`: builds the project's FMU crates in release mode and packs each as an
 //! FMI 2.0 archive, an FMI 3.0 archive with arrays and an FMI 3.0 archive with one scalar per
 //! element (for FMI 3.0 importers without array support).
 //!
@@ -20,7 +20,8 @@ use clap::Parser;
 use error::PackageError;
 
 /// The FMU crates, built together and packed one by one.
-const FMU_CRATES: [&str; 4] = ["fmu-plant", "fmu-geometric", "fmu-pid", "fmu-reference"];
+const FMU_CRATES: [&str; 4] =
+    ["quadfmi-fmu-plant", "quadfmi-fmu-geometric", "quadfmi-fmu-pid", "quadfmi-fmu-reference"];
 
 /// Builds the FMUs (release profile) and writes `<ModelName>-fmi2.fmu`, `<ModelName>-fmi3.fmu`
 /// (FMI 3.0 arrays) and `<ModelName>-fmi3-scalar.fmu` (FMI 3.0, one scalar variable per element,
@@ -61,7 +62,7 @@ fn main() -> ExitCode {
     match run(Args::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("fmu-package: {message}");
+            eprintln!("quadfmi-fmu-package: {message}");
             ExitCode::FAILURE
         }
     }

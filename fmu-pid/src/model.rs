@@ -1,12 +1,12 @@
 //! The PID cascade's settings: the parameters of [`CascadeParameters`], as set.
 
 use crate::table::{self, PidVar, Var};
-use fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
-use fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
-use quadrotor::control::allocation::AllocationMode;
-use quadrotor::control::pid::PidGains;
-use quadrotor::control::{CascadeParameters, PidCascade, Sampled};
-use quadrotor::vehicle::{Layout, Vehicle};
+use quadfmi_fmi_export::{ModelError, ModelInfo, ModelResult, Variable};
+use quadfmi_fmu_controller::{controller_info, refused, ControllerSpec, SampledControllerFmu};
+use quadfmi_quadrotor::control::allocation::AllocationMode;
+use quadfmi_quadrotor::control::pid::PidGains;
+use quadfmi_quadrotor::control::{CascadeParameters, PidCascade, Sampled};
+use quadfmi_quadrotor::vehicle::{Layout, Vehicle};
 use serde::{Deserialize, Serialize};
 use PidVar::*;
 
@@ -102,14 +102,14 @@ impl ControllerSpec for PidSettings {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_export::{InstanceContext, Model};
-    use quadrotor::control::{ControllerInput, DiscreteController, InputSignal as In, VehicleParameter};
+    use quadfmi_fmi_export::{InstanceContext, Model};
+    use quadfmi_quadrotor::control::{ControllerInput, DiscreteController, InputSignal as In, VehicleParameter};
     use std::path::Path;
 
     #[test]
     fn committed_model_description_is_current() {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/PidController");
-        fmi_export::description::check_committed::<PidControllerFmu>(&dir).unwrap();
+        quadfmi_fmi_export::description::check_committed::<PidControllerFmu>(&dir).unwrap();
     }
 
     fn initialised() -> PidControllerFmu {
@@ -153,7 +153,7 @@ mod tests {
         fmu.set_f64(Var::Input(In::Xd), 2, -1.0).unwrap();
         assert_eq!(fmu.get_f64(Var::Own(RpyCmd), 1).unwrap(), -0.1);
         assert!(fmu.get_bool(Var::Saturated, 0).unwrap());
-        let v = quadrotor::vehicle::Vehicle::default();
+        let v = quadfmi_quadrotor::vehicle::Vehicle::default();
         assert!((fmu.get_f64(Var::Own(F), 0).unwrap() - v.mass * (v.gravity + 2.0)).abs() < 1e-12);
     }
 

@@ -1,10 +1,10 @@
 //! The variable table of the PidController FMU: its gains and limits, and the attitude
 //! commands it reports besides the shared entries.
 
-use fmi_export::Variable;
-use fmu_controller::table::{assemble_array, inputs_named, output, parameter, table_len, OwnVariables};
-use fmu_controller::ControllerVar;
-use quadrotor::control::InputSignal as In;
+use quadfmi_fmi_export::Variable;
+use quadfmi_fmu_controller::table::{assemble_array, inputs_named, output, parameter, table_len, OwnVariables};
+use quadfmi_fmu_controller::ControllerVar;
+use quadfmi_quadrotor::control::InputSignal as In;
 use std::sync::OnceLock;
 use PidVar::*;
 

@@ -3,4 +3,4 @@
 #[path = "../../fmu-controller/tests/shared/mod.rs"]
 mod shared;
 
-controller_tests!(fmu_pid::PidControllerFmu);
+controller_tests!(quadfmi_fmu_pid::PidControllerFmu);

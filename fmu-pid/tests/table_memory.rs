@@ -4,4 +4,4 @@
 #[path = "../../fmu-controller/tests/shared/mod.rs"]
 mod shared;
 
-table_memory_test!(fmu_pid::PidControllerFmu);
+table_memory_test!(quadfmi_fmu_pid::PidControllerFmu);

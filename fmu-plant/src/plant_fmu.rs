@@ -1,5 +1,5 @@
 //! [`PlantFmu`]: the `Model` implementation that maps the variable table onto
-//! [`quadrotor::plant::Plant`].
+//! [`quadfmi_quadrotor::plant::Plant`].
 //!
 //! Before initialisation ends, the plant is built on demand from the current parameters and
 //! inputs whenever an output is read (so outputs read in initialisation mode are those of
@@ -8,16 +8,16 @@
 //! which checks the rules between parameters. Outputs are computed once per state and
 //! input set and cached until the next set or step.
 
-use fmi_export::block::copy_values;
-use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::Matrix3;
-use quadrotor::plant::dryden::TurbulenceSpec;
-use quadrotor::plant::{Plant, PlantInputs, PlantOutputs, PlantParams};
-use quadrotor::vehicle::Layout;
+use quadfmi_fmi_export::block::copy_values;
+use quadfmi_fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use quadfmi_quadrotor::plant::dryden::TurbulenceSpec;
+use quadfmi_quadrotor::plant::{Plant, PlantInputs, PlantOutputs, PlantParams};
+use quadfmi_quadrotor::vehicle::Layout;
 use serde::{Deserialize, Serialize};
 
 use crate::variables::{Var, VARIABLES};
-use fmi_export::Causality;
+use quadfmi_fmi_export::Causality;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "QuadrotorPlant",
@@ -30,7 +30,7 @@ static INFO: ModelInfo = ModelInfo {
     default_stop: 30.0,
     default_step: 1e-3,
     fixed_internal_step: Some(1e-3),
-    provenance: fmi_export::provenance!(),
+    provenance: quadfmi_fmi_export::provenance!(),
 };
 
 /// The QuadrotorPlant model as the FMI export layer sees it.
@@ -308,7 +308,7 @@ impl PlantFmu {
     /// it; the rules between parameters wait for the end of initialisation. Every value set
     /// before passed, so a refusal names the one just set.
     fn check_alone(&self, var: Var) -> ModelResult<()> {
-        let refused = |e: quadrotor::InvalidParameter| ModelError::invalid_parameter(&e.name, &e.value, e.why);
+        let refused = |e: quadfmi_quadrotor::InvalidParameter| ModelError::invalid_parameter(&e.name, &e.value, e.why);
         match var {
             Var::RotorSpeedCmd | Var::ForceExt | Var::TorqueExt => Ok(()),
             Var::Layout | Var::WindSpec => self.codes().map(|_| ()),
@@ -535,7 +535,7 @@ impl Model for PlantFmu {
 #[cfg(test)]
 mod part_tests {
     use super::*;
-    use fmi_export::VarType;
+    use quadfmi_fmi_export::VarType;
 
     #[test]
     fn the_parts_are_the_float64_outputs_and_inputs_of_the_table() {

@@ -2,8 +2,8 @@
 
 use std::path::Path;
 
-use fmi_export::{InstanceContext, Model};
-use quadrotor::vehicle::{Vehicle, RPM, THESIS_CT};
+use quadfmi_fmi_export::{InstanceContext, Model};
+use quadfmi_quadrotor::vehicle::{Vehicle, RPM, THESIS_CT};
 
 use crate::variables::{Var, VARIABLES};
 use crate::PlantFmu;
@@ -49,7 +49,7 @@ fn hover_speed() -> f64 {
 #[test]
 fn committed_model_descriptions_are_up_to_date() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/QuadrotorPlant");
-    if let Err(e) = fmi_export::description::check_committed::<PlantFmu>(&dir) {
+    if let Err(e) = quadfmi_fmi_export::description::check_committed::<PlantFmu>(&dir) {
         panic!("{e}");
     }
 }
@@ -292,7 +292,7 @@ fn seeds_select_the_noise_and_state_round_trips_through_serialisation() {
 
 #[test]
 fn the_blocks_agree_with_element_access() {
-    use fmi_export::{BlockLayout, Causality};
+    use quadfmi_fmi_export::{BlockLayout, Causality};
     let (outputs, inputs) =
         (BlockLayout::new(VARIABLES, Causality::Output), BlockLayout::new(VARIABLES, Causality::Input));
     let mut m = fresh();
@@ -313,8 +313,9 @@ fn the_blocks_agree_with_element_access() {
     // The block of outputs is every Float64 output of the table in order, each equal to the
     // same output read element by element (row-major for the rotation matrices, which are not
     // symmetric here).
-    let float_outputs =
-        || VARIABLES.iter().filter(|v| v.causality == Causality::Output && v.ty == fmi_export::VarType::Float64);
+    let float_outputs = || {
+        VARIABLES.iter().filter(|v| v.causality == Causality::Output && v.ty == quadfmi_fmi_export::VarType::Float64)
+    };
     let one_by_one: Vec<f64> =
         float_outputs().flat_map(|v| (0..v.len()).map(|i| get(&mut m, v.id, i)).collect::<Vec<_>>()).collect();
     match m.f64_outputs(&outputs) {
@@ -341,7 +342,7 @@ fn the_blocks_agree_with_element_access() {
     assert_ne!(new_thrust, Some(one_by_one[thrust.start]));
     // Element 2 of R (row-major) is row 1, column 2 of R(q); R is not symmetric here.
     let q = nalgebra::Vector4::from_fn(|i, _| get(&mut m, Var::Q, i));
-    let r = quadrotor::plant::rigid_body::rotation(&q);
+    let r = quadfmi_quadrotor::plant::rigid_body::rotation(&q);
     assert!((get(&mut m, Var::R, 1) - r[(0, 1)]).abs() < 1e-15);
     assert!((r[(0, 1)] - r[(1, 0)]).abs() > 1e-3);
     assert!(m.get_f64(Var::R, 9).is_err());

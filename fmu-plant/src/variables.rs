@@ -1,7 +1,7 @@
 //! The variable table of the QuadrotorPlant FMU: inputs, outputs, then parameters.
 //! Names are the ones shared across the project's FMUs, so connections line up by name.
 
-use fmi_export::{Causality, VarType, Variability, Variable};
+use quadfmi_fmi_export::{Causality, VarType, Variability, Variable};
 
 /// Identifier of every variable of the FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

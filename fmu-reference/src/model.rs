@@ -3,11 +3,11 @@
 //! name) and evaluated at the FMU's current time.
 
 use crate::table::{Var, VARIABLES};
-use fmi_export::block::copy_values;
-use fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use nalgebra::Vector3;
-use quadrotor::reference::waypoints::TABLE_5_1_ROWS;
-use quadrotor::reference::{
+use quadfmi_fmi_export::block::copy_values;
+use quadfmi_fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
+use quadfmi_quadrotor::reference::waypoints::TABLE_5_1_ROWS;
+use quadfmi_quadrotor::reference::{
     Circle, FilteredTrajectory, FlatOutput, Helix, Hover, LinearTrajectory, Lissajous, SmoothTrajectory, Trajectory,
     Waypoints,
 };
@@ -23,7 +23,7 @@ static INFO: ModelInfo = ModelInfo {
     default_stop: 30.0,
     default_step: 0.02,
     fixed_internal_step: None,
-    provenance: fmi_export::provenance!(),
+    provenance: quadfmi_fmi_export::provenance!(),
 };
 
 /// The Reference FMU instance.
@@ -377,7 +377,7 @@ fn flat_part(f: &FlatOutput, var: Var) -> Option<&[f64]> {
 
 /// Whether `var` is an output, as the table says (a search, for the element path only).
 fn is_output(var: Var) -> bool {
-    VARIABLES.iter().any(|v| v.id == var && v.causality == fmi_export::Causality::Output)
+    VARIABLES.iter().any(|v| v.id == var && v.causality == quadfmi_fmi_export::Causality::Output)
 }
 
 #[cfg(test)]
@@ -388,7 +388,7 @@ mod tests {
     #[test]
     fn committed_model_description_is_current() {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/Reference");
-        fmi_export::description::check_committed::<ReferenceFmu>(&dir).unwrap();
+        quadfmi_fmi_export::description::check_committed::<ReferenceFmu>(&dir).unwrap();
     }
 
     fn vector(fmu: &mut ReferenceFmu, var: Var) -> Vector3<f64> {
@@ -412,7 +412,7 @@ mod tests {
 
     #[test]
     fn the_block_of_outputs_is_every_output_of_the_table_in_order() {
-        let layout = BlockLayout::new(VARIABLES, fmi_export::Causality::Output);
+        let layout = BlockLayout::new(VARIABLES, quadfmi_fmi_export::Causality::Output);
         let mut fmu = ReferenceFmu::new(&InstanceContext::default()).unwrap();
         fmu.enter_initialization(0.0, None).unwrap();
         fmu.exit_initialization().unwrap();
@@ -420,7 +420,7 @@ mod tests {
             fmu.do_step(fmu.now, t - fmu.now + 1e-3).unwrap();
             let one_by_one: Vec<f64> = VARIABLES
                 .iter()
-                .filter(|v| v.causality == fmi_export::Causality::Output)
+                .filter(|v| v.causality == quadfmi_fmi_export::Causality::Output)
                 .flat_map(|v| (0..v.len()).map(|i| fmu.get_f64(v.id, i).unwrap()).collect::<Vec<_>>())
                 .collect();
             assert_eq!(fmu.f64_outputs(&layout).unwrap(), Some(one_by_one.as_slice()), "t = {t}");

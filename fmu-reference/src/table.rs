@@ -1,6 +1,6 @@
 //! The variable table of the Reference FMU.
 
-use fmi_export::{Causality, VarType, Variable};
+use quadfmi_fmi_export::{Causality, VarType, Variable};
 
 /// The FMU's variables.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

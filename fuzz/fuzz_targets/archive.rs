@@ -3,8 +3,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use orchestrator::import::temp_dir::TempDir;
-use orchestrator::Fmu;
+use quadfmi_orchestrator::import::temp_dir::TempDir;
+use quadfmi_orchestrator::Fmu;
 
 fuzz_target!(|data: &[u8]| {
     let dir = TempDir::new("fuzz-archive").expect("temp dir");

@@ -12,7 +12,7 @@ use std::ptr::{null, null_mut};
 use libfuzzer_sys::fuzz_target;
 
 // Links the plant's exported fmi2*/fmi3* symbols into this binary.
-use fmu_plant as _;
+use quadfmi_fmu_plant as _;
 
 const TOKEN: &CStr = c"{5b0f3c1e-8a27-4d6b-9e41-c2a7d9f06e13}";
 const ERROR: c_int = 3;

@@ -2,13 +2,13 @@
 //! each run (instantiation included), one per line in seconds: the Rust side of the Python
 //! package's benchmark (`python/bench.py`), and the shortest complete use of the API.
 //!
-//!     cargo run --release -p orchestrator --example time_run -- tests/systems/closed_loop.toml 20
+//!     cargo run --release -p quadfmi-orchestrator --example time_run -- tests/systems/closed_loop.toml 20
 
 use std::path::PathBuf;
 use std::time::Instant;
 
-use orchestrator::system::BuildOptions;
-use orchestrator::{MemoryObserver, Observer, System};
+use quadfmi_orchestrator::system::BuildOptions;
+use quadfmi_orchestrator::{MemoryObserver, Observer, System};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);

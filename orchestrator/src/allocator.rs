@@ -6,7 +6,7 @@
 /// that map them in: a fifth of the time of a case of `scenarios/sr_study.toml`. Blocks over
 /// 32 MB (the largest threshold glibc takes) are still mapped apart and returned when freed.
 ///
-/// Called by `cosim` as it starts and by every worker process of a pool
+/// Called by `quadfmi` as it starts and by every worker process of a pool
 /// ([`crate::isolation::pool::serve`]); never behind a library user's back.
 pub fn keep_freed_memory() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]

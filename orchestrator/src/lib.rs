@@ -93,9 +93,9 @@ pub use execution::{
     Advance, Affine, AlgebraicLoop, Execution, ExecutionBuilder, Limit, OutputSize, RunSummary, Timing, UnitId,
     VariableRef,
 };
-pub use fmi_types::FmiVersion;
 pub use import::{Fmu, InstanceOptions};
 pub use observer::{MemoryObserver, Observer};
+pub use quadfmi_fmi_types::FmiVersion;
 pub use recorder::CsvRecorder;
 pub use slave::{Slave, StateId, StepOutcome};
 pub use system::System;

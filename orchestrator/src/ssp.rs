@@ -21,7 +21,7 @@ use crate::import::temp_dir::TempDir;
 use crate::system::{RawConnection, RawInstance, RawMaster, RawSystem};
 
 mod export;
-pub use export::{ExportSummary, COSIM_ANNOTATION, COSIM_NAMESPACE, OSP_ANNOTATION};
+pub use export::{ExportSummary, OSP_ANNOTATION, QUADFMI_ANNOTATION, QUADFMI_NAMESPACE};
 
 /// Choices for reading an SSP.
 #[derive(Clone, Debug, Default)]
@@ -283,7 +283,7 @@ impl Reader<'_> {
                     master.stop = self.number(t, "stopTime")?.map(|v| Spanned::new(span.clone(), v));
                     let mut ours = None;
                     for (k, (_, a)) in all.iter().enumerate().take(end).skip(i + 1) {
-                        if a.name == "Annotation" && a.get("type") == Some(COSIM_ANNOTATION) {
+                        if a.name == "Annotation" && a.get("type") == Some(QUADFMI_ANNOTATION) {
                             ours = Some(k);
                         }
                         if a.name == "FixedStepAlgorithm" {
@@ -298,7 +298,7 @@ impl Reader<'_> {
                     }
                     // Ours last: its algorithm replaces the one the OSP annotation implies.
                     if let Some(k) = ours {
-                        self.cosim_annotation(&all[k..subtree_end(&all, k)], &mut master, &mut raw)?;
+                        self.quadfmi_annotation(&all[k..subtree_end(&all, k)], &mut master, &mut raw)?;
                     }
                     i = end;
                     continue;
@@ -324,13 +324,13 @@ impl Reader<'_> {
         Ok(raw)
     }
 
-    /// Our annotation of the default experiment ([`COSIM_ANNOTATION`]): the master settings SSP
+    /// Our annotation of the default experiment ([`QUADFMI_ANNOTATION`]): the master settings SSP
     /// has no place for, the recorded variables and the limits.
-    fn cosim_annotation(&mut self, tags: &[(usize, Tag)], master: &mut RawMaster, raw: &mut RawSystem) -> Result<()> {
+    fn quadfmi_annotation(&mut self, tags: &[(usize, Tag)], master: &mut RawMaster, raw: &mut RawSystem) -> Result<()> {
         for (_, t) in &tags[1..] {
             match t.name.as_str() {
                 "Master" => {
-                    let span = self.span(t, "<cosim:Master>".into());
+                    let span = self.span(t, "<quadfmi:Master>".into());
                     if let Some(a) = t.get("algorithm") {
                         master.algorithm = Some(Spanned::new(span.clone(), a.to_string()));
                     }
@@ -346,14 +346,14 @@ impl Reader<'_> {
                 }
                 "Variable" => {
                     let name = t.get("name").ok_or_else(|| self.err(t, "name is missing"))?.to_string();
-                    let span = self.span(t, format!("<cosim:Variable name=\"{name}\">"));
+                    let span = self.span(t, format!("<quadfmi:Variable name=\"{name}\">"));
                     raw.record.get_or_insert_with(Vec::new).push(Spanned::new(span, name));
                 }
                 "Limit" => {
                     let name = t.get("name").ok_or_else(|| self.err(t, "name is missing"))?.to_string();
                     let min = self.number(t, "min")?.unwrap_or(f64::NEG_INFINITY);
                     let max = self.number(t, "max")?.unwrap_or(f64::INFINITY);
-                    let span = self.span(t, format!("<cosim:Limit name=\"{name}\">"));
+                    let span = self.span(t, format!("<quadfmi:Limit name=\"{name}\">"));
                     let range = toml::Value::Array(vec![toml::Value::Float(min), toml::Value::Float(max)]);
                     raw.limits.insert(name, Spanned::new(span, range));
                 }

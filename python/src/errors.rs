@@ -1,23 +1,23 @@
-//! The Python exceptions: `CosimError`, and below it `ConfigError` (the system, a file or an
+//! The Python exceptions: `QuadfmiError`, and below it `ConfigError` (the system, a file or an
 //! FMU archive is wrong: found before or while setting up), `FmuError` (a unit failed while
 //! running, with its instance, time, FMI call and log lines) and `LimitError` (a value left
 //! its limit). Each carries the message the
 //! command line prints after `error: `, and the rows recorded before the failure.
 
-use orchestrator::{Error, ErrorKind};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyKeyboardInterrupt};
 use pyo3::prelude::*;
+use quadfmi_orchestrator::{Error, ErrorKind};
 
-create_exception!(cosim, CosimError, PyException, "A failure of the co-simulation master.");
-create_exception!(cosim, ConfigError, CosimError, "The system, one of its files or an FMU archive is wrong.");
-create_exception!(cosim, FmuError, CosimError, "A unit failed during the run.");
-create_exception!(cosim, LimitError, CosimError, "A value left its limit; the rows up to it are kept.");
-create_exception!(cosim, Interrupted, PyKeyboardInterrupt, "Ctrl-C stopped the run; the rows so far are kept.");
+create_exception!(quadfmi, QuadfmiError, PyException, "A failure of the co-simulation master.");
+create_exception!(quadfmi, ConfigError, QuadfmiError, "The system, one of its files or an FMU archive is wrong.");
+create_exception!(quadfmi, FmuError, QuadfmiError, "A unit failed during the run.");
+create_exception!(quadfmi, LimitError, QuadfmiError, "A value left its limit; the rows up to it are kept.");
+create_exception!(quadfmi, Interrupted, PyKeyboardInterrupt, "Ctrl-C stopped the run; the rows so far are kept.");
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
-    m.add("CosimError", py.get_type::<CosimError>())?;
+    m.add("QuadfmiError", py.get_type::<QuadfmiError>())?;
     m.add("ConfigError", py.get_type::<ConfigError>())?;
     m.add("FmuError", py.get_type::<FmuError>())?;
     m.add("LimitError", py.get_type::<LimitError>())?;

@@ -2,10 +2,10 @@
 
 use std::path::PathBuf;
 
-use orchestrator::import::description::Dimension;
-use orchestrator::Fmu;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use quadfmi_orchestrator::import::description::Dimension;
+use quadfmi_orchestrator::Fmu;
 
 use crate::errors::to_py;
 

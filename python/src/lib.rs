@@ -1,5 +1,5 @@
-//! The co-simulation master as the Python module `cosim._native`; the package `cosim` (in
-//! `py/cosim/`) gives it its Python shape. Everything here is glue: systems, runs and
+//! The co-simulation master as the Python module `quadfmi._native`; the package `quadfmi` (in
+//! `py/quadfmi/`) gives it its Python shape. Everything here is glue: systems, runs and
 //! errors are the orchestrator's, the thesis' table the experiment's.
 //!
 //! Every run releases the GIL (`py.detach`) for its whole length and takes it back only to

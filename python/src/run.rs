@@ -1,11 +1,11 @@
 //! `run`: one whole run of a system, the GIL released from set-up to the last row.
 
-use orchestrator::log::{stderr_sink, LogStatus};
-use orchestrator::system::BuildOptions;
-use orchestrator::{Algorithm, Error, Limit, Observer, RunSummary};
 use pyo3::exceptions::PyKeyboardInterrupt;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use quadfmi_orchestrator::log::{stderr_sink, LogStatus};
+use quadfmi_orchestrator::system::BuildOptions;
+use quadfmi_orchestrator::{Algorithm, Error, Limit, Observer, RunSummary};
 
 use crate::errors::{interrupted, to_py};
 use crate::rows::Rows;

@@ -1,16 +1,16 @@
 //! A run advanced piece by piece from Python: `advance(until)` runs on with the GIL released
 //! and pauses before anything happens at `until`; between pieces any variable can be read,
 //! and unconnected inputs and tunable parameters written, with the master's own rules (see
-//! `orchestrator::execution`'s access). Advancing allocates nothing per step.
+//! `quadfmi_orchestrator::execution`'s access). Advancing allocates nothing per step.
 
 use std::collections::HashMap;
 use std::sync::Mutex;
 
 use numpy::{PyArray1, PyArrayMethods};
-use orchestrator::variables::Value;
-use orchestrator::{Advance, Execution, Observer, RunSummary, VariableRef};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
+use quadfmi_orchestrator::variables::Value;
+use quadfmi_orchestrator::{Advance, Execution, Observer, RunSummary, VariableRef};
 
 use crate::errors::to_py;
 use crate::rows::Rows;
@@ -27,8 +27,8 @@ struct Inner {
     summary: Option<RunSummary>,
 }
 
-/// A started run of a system (see the Python `cosim.Simulation`).
-#[pyclass(module = "cosim._native")]
+/// A started run of a system (see the Python `quadfmi.Simulation`).
+#[pyclass(module = "quadfmi._native")]
 pub struct NativeSimulation {
     inner: Mutex<Inner>,
 }
@@ -143,7 +143,7 @@ impl NativeSimulation {
         let v = inner.variable(py, path)?;
         let execution = inner.execution()?;
         let shape = v.shape().to_vec();
-        if v.ty() == orchestrator::import::description::VarType::Float64 {
+        if v.ty() == quadfmi_orchestrator::import::description::VarType::Float64 {
             let mut values = vec![0.0; v.len()];
             execution.get_f64(&v, &mut values).map_err(|e| to_py(py, &e, None))?;
             return Ok((PyArray1::from_vec(py, values).into_any().unbind(), shape));

@@ -1,22 +1,22 @@
 //! Parameter studies from Python: a study file loaded once per process, cases run in threads
 //! or in worker processes (a crashing FMU then costs one row), rows as lines of the results
 //! table so that they travel between machines as text, and the table written like
-//! `cosim study` writes it. The package's `cosim.Study` runs chunks of cases as Dask tasks
+//! `quadfmi study` writes it. The package's `quadfmi.Study` runs chunks of cases as Dask tasks
 //! with these.
 
 use std::path::PathBuf;
 use std::process::Command;
 use std::sync::{Arc, Mutex};
 
-use orchestrator::isolation::Limits;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use study::{CaseOptions, Row, Study, Table, Workers};
+use quadfmi_orchestrator::isolation::Limits;
+use quadfmi_study::{CaseOptions, Row, Study, Table, Workers};
 
 use crate::errors::to_py;
 
-/// A loaded study (see the Python `cosim.Study`).
-#[pyclass(module = "cosim._native", frozen)]
+/// A loaded study (see the Python `quadfmi.Study`).
+#[pyclass(module = "quadfmi._native", frozen)]
 pub struct NativeStudy {
     study: Arc<Study>,
 }
@@ -97,11 +97,11 @@ impl NativeStudy {
     #[pyo3(signature = (timeout=None))]
     fn serve(&self, py: Python<'_>, timeout: Option<f64>) -> PyResult<()> {
         let options = options(timeout)?;
-        py.detach(|| study::serve(&self.study, &options)).map_err(|e| to_py(py, &e, None))
+        py.detach(|| quadfmi_study::serve(&self.study, &options)).map_err(|e| to_py(py, &e, None))
     }
 
     /// The results table of these rows (lines as `run_cases` gives them), checked: each case
-    /// once, all of this study's; written like `cosim study` writes it into `out` if given.
+    /// once, all of this study's; written like `quadfmi study` writes it into `out` if given.
     /// Returns the table as CSV text, and without its wall-time column.
     #[pyo3(signature = (lines, out=None))]
     fn table(&self, py: Python<'_>, lines: Vec<String>, out: Option<PathBuf>) -> PyResult<(String, String)> {
@@ -115,12 +115,12 @@ impl NativeStudy {
         py.detach(|| {
             let table = Table::from_rows(columns.clone(), study.hash(), study.case_count(), rows)?;
             if let Some(dir) = &out {
-                std::fs::create_dir_all(dir).map_err(|e| orchestrator::Error::io(dir, "cannot create", e))?;
+                std::fs::create_dir_all(dir).map_err(|e| quadfmi_orchestrator::Error::io(dir, "cannot create", e))?;
                 let title = study.path().display().to_string();
-                study::output::write_outputs(&table, dir, &title)?;
+                quadfmi_study::output::write_outputs(&table, dir, &title)?;
             }
             Ok((table.to_csv(), table.to_csv_without_wall_time()))
         })
-        .map_err(|e: orchestrator::Error| to_py(py, &e, None))
+        .map_err(|e: quadfmi_orchestrator::Error| to_py(py, &e, None))
     }
 }

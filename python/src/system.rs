@@ -4,15 +4,15 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use orchestrator::system::{is_ssp, ExtraUnit, SspOptions};
-use orchestrator::System;
 use pyo3::prelude::*;
+use quadfmi_orchestrator::system::{is_ssp, ExtraUnit, SspOptions};
+use quadfmi_orchestrator::System;
 
 use crate::errors::to_py;
 use crate::unit;
 
-/// A loaded system (see the Python `cosim.System`).
-#[pyclass(module = "cosim._native", frozen)]
+/// A loaded system (see the Python `quadfmi.System`).
+#[pyclass(module = "quadfmi._native", frozen)]
 pub struct NativeSystem {
     pub system: Arc<System>,
 }

@@ -1,14 +1,14 @@
 //! `thesis`: the thesis' Table 5.2 (and the geometric runs with an augmentation), as
-//! `cosim thesis` computes it, in rows of dicts.
+//! `quadfmi thesis` computes it, in rows of dicts.
 
 use std::path::PathBuf;
 
-use experiment::reproduction::{load_all, reproduce};
-use experiment::setup::Setup;
-use orchestrator::FmiVersion;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use quadfmi_experiment::reproduction::{load_all, reproduce};
+use quadfmi_experiment::setup::Setup;
+use quadfmi_orchestrator::FmiVersion;
 
 use crate::errors::ConfigError;
 

@@ -1,5 +1,5 @@
 //! A unit written in Python, joining a system beside FMU instances as an
-//! `orchestrator::Slave`. Its object declares `inputs` and `outputs` (name → shape, `()` for a
+//! `quadfmi_orchestrator::Slave`. Its object declares `inputs` and `outputs` (name → shape, `()` for a
 //! scalar) and has `step(t, dt, inputs) -> outputs`, the outputs at `t + dt`; optional
 //! `start(t, inputs) -> outputs` gives those at the start time (zeros otherwise), and an
 //! optional `output(t, inputs) -> outputs` makes its outputs depend directly on its inputs
@@ -10,14 +10,14 @@
 use std::sync::Arc;
 
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
-use orchestrator::import::description::{
-    Causality, CoSimulation, DefaultExperiment, Dimension, ModelDescription, VarType, Variability, Variable,
-};
-use orchestrator::slave::{Slave, StateId, StepOutcome};
-use orchestrator::system::ExtraUnit;
-use orchestrator::{Error, ErrorKind, FmiVersion, Result};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
+use quadfmi_orchestrator::import::description::{
+    Causality, CoSimulation, DefaultExperiment, Dimension, ModelDescription, VarType, Variability, Variable,
+};
+use quadfmi_orchestrator::slave::{Slave, StateId, StepOutcome};
+use quadfmi_orchestrator::system::ExtraUnit;
+use quadfmi_orchestrator::{Error, ErrorKind, FmiVersion, Result};
 
 /// One declared variable: its name, shape and place in the unit's values.
 #[derive(Clone, Debug)]

@@ -1,10 +1,10 @@
 //! Values between Python and the master: Python scalars (already flattened by the package,
 //! row-major) to the values a system file gives, and read values back to Python.
 
-use orchestrator::variables::Value;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
+use quadfmi_orchestrator::variables::Value;
 
 /// One Python scalar as a value: bool, int, float or str.
 pub fn value_of(item: &Bound<'_, PyAny>) -> PyResult<Value> {

@@ -2,17 +2,17 @@
 //! stepping loop, which must not allocate. Counted by this test binary's global allocator, per
 //! thread, so tests running in parallel do not disturb the count.
 
-use counting_allocator::allocations;
+use quadfmi_counting_allocator::allocations;
 
 use nalgebra::Vector3;
-use quadrotor::control::{
+use quadfmi_quadrotor::control::{
     CascadeParameters, ControllerInput, DiscreteController, GeometricController, GeometricParameters, PidCascade,
     SampleClock, Sampled,
 };
-use quadrotor::reference::analytic::Helix;
+use quadfmi_quadrotor::reference::analytic::Helix;
 
 #[global_allocator]
-static ALLOCATOR: counting_allocator::CountingAllocator = counting_allocator::CountingAllocator;
+static ALLOCATOR: quadfmi_counting_allocator::CountingAllocator = quadfmi_counting_allocator::CountingAllocator;
 
 /// Allocations of 200 samples of `law` at 50 Hz following the helix from a point off it:
 /// inputs set, output read, step, as an FMU does each communication step.

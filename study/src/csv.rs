@@ -1,7 +1,7 @@
 //! The CSV dialect of the results (RFC 4180), the recorder's: a field is quoted when it holds
 //! a comma, a quote, a line break or surrounding spaces; quotes inside are doubled.
 
-pub use orchestrator::recorder::quote;
+pub use quadfmi_orchestrator::recorder::quote;
 
 /// The records of a CSV text, each a list of fields, with the line each starts on.
 pub fn records(text: &str) -> Result<Vec<(usize, Vec<String>)>, String> {

@@ -1,7 +1,7 @@
 //! The distributions of random factors, each drawn by its inverse CDF from one uniform
 //! number, so that the Latin hypercube (a uniform per stratum) works for all of them alike.
 
-use orchestrator::variables::Value;
+use quadfmi_orchestrator::variables::Value;
 
 /// A distribution of a random factor.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,9 +2,9 @@
 //! from) and a target: one variable of the system, several variables scaled together (a
 //! model error that multiplies a mass and an inertia), or the system file itself.
 
-use orchestrator::import::description::{Causality, VarType, Variability};
-use orchestrator::variables::{resolve, Value};
-use orchestrator::System;
+use quadfmi_orchestrator::import::description::{Causality, VarType, Variability};
+use quadfmi_orchestrator::variables::{resolve, Value};
+use quadfmi_orchestrator::System;
 
 use crate::distribution::Distribution;
 
@@ -120,8 +120,10 @@ pub fn settable(system: &System, path: &str, elements: Option<usize>) -> Result<
 pub fn lookup<'a>(
     system: &'a System,
     path: &str,
-) -> Result<(&'a orchestrator::import::description::ModelDescription, Vec<orchestrator::variables::ElementRef>), String>
-{
+) -> Result<
+    (&'a quadfmi_orchestrator::import::description::ModelDescription, Vec<quadfmi_orchestrator::variables::ElementRef>),
+    String,
+> {
     let (instance, variable) = path.split_once('.').ok_or_else(|| format!("'{path}' is not instance.variable"))?;
     let fmu = system.fmus().get(instance).ok_or_else(|| {
         let names: Vec<&str> = system.fmus().keys().map(String::as_str).collect();

@@ -4,9 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
-use orchestrator::variables::Value;
-use orchestrator::{Error, ErrorKind, Result};
 use plotters::prelude::*;
+use quadfmi_orchestrator::variables::Value;
+use quadfmi_orchestrator::{Error, ErrorKind, Result};
 
 use crate::table::{Status, Table};
 

@@ -7,10 +7,10 @@
 //! be split into any pieces (`--cases`, `--shard`, Dask chunks), resumed and merged, and the
 //! table is the same bit for bit except the `wall_time` column.
 //!
-//! # Library use (what the Python package and the `cosim study` command call)
+//! # Library use (what the Python package and the `quadfmi study` command call)
 //!
 //! ```no_run
-//! use study::{CaseOptions, Study, Table, Workers};
+//! use quadfmi_study::{CaseOptions, Study, Table, Workers};
 //! let study = Study::load("scenarios/sr_study.toml".as_ref())?;
 //! let chunk: Vec<u64> = (0..50).collect();
 //! // In a Dask task: run a chunk, return its rows as CSV lines.
@@ -20,10 +20,10 @@
 //! })?;
 //! // On the client: lines back into rows, rows into one table.
 //! let lines = rows.into_inner().unwrap();
-//! let rows = lines.iter().map(|l| study::Row::from_csv(l, &study.columns())).collect::<Result<Vec<_>, _>>().unwrap();
+//! let rows = lines.iter().map(|l| quadfmi_study::Row::from_csv(l, &study.columns())).collect::<Result<Vec<_>, _>>().unwrap();
 //! let table = Table::from_rows(study.columns(), study.hash(), study.case_count(), rows)?;
 //! table.write_parquet("results.parquet".as_ref())?;
-//! # Ok::<(), orchestrator::Error>(())
+//! # Ok::<(), quadfmi_orchestrator::Error>(())
 //! ```
 //!
 //! [`Workers::Processes`] runs cases in worker processes instead, each started by a command

@@ -2,7 +2,7 @@
 //! trapezoidal rule on the recorded times (which need not be uniform), as the thesis'
 //! indices do; a sample that is not finite makes min, max, mean, RMS and the integral NaN.
 
-use experiment::flight::Record;
+use quadfmi_experiment::flight::Record;
 
 use crate::thesis::ThesisIndex as Index;
 pub use crate::thesis::ThesisIndex;

@@ -9,7 +9,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use orchestrator::{Error, ErrorKind, Result};
+use quadfmi_orchestrator::{Error, ErrorKind, Result};
 use serde::Deserialize;
 
 use crate::run::{CaseOptions, Workers};

@@ -8,7 +8,7 @@
 //! `message` UTF-8; `wall_time` optional DOUBLE. Format: apache/parquet-format,
 //! `parquet.thrift` (field ids below are from there).
 
-use orchestrator::variables::Value;
+use quadfmi_orchestrator::variables::Value;
 
 use crate::table::{Kind, Table};
 
@@ -309,7 +309,7 @@ pub fn table(table: &Table) -> Vec<u8> {
     m.i64(2, chunks.iter().map(|(_, s)| s).sum()); // total_byte_size
     m.i64(3, rows as i64); // num_rows
     m.end();
-    m.binary(6, concat!("study ", env!("CARGO_PKG_VERSION")).as_bytes()); // created_by
+    m.binary(6, concat!("quadfmi ", env!("CARGO_PKG_VERSION")).as_bytes()); // created_by
     m.end();
     file.extend_from_slice(&m.out);
     file.extend_from_slice(&(m.out.len() as u32).to_le_bytes());

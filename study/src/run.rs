@@ -1,6 +1,6 @@
 //! Running cases: one case is one execution of its system with the case's start values,
 //! recorded in memory, then its metrics. Cases run in threads of this process or in worker
-//! processes of `orchestrator::isolation::pool`; a case that errs, crashes or exceeds its
+//! processes of `quadfmi_orchestrator::isolation::pool`; a case that errs, crashes or exceeds its
 //! time limit is a row saying so, and the others go on.
 
 use std::path::PathBuf;
@@ -9,13 +9,13 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use experiment::flight::Record;
-use orchestrator::isolation::pool::{self, JobEnd, Pool};
-use orchestrator::isolation::rows::announce_units;
-use orchestrator::isolation::supervisor::{interruption, CatchInterruptions};
-use orchestrator::isolation::{Channel, Limits};
-use orchestrator::system::BuildOptions;
-use orchestrator::{CsvRecorder, Error, ErrorKind, Observer, Result};
+use quadfmi_experiment::flight::Record;
+use quadfmi_orchestrator::isolation::pool::{self, JobEnd, Pool};
+use quadfmi_orchestrator::isolation::rows::announce_units;
+use quadfmi_orchestrator::isolation::supervisor::{interruption, CatchInterruptions};
+use quadfmi_orchestrator::isolation::{Channel, Limits};
+use quadfmi_orchestrator::system::BuildOptions;
+use quadfmi_orchestrator::{CsvRecorder, Error, ErrorKind, Observer, Result};
 
 use crate::study::Study;
 use crate::table::{Row, Status};
@@ -52,7 +52,7 @@ struct Deadline {
 }
 
 impl Observer for Deadline {
-    fn start(&mut self, _columns: &orchestrator::ColumnNames) -> Result<()> {
+    fn start(&mut self, _columns: &quadfmi_orchestrator::ColumnNames) -> Result<()> {
         Ok(())
     }
 

@@ -2,9 +2,9 @@
 
 use std::path::{Path, PathBuf};
 
-use orchestrator::system::BuildOptions;
-use orchestrator::variables::Value;
-use orchestrator::{Error, Result, System};
+use quadfmi_orchestrator::system::BuildOptions;
+use quadfmi_orchestrator::variables::Value;
+use quadfmi_orchestrator::{Error, Result, System};
 
 use crate::factor::{lookup, Factor, Target};
 use crate::file::{parse, Definition};
@@ -183,7 +183,7 @@ impl Study {
     pub fn case(&self, index: u64) -> Result<Case> {
         if index >= self.case_count() {
             return Err(Error::new(
-                orchestrator::ErrorKind::Usage,
+                quadfmi_orchestrator::ErrorKind::Usage,
                 format!("case {index} does not exist (the study has {} cases)", self.case_count()),
             ));
         }

@@ -1,12 +1,12 @@
 //! The Markdown summary of a table: per metric, over the cases that ended ok, the number of
-//! finite values, mean, standard deviation, 5/50/95 % (`experiment::stats`, numpy's default
+//! finite values, mean, standard deviation, 5/50/95 % (`quadfmi_experiment::stats`, numpy's default
 //! percentile rule), a table per system (per level of the text factors); then the cases that failed or timed out, with their messages.
 
 use std::fmt::Write as _;
 
-use experiment::stats::Summary;
+use quadfmi_experiment::stats::Summary;
 
-use orchestrator::variables::Value;
+use quadfmi_orchestrator::variables::Value;
 
 use crate::table::{Kind, Row, Status, Table};
 

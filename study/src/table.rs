@@ -11,8 +11,8 @@ use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::path::Path;
 
-use orchestrator::variables::Value;
-use orchestrator::{Error, ErrorKind, Result};
+use quadfmi_orchestrator::variables::Value;
+use quadfmi_orchestrator::{Error, ErrorKind, Result};
 
 use crate::csv::{quote, records};
 use crate::factor::{Factor, Levels, Target};

@@ -1,11 +1,11 @@
 //! The thesis' Table 5.2 indices as metrics: the only part of a study that knows about
 //! quadrotors. The flight's columns are found by name (`plant.x`, `ref.xd`, `plant.rpy`,
 //! `plant.rotor_thrust`, and `ctrl.Rc` or `ctrl.rpy_cmd`) and handed to the experiment's own
-//! index functions, so a study computes exactly what `cosim thesis` reports.
+//! index functions, so a study computes exactly what `quadfmi thesis` reports.
 
-use experiment::flight::{Flight, Record};
-use experiment::table::cells;
-use experiment::thesis::ThesisRow;
+use quadfmi_experiment::flight::{Flight, Record};
+use quadfmi_experiment::table::cells;
+use quadfmi_experiment::thesis::ThesisRow;
 
 /// One cell of Table 5.2, by its position in the table's order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -3,7 +3,7 @@
 mod common;
 
 use common::{shared_fmu, Scratch};
-use study::Study;
+use quadfmi_study::Study;
 
 fn error(body: &str) -> String {
     let dir = Scratch::new(&format!("bad-{:x}", body.len() * 31 + body.bytes().map(|b| b as usize).sum::<usize>()));

@@ -5,7 +5,7 @@
 mod common;
 
 use common::{shared_fmu, Scratch};
-use study::Study;
+use quadfmi_study::Study;
 
 const N: u64 = 10_000;
 

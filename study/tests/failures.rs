@@ -6,7 +6,7 @@ mod common;
 use std::sync::Mutex;
 
 use common::{misbehaving_fmu, serve_if_worker, worker_command, Scratch};
-use study::{CaseOptions, Status, Study, Workers};
+use quadfmi_study::{CaseOptions, Status, Study, Workers};
 
 #[test]
 fn worker_role() {
@@ -53,7 +53,11 @@ fn a_segfaulting_case_fails_alone_and_a_hanging_one_times_out() {
     for r in [&rows[0], &rows[2], &rows[4]] {
         assert_eq!(r.metrics, vec![2.0]);
     }
-    assert_eq!(rows[1].parameters, vec![orchestrator::variables::Value::Int(1)], "a failed row keeps its parameters");
+    assert_eq!(
+        rows[1].parameters,
+        vec![quadfmi_orchestrator::variables::Value::Int(1)],
+        "a failed row keeps its parameters"
+    );
 }
 
 #[test]

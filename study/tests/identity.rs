@@ -7,7 +7,7 @@ mod common;
 use std::sync::Mutex;
 
 use common::{serve_if_worker, shared_fmu, worker_command, Scratch};
-use study::{merge_into, run_into, CaseOptions, Selection, Status, Study, Table, Workers};
+use quadfmi_study::{merge_into, run_into, CaseOptions, Selection, Status, Study, Table, Workers};
 
 #[test]
 fn worker_role() {
@@ -115,11 +115,16 @@ fn one_thread_two_workers_four_shards_and_a_resume_give_one_table() {
     .unwrap();
     std::fs::rename(out.join("results.csv"), out.join("results.partial.csv")).unwrap();
     let ran = Mutex::new(0);
-    let finished =
-        run_into(&study, study::Cases::all(12), &Workers::Threads(2), &CaseOptions::default(), &out, true, &|_, _| {
-            *ran.lock().unwrap() += 1
-        })
-        .unwrap();
+    let finished = run_into(
+        &study,
+        quadfmi_study::Cases::all(12),
+        &Workers::Threads(2),
+        &CaseOptions::default(),
+        &out,
+        true,
+        &|_, _| *ran.lock().unwrap() += 1,
+    )
+    .unwrap();
     assert_eq!((finished.resumed, *ran.lock().unwrap()), (5, 7));
     assert_eq!(finished.table.to_csv_without_wall_time(), reference, "resumed");
     assert!(!out.join("results.partial.csv").exists(), "the journal goes when the run ends");

@@ -1,4 +1,4 @@
-"""Shared fixtures for the Python tests: where the repository, the built FMUs, the `cosim`
+"""Shared fixtures for the Python tests: where the repository, the built FMUs, the `quadfmi`
 binary and the third-party FMUs are. `tests/run.sh` builds everything before pytest runs."""
 
 import json
@@ -38,13 +38,13 @@ def shared_fmus() -> Path:
 def dist() -> Path:
     path = Path(os.environ.get("FMU_DIST", REPO_ROOT / "dist"))
     if not any(path.glob("*.fmu")):
-        pytest.fail(f"no FMUs in {path}: run `cargo run --release -p fmu-package` first")
+        pytest.fail(f"no FMUs in {path}: run `cargo run --release -p quadfmi-fmu-package` first")
     return path
 
 
 @pytest.fixture(scope="session")
-def cosim_bin() -> Path:
-    path = Path(os.environ.get("COSIM_BIN", _target_dir() / "release" / "cosim"))
+def quadfmi_bin() -> Path:
+    path = Path(os.environ.get("QUADFMI_BIN", _target_dir() / "release" / "quadfmi"))
     if not path.is_file():
-        pytest.fail(f"cosim binary not found at {path}: run `cargo build --release -p cosim` first")
+        pytest.fail(f"quadfmi binary not found at {path}: run `cargo build --release -p quadfmi` first")
     return path

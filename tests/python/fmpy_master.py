@@ -1,5 +1,5 @@
 """A small co-simulation master over fmpy's FMU2Slave / FMU3Slave, written independently of the
-`cosim` orchestrator to check it. It runs the same TOML system files (the subset the closed-loop
+`quadfmi` orchestrator to check it. It runs the same TOML system files (the subset the closed-loop
 tests use: `connections`, `record`, `[master]`, `[instances.*]` with `fmu`, `period` and `start`)
 with the timelines the orchestrator documents (`orchestrator/docs/system-file.md`):
 

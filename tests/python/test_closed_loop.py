@@ -3,7 +3,7 @@
 controller and reference at 50 Hz.
 
 - the loop holds a hover, settles after a 1 m step and tracks the smooth Table 5.1 path;
-- `cosim run` on the same file gives the same trajectory as the fmpy master, with the default
+- `quadfmi run` on the same file gives the same trajectory as the fmpy master, with the default
   and the jacobi algorithm, for FMI 2.0 and FMI 3.0 FMUs."""
 
 import csv
@@ -106,9 +106,9 @@ def test_geometric_controller_tracks_the_smooth_path(fmpy_run):
     assert np.max(np.abs(x[:, 0])) > 0.9
 
 
-def cosim_rows(cosim_bin, system, algorithm, tmp):
-    out = tmp / f"cosim_{system.stem}_{algorithm}.csv"
-    subprocess.run([str(cosim_bin), "run", str(system), "--algorithm", algorithm, "--output", str(out),
+def quadfmi_rows(quadfmi_bin, system, algorithm, tmp):
+    out = tmp / f"quadfmi_{system.stem}_{algorithm}.csv"
+    subprocess.run([str(quadfmi_bin), "run", str(system), "--algorithm", algorithm, "--output", str(out),
                     "--quiet"], check=True, capture_output=True)
     with out.open() as f:
         reader = csv.reader(f)
@@ -118,11 +118,11 @@ def cosim_rows(cosim_bin, system, algorithm, tmp):
 
 @pytest.mark.parametrize("algorithm", ["default", "jacobi"])
 @pytest.mark.parametrize("version", [2, 3])
-def test_cosim_equals_the_fmpy_master(dist, cosim_bin, fmpy_run, tmp_path, version, algorithm):
+def test_quadfmi_equals_the_fmpy_master(dist, quadfmi_bin, fmpy_run, tmp_path, version, algorithm):
     """Same system file, same semantics, two independent masters: every recorded value of every
     row agrees to 1e-9 (30 s, 3001 rows, 21 columns)."""
     header, rows = fmpy_run(version, algorithm)
-    theirs_header, theirs = cosim_rows(cosim_bin, system_for(dist, version, tmp_path), algorithm, tmp_path)
+    theirs_header, theirs = quadfmi_rows(quadfmi_bin, system_for(dist, version, tmp_path), algorithm, tmp_path)
     assert theirs_header == header
     assert len(theirs) == len(rows) == 3001
     ours, theirs = np.asarray(rows), np.asarray(theirs)

@@ -1,4 +1,4 @@
-"""Recovery from a nearly upside-down start through the packed FMUs: `cosim run` on
+"""Recovery from a nearly upside-down start through the packed FMUs: `quadfmi run` on
 scenarios/flip_recovery.toml (roll 178 deg) and on its pitch twin, with the thesis' vehicle,
 gains and real rotor limits (0 to 8000 rpm). Upside down the geometric law asks for a negative
 thrust; the allocation must keep the moment with a positive collective, so the vehicle turns
@@ -15,22 +15,22 @@ import pytest
 W_MAX = 8000 * 2 * math.pi / 60
 
 
-def fly(cosim_bin, repo_root, dist, tmp_path, rpy0):
+def fly(quadfmi_bin, repo_root, dist, tmp_path, rpy0):
     text = (repo_root / "scenarios" / "flip_recovery.toml").read_text()
     text = re.sub(r'"\.\./dist/([^"]+)"', lambda m: f'"{dist / m.group(1)}"', text)
     text = re.sub(r"^rpy0 = .*$", f"rpy0 = [{rpy0[0]!r}, {rpy0[1]!r}, {rpy0[2]!r}]", text, flags=re.M)
     system = tmp_path / "flip_recovery.toml"
     system.write_text(text)
-    subprocess.run([str(cosim_bin), "run", str(system)], check=True, capture_output=True, text=True, cwd=tmp_path)
+    subprocess.run([str(quadfmi_bin), "run", str(system)], check=True, capture_output=True, text=True, cwd=tmp_path)
     with (tmp_path / "flip_recovery.csv").open() as f:
         return list(csv.DictReader(f))
 
 
 @pytest.mark.parametrize("axis", [0, 1], ids=["roll", "pitch"])
-def test_a_178_degree_flip_levels_within_the_rotor_limits(cosim_bin, repo_root, dist, tmp_path, axis):
+def test_a_178_degree_flip_levels_within_the_rotor_limits(quadfmi_bin, repo_root, dist, tmp_path, axis):
     rpy0 = [0.0, 0.0, 0.0]
     rpy0[axis] = math.radians(178.0)
-    rows = fly(cosim_bin, repo_root, dist, tmp_path, rpy0)
+    rows = fly(quadfmi_bin, repo_root, dist, tmp_path, rpy0)
     assert float(rows[-1]["time"]) == 30.0
     first = rows[0]
     # Psi = 1 - cos 178 deg; the law asks for a negative thrust, the allocation gives a positive one.

@@ -12,7 +12,7 @@ sample instant, direct feedthrough) recomputes its command with it. The vehicle 
 the path one controller period minus one base step (19 ms) ahead of the orchestrator's run.
 
 Checks: ecos equals `fmpy_master.py`'s reproduction of that timeline at every base step; and,
-shifted by 19 ms, it equals `cosim run` with the default algorithm to within the distance the
+shifted by 19 ms, it equals `quadfmi run` with the default algorithm to within the distance the
 reference travels in one base step.
 
 Both runs use FMUs with one scalar per element: FMI 2.0 (`-fmi2.fmu`) and the FMI 3.0 scalar
@@ -85,9 +85,9 @@ def ecos_rows(master: Master, header: list[str]) -> np.ndarray:
     return np.array(rows)
 
 
-def cosim_default(cosim_bin, system: Path, tmp: Path) -> np.ndarray:
-    out = tmp / "cosim.csv"
-    subprocess.run([str(cosim_bin), "run", str(system), "--output", str(out), "--quiet"], check=True,
+def quadfmi_default(quadfmi_bin, system: Path, tmp: Path) -> np.ndarray:
+    out = tmp / "quadfmi.csv"
+    subprocess.run([str(quadfmi_bin), "run", str(system), "--output", str(out), "--quiet"], check=True,
                    capture_output=True)
     with out.open() as f:
         reader = csv.reader(f)
@@ -96,7 +96,7 @@ def cosim_default(cosim_bin, system: Path, tmp: Path) -> np.ndarray:
 
 
 @pytest.mark.parametrize("flavour", FLAVOURS)
-def test_ecos_equals_its_timeline_and_the_orchestrator_shifted(dist, cosim_bin, tmp_path, flavour):
+def test_ecos_equals_its_timeline_and_the_orchestrator_shifted(dist, quadfmi_bin, tmp_path, flavour):
     system = system_file(dist, flavour, tmp_path)
     header, expected = Master(system, algorithm="ecos", stop=STOP).run()
     ours = np.array(expected)
@@ -106,7 +106,7 @@ def test_ecos_equals_its_timeline_and_the_orchestrator_shifted(dist, cosim_bin, 
     assert theirs[-1, 0] == pytest.approx(STOP, abs=1e-9)
     assert np.max(np.abs(theirs - ours)) <= 1e-12
 
-    default = cosim_default(cosim_bin, system, tmp_path)
+    default = quadfmi_default(quadfmi_bin, system, tmp_path)
     x = header.index("plant.x[1]")
     xd = header.index("ref.xd[1]")
     ecos_x, default_x = theirs[:, x:x + 3], default[:, x:x + 3]
@@ -156,14 +156,14 @@ def test_ecos_runs_to_the_end_and_modulates_the_thrust(dist, tmp_path, flavour):
 
 
 @pytest.mark.parametrize("flavour", FLAVOURS)
-def test_ecos_runs_the_exported_ssp_like_the_structure_built_here(dist, cosim_bin, tmp_path, flavour):
-    """`cosim export` of the closed loop, loaded by ecos from the archive (`ssp_path`), steps to
+def test_ecos_runs_the_exported_ssp_like_the_structure_built_here(dist, quadfmi_bin, tmp_path, flavour):
+    """`quadfmi export` of the closed loop, loaded by ecos from the archive (`ssp_path`), steps to
     the same values as the structure `ecos_simulation` builds from the TOML, bit for bit over 1 s:
     the archive tells ecos the same models, step-size hints, connections and start values."""
     steps = 1000
     system = system_file(dist, flavour, tmp_path)
     ssp = tmp_path / f"closed_loop_{flavour}.ssp"
-    subprocess.run([str(cosim_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
+    subprocess.run([str(quadfmi_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
                    capture_output=True)
     header, _ = Master(system, algorithm="ecos", stop=BASE).run()
     names = [c.replace(".", "::", 1) for c in header[1:]]

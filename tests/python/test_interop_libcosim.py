@@ -1,7 +1,7 @@
 """libcosim (libcosimpy 0.0.6, FMI 2.0 only) runs the closed loop from the OSP system structure
 file `tests/systems/OspSystemStructure.xml` (fixed-step algorithm, base step 1 ms, plant 1 ms,
 controller and reference 20 ms), and every recorded value after every base step equals
-`cosim run tests/systems/closed_loop.toml --algorithm jacobi` with the FMI 2.0 FMUs to 1e-12."""
+`quadfmi run tests/systems/closed_loop.toml --algorithm jacobi` with the FMI 2.0 FMUs to 1e-12."""
 
 import csv
 import subprocess
@@ -21,15 +21,15 @@ STEPS = 30000
 FMUS = {"plant": "QuadrotorPlant-fmi2.fmu", "ctrl": "GeometricController-fmi2.fmu", "ref": "Reference-fmi2.fmu"}
 
 
-def cosim_every_step(cosim_bin, dist, tmp):
+def quadfmi_every_step(quadfmi_bin, dist, tmp):
     """closed_loop.toml, FMI 2.0, jacobi, recording every base step."""
     text = (SYSTEMS / "closed_loop.toml").read_text()
     text = text.replace('"../../dist/', f'"{dist.resolve()}/').replace("-fmi3.fmu", "-fmi2.fmu")
     text = text.replace("record_interval = 0.01\n", "")
     system = tmp / "closed_loop.toml"
     system.write_text(text)
-    out = tmp / "cosim.csv"
-    subprocess.run([str(cosim_bin), "run", str(system), "--algorithm", "jacobi", "--stop", str(STOP),
+    out = tmp / "quadfmi.csv"
+    subprocess.run([str(quadfmi_bin), "run", str(system), "--algorithm", "jacobi", "--stop", str(STOP),
                     "--output", str(out), "--quiet"], check=True, capture_output=True)
     with out.open() as f:
         reader = csv.reader(f)
@@ -46,8 +46,8 @@ def value_references(dist, columns):
     return [(c.split(".", 1)[0], refs[c.split(".", 1)[0]][c.split(".", 1)[1]]) for c in columns]
 
 
-def test_libcosim_fixed_step_equals_cosim_jacobi(dist, cosim_bin, tmp_path):
-    header, ours = cosim_every_step(cosim_bin, dist, tmp_path)
+def test_libcosim_fixed_step_equals_quadfmi_jacobi(dist, quadfmi_bin, tmp_path):
+    header, ours = quadfmi_every_step(quadfmi_bin, dist, tmp_path)
     columns = header[1:]
     system = osp.rewrite(SYSTEMS / "OspSystemStructure.xml", tmp_path, fmu_dir=dist)
     theirs = np.array(osp.last_values(system, value_references(dist, columns), STEPS))

@@ -1,5 +1,5 @@
-"""The thesis flight through the packed FMUs under `cosim` equals the same models called
-natively in one Rust loop (`quadrotor::simulation`): `cosim bench --check` compares the plant's
+"""The thesis flight through the packed FMUs under `quadfmi` equals the same models called
+natively in one Rust loop (`quadfmi_quadrotor::simulation`): `quadfmi bench --check` compares the plant's
 position and velocity at 50 Hz over the 30 s flight, for FMI 3.0 and FMI 2.0, and fails above
 1e-9 (the two are in fact identical bit for bit)."""
 
@@ -10,9 +10,9 @@ import pytest
 
 
 @pytest.mark.parametrize("fmi", ["3", "2"])
-def test_native_loop_equals_the_fmu_run(dist, cosim_bin, fmi):
+def test_native_loop_equals_the_fmu_run(dist, quadfmi_bin, fmi):
     run = subprocess.run(
-        [str(cosim_bin), "bench", "--fmus", str(dist), "--fmi", fmi, "--check", "1e-9", "--repeat", "1", "--warmup", "0"],
+        [str(quadfmi_bin), "bench", "--fmus", str(dist), "--fmi", fmi, "--check", "1e-9", "--repeat", "1", "--warmup", "0"],
         capture_output=True, text=True, timeout=120,
     )
     assert run.returncode == 0, run.stdout + run.stderr

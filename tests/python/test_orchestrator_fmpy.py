@@ -1,4 +1,4 @@
-"""`cosim run` on the Reference FMUs equals fmpy 0.3.32's `simulate_fmu(path, stop_time=...)`
+"""`quadfmi run` on the Reference FMUs equals fmpy 0.3.32's `simulate_fmu(path, stop_time=...)`
 row by row: same times, same values (fmpy steps at its default output interval, the FMU's
 fixedInternalStepSize or default step size, which is also our default period)."""
 
@@ -19,13 +19,13 @@ CASES = [
 
 
 @pytest.mark.parametrize("relative,stop", CASES)
-def test_rows_equal_fmpy(shared_fmus, cosim_bin, tmp_path, relative, stop):
+def test_rows_equal_fmpy(shared_fmus, quadfmi_bin, tmp_path, relative, stop):
     path = shared_fmus / relative
     expected = fmpy.simulate_fmu(str(path), stop_time=stop)
     system = tmp_path / "system.toml"
     system.write_text(f'[master]\nstop = {stop!r}\n\n[instances.m]\nfmu = "{path.resolve()}"\n')
     out = tmp_path / "out.csv"
-    subprocess.run([str(cosim_bin), "run", str(system), "--output", str(out), "--quiet"],
+    subprocess.run([str(quadfmi_bin), "run", str(system), "--output", str(out), "--quiet"],
                    check=True, capture_output=True)
     with out.open() as f:
         reader = csv.reader(f)

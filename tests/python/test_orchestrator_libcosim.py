@@ -1,4 +1,4 @@
-"""`cosim run` in jacobi mode equals libcosim's fixed-step algorithm (libcosimpy 0.0.6) on the
+"""`quadfmi run` in jacobi mode equals libcosim's fixed-step algorithm (libcosimpy 0.0.6) on the
 Open Simulation Platform's quarter truck, value by value at every base step, to 1e-12."""
 
 import csv
@@ -22,7 +22,7 @@ SIGNALS = [
 ]
 
 
-def test_jacobi_equals_libcosim_fixed_step_on_the_quarter_truck(shared_fmus, cosim_bin, tmp_path):
+def test_jacobi_equals_libcosim_fixed_step_on_the_quarter_truck(shared_fmus, quadfmi_bin, tmp_path):
     truck = shared_fmus / "fmi2-quarter-truck"
     system = osp.rewrite(truck / "OspSystemStructure.xml", tmp_path, algorithm="fixedStep")
     expected = osp.last_values(system, [(inst, vr) for inst, _, vr in SIGNALS], STEPS)
@@ -52,7 +52,7 @@ period = 1e-4
 start = {{ mass = 40.0, solverType = "Euler", timeStep = 1e-5 }}
 """)
     out = tmp_path / "truck.csv"
-    subprocess.run([str(cosim_bin), "run", str(system), "--output", str(out), "--quiet"],
+    subprocess.run([str(quadfmi_bin), "run", str(system), "--output", str(out), "--quiet"],
                    check=True, capture_output=True)
     with out.open() as f:
         reader = csv.reader(f)

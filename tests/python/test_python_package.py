@@ -1,6 +1,6 @@
-"""The Python package `cosim` against the `cosim` command line and against itself:
+"""The Python package `quadfmi` against the `quadfmi` command line and against itself:
 
-- `run()` of every shipped system equals `cosim run`'s CSV bit for bit; start overrides equal
+- `run()` of every shipped system equals `quadfmi run`'s CSV bit for bit; start overrides equal
   the same edit made in the file; a `System` built in code equals the TOML file it saves;
 - configuration errors raise `ConfigError` with the message the command line prints, an FMU
   failing mid-run raises `FmuError` with instance, call, time and the rows before it;
@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import cosim
+import quadfmi
 
 REPO = Path(__file__).resolve().parents[2]
 CLOSED_LOOP = REPO / "tests" / "systems" / "closed_loop.toml"
@@ -40,24 +40,24 @@ def read_csv(path: Path):
     return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
 
 
-def cosim_run(cosim_bin, system: Path, tmp: Path, *extra):
+def quadfmi_run(quadfmi_bin, system: Path, tmp: Path, *extra):
     out = tmp / (system.stem + ".csv")
-    done = subprocess.run([str(cosim_bin), "run", str(system), "-o", str(out), "--quiet", *extra],
+    done = subprocess.run([str(quadfmi_bin), "run", str(system), "-o", str(out), "--quiet", *extra],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     return read_csv(out)
 
 
-def assert_same(result: cosim.Result, header, values):
+def assert_same(result: quadfmi.Result, header, values):
     assert header == ["time", *result.columns]
     assert result.values.shape == values.shape
     assert np.array_equal(result.values, values), "values differ"
 
 
 @pytest.mark.parametrize("system", SHIPPED, ids=lambda p: p.stem)
-def test_run_equals_the_command_line_bit_for_bit(cosim_bin, dist, tmp_path, system):
-    header, values = cosim_run(cosim_bin, system, tmp_path, "--stop", "5")
-    assert_same(cosim.run(system, stop=5.0), header, values)
+def test_run_equals_the_command_line_bit_for_bit(quadfmi_bin, dist, tmp_path, system):
+    header, values = quadfmi_run(quadfmi_bin, system, tmp_path, "--stop", "5")
+    assert_same(quadfmi.run(system, stop=5.0), header, values)
 
 
 def closed_loop_text(extra_plant_start: str = "") -> str:
@@ -65,20 +65,20 @@ def closed_loop_text(extra_plant_start: str = "") -> str:
     return text.replace("[instances.plant]\n", f"[instances.plant]\n{extra_plant_start}", 1)
 
 
-def test_start_overrides_equal_the_same_edit_in_the_file(cosim_bin, dist, tmp_path):
+def test_start_overrides_equal_the_same_edit_in_the_file(quadfmi_bin, dist, tmp_path):
     edited = CLOSED_LOOP.parent / "closed_loop_edited_for_test.toml"
     edited.write_text(closed_loop_text('start = { m = 1.3, x0 = [0.5, 0.0, -1.0] }\n'))
     try:
-        header, values = cosim_run(cosim_bin, edited, tmp_path, "--stop", "5")
+        header, values = quadfmi_run(quadfmi_bin, edited, tmp_path, "--stop", "5")
     finally:
         edited.unlink()
-    result = cosim.run(CLOSED_LOOP, stop=5.0, start={"plant.m": 1.3, "plant.x0": np.array([0.5, 0.0, -1.0])})
+    result = quadfmi.run(CLOSED_LOOP, stop=5.0, start={"plant.m": 1.3, "plant.x0": np.array([0.5, 0.0, -1.0])})
     assert_same(result, header, values)
-    assert not np.array_equal(result.values, cosim.run(CLOSED_LOOP, stop=5.0).values), "the override acts"
+    assert not np.array_equal(result.values, quadfmi.run(CLOSED_LOOP, stop=5.0).values), "the override acts"
 
 
-def closed_loop_in_code(dist: Path, open_loop: bool = False) -> cosim.System:
-    s = cosim.System(stop=30.0, base_step=0.001, algorithm="default", record_interval=0.01)
+def closed_loop_in_code(dist: Path, open_loop: bool = False) -> quadfmi.System:
+    s = quadfmi.System(stop=30.0, base_step=0.001, algorithm="default", record_interval=0.01)
     s.add("plant", dist / "QuadrotorPlant-fmi3.fmu", period=0.001)
     s.add("ctrl", dist / "GeometricController-fmi3.fmu", period=0.02)
     s.add("ref", dist / "Reference-fmi3.fmu", period=0.02, start={"trajectory": "smooth"})
@@ -92,27 +92,27 @@ def closed_loop_in_code(dist: Path, open_loop: bool = False) -> cosim.System:
     return s
 
 
-def test_a_system_built_in_code_equals_the_file_it_saves(cosim_bin, dist, tmp_path):
+def test_a_system_built_in_code_equals_the_file_it_saves(quadfmi_bin, dist, tmp_path):
     system = closed_loop_in_code(dist)
     saved = system.save(tmp_path / "built.toml")
-    header, values = cosim_run(cosim_bin, saved, tmp_path)
-    result = cosim.run(system)
+    header, values = quadfmi_run(quadfmi_bin, saved, tmp_path)
+    result = quadfmi.run(system)
     assert_same(result, header, values)
     # ... and equals the shipped file it was written after.
-    assert np.array_equal(result.values, cosim.run(CLOSED_LOOP).values)
+    assert np.array_equal(result.values, quadfmi.run(CLOSED_LOOP).values)
     assert result["plant.x"].shape == (3001, 3)
     assert result["plant.x"][-1, 2] == pytest.approx(-6.0, abs=0.05), "the path ends at 6 m height"
     # Read back, it is the same system.
-    assert cosim.System.load(saved).to_toml() == system._moved_to(tmp_path).to_toml()
+    assert quadfmi.System.load(saved).to_toml() == system._moved_to(tmp_path).to_toml()
 
 
 def test_a_loaded_system_changed_runs_without_reading_its_fmus_again(dist, tmp_path):
-    system = cosim.System.load(CLOSED_LOOP)
-    first = cosim.run(system, stop=2.0)
+    system = quadfmi.System.load(CLOSED_LOOP)
+    first = quadfmi.run(system, stop=2.0)
     system.set_start("plant.m", 1.4)
-    second = cosim.run(system, stop=2.0)
+    second = quadfmi.run(system, stop=2.0)
     assert not np.array_equal(first.values, second.values)
-    fresh = cosim.run(CLOSED_LOOP, stop=2.0, start={"plant.m": 1.4})
+    fresh = quadfmi.run(CLOSED_LOOP, stop=2.0, start={"plant.m": 1.4})
     assert np.array_equal(second.values, fresh.values)
 
 
@@ -133,46 +133,46 @@ BAD_SYSTEMS = {
 
 
 @pytest.mark.parametrize("case", BAD_SYSTEMS, ids=str)
-def test_configuration_errors_raise_config_error_with_the_command_lines_message(cosim_bin, dist, tmp_path,
+def test_configuration_errors_raise_config_error_with_the_command_lines_message(quadfmi_bin, dist, tmp_path,
                                                                                 monkeypatch, case):
     old, new = BAD_SYSTEMS[case]
     text = CLOSED_LOOP.read_text().replace('"../../dist/', f'"{dist.resolve()}/')
     assert old in text
     (tmp_path / "bad.toml").write_text(text.replace(old, new, 1))
     monkeypatch.chdir(tmp_path)
-    done = subprocess.run([str(cosim_bin), "run", "bad.toml", "--quiet"], capture_output=True, text=True)
+    done = subprocess.run([str(quadfmi_bin), "run", "bad.toml", "--quiet"], capture_output=True, text=True)
     assert done.returncode != 0
     cli_message = done.stderr.strip().removeprefix("error: ")
-    with pytest.raises(cosim.ConfigError) as raised:
-        cosim.run("bad.toml")
+    with pytest.raises(quadfmi.ConfigError) as raised:
+        quadfmi.run("bad.toml")
     assert str(raised.value) == cli_message
     assert raised.value.file == "bad.toml"
 
 
-def test_an_fmu_failing_mid_run_raises_fmu_error_with_the_rows_before_it(cosim_bin, dist):
+def test_an_fmu_failing_mid_run_raises_fmu_error_with_the_rows_before_it(quadfmi_bin, dist):
     # A disturbance torque of 1000 N m about x, some 500 times what the rotors can oppose: the
     # roll rate grows at 1000 / Jxx = 1.2e4 rad/s^2 and passes the plant's 1e4 rad/s bound after
     # about 0.82 s, where the step fails (the plant FMU says so).
-    with pytest.raises(cosim.FmuError) as raised:
-        cosim.run(CLOSED_LOOP, start={"plant.torque_dist": [1000.0, 0.0, 0.0]})
+    with pytest.raises(quadfmi.FmuError) as raised:
+        quadfmi.run(CLOSED_LOOP, start={"plant.torque_dist": [1000.0, 0.0, 0.0]})
     e = raised.value
     assert (e.instance, e.call) == ("plant", "fmi3DoStep")
     assert e.time == pytest.approx(1e4 * 0.082 / 1000.0, abs=0.01)
     assert "1e4" in str(e) or "10000" in str(e), str(e)
-    assert isinstance(e.partial, cosim.Result)
+    assert isinstance(e.partial, quadfmi.Result)
     assert 0 < len(e.partial) < 3001
     assert e.partial.time[-1] <= e.time
     assert np.all(np.isfinite(e.partial.values))
 
 
-def test_a_finite_divergence_runs_to_the_end_unless_a_limit_stops_it(cosim_bin, dist, tmp_path):
+def test_a_finite_divergence_runs_to_the_end_unless_a_limit_stops_it(quadfmi_bin, dist, tmp_path):
     # 10 g under the thesis' controller, which believes 1.5 kg: its thrust, 150 times the
     # weight, throws the vehicle kilometres from the path by 30 s while every state stays
     # inside the plant's physical bounds, so only a limit can stop it.
-    free = cosim.run(CLOSED_LOOP, start={"plant.m": 0.01})
+    free = quadfmi.run(CLOSED_LOOP, start={"plant.m": 0.01})
     assert free.time[-1] == 30.0 and np.abs(free["plant.x"][-1]).max() > 1e3
-    with pytest.raises(cosim.LimitError) as raised:
-        cosim.run(CLOSED_LOOP, start={"plant.m": 0.01}, limits={"plant.x": 100, "plant.v": (-1e9, 1e9)})
+    with pytest.raises(quadfmi.LimitError) as raised:
+        quadfmi.run(CLOSED_LOOP, start={"plant.m": 0.01}, limits={"plant.x": 100, "plant.v": (-1e9, 1e9)})
     e = raised.value
     first = int(np.argmax(np.abs(free["plant.x"]).max(axis=1) > 100))
     assert 0 < first < len(free) - 1
@@ -182,33 +182,33 @@ def test_a_finite_divergence_runs_to_the_end_unless_a_limit_stops_it(cosim_bin, 
     # Every row up to the one outside the limit, bit for bit.
     assert np.array_equal(e.partial.values, free.values[: first + 1])
     # The same limit in a system file, saved from code, read by the command line.
-    system = cosim.System.load(CLOSED_LOOP)
+    system = quadfmi.System.load(CLOSED_LOOP)
     system.set_start("plant.m", 0.01)
     system.limit("plant.x", 100)
     saved = system.save(tmp_path / "light.toml")
     assert '[limits]\n"plant.x" = 100\n' in saved.read_text()
-    done = subprocess.run([str(cosim_bin), "run", str(saved), "-o", str(tmp_path / "light.csv"), "--quiet"],
+    done = subprocess.run([str(quadfmi_bin), "run", str(saved), "-o", str(tmp_path / "light.csv"), "--quiet"],
                           capture_output=True, text=True)
     assert done.returncode == 1
     assert done.stderr.splitlines()[0] == f"error: {e}"
     header, values = read_csv(tmp_path / "light.csv")
     assert np.array_equal(values, free.values[: first + 1])
     # Step-wise, the piece that passes the limit raises it, with the same rows.
-    sim = cosim.Simulation(CLOSED_LOOP, start={"plant.m": 0.01}, limits={"plant.x": 100})
-    with pytest.raises(cosim.LimitError) as stepwise:
+    sim = quadfmi.Simulation(CLOSED_LOOP, start={"plant.m": 0.01}, limits={"plant.x": 100})
+    with pytest.raises(quadfmi.LimitError) as stepwise:
         while not sim.ended:
             sim.advance(sim.time + 0.25)
     assert str(stepwise.value) == str(e) and sim.time == e.time, "the time reached is where it failed"
     assert np.array_equal(stepwise.value.partial.values, free.values[: first + 1])
     # A bad limit is a ConfigError with the command line's message.
-    with pytest.raises(cosim.ConfigError, match=r"limit on 'plant.x': a limit given as one number is a bound on "
+    with pytest.raises(quadfmi.ConfigError, match=r"limit on 'plant.x': a limit given as one number is a bound on "
                                                 r"the magnitude, > 0, got -1.0"):
-        cosim.run(CLOSED_LOOP, limits={"plant.x": -1})
+        quadfmi.run(CLOSED_LOOP, limits={"plant.x": -1})
 
 
 def test_step_wise_in_20_ms_pieces_with_the_controller_fed_from_python_equals_the_whole_run(dist):
-    whole = cosim.run(closed_loop_in_code(dist))
-    sim = cosim.Simulation(closed_loop_in_code(dist, open_loop=True))
+    whole = quadfmi.run(closed_loop_in_code(dist))
+    sim = quadfmi.Simulation(closed_loop_in_code(dist, open_loop=True))
     pieces = 0
     while not sim.ended:
         for m, i in zip(MEASURED, CONTROLLER_INPUTS):
@@ -222,19 +222,19 @@ def test_step_wise_in_20_ms_pieces_with_the_controller_fed_from_python_equals_th
 
 
 def test_step_wise_reads_shapes_and_refuses_connected_inputs(dist):
-    with cosim.Simulation(CLOSED_LOOP, stop=1.0) as sim:
+    with quadfmi.Simulation(CLOSED_LOOP, stop=1.0) as sim:
         assert sim.get("plant.R").shape == (3, 3)
         assert sim.get("plant.x").shape == (3,)
         assert isinstance(sim.get("plant.m"), float)
         assert sim.get("ref.trajectory") == "smooth"
-        with pytest.raises(cosim.CosimError, match="input 'x\\[1\\]' of instance 'ctrl' is fed by a connection"):
+        with pytest.raises(quadfmi.QuadfmiError, match="input 'x\\[1\\]' of instance 'ctrl' is fed by a connection"):
             sim.set("ctrl.x", [0.0, 0.0, 0.0])
-        with pytest.raises(cosim.CosimError, match="not a whole number of base steps"):
+        with pytest.raises(quadfmi.QuadfmiError, match="not a whole number of base steps"):
             sim.advance(0.0005)
         assert sim.advance(0.5) == 0.5
 
 
-class Hover(cosim.Unit):
+class Hover(quadfmi.Unit):
     """The Reference FMU's `hover` output, written in Python: hold `position`, yaw 0."""
 
     outputs = {"xd": 3, "vd": 3, "ad": 3, "jd": 3, "sd": 3, "b1d": 3, "db1d": 3, "d2b1d": 3, "yawd": ()}
@@ -266,8 +266,8 @@ def hover_system(dist, reference):
 
 
 def test_a_python_unit_reimplementing_the_hover_reference_equals_the_reference_fmu(dist):
-    fmu = cosim.run(hover_system(dist, "fmu"))
-    python = cosim.run(hover_system(dist, "python"))
+    fmu = quadfmi.run(hover_system(dist, "fmu"))
+    python = quadfmi.run(hover_system(dist, "python"))
     assert python.columns == fmu.columns
     assert np.array_equal(python.values, fmu.values)
     assert python["plant.x"][-1] == pytest.approx([0.3, -0.2, -1.0], abs=0.01), "it flew to the hover point"
@@ -282,8 +282,8 @@ def test_a_python_unit_that_raises_names_itself_and_its_call(dist):
 
     s = hover_system(dist, "python")
     s.units["ref"] = (Broken([0.3, -0.2, -1.0]), 0.02)
-    with pytest.raises(cosim.FmuError) as raised:
-        cosim.run(s)
+    with pytest.raises(quadfmi.FmuError) as raised:
+        quadfmi.run(s)
     e = raised.value
     assert (e.instance, e.call, e.time) == ("ref", "step", 0.5)
     assert "ValueError: no reference past 0.5 s" in str(e)
@@ -293,8 +293,8 @@ def test_a_python_unit_that_raises_names_itself_and_its_call(dist):
 def test_ctrl_c_stops_a_run_with_the_rows_so_far(dist):
     timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
-    with pytest.raises(cosim.Interrupted) as raised:
-        cosim.run(CLOSED_LOOP, stop=100_000.0, record_interval=0.1)
+    with pytest.raises(quadfmi.Interrupted) as raised:
+        quadfmi.run(CLOSED_LOOP, stop=100_000.0, record_interval=0.1)
     timer.cancel()
     partial = raised.value.partial
     assert isinstance(raised.value, KeyboardInterrupt)
@@ -304,7 +304,7 @@ def test_ctrl_c_stops_a_run_with_the_rows_so_far(dist):
 
 def test_progress_reaches_one_and_results_convert(dist):
     seen = []
-    result = cosim.run(CLOSED_LOOP, stop=2.0, progress=seen.append)
+    result = quadfmi.run(CLOSED_LOOP, stop=2.0, progress=seen.append)
     assert seen == sorted(seen) and seen[-1] == 1.0 and len(seen) >= 50
     structured = result.to_structured()
     assert structured.dtype.names[0] == "time" and np.array_equal(structured["plant.x[3]"], result["plant.x[3]"])
@@ -315,10 +315,10 @@ def test_progress_reaches_one_and_results_convert(dist):
 
 
 def test_inspect_and_the_thesis_table(dist):
-    variables = {v["name"]: v for v in cosim.inspect(dist / "QuadrotorPlant-fmi3.fmu")}
+    variables = {v["name"]: v for v in quadfmi.inspect(dist / "QuadrotorPlant-fmi3.fmu")}
     assert variables["m"]["causality"] == "parameter" and variables["m"]["unit"] == "kg"
     assert variables["R"]["shape"] == [3, 3] and variables["rotor_speed"]["display_unit"] == "rpm"
-    rows = cosim.thesis(duration=2.0)
+    rows = quadfmi.thesis(duration=2.0)
     iaes = {r["run"]: r["ours"] for r in rows if r["index"] == "IAES"}
     assert set(iaes) >= {"geometric_ideal", "pid_ideal", "geometric_sr", "pid_sr"}
     assert all(value > 0 for value in iaes.values())
@@ -332,12 +332,12 @@ def rss_kib() -> int:
 
 
 def test_a_thousand_runs_do_not_grow_the_process(dist):
-    system = cosim.System.load(CLOSED_LOOP)
+    system = quadfmi.System.load(CLOSED_LOOP)
     for _ in range(100):
-        cosim.run(system, stop=0.1)
+        quadfmi.run(system, stop=0.1)
     before = rss_kib()
     for _ in range(1000):
-        cosim.run(system, stop=0.1)
+        quadfmi.run(system, stop=0.1)
     grown = rss_kib() - before
     assert grown < 4096, f"the process grew by {grown} KiB over 1,000 runs"
 

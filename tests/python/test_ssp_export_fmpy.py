@@ -1,6 +1,6 @@
 """fmpy 0.3.32's SSP simulation (`fmpy.ssp.simulate_ssp`, written by others) runs the archive that
-`cosim export` writes from the quarter truck (the Open Simulation Platform's FMI 2.0 Chassis and
-Wheel, coupled both ways, every period 1 ms) and gives the values of `cosim run --algorithm jacobi`
+`quadfmi export` writes from the quarter truck (the Open Simulation Platform's FMI 2.0 Chassis and
+Wheel, coupled both ways, every period 1 ms) and gives the values of `quadfmi run --algorithm jacobi`
 of the TOML, value for value.
 
 What `simulate_ssp` does (fmpy/ssp/simulation.py, 0.3.32), and how the comparison follows it:
@@ -18,7 +18,7 @@ What `simulate_ssp` does (fmpy/ssp/simulation.py, 0.3.32), and how the compariso
 - it records one row per step after those copies, labelled with the step's start time; time
   accumulates in floating point (`time += step_size`) while `time < stop_time`.
 
-`cosim run --algorithm jacobi` (libcosim's fixed-step algorithm) also copies every connection
+`quadfmi run --algorithm jacobi` (libcosim's fixed-step algorithm) also copies every connection
 once per step and steps every FMU from the values of the previous step; it records the values at
 the end of each step in the row of the step's end time, so fmpy's row k is our row k + 1. Our
 initialisation hands the sources' initial outputs to the inputs; for the truck those are 0.0,
@@ -77,14 +77,14 @@ def parameter_set(ssp, components):
     return merged
 
 
-def ours_and_fmpys(shared_fmus, cosim_bin, tmp_path):
-    """`cosim run` of the truck, and `simulate_ssp` of its export: (header, rows, fmpy's array)."""
+def ours_and_fmpys(shared_fmus, quadfmi_bin, tmp_path):
+    """`quadfmi run` of the truck, and `simulate_ssp` of its export: (header, rows, fmpy's array)."""
     system = truck_system(shared_fmus, tmp_path)
     ssp = tmp_path / "quarter_truck.ssp"
-    subprocess.run([str(cosim_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
+    subprocess.run([str(quadfmi_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
                    capture_output=True)
     out = tmp_path / "jacobi.csv"
-    subprocess.run([str(cosim_bin), "run", str(system), "--output", str(out), "--quiet"], check=True,
+    subprocess.run([str(quadfmi_bin), "run", str(system), "--output", str(out), "--quiet"], check=True,
                    capture_output=True)
     rows = list(csv.reader(out.read_text().splitlines()))
     header, ours = rows[0], [[float(x) for x in r] for r in rows[1:]]
@@ -115,20 +115,20 @@ def compare(header, ours, theirs, exact_steps, tolerance):
         for name in compared:
             want, got = float(theirs[name][k]), ours[k + 1][header.index(name)]
             ok = got == want if k < exact_steps else abs(got - want) <= tolerance * max(1.0, abs(want))
-            assert ok, f"{name} after step {k} (t = {ours[k + 1][0]}): cosim {got!r} != fmpy {want!r}"
+            assert ok, f"{name} after step {k} (t = {ours[k + 1][0]}): quadfmi {got!r} != fmpy {want!r}"
         moved += ours[k + 1][header.index("wheel.out_spring_damper_f")] != 0.0
     assert moved > STEPS // 2, "the suspension should carry a force: the comparison would be vacuous"
 
 
-def test_fmpy_runs_the_exported_quarter_truck_like_cosim_jacobi(shared_fmus, cosim_bin, tmp_path):
-    header, ours, theirs = ours_and_fmpys(shared_fmus, cosim_bin, tmp_path)
+def test_fmpy_runs_the_exported_quarter_truck_like_quadfmi_jacobi(shared_fmus, quadfmi_bin, tmp_path):
+    header, ours, theirs = ours_and_fmpys(shared_fmus, quadfmi_bin, tmp_path)
     compare(header, ours, theirs, SAME_STEP_SIZES, 1e-10)
     # The step sizes do matter: from step 8 on, values are not all equal bit for bit.
     assert any(float(theirs[c][k]) != ours[k + 1][header.index(c)]
                for k in range(SAME_STEP_SIZES, STEPS) for c in ["chassis.velocity", "wheel.out_spring_damper_f"])
 
 
-def test_with_our_step_times_fmpy_gives_the_same_values_bit_for_bit(shared_fmus, cosim_bin, tmp_path, monkeypatch):
+def test_with_our_step_times_fmpy_gives_the_same_values_bit_for_bit(shared_fmus, quadfmi_bin, tmp_path, monkeypatch):
     """fmpy's own loop, exchange order and recording, with only the time arguments of `doStep`
     taken from our timeline: t(k) = k * 1 ms in whole nanoseconds, stepping by t(k+1) - t(k)."""
     do_step = simulation.do_step
@@ -141,6 +141,6 @@ def test_with_our_step_times_fmpy_gives_the_same_values_bit_for_bit(shared_fmus,
         do_step(component, t, t_end - t)
 
     monkeypatch.setattr(simulation, "do_step", at_our_times)
-    header, ours, theirs = ours_and_fmpys(shared_fmus, cosim_bin, tmp_path)
+    header, ours, theirs = ours_and_fmpys(shared_fmus, quadfmi_bin, tmp_path)
     assert steps == [k for k in range(STEPS) for _ in range(2)]  # both components, once per step
     compare(header, ours, theirs, STEPS, 0.0)

@@ -1,8 +1,8 @@
-"""`cosim export` writes a system as an SSP 1.0 archive that libcosim (libcosimpy 0.0.6, FMI 2.0
+"""`quadfmi export` writes a system as an SSP 1.0 archive that libcosim (libcosimpy 0.0.6, FMI 2.0
 only) runs with `CosimExecution.from_ssp_file`: the thesis' closed loop
 (`scenarios/geometric_ideal.toml` with the FMI 2.0 FMUs, 1 s) exported and run by libcosim
-equals `cosim run --algorithm jacobi` of the TOML after every base step, to 1e-12; and
-`cosim run` of the archive gives the TOML's CSV byte for byte. The SSD and the SSVs of the
+equals `quadfmi run --algorithm jacobi` of the TOML after every base step, to 1e-12; and
+`quadfmi run` of the archive gives the TOML's CSV byte for byte. The SSD and the SSVs of the
 archive, with the FMI 2.0 and the FMI 3.0 FMUs, follow the SSP 1.0 schemas (fmpy validates them)."""
 
 import csv
@@ -25,7 +25,7 @@ COLUMNS = [
 ]
 
 
-def export(repo_root, dist, cosim_bin, tmp_path, fmi):
+def export(repo_root, dist, quadfmi_bin, tmp_path, fmi):
     """`scenarios/geometric_ideal.toml` with the FMI `fmi` FMUs, stopping at STOP, and its export."""
     text = (repo_root / "scenarios" / "geometric_ideal.toml").read_text()
     text = text.replace('"../dist/', f'"{dist.resolve()}/').replace("-fmi3.fmu", f"-fmi{fmi}.fmu")
@@ -33,16 +33,16 @@ def export(repo_root, dist, cosim_bin, tmp_path, fmi):
     system = tmp_path / f"closed_loop_fmi{fmi}.toml"
     system.write_text(text)
     ssp = tmp_path / f"closed_loop_fmi{fmi}.ssp"
-    subprocess.run([str(cosim_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
+    subprocess.run([str(quadfmi_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
                    capture_output=True)
     return system, ssp
 
 
 @pytest.mark.parametrize("fmi", [2, 3])
-def test_the_exported_ssd_and_ssvs_follow_the_ssp_1_0_schemas(repo_root, dist, cosim_bin, tmp_path, fmi):
+def test_the_exported_ssd_and_ssvs_follow_the_ssp_1_0_schemas(repo_root, dist, quadfmi_bin, tmp_path, fmi):
     from fmpy.ssp.ssd import read_ssd, read_ssv
 
-    _, ssp = export(repo_root, dist, cosim_bin, tmp_path, fmi)
+    _, ssp = export(repo_root, dist, quadfmi_bin, tmp_path, fmi)
     ssd = read_ssd(str(ssp), validate=True)
     assert sorted(e.name for e in ssd.system.elements) == ["ctrl", "plant", "ref"]
     assert len(ssd.system.connections) == 47  # element by element
@@ -53,23 +53,23 @@ def test_the_exported_ssd_and_ssvs_follow_the_ssp_1_0_schemas(repo_root, dist, c
         read_ssv(str(ssp), resource=resource, validate=True)
 
 
-def cosim_csv(cosim_bin, system, out, *extra):
-    subprocess.run([str(cosim_bin), "run", str(system), "--output", str(out), "--quiet", *extra],
+def quadfmi_csv(quadfmi_bin, system, out, *extra):
+    subprocess.run([str(quadfmi_bin), "run", str(system), "--output", str(out), "--quiet", *extra],
                    check=True, capture_output=True)
     return out.read_bytes()
 
 
-def test_an_exported_closed_loop_runs_in_libcosim_like_cosim_jacobi(repo_root, dist, cosim_bin, tmp_path):
-    system, ssp = export(repo_root, dist, cosim_bin, tmp_path, 2)
+def test_an_exported_closed_loop_runs_in_libcosim_like_quadfmi_jacobi(repo_root, dist, quadfmi_bin, tmp_path):
+    system, ssp = export(repo_root, dist, quadfmi_bin, tmp_path, 2)
     with zipfile.ZipFile(ssp) as z:
         assert {"SystemStructure.ssd", "resources/QuadrotorPlant-fmi2.fmu", "resources/ctrl.ssv"} <= set(z.namelist())
         ssd = z.read("SystemStructure.ssd").decode()
     assert '<ssd:Connector name="v_meas[1]" kind="output"><ssc:Real unit="m/s"/>' in ssd
 
     # Our own settings (the default algorithm, the record list) come back: the same CSV.
-    assert cosim_csv(cosim_bin, ssp, tmp_path / "ssp.csv") == cosim_csv(cosim_bin, system, tmp_path / "toml.csv")
+    assert quadfmi_csv(quadfmi_bin, ssp, tmp_path / "ssp.csv") == quadfmi_csv(quadfmi_bin, system, tmp_path / "toml.csv")
 
-    jacobi = cosim_csv(cosim_bin, system, tmp_path / "jacobi.csv", "--algorithm", "jacobi").decode().splitlines()
+    jacobi = quadfmi_csv(quadfmi_bin, system, tmp_path / "jacobi.csv", "--algorithm", "jacobi").decode().splitlines()
     rows = list(csv.reader(jacobi))
     header, rows = rows[0], [[float(x) for x in r] for r in rows[1:]]
     assert len(rows) == STEPS + 1

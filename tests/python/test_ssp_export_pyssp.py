@@ -1,4 +1,4 @@
-"""The SSD and the SSVs that `cosim export` writes pass pyssp-standard 0.9.1's schema check
+"""The SSD and the SSVs that `quadfmi export` writes pass pyssp-standard 0.9.1's schema check
 (`__check_compliance__()`, which validates a file against the SSP schema of its `version`, here
 the bundled SSP 1.0 schemas) for the thesis' closed loop with the FMI 2.0 and the FMI 3.0 FMUs
 and for the quarter truck; a file broken on purpose fails the same check, so the check is not
@@ -48,9 +48,9 @@ start = {{ mass = 40.0, solverType = "Euler", timeStep = 1e-5 }}
     return system
 
 
-def export_and_unpack(cosim_bin, system, tmp_path):
+def export_and_unpack(quadfmi_bin, system, tmp_path):
     ssp = tmp_path / (system.stem + ".ssp")
-    subprocess.run([str(cosim_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
+    subprocess.run([str(quadfmi_bin), "export", str(system), "-o", str(ssp), "--quiet"], check=True,
                    capture_output=True)
     unpacked = tmp_path / system.stem
     with zipfile.ZipFile(ssp) as z:
@@ -72,20 +72,20 @@ def check(unpacked):
 
 
 @pytest.mark.parametrize("fmi", [2, 3])
-def test_the_exported_closed_loop_passes_pyssp_standards_schema_check(repo_root, dist, cosim_bin, tmp_path, fmi):
-    unpacked = export_and_unpack(cosim_bin, closed_loop(repo_root, dist, tmp_path, fmi), tmp_path)
+def test_the_exported_closed_loop_passes_pyssp_standards_schema_check(repo_root, dist, quadfmi_bin, tmp_path, fmi):
+    unpacked = export_and_unpack(quadfmi_bin, closed_loop(repo_root, dist, tmp_path, fmi), tmp_path)
     assert check(unpacked) == ["ctrl.ssv", "plant.ssv", "ref.ssv"]
     ssd = SSD(unpacked / "SystemStructure.ssd")
     assert len(ssd.connections()) == 47  # element by element
 
 
-def test_the_exported_quarter_truck_passes_pyssp_standards_schema_check(shared_fmus, cosim_bin, tmp_path):
-    unpacked = export_and_unpack(cosim_bin, quarter_truck(shared_fmus, tmp_path), tmp_path)
+def test_the_exported_quarter_truck_passes_pyssp_standards_schema_check(shared_fmus, quadfmi_bin, tmp_path):
+    unpacked = export_and_unpack(quadfmi_bin, quarter_truck(shared_fmus, tmp_path), tmp_path)
     assert check(unpacked) == ["chassis.ssv", "wheel.ssv"]
 
 
-def test_pyssp_standards_check_refuses_a_broken_ssd_and_ssv(shared_fmus, cosim_bin, tmp_path):
-    unpacked = export_and_unpack(cosim_bin, quarter_truck(shared_fmus, tmp_path), tmp_path)
+def test_pyssp_standards_check_refuses_a_broken_ssd_and_ssv(shared_fmus, quadfmi_bin, tmp_path):
+    unpacked = export_and_unpack(quadfmi_bin, quarter_truck(shared_fmus, tmp_path), tmp_path)
     broken = tmp_path / "broken"
     shutil.copytree(unpacked, broken)
     ssd = broken / "SystemStructure.ssd"

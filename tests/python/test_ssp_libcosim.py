@@ -1,4 +1,4 @@
-"""`cosim run` on an SSP archive equals libcosim (libcosimpy 0.0.6) running the same archive with
+"""`quadfmi run` on an SSP archive equals libcosim (libcosimpy 0.0.6) running the same archive with
 `CosimExecution.from_ssp_file`: libcosim's own SSP test archive (two 20-sim FMUs at the archive
 root, a parameter set, the OSP fixed-step annotation with a base step of 1e-4 s), value by value
 after every base step; and the quarter truck with an `ssc:LinearTransformation` on a connection,
@@ -43,12 +43,12 @@ def libcosim_values(ssp):
     return rows
 
 
-def test_cosim_runs_the_osp_demo_ssp_like_libcosim(shared_fmus, cosim_bin, tmp_path):
+def test_quadfmi_runs_the_osp_demo_ssp_like_libcosim(shared_fmus, quadfmi_bin, tmp_path):
     ssp = shared_fmus / "ssp-osp-demo" / "demo.ssp"
     expected = libcosim_values(ssp)
 
     out = tmp_path / "demo.csv"
-    subprocess.run([str(cosim_bin), "run", str(ssp), "--algorithm", "jacobi", "--stop", repr(STEPS * 1e-4),
+    subprocess.run([str(quadfmi_bin), "run", str(ssp), "--algorithm", "jacobi", "--stop", repr(STEPS * 1e-4),
                     "--output", str(out), "--quiet"], check=True, capture_output=True)
     with out.open() as f:
         reader = csv.reader(f)
@@ -67,12 +67,12 @@ def test_cosim_runs_the_osp_demo_ssp_like_libcosim(shared_fmus, cosim_bin, tmp_p
     assert sum(abs(a - b) for a, b in zip(expected[0], expected[-1])) > 1.0
 
 
-def test_the_second_ssd_is_chosen_with_ssd(shared_fmus, cosim_bin, tmp_path):
+def test_the_second_ssd_is_chosen_with_ssd(shared_fmus, quadfmi_bin, tmp_path):
     ssp = shared_fmus / "ssp-osp-demo" / "demo.ssp"
     # SystemStructure2.ssd declares no stop time: without --stop the master names the element,
     # with one it runs.
     out = tmp_path / "two.csv"
-    command = [str(cosim_bin), "run", str(ssp), "--ssd", "SystemStructure2", "--quiet", "--output", str(out)]
+    command = [str(quadfmi_bin), "run", str(ssp), "--ssd", "SystemStructure2", "--quiet", "--output", str(out)]
     run = subprocess.run(command, capture_output=True, text=True)
     assert run.returncode != 0
     assert "SystemStructure2.ssd" in run.stderr and "<ssd:DefaultExperiment>" in run.stderr, run.stderr
@@ -133,7 +133,7 @@ TRUCK_SIGNALS = [
 ]
 
 
-def test_a_linear_transformation_is_applied_like_libcosim(shared_fmus, cosim_bin, tmp_path):
+def test_a_linear_transformation_is_applied_like_libcosim(shared_fmus, quadfmi_bin, tmp_path):
     truck = tmp_path / "truck"
     truck.mkdir()
     for name in ["Chassis.fmu", "Wheel.fmu"]:
@@ -150,7 +150,7 @@ def test_a_linear_transformation_is_applied_like_libcosim(shared_fmus, cosim_bin
         expected.append([observer.last_real_values(index[inst], [vr])[0] for inst, _, vr in TRUCK_SIGNALS])
 
     out = tmp_path / "truck.csv"
-    subprocess.run([str(cosim_bin), "run", str(truck), "--algorithm", "jacobi", "--output", str(out), "--quiet"],
+    subprocess.run([str(quadfmi_bin), "run", str(truck), "--algorithm", "jacobi", "--output", str(out), "--quiet"],
                    check=True, capture_output=True)
     with out.open() as f:
         reader = csv.reader(f)
@@ -169,7 +169,7 @@ def test_a_linear_transformation_is_applied_like_libcosim(shared_fmus, cosim_bin
     ssd = plain / "SystemStructure.ssd"
     ssd.write_text(TRUCK_SSD.replace('<ssc:LinearTransformation factor="2" offset="0.5"/>', ""))
     out_plain = tmp_path / "plain.csv"
-    subprocess.run([str(cosim_bin), "run", str(plain), "--algorithm", "jacobi", "--output", str(out_plain),
+    subprocess.run([str(quadfmi_bin), "run", str(plain), "--algorithm", "jacobi", "--output", str(out_plain),
                     "--quiet"], check=True, capture_output=True)
     with out_plain.open() as f:
         plain_rows = [[float(x) for x in r] for r in list(csv.reader(f))[1:]]

@@ -1,5 +1,5 @@
 """Parameter studies through the Python package, on this machine and on a Dask `LocalCluster`
-(2 worker processes on 127.0.0.1, no dashboard): the same table bit for bit as `cosim study`
+(2 worker processes on 127.0.0.1, no dashboard): the same table bit for bit as `quadfmi study`
 (all but the wall-time column), and a case whose FMU segfaults is one failed row while the
 others finish, in both."""
 
@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-import cosim
+import quadfmi
 
 REPO = Path(__file__).resolve().parents[2]
 SR_STUDY = REPO / "scenarios" / "sr_study.toml"
@@ -36,8 +36,8 @@ def short_sr_study(tmp: Path) -> Path:
     return path
 
 
-def cli_table(cosim_bin, study: Path, out: Path) -> str:
-    done = subprocess.run([str(cosim_bin), "study", str(study), "--out", str(out), "--quiet"], capture_output=True,
+def cli_table(quadfmi_bin, study: Path, out: Path) -> str:
+    done = subprocess.run([str(quadfmi_bin), "study", str(study), "--out", str(out), "--quiet"], capture_output=True,
                           text=True)
     assert done.returncode in (0, 2), done.stderr
     header, *rows = (out / "results.csv").read_text().splitlines()
@@ -45,11 +45,11 @@ def cli_table(cosim_bin, study: Path, out: Path) -> str:
     return "\n".join([header] + [row.rsplit(",", 1)[0] + "," for row in rows]) + "\n"
 
 
-def test_the_same_study_gives_the_same_table_locally_and_on_dask(cosim_bin, dist, tmp_path, client):
+def test_the_same_study_gives_the_same_table_locally_and_on_dask(quadfmi_bin, dist, tmp_path, client):
     path = short_sr_study(tmp_path)
-    study = cosim.Study(path)
+    study = quadfmi.Study(path)
     assert study.case_count == 6
-    expected = cli_table(cosim_bin, path, tmp_path / "cli")
+    expected = cli_table(quadfmi_bin, path, tmp_path / "cli")
     local_threads = study.run(workers=1, processes=False)
     local_processes = study.run(workers=2)
     on_dask = study.run(client=client, chunk_size=4, out=tmp_path / "dask")
@@ -81,7 +81,7 @@ def misbehaving_study(tmp: Path) -> Path:
 
 @pytest.mark.parametrize("where", ["local", "dask"])
 def test_a_segfaulting_case_is_one_failed_row(tmp_path, where, request):
-    study = cosim.Study(misbehaving_study(tmp_path))
+    study = quadfmi.Study(misbehaving_study(tmp_path))
     client = request.getfixturevalue("client") if where == "dask" else None
     table = study.run(client=client, chunk_size=2, workers=2)
     rows = table.rows

@@ -1,4 +1,4 @@
-"""The Parquet table of `cosim study` read by pyarrow and pandas: the same columns, types and
+"""The Parquet table of `quadfmi study` read by pyarrow and pandas: the same columns, types and
 values, bit for bit, as its CSV read by Python's own float parser; metrics of failed cases
 are nulls, undefined metrics NaN."""
 
@@ -25,10 +25,10 @@ def write_study(tmp_path, shared_fmus):
     return study
 
 
-def test_parquet_equals_csv(tmp_path, shared_fmus, cosim_bin):
+def test_parquet_equals_csv(tmp_path, shared_fmus, quadfmi_bin):
     study = write_study(tmp_path, shared_fmus)
     out = tmp_path / "out"
-    run = subprocess.run([str(cosim_bin), "study", str(study), "--threads", "--quiet", "--out", str(out)],
+    run = subprocess.run([str(quadfmi_bin), "study", str(study), "--threads", "--quiet", "--out", str(out)],
                          capture_output=True, text=True)
     assert run.returncode == 2, run.stderr  # some cases failed
     with open(out / "results.csv", newline="") as f:

@@ -1,4 +1,4 @@
-"""`scenarios/sr_study.toml` flies the cases of `cosim sweep`: the study's per-controller means
+"""`scenarios/sr_study.toml` flies the cases of `quadfmi sweep`: the study's per-controller means
 of the Table 5.2 indices equal the sweep's, computed by a separate code path (experiment's
 sweep, one run per seed), to the last bit."""
 
@@ -6,7 +6,7 @@ import csv
 import subprocess
 
 
-def test_the_sr_study_equals_the_sweep(tmp_path, repo_root, cosim_bin, dist):
+def test_the_sr_study_equals_the_sweep(tmp_path, repo_root, quadfmi_bin, dist):
     text = (repo_root / "scenarios" / "sr_study.toml").read_text()
     scenarios = repo_root / "scenarios"
     text = text.replace('system = ["geometric_sr.toml", "pid_sr.toml"]',
@@ -16,10 +16,10 @@ def test_the_sr_study_equals_the_sweep(tmp_path, repo_root, cosim_bin, dist):
     text = text.replace("keep_series = [0, 20]", "keep_series = [0]")
     study = tmp_path / "sr.toml"
     study.write_text(text)
-    run = subprocess.run([str(cosim_bin), "study", str(study), "--quiet", "--workers", "2", "--out", str(tmp_path / "study")],
+    run = subprocess.run([str(quadfmi_bin), "study", str(study), "--quiet", "--workers", "2", "--out", str(tmp_path / "study")],
                          capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
-    sweep = subprocess.run([str(cosim_bin), "sweep", "--seeds", "2", "--duration", "3", "--model-scale", "1.2:1.2:1",
+    sweep = subprocess.run([str(quadfmi_bin), "sweep", "--seeds", "2", "--duration", "3", "--model-scale", "1.2:1.2:1",
                             "--quiet", "--threads", "2", "--out", str(tmp_path / "sweep")], capture_output=True, text=True)
     assert sweep.returncode == 0, sweep.stderr
     with open(tmp_path / "study" / "results.csv", newline="") as f:

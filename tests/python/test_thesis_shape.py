@@ -1,4 +1,4 @@
-"""The thesis experiment, shortened to 5 s per run: `cosim thesis --duration 5` through the
+"""The thesis experiment, shortened to 5 s per run: `quadfmi thesis --duration 5` through the
 packed FMUs must show the shape of Table 5.2 (the geometric controller beats PID in IAES and
 ISES in both conditions; the simulated-reality condition degrades both), give the same
 numbers with the FMI 2.0 and the FMI 3.0 FMUs, and write a report whose links resolve.
@@ -13,9 +13,9 @@ import pytest
 DURATION = "5"
 
 
-def run_thesis(cosim_bin, repo_root, dist, out, fmi):
+def run_thesis(quadfmi_bin, repo_root, dist, out, fmi):
     subprocess.run(
-        [str(cosim_bin), "thesis", "--duration", DURATION, "--fmi", fmi, "--out", str(out),
+        [str(quadfmi_bin), "thesis", "--duration", DURATION, "--fmi", fmi, "--out", str(out),
          "--scenarios", str(repo_root / "scenarios"), "--dist", str(dist), "--quiet"],
         check=True, capture_output=True, text=True,
     )
@@ -24,12 +24,12 @@ def run_thesis(cosim_bin, repo_root, dist, out, fmi):
 
 
 @pytest.fixture(scope="module")
-def reports(cosim_bin, repo_root, dist, tmp_path_factory):
+def reports(quadfmi_bin, repo_root, dist, tmp_path_factory):
     out3 = tmp_path_factory.mktemp("thesis-fmi3")
     out2 = tmp_path_factory.mktemp("thesis-fmi2")
     return {
-        "3": (out3, run_thesis(cosim_bin, repo_root, dist, out3, "3")),
-        "2": (out2, run_thesis(cosim_bin, repo_root, dist, out2, "2")),
+        "3": (out3, run_thesis(quadfmi_bin, repo_root, dist, out3, "3")),
+        "2": (out2, run_thesis(quadfmi_bin, repo_root, dist, out2, "2")),
     }
 
 

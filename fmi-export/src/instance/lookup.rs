@@ -1,7 +1,7 @@
 //! What the importer's value references stand for in an instance, checked for type, and the
 //! names that failures give them.
 
-use fmi_types::FmiVersion;
+use quadfmi_fmi_types::FmiVersion;
 
 use super::Instance;
 use crate::failure::{CallResult, Failure};

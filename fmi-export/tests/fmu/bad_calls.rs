@@ -4,8 +4,8 @@
 use std::ffi::{c_char, c_void};
 use std::ptr::{null, null_mut};
 
-use fmi_export::fmi2::{Fmi2Status, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE};
-use fmi_export::fmi3::Fmi3Status;
+use quadfmi_fmi_export::fmi2::{Fmi2Status, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE};
+use quadfmi_fmi_export::fmi3::Fmi3Status;
 
 use crate::drive::{
     fmi2_new, fmi2_new_with, fmi2_real, fmi2_start, fmi3_new, fmi3_new_with, fmi3_reals, fmi3_start, fmi3_step, refs2,
@@ -250,10 +250,13 @@ fn a_discarded_step_keeps_the_model() {
         assert!(log.has(&["fmi2DoStep", "max_step"]), "{:?}", log.entries());
         // stepFailed: the last successful time and the model are those before the step.
         let mut last = f64::NAN;
-        assert_eq!(fmi2GetRealStatus(c, fmi_export::fmi2::FMI2_LAST_SUCCESSFUL_TIME, &mut last), Fmi2Status::Ok);
+        assert_eq!(
+            fmi2GetRealStatus(c, quadfmi_fmi_export::fmi2::FMI2_LAST_SUCCESSFUL_TIME, &mut last),
+            Fmi2Status::Ok
+        );
         assert_eq!(last, 0.1);
         let mut terminated = FMI2_TRUE;
-        assert_eq!(fmi2GetBooleanStatus(c, fmi_export::fmi2::FMI2_TERMINATED, &mut terminated), Fmi2Status::Ok);
+        assert_eq!(fmi2GetBooleanStatus(c, quadfmi_fmi_export::fmi2::FMI2_TERMINATED, &mut terminated), Fmi2Status::Ok);
         assert_eq!(terminated, FMI2_FALSE);
         assert_eq!(fmi2_real(c, refs["x"]), x);
         assert_eq!(fmi2DoStep(c, 0.1, 0.1, FMI2_TRUE), Fmi2Status::Error, "stepFailed allows no step");

@@ -4,8 +4,8 @@
 
 use std::ffi::c_void;
 
-use fmi_export::fmi2::{Fmi2Status, FMI2_FALSE, FMI2_LAST_SUCCESSFUL_TIME, FMI2_TRUE};
-use fmi_export::fmi3::Fmi3Status;
+use quadfmi_fmi_export::fmi2::{Fmi2Status, FMI2_FALSE, FMI2_LAST_SUCCESSFUL_TIME, FMI2_TRUE};
+use quadfmi_fmi_export::fmi3::Fmi3Status;
 
 use crate::drive::{fmi2_new, fmi2_start, fmi3_new, fmi3_start, fmi3_step, refs2, refs3};
 use crate::importer::Log;

@@ -3,8 +3,8 @@
 use std::collections::HashMap;
 use std::ffi::CStr;
 
-use fmi_export::description::{check_committed, fmi2_xml, fmi3_scalar_xml, fmi3_xml, validate};
-use fmi_export::Model;
+use quadfmi_fmi_export::description::{check_committed, fmi2_xml, fmi3_scalar_xml, fmi3_xml, validate};
+use quadfmi_fmi_export::Model;
 
 use crate::fmi_export_model_description;
 use crate::importer::{parse, Node};

@@ -4,9 +4,9 @@ use std::collections::HashMap;
 use std::ffi::{c_void, CString};
 use std::ptr::{null, null_mut};
 
-use fmi_export::description::{fmi2_xml, fmi3_scalar_xml, fmi3_xml};
-use fmi_export::fmi2::{Fmi2Status, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE};
-use fmi_export::fmi3::Fmi3Status;
+use quadfmi_fmi_export::description::{fmi2_xml, fmi3_scalar_xml, fmi3_xml};
+use quadfmi_fmi_export::fmi2::{Fmi2Status, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE};
+use quadfmi_fmi_export::fmi3::Fmi3Status;
 
 use crate::importer::{cstr, fmi2_callbacks, fmi3_logger, parse, value_refs, Log};
 use crate::model::TOKEN;

@@ -2,8 +2,8 @@
 
 use std::ptr::null;
 
-use fmi_export::description::fmi2_xml;
-use fmi_export::fmi2::{Fmi2Status, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE};
+use quadfmi_fmi_export::description::fmi2_xml;
+use quadfmi_fmi_export::fmi2::{Fmi2Status, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE};
 
 use crate::importer::{cstr, fmi2_callbacks, parse, value_refs, Log};
 use crate::model::{Dahlquist, TOKEN};

@@ -1,6 +1,6 @@
 //! A correct FMI 3.0 run against the analytic solution, arrays included.
 
-use fmi_export::fmi3::Fmi3Status;
+use quadfmi_fmi_export::fmi3::Fmi3Status;
 
 use crate::drive::{fmi3_new, fmi3_reals, fmi3_start, fmi3_step, refs3};
 use crate::importer::Log;

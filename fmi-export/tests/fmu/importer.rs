@@ -5,8 +5,8 @@ use std::collections::HashMap;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
 
-use fmi_export::fmi2::Fmi2CallbackFunctions;
-use fmi_export::logger::Fmi2Logger;
+use quadfmi_fmi_export::fmi2::Fmi2CallbackFunctions;
+use quadfmi_fmi_export::logger::Fmi2Logger;
 
 /// One logged message.
 #[derive(Clone, Debug)]

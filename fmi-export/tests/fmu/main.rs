@@ -16,7 +16,7 @@ mod no_alloc;
 mod scalar_flavour;
 mod threads;
 
-fmi_export::export_fmu!(model::Dahlquist);
+quadfmi_fmi_export::export_fmu!(model::Dahlquist);
 
 #[global_allocator]
-static ALLOCATOR: counting_allocator::CountingAllocator = counting_allocator::CountingAllocator;
+static ALLOCATOR: quadfmi_counting_allocator::CountingAllocator = quadfmi_counting_allocator::CountingAllocator;

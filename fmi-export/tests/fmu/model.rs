@@ -5,7 +5,7 @@
 //! [`Model::f64_inputs`]), and has two switches that make `do_step` fail (`max_step`, a
 //! Discard) or panic (`panic_after`).
 
-use fmi_export::{
+use quadfmi_fmi_export::{
     BlockLayout, Causality, InstanceContext, Model, ModelError, ModelInfo, ModelResult, VarType, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
@@ -40,7 +40,7 @@ static INFO: ModelInfo = ModelInfo {
     default_stop: 1.0,
     default_step: 0.1,
     fixed_internal_step: None,
-    provenance: fmi_export::provenance!(),
+    provenance: quadfmi_fmi_export::provenance!(),
 };
 
 static VARIABLES: &[Variable<Var>] = &[

@@ -3,10 +3,10 @@
 //! Counted by the test binary's global allocator, per thread, so parallel tests do not
 //! disturb the count. Also: a set call the model refuses halfway changes no variable.
 
-use counting_allocator::allocations;
+use quadfmi_counting_allocator::allocations;
 
-use fmi_export::fmi2::Fmi2Status;
-use fmi_export::fmi3::Fmi3Status;
+use quadfmi_fmi_export::fmi2::Fmi2Status;
+use quadfmi_fmi_export::fmi3::Fmi3Status;
 
 use crate::drive::*;
 use crate::importer::Log;

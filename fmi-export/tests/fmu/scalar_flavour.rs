@@ -5,10 +5,10 @@
 use std::collections::HashMap;
 use std::ffi::{c_char, CStr};
 
-use fmi_export::description::{fmi2_xml, fmi3_scalar_xml, fmi3_xml};
-use fmi_export::fmi3::Fmi3Status;
-use fmi_export::value_refs::FMI3_SCALAR_BASE;
-use fmi_export::Model;
+use quadfmi_fmi_export::description::{fmi2_xml, fmi3_scalar_xml, fmi3_xml};
+use quadfmi_fmi_export::fmi3::Fmi3Status;
+use quadfmi_fmi_export::value_refs::FMI3_SCALAR_BASE;
+use quadfmi_fmi_export::Model;
 
 use crate::drive::{fmi3_new, fmi3_reals, fmi3_start, fmi3_step, refs3, refs3_scalar};
 use crate::importer::{parse, Log, Node};

@@ -1,7 +1,7 @@
 //! Instances share nothing: two instances stepping on two threads at once give exactly what
 //! each gives alone.
 
-use fmi_export::fmi2::{Fmi2Status, FMI2_TRUE};
+use quadfmi_fmi_export::fmi2::{Fmi2Status, FMI2_TRUE};
 
 use crate::drive::{fmi2_new, fmi2_real, fmi2_start, refs2};
 use crate::importer::Log;

@@ -35,8 +35,8 @@ unsafe impl GlobalAlloc for Counting {
 #[macro_export]
 macro_rules! controller_tests {
     ($fmu:ty) => {
-        use fmi_export::{InstanceContext, Model};
-        use fmu_controller::ControllerVar;
+        use quadfmi_fmi_export::{InstanceContext, Model};
+        use quadfmi_fmu_controller::ControllerVar;
 
         fn fresh() -> $fmu {
             <$fmu>::new(&InstanceContext::default()).unwrap()
@@ -85,7 +85,7 @@ macro_rules! table_memory_test {
         fn the_variable_table_keeps_no_heap_memory() {
             use std::sync::atomic::Ordering;
             let before = shared::LIVE.load(Ordering::SeqCst);
-            let entries = <$fmu as fmi_export::Model>::variables().len();
+            let entries = <$fmu as quadfmi_fmi_export::Model>::variables().len();
             let kept = shared::LIVE.load(Ordering::SeqCst) - before;
             assert_eq!(kept, 0, "the table of {entries} variables keeps {kept} bytes on the heap");
         }

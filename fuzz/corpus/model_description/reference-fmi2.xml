@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Reference" guid="{9e64b1d3-7f25-4c08-a1e9-52d7c3f80b16}" description="Reference trajectory (flight director): desired position with four derivatives and desired heading with two, analytic in time; the thesis&apos; waypoint table by default" generationTool="fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Reference" guid="{9e64b1d3-7f25-4c08-a1e9-52d7c3f80b16}" description="Reference trajectory (flight director): desired position with four derivatives and desired heading with two, analytic in time; the thesis&apos; waypoint table by default" generationTool="quadfmi-fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Reference" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">

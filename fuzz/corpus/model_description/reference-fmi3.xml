@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Reference" instantiationToken="{9e64b1d3-7f25-4c08-a1e9-52d7c3f80b16}" description="Reference trajectory (flight director): desired position with four derivatives and desired heading with two, analytic in time; the thesis&apos; waypoint table by default" generationTool="fmi-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Reference" instantiationToken="{9e64b1d3-7f25-4c08-a1e9-52d7c3f80b16}" description="Reference trajectory (flight director): desired position with four derivatives and desired heading with two, analytic in time; the thesis&apos; waypoint table by default" generationTool="quadfmi-fmi-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Reference" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">

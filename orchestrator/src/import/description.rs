@@ -19,8 +19,8 @@ use crate::error::{Error, ErrorKind, Result};
 use crate::hash::{fast_map, FastMap};
 
 use ahead::{ReadAhead, Split};
-pub use fmi_types::{Causality, FmiVersion, Variability};
 pub use name::Name;
+pub use quadfmi_fmi_types::{Causality, FmiVersion, Variability};
 
 /// The data type of a variable, named as in FMI 3.0 (FMI 2.0 `Real` is `Float64`, `Integer` is
 /// `Int32`).

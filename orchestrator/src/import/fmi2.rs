@@ -11,7 +11,7 @@ use crate::import::{Fmu, InstanceOptions};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
-use fmi_types::fmi2::{
+use quadfmi_fmi_types::fmi2::{
     Fmi2Boolean, Fmi2CallbackFunctions, Fmi2Component as Component, Fmi2FMUstate as FmuState, FMI2_CO_SIMULATION,
     FMI2_LAST_SUCCESSFUL_TIME, FMI2_TERMINATED,
 };

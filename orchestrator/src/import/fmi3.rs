@@ -12,7 +12,7 @@ use crate::import::{Fmu, InstanceOptions};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
-use fmi_types::fmi3::{Fmi3FMUState as FmuState, Fmi3Instance as Instance};
+use quadfmi_fmi_types::fmi3::{Fmi3FMUState as FmuState, Fmi3Instance as Instance};
 
 /// A status as the FMU returns it (or passes to the logger): a C int, checked before use.
 type Fmi3Status = c_int;

@@ -14,7 +14,7 @@ use crate::error::{Error, ErrorKind, Result};
 
 use super::breadcrumb::Crumb;
 
-const MAGIC: u64 = u64::from_le_bytes(*b"cosimch1");
+const MAGIC: u64 = u64::from_le_bytes(*b"quadfmi1");
 
 /// The shared header. Producer and consumer counters sit on cache lines of their own.
 #[repr(C)]

@@ -26,7 +26,7 @@ pub const JOB_DONE: u32 = 8;
 /// A job failed: its number, then the message (UTF-8).
 pub const JOB_FAILED: u32 = 9;
 /// The variable through which a worker learns its channel file.
-pub const CHANNEL_ENV: &str = "COSIM_WORKER_CHANNEL";
+pub const CHANNEL_ENV: &str = "QUADFMI_WORKER_CHANNEL";
 
 /// How a job ended.
 #[derive(Debug, Clone, PartialEq)]

@@ -64,7 +64,7 @@ mod tests {
         let unnamed = make("orchestrator-fmu-notapid-0");
         let file = dir.path().join(format!("orchestrator-fmu-{dead}-0002-0"));
         std::fs::write(&file, b"x").unwrap();
-        let removed = remove_stale(dir.path(), &["orchestrator-fmu", "cosim-run"]);
+        let removed = remove_stale(dir.path(), &["orchestrator-fmu", "quadfmi-run"]);
         if !process_exists(dead as i32) {
             assert_eq!(removed, vec![stale.clone()]);
             assert!(!stale.exists());
@@ -74,9 +74,9 @@ mod tests {
 
     #[test]
     fn the_owner_is_read_from_the_name() {
-        assert_eq!(owner("cosim-run-123-abc-0", "cosim-run"), Some(123));
-        assert_eq!(owner("cosim-run-123", "cosim-run"), None);
-        assert_eq!(owner("cosim-runner-123-a", "cosim-run"), None);
-        assert_eq!(owner("cosim-run--5-a", "cosim-run"), None);
+        assert_eq!(owner("quadfmi-run-123-abc-0", "quadfmi-run"), Some(123));
+        assert_eq!(owner("quadfmi-run-123", "quadfmi-run"), None);
+        assert_eq!(owner("quadfmi-runner-123-a", "quadfmi-run"), None);
+        assert_eq!(owner("quadfmi-run--5-a", "quadfmi-run"), None);
     }
 }

@@ -177,7 +177,7 @@ impl Input {
 }
 
 /// The prefix of the supervisor's temporary folders (see [`super::stale`]).
-pub const FOLDER_PREFIX: &str = "cosim-run";
+pub const FOLDER_PREFIX: &str = "quadfmi-run";
 
 /// Owns the child's temporary folder (its `TMPDIR`: the FMUs it unpacks land there) and the
 /// channel file in it; both go when the supervisor is dropped, however the child ended.

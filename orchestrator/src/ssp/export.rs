@@ -1,7 +1,7 @@
 //! Writing a system as an SSP 1.0 archive: the SSD (`SystemStructure.ssd`), the FMUs under
 //! `resources/`, each instance's start values as an `.ssv` parameter set beside them, the
 //! default experiment with the OSP fixed-step annotation, a step size hint per component, and
-//! the master settings SSP has no place for in an annotation of our own ([`COSIM_ANNOTATION`]).
+//! the master settings SSP has no place for in an annotation of our own ([`QUADFMI_ANNOTATION`]).
 //! Reading the archive back gives the same execution: same units, periods, start values,
 //! connections (element by element, a connection's factor and offset as an
 //! `ssc:LinearTransformation`), recorded columns and master options.
@@ -23,12 +23,12 @@ use crate::execution::Affine;
 use crate::import::description::{ModelDescription, VarType};
 use crate::system::{to_limit, to_values, RawMaster, System};
 use crate::variables::{self, Value};
-use fmi_types::xml::escape;
+use quadfmi_fmi_types::xml::escape;
 
 /// The `type` of the SSD annotation holding the master settings SSP has no place for.
-pub const COSIM_ANNOTATION: &str = "org.quadrotor-fmi.cosim";
-/// The namespace of the elements of [`COSIM_ANNOTATION`] (prefix `cosim:`).
-pub const COSIM_NAMESPACE: &str = "urn:org.quadrotor-fmi:cosim";
+pub const QUADFMI_ANNOTATION: &str = "org.quadfmi";
+/// The namespace of the elements of [`QUADFMI_ANNOTATION`] (prefix `quadfmi:`).
+pub const QUADFMI_NAMESPACE: &str = "urn:org.quadfmi";
 /// The `type` of the Open Simulation Platform's annotations.
 pub const OSP_ANNOTATION: &str = "com.opensimulationplatform";
 
@@ -296,7 +296,7 @@ impl System {
         ssd.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         ssd.push_str(&format!(
             "<ssd:SystemStructureDescription xmlns:ssd=\"{SSD_NS}\" xmlns:ssc=\"{SSC_NS}\" xmlns:ssv=\"{SSV_NS}\" \
-             xmlns:osp=\"{OSP_NS}\" xmlns:cosim=\"{COSIM_NAMESPACE}\" version=\"1.0\" name=\"{}\">\n",
+             xmlns:osp=\"{OSP_NS}\" xmlns:quadfmi=\"{QUADFMI_NAMESPACE}\" version=\"1.0\" name=\"{}\">\n",
             escape(&stem)
         ));
         ssd.push_str(&format!("  <ssd:System name=\"{}\">\n    <ssd:Elements>\n", escape(&stem)));
@@ -389,19 +389,19 @@ impl System {
         if let Some(t) = &master.tolerance {
             master_attrs.push_str(&format!(" tolerance=\"{}\"", real(*t.get_ref())));
         }
-        // An annotation holds one element (the SSP schema says so): cosim:Master.
+        // An annotation holds one element (the SSP schema says so): quadfmi:Master.
         if !master_attrs.is_empty() || raw.record.is_some() || !raw.limits.is_empty() {
-            ssd.push_str(&format!("      <ssc:Annotation type=\"{COSIM_ANNOTATION}\">\n"));
+            ssd.push_str(&format!("      <ssc:Annotation type=\"{QUADFMI_ANNOTATION}\">\n"));
             if raw.record.is_none() && raw.limits.is_empty() {
-                ssd.push_str(&format!("        <cosim:Master{master_attrs}/>\n"));
+                ssd.push_str(&format!("        <quadfmi:Master{master_attrs}/>\n"));
             } else {
-                ssd.push_str(&format!("        <cosim:Master{master_attrs}>\n"));
+                ssd.push_str(&format!("        <quadfmi:Master{master_attrs}>\n"));
                 if let Some(record) = &raw.record {
-                    ssd.push_str("          <cosim:Record>\n");
+                    ssd.push_str("          <quadfmi:Record>\n");
                     for r in record {
-                        ssd.push_str(&format!("            <cosim:Variable name=\"{}\"/>\n", escape(r.get_ref())));
+                        ssd.push_str(&format!("            <quadfmi:Variable name=\"{}\"/>\n", escape(r.get_ref())));
                     }
-                    ssd.push_str("          </cosim:Record>\n");
+                    ssd.push_str("          </quadfmi:Record>\n");
                 }
                 for (path, value) in &raw.limits {
                     let limit = to_limit(value.get_ref())
@@ -412,13 +412,13 @@ impl System {
                         false => String::new(),
                     };
                     ssd.push_str(&format!(
-                        "          <cosim:Limit name=\"{}\"{}{}/>\n",
+                        "          <quadfmi:Limit name=\"{}\"{}{}/>\n",
                         escape(path),
                         end("min", limit.min),
                         end("max", limit.max)
                     ));
                 }
-                ssd.push_str("        </cosim:Master>\n");
+                ssd.push_str("        </quadfmi:Master>\n");
             }
             ssd.push_str("      </ssc:Annotation>\n");
         }

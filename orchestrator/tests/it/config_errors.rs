@@ -1,8 +1,8 @@
 //! Every configuration error names the file, the line and the culprit.
 
 use crate::util::{fmu, patched_fmu, system_error, system_file};
-use orchestrator::system::System;
-use orchestrator::ErrorKind;
+use quadfmi_orchestrator::system::System;
+use quadfmi_orchestrator::ErrorKind;
 
 const BALL_AND_CHASSIS: &str = r#"CONNECTIONS
 [master]
@@ -24,7 +24,7 @@ fn with_connections(c: &str) -> String {
     BALL_AND_CHASSIS.replace("CONNECTIONS", c)
 }
 
-fn assert_names(e: &orchestrator::Error, line: usize, culprit: &str) {
+fn assert_names(e: &quadfmi_orchestrator::Error, line: usize, culprit: &str) {
     let text = e.to_string();
     assert!(text.contains(&format!("system.toml:{line}:")), "line {line} missing in: {text}");
     assert!(text.contains(culprit), "'{culprit}' missing in: {text}");
@@ -120,7 +120,7 @@ fn start_value_of_the_wrong_type() {
     assert_names(&e, 8, "type mismatch: 'ball.e' is Float64 but the value \"high\" is a string");
 }
 
-fn start_error(value: &str) -> orchestrator::Error {
+fn start_error(value: &str) -> quadfmi_orchestrator::Error {
     let start = format!("fmi3-reference/BouncingBall.fmu\"\nstart = {{ e = {value} }}");
     system_error(&BALL_AND_CHASSIS.replace("CONNECTIONS", "").replace("fmi3-reference/BouncingBall.fmu\"", &start))
 }
@@ -234,7 +234,7 @@ fn a_tolerance_that_is_not_a_positive_number_names_its_line() {
 /// Python's `stop=` and `record_interval=`) is named in its errors, not a line of the file.
 #[test]
 fn an_error_of_an_override_names_the_override_not_a_line_of_the_file() {
-    use orchestrator::system::BuildOptions;
+    use quadfmi_orchestrator::system::BuildOptions;
     let file = system_file(&with_connections(""));
     let system = System::load(&file.path).expect("load");
     let cases = [

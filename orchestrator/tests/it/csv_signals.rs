@@ -2,11 +2,11 @@
 
 use std::path::Path;
 
-use orchestrator::signal::{CsvSignal, Interpolation};
-use orchestrator::ErrorKind;
-use orchestrator::Slave;
+use quadfmi_orchestrator::signal::{CsvSignal, Interpolation};
+use quadfmi_orchestrator::ErrorKind;
+use quadfmi_orchestrator::Slave;
 
-fn parse(text: &str) -> orchestrator::Result<CsvSignal> {
+fn parse(text: &str) -> quadfmi_orchestrator::Result<CsvSignal> {
     CsvSignal::parse("wind", Path::new("wind.csv"), text, Some("time"), Interpolation::Linear)
 }
 

@@ -1,8 +1,8 @@
 //! An FMU that returns Error stops the run cleanly: the rows recorded so far are on disk and
 //! the message names the instance, the time, the call and the FMU's own log lines.
 
-use orchestrator::system::{BuildOptions, System};
-use orchestrator::{CsvRecorder, ErrorKind, Observer};
+use quadfmi_orchestrator::system::{BuildOptions, System};
+use quadfmi_orchestrator::{CsvRecorder, ErrorKind, Observer};
 
 use crate::util::{fmu, patched_fmu, system_file};
 

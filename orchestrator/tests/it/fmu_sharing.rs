@@ -3,9 +3,9 @@
 
 use std::sync::Arc;
 
-use orchestrator::import::temp_dir::TempDir;
-use orchestrator::system::System;
-use orchestrator::{ErrorKind, Fmu, InstanceOptions};
+use quadfmi_orchestrator::import::temp_dir::TempDir;
+use quadfmi_orchestrator::system::System;
+use quadfmi_orchestrator::{ErrorKind, Fmu, InstanceOptions};
 
 use crate::util::{fmu, patched_fmu, system_file};
 

@@ -4,9 +4,9 @@
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use orchestrator::import::description::{ModelDescription, MAX_ELEMENTS_PER_VARIABLE};
-use orchestrator::import::temp_dir::TempDir;
-use orchestrator::{ErrorKind, Fmu, InstanceOptions};
+use quadfmi_orchestrator::import::description::{ModelDescription, MAX_ELEMENTS_PER_VARIABLE};
+use quadfmi_orchestrator::import::temp_dir::TempDir;
+use quadfmi_orchestrator::{ErrorKind, Fmu, InstanceOptions};
 
 use crate::util::fmu;
 

@@ -2,8 +2,8 @@
 
 use std::io::Write;
 
-use orchestrator::import::temp_dir::TempDir;
-use orchestrator::{ErrorKind, Fmu};
+use quadfmi_orchestrator::import::temp_dir::TempDir;
+use quadfmi_orchestrator::{ErrorKind, Fmu};
 
 use crate::util::{fmu, system_error};
 
@@ -141,7 +141,7 @@ fn count_fmu_dirs() -> usize {
 fn fmu_state_save_and_restore_repeats_a_step_exactly() {
     for path in ["fmi3-reference/BouncingBall.fmu", "fmi2-reference/Dahlquist.fmu"] {
         let f = Fmu::load(&fmu(path)).expect(path);
-        let mut s = f.instantiate("m", &orchestrator::InstanceOptions::default()).expect("instantiate");
+        let mut s = f.instantiate("m", &quadfmi_orchestrator::InstanceOptions::default()).expect("instantiate");
         s.enter_initialization(0.0, Some(1.0), None).expect("enter");
         s.exit_initialization().expect("exit");
         let vr = [1u32];

@@ -3,9 +3,9 @@
 //! every row up to it kept; the limited variable need not be recorded.
 
 use crate::util::{system_error, system_file};
-use orchestrator::import::extract::{extract, DEFAULT_SIZE_LIMIT};
-use orchestrator::system::{BuildOptions, System};
-use orchestrator::{ErrorKind, Limit, MemoryObserver, Observer};
+use quadfmi_orchestrator::import::extract::{extract, DEFAULT_SIZE_LIMIT};
+use quadfmi_orchestrator::system::{BuildOptions, System};
+use quadfmi_orchestrator::{ErrorKind, Limit, MemoryObserver, Observer};
 
 const BALL: &str = r#"record = ["ball.h", "ball.v"]
 
@@ -22,7 +22,7 @@ fn ball(limits: &str) -> String {
 }
 
 /// Runs `text` with `options`: the rows recorded and the error it ended with, if any.
-fn run(text: &str, options: &BuildOptions) -> (MemoryObserver, Option<orchestrator::Error>) {
+fn run(text: &str, options: &BuildOptions) -> (MemoryObserver, Option<quadfmi_orchestrator::Error>) {
     let file = system_file(text);
     let system = System::load(&file.path).expect("load");
     let exec = system.instantiate(options).expect("instantiate");
@@ -101,8 +101,8 @@ fn limits_are_carried_by_an_exported_ssp_archive() {
     toml.export_ssp(&ssp).expect("export");
     let unpacked = extract(&ssp, DEFAULT_SIZE_LIMIT).expect("unpack");
     let ssd = std::fs::read_to_string(unpacked.path().join("SystemStructure.ssd")).expect("ssd");
-    assert!(ssd.contains(r#"<cosim:Limit name="ball.h" min="0.5" max="2.0"/>"#), "{ssd}");
-    assert!(ssd.contains(r#"<cosim:Limit name="ball.v" max="100.0"/>"#), "{ssd}");
+    assert!(ssd.contains(r#"<quadfmi:Limit name="ball.h" min="0.5" max="2.0"/>"#), "{ssd}");
+    assert!(ssd.contains(r#"<quadfmi:Limit name="ball.v" max="100.0"/>"#), "{ssd}");
     let ended = |system: &System| {
         let mut memory = MemoryObserver::default();
         let exec = system.instantiate(&BuildOptions::default()).expect("instantiate");

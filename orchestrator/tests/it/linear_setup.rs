@@ -3,8 +3,8 @@
 
 use std::sync::{Arc, Mutex};
 
-use orchestrator::import::description::Causality;
-use orchestrator::{Algorithm, ExecutionBuilder, MemoryObserver, Observer, Timing};
+use quadfmi_orchestrator::import::description::Causality;
+use quadfmi_orchestrator::{Algorithm, ExecutionBuilder, MemoryObserver, Observer, Timing};
 
 use crate::mock_slave::{input, output, MockSlave, Var};
 

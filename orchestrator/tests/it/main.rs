@@ -21,4 +21,4 @@ mod stepwise;
 mod unique_names;
 
 #[global_allocator]
-static ALLOCATOR: counting_allocator::CountingAllocator = counting_allocator::CountingAllocator;
+static ALLOCATOR: quadfmi_counting_allocator::CountingAllocator = quadfmi_counting_allocator::CountingAllocator;

@@ -4,10 +4,10 @@
 
 use std::sync::{Arc, Mutex};
 
-use orchestrator::import::description::{
+use quadfmi_orchestrator::import::description::{
     Causality, CoSimulation, DefaultExperiment, FmiVersion, ModelDescription, VarType, Variability, Variable,
 };
-use orchestrator::{Error, ErrorKind, Result, Slave, StateId, StepOutcome};
+use quadfmi_orchestrator::{Error, ErrorKind, Result, Slave, StateId, StepOutcome};
 
 pub type StepFn = Box<dyn FnMut(f64, f64, &mut [f64]) -> Result<()> + Send>;
 pub type GetFn = Box<dyn FnMut(&mut [f64]) + Send>;
@@ -202,13 +202,13 @@ impl Slave for MockSlave {
 /// `x`, feedthrough output `u = law(x)`) every `ctrl_steps` base steps. `ctrl.u` feeds
 /// `plant.u`, and `plant.y` feeds `ctrl.x` unless `open`. The caller records and builds.
 pub fn sampled_loop(
-    timing: orchestrator::Timing,
-    algorithm: orchestrator::Algorithm,
+    timing: quadfmi_orchestrator::Timing,
+    algorithm: quadfmi_orchestrator::Algorithm,
     ctrl_steps: f64,
     plant_step: fn(f64, f64, f64) -> f64,
     law: fn(f64) -> f64,
     open: bool,
-) -> orchestrator::ExecutionBuilder {
+) -> quadfmi_orchestrator::ExecutionBuilder {
     let plant_vars = [input("u"), Var { name: "y", causality: Causality::Output, depends_on: &[], start: 1.0 }];
     let plant = MockSlave::new(
         "plant",
@@ -228,7 +228,7 @@ pub fn sampled_loop(
     )
     .without_call_log();
     let h = timing.base_step;
-    let mut b = orchestrator::ExecutionBuilder::new(timing, algorithm).expect("builder");
+    let mut b = quadfmi_orchestrator::ExecutionBuilder::new(timing, algorithm).expect("builder");
     b.add_slave(Box::new(plant), h).expect("plant");
     b.add_slave(Box::new(ctrl), ctrl_steps * h).expect("ctrl");
     if !open {

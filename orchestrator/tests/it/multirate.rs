@@ -1,8 +1,8 @@
 //! Multi-rate semantics of both algorithms against hand-written loops of the documented
 //! timelines, with mock units (no FMUs).
 
-use orchestrator::import::description::Causality;
-use orchestrator::{Algorithm, ErrorKind, ExecutionBuilder, MemoryObserver, Observer, Timing};
+use quadfmi_orchestrator::import::description::Causality;
+use quadfmi_orchestrator::{Algorithm, ErrorKind, ExecutionBuilder, MemoryObserver, Observer, Timing};
 
 use crate::mock_slave::{input, output, MockSlave, Var};
 
@@ -174,7 +174,7 @@ fn algebraic_loop_is_reported_not_delayed() {
     b.add_slave(Box::new(b2), H).expect("b");
     b.connect("a.y", "b.u").expect("connect");
     b.connect("b.y", "a.u").expect("connect");
-    let orchestrator::AlgebraicLoop { connections: involved, message } = b.algebraic_loop().expect("loop");
+    let quadfmi_orchestrator::AlgebraicLoop { connections: involved, message } = b.algebraic_loop().expect("loop");
     assert_eq!(involved.len(), 2);
     assert!(message.contains("a.y") && message.contains("b.y"), "{message}");
     let e = b.build().err().expect("loop error");
@@ -189,7 +189,7 @@ fn a_failing_unit_stops_the_run_and_the_rows_so_far_are_kept() {
         Box::new(|t, _, v| {
             v[0] = t;
             if t >= 0.1 - 1e-12 {
-                Err(orchestrator::Error::new(ErrorKind::Fmu, "returned Error")
+                Err(quadfmi_orchestrator::Error::new(ErrorKind::Fmu, "returned Error")
                     .in_call("fmi3DoStep")
                     .with_log(vec!["[Error] boom".into()]))
             } else {
@@ -296,13 +296,13 @@ fn a_unit_ending_the_run_between_events_ends_it_where_it_stopped() {
 struct Progress(Vec<(u64, u64)>);
 
 impl Observer for Progress {
-    fn start(&mut self, _: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
+    fn start(&mut self, _: &quadfmi_orchestrator::ColumnNames) -> quadfmi_orchestrator::Result<()> {
         Ok(())
     }
-    fn record(&mut self, _: f64, _: &[f64]) -> orchestrator::Result<()> {
+    fn record(&mut self, _: f64, _: &[f64]) -> quadfmi_orchestrator::Result<()> {
         Ok(())
     }
-    fn finish(&mut self) -> orchestrator::Result<()> {
+    fn finish(&mut self) -> quadfmi_orchestrator::Result<()> {
         Ok(())
     }
     fn progress(&mut self, tick: u64, total: u64) {

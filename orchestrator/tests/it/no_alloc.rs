@@ -3,9 +3,9 @@
 //! initialisation and the summary). Counted by this test binary's global allocator, per
 //! thread, so tests running in parallel do not disturb the count.
 
-use counting_allocator::allocations;
+use quadfmi_counting_allocator::allocations;
 
-use orchestrator::{Algorithm, Observer, Timing};
+use quadfmi_orchestrator::{Algorithm, Observer, Timing};
 
 use crate::mock_slave::sampled_loop;
 
@@ -17,16 +17,16 @@ struct LastRow {
 }
 
 impl Observer for LastRow {
-    fn start(&mut self, columns: &orchestrator::ColumnNames) -> orchestrator::Result<()> {
+    fn start(&mut self, columns: &quadfmi_orchestrator::ColumnNames) -> quadfmi_orchestrator::Result<()> {
         self.row = vec![0.0; columns.len()];
         Ok(())
     }
-    fn record(&mut self, _time: f64, values: &[f64]) -> orchestrator::Result<()> {
+    fn record(&mut self, _time: f64, values: &[f64]) -> quadfmi_orchestrator::Result<()> {
         self.row.copy_from_slice(values);
         self.rows += 1;
         Ok(())
     }
-    fn finish(&mut self) -> orchestrator::Result<()> {
+    fn finish(&mut self) -> quadfmi_orchestrator::Result<()> {
         Ok(())
     }
 }

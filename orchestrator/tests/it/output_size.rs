@@ -1,8 +1,8 @@
 //! The size of a run's results is known when it is built (rows × columns, about 20 bytes a
 //! value), and a run asking for more than 10^12 rows is refused with the numbers.
 
-use orchestrator::system::{BuildOptions, System};
-use orchestrator::{ErrorKind, OutputSize};
+use quadfmi_orchestrator::system::{BuildOptions, System};
+use quadfmi_orchestrator::{ErrorKind, OutputSize};
 
 use crate::util::{system_error, system_file};
 

@@ -91,9 +91,9 @@ start = { mass = 40.0, solverType = "Euler", timeStep = 1e-5 }
 
 #[test]
 fn independent_runs_in_parallel_threads_agree() {
-    use orchestrator::system::{BuildOptions, System};
-    use orchestrator::variables::Value;
-    use orchestrator::{MemoryObserver, Observer};
+    use quadfmi_orchestrator::system::{BuildOptions, System};
+    use quadfmi_orchestrator::variables::Value;
+    use quadfmi_orchestrator::{MemoryObserver, Observer};
 
     let file = crate::util::system_file(&single("fmi3-reference/Dahlquist.fmu", 1.0));
     let system = System::load(&file.path).expect("load");
@@ -112,7 +112,8 @@ fn independent_runs_in_parallel_threads_agree() {
             }
         })
         .collect();
-    let results: Vec<f64> = orchestrator::sweep::run_parallel(jobs, 3).into_iter().map(|r| r.expect("run")).collect();
+    let results: Vec<f64> =
+        quadfmi_orchestrator::sweep::run_parallel(jobs, 3).into_iter().map(|r| r.expect("run")).collect();
     // Forward Euler, ten steps of 0.1: x(1) = (1 - 0.1 k)^10.
     for (x, k) in results.iter().zip(ks) {
         let expected = (0..10).fold(1.0, |x: f64, _| x + 0.1 * (-k * x));

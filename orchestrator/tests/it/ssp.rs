@@ -5,9 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use crate::util::{fmu, run_system};
-use orchestrator::import::temp_dir::TempDir;
-use orchestrator::system::{BuildOptions, SspOptions, System};
-use orchestrator::{MemoryObserver, Observer};
+use quadfmi_orchestrator::import::temp_dir::TempDir;
+use quadfmi_orchestrator::system::{BuildOptions, SspOptions, System};
+use quadfmi_orchestrator::{MemoryObserver, Observer};
 
 /// The quarter truck as an SSD (version `VERSION`), FMU sources absolute; the `osp:` prefix is
 /// used without being declared, as OSP files do.
@@ -132,7 +132,7 @@ fn ssd(version: &str, connections: &str) -> (TempDir, PathBuf) {
     (dir, path)
 }
 
-fn run(path: &Path, options: &SspOptions) -> orchestrator::Result<MemoryObserver> {
+fn run(path: &Path, options: &SspOptions) -> quadfmi_orchestrator::Result<MemoryObserver> {
     let system = System::load_ssp(path, options)?;
     let exec = system.instantiate(&BuildOptions::default())?;
     let mut memory = MemoryObserver::default();
@@ -172,7 +172,7 @@ fn ssp_2_0_roots_are_read_and_other_versions_refused() {
     assert_eq!(e.line(), Some(2));
 }
 
-fn error(connections: &str) -> orchestrator::Error {
+fn error(connections: &str) -> quadfmi_orchestrator::Error {
     let (_dir, path) = ssd("1.0", connections);
     System::load_ssp(&path, &SspOptions::default()).err().expect("the SSD should be refused")
 }
@@ -216,12 +216,12 @@ fn transformed_truck(connections: &str, units: &str) -> (TempDir, PathBuf) {
     let recorded = format!(
         r#"</ssc:Annotation>
       <ssc:Annotation type="{}">
-        <cosim:Record><cosim:Variable name="chassis.velocity"/><cosim:Variable name="wheel.in_vel"/></cosim:Record>
+        <quadfmi:Record><quadfmi:Variable name="chassis.velocity"/><quadfmi:Variable name="wheel.in_vel"/></quadfmi:Record>
       </ssc:Annotation>
     </ssd:Annotations>
   </ssd:DefaultExperiment>
   <ssd:Units>{units}</ssd:Units>"#,
-        orchestrator::ssp::COSIM_ANNOTATION
+        quadfmi_orchestrator::ssp::QUADFMI_ANNOTATION
     );
     let text = text.replacen("</ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>", &recorded, 1);
     assert!(text.contains("<ssd:Units>"), "the template changed");

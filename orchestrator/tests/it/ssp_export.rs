@@ -4,10 +4,10 @@
 use std::path::Path;
 
 use crate::util::{fmu, system_file};
-use orchestrator::import::extract::{extract, DEFAULT_SIZE_LIMIT};
-use orchestrator::import::temp_dir::TempDir;
-use orchestrator::system::{BuildOptions, System};
-use orchestrator::{CsvRecorder, Observer};
+use quadfmi_orchestrator::import::extract::{extract, DEFAULT_SIZE_LIMIT};
+use quadfmi_orchestrator::import::temp_dir::TempDir;
+use quadfmi_orchestrator::system::{BuildOptions, System};
+use quadfmi_orchestrator::{CsvRecorder, Observer};
 
 /// The quarter truck with start values, a record list, a record interval and a period from
 /// the base step; `algorithm` is written to [master] if given. The wheel's force goes back to

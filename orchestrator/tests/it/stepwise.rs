@@ -2,7 +2,7 @@
 //! the same run made whole: a caller that closes a loop itself (a controller prototyped
 //! outside the master, a learning agent) gets the numbers the master's own connection gives.
 
-use orchestrator::{Advance, Algorithm, ErrorKind, Execution, MemoryObserver, Observer, Timing};
+use quadfmi_orchestrator::{Advance, Algorithm, ErrorKind, Execution, MemoryObserver, Observer, Timing};
 
 use crate::mock_slave::sampled_loop;
 

@@ -6,8 +6,8 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use orchestrator::import::temp_dir::TempDir;
-use orchestrator::{ErrorKind, Fmu};
+use quadfmi_orchestrator::import::temp_dir::TempDir;
+use quadfmi_orchestrator::{ErrorKind, Fmu};
 
 /// An FMU holding only `xml` as its modelDescription.xml (enough to load and describe it).
 fn described(dir: &TempDir, name: &str, xml: &str) -> PathBuf {

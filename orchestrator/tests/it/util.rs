@@ -3,9 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use orchestrator::import::temp_dir::TempDir;
-use orchestrator::system::{BuildOptions, System};
-use orchestrator::{MemoryObserver, Observer, Result, RunSummary};
+use quadfmi_orchestrator::import::temp_dir::TempDir;
+use quadfmi_orchestrator::system::{BuildOptions, System};
+use quadfmi_orchestrator::{MemoryObserver, Observer, Result, RunSummary};
 
 /// `../shared/fmus/` relative to the repository root.
 pub fn shared_fmus() -> PathBuf {
@@ -49,7 +49,7 @@ pub fn run_system(text: &str) -> Result<(MemoryObserver, RunSummary)> {
 }
 
 /// The error of loading (or building and running) a system.
-pub fn system_error(text: &str) -> orchestrator::Error {
+pub fn system_error(text: &str) -> quadfmi_orchestrator::Error {
     match run_system(text) {
         Ok(_) => panic!("system was expected to fail:\n{text}"),
         Err(e) => e,

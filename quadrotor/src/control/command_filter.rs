@@ -17,7 +17,7 @@
 //! reaches Rc through Kv ev and is amplified by up to ωn² in dΩf, does not drive the loop
 //! unstable; the semi-implicit update of a critically damped filter has real poles for
 //! ωn Ts below about 0.6 and is stable to ωn Ts = 1. Measured with the thesis' gains at 50 Hz
-//! (`cosim sweep` on the SR condition, 20 seeds): 40 rad/s diverges on every seed, 20 rad/s
+//! (`quadfmi sweep` on the SR condition, 20 seeds): 40 rad/s diverges on every seed, 20 rad/s
 //! on 12 of 20, 10 rad/s on none, while the ideal flight of Table 5.1 stays within 2x of the
 //! analytic rates' IAES. The default is 10 rad/s (1.6 Hz, ωn Ts = 0.2).
 

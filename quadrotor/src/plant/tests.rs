@@ -416,7 +416,7 @@ fn invalid_parameters_are_refused_by_name() {
     assert_eq!(err.as_deref(), Some("tau_m"));
 }
 
-/// Cost of one internal step in release builds: `cargo test --release -p quadrotor --
+/// Cost of one internal step in release builds: `cargo test --release -p quadfmi-quadrotor --
 /// --ignored --nocapture step_cost`.
 #[test]
 #[ignore]

@@ -49,10 +49,10 @@ pub const WORKER: &str = "STUDY_TEST_WORKER";
 /// Serves the study named by [`WORKER`], if set (called by a test named `worker_role`).
 pub fn serve_if_worker() {
     let Ok(path) = std::env::var(WORKER) else { return };
-    let study = study::Study::load(Path::new(&path)).unwrap();
+    let study = quadfmi_study::Study::load(Path::new(&path)).unwrap();
     let timeout =
         std::env::var("STUDY_TEST_TIMEOUT").ok().map(|s| std::time::Duration::from_secs_f64(s.parse().unwrap()));
-    study::serve(&study, &study::CaseOptions { timeout, series_dir: None }).unwrap();
+    quadfmi_study::serve(&study, &quadfmi_study::CaseOptions { timeout, series_dir: None }).unwrap();
     std::process::exit(0);
 }
 

@@ -27,7 +27,11 @@ fn fmu(name: &str) -> PathBuf {
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../dist"));
     let path = dist.join(name);
-    assert!(path.is_file(), "{} not found: pack the FMUs first (cargo run --release -p fmu-package)", path.display());
+    assert!(
+        path.is_file(),
+        "{} not found: pack the FMUs first (cargo run --release -p quadfmi-fmu-package)",
+        path.display()
+    );
     path
 }
 

@@ -1,0 +1,179 @@
+//! `quadfmi run`: load a system, run it, stream the CSV, print a summary. By default the run
+//! happens in a supervised child process (see `crate::supervised`), so that an FMU that
+//! crashes or hangs costs no recorded row; `--in-process` runs it here.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::Arc;
+
+use quadfmi_orchestrator::isolation::rows::{announce_units, RingObserver};
+use quadfmi_orchestrator::isolation::{Call, Channel, Limits};
+use quadfmi_orchestrator::log::{stderr_sink, LogStatus};
+use quadfmi_orchestrator::system::{is_ssp, BuildOptions, SspOptions, System};
+use quadfmi_orchestrator::{Algorithm, CsvRecorder, Limit, Observer};
+
+use super::CommandResult;
+use crate::progress::ProgressBar;
+use crate::supervised;
+
+/// Arguments of `quadfmi run`.
+#[derive(clap::Args)]
+#[command(after_help = "\
+Examples:
+  quadfmi run examples/bouncing_ball.toml
+  quadfmi run truck.toml --algorithm jacobi --output truck.csv
+  quadfmi run system.toml --stop 10 --quiet --timeout 60
+  quadfmi run scenarios/geometric_sr.toml --limit plant.x=100 --limit plant.omega=0,1000
+  quadfmi run demo.ssp --ssd SystemStructure2 --parameter-set initialValues")]
+pub struct Args {
+    /// The system description: TOML, or SSP (an .ssp archive, an .ssd file or a folder holding one).
+    system: PathBuf,
+    /// The SSD to run in an SSP archive or folder holding several (default: SystemStructure.ssd).
+    #[arg(long, value_name = "NAME")]
+    ssd: Option<String>,
+    /// Apply only the SSP parameter sets of this name (default: every parameter binding).
+    #[arg(long, value_name = "NAME")]
+    parameter_set: Option<String>,
+    /// Results file (CSV); default: the system's `output`, else `<system name>.csv` here.
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+    /// Master algorithm, overriding the system file.
+    #[arg(long, value_parser = ["default", "jacobi"])]
+    algorithm: Option<String>,
+    /// Stop time in seconds, overriding the system file.
+    #[arg(long)]
+    stop: Option<f64>,
+    /// End the run with an error at the first recorded row where a variable is outside a range:
+    /// `PATH=BOUND` for [-BOUND, BOUND], `PATH=MIN,MAX` otherwise; in place of the file's limit on PATH.
+    #[arg(long = "limit", value_name = "PATH=RANGE", value_parser = parse_limit)]
+    limits: Vec<(String, Limit)>,
+    /// No progress bar and no summary.
+    #[arg(short, long)]
+    quiet: bool,
+    /// Ask FMUs for debug logging and print all their messages.
+    #[arg(short, long)]
+    verbose: bool,
+    /// Stop the run after this many seconds of wall time (set-up included).
+    #[arg(long, value_name = "SECONDS", value_parser = positive_seconds)]
+    timeout: Option<f64>,
+    /// Take an FMU call that has not returned after this many seconds as hung and stop.
+    #[arg(long, value_name = "SECONDS", default_value_t = 300.0, value_parser = positive_seconds)]
+    call_timeout: f64,
+    /// Run in this process instead of a supervised child: a crashing FMU then ends `quadfmi`
+    /// without a word and loses the rows not yet written; no time limits.
+    #[arg(long, conflicts_with = "timeout")]
+    in_process: bool,
+}
+
+/// A time limit in seconds: a number > 0 and below 1e9 ([`Limits::seconds`]).
+pub fn positive_seconds(text: &str) -> Result<f64, String> {
+    let seconds = text.trim().parse::<f64>().map_err(|_| format!("'{text}' is not a number of seconds"))?;
+    Limits::seconds(seconds).map(|_| seconds)
+}
+
+/// `instance.variable=BOUND` or `instance.variable=MIN,MAX`.
+fn parse_limit(text: &str) -> Result<(String, Limit), String> {
+    let (path, range) = text.split_once('=').ok_or_else(|| format!("'{text}' is not PATH=BOUND or PATH=MIN,MAX"))?;
+    let number = |s: &str| s.trim().parse::<f64>().map_err(|_| format!("'{s}' in '{text}' is not a number"));
+    let limit = match range.split_once(',') {
+        Some((min, max)) => Limit::new(number(min)?, number(max)?),
+        None => Limit::symmetric(number(range)?),
+    };
+    Ok((path.trim().to_string(), limit.map_err(|m| format!("'{text}': {m}"))?))
+}
+
+/// Results larger than this (1 GiB) are announced with a warning before the run.
+const LARGE_OUTPUT_BYTES: u64 = 1 << 30;
+
+/// Runs the command.
+pub fn run(args: &Args) -> CommandResult {
+    match supervised::child_channel() {
+        Some(channel) => {
+            let channel = channel?;
+            let result = run_here(args, Some(&channel));
+            channel.mark_finished();
+            result
+        }
+        None if args.in_process => run_here(args, None),
+        None => supervised::supervise(supervised::limits(args.timeout, Some(args.call_timeout))),
+    }
+}
+
+/// Runs the system in this process; in a supervised child, rows go to the parent through
+/// `channel` and every call into a unit is noted there.
+fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
+    if let Some(channel) = channel {
+        channel.enter(None, 0, Call::SetUp, 0.0);
+    }
+    let system = if is_ssp(&args.system) {
+        System::load_ssp(
+            &args.system,
+            &SspOptions { ssd: args.ssd.clone(), parameter_set: args.parameter_set.clone() },
+        )?
+    } else if args.ssd.is_some() || args.parameter_set.is_some() {
+        return Err(format!("{}: --ssd and --parameter-set apply to SSP files only", args.system.display()).into());
+    } else {
+        System::load(&args.system)?
+    };
+    let output = match (&args.output, system.output()) {
+        (Some(o), _) => o.clone(),
+        (None, Some(o)) => o,
+        (None, None) => {
+            let stem =
+                args.system.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "results".into());
+            PathBuf::from(format!("{stem}.csv"))
+        }
+    };
+    let options = BuildOptions {
+        algorithm: args.algorithm.as_deref().and_then(Algorithm::parse),
+        stop: args.stop,
+        starts: Vec::new(),
+        limits: args.limits.clone(),
+        log_sink: Some(stderr_sink(if args.verbose { LogStatus::Ok } else { LogStatus::Warning })),
+        debug_logging: args.verbose,
+        watch: channel.cloned(),
+        ..BuildOptions::default()
+    };
+    let execution = system.instantiate(&options)?;
+    let size = execution.output_size();
+    if size.bytes() > LARGE_OUTPUT_BYTES {
+        eprintln!("warning: the results in {} will be large: {size}", output.display());
+    }
+    let mut results: Box<dyn Observer> = match channel {
+        Some(channel) => {
+            channel.leave();
+            supervised::announce_output(channel, &output)?;
+            announce_units(channel, &execution.unit_names())?;
+            Box::new(RingObserver::new(channel))
+        }
+        None => Box::new(CsvRecorder::create(&output)?),
+    };
+    let show_progress = !args.quiet && std::io::stderr().is_terminal();
+    let mut bar = ProgressBar::new(show_progress);
+    let mut count = supervised::RowCount::default();
+    let result = {
+        let mut observers: Vec<&mut dyn Observer> = vec![results.as_mut(), &mut count];
+        if show_progress {
+            observers.push(&mut bar);
+        }
+        execution.run(&mut observers)
+    };
+    bar.clear();
+    match result {
+        Ok(summary) => {
+            if !args.quiet {
+                eprint!("{summary}");
+                eprintln!("results: {}", output.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        // In a supervised child the parent, which holds the rows, says what was written.
+        Err(e) if channel.is_some() => Err(Box::new(e)),
+        Err(e) => {
+            eprintln!("error: {e}");
+            eprintln!("{}", supervised::results_so_far(&output, count.started, count.rows, count.last_time));
+            Ok(ExitCode::FAILURE)
+        }
+    }
+}

@@ -1,0 +1,90 @@
+//! `quadfmi study` in worker processes: a segfaulting case is a failed row, Ctrl-C stops the
+//! study keeping the finished rows, `--resume` runs the rest (a hanging case then times out),
+//! and two shards merged give the same table.
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+#[path = "../../tests/fmus/misbehaving/pack.rs"]
+mod misbehaving;
+use misbehaving::misbehaving_fmu;
+
+/// The table's lines without the last field (the wall time).
+fn without_wall_time(path: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(path).unwrap();
+    text.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect()
+}
+
+fn quadfmi(args: &[&str], dir: &Path) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_quadfmi"));
+    c.arg("study")
+        .args(args)
+        .current_dir(dir)
+        .env("TMPDIR", dir.join("tmp"))
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped());
+    c
+}
+
+#[test]
+fn a_segfault_is_a_row_ctrl_c_keeps_the_rows_and_resume_and_shards_finish_the_table() {
+    let dir = std::env::temp_dir().join(format!("quadfmi-study-cli-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("tmp")).unwrap();
+    let fmu = misbehaving_fmu(&dir);
+    std::fs::write(
+        dir.join("system.toml"),
+        format!(
+            "record = [\"bad.y\"]\n[master]\nstop = 2.0\n[instances.bad]\nfmu = \"{}\"\nperiod = 0.1\n",
+            fmu.display()
+        ),
+    )
+    .unwrap();
+    // Case 1 segfaults at t = 1 s, case 3 hangs there; the others run through.
+    std::fs::write(
+        dir.join("study.toml"),
+        "system = \"system.toml\"\n[factors]\nbad.mode = [0, 1, 0, 4, 0, 0]\n[metrics]\ny_end = { final = \"bad.y\" }\n",
+    )
+    .unwrap();
+
+    let child = quadfmi(&["study.toml", "--workers", "1", "--quiet", "--out", "run"], &dir).spawn().unwrap();
+    std::thread::sleep(std::time::Duration::from_secs(3));
+    assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap().success());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("interrupted (signal 2, SIGINT, Ctrl-C): 3 of 6 selected cases have rows"), "{stderr}");
+    let kept = without_wall_time(&dir.join("run/results.csv"));
+    assert_eq!(kept.len(), 4, "header and cases 0 to 2: {kept:?}");
+    assert_eq!(kept[1], "0,0,2.0,ok,");
+    assert_eq!(
+        kept[2],
+        "1,1,,failed,\"instance 'bad' in fmi2DoStep at t = 0.9: the process crashed (signal 11, SIGSEGV, invalid memory access)\""
+    );
+
+    let resumed =
+        quadfmi(&["study.toml", "--workers", "2", "--quiet", "--out", "run", "--resume", "--timeout", "1"], &dir)
+            .output()
+            .unwrap();
+    assert_eq!(resumed.status.code(), Some(2), "some cases not ok: {}", String::from_utf8_lossy(&resumed.stderr));
+    let table = without_wall_time(&dir.join("run/results.csv"));
+    assert_eq!(table[..4], kept[..], "the rows of the first run are kept");
+    assert_eq!(table.len(), 7);
+    assert!(table[4].starts_with("3,4,,timeout,"), "{}", table[4]);
+    assert_eq!(table[5..], ["4,0,2.0,ok,", "5,0,2.0,ok,"]);
+    assert!(!dir.join("run/results.partial.csv").exists());
+
+    for k in 0..2 {
+        let shard = format!("{k}/2");
+        let out = format!("shard-{k}");
+        let s = quadfmi(&["study.toml", "--shard", &shard, "--quiet", "--out", &out, "--timeout", "1"], &dir)
+            .output()
+            .unwrap();
+        // Shard 0 holds cases 0, 2, 4, all fine; shard 1 the crash and the hang.
+        assert_eq!(s.status.code(), Some(if k == 0 { 0 } else { 2 }), "{}", String::from_utf8_lossy(&s.stderr));
+    }
+    let merged = quadfmi(&["merge", "merged", "shard-0", "shard-1"], &dir).output().unwrap();
+    assert!(merged.status.success(), "{}", String::from_utf8_lossy(&merged.stderr));
+    assert_eq!(without_wall_time(&dir.join("merged/results.csv")), table, "two shards merged: the same table");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,99 @@
+"""The recorded rows of a run: the time, and one numpy array per recorded variable."""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+import numpy as np
+
+_ELEMENT = re.compile(r"^(?P<base>.+)\[(?P<index>[0-9, ]+)\]$")
+
+
+class Result:
+    """The rows of a run, as arrays.
+
+    ``result["plant.x[2]"]`` is one column (shape ``(n,)``); ``result["plant.x"]`` gathers the
+    elements of a vector or matrix (shape ``(n, 3)``, ``(n, 3, 3)`` for ``plant.R``).
+    ``columns`` lists the recorded columns in order, ``summary`` says how the run went.
+    """
+
+    def __init__(self, columns: list[str], rows: np.ndarray, summary: dict[str, Any] | None = None):
+        self.columns = list(columns)
+        self._rows = rows
+        self.summary = summary
+        self._index = {name: i + 1 for i, name in enumerate(self.columns)}
+        self._groups: dict[str, tuple[list[int], tuple[int, ...]]] | None = None
+
+    @property
+    def time(self) -> np.ndarray:
+        """The times of the rows."""
+        return self._rows[:, 0]
+
+    @property
+    def values(self) -> np.ndarray:
+        """Every row as one array of shape ``(n, 1 + len(columns))``, time first."""
+        return self._rows
+
+    def __len__(self) -> int:
+        return self._rows.shape[0]
+
+    def __contains__(self, name: str) -> bool:
+        return name in self._index or name in self._vector_groups()
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name == "time":
+            return self.time
+        i = self._index.get(name)
+        if i is not None:
+            return self._rows[:, i]
+        group = self._vector_groups().get(name)
+        if group is None:
+            raise KeyError(f"'{name}' is not recorded (columns: {', '.join(self.columns[:8])}"
+                           f"{', ...' if len(self.columns) > 8 else ''})")
+        positions, shape = group
+        return self._rows[:, positions].reshape((len(self), *shape))
+
+    def names(self) -> list[str]:
+        """The recorded variables: each vector or matrix once, by its name."""
+        seen: dict[str, None] = {}
+        groups = self._vector_groups()
+        for column in self.columns:
+            m = _ELEMENT.match(column)
+            seen[m["base"] if m and m["base"] in groups else column] = None
+        return list(seen)
+
+    def _vector_groups(self) -> dict[str, tuple[list[int], tuple[int, ...]]]:
+        if self._groups is None:
+            found: dict[str, list[tuple[tuple[int, ...], int]]] = {}
+            for column, i in self._index.items():
+                m = _ELEMENT.match(column)
+                if m:
+                    index = tuple(int(k) for k in m["index"].split(","))
+                    found.setdefault(m["base"], []).append((index, i))
+            self._groups = {}
+            for base, elements in found.items():
+                shape = tuple(max(ix[d] for ix, _ in elements) for d in range(len(elements[0][0])))
+                if int(np.prod(shape)) != len(elements) or any(len(ix) != len(shape) for ix, _ in elements):
+                    continue  # not a whole vector or matrix: its columns stay apart
+                ordered = sorted(elements)
+                self._groups[base] = ([i for _, i in ordered], shape)
+        return self._groups
+
+    def to_structured(self) -> np.ndarray:
+        """A structured array with a field per column and ``time`` first, as fmpy returns."""
+        names = ["time", *self.columns]
+        dtype = np.dtype({"names": names, "formats": [np.float64] * len(names)})
+        return np.ascontiguousarray(self._rows).view(dtype).reshape(len(self))
+
+    def to_pandas(self):
+        """A ``pandas.DataFrame`` with a ``time`` column and a column per recorded element."""
+        try:
+            import pandas as pd
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError("Result.to_pandas() needs pandas (pip install pandas)") from e
+        return pd.DataFrame(self._rows, columns=["time", *self.columns])
+
+    def __repr__(self) -> str:
+        end = f", t = {self.time[0]:g}..{self.time[-1]:g}" if len(self) else ""
+        return f"<quadfmi.Result: {len(self)} rows, {len(self.columns)} columns{end}>"
