@@ -1,7 +1,7 @@
 """Speed of the Python package, measured side by side in one run:
 
 1. the 30 s closed loop (tests/systems/closed_loop.toml) through `quadfmi.run()` against the same
-   run through the Rust API (`quadfmi-orchestrator`'s `time_run` example, rows into memory), and
+   run through the Rust API (`quadfmi-system`'s `time_run` example, rows into memory), and
    against the independent fmpy master of the tests (tests/python/fmpy_master.py);
 2. two runs in two Python threads at once against the same two runs one after the other
    (the GIL is released for the whole run);
@@ -42,7 +42,7 @@ def timed(f, repeat: int) -> list[float]:
 
 
 def rust_api(repeat: int) -> list[float]:
-    done = subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "orchestrator", "--example", "time_run", "--",
+    done = subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "quadfmi-system", "--example", "time_run", "--",
                            str(CLOSED_LOOP), str(repeat)], cwd=REPO, capture_output=True, text=True, check=True)
     return [float(line) for line in done.stdout.split()]
 

@@ -18,9 +18,9 @@ cargo fmt --all --check --manifest-path tests/rust-fmi/Cargo.toml
 echo "== Rust tests"
 cargo test --workspace --quiet
 
-echo "== Clippy finds nothing, and every unsafe block of the orchestrator says why it is sound"
+echo "== Clippy finds nothing, and every unsafe block of the FMI import and the isolation says why it is sound"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
-cargo clippy -p quadfmi-orchestrator --all-targets --quiet -- -D warnings -D clippy::undocumented_unsafe_blocks
+cargo clippy -p quadfmi-fmi-import -p quadfmi-master -p quadfmi-isolation -p quadfmi-system --all-targets --quiet -- -D warnings -D clippy::undocumented_unsafe_blocks
 
 echo "== Packing the FMUs into dist/ and building quadfmi"
 cargo run --release --quiet -p quadfmi-fmu-package -- --out dist

@@ -8,8 +8,8 @@ use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use quadfmi_orchestrator::system::{BuildOptions, System};
-use quadfmi_orchestrator::{Observer, RunSummary};
+use quadfmi_master::{Observer, RunSummary};
+use quadfmi_system::{BuildOptions, System};
 
 use crate::flight_bench::{schedule, FmiVersion, CONNECTIONS, RECORD_EVERY};
 
@@ -59,17 +59,17 @@ pub fn fleet_system(dir: &Path, version: FmiVersion, vehicles: usize) -> String 
 pub struct LastRow(pub Vec<f64>);
 
 impl Observer for LastRow {
-    fn start(&mut self, columns: &quadfmi_orchestrator::ColumnNames) -> quadfmi_orchestrator::Result<()> {
+    fn start(&mut self, columns: &quadfmi_master::ColumnNames) -> quadfmi_fmi_import::Result<()> {
         self.0 = vec![0.0; columns.len()];
         Ok(())
     }
 
-    fn record(&mut self, _time: f64, values: &[f64]) -> quadfmi_orchestrator::Result<()> {
+    fn record(&mut self, _time: f64, values: &[f64]) -> quadfmi_fmi_import::Result<()> {
         self.0.copy_from_slice(values);
         Ok(())
     }
 
-    fn finish(&mut self) -> quadfmi_orchestrator::Result<()> {
+    fn finish(&mut self) -> quadfmi_fmi_import::Result<()> {
         Ok(())
     }
 }
@@ -96,7 +96,7 @@ pub fn fly_fleet(
     version: FmiVersion,
     vehicles: usize,
     scratch: &Path,
-) -> quadfmi_orchestrator::Result<FleetRun> {
+) -> quadfmi_fmi_import::Result<FleetRun> {
     let path: PathBuf = scratch.join(format!("fleet-{vehicles}-fmi{}.toml", version.major()));
     let text = fleet_system(&std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf()), version, vehicles);
     let memory_before = resident_memory();

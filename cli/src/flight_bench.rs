@@ -12,8 +12,9 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use quadfmi_orchestrator::variables::Value;
-use quadfmi_orchestrator::{Algorithm, ExecutionBuilder, Fmu, InstanceOptions, Observer, Timing};
+use quadfmi_fmi_import::variables::Value;
+use quadfmi_fmi_import::{Fmu, InstanceOptions};
+use quadfmi_master::{Algorithm, ExecutionBuilder, Observer, Timing};
 use quadfmi_quadrotor::plant::StepError;
 use quadfmi_quadrotor::simulation::{ClosedLoop, ClosedLoopSetup, Schedule, SetupError};
 
@@ -23,7 +24,7 @@ pub use crate::fmi_version::FmiVersion;
 #[derive(Debug)]
 pub enum BenchError {
     /// The master or an FMU failed.
-    Master(quadfmi_orchestrator::Error),
+    Master(quadfmi_fmi_import::Error),
     /// The native closed loop refused its setup.
     NativeSetup(SetupError),
     /// A native step failed.
@@ -51,8 +52,8 @@ impl std::fmt::Display for BenchError {
 
 impl std::error::Error for BenchError {}
 
-impl From<quadfmi_orchestrator::Error> for BenchError {
-    fn from(e: quadfmi_orchestrator::Error) -> Self {
+impl From<quadfmi_fmi_import::Error> for BenchError {
+    fn from(e: quadfmi_fmi_import::Error) -> Self {
         BenchError::Master(e)
     }
 }
@@ -99,24 +100,24 @@ impl Rows {
 }
 
 impl Observer for Rows {
-    fn start(&mut self, columns: &quadfmi_orchestrator::ColumnNames) -> quadfmi_orchestrator::Result<()> {
+    fn start(&mut self, columns: &quadfmi_master::ColumnNames) -> quadfmi_fmi_import::Result<()> {
         if columns.len() + 1 != std::mem::size_of::<Row>() / std::mem::size_of::<f64>() {
-            return Err(quadfmi_orchestrator::Error::new(
-                quadfmi_orchestrator::ErrorKind::Usage,
+            return Err(quadfmi_fmi_import::Error::new(
+                quadfmi_fmi_import::ErrorKind::Usage,
                 format!("expected 6 columns, got {columns:?}"),
             ));
         }
         Ok(())
     }
 
-    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_orchestrator::Result<()> {
+    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_fmi_import::Result<()> {
         let mut row = [time; 7];
         row[1..].copy_from_slice(values);
         self.0.push(row);
         Ok(())
     }
 
-    fn finish(&mut self) -> quadfmi_orchestrator::Result<()> {
+    fn finish(&mut self) -> quadfmi_fmi_import::Result<()> {
         Ok(())
     }
 }
@@ -131,7 +132,7 @@ pub struct FlightFmus {
 impl FlightFmus {
     /// Loads `QuadrotorPlant`, `GeometricController` and `Reference` for FMI `version` from
     /// `dir` (as `quadfmi-fmu-package` names them).
-    pub fn load(dir: &Path, version: FmiVersion) -> quadfmi_orchestrator::Result<Self> {
+    pub fn load(dir: &Path, version: FmiVersion) -> quadfmi_fmi_import::Result<Self> {
         let path = |model: &str| -> PathBuf { crate::fmi_version::archive(dir, model, version) };
         Ok(FlightFmus {
             plant: Fmu::load(&path("QuadrotorPlant"))?,
@@ -143,12 +144,12 @@ impl FlightFmus {
     /// Flies once through the FMUs, recording into `rows`. Kept out of line, so that an
     /// instruction count can name the flight.
     #[inline(never)]
-    pub fn fly(&self, rows: &mut Rows) -> quadfmi_orchestrator::Result<()> {
+    pub fn fly(&self, rows: &mut Rows) -> quadfmi_fmi_import::Result<()> {
         self.fly_for(rows, schedule().ticks)
     }
 
     /// Flies the first `ticks` plant steps of the flight through the FMUs.
-    pub fn fly_for(&self, rows: &mut Rows, ticks: u64) -> quadfmi_orchestrator::Result<()> {
+    pub fn fly_for(&self, rows: &mut Rows, ticks: u64) -> quadfmi_fmi_import::Result<()> {
         let s = Schedule { ticks, ..schedule() };
         let base = s.base_ns as f64 / 1e9;
         let control = s.control_factor as f64 * base;
@@ -271,17 +272,17 @@ pub fn time_both(fmus: &FlightFmus, warmup: usize, repeat: usize) -> Result<(Sta
 }
 
 /// Wall time of `runs` independent FMU flights spread over `threads` threads.
-pub fn time_sweep(fmus: &FlightFmus, runs: usize, threads: usize) -> quadfmi_orchestrator::Result<Duration> {
+pub fn time_sweep(fmus: &FlightFmus, runs: usize, threads: usize) -> quadfmi_fmi_import::Result<Duration> {
     let jobs: Vec<_> = (0..runs)
         .map(|_| {
-            move || -> quadfmi_orchestrator::Result<()> {
+            move || -> quadfmi_fmi_import::Result<()> {
                 let mut rows = Rows::for_flight();
                 fmus.fly(&mut rows)
             }
         })
         .collect();
     let started = Instant::now();
-    let results = quadfmi_orchestrator::sweep::run_parallel(jobs, threads);
+    let results = quadfmi_master::sweep::run_parallel(jobs, threads);
     let elapsed = started.elapsed();
     for r in results {
         r?;

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use clap::builder::TypedValueParser;
 
-pub use quadfmi_orchestrator::FmiVersion;
+pub use quadfmi_fmi_import::FmiVersion;
 
 /// Parses `--fmi 2` / `--fmi 3` (clap lists the two values in the help).
 pub fn parser() -> impl TypedValueParser<Value = FmiVersion> {

@@ -49,7 +49,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    quadfmi_orchestrator::allocator::keep_freed_memory();
+    quadfmi_isolation::allocator::keep_freed_memory();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => commands::run::run(&args),

@@ -3,7 +3,9 @@
 use std::io::Write;
 use std::time::{Duration, Instant};
 
-use quadfmi_orchestrator::{Observer, Result};
+use quadfmi_fmi_import::Result;
+
+use quadfmi_master::Observer;
 
 /// Draws `[#####.....]  45%` on stderr while a run goes; invisible when disabled.
 pub struct ProgressBar {
@@ -68,7 +70,7 @@ fn clock(seconds: f64) -> String {
 }
 
 impl Observer for ProgressBar {
-    fn start(&mut self, _columns: &quadfmi_orchestrator::ColumnNames) -> Result<()> {
+    fn start(&mut self, _columns: &quadfmi_master::ColumnNames) -> Result<()> {
         Ok(())
     }
 

@@ -2,7 +2,7 @@
 //! told by [`CHANNEL_ENV`] that it is the child. The parent keeps the results file and, when
 //! the child dies in an FMU call (a crash, `exit`, a hang past its limit, Ctrl-C), says which
 //! instance, call and time, keeps every row recorded before it and exits non-zero. See
-//! `quadfmi_orchestrator::isolation` for the design and its cost.
+//! `quadfmi_isolation` for the design and its cost.
 
 use std::ffi::OsStr;
 use std::os::unix::ffi::OsStrExt;
@@ -11,9 +11,9 @@ use std::process::{Command, ExitCode};
 use std::sync::Arc;
 use std::time::Duration;
 
-use quadfmi_orchestrator::isolation::rows::{RowReader, FIRST_USER_TAG};
-use quadfmi_orchestrator::isolation::{Channel, Flow, Limits, Supervisor};
-use quadfmi_orchestrator::{CsvRecorder, Observer};
+use quadfmi_isolation::rows::{RowReader, FIRST_USER_TAG};
+use quadfmi_isolation::{Channel, Flow, Limits, Supervisor};
+use quadfmi_master::{CsvRecorder, Observer};
 
 use crate::commands::CommandResult;
 
@@ -28,7 +28,7 @@ const OUTPUT: u32 = FIRST_USER_TAG;
 const RING_BYTES: usize = 1 << 22;
 
 /// The channel, when this process is the supervised child.
-pub fn child_channel() -> Option<std::result::Result<Arc<Channel>, quadfmi_orchestrator::Error>> {
+pub fn child_channel() -> Option<std::result::Result<Arc<Channel>, quadfmi_fmi_import::Error>> {
     let path = std::env::var_os(CHANNEL_ENV)?;
     Some(Channel::open(Path::new(&path)).map(Arc::new))
 }
@@ -39,8 +39,8 @@ pub fn limits(run: Option<f64>, call: Option<f64>) -> Limits {
 }
 
 /// Tells the parent which results file to write.
-pub fn announce_output(channel: &Channel, path: &Path) -> quadfmi_orchestrator::Result<()> {
-    quadfmi_orchestrator::isolation::ring::Producer::new(channel).push(OUTPUT, &[path.as_os_str().as_bytes()])
+pub fn announce_output(channel: &Channel, path: &Path) -> quadfmi_fmi_import::Result<()> {
+    quadfmi_isolation::ring::Producer::new(channel).push(OUTPUT, &[path.as_os_str().as_bytes()])
 }
 
 /// The results file, created when the child announces its columns.
@@ -51,7 +51,7 @@ struct ResultsFile {
 }
 
 impl Observer for ResultsFile {
-    fn start(&mut self, columns: &quadfmi_orchestrator::ColumnNames) -> quadfmi_orchestrator::Result<()> {
+    fn start(&mut self, columns: &quadfmi_master::ColumnNames) -> quadfmi_fmi_import::Result<()> {
         let path = self.path.clone().unwrap_or_else(|| PathBuf::from("results.csv"));
         let mut csv = CsvRecorder::create(&path)?;
         csv.start(columns)?;
@@ -59,14 +59,14 @@ impl Observer for ResultsFile {
         Ok(())
     }
 
-    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_orchestrator::Result<()> {
+    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_fmi_import::Result<()> {
         match &mut self.csv {
             Some(csv) => csv.record(time, values),
             None => Ok(()),
         }
     }
 
-    fn finish(&mut self) -> quadfmi_orchestrator::Result<()> {
+    fn finish(&mut self) -> quadfmi_fmi_import::Result<()> {
         self.csv.as_mut().map_or(Ok(()), |csv| csv.finish())
     }
 }
@@ -128,18 +128,18 @@ pub struct RowCount {
 }
 
 impl Observer for RowCount {
-    fn start(&mut self, _columns: &quadfmi_orchestrator::ColumnNames) -> quadfmi_orchestrator::Result<()> {
+    fn start(&mut self, _columns: &quadfmi_master::ColumnNames) -> quadfmi_fmi_import::Result<()> {
         self.started = true;
         Ok(())
     }
 
-    fn record(&mut self, time: f64, _values: &[f64]) -> quadfmi_orchestrator::Result<()> {
+    fn record(&mut self, time: f64, _values: &[f64]) -> quadfmi_fmi_import::Result<()> {
         self.rows += 1;
         self.last_time = Some(time);
         Ok(())
     }
 
-    fn finish(&mut self) -> quadfmi_orchestrator::Result<()> {
+    fn finish(&mut self) -> quadfmi_fmi_import::Result<()> {
         Ok(())
     }
 }

@@ -1,6 +1,6 @@
 //! `quadfmi export` on the command line: the archive it writes runs like the TOML it was written
 //! from (the same CSV, byte for byte), for the quarter truck and for every Reference FMU system
-//! that `orchestrator/tests/it/reference_fmus.rs` runs, and a CSV signal source is refused by name.
+//! that `system/tests/it/reference_fmus.rs` runs, and a CSV signal source is refused by name.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -64,6 +64,14 @@ fn quadfmi(args: &[&Path]) -> std::process::Output {
     command.output().expect("quadfmi runs")
 }
 
+/// Runs `input` into the CSV `csv` of `dir` and returns its bytes; the run must succeed.
+fn run_to_csv(dir: &Dir, input: &Path, csv: &str) -> Vec<u8> {
+    let csv = dir.0.join(csv);
+    let out = quadfmi(&[Path::new("run"), input, Path::new("--output"), &csv, Path::new("--quiet")]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    std::fs::read(csv).unwrap()
+}
+
 #[test]
 fn an_exported_archive_runs_like_its_toml() {
     let dir = Dir::new("run");
@@ -72,12 +80,7 @@ fn an_exported_archive_runs_like_its_toml() {
     let ssp = dir.0.join("truck.ssp");
     let out = quadfmi(&[Path::new("export"), &system, Path::new("-o"), &ssp, Path::new("--quiet")]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let run = |input: &Path, csv: &str| {
-        let csv = dir.0.join(csv);
-        let out = quadfmi(&[Path::new("run"), input, Path::new("--output"), &csv, Path::new("--quiet")]);
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        std::fs::read(csv).unwrap()
-    };
+    let run = |input: &Path, csv: &str| run_to_csv(&dir, input, csv);
     let toml = run(&system, "toml.csv");
     assert_eq!(String::from_utf8_lossy(&toml).lines().count(), 202);
     assert!(toml == run(&ssp, "ssp.csv"), "the archive's CSV differs from the TOML's");
@@ -129,7 +132,7 @@ fn value(row: &[(String, f64)], column: &str) -> f64 {
 
 #[test]
 fn the_reference_fmu_systems_run_from_their_archive_like_from_their_toml() {
-    // The systems of orchestrator/tests/it/reference_fmus.rs, with the results fmpy 0.3.32 gives.
+    // The systems of system/tests/it/reference_fmus.rs, with the results fmpy 0.3.32 gives.
     let single = |fmu: &str, stop: f64| {
         format!("[master]\nstop = {stop}\n\n[instances.m]\nfmu = \"{}\"\n", shared_fmu(fmu).display())
     };
@@ -196,4 +199,97 @@ start = {{ mass = 40.0, solverType = "Euler", timeStep = 1e-5 }}
     // The wheel starts below the ground (groundPos 0.1): the tyre pushes it up.
     assert!(value(&last_row(&toml), "wheel.position") != 0.0);
     assert!(toml == ssp, "the archive's CSV differs from the TOML's");
+}
+
+#[test]
+fn an_ssp_folder_an_ssd_and_an_archive_given_by_relative_paths_run_alike() {
+    let dir = Dir::new("relative");
+    let system = dir.0.join("truck.toml");
+    std::fs::write(&system, truck()).unwrap();
+    let out = quadfmi(&[Path::new("export"), &system, Path::new("-o"), &dir.0.join("truck.ssp"), Path::new("--quiet")]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let unpacked = dir.0.join("unpacked");
+    let archive = std::fs::File::open(dir.0.join("truck.ssp")).unwrap();
+    zip::ZipArchive::new(archive).unwrap().extract(&unpacked).unwrap();
+    std::fs::create_dir_all(dir.0.join("tmp")).unwrap();
+    // Each input relative to the working folder (and, for the archive, a relative TMPDIR).
+    let run = |input: &str, csv: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_quadfmi"))
+            .current_dir(&dir.0)
+            .env("TMPDIR", "tmp")
+            .args(["run", input, "--output", csv, "--quiet"])
+            .output()
+            .expect("quadfmi runs");
+        assert!(out.status.success(), "{input}: {}", String::from_utf8_lossy(&out.stderr));
+        std::fs::read(dir.0.join(csv)).unwrap()
+    };
+    let archive = run("truck.ssp", "archive.csv");
+    assert_eq!(String::from_utf8_lossy(&archive).lines().count(), 202);
+    assert!(archive == run("unpacked", "folder.csv"), "the folder's CSV differs");
+    assert!(archive == run("unpacked/SystemStructure.ssd", "ssd.csv"), "the SSD's CSV differs");
+    let out = quadfmi(&[Path::new("run"), &dir.0.join("missing.ssp")]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && stderr.contains("SSP not found"), "{stderr}");
+}
+
+#[test]
+fn an_output_that_is_an_input_a_folder_or_a_device_is_refused_before_anything_is_written() {
+    let dir = Dir::new("outputs");
+    let system = dir.0.join("truck.toml");
+    let text = truck().replace(&truck_fmu("Chassis.fmu").display().to_string(), "Chassis.fmu");
+    std::fs::write(&system, &text).unwrap();
+    std::fs::copy(truck_fmu("Chassis.fmu"), dir.0.join("Chassis.fmu")).unwrap();
+    let chassis = std::fs::read(dir.0.join("Chassis.fmu")).unwrap();
+    std::fs::create_dir_all(dir.0.join("folder/inside")).unwrap();
+    let ssp = dir.0.join("truck.ssp");
+    let out = quadfmi(&[Path::new("export"), &system, Path::new("-o"), &ssp, Path::new("--quiet")]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let archive = std::fs::read(&ssp).unwrap();
+    let cases: [(&Path, &Path, &str); 6] = [
+        (&system, &system, "an input of the system"),
+        (&system, &dir.0.join("Chassis.fmu"), "an input of the system"),
+        (&system, &dir.0.join("./Chassis.fmu"), "an input of the system"),
+        (&ssp, &ssp, "an input of the system"),
+        (&system, &dir.0.join("folder"), "it is a folder"),
+        (&system, Path::new("/dev/null"), "not a regular file"),
+    ];
+    for (input, output, expected) in cases {
+        let out = quadfmi(&[Path::new("export"), input, Path::new("-o"), output]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{}", output.display());
+        assert!(stderr.contains(expected), "{}: {stderr}", output.display());
+    }
+    // Nothing was touched, and no partial file is left beside the outputs.
+    assert_eq!(std::fs::read_to_string(&system).unwrap(), text);
+    assert_eq!(std::fs::read(dir.0.join("Chassis.fmu")).unwrap(), chassis);
+    assert_eq!(std::fs::read(&ssp).unwrap(), archive);
+    assert!(dir.0.join("folder/inside").is_dir());
+    assert!(Path::new("/dev/null").exists());
+    let names: Vec<String> =
+        std::fs::read_dir(&dir.0).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    assert!(names.iter().all(|n| !n.contains("partial")), "{names:?}");
+}
+
+#[test]
+fn an_archive_of_any_name_runs_and_a_results_file_that_cannot_be_written_is_named_incomplete() {
+    let dir = Dir::new("failed");
+    let system = dir.0.join("truck.toml");
+    std::fs::copy(truck_fmu("Chassis.fmu"), dir.0.join("Chassis.fmu")).unwrap();
+    std::fs::write(&system, truck().replace(&truck_fmu("Chassis.fmu").display().to_string(), "Chassis.fmu")).unwrap();
+    // An archive named .zip reads back as SSP by its content.
+    let zip = dir.0.join("truck.zip");
+    let out = quadfmi(&[Path::new("export"), &system, Path::new("-o"), &zip, Path::new("--quiet")]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let run = |input: &Path, csv: &str| run_to_csv(&dir, input, csv);
+    assert!(run(&system, "toml.csv") == run(&zip, "zip.csv"), "the .zip archive runs differently");
+    // A results file that cannot be written is not said to hold the rows handed to it.
+    let full =
+        quadfmi(&[Path::new("run"), &system, Path::new("--in-process"), Path::new("--output"), Path::new("/dev/full")]);
+    let stderr = String::from_utf8_lossy(&full.stderr);
+    assert!(!full.status.success(), "{stderr}");
+    assert!(stderr.contains("is incomplete (writing it failed)") && !stderr.contains("rows, up to"), "{stderr}");
+    let full = quadfmi(&[Path::new("run"), &system, Path::new("--output"), Path::new("/dev/full")]);
+    let stderr = String::from_utf8_lossy(&full.stderr);
+    assert!(!full.status.success(), "{stderr}");
+    assert!(!stderr.contains("rows, up to"), "{stderr}");
 }

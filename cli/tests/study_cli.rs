@@ -88,3 +88,60 @@ fn a_segfault_is_a_row_ctrl_c_keeps_the_rows_and_resume_and_shards_finish_the_ta
     assert_eq!(without_wall_time(&dir.join("merged/results.csv")), table, "two shards merged: the same table");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The study file edited while a run goes: the worker started after the edit loads the new
+/// file, refuses its cases naming the file, and the run stops with that error (before, half
+/// the rows came from the new file under the old hash). Then a journal cut mid-line by a
+/// kill: `--resume` drops the torn line with a note and runs its case again.
+#[test]
+fn a_study_edited_during_its_run_stops_it_and_a_torn_journal_resumes() {
+    let dir = std::env::temp_dir().join(format!("quadfmi-study-cli-edit-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("tmp")).unwrap();
+    let fmu = misbehaving_fmu(&dir);
+    std::fs::write(
+        dir.join("system.toml"),
+        format!(
+            "record = [\"bad.y\"]\n[master]\nstop = 2.0\n[instances.bad]\nfmu = \"{}\"\nperiod = 0.1\n",
+            fmu.display()
+        ),
+    )
+    .unwrap();
+    // Case 0 hangs until its time limit ends its worker; the next worker loads the edited file.
+    let study =
+        "system = \"system.toml\"\n[factors]\nbad.mode = [4, 0, 0, 0]\n[metrics]\ny_end = { final = \"bad.y\" }\n";
+    std::fs::write(dir.join("study.toml"), study).unwrap();
+    let child =
+        quadfmi(&["study.toml", "--workers", "1", "--quiet", "--out", "run", "--timeout", "3"], &dir).spawn().unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    std::fs::write(dir.join("study.toml"), format!("{study}# edited\n")).unwrap();
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("a worker process refused its cases: it loaded other inputs than the run that started it: the study file (study.toml) differs"),
+        "{stderr}"
+    );
+    let journal = without_wall_time(&dir.join("run/results.partial.csv"));
+    assert_eq!(journal.len(), 2, "the header and case 0 only: {journal:?}");
+    assert!(journal[1].starts_with("0,4,,timeout,"), "{journal:?}");
+    // Resuming with the edited file is refused too: the rows are of the other one.
+    let resumed = quadfmi(&["study.toml", "--quiet", "--out", "run", "--resume"], &dir).output().unwrap();
+    let stderr = String::from_utf8_lossy(&resumed.stderr);
+    assert!(!resumed.status.success() && stderr.contains("holds results of other inputs: the study file"), "{stderr}");
+
+    std::fs::write(dir.join("ok.toml"), study.replace("[4, 0, 0, 0]", "[0, 0, 0, 0]")).unwrap();
+    let whole = quadfmi(&["ok.toml", "--quiet", "--out", "ok"], &dir).output().unwrap();
+    assert!(whole.status.success(), "{}", String::from_utf8_lossy(&whole.stderr));
+    let table = without_wall_time(&dir.join("ok/results.csv"));
+    let text = std::fs::read_to_string(dir.join("ok/results.csv")).unwrap();
+    std::fs::remove_file(dir.join("ok/results.csv")).unwrap();
+    std::fs::write(dir.join("ok/results.partial.csv"), &text[..text.len() - 4]).unwrap();
+    let resumed = quadfmi(&["ok.toml", "--out", "ok", "--resume"], &dir).output().unwrap();
+    let stderr = String::from_utf8_lossy(&resumed.stderr);
+    assert!(resumed.status.success(), "{stderr}");
+    assert!(stderr.contains("note: ok/results.partial.csv: the last line (line 5) was cut short"), "{stderr}");
+    assert!(stderr.contains("1 cases in") && stderr.contains("3 resumed"), "{stderr}");
+    assert_eq!(without_wall_time(&dir.join("ok/results.csv")), table);
+    let _ = std::fs::remove_dir_all(&dir);
+}

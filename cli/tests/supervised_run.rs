@@ -196,7 +196,7 @@ fn folders_of_killed_runs_are_removed_by_the_next_run() {
     let mut gone = Command::new("true").spawn().unwrap();
     let dead = gone.id();
     gone.wait().unwrap();
-    let stale = case.tmp.join(format!("orchestrator-fmu-{dead}-0badf00d-0"));
+    let stale = case.tmp.join(format!("quadfmi-fmu-{dead}-0badf00d-0"));
     std::fs::create_dir_all(stale.join("binaries")).unwrap();
     let out = case.run(0, &[]);
     assert!(out.status.success(), "{}", stderr(&out));

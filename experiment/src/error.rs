@@ -16,12 +16,12 @@ pub enum ExperimentError {
         /// How to get it.
         hint: &'static str,
     },
-    /// The orchestrator refused the system or the run failed.
+    /// The system was refused the system or the run failed.
     Simulation {
         /// The run.
         run: String,
-        /// The orchestrator's error.
-        source: quadfmi_orchestrator::Error,
+        /// The master's error.
+        source: quadfmi_fmi_import::Error,
     },
     /// A recorded column the analysis needs is absent.
     MissingColumn {

@@ -11,6 +11,7 @@ use plotters::prelude::*;
 
 use crate::error::{ExperimentError, Result};
 use crate::flight::Flight;
+use nalgebra::{Vector3, Vector4};
 
 /// One curve of a panel.
 struct Curve<'a> {
@@ -251,9 +252,24 @@ pub fn write_figures(dir: &Path, run: &str, flight: &Flight) -> Result<Vec<(&'st
     Ok(out)
 }
 
+/// One recorded sample of a recovery, for the figure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// Time, s.
+    pub t: f64,
+    /// Ψ.
+    pub psi: f64,
+    /// Position, m.
+    pub x: Vector3<f64>,
+    /// Velocity, m/s.
+    pub v: Vector3<f64>,
+    /// Rotor speeds, rad/s.
+    pub rotor_speed: Vector4<f64>,
+}
+
 /// The recovery figure: Ψ, the height (−z) and the four rotor speeds (rpm) against time,
 /// written to `path`.
-pub fn write_recovery_figure(path: &Path, samples: &[crate::recovery::Sample]) -> Result<()> {
+pub fn write_recovery_figure(path: &Path, samples: &[Sample]) -> Result<()> {
     let t: Vec<f64> = samples.iter().map(|s| s.t).collect();
     let rpm = 60.0 / (2.0 * std::f64::consts::PI);
     let rotor_colors = [FLOWN, DESIRED, RGBColor(40, 160, 60), RGBColor(120, 60, 170)];

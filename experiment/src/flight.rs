@@ -2,7 +2,7 @@
 //! derived from them: position errors, attitude commands, Ψ, the thrust rearrangement
 //! U1..U4 and the Table 5.2 row.
 //!
-//! Columns (as the orchestrator names them): `plant.x[i]`, `plant.rpy[i]`,
+//! Columns (as the master names them): `plant.x[i]`, `plant.rpy[i]`,
 //! `plant.rotor_thrust[i]`, `ref.xd[i]`; the attitude command is `ctrl.Rc[i,j]` (geometric)
 //! or `ctrl.rpy_cmd[i]` (PID); `ctrl.Psi` is used when recorded, else Ψ is computed from the
 //! command and the true attitude.
@@ -42,14 +42,14 @@ impl Record {
     }
 }
 
-impl quadfmi_orchestrator::Observer for Record {
-    fn start(&mut self, columns: &quadfmi_orchestrator::ColumnNames) -> quadfmi_orchestrator::Result<()> {
+impl quadfmi_master::Observer for Record {
+    fn start(&mut self, columns: &quadfmi_master::ColumnNames) -> quadfmi_fmi_import::Result<()> {
         self.columns = columns.to_vec();
         self.values = vec![Vec::new(); columns.len()];
         Ok(())
     }
 
-    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_orchestrator::Result<()> {
+    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_fmi_import::Result<()> {
         self.times.push(time);
         for (c, column) in self.values.iter_mut().enumerate() {
             column.push(values.get(c).copied().unwrap_or(f64::NAN));
@@ -57,7 +57,7 @@ impl quadfmi_orchestrator::Observer for Record {
         Ok(())
     }
 
-    fn finish(&mut self) -> quadfmi_orchestrator::Result<()> {
+    fn finish(&mut self) -> quadfmi_fmi_import::Result<()> {
         Ok(())
     }
 }
@@ -252,7 +252,7 @@ mod tests {
         assert!(b[0] == 2.0 && b[1].is_nan(), "a short row reads as NaN: {b:?}");
         assert_eq!(r.series("c"), None);
         // The same, recorded as a run records it.
-        use quadfmi_orchestrator::Observer;
+        use quadfmi_master::Observer;
         let mut observed = Record::default();
         observed.start(&r.columns.iter().collect()).unwrap();
         for (t, row) in r.times.iter().zip(&rows) {

@@ -4,7 +4,7 @@
 //! questions measured.
 //!
 //! The library knows the scenario files' names and the FMUs' variable names; the
-//! co-simulation itself is the `quadfmi-orchestrator`'s, the indices are `quadfmi_quadrotor::metrics`'. The
+//! co-simulation itself is `quadfmi-master`'s (built from `quadfmi-system`), the indices are `quadfmi_quadrotor::metrics`'. The
 //! `quadfmi thesis` and `quadfmi sweep` commands only parse arguments and call into here.
 //!
 //! - [`setup`]: finding `scenarios/` and `dist/`, choosing the FMI version;

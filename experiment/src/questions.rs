@@ -12,7 +12,7 @@
 //! Every variant is one run of a thesis scenario with a few start values changed; they run
 //! in parallel threads.
 
-use quadfmi_orchestrator::System;
+use quadfmi_system::System;
 
 use crate::error::{ExperimentError, Result};
 use crate::run::{fly, Outcome, RunOptions};
@@ -113,7 +113,7 @@ pub fn answer(systems: &[(Scenario, System)], variants: Vec<Variant>, threads: u
         .iter()
         .map(|v| {
             let system = systems.iter().find(|(s, _)| *s == v.scenario).map(|(_, sys)| sys);
-            move || -> quadfmi_orchestrator::Result<std::result::Result<Outcome, String>> {
+            move || -> quadfmi_fmi_import::Result<std::result::Result<Outcome, String>> {
                 Ok(match system {
                     Some(system) => fly(system, v.scenario.name, &v.options).map_err(|e| e.to_string()),
                     None => Err(format!("scenario '{}' was not loaded", v.scenario.name)),
@@ -121,7 +121,7 @@ pub fn answer(systems: &[(Scenario, System)], variants: Vec<Variant>, threads: u
             }
         })
         .collect();
-    let results = quadfmi_orchestrator::sweep::run_parallel(jobs, threads);
+    let results = quadfmi_master::sweep::run_parallel(jobs, threads);
     let mut out = Vec::with_capacity(variants.len());
     for (variant, r) in variants.into_iter().zip(results) {
         let outcome = match r {

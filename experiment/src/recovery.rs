@@ -72,20 +72,7 @@ impl Recovery {
     }
 }
 
-/// One recorded sample of a recovery, for the figure.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Sample {
-    /// Time, s.
-    pub t: f64,
-    /// Ψ.
-    pub psi: f64,
-    /// Position, m.
-    pub x: Vector3<f64>,
-    /// Velocity, m/s.
-    pub v: Vector3<f64>,
-    /// Rotor speeds, rad/s.
-    pub rotor_speed: Vector4<f64>,
-}
+pub use crate::figures::Sample;
 
 /// The thesis' ideal setup (vehicle, gains, 1 kHz plant, 50 Hz controller, real rotor limits
 /// 0 to 8000 rpm) with the controller's recovery augmentations on (the recovery shaping, the

@@ -4,8 +4,8 @@
 
 use std::time::{Duration, Instant};
 
-use quadfmi_orchestrator::System;
 use quadfmi_quadrotor::metrics::Table52Row;
+use quadfmi_system::System;
 
 use crate::error::{ExperimentError, Result};
 use crate::flight::Flight;

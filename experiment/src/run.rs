@@ -2,15 +2,16 @@
 //! classifying the outcome: a flight, or a divergence.
 //!
 //! Divergence: the run failed (an FMU returned Error, e.g. the plant refusing a non-finite
-//! state, or the orchestrator stopped), a value left a limit of the system, a recorded value
+//! state, or the master stopped), a value left a limit of the system, a recorded value
 //! is not finite, or the position error norm exceeded [`DIVERGENCE_ERROR`] at some sample.
 
 use std::sync::Arc;
 
-use quadfmi_orchestrator::isolation::Channel;
-use quadfmi_orchestrator::system::BuildOptions;
-use quadfmi_orchestrator::variables::Value;
-use quadfmi_orchestrator::{Observer, System};
+use quadfmi_fmi_import::variables::Value;
+use quadfmi_isolation::Channel;
+use quadfmi_master::Observer;
+use quadfmi_system::BuildOptions;
+use quadfmi_system::System;
 
 use crate::error::{ExperimentError, Result};
 use crate::flight::{Flight, Record};
@@ -71,9 +72,9 @@ impl Outcome {
     }
 }
 
-/// Runs `system` with `options` and returns the record, or the orchestrator's error with the
+/// Runs `system` with `options` and returns the record, or the master's error with the
 /// rows recorded until then.
-pub fn record(system: &System, options: &RunOptions) -> (Record, Option<quadfmi_orchestrator::Error>) {
+pub fn record(system: &System, options: &RunOptions) -> (Record, Option<quadfmi_fmi_import::Error>) {
     record_with(system, options, None)
 }
 
@@ -82,7 +83,7 @@ pub fn record_with(
     system: &System,
     options: &RunOptions,
     watch: Option<Arc<Channel>>,
-) -> (Record, Option<quadfmi_orchestrator::Error>) {
+) -> (Record, Option<quadfmi_fmi_import::Error>) {
     let build = BuildOptions { stop: options.stop, starts: options.starts.clone(), watch, ..BuildOptions::default() };
     let mut record = Record::default();
     let result = system.instantiate(&build).and_then(|execution| {
@@ -105,10 +106,10 @@ pub fn fly_with(system: &System, run: &str, options: &RunOptions, watch: Option<
     if let Some(e) = error {
         let diverged = Outcome::Diverged { reason: e.to_string(), time: e.time() };
         return match e.kind() {
-            quadfmi_orchestrator::ErrorKind::Fmu => Ok(diverged),
+            quadfmi_fmi_import::ErrorKind::Fmu => Ok(diverged),
             // A limit of the system stopped the flight: it diverged where the rule says if it
             // did so before (the rule's time, as for a flight that ran to its end).
-            quadfmi_orchestrator::ErrorKind::Limit => match Flight::from_record(&record, run).map(classify) {
+            quadfmi_fmi_import::ErrorKind::Limit => match Flight::from_record(&record, run).map(classify) {
                 Ok(by_rule @ Outcome::Diverged { .. }) => Ok(by_rule),
                 _ => Ok(diverged),
             },

@@ -7,8 +7,8 @@
 
 use std::path::{Path, PathBuf};
 
-pub use quadfmi_orchestrator::FmiVersion;
-use quadfmi_orchestrator::System;
+pub use quadfmi_fmi_import::FmiVersion;
+use quadfmi_system::System;
 
 use crate::error::{ExperimentError, Result};
 use crate::scenario::Scenario;

@@ -5,8 +5,8 @@
 
 use std::sync::Arc;
 
-use quadfmi_orchestrator::isolation::Channel;
-use quadfmi_orchestrator::System;
+use quadfmi_isolation::Channel;
+use quadfmi_system::System;
 
 use crate::error::Result;
 use crate::run::{fly_with, Outcome, RunOptions};
@@ -212,14 +212,14 @@ pub fn run_sweep(
         .iter()
         .map(|case| {
             let done = &done;
-            move || -> quadfmi_orchestrator::Result<CaseResult> {
+            move || -> quadfmi_fmi_import::Result<CaseResult> {
                 let result = fly_case(systems, plan, case, None);
                 progress(done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1, total);
                 Ok(result)
             }
         })
         .collect();
-    let outcomes: Vec<CaseResult> = quadfmi_orchestrator::sweep::run_parallel(jobs, plan.threads)
+    let outcomes: Vec<CaseResult> = quadfmi_master::sweep::run_parallel(jobs, plan.threads)
         .into_iter()
         .map(|r| r.unwrap_or_else(|e| CaseResult::Failed(e.to_string())))
         .collect();
@@ -319,7 +319,7 @@ mod tests {
         let o = c[5].options(Some(5.0));
         assert_eq!(o.stop, Some(5.0));
         assert_eq!(o.starts.len(), 3);
-        assert_eq!(o.starts[1].1, vec![quadfmi_orchestrator::variables::Value::Float(1.5 * 1.4)]);
+        assert_eq!(o.starts[1].1, vec![quadfmi_fmi_import::variables::Value::Float(1.5 * 1.4)]);
     }
 
     #[test]

@@ -14,7 +14,7 @@ use crate::rules::{check_combination, default_initial, effective_initial, has_st
 use crate::units;
 use crate::value_refs::{element_name, ValueRefs, FMI3_SCALAR_BASE};
 use crate::variable::{Causality, Initial, VarType, Variability, Variable};
-use crate::xml::{document, Element};
+use quadfmi_fmi_types::xml::{document, Element};
 
 const GENERATION_TOOL: &str = "quadfmi-fmi-export";
 

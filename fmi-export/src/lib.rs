@@ -31,7 +31,6 @@ pub mod state;
 pub mod units;
 pub mod value_refs;
 pub mod variable;
-pub mod xml;
 
 pub use block::BlockLayout;
 pub use model::{Elements, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Provenance};

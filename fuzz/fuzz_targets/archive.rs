@@ -3,8 +3,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use quadfmi_orchestrator::import::temp_dir::TempDir;
-use quadfmi_orchestrator::Fmu;
+use quadfmi_fmi_import::temp_dir::TempDir;
+use quadfmi_fmi_import::Fmu;
 
 fuzz_target!(|data: &[u8]| {
     let dir = TempDir::new("fuzz-archive").expect("temp dir");

@@ -4,8 +4,8 @@
 use std::path::Path;
 
 use libfuzzer_sys::fuzz_target;
-use quadfmi_orchestrator::signal::{CsvSignal, Interpolation};
-use quadfmi_orchestrator::Slave;
+use quadfmi_fmi_import::Slave;
+use quadfmi_master::signal::{CsvSignal, Interpolation};
 
 fuzz_target!(|data: &[u8]| {
     let Some((&flags, rest)) = data.split_first() else { return };

@@ -4,7 +4,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use quadfmi_orchestrator::import::description::{ModelDescription, MAX_ELEMENTS_PER_VARIABLE};
+use quadfmi_fmi_import::description::{ModelDescription, MAX_ELEMENTS_PER_VARIABLE};
 
 fuzz_target!(|data: &[u8]| {
     let Ok(xml) = std::str::from_utf8(data) else { return };

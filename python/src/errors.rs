@@ -7,7 +7,7 @@
 use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyKeyboardInterrupt};
 use pyo3::prelude::*;
-use quadfmi_orchestrator::{Error, ErrorKind};
+use quadfmi_fmi_import::{Error, ErrorKind};
 
 create_exception!(quadfmi, QuadfmiError, PyException, "A failure of the co-simulation master.");
 create_exception!(quadfmi, ConfigError, QuadfmiError, "The system, one of its files or an FMU archive is wrong.");

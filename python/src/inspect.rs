@@ -4,8 +4,8 @@ use std::path::PathBuf;
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use quadfmi_orchestrator::import::description::Dimension;
-use quadfmi_orchestrator::Fmu;
+use quadfmi_fmi_import::description::Dimension;
+use quadfmi_fmi_import::Fmu;
 
 use crate::errors::to_py;
 

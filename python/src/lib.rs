@@ -1,6 +1,6 @@
 //! The co-simulation master as the Python module `quadfmi._native`; the package `quadfmi` (in
 //! `py/quadfmi/`) gives it its Python shape. Everything here is glue: systems, runs and
-//! errors are the orchestrator's, the thesis' table the experiment's.
+//! errors are the master's, the thesis' table the experiment's.
 //!
 //! Every run releases the GIL (`py.detach`) for its whole length and takes it back only to
 //! call Python: a unit written in Python, a progress callback, and a check for Ctrl-C about

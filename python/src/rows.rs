@@ -5,7 +5,8 @@ use std::time::{Duration, Instant};
 
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
-use quadfmi_orchestrator::{Error, ErrorKind, Observer};
+use quadfmi_fmi_import::{Error, ErrorKind};
+use quadfmi_master::Observer;
 
 /// How often a run takes the GIL to look for Ctrl-C.
 const SIGNAL_CHECK: Duration = Duration::from_millis(50);
@@ -41,7 +42,7 @@ impl Rows {
         Ok((self.columns.clone(), array).into_pyobject(py)?.into_any().unbind())
     }
 
-    fn check_signals(&mut self) -> quadfmi_orchestrator::Result<()> {
+    fn check_signals(&mut self) -> quadfmi_fmi_import::Result<()> {
         if self.last_check.elapsed() < SIGNAL_CHECK {
             return Ok(());
         }
@@ -57,12 +58,12 @@ impl Rows {
 }
 
 impl Observer for Rows {
-    fn start(&mut self, columns: &quadfmi_orchestrator::ColumnNames) -> quadfmi_orchestrator::Result<()> {
+    fn start(&mut self, columns: &quadfmi_master::ColumnNames) -> quadfmi_fmi_import::Result<()> {
         self.columns = columns.to_vec();
         Ok(())
     }
 
-    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_orchestrator::Result<()> {
+    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_fmi_import::Result<()> {
         if self.stopped_by.is_some() {
             return Err(Error::new(ErrorKind::Usage, "stopped from Python"));
         }
@@ -71,7 +72,7 @@ impl Observer for Rows {
         self.check_signals()
     }
 
-    fn finish(&mut self) -> quadfmi_orchestrator::Result<()> {
+    fn finish(&mut self) -> quadfmi_fmi_import::Result<()> {
         Ok(())
     }
 

@@ -1,15 +1,17 @@
 //! `run`: one whole run of a system, the GIL released from set-up to the last row.
 
-use pyo3::exceptions::PyKeyboardInterrupt;
+use pyo3::exceptions::{PyException, PyKeyboardInterrupt};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use quadfmi_orchestrator::log::{stderr_sink, LogStatus};
-use quadfmi_orchestrator::system::BuildOptions;
-use quadfmi_orchestrator::{Algorithm, Error, Limit, Observer, RunSummary};
+use quadfmi_fmi_import::log::{stderr_sink, LogStatus};
+use quadfmi_fmi_import::Error;
+use quadfmi_master::{Algorithm, Limit, Observer, RunSummary};
+use quadfmi_system::BuildOptions;
 
 use crate::errors::{interrupted, to_py};
 use crate::rows::Rows;
 use crate::system::NativeSystem;
+use crate::unit::{catching, Caught};
 use crate::values::starts_of;
 
 /// What a caller may override in a system for one run.
@@ -60,25 +62,46 @@ fn limit_of(path: &str, range: &Bound<'_, PyAny>) -> PyResult<Limit> {
 }
 
 /// The Python exception of a failed run, with the rows recorded before it.
-pub fn failure(py: Python<'_>, e: &Error, rows: &mut Rows) -> PyErr {
+pub fn failure(py: Python<'_>, e: &Error, rows: &mut Rows, caught: Caught) -> PyErr {
     let partial = match rows.take(py) {
         Ok(p) => Some(p),
         Err(other) => return other,
     };
-    raise(py, e, rows, partial)
+    raise(py, e, rows, partial, caught)
 }
 
-/// The Python exception of `e` with `partial` attached: Ctrl-C's, the progress callback's
-/// own, or the master's.
-pub fn raise(py: Python<'_>, e: &Error, rows: &mut Rows, partial: Option<Py<PyAny>>) -> PyErr {
-    match rows.stopped_by.take() {
-        Some(stop) if stop.is_instance_of::<PyKeyboardInterrupt>(py) => interrupted(py, partial),
-        Some(stop) => {
-            // The progress callback raised: its own exception, with the rows attached.
-            let _ = stop.value(py).setattr("partial", partial);
-            stop
+/// The Python exception of `e` with `partial` attached: Ctrl-C's (also when a unit written
+/// in Python heard it), the progress callback's own, what a unit raised that is not an
+/// `Exception` (SystemExit, GeneratorExit: as itself), or the master's (caused by what the
+/// unit raised, if one did).
+pub fn raise(py: Python<'_>, e: &Error, rows: &mut Rows, partial: Option<Py<PyAny>>, caught: Caught) -> PyErr {
+    let (stop, from_unit) = match (rows.stopped_by.take(), caught.0) {
+        (Some(stop), _) => (stop, false),
+        (None, Some(raised)) if !raised.is_instance_of::<PyException>(py) => (raised, true),
+        (None, raised) => return chained(py, to_py(py, e, partial), Caught(raised)),
+    };
+    if stop.is_instance_of::<PyKeyboardInterrupt>(py) {
+        let err = interrupted(py, partial);
+        if from_unit {
+            // Where the unit's code was when Ctrl-C came.
+            err.set_cause(py, Some(stop));
         }
-        None => to_py(py, e, partial),
+        return err;
+    }
+    // The callback's or the unit's own exception, with the rows attached.
+    let _ = stop.value(py).setattr("partial", partial);
+    stop
+}
+
+/// `err` caused by what a unit raised, or what it raised when that is not an `Exception`.
+pub fn chained(py: Python<'_>, err: PyErr, caught: Caught) -> PyErr {
+    match caught.0 {
+        None => err,
+        Some(raised) if !raised.is_instance_of::<PyException>(py) => raised,
+        Some(raised) => {
+            err.set_cause(py, Some(raised));
+            err
+        }
     }
 }
 
@@ -117,13 +140,15 @@ pub fn run(
     let overrides = Overrides::new(stop, algorithm, start, record, record_interval, limits)?;
     let mut rows = Rows::new(progress);
     let system = system.system.clone();
-    let result = py.detach(|| {
-        let execution = system.instantiate(&overrides.options)?;
-        let mut observers: [&mut dyn Observer; 1] = [&mut rows];
-        execution.run(&mut observers)
+    let (result, caught) = catching(|| {
+        py.detach(|| {
+            let execution = system.instantiate(&overrides.options)?;
+            let mut observers: [&mut dyn Observer; 1] = [&mut rows];
+            execution.run(&mut observers)
+        })
     });
     match result {
         Ok(summary) => Ok((rows.take(py)?, summary_dict(py, &summary)?.into_any().unbind())),
-        Err(e) => Err(failure(py, &e, &mut rows)),
+        Err(e) => Err(failure(py, &e, &mut rows, caught)),
     }
 }

@@ -10,7 +10,7 @@ use std::sync::{Arc, Mutex};
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use quadfmi_orchestrator::isolation::Limits;
+use quadfmi_isolation::Limits;
 use quadfmi_study::{CaseOptions, Row, Study, Table, Workers};
 
 use crate::errors::to_py;
@@ -115,12 +115,12 @@ impl NativeStudy {
         py.detach(|| {
             let table = Table::from_rows(columns.clone(), study.hash(), study.case_count(), rows)?;
             if let Some(dir) = &out {
-                std::fs::create_dir_all(dir).map_err(|e| quadfmi_orchestrator::Error::io(dir, "cannot create", e))?;
+                std::fs::create_dir_all(dir).map_err(|e| quadfmi_fmi_import::Error::io(dir, "cannot create", e))?;
                 let title = study.path().display().to_string();
                 quadfmi_study::output::write_outputs(&table, dir, &title)?;
             }
             Ok((table.to_csv(), table.to_csv_without_wall_time()))
         })
-        .map_err(|e: quadfmi_orchestrator::Error| to_py(py, &e, None))
+        .map_err(|e: quadfmi_fmi_import::Error| to_py(py, &e, None))
     }
 }

@@ -5,8 +5,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use pyo3::prelude::*;
-use quadfmi_orchestrator::system::{is_ssp, ExtraUnit, SspOptions};
-use quadfmi_orchestrator::System;
+use quadfmi_system::System;
+use quadfmi_system::{is_ssp, ExtraUnit, SspOptions};
 
 use crate::errors::to_py;
 use crate::unit;

@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quadfmi_experiment::reproduction::{load_all, reproduce};
 use quadfmi_experiment::setup::Setup;
-use quadfmi_orchestrator::FmiVersion;
+use quadfmi_fmi_import::FmiVersion;
 
 use crate::errors::ConfigError;
 

@@ -1,5 +1,5 @@
 //! A unit written in Python, joining a system beside FMU instances as an
-//! `quadfmi_orchestrator::Slave`. Its object declares `inputs` and `outputs` (name → shape, `()` for a
+//! `quadfmi_fmi_import::Slave`. Its object declares `inputs` and `outputs` (name → shape, `()` for a
 //! scalar) and has `step(t, dt, inputs) -> outputs`, the outputs at `t + dt`; optional
 //! `start(t, inputs) -> outputs` gives those at the start time (zeros otherwise), and an
 //! optional `output(t, inputs) -> outputs` makes its outputs depend directly on its inputs
@@ -7,17 +7,18 @@
 //! FMU does; `step` then only advances its state). Variables are Float64; the description
 //! is that of an FMI 3.0 unit with array variables.
 
+use std::cell::RefCell;
 use std::sync::Arc;
 
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
-use quadfmi_orchestrator::import::description::{
+use quadfmi_fmi_import::description::{
     Causality, CoSimulation, DefaultExperiment, Dimension, ModelDescription, VarType, Variability, Variable,
 };
-use quadfmi_orchestrator::slave::{Slave, StateId, StepOutcome};
-use quadfmi_orchestrator::system::ExtraUnit;
-use quadfmi_orchestrator::{Error, ErrorKind, FmiVersion, Result};
+use quadfmi_fmi_import::slave::{Slave, StateId, StepOutcome};
+use quadfmi_fmi_import::{Error, ErrorKind, FmiVersion, Result};
+use quadfmi_system::ExtraUnit;
 
 /// One declared variable: its name, shape and place in the unit's values.
 #[derive(Clone, Debug)]
@@ -133,9 +134,38 @@ struct PythonUnit {
     t: f64,
 }
 
+thread_local! {
+    /// The first exception a unit written in Python raised during the current call into the
+    /// master (see [`catching`]).
+    static CAUGHT: RefCell<Option<PyErr>> = const { RefCell::new(None) };
+}
+
+/// What a unit written in Python raised while the master ran: the call into the master raises
+/// it as itself when it is not an `Exception` (KeyboardInterrupt, SystemExit, GeneratorExit),
+/// else as the cause of the master's error.
+#[derive(Default)]
+pub struct Caught(pub Option<PyErr>);
+
+/// Runs `f`, a call into the master that may call units written in Python on this thread,
+/// and returns with its result the first exception they raised. Calls nest: a unit's
+/// `step` that runs another system keeps its own run's exception apart.
+pub fn catching<T>(f: impl FnOnce() -> T) -> (T, Caught) {
+    let outer = CAUGHT.with(|c| c.borrow_mut().take());
+    let result = f();
+    let caught = CAUGHT.with(|c| std::mem::replace(&mut *c.borrow_mut(), outer));
+    (result, Caught(caught))
+}
+
 fn python_error(py: Python<'_>, call: &str, e: PyErr) -> Error {
     let kind = e.get_type(py).name().map_or_else(|_| "Exception".to_string(), |n| n.to_string());
-    Error::new(ErrorKind::Fmu, format!("{kind}: {}", e.value(py))).in_call(call)
+    let error = Error::new(ErrorKind::Fmu, format!("{kind}: {}", e.value(py))).in_call(call);
+    CAUGHT.with(|c| {
+        let mut caught = c.borrow_mut();
+        if caught.is_none() {
+            *caught = Some(e);
+        }
+    });
+    error
 }
 
 impl PythonUnit {
@@ -216,7 +246,8 @@ impl PythonUnit {
         }
         if self.feedthrough {
             self.call("output", &[self.t], false)?;
-        } else if Python::attach(|py| self.object.bind(py).hasattr("start").unwrap_or(false)) {
+        } else if Python::attach(|py| self.object.bind(py).hasattr("start").map_err(|e| python_error(py, "start", e)))?
+        {
             self.call("start", &[self.t], false)?;
         }
         self.fresh = true;
@@ -240,10 +271,6 @@ impl PythonUnit {
             })
             .collect()
     }
-}
-
-fn float64_only() -> Error {
-    Error::new(ErrorKind::Usage, "the variables of a unit written in Python are Float64")
 }
 
 impl Slave for PythonUnit {
@@ -279,7 +306,7 @@ impl Slave for PythonUnit {
     fn terminate(&mut self) -> Result<()> {
         Python::attach(|py| {
             let object = self.object.bind(py);
-            if object.hasattr("terminate").unwrap_or(false) {
+            if object.hasattr("terminate").map_err(|e| python_error(py, "terminate", e))? {
                 object.call_method0("terminate").map_err(|e| python_error(py, "terminate", e))?;
             }
             Ok(())
@@ -323,24 +350,7 @@ impl Slave for PythonUnit {
         Ok(())
     }
 
-    fn get_i32(&mut self, _: &[u32], _: &mut [i32]) -> Result<()> {
-        Err(float64_only())
-    }
-    fn set_i32(&mut self, _: &[u32], _: &[i32]) -> Result<()> {
-        Err(float64_only())
-    }
-    fn get_bool(&mut self, _: &[u32], _: &mut [bool]) -> Result<()> {
-        Err(float64_only())
-    }
-    fn set_bool(&mut self, _: &[u32], _: &[bool]) -> Result<()> {
-        Err(float64_only())
-    }
-    fn get_string(&mut self, _: &[u32], _: &mut [String]) -> Result<()> {
-        Err(float64_only())
-    }
-    fn set_string(&mut self, _: &[u32], _: &[String]) -> Result<()> {
-        Err(float64_only())
-    }
+    // Its variables are Float64: the other types keep the trait's refusals, which name it.
 
     fn save_state(&mut self) -> Result<StateId> {
         Err(Error::new(ErrorKind::Usage, "a unit written in Python cannot save its state"))

@@ -4,7 +4,7 @@
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyFloat, PyInt, PyString};
-use quadfmi_orchestrator::variables::Value;
+use quadfmi_fmi_import::variables::Value;
 
 /// One Python scalar as a value: bool, int, float or str.
 pub fn value_of(item: &Bound<'_, PyAny>) -> PyResult<Value> {

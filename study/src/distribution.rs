@@ -1,7 +1,7 @@
 //! The distributions of random factors, each drawn by its inverse CDF from one uniform
 //! number, so that the Latin hypercube (a uniform per stratum) works for all of them alike.
 
-use quadfmi_orchestrator::variables::Value;
+use quadfmi_fmi_import::variables::Value;
 
 /// A distribution of a random factor.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,9 +2,9 @@
 //! from) and a target: one variable of the system, several variables scaled together (a
 //! model error that multiplies a mass and an inertia), or the system file itself.
 
-use quadfmi_orchestrator::import::description::{Causality, VarType, Variability};
-use quadfmi_orchestrator::variables::{resolve, Value};
-use quadfmi_orchestrator::System;
+use quadfmi_fmi_import::description::{Causality, VarType, Variability};
+use quadfmi_fmi_import::variables::{resolve, Value};
+use quadfmi_system::System;
 
 use crate::distribution::Distribution;
 
@@ -121,7 +121,7 @@ pub fn lookup<'a>(
     system: &'a System,
     path: &str,
 ) -> Result<
-    (&'a quadfmi_orchestrator::import::description::ModelDescription, Vec<quadfmi_orchestrator::variables::ElementRef>),
+    (&'a quadfmi_fmi_import::description::ModelDescription, Vec<quadfmi_fmi_import::variables::ElementRef>),
     String,
 > {
     let (instance, variable) = path.split_once('.').ok_or_else(|| format!("'{path}' is not instance.variable"))?;

@@ -5,8 +5,8 @@
 use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
-use quadfmi_orchestrator::variables::Value;
-use quadfmi_orchestrator::{Error, ErrorKind, Result};
+use quadfmi_fmi_import::variables::Value;
+use quadfmi_fmi_import::{Error, ErrorKind, Result};
 
 use crate::table::{Status, Table};
 

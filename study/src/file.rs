@@ -6,9 +6,9 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use quadfmi_orchestrator::system::line_of;
-use quadfmi_orchestrator::variables::Value;
-use quadfmi_orchestrator::{Error, Result};
+use quadfmi_fmi_import::variables::Value;
+use quadfmi_fmi_import::{Error, Result};
+use quadfmi_system::line_of;
 use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 use toml::Spanned;
@@ -251,7 +251,7 @@ fn factor(name: &str, node: &Spanned<Node>, text: &str, path: &Path) -> Result<F
             let mut bases = Vec::new();
             for (variable, base) in table {
                 let mut values = Vec::new();
-                quadfmi_orchestrator::system::to_values(base, &mut values).map_err(|m| err(s.span(), m))?;
+                quadfmi_system::to_values(base, &mut values).map_err(|m| err(s.span(), m))?;
                 let numbers: Option<Vec<f64>> = values.iter().map(Value::as_f64).collect();
                 let numbers =
                     numbers.ok_or_else(|| err(s.span(), format!("the base of '{variable}' must be numbers")))?;

@@ -23,7 +23,7 @@
 //! let rows = lines.iter().map(|l| quadfmi_study::Row::from_csv(l, &study.columns())).collect::<Result<Vec<_>, _>>().unwrap();
 //! let table = Table::from_rows(study.columns(), study.hash(), study.case_count(), rows)?;
 //! table.write_parquet("results.parquet".as_ref())?;
-//! # Ok::<(), quadfmi_orchestrator::Error>(())
+//! # Ok::<(), quadfmi_fmi_import::Error>(())
 //! ```
 //!
 //! [`Workers::Processes`] runs cases in worker processes instead, each started by a command
@@ -61,7 +61,7 @@ pub mod thesis;
 pub use output::{merge_into, run_into, Finished};
 pub use run::{serve, CaseOptions, Workers};
 pub use selection::{Cases, Selection};
-pub use study::{Case, Study};
+pub use study::{Case, Input, Study};
 pub use table::{Columns, Row, Status, Table};
 
 #[cfg(test)]

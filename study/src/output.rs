@@ -5,17 +5,19 @@
 //! finished so far, appended and flushed one by one, which `--resume` reads after an
 //! interruption of any kind.
 
+use std::collections::{BTreeMap, BTreeSet};
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use quadfmi_orchestrator::{Error, ErrorKind, Result};
+use quadfmi_fmi_import::{Error, ErrorKind, Result};
 use serde::Deserialize;
 
+use crate::csv::complete_records;
 use crate::run::{CaseOptions, Workers};
 use crate::selection::Cases;
-use crate::study::Study;
-use crate::table::{Columns, Kind, Row, Table};
+use crate::study::{first_difference, Input, Study};
+use crate::table::{Columns, Kind, Row, Status, Table};
 
 /// The table, CSV.
 pub const RESULTS_CSV: &str = "results.csv";
@@ -36,6 +38,9 @@ pub struct Finished {
     pub resumed: usize,
     /// The signal that stopped the run, if one did.
     pub interrupted: Option<i32>,
+    /// What the run found and mended, for its user: a last line of the journal cut short
+    /// (dropped, its case run again).
+    pub notes: Vec<String>,
 }
 
 #[derive(Deserialize)]
@@ -44,14 +49,53 @@ struct Info {
     cases: u64,
     columns: Vec<String>,
     kinds: Vec<String>,
+    metrics: Vec<String>,
+    /// The files the rows were made from (absent in folders of older versions).
+    #[serde(default)]
+    inputs: Vec<InfoInput>,
+    /// The cases the run that wrote the folder was to run: first, end, step.
+    selection: Option<[u64; 3]>,
 }
 
-fn info_text(study: &Study) -> String {
+#[derive(Deserialize)]
+struct InfoInput {
+    what: String,
+    path: String,
+    hash: String,
+}
+
+/// What a folder's `study-info.toml` records.
+struct Recorded {
+    hash: u64,
+    cases: u64,
+    columns: Columns,
+    inputs: Vec<Input>,
+    selection: Option<Cases>,
+}
+
+fn toml_string(s: &str) -> String {
+    toml::Value::String(s.to_string()).to_string()
+}
+
+fn info_text(study: &Study, cases: Cases) -> String {
     let columns = study.columns();
-    let list = |v: Vec<String>| v.iter().map(|s| format!("{s:?}")).collect::<Vec<_>>().join(", ");
+    let list = |v: Vec<String>| v.iter().map(|s| toml_string(s)).collect::<Vec<_>>().join(", ");
+    let inputs: String = study
+        .inputs()
+        .iter()
+        .map(|i| {
+            format!(
+                "  {{ what = {}, path = {}, hash = \"{:016x}\" }},\n",
+                toml_string(&i.what),
+                toml_string(&i.path.display().to_string()),
+                i.hash
+            )
+        })
+        .collect();
+    let (first, end, step) = cases.bounds();
     format!(
-        "# Written by a study run: what its rows belong to.\nstudy = {:?}\nhash = \"{:016x}\"\ncases = {}\ncolumns = [{}]\nkinds = [{}]\nmetrics = [{}]\n",
-        study.path().display().to_string(),
+        "# Written by a study run: what its rows belong to.\nstudy = {}\nhash = \"{:016x}\"\ncases = {}\ncolumns = [{}]\nkinds = [{}]\nmetrics = [{}]\n# The cases this run was to run: first, end (excluded), step.\nselection = [{first}, {end}, {step}]\n# Every file a case reads; the hash above is of these.\ninputs = [\n{inputs}]\n",
+        toml_string(&study.path().display().to_string()),
         study.hash(),
         study.case_count(),
         list(columns.factors.iter().map(|(n, _)| n.clone()).collect()),
@@ -60,42 +104,143 @@ fn info_text(study: &Study) -> String {
     )
 }
 
-/// The hash, case count and columns recorded in folder `dir`.
-fn read_info(dir: &Path) -> Result<(u64, u64, Columns)> {
+/// What folder `dir` records: the hash, case count, columns, inputs and selection.
+fn read_info(dir: &Path) -> Result<Recorded> {
     let path = dir.join(INFO);
     let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, "cannot read", e))?;
-    #[derive(Deserialize)]
-    struct WithMetrics {
-        #[serde(flatten)]
-        info: Info,
-        metrics: Vec<String>,
-    }
-    let raw: WithMetrics = toml::from_str(&text).map_err(|e| Error::config(&path, None, e.message().to_string()))?;
+    let raw: Info = toml::from_str(&text).map_err(|e| Error::config(&path, None, e.message().to_string()))?;
     let bad = |m: &str| Error::config(&path, None, m.to_string());
-    let hash = u64::from_str_radix(&raw.info.hash, 16).map_err(|_| bad("hash is not hexadecimal"))?;
-    if raw.info.columns.len() != raw.info.kinds.len() {
+    let hex = |h: &str| u64::from_str_radix(h, 16).map_err(|_| bad(&format!("hash '{h}' is not hexadecimal")));
+    let hash = hex(&raw.hash)?;
+    if raw.columns.len() != raw.kinds.len() {
         return Err(bad("columns and kinds differ in length"));
     }
     let factors = raw
-        .info
         .columns
         .into_iter()
-        .zip(&raw.info.kinds)
+        .zip(&raw.kinds)
         .map(|(n, k)| Kind::parse(k).map(|k| (n, k)).ok_or_else(|| bad(&format!("unknown kind '{k}'"))))
         .collect::<Result<Vec<_>>>()?;
-    Ok((hash, raw.info.cases, Columns { factors, metrics: raw.metrics }))
+    let inputs = raw
+        .inputs
+        .into_iter()
+        .map(|i| Ok(Input { hash: hex(&i.hash)?, what: i.what, path: PathBuf::from(i.path) }))
+        .collect::<Result<Vec<_>>>()?;
+    let selection = raw.selection.map(|[first, end, step]| Cases::from_bounds(first, end, step));
+    Ok(Recorded { hash, cases: raw.cases, columns: Columns { factors, metrics: raw.metrics }, inputs, selection })
 }
 
-/// The rows in folder `dir` (its table and its journal).
-fn read_rows(dir: &Path, columns: &Columns) -> Result<Vec<Row>> {
+/// The rows of `path` (a table or a journal), with the line each starts on. A last record
+/// cut short (no line break after it, or too few fields: the file was being written when
+/// the run was killed or the power went) is dropped, and `notes` says so; any other record
+/// that is not a row of these columns is an error naming the file and the line.
+fn read_file(path: &Path, columns: &Columns, notes: &mut Vec<String>) -> Result<Vec<(usize, Row)>> {
+    let text = match std::fs::read_to_string(path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(Error::io(path, "cannot read", e)),
+    };
+    let (records, mut torn) = complete_records(&text);
     let mut rows = Vec::new();
-    for name in [RESULTS_CSV, JOURNAL] {
-        let path = dir.join(name);
-        if let Ok(text) = std::fs::read_to_string(&path) {
-            rows.extend(Table::read_rows(&path, &text, columns)?);
+    let last = records.len().saturating_sub(1);
+    for (k, (line, fields)) in records.iter().enumerate() {
+        if *line == 1 && fields.first().map(String::as_str) == Some("case") {
+            if fields.join(",") != columns.header() {
+                return Err(Error::config(path, Some(1), "the columns are not those of the study"));
+            }
+            continue;
         }
+        if fields.len() == 1 && fields[0].is_empty() {
+            continue;
+        }
+        if k == last && torn.is_none() && fields.len() < columns.width() {
+            torn = Some(*line);
+            continue;
+        }
+        let row = Row::from_fields(fields, columns).map_err(|m| Error::config(path, Some(*line), m))?;
+        check_row(&row, columns).map_err(|m| Error::config(path, Some(*line), m))?;
+        rows.push((*line, row));
+    }
+    if let Some(line) = torn {
+        notes.push(format!(
+            "{}: the last line (line {line}) was cut short while it was written; it is dropped and its case runs again",
+            path.display()
+        ));
     }
     Ok(rows)
+}
+
+/// What any row of a run is: an `ok` row has every metric and no message, any other row no
+/// metric (a row edited by hand is seldom both).
+fn check_row(row: &Row, columns: &Columns) -> std::result::Result<(), String> {
+    match row.status {
+        Status::Ok if row.metrics.len() != columns.metrics.len() => {
+            Err(format!("case {} is ok but lacks its metrics: the row was edited or cut", row.case))
+        }
+        Status::Ok if !row.message.is_empty() => Err(format!("case {} is ok but has a message", row.case)),
+        Status::Ok => Ok(()),
+        _ if !row.metrics.is_empty() => {
+            Err(format!("case {} is {} but has metrics: the row was edited", row.case, row.status.as_str()))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The rows of folder `dir` (its table and its journal), each case once: a case in both with
+/// the same row (a run stopped after writing its table) is taken once, with two different
+/// rows it is an error. With `study`, each row's factor values must be those the study gives
+/// its case (a row edited, or of another study, is an error naming the file and the line).
+fn read_rows(dir: &Path, columns: &Columns, study: Option<&Study>, notes: &mut Vec<String>) -> Result<Vec<Row>> {
+    let mut rows: BTreeMap<u64, (PathBuf, usize, Row)> = BTreeMap::new();
+    for name in [RESULTS_CSV, JOURNAL] {
+        let path = dir.join(name);
+        for (line, row) in read_file(&path, columns, notes)? {
+            if let Some(study) = study {
+                check_planned(study, columns, &row).map_err(|m| Error::config(&path, Some(line), m))?;
+            }
+            match rows.get(&row.case) {
+                Some((p, l, other)) if !same_but_wall_time(other, &row, columns) => {
+                    return Err(Error::config(
+                        &path,
+                        Some(line),
+                        format!("case {} has another row in {} (line {l})", row.case, p.display()),
+                    ));
+                }
+                Some(_) => {}
+                None => {
+                    rows.insert(row.case, (path.clone(), line, row));
+                }
+            }
+        }
+    }
+    Ok(rows.into_values().map(|(_, _, row)| row).collect())
+}
+
+/// Whether two rows are one, but for their wall time (compared as text: NaN is NaN).
+fn same_but_wall_time(a: &Row, b: &Row, columns: &Columns) -> bool {
+    let text = |r: &Row| Row { wall_time: None, ..r.clone() }.to_csv(columns);
+    text(a) == text(b)
+}
+
+/// Whether `row` has the factor values the study plans for its case.
+fn check_planned(study: &Study, columns: &Columns, row: &Row) -> std::result::Result<(), String> {
+    let case = study.case(row.case).map_err(|e| e.message().to_string())?;
+    let (got, want) = (columns.parameter_texts(&row.parameters), columns.parameter_texts(&case.values));
+    match got.iter().zip(&want).zip(&columns.factors).find(|((g, w), _)| g != w) {
+        Some(((g, w), (name, _))) => Err(format!(
+            "case {} has {name} = {g}, but the study's case {} has {name} = {w}: the row was edited or is of another study (remove the line to run the case again)",
+            row.case, row.case
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Says how the inputs recorded in `dir` differ from `ours`.
+fn how_inputs_differ(ours: &[Input], recorded: &Recorded) -> String {
+    if recorded.inputs.is_empty() {
+        return "its study-info.toml names no inputs (an older version wrote it)".to_string();
+    }
+    first_difference(ours, &recorded.inputs).unwrap_or_else(|| "the study hashes differ".to_string())
 }
 
 /// Writes the table, its Parquet twin, the summary and the figures into `dir`.
@@ -123,28 +268,41 @@ pub fn run_into(
     std::fs::create_dir_all(out).map_err(|e| Error::io(out, "cannot create", e))?;
     let columns = study.columns();
     let mut old = Vec::new();
+    let mut notes = Vec::new();
     if resume && out.join(INFO).is_file() {
-        let (hash, _, _) = read_info(out)?;
-        if hash != study.hash() {
+        let recorded = read_info(out)?;
+        if recorded.hash != study.hash() {
             return Err(Error::new(
                 ErrorKind::Usage,
                 format!(
-                    "{} holds results of another study (or the study or a system file changed): cannot resume",
-                    out.display()
+                    "{} holds results of other inputs: {}: cannot resume",
+                    out.display(),
+                    how_inputs_differ(study.inputs(), &recorded)
                 ),
             ));
         }
-        old = read_rows(out, &columns)?;
+        old = read_rows(out, &columns, Some(study), &mut notes)?;
     }
-    let done: std::collections::BTreeSet<u64> = old.iter().map(|r| r.case).collect();
-    // Rows of the journal that the table has too (a run that ended between the two writes).
-    old.dedup_by_key(|r| r.case);
-    let mut seen = std::collections::BTreeSet::new();
-    old.retain(|r| seen.insert(r.case));
+    let done: BTreeSet<u64> = old.iter().map(|r| r.case).collect();
     let total = (cases.len() as usize).saturating_sub(done.iter().filter(|c| cases.contains(**c)).count());
     let to_run = cases.filter(|c| !done.contains(c));
-    std::fs::write(out.join(INFO), info_text(study)).map_err(|e| Error::io(&out.join(INFO), "cannot write", e))?;
+    std::fs::write(out.join(INFO), info_text(study, cases))
+        .map_err(|e| Error::io(&out.join(INFO), "cannot write", e))?;
     let journal_path = out.join(JOURNAL);
+    if resume {
+        // The journal starts again from the rows kept, so that a line cut short in it is gone
+        // and the new rows go after whole lines; written aside and renamed, so that a run
+        // stopped now loses nothing.
+        let mut text = columns.header();
+        text.push('\n');
+        for row in &old {
+            text.push_str(&row.to_csv(&columns));
+            text.push('\n');
+        }
+        let aside = out.join(format!("{JOURNAL}.new"));
+        std::fs::write(&aside, text).map_err(|e| Error::io(&aside, "cannot write", e))?;
+        std::fs::rename(&aside, &journal_path).map_err(|e| Error::io(&journal_path, "cannot replace", e))?;
+    }
     let mut journal = std::fs::OpenOptions::new()
         .create(true)
         .append(resume)
@@ -154,8 +312,6 @@ pub fn run_into(
         .map_err(|e| Error::io(&journal_path, "cannot open", e))?;
     if !resume {
         let _ = std::fs::remove_file(out.join(RESULTS_CSV));
-    }
-    if journal.metadata().map(|m| m.len() == 0).unwrap_or(true) {
         writeln!(journal, "{}", columns.header()).map_err(|e| Error::io(&journal_path, "cannot write", e))?;
     }
     let new: Mutex<(Vec<Row>, std::fs::File)> = Mutex::new((Vec::new(), journal));
@@ -180,23 +336,86 @@ pub fn run_into(
     if interrupted.is_none() {
         let _ = std::fs::remove_file(&journal_path);
     }
-    Ok(Finished { table, resumed, interrupted })
+    Ok(Finished { table, resumed, interrupted, notes })
 }
 
-/// Merges the output folders of the shards of one study into `out`: checks that they are
-/// of one study, with no case twice and none missing.
+/// Merges the output folders of the shards of one study into `out`: checks that they are of
+/// one study made from the same inputs (each file a case reads), that each is complete (its
+/// run ended, every case it was to run has a row) and that no case is in two of them, naming
+/// the shard each time; then that no case of the study is missing.
 pub fn merge_into(out: &Path, shards: &[PathBuf]) -> Result<Table> {
     let mut tables = Vec::new();
-    for dir in shards {
-        let (hash, count, columns) = read_info(dir)?;
-        let rows = read_rows(dir, &columns)?;
-        let t =
-            Table::from_rows(columns, hash, count, rows).map_err(|e| e.with_prefix(&format!("{}: ", dir.display())))?;
+    let mut first: Option<(&PathBuf, Recorded)> = None;
+    let mut owner: BTreeMap<u64, usize> = BTreeMap::new();
+    for (k, dir) in shards.iter().enumerate() {
+        let recorded = read_info(dir)?;
+        let refuse = |m: String| Error::new(ErrorKind::Usage, format!("{}: {m}", dir.display()));
+        if let Some((d0, r0)) = &first {
+            if r0.columns != recorded.columns || r0.cases != recorded.cases {
+                return Err(refuse(format!(
+                    "it is of another study than {} (other columns or case count)",
+                    d0.display()
+                )));
+            }
+            if r0.hash != recorded.hash {
+                let why = if r0.inputs.is_empty() || recorded.inputs.is_empty() {
+                    format!("study hash {:016x}, {}'s {:016x}", recorded.hash, d0.display(), r0.hash)
+                } else {
+                    first_difference(&recorded.inputs, &r0.inputs).unwrap_or_default()
+                };
+                return Err(refuse(format!("it was made from other inputs than {}: {why}", d0.display())));
+            }
+        }
+        let mut notes = Vec::new();
+        let rows = read_rows(dir, &recorded.columns, None, &mut notes)?;
+        let have: BTreeSet<u64> = rows.iter().map(|r| r.case).collect();
+        let stopped = dir.join(JOURNAL).exists();
+        let missing: Vec<u64> = match recorded.selection {
+            Some(selection) => selection.filter(|c| !have.contains(c)).collect(),
+            None => Vec::new(),
+        };
+        if !missing.is_empty() || (stopped && recorded.selection.is_none()) {
+            let of = recorded.selection.map(|s| format!(" of its {}", s.len())).unwrap_or_default();
+            let listed: Vec<String> = missing.iter().take(10).map(u64::to_string).collect();
+            let how = if stopped { "its run was stopped before it ended" } else { "rows were lost from its table" };
+            return Err(refuse(format!(
+                "the shard is incomplete: {} cases{of} have no row{} ({how}; `quadfmi study` with its arguments and --resume runs them)",
+                missing.len(),
+                if listed.is_empty() { String::new() } else { format!(" (first: {})", listed.join(", ")) },
+            )));
+        }
+        for r in &rows {
+            if let Some(other) = owner.insert(r.case, k) {
+                return Err(refuse(format!("case {} is in {} too", r.case, shards[other].display())));
+            }
+        }
+        let t = Table::from_rows(recorded.columns.clone(), recorded.hash, recorded.cases, rows)
+            .map_err(|e| e.with_prefix(&format!("{}: ", dir.display())))?;
         tables.push(t);
+        if first.is_none() {
+            first = Some((dir, recorded));
+        }
     }
     let table = Table::merge(tables, true)?;
     std::fs::create_dir_all(out).map_err(|e| Error::io(out, "cannot create", e))?;
     let info = std::fs::read_to_string(shards[0].join(INFO)).map_err(|e| Error::io(&shards[0], "cannot read", e))?;
+    // The merged folder holds every case.
+    let info = match info.lines().position(|l| l.starts_with("selection = ")) {
+        Some(_) => {
+            info.lines()
+                .map(|l| {
+                    if l.starts_with("selection = ") {
+                        format!("selection = [0, {}, 1]", table.case_count)
+                    } else {
+                        l.to_string()
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join("\n")
+                + "\n"
+        }
+        None => info,
+    };
     std::fs::write(out.join(INFO), info).map_err(|e| Error::io(&out.join(INFO), "cannot write", e))?;
     write_outputs(&table, out, &format!("Study merged from {} shards", shards.len()))?;
     Ok(table)

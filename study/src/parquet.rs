@@ -8,7 +8,7 @@
 //! `message` UTF-8; `wall_time` optional DOUBLE. Format: apache/parquet-format,
 //! `parquet.thrift` (field ids below are from there).
 
-use quadfmi_orchestrator::variables::Value;
+use quadfmi_fmi_import::variables::Value;
 
 use crate::table::{Kind, Table};
 
@@ -238,6 +238,13 @@ fn columns_of(table: &Table) -> Vec<Column> {
         values: Values::Double(rows.iter().map(|r| r.wall_time).collect()),
     });
     columns
+}
+
+impl Table {
+    /// Writes the table as Parquet (see [`table`]).
+    pub fn write_parquet(&self, path: &std::path::Path) -> quadfmi_fmi_import::Result<()> {
+        std::fs::write(path, table(self)).map_err(|e| quadfmi_fmi_import::Error::io(path, "cannot write", e))
+    }
 }
 
 /// The Parquet file of `table`.

@@ -9,7 +9,7 @@
 //! sample `s` of factor `f` in stratum `π_f(s)` of `samples` equal-probability strata, with
 //! one permutation `π_f` per factor drawn from the study seed.
 
-use quadfmi_orchestrator::variables::Value;
+use quadfmi_fmi_import::variables::Value;
 
 use crate::factor::{Factor, Levels};
 use crate::random::{permutation, stream, uniform};

@@ -1,6 +1,6 @@
 //! Running cases: one case is one execution of its system with the case's start values,
 //! recorded in memory, then its metrics. Cases run in threads of this process or in worker
-//! processes of `quadfmi_orchestrator::isolation::pool`; a case that errs, crashes or exceeds its
+//! processes of `quadfmi_isolation::pool`; a case that errs, crashes or exceeds its
 //! time limit is a row saying so, and the others go on.
 
 use std::path::PathBuf;
@@ -10,15 +10,38 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use quadfmi_experiment::flight::Record;
-use quadfmi_orchestrator::isolation::pool::{self, JobEnd, Pool};
-use quadfmi_orchestrator::isolation::rows::announce_units;
-use quadfmi_orchestrator::isolation::supervisor::{interruption, CatchInterruptions};
-use quadfmi_orchestrator::isolation::{Channel, Limits};
-use quadfmi_orchestrator::system::BuildOptions;
-use quadfmi_orchestrator::{CsvRecorder, Error, ErrorKind, Observer, Result};
+use quadfmi_fmi_import::{Error, ErrorKind, Result};
+use quadfmi_isolation::pool::{self, JobEnd, Pool};
+use quadfmi_isolation::rows::announce_units;
+use quadfmi_isolation::supervisor::{interruption, CatchInterruptions};
+use quadfmi_isolation::{Channel, Limits};
+use quadfmi_master::{CsvRecorder, Observer};
+use quadfmi_system::BuildOptions;
 
-use crate::study::Study;
+use crate::study::{first_difference, Input, Study};
 use crate::table::{Row, Status};
+
+/// The variable through which a run tells its worker processes the inputs it loaded (a line
+/// per input: hash, what, path), so that a worker that loaded other ones (a study file edited
+/// during the run) refuses its cases instead of mixing rows of two studies in one table.
+pub const INPUTS_ENV: &str = "QUADFMI_STUDY_INPUTS";
+
+/// How a worker's refusal starts, so that the run stops instead of taking it as a failed case.
+const REFUSED: &str = "study worker refused: ";
+
+fn inputs_text(inputs: &[Input]) -> String {
+    inputs.iter().map(|i| format!("{:016x}\t{}\t{}\n", i.hash, i.what, i.path.display())).collect()
+}
+
+fn parse_inputs(text: &str) -> Vec<Input> {
+    text.lines()
+        .filter_map(|l| {
+            let mut parts = l.splitn(3, '\t');
+            let hash = u64::from_str_radix(parts.next()?, 16).ok()?;
+            Some(Input { hash, what: parts.next()?.to_string(), path: PathBuf::from(parts.next()?) })
+        })
+        .collect()
+}
 
 /// How each case runs.
 #[derive(Clone, Debug, Default)]
@@ -52,7 +75,7 @@ struct Deadline {
 }
 
 impl Observer for Deadline {
-    fn start(&mut self, _columns: &quadfmi_orchestrator::ColumnNames) -> Result<()> {
+    fn start(&mut self, _columns: &quadfmi_master::ColumnNames) -> Result<()> {
         Ok(())
     }
 
@@ -159,8 +182,27 @@ impl Study {
                     capacity: 1 << 16,
                 };
                 let columns = self.columns();
-                pool.run(cases.map(|c| c as usize), *command, &|i, end| {
+                let inputs = inputs_text(self.inputs());
+                let command = || {
+                    let mut c = command();
+                    c.env(INPUTS_ENV, &inputs);
+                    c
+                };
+                // A worker that refuses stops the run: no more cases start, the error is the run's.
+                let refused: Mutex<Option<String>> = Mutex::new(None);
+                let stop = AtomicBool::new(false);
+                let cases = cases.take_while(|_| !stop.load(Ordering::Relaxed));
+                let signal = pool.run(cases.map(|c| c as usize), &command, &|i, end| {
                     let case = i as u64;
+                    if let JobEnd::Failed(m) = &end {
+                        if let Some(why) = m.strip_prefix(REFUSED) {
+                            stop.store(true, Ordering::Relaxed);
+                            if let Ok(mut r) = refused.lock() {
+                                r.get_or_insert_with(|| why.to_string());
+                            }
+                            return;
+                        }
+                    }
                     let row = match end {
                         JobEnd::Done(bytes) => Row::from_csv(&String::from_utf8_lossy(&bytes), &columns)
                             .unwrap_or_else(|m| {
@@ -175,7 +217,13 @@ impl Study {
                         JobEnd::Failed(m) => self.failed_row(case, Status::Failed, m),
                     };
                     on_row(row);
-                })
+                })?;
+                match refused.into_inner().ok().flatten() {
+                    Some(why) => {
+                        Err(Error::new(ErrorKind::Usage, format!("a worker process refused its cases: {why}")))
+                    }
+                    None => Ok(signal),
+                }
             }
         }
     }
@@ -223,11 +271,27 @@ impl Study {
 }
 
 /// A worker process's side of [`Workers::Processes`]: runs the case numbers read from
-/// standard input and answers each with its row as CSV, until the input ends.
+/// standard input and answers each with its row as CSV, until the input ends. A worker whose
+/// inputs are not those of the run that started it ([`INPUTS_ENV`]: a file changed between the
+/// two loads) refuses every case, naming the file, and the run stops with that error.
 pub fn serve(study: &Study, options: &CaseOptions) -> Result<()> {
+    if let Some(theirs) = std::env::var_os(INPUTS_ENV) {
+        let theirs = parse_inputs(&theirs.to_string_lossy());
+        if let Some(difference) = first_difference(study.inputs(), &theirs) {
+            return refuse(&format!(
+                "it loaded other inputs than the run that started it: {difference}; was a file edited during the run?"
+            ));
+        }
+    }
     pool::serve(|i, channel| {
         let case = study.case(i as u64).map_err(|e| e.to_string())?;
         announce_units(channel, &study.systems()[case.system].unit_names()).map_err(|e| e.to_string())?;
         Ok(study.run_case(i as u64, options, Some(channel.clone())).to_csv(&study.columns()).into_bytes())
     })
+}
+
+/// A worker process that cannot serve the run that started it (it could not load the study,
+/// or loaded other inputs): answers every case with `why`, which stops the run with it.
+pub fn refuse(why: &str) -> Result<()> {
+    pool::serve(|_, _| Err(format!("{REFUSED}{why}")))
 }

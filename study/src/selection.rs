@@ -94,6 +94,17 @@ impl Cases {
         self.len() == 0
     }
 
+    /// The first case left, the end (excluded) and the step: what a results folder records of
+    /// the selection that made it.
+    pub fn bounds(&self) -> (u64, u64, u64) {
+        (self.next, self.end, self.step)
+    }
+
+    /// The cases [`Cases::bounds`] gave.
+    pub fn from_bounds(next: u64, end: u64, step: u64) -> Cases {
+        Cases { next, end, step: step.max(1) }
+    }
+
     /// Whether case `case` is among those left.
     pub fn contains(&self, case: u64) -> bool {
         case >= self.next && case < self.end && (case - self.next) % self.step == 0

@@ -2,9 +2,10 @@
 
 use std::path::{Path, PathBuf};
 
-use quadfmi_orchestrator::system::BuildOptions;
-use quadfmi_orchestrator::variables::Value;
-use quadfmi_orchestrator::{Error, Result, System};
+use quadfmi_fmi_import::variables::Value;
+use quadfmi_fmi_import::{Error, Result};
+use quadfmi_system::BuildOptions;
+use quadfmi_system::System;
 
 use crate::factor::{lookup, Factor, Target};
 use crate::file::{parse, Definition};
@@ -16,6 +17,7 @@ use crate::table::{Columns, Kind};
 pub struct Study {
     path: PathBuf,
     hash: u64,
+    inputs: Vec<Input>,
     definition: Definition,
     plan: Plan,
     systems: Vec<System>,
@@ -34,9 +36,104 @@ pub struct Case {
     pub starts: Vec<(String, Vec<Value>)>,
 }
 
+/// One file that a case reads, as the study read it at load: the study file, a system file,
+/// an FMU archive, a CSV signal file.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Input {
+    /// What it is, without its path (`study file`, `system file 1`, `FMU of instance 'a' of
+    /// system 1`, `signal file of 'wind' of system 1`): the same on every machine.
+    pub what: String,
+    /// The file as this process found it.
+    pub path: PathBuf,
+    /// FNV-1a of its bytes.
+    pub hash: u64,
+}
+
+impl Input {
+    fn of(what: String, path: &Path, bytes: &[u8]) -> Input {
+        Input { what, path: path.to_path_buf(), hash: fnv(FNV_START, bytes) }
+    }
+}
+
+impl std::fmt::Display for Input {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the {} ({})", self.what, self.path.display())
+    }
+}
+
+/// The first difference between two lists of inputs, said in words; `None` if they are equal.
+pub fn first_difference(ours: &[Input], theirs: &[Input]) -> Option<String> {
+    for (a, b) in ours.iter().zip(theirs) {
+        if a.what != b.what {
+            return Some(format!("{a} stands where the other has {b}"));
+        }
+        if a.hash != b.hash {
+            return Some(format!("{a} differs (hash {:016x}, the other's {:016x})", a.hash, b.hash));
+        }
+    }
+    match (ours.get(theirs.len()), theirs.get(ours.len())) {
+        (Some(extra), _) => Some(format!("{extra} is not among the other's inputs")),
+        (_, Some(missing)) => Some(format!("the other also reads {missing}")),
+        _ => None,
+    }
+}
+
+/// The identity of a list of inputs: FNV-1a over what each is and its hash (not its path, so
+/// that shards run in other folders or on other machines are one study).
+pub fn identity(inputs: &[Input]) -> u64 {
+    inputs.iter().fold(FNV_START, |h, i| fnv(fnv(fnv(h, i.what.as_bytes()), &[0]), &i.hash.to_le_bytes()))
+}
+
+const FNV_START: u64 = 0xcbf2_9ce4_8422_2325;
+
 /// FNV-1a over bytes, continuing from `h`.
 fn fnv(h: u64, bytes: &[u8]) -> u64 {
     bytes.iter().fold(h, |h, b| (h ^ *b as u64).wrapping_mul(0x100_0000_01b3))
+}
+
+/// A file's length and modification time: the same before and after a read if nothing wrote it.
+type Stamp = Option<(u64, Option<std::time::SystemTime>)>;
+
+fn stamp(path: &Path) -> Stamp {
+    std::fs::metadata(path).ok().map(|m| (m.len(), m.modified().ok()))
+}
+
+/// Files a system names: (instance or signal, file, its stamp before the system loaded it).
+type Named = Vec<(String, PathBuf, Stamp)>;
+
+/// The FMU archives (by instance) and signal files (by signal) a TOML system names, resolved
+/// against its folder, with their stamps before the system loads them.
+fn named_files(system: &Path, text: &str) -> (Named, Named) {
+    let Ok(table) = text.parse::<toml::Table>() else { return Default::default() };
+    let dir = system.parent().unwrap_or(Path::new(""));
+    let files = |section: &str, key: &str| -> Named {
+        let Some(toml::Value::Table(items)) = table.get(section) else { return Vec::new() };
+        items
+            .iter()
+            .filter_map(|(name, item)| {
+                let file = dir.join(item.get(key)?.as_str()?);
+                let s = stamp(&file);
+                Some((name.clone(), file, s))
+            })
+            .collect()
+    };
+    (files("instances", "fmu"), files("signals", "file"))
+}
+
+/// Reads `path` whole for its hash, refusing a file that changed since `before` (the stamp
+/// taken before the system loaded it): what was loaded and what was hashed must be one file.
+fn read_unchanged(path: &Path, before: Option<&Stamp>, what: &str, study: &Path) -> Result<Vec<u8>> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, &format!("cannot read the {what}"), e))?;
+    if let Some(before) = before {
+        if *before != stamp(path) {
+            return Err(Error::config(
+                study,
+                None,
+                format!("the {what} ({}) changed while the study was loading", path.display()),
+            ));
+        }
+    }
+    Ok(bytes)
 }
 
 impl Study {
@@ -50,18 +147,52 @@ impl Study {
     /// Like [`Study::load`] with the text given; `path` names the file and locates the systems.
     pub fn parse(path: &Path, text: &str) -> Result<Study> {
         let definition = parse(path, text)?;
-        let mut hash = fnv(0xcbf2_9ce4_8422_2325, text.as_bytes());
+        // Every file a case reads is part of the study's identity, each read once here.
+        let mut inputs = vec![Input::of("study file".into(), path, text.as_bytes())];
         let mut systems = Vec::new();
-        for (system, line) in &definition.systems {
-            let loaded = System::load(system).map_err(|e| {
-                Error::config(path, Some(*line), format!("system {}: {e}", system.display())).with_source(e)
-            })?;
-            // The systems' own text is part of what a result depends on.
-            if let Ok(bytes) = std::fs::read(system) {
-                hash = fnv(hash, &bytes);
+        for (k, (system, line)) in definition.systems.iter().enumerate() {
+            let at =
+                |e: Error| Error::config(path, Some(*line), format!("system {}: {e}", system.display())).with_source(e);
+            let n = k + 1;
+            let (loaded, named) = if quadfmi_system::is_ssp(system) {
+                // An archive or an .ssd is hashed as a file; a folder by the FMUs it holds.
+                if system.is_file() {
+                    let bytes = std::fs::read(system).map_err(|e| at(Error::io(system, "cannot read", e)))?;
+                    inputs.push(Input::of(format!("system file {n}"), system, &bytes));
+                }
+                (System::load(system).map_err(at)?, Default::default())
+            } else {
+                let text =
+                    std::fs::read_to_string(system).map_err(|e| at(Error::io(system, "cannot read system file", e)))?;
+                inputs.push(Input::of(format!("system file {n}"), system, text.as_bytes()));
+                let named = named_files(system, &text);
+                (System::parse(system, text).map_err(at)?, named)
+            };
+            let (fmus, signals) = named;
+            let mut read: std::collections::BTreeMap<PathBuf, u64> = Default::default();
+            for (instance, fmu) in loaded.fmus() {
+                let what = format!("FMU of instance '{instance}' of system {n}");
+                let file = fmu.source();
+                let hash = match read.get(file) {
+                    Some(h) => *h,
+                    None => {
+                        let before = fmus.iter().find(|(i, _, _)| i == instance).map(|(_, _, s)| s);
+                        let bytes = read_unchanged(file, before, &what, path)?;
+                        let h = fnv(FNV_START, &bytes);
+                        read.insert(file.to_path_buf(), h);
+                        h
+                    }
+                };
+                inputs.push(Input { what, path: file.to_path_buf(), hash });
+            }
+            for (signal, file, before) in &signals {
+                let what = format!("signal file of '{signal}' of system {n}");
+                let bytes = read_unchanged(file, Some(before), &what, path)?;
+                inputs.push(Input::of(what, file, &bytes));
             }
             systems.push(loaded);
         }
+        let hash = identity(&inputs);
         // The stop time replaces each system's: its errors are the study's, on its line.
         if let Some(stop) = definition.stop {
             for system in &systems {
@@ -128,7 +259,7 @@ impl Study {
                 format!("keep_series names case {k}, but the study has {} cases", plan.count()),
             ));
         }
-        Ok(Study { path: path.to_path_buf(), hash, definition, plan, systems })
+        Ok(Study { path: path.to_path_buf(), hash, inputs, definition, plan, systems })
     }
 
     /// The study file.
@@ -136,9 +267,16 @@ impl Study {
         &self.path
     }
 
-    /// A hash of the study file and its system files: tables of different studies do not merge.
+    /// The study's identity: a hash of every file a case reads ([`Study::inputs`]); tables of
+    /// different studies, or of one study with an FMU or a signal file changed, do not merge.
     pub fn hash(&self) -> u64 {
         self.hash
+    }
+
+    /// The files a case reads, each hashed when the study loaded: the study file, then per
+    /// system its file, its FMUs (by instance) and its signal files (by signal).
+    pub fn inputs(&self) -> &[Input] {
+        &self.inputs
     }
 
     /// Number of cases.
@@ -183,7 +321,7 @@ impl Study {
     pub fn case(&self, index: u64) -> Result<Case> {
         if index >= self.case_count() {
             return Err(Error::new(
-                quadfmi_orchestrator::ErrorKind::Usage,
+                quadfmi_fmi_import::ErrorKind::Usage,
                 format!("case {index} does not exist (the study has {} cases)", self.case_count()),
             ));
         }

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 
 use quadfmi_experiment::stats::Summary;
 
-use quadfmi_orchestrator::variables::Value;
+use quadfmi_fmi_import::variables::Value;
 
 use crate::table::{Kind, Row, Status, Table};
 

@@ -11,8 +11,8 @@ use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::path::Path;
 
-use quadfmi_orchestrator::variables::Value;
-use quadfmi_orchestrator::{Error, ErrorKind, Result};
+use quadfmi_fmi_import::variables::Value;
+use quadfmi_fmi_import::{Error, ErrorKind, Result};
 
 use crate::csv::{quote, records};
 use crate::factor::{Factor, Levels, Target};
@@ -106,6 +106,18 @@ impl Columns {
     }
 }
 
+impl Columns {
+    /// The number of fields of a row.
+    pub fn width(&self) -> usize {
+        4 + self.factors.len() + self.metrics.len()
+    }
+
+    /// Each factor value as the table writes it.
+    pub(crate) fn parameter_texts(&self, values: &[Value]) -> Vec<String> {
+        self.factors.iter().zip(values).map(|((_, kind), v)| kind.format(v)).collect()
+    }
+}
+
 /// How a case ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
@@ -187,7 +199,7 @@ impl Row {
         Row::from_fields(&parsed.remove(0).1, columns)
     }
 
-    fn from_fields(fields: &[String], columns: &Columns) -> std::result::Result<Row, String> {
+    pub(crate) fn from_fields(fields: &[String], columns: &Columns) -> std::result::Result<Row, String> {
         let (nf, nm) = (columns.factors.len(), columns.metrics.len());
         if fields.len() != 4 + nf + nm {
             return Err(format!("a row has {} fields, not {}", fields.len(), 4 + nf + nm));
@@ -272,11 +284,6 @@ impl Table {
     /// Writes [`Table::to_csv`] to `path`.
     pub fn write_csv(&self, path: &Path) -> Result<()> {
         std::fs::write(path, self.to_csv()).map_err(|e| Error::io(path, "cannot write", e))
-    }
-
-    /// Writes the table as Parquet (see [`crate::parquet`]).
-    pub fn write_parquet(&self, path: &Path) -> Result<()> {
-        std::fs::write(path, crate::parquet::table(self)).map_err(|e| Error::io(path, "cannot write", e))
     }
 
     /// Reads the rows of a CSV written by [`Table::to_csv`] (or appended line by line);

@@ -55,7 +55,7 @@ fn a_segfaulting_case_fails_alone_and_a_hanging_one_times_out() {
     }
     assert_eq!(
         rows[1].parameters,
-        vec![quadfmi_orchestrator::variables::Value::Int(1)],
+        vec![quadfmi_fmi_import::variables::Value::Int(1)],
         "a failed row keeps its parameters"
     );
 }

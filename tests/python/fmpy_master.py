@@ -1,7 +1,7 @@
 """A small co-simulation master over fmpy's FMU2Slave / FMU3Slave, written independently of the
-`quadfmi` orchestrator to check it. It runs the same TOML system files (the subset the closed-loop
+`quadfmi` master to check it. It runs the same TOML system files (the subset the closed-loop
 tests use: `connections`, `record`, `[master]`, `[instances.*]` with `fmu`, `period` and `start`)
-with the timelines the orchestrator documents (`orchestrator/docs/system-file.md`):
+with the timelines the master documents (`system/docs/system-file.md`):
 
 - time is an integer number of base steps; the time of tick k is (start + k * base) in whole
   nanoseconds divided by 1e9, computed afresh;
@@ -126,7 +126,7 @@ class Master:
         self.record_factor = 1 if record_interval is None else to_ns(record_interval) // self.base_ns
         self.workdir = workdir
         self.units: list[Unit] = []
-        for name in sorted(text["instances"]):  # the orchestrator orders instances by name
+        for name in sorted(text["instances"]):  # the master orders instances by name
             inst = text["instances"][name]
             path = (fmus or {}).get(name) or (Path(system).parent / inst["fmu"])
             factor = to_ns(inst["period"]) // self.base_ns

@@ -9,7 +9,7 @@ read. Time accumulates in floating point (t += 0.001). So a slow unit's new outp
 fast ones right after the base step in which it was computed: the reference, stepped from t_k to
 t_k + 20 ms, hands xd(t_k + 20 ms) to the controller at t_k + 1 ms, where the controller (at a
 sample instant, direct feedthrough) recomputes its command with it. The vehicle therefore flies
-the path one controller period minus one base step (19 ms) ahead of the orchestrator's run.
+the path one controller period minus one base step (19 ms) ahead of the quadfmi master's run.
 
 Checks: ecos equals `fmpy_master.py`'s reproduction of that timeline at every base step; and,
 shifted by 19 ms, it equals `quadfmi run` with the default algorithm to within the distance the
@@ -96,7 +96,7 @@ def quadfmi_default(quadfmi_bin, system: Path, tmp: Path) -> np.ndarray:
 
 
 @pytest.mark.parametrize("flavour", FLAVOURS)
-def test_ecos_equals_its_timeline_and_the_orchestrator_shifted(dist, quadfmi_bin, tmp_path, flavour):
+def test_ecos_equals_its_timeline_and_the_master_shifted(dist, quadfmi_bin, tmp_path, flavour):
     system = system_file(dist, flavour, tmp_path)
     header, expected = Master(system, algorithm="ecos", stop=STOP).run()
     ours = np.array(expected)

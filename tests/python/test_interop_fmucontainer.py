@@ -42,7 +42,7 @@ def test_container_flies_the_path_in_fmpy(container, dist):
     assert result["time"][-1] == pytest.approx(30.0, abs=1e-9)
     x = np.stack([result[f"x[{i}]"] for i in (1, 2, 3)], axis=1)
     xd = np.stack([result[f"xd[{i}]"] for i in (1, 2, 3)], axis=1)
-    # Tracking in ideal conditions, as with the orchestrator (max error below 0.1 m) ...
+    # Tracking in ideal conditions, as with the quadfmi master (max error below 0.1 m) ...
     assert np.max(np.linalg.norm(x - xd, axis=1)) < 0.1
     # ... along the whole path: it reaches x = 1 m and ends 6 m up at the last waypoint.
     assert np.max(x[:, 0]) > 0.9

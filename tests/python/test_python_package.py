@@ -29,7 +29,7 @@ CLOSED_LOOP = REPO / "tests" / "systems" / "closed_loop.toml"
 # Every system file shipped: the scenarios (not the study files beside them), the test's
 # closed loop and the master's examples (over the third-party FMUs).
 SHIPPED = sorted(p for p in (REPO / "scenarios").glob("*.toml") if not p.stem.endswith("_study")) + [
-    CLOSED_LOOP, *sorted((REPO / "orchestrator" / "examples").glob("*.toml"))]
+    CLOSED_LOOP, *sorted((REPO / "system" / "examples").glob("*.toml"))]
 MEASURED = ["x_meas", "v_meas", "R_meas", "Omega_meas"]
 CONTROLLER_INPUTS = ["x", "v", "R", "Omega"]
 

@@ -64,7 +64,8 @@ def test_an_exported_closed_loop_runs_in_libcosim_like_quadfmi_jacobi(repo_root,
     with zipfile.ZipFile(ssp) as z:
         assert {"SystemStructure.ssd", "resources/QuadrotorPlant-fmi2.fmu", "resources/ctrl.ssv"} <= set(z.namelist())
         ssd = z.read("SystemStructure.ssd").decode()
-    assert '<ssd:Connector name="v_meas[1]" kind="output"><ssc:Real unit="m/s"/>' in ssd
+    tight = "".join(line.strip() for line in ssd.splitlines())
+    assert '<ssd:Connector name="v_meas[1]" kind="output"><ssc:Real unit="m/s"/>' in tight
 
     # Our own settings (the default algorithm, the record list) come back: the same CSV.
     assert quadfmi_csv(quadfmi_bin, ssp, tmp_path / "ssp.csv") == quadfmi_csv(quadfmi_bin, system, tmp_path / "toml.csv")

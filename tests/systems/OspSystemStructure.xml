@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Plant, geometric controller and reference (FMI 2.0) for libcosim: the closed loop of
      closed_loop.toml, element by element. libcosim's fixed-step algorithm with the plant at 1 ms
-     and the controller and reference at 20 ms is the orchestrator's jacobi algorithm. -->
+     and the controller and reference at 20 ms is the master's jacobi algorithm. -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
     <StartTime>0.0</StartTime>
     <BaseStepSize>0.001</BaseStepSize>

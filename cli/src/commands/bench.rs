@@ -124,7 +124,7 @@ pub fn run(args: &Args) -> CommandResult {
 /// The fleet: `vehicles` closed loops in one system against one in a system of its own, the
 /// best of three runs each. Every vehicle must end where the lone one does, bit for bit.
 fn fleet(args: &Args, vehicles: usize) -> CommandResult {
-    let scratch = quadfmi_orchestrator::import::temp_dir::TempDir::new("quadfmi-fleet")?;
+    let scratch = quadfmi_fmi_import::temp_dir::TempDir::new("quadfmi-fleet")?;
     let best = |n: usize| -> Result<(FleetRun, Duration, Duration), Box<dyn std::error::Error>> {
         let mut runs = Vec::new();
         for _ in 0..3 {

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use quadfmi_orchestrator::system::{is_ssp, SspOptions, System};
+use quadfmi_system::{is_ssp, SspOptions, System};
 
 use super::CommandResult;
 

@@ -4,8 +4,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use quadfmi_orchestrator::import::description::ModelDescription;
-use quadfmi_orchestrator::Fmu;
+use quadfmi_fmi_import::description::ModelDescription;
+use quadfmi_fmi_import::Fmu;
 
 use super::{print_out, CommandResult};
 

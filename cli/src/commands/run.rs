@@ -7,11 +7,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
 
-use quadfmi_orchestrator::isolation::rows::{announce_units, RingObserver};
-use quadfmi_orchestrator::isolation::{Call, Channel, Limits};
-use quadfmi_orchestrator::log::{stderr_sink, LogStatus};
-use quadfmi_orchestrator::system::{is_ssp, BuildOptions, SspOptions, System};
-use quadfmi_orchestrator::{Algorithm, CsvRecorder, Limit, Observer};
+use quadfmi_fmi_import::log::{stderr_sink, LogStatus};
+use quadfmi_isolation::rows::{announce_units, RingObserver};
+use quadfmi_isolation::{Call, Channel, Limits};
+use quadfmi_master::{Algorithm, CsvRecorder, Limit, Observer};
+use quadfmi_system::{is_ssp, BuildOptions, SspOptions, System};
 
 use super::CommandResult;
 use crate::progress::ProgressBar;
@@ -140,7 +140,7 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
     if size.bytes() > LARGE_OUTPUT_BYTES {
         eprintln!("warning: the results in {} will be large: {size}", output.display());
     }
-    let mut results: Box<dyn Observer> = match channel {
+    let results: Box<dyn Observer> = match channel {
         Some(channel) => {
             channel.leave();
             supervised::announce_output(channel, &output)?;
@@ -152,8 +152,9 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
     let show_progress = !args.quiet && std::io::stderr().is_terminal();
     let mut bar = ProgressBar::new(show_progress);
     let mut count = supervised::RowCount::default();
+    let mut results = Noted { inner: results, failed: false };
     let result = {
-        let mut observers: Vec<&mut dyn Observer> = vec![results.as_mut(), &mut count];
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut results, &mut count];
         if show_progress {
             observers.push(&mut bar);
         }
@@ -172,8 +173,44 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         Err(e) if channel.is_some() => Err(Box::new(e)),
         Err(e) => {
             eprintln!("error: {e}");
-            eprintln!("{}", supervised::results_so_far(&output, count.started, count.rows, count.last_time));
+            // Rows handed to a results file that could not be written did not all reach it.
+            if results.failed {
+                eprintln!("results so far: {} is incomplete (writing it failed)", output.display());
+            } else {
+                eprintln!("{}", supervised::results_so_far(&output, count.started, count.rows, count.last_time));
+            }
             Ok(ExitCode::FAILURE)
         }
+    }
+}
+
+/// The results observer, noting whether a call to it failed: the rows counted then did not
+/// all reach the file.
+struct Noted<'a> {
+    inner: Box<dyn Observer + 'a>,
+    failed: bool,
+}
+
+impl Noted<'_> {
+    fn note<T>(&mut self, result: quadfmi_fmi_import::Result<T>) -> quadfmi_fmi_import::Result<T> {
+        self.failed |= result.is_err();
+        result
+    }
+}
+
+impl Observer for Noted<'_> {
+    fn start(&mut self, columns: &quadfmi_master::ColumnNames) -> quadfmi_fmi_import::Result<()> {
+        let result = self.inner.start(columns);
+        self.note(result)
+    }
+
+    fn record(&mut self, time: f64, values: &[f64]) -> quadfmi_fmi_import::Result<()> {
+        let result = self.inner.record(time, values);
+        self.note(result)
+    }
+
+    fn finish(&mut self) -> quadfmi_fmi_import::Result<()> {
+        let result = self.inner.finish();
+        self.note(result)
     }
 }

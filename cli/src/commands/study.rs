@@ -14,8 +14,8 @@ use std::process::ExitCode;
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-use quadfmi_orchestrator::isolation::pool;
-use quadfmi_orchestrator::isolation::supervisor::signal_name;
+use quadfmi_isolation::pool;
+use quadfmi_isolation::supervisor::signal_name;
 use quadfmi_study::selection::{parse_range, parse_shard, shard_from_env};
 use quadfmi_study::{merge_into, run_into, CaseOptions, Cases, Selection, Status, Study, Workers};
 
@@ -117,14 +117,23 @@ pub fn run(args: &Args) -> CommandResult {
     }
     let a = &args.run;
     let path = a.study.clone().expect("required by clap");
-    let study = Study::load(&path)?;
+    let worker = std::env::var_os(pool::CHANNEL_ENV).is_some();
+    let study = match Study::load(&path) {
+        Ok(s) => s,
+        // The run that started this worker loaded the study: a file changed since.
+        Err(e) if worker => {
+            quadfmi_study::run::refuse(&format!("it cannot load the study the run loaded: {e}"))?;
+            return Ok(ExitCode::SUCCESS);
+        }
+        Err(e) => return Err(e.into()),
+    };
     let timeout = a.timeout.map(Duration::from_secs_f64);
     let out = a.out.clone().unwrap_or_else(|| {
         PathBuf::from(format!("{}-results", path.file_stem().unwrap_or_default().to_string_lossy()))
     });
     // A benchmark keeps no series; its workers must not write into a results folder either.
     let options = CaseOptions { timeout, series_dir: (!a.bench).then(|| out.join("series")) };
-    if std::env::var_os(pool::CHANNEL_ENV).is_some() {
+    if worker {
         quadfmi_study::serve(&study, &options)?;
         return Ok(ExitCode::SUCCESS);
     }
@@ -164,6 +173,9 @@ pub fn run(args: &Args) -> CommandResult {
     )?;
     if let Ok(mut b) = bar.lock() {
         b.clear();
+    }
+    for note in &finished.notes {
+        eprintln!("note: {note}");
     }
     let rows = &finished.table.rows;
     let bad = rows.iter().filter(|r| r.status != Status::Ok).count();

@@ -2,7 +2,7 @@
 //! controller model error), with mean, standard deviation and 5/50/95 percentiles of every
 //! index and the number of diverged and failed runs.
 //!
-//! By default the cases run in worker processes (`quadfmi_orchestrator::isolation::pool`): a case
+//! By default the cases run in worker processes (`quadfmi_isolation::pool`): a case
 //! whose FMU crashes or hangs past `--timeout` is a failed case with its message, and the
 //! others finish. `--in-process` runs them in threads of this process instead (a crash then
 //! ends the sweep).
@@ -21,10 +21,11 @@ use quadfmi_experiment::sweep::{
     SweepPlan,
 };
 use quadfmi_experiment::Scenario;
-use quadfmi_orchestrator::isolation::pool::{self, JobEnd, Pool};
-use quadfmi_orchestrator::isolation::rows::announce_units;
-use quadfmi_orchestrator::isolation::supervisor::signal_name;
-use quadfmi_orchestrator::{Observer, System};
+use quadfmi_isolation::pool::{self, JobEnd, Pool};
+use quadfmi_isolation::rows::announce_units;
+use quadfmi_isolation::supervisor::signal_name;
+use quadfmi_master::Observer;
+use quadfmi_system::System;
 
 use super::scenario_args::ScenarioArgs;
 use super::{print_out, CommandResult};

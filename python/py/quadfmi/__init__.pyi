@@ -2,6 +2,7 @@
 
 import os
 from pathlib import Path
+from collections.abc import Mapping
 from typing import Any, Callable
 
 import numpy as np
@@ -21,6 +22,9 @@ class FmuError(QuadfmiError): ...
 class LimitError(QuadfmiError): ...
 
 class Interrupted(KeyboardInterrupt):
+    """Ctrl-C stopped the run (also when a Unit's code heard it; then ``__cause__`` is its
+    KeyboardInterrupt)."""
+
     partial: Result | None
 
 class Result:
@@ -74,7 +78,7 @@ class System:
         name: str,
         fmu: str | os.PathLike[str] | Unit,
         period: float | None = ...,
-        start: dict[str, Any] | None = ...,
+        start: Mapping[str, Any] | None = ...,
     ) -> System: ...
     def set_start(self, path: str, value: Any) -> System: ...
     def connect(self, source: str, target: str, *, factor: float | None = ..., offset: float | None = ...) -> System: ...
@@ -89,7 +93,7 @@ def run(
     *,
     stop: float | None = ...,
     algorithm: str | None = ...,
-    start: dict[str, Any] | None = ...,
+    start: Mapping[str, Any] | None = ...,
     record: str | list[str] | None = ...,
     record_interval: float | None = ...,
     limits: dict[str, float | tuple[float, float]] | None = ...,
@@ -105,15 +109,19 @@ class Simulation:
         *,
         stop: float | None = ...,
         algorithm: str | None = ...,
-        start: dict[str, Any] | None = ...,
+        start: Mapping[str, Any] | None = ...,
         record: str | list[str] | None = ...,
         record_interval: float | None = ...,
         limits: dict[str, float | tuple[float, float]] | None = ...,
     ) -> None: ...
     @property
-    def time(self) -> float: ...
+    def time(self) -> float:
+        """Never waits: from another thread (or a Unit's step) while the simulation advances,
+        the time of the last recorded row."""
     @property
     def stop_time(self) -> float: ...
+    @property
+    def columns(self) -> list[str]: ...
     def advance(self, until: float) -> float: ...
     def get(self, name: str) -> Any: ...
     def set(self, name: str, value: Any) -> None: ...

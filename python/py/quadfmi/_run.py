@@ -5,21 +5,22 @@ from __future__ import annotations
 import os
 import sys
 import time as _time
+from collections.abc import Mapping
 from typing import Any, Callable
 
 import numpy as np
 
 from . import _native
 from ._result import Result
-from ._system import System, flatten
+from ._system import System, check_start, flatten
 
 
 def _system(system: "System | str | os.PathLike") -> System:
     return system if isinstance(system, System) else System.load(system)
 
 
-def _starts(start: dict[str, Any] | None) -> list:
-    return [(path, flatten(value)) for path, value in (start or {}).items()]
+def _starts(start: "Mapping[str, Any] | None") -> list:
+    return [(path, flatten(value, f"start[{path!r}]")) for path, value in check_start(start).items()]
 
 
 def _records(record: "str | list[str] | None") -> list[str] | None:
@@ -77,16 +78,26 @@ def run(system: "System | str | os.PathLike", *, stop: float | None = None, algo
     fails (``e.instance``, ``e.time``, ``e.call``, ``e.log``, and ``e.partial``, the
     :class:`Result` recorded before it), :class:`LimitError` when a value leaves its
     limit (``e.partial`` ends with the row outside it); Ctrl-C raises :class:`Interrupted` (a
-    ``KeyboardInterrupt``) with ``e.partial``.
+    ``KeyboardInterrupt``) with ``e.partial``, also when a :class:`Unit`'s code heard it. An
+    exception a unit raises is the ``__cause__`` of the :class:`FmuError`, unless it is not an
+    ``Exception`` (``SystemExit``, ``GeneratorExit``): that one comes out as itself, with
+    ``e.partial``, once the run has stopped.
+
+    ``start`` is a mapping; each value is a number, bool or str, or a list, tuple or numpy
+    array of them (nested only as a regular matrix, row-major). Anything else (a list of
+    pairs, a ragged nested list, a dict or ``None`` as a value) raises ``TypeError`` or
+    ``ValueError`` naming the key.
     """
+    starts = _starts(start)
     native = _system(system).native()
     bar = _ProgressBar() if progress is True else None
     callback = bar if bar is not None else (progress or None)
     try:
-        (columns, rows), summary = _native.run(native, stop, algorithm, _starts(start), _records(record),
+        (columns, rows), summary = _native.run(native, stop, algorithm, starts, _records(record),
                                                record_interval, _limits(limits), callback)
-    except (_native.QuadfmiError, KeyboardInterrupt) as e:
-        raise _with_partial(e)
+    except BaseException as e:
+        _with_partial(e)
+        raise
     finally:
         if bar is not None:
             bar.close()
@@ -107,37 +118,52 @@ class Simulation:
     happens at that instant, so inputs written then take part in it exactly as a connection's
     values would. Any variable can be read; only inputs that no connection feeds and tunable
     parameters can be written. Advancing allocates nothing per step.
+
+    From several threads: :attr:`time`, :attr:`stop_time` and :attr:`columns` answer at
+    once; any other call made while another thread advances waits (with the GIL released,
+    Ctrl-C heard) until that advance pauses. A :class:`Unit` that calls back into the
+    simulation stepping it (from ``step``, ``start``, ``output`` or ``terminate``) gets a
+    ``RuntimeError`` at once, except for those three.
     """
 
     def __init__(self, system: "System | str | os.PathLike", *, stop: float | None = None,
                  algorithm: str | None = None, start: dict[str, Any] | None = None,
                  record: "str | list[str] | None" = None, record_interval: float | None = None,
                  limits: "dict[str, float | tuple[float, float]] | None" = None):
+        starts = _starts(start)
         native = _system(system).native()
         try:
-            self._sim = _native.NativeSimulation(native, stop, algorithm, _starts(start), _records(record),
+            self._sim = _native.NativeSimulation(native, stop, algorithm, starts, _records(record),
                                                  record_interval, _limits(limits))
-        except (_native.QuadfmiError, KeyboardInterrupt) as e:
-            raise _with_partial(e)
+        except BaseException as e:
+            _with_partial(e)
+            raise
         self.ended = False
         self.terminated_by: str | None = None
 
     @property
     def time(self) -> float:
-        """The time reached."""
+        """The time reached. Never waits: read from another thread (or a :class:`Unit`'s
+        ``step``) while the simulation advances, it is the time of the last recorded row."""
         return self._sim.time
 
     @property
     def stop_time(self) -> float:
         return self._sim.stop_time
 
+    @property
+    def columns(self) -> list[str]:
+        """The recorded column names (without the time)."""
+        return self._sim.columns
+
     def advance(self, until: float) -> float:
         """Runs on to ``until`` (a whole number of base steps; capped at the stop time) and
         returns the time reached. Called again at the stop time, it ends the run."""
         try:
             t, self.ended, self.terminated_by = self._sim.advance(until)
-        except (_native.QuadfmiError, KeyboardInterrupt) as e:
-            raise _with_partial(e)
+        except BaseException as e:
+            _with_partial(e)
+            raise
         return t
 
     def get(self, name: str) -> "float | np.ndarray | Any":
@@ -153,7 +179,7 @@ class Simulation:
         if isinstance(value, np.ndarray) and value.dtype == np.float64:
             self._sim.set(name, np.ascontiguousarray(value).reshape(-1))
         else:
-            self._sim.set(name, flatten(value))
+            self._sim.set(name, flatten(value, f"set({name!r})"))
 
     def result(self) -> Result:
         """The rows recorded so far."""
@@ -163,8 +189,9 @@ class Simulation:
         """Ends the run where it stands and returns its rows."""
         try:
             rows, summary = self._sim.finish()
-        except (_native.QuadfmiError, KeyboardInterrupt) as e:
-            raise _with_partial(e)
+        except BaseException as e:
+            _with_partial(e)
+            raise
         return Result(*rows, summary)
 
     def __enter__(self) -> "Simulation":

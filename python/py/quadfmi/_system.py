@@ -3,25 +3,86 @@ master options, read from a file or built in code, saved as TOML or SSP."""
 
 from __future__ import annotations
 
+import numbers
 import os
 import tomllib
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from . import _native, _toml
 from ._unit import Unit
 
 
-def flatten(value: Any) -> list:
-    """A value as the list of its elements, row-major (numpy arrays, nested lists, scalars)."""
-    if hasattr(value, "tolist"):
-        value = value.tolist()
-    if isinstance(value, (list, tuple)):
-        out: list = []
-        for item in value:
-            out.extend(flatten(item))
-        return out
-    return [value]
+_EXPECTED = ("a number, bool or str, or a list, tuple or numpy array of them "
+             "(nested only as a regular matrix, taken row-major)")
+
+
+def _scalar(value: Any) -> bool:
+    return isinstance(value, (str, numbers.Real))
+
+
+def _described(shape: tuple[int, ...]) -> str:
+    if not shape:
+        return "scalars"
+    if len(shape) == 1:
+        return f"lists of {shape[0]}"
+    return "lists of shape " + "x".join(map(str, shape))
+
+
+_DEEPEST = 32
+
+
+def _elements(value: Any, where: str, depth: int = 0) -> tuple[tuple[int, ...], list]:
+    """The shape and the elements, row-major, of a scalar or a (nested) list or tuple."""
+    if depth > _DEEPEST:
+        raise ValueError(f"{where}: lists nested more than {_DEEPEST} deep; expected {_EXPECTED}")
+    if isinstance(value, np.generic):
+        value = value.item()
+    if _scalar(value):
+        return (), [value]
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind not in "biufUO":
+            raise TypeError(f"{where}: an array of {value.dtype} is not a value; expected {_EXPECTED}")
+        return _elements(value.tolist(), where, depth)
+    if not isinstance(value, (list, tuple)):
+        raise TypeError(f"{where}: {type(value).__name__} {value!r:.80} is not a value; expected {_EXPECTED}")
+    if not value:
+        raise ValueError(f"{where}: an empty list has no value; expected {_EXPECTED}")
+    parts = [_elements(item, where, depth + 1) for item in value]
+    shapes = list(dict.fromkeys(shape for shape, _ in parts))
+    if len(shapes) > 1:
+        kinds = " and ".join(_described(s) for s in shapes)
+        raise ValueError(f"{where}: a ragged nested list (its items are {kinds}); expected {_EXPECTED}")
+    flat = [x for _, elements in parts for x in elements]
+    if len({isinstance(x, str) for x in flat}) > 1:
+        raise TypeError(f"{where}: {value!r:.80} mixes strings with numbers; expected {_EXPECTED}")
+    return (len(value), *shapes[0]), flat
+
+
+def flatten(value: Any, where: str = "value") -> list:
+    """A value as the list of its elements, row-major: a number, bool or str, or a list, tuple
+    or numpy array of them, nested only as a regular matrix. Anything else (a dict, None, a
+    ragged nested list, an empty list) raises TypeError or ValueError naming ``where``."""
+    return _elements(value, where)[1]
+
+
+def check_start(start: Any, where: str = "start") -> dict[str, Any]:
+    """``start`` as a dict of variable name -> value, each value checked (see :func:`flatten`);
+    anything but a mapping with str keys raises TypeError."""
+    if start is None:
+        return {}
+    if not isinstance(start, Mapping):
+        hint = " (for a list of (name, value) pairs, pass dict(pairs))" if isinstance(start, (list, tuple)) else ""
+        raise TypeError(f"{where} must be a mapping of variable name to value, like "
+                        f"{{'plant.m': 1.2, 'plant.x0': [0, 0, -1]}}; got {type(start).__name__}{hint}")
+    for name, value in start.items():
+        if not isinstance(name, str) or not name:
+            raise TypeError(f"{where}: the key {name!r} is not a variable name (a non-empty str like 'plant.m')")
+        flatten(value, f"{where}[{name!r}]")
+    return dict(start)
 
 
 class System:
@@ -109,7 +170,8 @@ class System:
         if name in self.instances or name in self.units:
             raise _native.ConfigError(f"instance '{name}' is defined twice")
         if isinstance(fmu, (str, os.PathLike)):
-            self.instances[name] = {"fmu": os.fspath(fmu), "period": period, "start": dict(start or {})}
+            start = check_start(start, f"start of instance '{name}'")
+            self.instances[name] = {"fmu": os.fspath(fmu), "period": period, "start": start}
         else:
             if period is None:
                 raise _native.ConfigError(f"unit '{name}' written in Python needs a period")
@@ -121,6 +183,7 @@ class System:
     def set_start(self, path: str, value: Any) -> "System":
         """Gives ``instance.variable`` a start value (a list or array for a vector)."""
         self._editable()
+        flatten(value, f"set_start({path!r})")
         instance, _, variable = path.partition(".")
         if instance not in self.instances:
             raise _native.ConfigError(f"unknown instance '{instance}' in '{path}'")

@@ -26,6 +26,13 @@ class Unit:
     Connect it like any instance: ``system.add("ctrl", MyController(), period=0.02)``, then
     ``system.connect("plant.x", "ctrl.x")``. Each call crosses from the master into Python
     (see the package README for what that costs).
+
+    An exception raised in these methods ends the run with a :class:`quadfmi.FmuError` whose
+    ``__cause__`` it is; ``KeyboardInterrupt`` (Ctrl-C) ends it with
+    :class:`quadfmi.Interrupted`, and ``SystemExit``, ``GeneratorExit`` or any other exception
+    that is not an ``Exception`` comes out of the run as itself. The methods may run other
+    systems, but not call back into the :class:`quadfmi.Simulation` that is stepping the unit
+    (a ``RuntimeError``), except to read its ``time``, ``stop_time`` and ``columns``.
     """
 
     inputs: dict[str, Any] = {}

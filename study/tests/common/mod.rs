@@ -49,7 +49,14 @@ pub const WORKER: &str = "STUDY_TEST_WORKER";
 /// Serves the study named by [`WORKER`], if set (called by a test named `worker_role`).
 pub fn serve_if_worker() {
     let Ok(path) = std::env::var(WORKER) else { return };
-    let study = quadfmi_study::Study::load(Path::new(&path)).unwrap();
+    // As `quadfmi study` does: a worker that cannot load what its run loaded refuses.
+    let study = match quadfmi_study::Study::load(Path::new(&path)) {
+        Ok(s) => s,
+        Err(e) => {
+            quadfmi_study::run::refuse(&format!("it cannot load the study the run loaded: {e}")).unwrap();
+            std::process::exit(0);
+        }
+    };
     let timeout =
         std::env::var("STUDY_TEST_TIMEOUT").ok().map(|s| std::time::Duration::from_secs_f64(s.parse().unwrap()));
     quadfmi_study::serve(&study, &quadfmi_study::CaseOptions { timeout, series_dir: None }).unwrap();

@@ -1,0 +1,25 @@
+//! Integration tests of import, execution and systems together, one module per topic.
+
+mod mock_slave;
+mod util;
+
+mod config_errors;
+mod csv_signals;
+mod fmu_errors;
+mod fmu_sharing;
+mod hostile_fmus;
+mod import;
+mod limits;
+mod linear_setup;
+mod multirate;
+mod no_alloc;
+mod output_size;
+mod reference_fmus;
+mod ssp;
+mod ssp_export;
+mod ssp_hostile;
+mod stepwise;
+mod unique_names;
+
+#[global_allocator]
+static ALLOCATOR: quadfmi_counting_allocator::CountingAllocator = quadfmi_counting_allocator::CountingAllocator;
