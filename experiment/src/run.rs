@@ -84,7 +84,13 @@ pub fn record_with(
     options: &RunOptions,
     watch: Option<Arc<Channel>>,
 ) -> (Record, Option<quadfmi_fmi_import::Error>) {
-    let build = BuildOptions { stop: options.stop, starts: options.starts.clone(), watch, ..BuildOptions::default() };
+    let build = BuildOptions {
+        stop: options.stop,
+        starts: options.starts.clone(),
+        watch,
+        threads: Some(1),
+        ..BuildOptions::default()
+    };
     let mut record = Record::default();
     let result = system.instantiate(&build).and_then(|execution| {
         let mut observers: [&mut dyn Observer; 1] = [&mut record];

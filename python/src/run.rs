@@ -45,6 +45,8 @@ impl Overrides {
                 .map(|(path, range)| Ok((path.clone(), limit_of(path, range)?)))
                 .collect::<PyResult<_>>()?,
             log_sink: Some(stderr_sink(LogStatus::Warning)),
+            // One thread: a unit written in Python needs the interpreter, which the caller holds.
+            threads: Some(1),
             ..BuildOptions::default()
         };
         Ok(Overrides { options })

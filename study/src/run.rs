@@ -104,7 +104,13 @@ impl Study {
             Ok(c) => c,
             Err(e) => return Row::failed(index, Vec::new(), Status::Failed, e.to_string(), None),
         };
-        let build = BuildOptions { stop: self.stop(), starts: case.starts.clone(), watch, ..BuildOptions::default() };
+        let build = BuildOptions {
+            stop: self.stop(),
+            starts: case.starts.clone(),
+            watch,
+            threads: Some(1),
+            ..BuildOptions::default()
+        };
         let mut record = Record::default();
         let mut deadline = Deadline { at: options.timeout.map(|t| started + t), hit: false };
         let series = match (&options.series_dir, self.keeps_series(index)) {

@@ -63,6 +63,7 @@ pub(crate) struct RawMaster {
     pub(crate) algorithm: Option<Spanned<String>>,
     pub(crate) record_interval: Option<Spanned<f64>>,
     pub(crate) tolerance: Option<Spanned<f64>>,
+    pub(crate) threads: Option<Spanned<i64>>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -47,7 +47,13 @@ pub struct BuildOptions {
     /// Note every call into a unit in this channel's breadcrumb (a supervised run, see
     /// [`quadfmi_isolation`]); units are numbered in the order of [`Execution::unit_names`].
     pub watch: Option<Arc<Channel>>,
+    /// Step the system's independent parts on this many threads instead of the file's
+    /// `threads` (default: one per core). A supervised run (`watch`) uses one.
+    pub threads: Option<usize>,
 }
+
+/// The most threads a system file may ask for.
+const MAX_THREADS: i64 = 4096;
 
 /// A unit that is not an FMU (one written in Python, say), joining a system beside its FMU
 /// instances: its description names its variables, and each execution gets a fresh instance.
@@ -253,10 +259,11 @@ impl System {
             true => self.validated.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take(),
             false => None,
         };
-        let b = match validated {
+        let mut b = match validated {
             Some(b) => self.fill(b, options)?,
             None => self.builder(options, false)?,
         };
+        b.set_threads(self.threads(options));
         b.build().map_err(|e| self.build_error(e, options))
     }
 
@@ -326,7 +333,25 @@ impl System {
     /// names the line of its key rather than the table's: start, stop (if the file's is used)
     /// and record_interval, each alone, then stop against start and record_interval against
     /// the base step (whose own errors name its line when the execution reads it).
+    /// The threads a run of `options` steps on: the option's, else the file's, else one per
+    /// core; one for a supervised run, whose breadcrumb notes one call at a time.
+    fn threads(&self, options: &BuildOptions) -> usize {
+        if options.watch.is_some() {
+            return 1;
+        }
+        let file = self.raw.master.as_ref().and_then(|m| m.get_ref().threads.as_ref()).map(|t| *t.get_ref() as usize);
+        options.threads.or(file).unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())).max(1)
+    }
+
     fn check_master_times(&self, master: &RawMaster, file_stop: bool, base_step: f64) -> Result<()> {
+        if let Some(t) = &master.threads {
+            if !(1..=MAX_THREADS).contains(t.get_ref()) {
+                return self.err(
+                    t.span(),
+                    format!("threads = {} must be a whole number from 1 to {MAX_THREADS}", t.get_ref()),
+                );
+            }
+        }
         let ns = |key: &Option<Spanned<f64>>, what: &str| -> Result<Option<(f64, i64, std::ops::Range<usize>)>> {
             match key {
                 None => Ok(None),

@@ -44,6 +44,10 @@ pub struct Args {
     /// Stop time in seconds, overriding the system file.
     #[arg(long)]
     stop: Option<f64>,
+    /// Threads to step the system's independent parts on, overriding the file's `threads`
+    /// (default: one per core; results do not depend on it). A supervised run uses one.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=4096))]
+    threads: Option<u32>,
     /// End the run with an error at the first recorded row where a variable is outside a range:
     /// `PATH=BOUND` for [-BOUND, BOUND], `PATH=MIN,MAX` otherwise; in place of the file's limit on PATH.
     #[arg(long = "limit", value_name = "PATH=RANGE", value_parser = parse_limit)]
@@ -133,6 +137,7 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         log_sink: Some(stderr_sink(if args.verbose { LogStatus::Ok } else { LogStatus::Warning })),
         debug_logging: args.verbose,
         watch: channel.cloned(),
+        threads: args.threads.map(|n| n as usize),
         ..BuildOptions::default()
     };
     let execution = system.instantiate(&options)?;

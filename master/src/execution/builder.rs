@@ -5,6 +5,7 @@
 use std::collections::{BTreeSet, HashMap};
 use std::sync::Arc;
 
+use super::components::Components;
 use super::layout::{merge_links, ty_of, Columns, Link, Place, Ports, Slot};
 use super::limit::{ElementLimit, Limit};
 use super::member::{Instance, Member};
@@ -43,6 +44,10 @@ pub struct ExecutionBuilder {
     /// The layout of the last [`ExecutionBuilder::validate_and_keep`], until anything but an
     /// instance changes: a build after validation reuses it rather than laying out twice.
     validated: Option<Layout>,
+    /// Threads to step the run's connected components on.
+    threads: usize,
+    /// Whether connected components are stepped apart (else the whole run tick by tick).
+    apart: bool,
 }
 
 /// What the algorithm of a run decides, each part monomorphised for it: how the builder lays
@@ -115,7 +120,22 @@ impl ExecutionBuilder {
             limits: Vec::new(),
             clock: Clock { start_ns, base_ns },
             validated: None,
+            threads: 1,
+            apart: true,
         })
+    }
+
+    /// Steps the run's connected components on `threads` threads (1, the default: on the
+    /// calling thread). Results do not depend on it.
+    pub fn set_threads(&mut self, threads: usize) {
+        self.threads = threads.max(1);
+    }
+
+    /// Whether the run's connected components are stepped apart, each many ticks at a time
+    /// (the default), or the whole run tick by tick, every unit visited at every tick. Results
+    /// do not depend on it; the second is kept to show that they do not.
+    pub fn step_components_apart(&mut self, apart: bool) {
+        self.apart = apart;
     }
 
     /// The decimation factor of `period`: an error if it is not a positive multiple of the base step.
@@ -436,7 +456,7 @@ impl ExecutionBuilder {
                 sources_read: !links_in.is_empty(),
             })
             .collect();
-        Ok(Execution {
+        let mut execution = Execution {
             timing: self.timing,
             loops: self.scheme.loops,
             clock: self.clock,
@@ -458,7 +478,12 @@ impl ExecutionBuilder {
             column_names: self.recording.column_names,
             connected,
             stage: Stage::Built,
-        })
+            components: None,
+        };
+        if self.apart {
+            execution.components = Components::of(&execution, self.threads);
+        }
+        Ok(execution)
     }
 
     /// The tick of the stop time, checked: after the start, a whole number of base steps, not

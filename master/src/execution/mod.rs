@@ -17,7 +17,9 @@
 //!   stay in.
 
 mod access;
+mod apart;
 mod builder;
+mod components;
 mod layout;
 mod limit;
 mod member;

@@ -9,6 +9,7 @@
 use std::collections::BTreeSet;
 use std::time::Instant;
 
+use super::components::Components;
 use super::layout::{get_all, set_all, transfer, Columns, Link, Part, Ports};
 use super::limit::ElementLimit;
 use super::output_size::OutputSize;
@@ -50,6 +51,8 @@ pub struct Execution {
     /// The input elements fed by a connection, as (unit, variable, element).
     pub(super) connected: BTreeSet<(usize, usize, usize)>,
     pub(super) stage: Stage,
+    /// Its connected components, if it has more than one: each is then stepped apart.
+    pub(super) components: Option<Components>,
 }
 
 /// The initialisation and the loop of a run's algorithm, each monomorphised for it: picked
@@ -102,6 +105,8 @@ pub(super) struct Ended {
     pub(super) end_time: f64,
     pub(super) rows: u64,
     pub(super) terminated_by: Option<(String, f64)>,
+    /// The tick of the last steps: the one at which a unit asked to end the run, or the stop tick.
+    pub(super) tick: u64,
     pub(super) wall: Instant,
 }
 
@@ -218,7 +223,11 @@ impl Execution {
             Stage::Failed(_) => return Err(Error::new(ErrorKind::Usage, "the run failed and cannot go on")),
         };
         self.stage = Stage::Failed(cursor.t);
-        let result = (self.loops.run)(self, &mut cursor, target, observers);
+        let result = if self.components.is_some() {
+            self.run_apart(&mut cursor, target, observers)
+        } else {
+            (self.loops.run)(self, &mut cursor, target, observers)
+        };
         let ended = result.inspect_err(|e| {
             if let Some(t) = e.time() {
                 self.stage = Stage::Failed(t);
@@ -274,7 +283,7 @@ impl Execution {
         result?;
         let ended = match std::mem::take(&mut self.stage) {
             Stage::Ended(e) => e,
-            Stage::Running(c) => Ended { end_time: c.t, rows: c.rows, terminated_by: None, wall: c.wall },
+            Stage::Running(c) => Ended { end_time: c.t, rows: c.rows, terminated_by: None, tick: c.k, wall: c.wall },
             Stage::Built | Stage::Failed(_) => return Err(Error::new(ErrorKind::Usage, "the run has not started")),
         };
         let end_time = ended.end_time;
@@ -339,6 +348,17 @@ impl Execution {
             unit.sources_read = false;
             unit.inputs_changed |= transfer(&self.links[u], &self.outputs, &mut self.inputs[u], None);
         }
+    }
+
+    /// The last row of a run a unit ended early at `reached`, after the steps at tick
+    /// `stepped`: the outputs of the units that stepped then are read first.
+    pub(super) fn end_row(&mut self, stepped: u64, reached: f64, observers: &mut [&mut dyn Observer]) -> Result<()> {
+        for v in 0..self.units.len() {
+            if self.units[v].next_due == stepped + self.units[v].factor {
+                self.read_outputs(v, Part::All, reached)?;
+            }
+        }
+        self.record(reached, observers)
     }
 
     pub(super) fn record(&mut self, t: f64, observers: &mut [&mut dyn Observer]) -> Result<()> {

@@ -183,17 +183,11 @@ impl Execution {
             }
             if let Some((u, reached)) = ended_by {
                 // Keep the values the units reached: read the outputs of those that stepped.
-                let stepped = k - 1;
-                for v in 0..self.units.len() {
-                    if self.units[v].next_due == stepped + self.units[v].factor {
-                        self.read_outputs(v, Part::All, reached)?;
-                    }
-                }
-                self.record(reached, observers)?;
+                self.end_row(k - 1, reached, observers)?;
                 let terminated_by = Some((self.name(u), reached));
-                return Ok(Some(Ended { end_time: reached, rows: rows + 1, terminated_by, wall }));
+                return Ok(Some(Ended { end_time: reached, rows: rows + 1, terminated_by, tick: k - 1, wall }));
             }
         }
-        Ok(Some(Ended { end_time: self.clock.time(n), rows, terminated_by: None, wall }))
+        Ok(Some(Ended { end_time: self.clock.time(n), rows, terminated_by: None, tick: n, wall }))
     }
 }

@@ -83,6 +83,11 @@ impl EventTicks {
         EventTicks { periods: periods.into_iter().collect(), every_tick }
     }
 
+    /// The first event tick at or after `k`.
+    pub(super) fn first_from(&self, k: u64) -> u64 {
+        self.periods.iter().map(|&p| k.div_ceil(p) * p).min().unwrap_or(k)
+    }
+
     /// The first event tick after `k`.
     pub(super) fn next_after(&self, k: u64) -> u64 {
         self.periods.iter().map(|&p| (k / p + 1) * p).min().unwrap_or(k + 1)

@@ -3,6 +3,7 @@
 mod mock_slave;
 mod util;
 
+mod components;
 mod config_errors;
 mod csv_signals;
 mod fmu_errors;

@@ -262,8 +262,11 @@ fn between_events_the_fast_unit_only_steps() {
 fn a_unit_ending_the_run_between_events_ends_it_where_it_stopped() {
     // The plant asks to end the run with the step reaching tick 6, between the controller's
     // samples at 4 and 8. Alone or beside a second every-tick unit (which steps up to the
-    // same tick), it ends the run at tick 6 with the values reached there recorded.
-    for with_second_fast_unit in [false, true] {
+    // same tick), it ends the run at tick 6 with the values reached there recorded. The
+    // second unit is a component of its own: stepped apart from the plant's, it has stepped
+    // on to the end of its stretch (the stop, here) when the plant asks; tick by tick, it
+    // stops at the same tick.
+    for (with_second_fast_unit, apart) in [(false, true), (true, false), (true, true)] {
         let t = Timing { start: 0.0, stop: 10.0 * H, base_step: H, record_interval: Some(5.0 * H), tolerance: None };
         let mut b = ExecutionBuilder::new(t, Algorithm::Default).expect("builder");
         b.add_slave(Box::new(plant().ending_the_run_at(tk(6)).without_call_log()), H).expect("plant");
@@ -274,6 +277,7 @@ fn a_unit_ending_the_run_between_events_ends_it_where_it_stopped() {
         b.connect("plant.y", "ctrl.x").expect("connect");
         b.connect("ctrl.u", "plant.u").expect("connect");
         b.record("plant.y").expect("record");
+        b.step_components_apart(apart);
         let mut memory = MemoryObserver::default();
         let summary = {
             let mut observers: [&mut dyn Observer; 1] = [&mut memory];
@@ -282,7 +286,11 @@ fn a_unit_ending_the_run_between_events_ends_it_where_it_stopped() {
         assert_eq!(summary.terminated_by, Some(("plant".to_string(), tk(6))));
         assert_eq!(summary.end_time, tk(6));
         let steps: Vec<u64> = summary.units.iter().map(|u| u.steps).collect();
-        let expected: &[u64] = if with_second_fast_unit { &[6, 2, 6] } else { &[6, 2] };
+        let expected: &[u64] = match (with_second_fast_unit, apart) {
+            (false, _) => &[6, 2],
+            (true, false) => &[6, 2, 6],
+            (true, true) => &[6, 2, 10],
+        };
         assert_eq!(steps, expected);
         assert_eq!(memory.times, [0.0, tk(5), tk(6)]);
         // x' = -K x held per sample: x(6h) = x(4h) (1 - 2hK).

@@ -1,0 +1,298 @@
+//! A run of several components (see `components.rs`), each stepped on its own for a stretch
+//! of ticks at a time, on a pool of threads: every component runs its own loop (the loop of
+//! the whole run, over its units) from the tick reached to the end of the stretch, recording
+//! its rows into a buffer; then the rows are joined in time order, pushed to the observers
+//! and the limits checked, as the whole run would at each row.
+//!
+//! Results are those of the whole run stepped tick by tick, bit for bit: no value passes
+//! between components, and each unit gets the same calls with the same values. How a run
+//! ends keeps its meaning too: the first failure in time (a unit's error, an observer's or a
+//! limit's) ends it with every row before it kept; a unit asking to end the run ends it at
+//! the tick it asked, the last row at the time it reached. Only then may another component
+//! have stepped further, up to the end of the stretch (its values in that last row are those
+//! of the tick it reached).
+
+use std::panic::{self, AssertUnwindSafe};
+use std::sync::Mutex;
+
+use super::components::Components;
+use super::run::{Cursor, Ended, Execution};
+use crate::column_names::ColumnNames;
+use crate::observer::Observer;
+use quadfmi_fmi_import::error::{Error, Result};
+
+/// Ticks a component steps at a time, at least (rounded up to whole record intervals): long
+/// enough that its units' state is loaded into cache once per stretch, short enough that the
+/// rows buffered meanwhile stay small.
+const STRETCH_TICKS: u64 = 200;
+
+/// The rows one component recorded in a stretch.
+#[derive(Debug, Default)]
+struct Rows {
+    times: Vec<f64>,
+    values: Vec<f64>,
+    width: usize,
+}
+
+impl Rows {
+    fn len(&self) -> usize {
+        self.times.len()
+    }
+
+    fn row(&self, r: usize) -> &[f64] {
+        &self.values[r * self.width..(r + 1) * self.width]
+    }
+
+    fn clear(&mut self) {
+        self.times.clear();
+        self.values.clear();
+    }
+}
+
+impl Observer for Rows {
+    fn start(&mut self, _: &ColumnNames) -> Result<()> {
+        Ok(())
+    }
+
+    fn record(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.times.push(time);
+        self.values.extend_from_slice(values);
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Where the whole row's values and the limited values are in the components' rows.
+struct Maps<'a> {
+    row_map: &'a [(usize, usize)],
+    limit_map: &'a [(usize, usize)],
+}
+
+/// One component in a stretch: where it stands, what it recorded and how its loop returned.
+struct Stretch<'a> {
+    part: &'a mut Execution,
+    cursor: Cursor,
+    rows: Rows,
+    outcome: Result<Option<Ended>>,
+    pinned: bool,
+}
+
+impl Stretch<'_> {
+    fn run(&mut self, to: u64) {
+        self.rows.clear();
+        let run = self.part.loops.run;
+        let (part, cursor, rows) = (&mut *self.part, &mut self.cursor, &mut self.rows);
+        self.outcome = run(part, cursor, to, &mut [rows]);
+    }
+}
+
+impl Execution {
+    /// The loop of a run of several components, from `cursor` to tick `target`: what the
+    /// loop of the whole run returns.
+    pub(super) fn run_apart(
+        &mut self,
+        cursor: &mut Cursor,
+        target: u64,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<Option<Ended>> {
+        let Some(mut components) = self.components.take() else {
+            return (self.loops.run)(self, cursor, target, observers);
+        };
+        components.take_units(self);
+        let result =
+            panic::catch_unwind(AssertUnwindSafe(|| self.stretches(&mut components, cursor, target, observers)));
+        components.give_units(self);
+        self.components = Some(components);
+        match result {
+            Ok(r) => r,
+            Err(payload) => panic::resume_unwind(payload),
+        }
+    }
+
+    fn stretches(
+        &mut self,
+        c: &mut Components,
+        cursor: &mut Cursor,
+        target: u64,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<Option<Ended>> {
+        let n = self.stop_tick;
+        let stretch = STRETCH_TICKS.div_ceil(self.record_factor) * self.record_factor;
+        let Components { parts, members, row_map, limit_map, pinned, threads, .. } = c;
+        let c = Maps { row_map, limit_map };
+        let mut stretches: Vec<Stretch> = parts
+            .iter_mut()
+            .zip(pinned.iter().copied())
+            .map(|(part, pinned)| {
+                let width = part.row.len();
+                let cursor = Cursor {
+                    next_event: part.events.first_from(cursor.k).min(n),
+                    progress_every: n.max(1),
+                    next_progress: n,
+                    ..*cursor
+                };
+                Stretch { part, cursor, rows: Rows { width, ..Rows::default() }, outcome: Ok(None), pinned }
+            })
+            .collect();
+        let mut k = cursor.k;
+        let mut rows = cursor.rows;
+        loop {
+            if k == target {
+                let first = &stretches[0].cursor;
+                *cursor = Cursor {
+                    k,
+                    t: self.clock.time(k),
+                    rows,
+                    next_row: first.next_row,
+                    next_event: self.events.first_from(k).min(n),
+                    next_progress: cursor.next_progress.max(k.min(n)),
+                    ..*cursor
+                };
+                return Ok(None);
+            }
+            let to = target.min((k / stretch + 1) * stretch);
+            run_all(&mut stretches, to, *threads);
+            // The first failure in time, by the rows recorded before it (an error in an
+            // exchange comes before a step's at the same tick), then by unit.
+            let failed = stretches
+                .iter()
+                .enumerate()
+                .filter_map(|(i, s)| s.outcome.as_ref().err().map(|e| (i, s, e)))
+                .min_by(|(_, a, ea), (_, b, eb)| {
+                    let at = |e: &Error, s: &Stretch| e.time().unwrap_or(s.cursor.t);
+                    at(ea, a).total_cmp(&at(eb, b)).then(a.rows.len().cmp(&b.rows.len()))
+                })
+                .map(|(i, s, _)| (i, s.rows.len()));
+            // The first unit to ask to end the run, by the tick it asked at, then by unit.
+            let ended_early = stretches
+                .iter()
+                .enumerate()
+                .filter_map(|(i, s)| match &s.outcome {
+                    Ok(Some(e)) => e.terminated_by.as_ref().map(|(name, _)| {
+                        let u = s.part.units.iter().position(|u| u.slave.name() == name).unwrap_or(0);
+                        (i, e.tick, members[i][u])
+                    }),
+                    _ => None,
+                })
+                .min_by_key(|&(_, tick, unit)| (tick, unit))
+                .map(|(i, tick, _)| (i, tick));
+            let error_first = |i: usize, s: &[Stretch]| {
+                let time = s[i].outcome.as_ref().err().and_then(Error::time);
+                ended_early.is_none_or(|(_, tick)| time.is_none_or(|t| t <= self.clock.time(tick)))
+            };
+            if let Some((i, kept)) = failed.filter(|&(i, _)| error_first(i, &stretches)) {
+                let kept = stretches.iter().map(|s| s.rows.len()).fold(kept, usize::min);
+                self.join_rows(&c, &stretches, 0..kept, observers)?;
+                let error = std::mem::replace(&mut stretches[i].outcome, Ok(None));
+                return error.map(|_| None);
+            }
+            if let Some((i, tick)) = ended_early {
+                let ended = std::mem::replace(&mut stretches[i].outcome, Ok(None))?.expect("ended early");
+                let regular = stretches[i].rows.len() - 1;
+                self.join_rows(&c, &stretches, 0..regular, observers)?;
+                // The last row: the others' values after their step at that tick (or, those
+                // that stepped further in the stretch, at the tick they reached).
+                for (p, s) in stretches.iter_mut().enumerate() {
+                    let stepped = match &s.outcome {
+                        _ if p == i => continue,
+                        Ok(Some(_)) => continue,
+                        Ok(None) => s.cursor.k - 1,
+                        Err(_) => tick,
+                    };
+                    s.rows.clear();
+                    s.part.end_row(stepped, ended.end_time, &mut [&mut s.rows])?;
+                }
+                let last: Vec<usize> = stretches.iter().map(|s| s.rows.len() - 1).collect();
+                self.join_row(&c, &stretches, |p| last[p], ended.end_time, observers)?;
+                return Ok(Some(Ended { rows: rows + regular as u64 + 1, ..ended }));
+            }
+            let count = stretches[0].rows.len();
+            self.join_rows(&c, &stretches, 0..count, observers)?;
+            rows += count as u64;
+            k = to.min(n + 1);
+            for o in observers.iter_mut() {
+                o.progress(k.min(n), n);
+            }
+            if k > n {
+                let wall = cursor.wall;
+                return Ok(Some(Ended { end_time: self.clock.time(n), rows, terminated_by: None, tick: n, wall }));
+            }
+        }
+    }
+
+    /// Pushes rows `range` of every component's stretch, joined, to the observers, checking
+    /// the limits at each.
+    fn join_rows(
+        &mut self,
+        c: &Maps,
+        stretches: &[Stretch],
+        range: std::ops::Range<usize>,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<()> {
+        // Every stretch holds these rows (one that failed, those before its failure).
+        let end = stretches.iter().map(|s| s.rows.len()).fold(range.end, usize::min);
+        for r in range.start..end {
+            let t = stretches[0].rows.times[r];
+            self.join_row(c, stretches, |_| r, t, observers)?;
+        }
+        Ok(())
+    }
+
+    /// Pushes one joined row at time `t` (row `which(component)` of each stretch).
+    fn join_row(
+        &mut self,
+        c: &Maps,
+        stretches: &[Stretch],
+        which: impl Fn(usize) -> usize,
+        t: f64,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<()> {
+        let rows: Vec<&[f64]> = stretches.iter().enumerate().map(|(p, s)| s.rows.row(which(p))).collect();
+        for (v, &(p, at)) in self.row.iter_mut().zip(c.row_map) {
+            *v = rows[p][at];
+        }
+        for o in observers.iter_mut() {
+            o.record(t, &self.row)?;
+        }
+        for (l, &(p, at)) in self.limits.iter().zip(c.limit_map) {
+            l.check(rows[p][at], t)?;
+        }
+        Ok(())
+    }
+}
+
+/// Runs every stretch to tick `to`: those pinned to the calling thread on it, the others
+/// taken one by one by `threads` threads (the calling one among them). Every thread has
+/// ended when this returns; a panic in one is raised again here.
+fn run_all(stretches: &mut [Stretch], to: u64, threads: usize) {
+    let (pinned, free): (Vec<&mut Stretch>, Vec<&mut Stretch>) = stretches.iter_mut().partition(|s| s.pinned);
+    if threads <= 1 || free.len() < 2 {
+        pinned.into_iter().chain(free).for_each(|s| s.run(to));
+        return;
+    }
+    let queue = Mutex::new(free.into_iter());
+    let take = || queue.lock().unwrap_or_else(|e| e.into_inner()).next();
+    std::thread::scope(|scope| {
+        let workers: Vec<_> = (1..threads)
+            .map(|_| {
+                scope.spawn(|| {
+                    while let Some(s) = take() {
+                        s.run(to);
+                    }
+                })
+            })
+            .collect();
+        pinned.into_iter().for_each(|s| s.run(to));
+        while let Some(s) = take() {
+            s.run(to);
+        }
+        for w in workers {
+            if let Err(payload) = w.join() {
+                panic::resume_unwind(payload);
+            }
+        }
+    });
+}
