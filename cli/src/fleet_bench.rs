@@ -90,19 +90,42 @@ pub struct FleetRun {
     pub summary: RunSummary,
 }
 
+/// How a fleet is stepped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Stepping {
+    /// Threads to step the vehicles on.
+    pub threads: usize,
+    /// The whole system tick by tick (every unit visited at every tick) rather than each
+    /// vehicle apart.
+    pub tick_by_tick: bool,
+}
+
+impl Stepping {
+    /// Each vehicle apart, on `threads` threads.
+    pub fn apart(threads: usize) -> Stepping {
+        Stepping { threads, tick_by_tick: false }
+    }
+}
+
 /// Flies `vehicles` closed loops at once, the system file written to `scratch`.
 pub fn fly_fleet(
     dir: &Path,
     version: FmiVersion,
     vehicles: usize,
     scratch: &Path,
+    stepping: Stepping,
 ) -> quadfmi_fmi_import::Result<FleetRun> {
     let path: PathBuf = scratch.join(format!("fleet-{vehicles}-fmi{}.toml", version.major()));
     let text = fleet_system(&std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf()), version, vehicles);
     let memory_before = resident_memory();
     let started = Instant::now();
     let system = System::parse(&path, text)?;
-    let execution = system.instantiate(&BuildOptions::default())?;
+    let options = BuildOptions {
+        threads: Some(stepping.threads),
+        tick_by_tick: stepping.tick_by_tick,
+        ..BuildOptions::default()
+    };
+    let execution = system.instantiate(&options)?;
     let set_up = started.elapsed();
     let set_up_memory = resident_memory().zip(memory_before).map_or(0, |(after, before)| after.saturating_sub(before));
     let mut last = LastRow::default();

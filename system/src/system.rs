@@ -50,6 +50,9 @@ pub struct BuildOptions {
     /// Step the system's independent parts on this many threads instead of the file's
     /// `threads` (default: one per core). A supervised run (`watch`) uses one.
     pub threads: Option<usize>,
+    /// Step the whole system tick by tick, every unit visited at every tick, rather than its
+    /// independent parts apart (the same results; for comparing the two).
+    pub tick_by_tick: bool,
 }
 
 /// The most threads a system file may ask for.
@@ -264,6 +267,7 @@ impl System {
             None => self.builder(options, false)?,
         };
         b.set_threads(self.threads(options));
+        b.step_components_apart(!options.tick_by_tick);
         b.build().map_err(|e| self.build_error(e, options))
     }
 

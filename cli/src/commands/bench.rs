@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Duration;
 
-use quadfmi::fleet_bench::{self, FleetRun};
+use quadfmi::fleet_bench::{self, FleetRun, Stepping};
 use quadfmi::flight_bench::{self, FlightFmus, FmiVersion, Rows, Stats};
 
 use super::CommandResult;
@@ -25,7 +25,10 @@ Examples:
   quadfmi bench --check               also require both trajectories to agree to 1e-9
   quadfmi bench --sweep               also time 8 flights on 1 and on 2 threads
   quadfmi bench --fleet               also 64 closed loops in one system (192 instances):
-                                      set-up per instance, cost per vehicle-second")]
+                                      set-up per instance, cost per vehicle-second
+  quadfmi bench --fleet 64,1024 --repeat 3
+                                      fleets of 64 and 1024 on one thread, each vehicle
+                                      apart and tick by tick, and 64 on 2 threads")]
 pub struct Args {
     /// Folder with the packed FMUs (`quadfmi-fmu-package` output).
     #[arg(long, default_value = "dist")]
@@ -49,9 +52,13 @@ pub struct Args {
     #[arg(long, default_value_t = 8)]
     sweep_runs: usize,
     /// Also fly this many closed loops in one system (set-up and cost per vehicle-second
-    /// against one closed loop in a system of its own).
-    #[arg(long, num_args = 0..=1, default_missing_value = "64", value_parser = clap::value_parser!(u32).range(2..))]
-    fleet: Option<u32>,
+    /// against one closed loop in a system of its own, on one thread, each vehicle apart and
+    /// the whole system tick by tick); several sizes are separated by commas.
+    #[arg(long, num_args = 0..=1, value_delimiter = ',', default_missing_value = "64", value_parser = clap::value_parser!(u32).range(2..))]
+    fleet: Vec<u32>,
+    /// Also fly the first fleet on this many threads against one.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    fleet_threads: u32,
 }
 
 fn line(label: &str, s: &Stats) {
@@ -115,65 +122,90 @@ pub fn run(args: &Args) -> CommandResult {
             best[0].as_secs_f64() / best[1].as_secs_f64()
         );
     }
-    if let Some(vehicles) = args.fleet {
-        return fleet(args, vehicles as usize);
+    if !args.fleet.is_empty() {
+        return fleet(args);
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// The fleet: `vehicles` closed loops in one system against one in a system of its own, the
-/// best of three runs each. Every vehicle must end where the lone one does, bit for bit.
-fn fleet(args: &Args, vehicles: usize) -> CommandResult {
+/// The fleets: each against one closed loop in a system of its own, the best of
+/// `--repeat` runs each (3 at most), on one thread, each vehicle apart and the whole system
+/// tick by tick; then the first on `--fleet-threads` threads against one. Every vehicle must
+/// end where the lone one does, bit for bit.
+fn fleet(args: &Args) -> CommandResult {
     let scratch = quadfmi_fmi_import::temp_dir::TempDir::new("quadfmi-fleet")?;
-    let best = |n: usize| -> Result<(FleetRun, Duration, Duration), Box<dyn std::error::Error>> {
+    let repeat = args.repeat.clamp(1, 3);
+    let best = |n: usize, stepping: Stepping| -> Result<(FleetRun, Duration, Duration), Box<dyn std::error::Error>> {
         let mut runs = Vec::new();
-        for _ in 0..3 {
-            runs.push(fleet_bench::fly_fleet(&args.fmus, args.fmi, n, scratch.path())?);
+        for _ in 0..repeat {
+            runs.push(fleet_bench::fly_fleet(&args.fmus, args.fmi, n, scratch.path(), stepping)?);
         }
         let set_up = runs.iter().map(|r| r.set_up).min().unwrap_or_default();
         let flight = runs.iter().map(|r| r.flight).min().unwrap_or_default();
         Ok((runs.swap_remove(0), set_up, flight))
     };
-    let (one, one_set_up, one_flight) = best(1)?;
-    let (many, many_set_up, many_flight) = best(vehicles)?;
-    let lone = &one.last.0;
-    if let Some(v) = many
-        .last
-        .0
-        .chunks(lone.len())
-        .position(|vehicle| vehicle.iter().zip(lone).any(|(a, b)| a.to_bits() != b.to_bits()))
-    {
-        eprintln!("error: vehicle {v} of the fleet ends elsewhere than the lone vehicle");
-        return Ok(ExitCode::FAILURE);
-    }
     let ms = |d: Duration| d.as_secs_f64() * 1e3;
-    let added = 3 * (vehicles - 1);
-    let per_instance = (many_set_up.saturating_sub(one_set_up)).as_secs_f64() / added as f64;
     let duration = flight_bench::schedule().duration();
+    let one_thread = Stepping::apart(1);
+    let (one, one_set_up, one_flight) = best(1, one_thread)?;
+    let lone = &one.last.0;
+    let ends_apart = |run: &FleetRun| {
+        run.last
+            .0
+            .chunks(lone.len())
+            .position(|vehicle| vehicle.iter().zip(lone).any(|(a, b)| a.to_bits() != b.to_bits()))
+    };
     let cost_one = one_flight.as_secs_f64() / duration;
-    let cost_many = many_flight.as_secs_f64() / (vehicles as f64 * duration);
     println!(
-        "fleet of {vehicles} closed loops ({} instances, best of 3; every vehicle ends where the lone one does):",
-        3 * vehicles
+        "fleets of closed loops in one system, best of {repeat}; cost per vehicle-second of flight against one vehicle alone ({:.3} ms):",
+        cost_one * 1e3
     );
-    println!(
-        "  set-up    1 vehicle {:>9.3} ms, {vehicles} vehicles {:>9.3} ms: {:.3} ms per added instance",
-        ms(one_set_up),
-        ms(many_set_up),
-        per_instance * 1e3
-    );
-    println!(
-        "  flight    1 vehicle {:>9.3} ms, {vehicles} vehicles {:>9.3} ms: {:.3} ms against {:.3} ms per vehicle-second, ratio {:.3}",
-        ms(one_flight),
-        ms(many_flight),
-        cost_many * 1e3,
-        cost_one * 1e3,
-        cost_many / cost_one
-    );
-    println!(
-        "  memory    set-up adds {:.1} MB resident for 1 vehicle, {:.1} MB for {vehicles} (first run)",
-        one.set_up_memory as f64 / 1e6,
-        many.set_up_memory as f64 / 1e6
-    );
+    for &vehicles in &args.fleet {
+        let vehicles = vehicles as usize;
+        let mut lines = Vec::new();
+        for (label, stepping) in [("apart", one_thread), ("tick by tick", Stepping { threads: 1, tick_by_tick: true })]
+        {
+            let (many, many_set_up, many_flight) = best(vehicles, stepping)?;
+            if let Some(v) = ends_apart(&many) {
+                eprintln!(
+                    "error: vehicle {v} of the fleet of {vehicles} ({label}) ends elsewhere than the lone vehicle"
+                );
+                return Ok(ExitCode::FAILURE);
+            }
+            let cost_many = many_flight.as_secs_f64() / (vehicles as f64 * duration);
+            lines.push(format!(
+                "  {vehicles:>5} vehicles, 1 thread, {label:<12} flight {:>10.3} ms: {:.3} ms per vehicle-second, ratio {:.3}",
+                ms(many_flight),
+                cost_many * 1e3,
+                cost_many / cost_one
+            ));
+            if stepping == one_thread {
+                let per_instance = many_set_up.saturating_sub(one_set_up).as_secs_f64() / (3 * (vehicles - 1)) as f64;
+                lines.push(format!(
+                    "  {vehicles:>5} vehicles, set-up {:.3} ms ({:.3} ms per added instance), {:.1} MB resident added (first run)",
+                    ms(many_set_up),
+                    per_instance * 1e3,
+                    many.set_up_memory as f64 / 1e6
+                ));
+            }
+        }
+        lines.iter().for_each(|l| println!("{l}"));
+    }
+    let vehicles = args.fleet[0] as usize;
+    let threads = args.fleet_threads as usize;
+    if threads > 1 {
+        let (_, _, single) = best(vehicles, one_thread)?;
+        let (many, _, parallel) = best(vehicles, Stepping::apart(threads))?;
+        if let Some(v) = ends_apart(&many) {
+            eprintln!("error: vehicle {v} of the fleet of {vehicles} on {threads} threads ends elsewhere than the lone vehicle");
+            return Ok(ExitCode::FAILURE);
+        }
+        println!(
+            "  {vehicles:>5} vehicles on {threads} threads {:>10.3} ms against {:.3} ms on 1: {:.2}x",
+            ms(parallel),
+            ms(single),
+            single.as_secs_f64() / parallel.as_secs_f64()
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }

@@ -48,6 +48,10 @@ pub struct Args {
     /// (default: one per core; results do not depend on it). A supervised run uses one.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=4096))]
     threads: Option<u32>,
+    /// Step the whole system tick by tick, every unit visited at every tick, rather than its
+    /// independent parts apart (the same results, more slowly; for comparing the two).
+    #[arg(long)]
+    tick_by_tick: bool,
     /// End the run with an error at the first recorded row where a variable is outside a range:
     /// `PATH=BOUND` for [-BOUND, BOUND], `PATH=MIN,MAX` otherwise; in place of the file's limit on PATH.
     #[arg(long = "limit", value_name = "PATH=RANGE", value_parser = parse_limit)]
@@ -138,6 +142,7 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         debug_logging: args.verbose,
         watch: channel.cloned(),
         threads: args.threads.map(|n| n as usize),
+        tick_by_tick: args.tick_by_tick,
         ..BuildOptions::default()
     };
     let execution = system.instantiate(&options)?;

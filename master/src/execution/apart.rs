@@ -250,15 +250,15 @@ impl Execution {
         t: f64,
         observers: &mut [&mut dyn Observer],
     ) -> Result<()> {
-        let rows: Vec<&[f64]> = stretches.iter().enumerate().map(|(p, s)| s.rows.row(which(p))).collect();
+        let value = |p: usize, at: usize| stretches[p].rows.row(which(p))[at];
         for (v, &(p, at)) in self.row.iter_mut().zip(c.row_map) {
-            *v = rows[p][at];
+            *v = value(p, at);
         }
         for o in observers.iter_mut() {
             o.record(t, &self.row)?;
         }
         for (l, &(p, at)) in self.limits.iter().zip(c.limit_map) {
-            l.check(rows[p][at], t)?;
+            l.check(value(p, at), t)?;
         }
         Ok(())
     }

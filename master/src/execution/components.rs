@@ -83,7 +83,13 @@ impl Components {
                 local[u] = i;
             }
         }
-        let mut parts: Vec<Execution> = members.iter().map(|m| skeleton(ex, m, &local)).collect();
+        // Each component's order is the run's, restricted to it (one pass over the run's).
+        let mut orders = vec![Vec::new(); members.len()];
+        for &u in &ex.order {
+            orders[component_of[u]].push(local[u]);
+        }
+        let mut parts: Vec<Execution> =
+            members.iter().zip(orders).map(|(m, order)| skeleton(ex, m, &local, order)).collect();
         let mut widths = vec![0usize; members.len()];
         let mut row_map = Vec::with_capacity(ex.row.len());
         for c in &ex.columns {
@@ -167,12 +173,9 @@ impl Components {
     }
 }
 
-/// Component `members` of `ex` as an execution of its own, without its units: `local` gives
-/// each unit's index within its component.
-fn skeleton(ex: &Execution, members: &[usize], local: &[usize]) -> Execution {
-    let mut order = ex.order.clone();
-    order.retain(|u| members.binary_search(u).is_ok());
-    order.iter_mut().for_each(|u| *u = local[*u]);
+/// Component `members` of `ex` as an execution of its own, without its units, taking its
+/// units in `order`: `local` gives each unit's index within its component.
+fn skeleton(ex: &Execution, members: &[usize], local: &[usize], order: Vec<usize>) -> Execution {
     let links = members
         .iter()
         .map(|&u| {
