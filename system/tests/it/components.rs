@@ -269,3 +269,31 @@ fn a_run_advanced_piece_by_piece_pauses_with_the_values_of_the_whole_run() {
         assert_eq!(expected_seen, seen, "{mode:?}");
     }
 }
+
+#[test]
+fn a_unit_that_may_exist_only_once_per_process_steps_on_the_thread_that_runs_the_master() {
+    use std::collections::BTreeSet;
+    use std::sync::{Arc, Mutex};
+    let threads: Arc<Mutex<BTreeSet<String>>> = Arc::default();
+    let mut b = fleet(64, &[], Fault::None, Mode::Apart(8));
+    let seen = threads.clone();
+    let single = MockSlave::new(
+        "single",
+        &[output("y", &[])],
+        Box::new(move |t, h, v| {
+            seen.lock().expect("lock").insert(format!("{:?}", std::thread::current().id()));
+            v[0] = t + h;
+            Ok(())
+        }),
+        Box::new(|_| {}),
+    )
+    .without_call_log()
+    .only_once_per_process();
+    b.add_slave(Box::new(single), H).expect("single");
+    b.record("single.y").expect("record");
+    let (rows, ended) = run(b);
+    assert!(ended.is_ok(), "{ended:?}");
+    assert_eq!(rows.last("single.y"), Some(TICKS as f64 * H));
+    let main = format!("{:?}", std::thread::current().id());
+    assert_eq!(*threads.lock().expect("lock"), BTreeSet::from([main]));
+}

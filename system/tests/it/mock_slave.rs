@@ -110,6 +110,14 @@ impl MockSlave {
         self
     }
 
+    /// The same mock declaring `canBeInstantiatedOnlyOncePerProcess`.
+    pub fn only_once_per_process(mut self) -> MockSlave {
+        if let Some(cs) = self.md.co_simulation.as_mut() {
+            cs.only_one_instance_per_process = true;
+        }
+        self
+    }
+
     fn log(&self, s: impl FnOnce() -> String) {
         if self.log_calls {
             self.calls.lock().expect("lock").push(s());
