@@ -104,7 +104,14 @@ pub fn run(args: &Args) -> CommandResult {
             result
         }
         None if args.in_process => run_here(args, None),
-        None => supervised::supervise(supervised::limits(args.timeout, Some(args.call_timeout))),
+        None => {
+            if args.threads.is_some_and(|n| n > 1) {
+                eprintln!(
+                    "warning: a supervised run steps on one thread, so that a crash is named by the one call in progress; --threads applies with --in-process"
+                );
+            }
+            supervised::supervise(supervised::limits(args.timeout, Some(args.call_timeout)))
+        }
     }
 }
 
