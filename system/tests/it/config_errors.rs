@@ -230,6 +230,21 @@ fn a_tolerance_that_is_not_a_positive_number_names_its_line() {
     }
 }
 
+#[test]
+fn threads_that_are_not_a_whole_number_from_1_to_4096_name_their_line() {
+    for bad in ["0", "-2", "5000"] {
+        let text =
+            with_connections("").replacen("base_step = 1e-3\n", &format!("base_step = 1e-3\nthreads = {bad}\n"), 1);
+        let e = system_error(&text);
+        assert_names(&e, 5, &format!("threads = {bad} must be a whole number from 1 to 4096"));
+    }
+    let text = with_connections("").replacen("base_step = 1e-3\n", "base_step = 1e-3\nthreads = 2.5\n", 1);
+    assert!(system_error(&text).to_string().contains("system.toml:5:"));
+    let text = with_connections("").replacen("base_step = 1e-3\n", "base_step = 1e-3\nthreads = 3\n", 1);
+    let file = system_file(&text);
+    assert!(System::load(&file.path).is_ok());
+}
+
 /// A stop time or record interval given in place of the file's (`--stop`, a study's `stop`,
 /// Python's `stop=` and `record_interval=`) is named in its errors, not a line of the file.
 #[test]
