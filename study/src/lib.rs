@@ -35,6 +35,7 @@
 //! - [`factor`], [`distribution`], [`random`], [`plan`]: what varies and case `i`'s values;
 //! - [`study`]: the file, its systems loaded and checked, the plan;
 //! - [`metric`], [`thesis`]: numbers from recorded signals (the thesis' indices by name);
+//! - [`streaming`]: the same numbers computed as a run's rows arrive, no series kept;
 //! - [`run`]: one case, and many on threads or worker processes;
 //! - [`table`], [`csv`], [`parquet`]: rows, the table, CSV and Parquet;
 //! - [`summary`], [`figure`]: Markdown statistics and SVG figures;
@@ -53,6 +54,7 @@ pub mod plan;
 pub mod random;
 pub mod run;
 pub mod selection;
+pub mod streaming;
 pub mod study;
 pub mod summary;
 pub mod table;

@@ -1,5 +1,6 @@
-//! Metrics: one number per case from the recorded signals. Integrals and averages use the
-//! trapezoidal rule on the recorded times (which need not be uniform), as the thesis'
+//! Metrics: one number per case from the recorded signals (here from whole series; a case's
+//! run computes them as its rows arrive, in `streaming.rs`, to the same bits). Integrals and
+//! averages use the trapezoidal rule on the recorded times (which need not be uniform), as the thesis'
 //! indices do; a sample that is not finite makes min, max, mean, RMS and the integral NaN.
 
 use quadfmi_experiment::flight::Record;
@@ -105,9 +106,7 @@ impl Metric {
         if let MetricKind::Thesis(index) = &self.kind {
             return thesis.index(run, *index);
         }
-        let x = run.series(&self.signal).ok_or_else(|| {
-            format!("metric '{}': '{}' is not recorded (add it to the system's record list)", self.name, self.signal)
-        })?;
+        let x = run.series(&self.signal).ok_or_else(|| self.missing_column())?;
         let t = &run.times;
         Ok(match &self.kind {
             MetricKind::Final => x.last().copied().unwrap_or(f64::NAN),
@@ -119,6 +118,11 @@ impl Metric {
             MetricKind::FirstTime(c) => t.iter().zip(&x).find(|(_, v)| c.holds(**v)).map_or(f64::NAN, |(t, _)| *t),
             MetricKind::Thesis(_) => unreachable!("handled above"),
         })
+    }
+
+    /// The error of a metric whose column was not recorded.
+    pub fn missing_column(&self) -> String {
+        format!("metric '{}': '{}' is not recorded (add it to the system's record list)", self.name, self.signal)
     }
 }
 

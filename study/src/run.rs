@@ -1,5 +1,5 @@
 //! Running cases: one case is one execution of its system with the case's start values,
-//! recorded in memory, then its metrics. Cases run in threads of this process or in worker
+//! its metrics computed as the rows arrive (no series kept but those of `keep_series`). Cases run in threads of this process or in worker
 //! processes of `quadfmi_isolation::pool`; a case that errs, crashes or exceeds its
 //! time limit is a row saying so, and the others go on.
 
@@ -9,7 +9,6 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use quadfmi_experiment::flight::Record;
 use quadfmi_fmi_import::{Error, ErrorKind, Result};
 use quadfmi_isolation::pool::{self, JobEnd, Pool};
 use quadfmi_isolation::rows::announce_units;
@@ -18,6 +17,7 @@ use quadfmi_isolation::{Channel, Limits};
 use quadfmi_master::{CsvRecorder, Observer};
 use quadfmi_system::BuildOptions;
 
+use crate::streaming::StreamingMetrics;
 use crate::study::{first_difference, Input, Study};
 use crate::table::{Row, Status};
 
@@ -105,7 +105,7 @@ impl Study {
             Err(e) => return Row::failed(index, Vec::new(), Status::Failed, e.to_string(), None),
         };
         let build = BuildOptions { stop: self.stop(), starts: case.starts.clone(), watch, ..BuildOptions::default() };
-        let mut record = Record::default();
+        let mut metrics = StreamingMetrics::new(self.metrics());
         let mut deadline = Deadline { at: options.timeout.map(|t| started + t), hit: false };
         let series = match (&options.series_dir, self.keeps_series(index)) {
             (Some(dir), true) => {
@@ -122,7 +122,7 @@ impl Study {
         let system = &self.systems()[case.system];
         let result = system.instantiate(&build).and_then(|execution| {
             let mut series = series;
-            let mut observers: Vec<&mut dyn Observer> = vec![&mut record, &mut deadline];
+            let mut observers: Vec<&mut dyn Observer> = vec![&mut metrics, &mut deadline];
             if let Some(csv) = series.as_mut() {
                 observers.push(csv);
             }
@@ -139,17 +139,14 @@ impl Study {
                 format!(
                     "the case did not finish within {} s (stopped at t = {})",
                     options.timeout.unwrap_or_default().as_secs_f64(),
-                    record.times.last().copied().unwrap_or(0.0)
+                    metrics.last_time().unwrap_or(0.0)
                 )
             } else {
                 e.to_string()
             };
             return Row::failed(index, case.values, status, message, wall);
         }
-        let mut thesis = crate::thesis::Cache::default();
-        let metrics: std::result::Result<Vec<f64>, String> =
-            self.metrics().iter().map(|m| m.of(&record, &mut thesis)).collect();
-        match metrics {
+        match metrics.values() {
             Ok(metrics) => Row {
                 case: index,
                 parameters: case.values,
@@ -160,6 +157,14 @@ impl Study {
             },
             Err(m) => Row::failed(index, case.values, Status::Failed, m, wall),
         }
+    }
+
+    /// The flight of case `index` alone, for benchmarks: its system built with the case's
+    /// start values and run to the end with no observer (no metric, no deadline, no series).
+    pub fn fly_case(&self, index: u64) -> Result<()> {
+        let case = self.case(index)?;
+        let build = BuildOptions { stop: self.stop(), starts: case.starts, ..BuildOptions::default() };
+        self.systems()[case.system].instantiate(&build)?.run(&mut []).map(|_| ())
     }
 
     /// Runs `cases` (taken one by one as workers are free) on `workers` and calls `on_row` with each row as it ends (from the

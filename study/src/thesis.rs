@@ -12,7 +12,7 @@ use quadfmi_experiment::thesis::ThesisRow;
 pub struct ThesisIndex(usize);
 
 /// `cells` pairs our values with the thesis' printed ones; only ours are read here.
-const NO_THESIS: ThesisRow =
+pub(crate) const NO_THESIS: ThesisRow =
     ThesisRow { iae: [None; 3], ise: [None; 3], mae: [None; 3], iaes: 0.0, ises: 0.0, tpg: [0.0; 4], tv: [0.0; 4] };
 
 /// The names of the indices in Table 5.2 order (`IAE x`, ..., `IAES`, ..., `TV 4`).
@@ -28,6 +28,13 @@ impl ThesisIndex {
             .position(|n| n == name)
             .map(ThesisIndex)
             .ok_or_else(|| format!("'{name}' is not an index of Table 5.2 (one of: {})", all.join(", ")))
+    }
+}
+
+impl ThesisIndex {
+    /// Its position in Table 5.2's order.
+    pub fn position(self) -> usize {
+        self.0
     }
 }
 

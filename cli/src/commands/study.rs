@@ -202,14 +202,37 @@ pub fn run(args: &Args) -> CommandResult {
     Ok(if bad == 0 { ExitCode::SUCCESS } else { ExitCode::from(2) })
 }
 
-/// `--bench`: the selected cases on 1 and on N workers, each `--repeat` times, rows kept in
-/// memory only (no files: the time is that of the cases, their workers and their metrics);
-/// prints the cases per second of each run and the median.
+/// The median of `rates` and the rates as listed.
+fn median_of(rates: &[f64]) -> (f64, String) {
+    let mut sorted = rates.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let listed: Vec<String> = rates.iter().map(|r| format!("{r:.1}")).collect();
+    (sorted[sorted.len() / 2], listed.join(", "))
+}
+
+/// `--bench`: first the selected cases' flights alone (each system run with the case's start
+/// values and no observer, in this thread), then the cases on 1 and on N workers, each
+/// `--repeat` times, rows kept in memory only (no files: the time is that of the cases, their
+/// workers and their metrics); prints the flights and cases per second of each run and the
+/// median, and what a case costs against its flight.
 fn bench<'a>(study: &Study, cases: Cases, a: &RunArgs, workers: &dyn Fn(usize) -> Workers<'a>) -> CommandResult {
     let options = CaseOptions::default();
     let n = a.workers.unwrap_or(2).max(1);
     let kind = if a.threads { "threads" } else { "worker processes" };
     println!("{} cases of {}, {kind}:", cases.len(), study.path().display());
+    let mut rates = Vec::new();
+    for _ in 0..a.repeat.max(1) {
+        let started = Instant::now();
+        for case in cases {
+            study.fly_case(case)?;
+        }
+        rates.push(cases.len() as f64 / started.elapsed().as_secs_f64());
+    }
+    let (flights, listed) = median_of(&rates);
+    println!(
+        "  the flights alone (run(), no observer, this thread): {flights:.1} flights/s, {:.2} ms each (median; runs: {listed})",
+        1e3 / flights
+    );
     let mut medians = Vec::new();
     for w in [1, n] {
         let mut rates = Vec::new();
@@ -226,16 +249,16 @@ fn bench<'a>(study: &Study, cases: Cases, a: &RunArgs, workers: &dyn Fn(usize) -
                 eprintln!("warning: some cases did not end ok");
             }
         }
-        let mut sorted = rates.clone();
-        sorted.sort_by(f64::total_cmp);
-        let median = sorted[sorted.len() / 2];
-        let listed: Vec<String> = rates.iter().map(|r| format!("{r:.1}")).collect();
+        let (median, listed) = median_of(&rates);
         println!(
-            "  {w} worker{}: {median:.1} cases/s (median; runs: {})",
+            "  {w} worker{}: {median:.1} cases/s, {:.2} ms a case (median; runs: {listed})",
             if w == 1 { "" } else { "s" },
-            listed.join(", ")
+            1e3 / median
         );
         medians.push(median);
+    }
+    if let Some(one) = medians.first() {
+        println!("  a case on 1 worker against its flight alone: {:.2}x the time", flights / one);
     }
     if let [one, many] = medians[..] {
         println!("  speed-up {n} against 1: {:.2}x", many / one);
