@@ -170,6 +170,36 @@ fn a_well_behaved_run_is_unchanged_by_supervision() {
 }
 
 #[test]
+fn a_profiled_run_prints_and_writes_every_call_and_the_same_rows() {
+    let case = Case::new("profile");
+    let plain = case.run(0, &["--in-process"]);
+    assert!(plain.status.success(), "{}", stderr(&plain));
+    let rows = std::fs::read(case.csv()).unwrap();
+    let profile_csv = case.dir.join("profile.csv");
+    for extra in [&["--in-process"][..], &[]] {
+        let mut args = vec!["--profile-csv", profile_csv.to_str().unwrap()];
+        args.extend(extra);
+        let out = case.run(0, &args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        assert_eq!(std::fs::read(case.csv()).unwrap(), rows, "profiling changes no row ({extra:?})");
+        let table = stderr(&out);
+        assert!(
+            table.lines().any(|l| l.starts_with("bad ") && l.contains(" DoStep ") && l.contains(" 20 ")),
+            "{table}"
+        );
+        let csv = std::fs::read_to_string(&profile_csv).unwrap();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], "unit,function,calls,total_s,mean_s,share");
+        // 2 s at 0.1 s: 20 steps; y read for each of the 21 rows; the master's two lines last.
+        assert!(lines.iter().any(|l| l.starts_with("bad,DoStep,20,")), "{csv}");
+        assert!(lines.iter().any(|l| l.starts_with("bad,GetFloat64,")), "{csv}");
+        assert!(lines[lines.len() - 2].starts_with("master,recording (observers),21,"), "{csv}");
+        assert!(lines[lines.len() - 1].starts_with("master,scheduling and copying,0,"), "{csv}");
+    }
+    case.assert_clean();
+}
+
+#[test]
 fn a_value_past_its_limit_ends_the_run_with_every_row_up_to_it() {
     // y = t: the first row beyond 0.45 is t = 0.5, the sixth.
     for extra in [&["--limit", "bad.y=0.45"][..], &["--limit", "bad.y=-1,0.45", "--in-process"]] {

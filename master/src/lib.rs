@@ -11,7 +11,8 @@
 //!   between the algorithms (`execution::scheme`) and the run loop, one module each;
 //! - [`observer`] / [`recorder`]: rows pushed to observers, CSV streamed to disk
 //!   ([`column_names`] names their columns);
-//! - [`signal`]: CSV columns as input signals; [`sweep`]: independent runs in parallel threads.
+//! - [`signal`]: CSV columns as input signals; [`sweep`]: independent runs in parallel threads;
+//! - [`profile`]: where a run's time goes, per unit and FMI function (units wrapped at set-up).
 //!
 //! # Time
 //!
@@ -70,6 +71,7 @@ pub mod algorithm;
 pub mod column_names;
 pub mod execution;
 pub mod observer;
+pub mod profile;
 pub mod recorder;
 pub mod signal;
 pub mod sweep;
@@ -81,4 +83,5 @@ pub use execution::{
     VariableRef,
 };
 pub use observer::{MemoryObserver, Observer};
+pub use profile::Profile;
 pub use recorder::CsvRecorder;

@@ -22,6 +22,7 @@ use quadfmi_fmi_import::{Fmu, InstanceOptions};
 use quadfmi_isolation::{Channel, Watched};
 use quadfmi_master::algorithm::{gcd, Algorithm};
 use quadfmi_master::execution::{AlgebraicLoop, Execution, ExecutionBuilder, Limit, Timing};
+use quadfmi_master::profile::Profile;
 use quadfmi_master::signal::{CsvSignal, Interpolation};
 
 /// Overrides and options for building an execution from a system.
@@ -47,6 +48,8 @@ pub struct BuildOptions {
     /// Note every call into a unit in this channel's breadcrumb (a supervised run, see
     /// [`quadfmi_isolation`]); units are numbered in the order of [`Execution::unit_names`].
     pub watch: Option<Arc<Channel>>,
+    /// Time every call into a unit into this profile ([`Profile::report`] after the run).
+    pub profile: Option<Profile>,
 }
 
 /// A unit that is not an FMU (one written in Python, say), joining a system beside its FMU
@@ -294,10 +297,10 @@ impl System {
         let mut units = 0;
         for (k, (name, inst)) in self.raw.instances.iter().enumerate() {
             let slave = self.instance(name, inst, &instance_options)?;
-            b.replace_instance(k, watched(slave, &options.watch, &mut units))?;
+            b.replace_instance(k, watched(slave, options, &mut units))?;
         }
         for (k, name) in self.raw.signals.keys().enumerate() {
-            let signal = watched(Box::new(self.signals[name].clone()), &options.watch, &mut units);
+            let signal = watched(Box::new(self.signals[name].clone()), options, &mut units);
             b.replace_instance(self.raw.instances.len() + k, signal)?;
         }
         Ok(b)
@@ -459,13 +462,13 @@ impl System {
                 b.add_described(name, self.fmus[name].clone(), period).map_err(self.at(span))?;
             } else {
                 let slave = self.instance(name, inst, &instance_options)?;
-                b.add_slave(watched(slave, &options.watch, &mut units), period).map_err(self.at(span))?;
+                b.add_slave(watched(slave, options, &mut units), period).map_err(self.at(span))?;
             }
         }
         for (name, sig) in &self.raw.signals {
             let s = sig.get_ref();
             let (period, span) = s.period.as_ref().map_or((base_step, s.file.span()), |p| (*p.get_ref(), p.span()));
-            let signal = watched(Box::new(self.signals[name].clone()), &options.watch, &mut units);
+            let signal = watched(Box::new(self.signals[name].clone()), options, &mut units);
             b.add_slave(signal, period).map_err(self.at(span))?;
         }
         for unit in &self.extra {
@@ -473,7 +476,7 @@ impl System {
                 b.add_description(&unit.name, unit.description.clone(), unit.period)?;
             } else {
                 let slave = (unit.instantiate)().map_err(|e| e.with_instance(&unit.name))?;
-                b.add_slave(watched(slave, &options.watch, &mut units), unit.period)?;
+                b.add_slave(watched(slave, options, &mut units), unit.period)?;
             }
         }
         for (name, inst) in &self.raw.instances {
@@ -560,13 +563,19 @@ fn builder_span_line(text: &str, spans: &[std::ops::Range<usize>], i: usize) -> 
     spans.get(i).map(|s| line_of(text, s.start))
 }
 
-/// `slave`, noting its calls in `watch`'s breadcrumb as unit number `*units`, if there is one.
+/// `slave`, its calls timed into the options' profile if there is one, then noted in their
+/// watch's breadcrumb as unit number `*units` if there is one (so the profile times the unit
+/// alone).
 fn watched(
     slave: Box<dyn quadfmi_fmi_import::slave::Slave>,
-    watch: &Option<Arc<Channel>>,
+    options: &BuildOptions,
     units: &mut u32,
 ) -> Box<dyn quadfmi_fmi_import::slave::Slave> {
-    let Some(channel) = watch else { return slave };
+    let slave = match &options.profile {
+        Some(profile) => profile.wrap(slave),
+        None => slave,
+    };
+    let Some(channel) = &options.watch else { return slave };
     *units += 1;
     Box::new(Watched::new(slave, *units - 1, channel.clone()))
 }

@@ -10,7 +10,7 @@ use std::sync::Arc;
 use quadfmi_fmi_import::log::{stderr_sink, LogStatus};
 use quadfmi_isolation::rows::{announce_units, RingObserver};
 use quadfmi_isolation::{Call, Channel, Limits};
-use quadfmi_master::{Algorithm, CsvRecorder, Limit, Observer};
+use quadfmi_master::{Algorithm, CsvRecorder, Limit, Observer, Profile};
 use quadfmi_system::{is_ssp, BuildOptions, SspOptions, System};
 
 use super::CommandResult;
@@ -64,6 +64,13 @@ pub struct Args {
     /// without a word and loses the rows not yet written; no time limits.
     #[arg(long, conflicts_with = "timeout")]
     in_process: bool,
+    /// Print where the run's time went: per unit and FMI function the calls, their total and
+    /// mean time, and the master's own share (each call is then timed).
+    #[arg(long)]
+    profile: bool,
+    /// Also write that profile as CSV to FILE (implies --profile).
+    #[arg(long, value_name = "FILE")]
+    profile_csv: Option<PathBuf>,
 }
 
 /// A time limit in seconds: a number > 0 and below 1e9 ([`Limits::seconds`]).
@@ -133,6 +140,7 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         log_sink: Some(stderr_sink(if args.verbose { LogStatus::Ok } else { LogStatus::Warning })),
         debug_logging: args.verbose,
         watch: channel.cloned(),
+        profile: (args.profile || args.profile_csv.is_some()).then(Profile::new),
         ..BuildOptions::default()
     };
     let execution = system.instantiate(&options)?;
@@ -153,14 +161,33 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
     let mut bar = ProgressBar::new(show_progress);
     let mut count = supervised::RowCount::default();
     let mut results = Noted { inner: results, failed: false };
+    let profile = options.profile.clone();
+    let started = std::time::Instant::now();
     let result = {
-        let mut observers: Vec<&mut dyn Observer> = vec![&mut results, &mut count];
+        let mut profiled;
+        let recording: &mut dyn Observer = match &profile {
+            Some(p) => {
+                profiled = p.observe(&mut results);
+                &mut profiled
+            }
+            None => &mut results,
+        };
+        let mut observers: Vec<&mut dyn Observer> = vec![recording, &mut count];
         if show_progress {
             observers.push(&mut bar);
         }
         execution.run(&mut observers)
     };
+    let wall = started.elapsed();
     bar.clear();
+    if let Some(profile) = &profile {
+        let report = profile.report(wall);
+        eprint!("{report}");
+        if let Some(path) = &args.profile_csv {
+            std::fs::write(path, report.to_csv())
+                .map_err(|e| format!("{}: cannot write the profile: {e}", path.display()))?;
+        }
+    }
     match result {
         Ok(summary) => {
             if !args.quiet {

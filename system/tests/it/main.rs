@@ -14,6 +14,7 @@ mod linear_setup;
 mod multirate;
 mod no_alloc;
 mod output_size;
+mod profile;
 mod reference_fmus;
 mod ssp;
 mod ssp_export;
