@@ -5,7 +5,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quadfmi_fmi_import::log::{stderr_sink, LogStatus};
 use quadfmi_fmi_import::Error;
-use quadfmi_master::{Algorithm, Limit, Observer, RunSummary};
+use quadfmi_master::profile::Report;
+use quadfmi_master::{Algorithm, Limit, Observer, Profile, RunSummary};
 use quadfmi_system::BuildOptions;
 
 use crate::errors::{interrupted, to_py};
@@ -121,10 +122,29 @@ pub fn summary_dict<'py>(py: Python<'py>, s: &RunSummary) -> PyResult<Bound<'py,
     Ok(d)
 }
 
+/// The profile as a list of dicts, one per line of its table: `unit`, `function`, `calls`,
+/// `total` and `mean` (s; `mean` None where calls are not counted) and `share` of the wall time.
+fn profile_list<'py>(py: Python<'py>, report: &Report) -> PyResult<Bound<'py, pyo3::types::PyList>> {
+    let list = pyo3::types::PyList::empty(py);
+    let wall = report.wall.as_secs_f64().max(1e-12);
+    for line in report.lines() {
+        let d = PyDict::new(py);
+        d.set_item("unit", &line.unit)?;
+        d.set_item("function", &line.function)?;
+        d.set_item("calls", line.calls)?;
+        d.set_item("total", line.time.as_secs_f64())?;
+        d.set_item("mean", line.mean().map(|m| m.as_secs_f64()))?;
+        d.set_item("share", line.time.as_secs_f64() / wall)?;
+        list.append(d)?;
+    }
+    Ok(list)
+}
+
 /// Runs `system` whole; returns `(columns, rows, summary)` where `rows` has shape
-/// `(n, 1 + len(columns))`, time first.
+/// `(n, 1 + len(columns))`, time first; with `profile`, the summary's `profile` is where the
+/// run's time went (see [`profile_list`]).
 #[pyfunction]
-#[pyo3(signature = (system, stop=None, algorithm=None, start=Vec::new(), record=None, record_interval=None, limits=Vec::new(), progress=None))]
+#[pyo3(signature = (system, stop=None, algorithm=None, start=Vec::new(), record=None, record_interval=None, limits=Vec::new(), progress=None, profile=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn run(
     py: Python<'_>,
@@ -136,19 +156,37 @@ pub fn run(
     record_interval: Option<f64>,
     limits: Vec<(String, Bound<'_, PyAny>)>,
     progress: Option<Py<PyAny>>,
+    profile: bool,
 ) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
-    let overrides = Overrides::new(stop, algorithm, start, record, record_interval, limits)?;
+    let mut overrides = Overrides::new(stop, algorithm, start, record, record_interval, limits)?;
+    overrides.options.profile = profile.then(Profile::new);
     let mut rows = Rows::new(progress);
     let system = system.system.clone();
+    let profile = overrides.options.profile.clone();
     let (result, caught) = catching(|| {
         py.detach(|| {
             let execution = system.instantiate(&overrides.options)?;
-            let mut observers: [&mut dyn Observer; 1] = [&mut rows];
-            execution.run(&mut observers)
+            match &profile {
+                Some(p) => {
+                    let mut recording = p.observe(&mut rows);
+                    let mut observers: [&mut dyn Observer; 1] = [&mut recording];
+                    execution.run(&mut observers)
+                }
+                None => {
+                    let mut observers: [&mut dyn Observer; 1] = [&mut rows];
+                    execution.run(&mut observers)
+                }
+            }
         })
     });
     match result {
-        Ok(summary) => Ok((rows.take(py)?, summary_dict(py, &summary)?.into_any().unbind())),
+        Ok(summary) => {
+            let dict = summary_dict(py, &summary)?;
+            if let Some(p) = &profile {
+                dict.set_item("profile", profile_list(py, &p.report(summary.wall_time))?)?;
+            }
+            Ok((rows.take(py)?, dict.into_any().unbind()))
+        }
         Err(e) => Err(failure(py, &e, &mut rows, caught)),
     }
 }

@@ -6,7 +6,8 @@
   failing mid-run raises `FmuError` with instance, call, time and the rows before it;
 - `Simulation` advanced in 20 ms pieces, the controller's inputs set from Python, equals the
   system run whole; a hover reference written in Python equals the Reference FMU;
-- Ctrl-C stops a run with the rows so far; 1,000 runs do not grow the process.
+- Ctrl-C stops a run with the rows so far; 1,000 runs do not grow the process; a profiled run
+  counts every step and changes no row.
 
 Speed (the GIL released, the overhead against the Rust API, fmpy) is measured by
 `python/bench.py`, not here."""
@@ -312,6 +313,22 @@ def test_progress_reaches_one_and_results_convert(dist):
     frame = result.to_pandas()
     assert isinstance(frame, pandas.DataFrame) and list(frame.columns) == ["time", *result.columns]
     assert "plant.x" in result.names() and "plant.x[1]" not in result.names()
+
+
+def test_a_profiled_run_counts_every_step_and_changes_no_row(dist):
+    plain = quadfmi.run(CLOSED_LOOP, stop=2.0)
+    result = quadfmi.run(CLOSED_LOOP, stop=2.0, profile=True)
+    assert np.array_equal(result.values, plain.values), "profiling changes no row"
+    assert "profile" not in plain.summary
+    lines = result.summary["profile"]
+    steps = {line["unit"]: line["calls"] for line in lines if line["function"] == "DoStep"}
+    assert steps == result.summary["steps"], (steps, result.summary["steps"])
+    assert [(line["unit"], line["function"]) for line in lines[-2:]] == [
+        ("master", "recording (observers)"), ("master", "scheduling and copying")]
+    assert lines[-2]["calls"] == result.summary["rows"]
+    assert abs(sum(line["share"] for line in lines) - 1.0) < 1e-6
+    assert all(line["total"] >= 0 and (line["mean"] is None or line["mean"] * line["calls"] <= line["total"] * (1 + 1e-9))
+               for line in lines)
 
 
 def test_inspect_and_the_thesis_table(dist):

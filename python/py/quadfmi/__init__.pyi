@@ -98,6 +98,7 @@ def run(
     record_interval: float | None = ...,
     limits: dict[str, float | tuple[float, float]] | None = ...,
     progress: bool | Callable[[float], Any] = ...,
+    profile: bool = ...,
 ) -> Result: ...
 
 class Simulation:

@@ -64,7 +64,7 @@ def _with_partial(e: BaseException) -> BaseException:
 def run(system: "System | str | os.PathLike", *, stop: float | None = None, algorithm: str | None = None,
         start: dict[str, Any] | None = None, record: "str | list[str] | None" = None,
         record_interval: float | None = None, limits: "dict[str, float | tuple[float, float]] | None" = None,
-        progress: "bool | Callable[[float], Any]" = False) -> Result:
+        progress: "bool | Callable[[float], Any]" = False, profile: bool = False) -> Result:
     """Runs a system (a :class:`System`, or the path of a TOML or SSP file) from start to stop.
 
     ``start`` overrides start values (``{"plant.m": 1.2, "plant.x0": [0, 0, -1]}``), ``record``
@@ -72,7 +72,10 @@ def run(system: "System | str | os.PathLike", *, stop: float | None = None, algo
     (``{"plant.x": 100}`` for |x| <= 100 m, ``{"ctrl.Psi": (0, 1)}``; each in place of the
     system's limit on the same variable), the others override the system's master options.
     ``progress=True`` shows a bar on stderr; a callable gets the fraction done. The GIL is
-    released for the whole run.
+    released for the whole run. ``profile=True`` times every call into every unit:
+    ``result.summary["profile"]`` is then a list of dicts, one per unit and FMI function
+    (``unit``, ``function``, ``calls``, ``total`` and ``mean`` in s, ``share`` of the wall time),
+    then the master's recording and its own share (unit ``"master"``).
 
     Raises :class:`ConfigError` for a wrong system or override, :class:`FmuError` when a unit
     fails (``e.instance``, ``e.time``, ``e.call``, ``e.log``, and ``e.partial``, the
@@ -94,7 +97,7 @@ def run(system: "System | str | os.PathLike", *, stop: float | None = None, algo
     callback = bar if bar is not None else (progress or None)
     try:
         (columns, rows), summary = _native.run(native, stop, algorithm, starts, _records(record),
-                                               record_interval, _limits(limits), callback)
+                                               record_interval, _limits(limits), callback, profile)
     except BaseException as e:
         _with_partial(e)
         raise
