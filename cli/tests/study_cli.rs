@@ -145,3 +145,37 @@ fn a_study_edited_during_its_run_stops_it_and_a_torn_journal_resumes() {
     assert_eq!(without_wall_time(&dir.join("ok/results.csv")), table);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_bench_reports_the_flights_alone_beside_the_cases_and_writes_nothing() {
+    let dir = std::env::temp_dir().join(format!("quadfmi-study-bench-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("tmp")).unwrap();
+    let fmu = misbehaving_fmu(&dir);
+    std::fs::write(
+        dir.join("system.toml"),
+        format!(
+            "record = [\"bad.y\"]\n[master]\nstop = 2.0\n[instances.bad]\nfmu = \"{}\"\nperiod = 0.1\n",
+            fmu.display()
+        ),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("study.toml"),
+        "system = \"system.toml\"\n[factors]\nbad.seed = [1, 2, 3, 4]\n[metrics]\ny_end = { final = \"bad.y\" }\n",
+    )
+    .unwrap();
+    let before: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let out = quadfmi(&["study.toml", "--bench", "--repeat", "1"], &dir).stdout(Stdio::piped()).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "4 cases of study.toml, worker processes:", "{text}");
+    assert!(lines[1].starts_with("  the flights alone (run(), no observer, this thread): "), "{text}");
+    assert!(lines[2].starts_with("  1 worker: ") && lines[3].starts_with("  2 workers: "), "{text}");
+    assert!(lines[4].starts_with("  a case on 1 worker against its flight alone: "), "{text}");
+    assert!(lines[5].starts_with("  speed-up 2 against 1: "), "{text}");
+    let after: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(before.len(), after.len(), "a benchmark writes no results: {after:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
