@@ -5,11 +5,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Debian packages: ecospy needs Intel TBB at run time; the rust-fmi import test
-# (tests/rust-fmi) runs bindgen, which needs libclang; tests/valgrind.sh needs valgrind.
+# (tests/rust-fmi) runs bindgen, which needs libclang; tests/valgrind.sh needs valgrind;
+# tests/python/test_viewer.py opens pages in Debian's Chromium (playwright downloads no browser).
 missing=()
 ldconfig -p | grep -q 'libtbb\.so\.12' || missing+=(libtbb12)
 dpkg -s libclang-dev >/dev/null 2>&1 || missing+=(libclang-dev)
 command -v valgrind >/dev/null 2>&1 || missing+=(valgrind)
+[ -x /usr/bin/chromium ] || missing+=(chromium)
+command -v chromedriver >/dev/null 2>&1 || missing+=(chromium-driver)
 if [ ${#missing[@]} -gt 0 ]; then
     if [ "$(id -u)" -ne 0 ]; then
         echo "the tests need the Debian packages ${missing[*]}: install them as root (apt-get install ${missing[*]})" >&2

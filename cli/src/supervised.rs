@@ -15,8 +15,6 @@ use quadfmi_isolation::rows::{RowReader, FIRST_USER_TAG};
 use quadfmi_isolation::{Channel, Flow, Limits, Supervisor};
 use quadfmi_master::{CsvRecorder, Observer};
 
-use crate::commands::CommandResult;
-
 /// Set in the child's environment: the channel file it reports through.
 pub const CHANNEL_ENV: &str = "QUADFMI_SUPERVISED_CHANNEL";
 
@@ -71,8 +69,9 @@ impl Observer for ResultsFile {
     }
 }
 
-/// Runs this very command again as a supervised child and waits for it.
-pub fn supervise(limits: Limits) -> CommandResult {
+/// Runs this very command again as a supervised child and waits for it; returns its exit code
+/// and the results file the child chose, once written.
+pub fn supervise(limits: Limits) -> Result<(ExitCode, Option<PathBuf>), Box<dyn std::error::Error>> {
     let supervisor = Supervisor::new(RING_BYTES)?;
     let mut command = Command::new(std::env::current_exe()?);
     command.args(std::env::args_os().skip(1)).env(CHANNEL_ENV, supervisor.channel_path());
@@ -100,7 +99,8 @@ pub fn supervise(limits: Limits) -> CommandResult {
             eprintln!("{}", results_so_far(path, results.csv.is_some(), rows, last_time));
         }
     }
-    Ok(ExitCode::from(report.exit_code().clamp(0, 255) as u8))
+    let written = results.csv.is_some().then(|| results.path.clone()).flatten();
+    Ok((ExitCode::from(report.exit_code().clamp(0, 255) as u8), written))
 }
 
 /// The line after an error saying what the results file holds: `started` if its header was

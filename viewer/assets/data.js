@@ -23,10 +23,12 @@ window.QuadData = (function () {
     return data;
   }
 
-  // The last row whose time is at or before t (the first row before the start).
+  // The last row whose time is at or before t (the first row before the start). A time within
+  // a billionth of a row's is that row's: a slider keeps about 15 digits of its value.
   function rowAt(times, t) {
     let lo = 0, hi = times.length - 1;
     if (hi < 0) return -1;
+    t += 1e-9 * (Math.abs(t) + 1);
     if (t >= times[hi]) return hi;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;

@@ -125,7 +125,7 @@ pub fn parse_csv(path: &Path, text: &str) -> Result<Table, TableError> {
             table.lines.push(line);
             continue;
         };
-        if !(now >= before) {
+        if now.is_nan() || now < before {
             return Err(error(line, format!("time {now} is not after the previous row's {before}")));
         }
         table.lines.push(line);

@@ -8,6 +8,7 @@ mod scenario_args;
 pub mod study;
 pub mod sweep;
 pub mod thesis;
+pub mod view;
 
 /// What a subcommand returns: an exit code, or an error to print.
 pub type CommandResult = Result<std::process::ExitCode, Box<dyn std::error::Error>>;

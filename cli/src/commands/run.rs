@@ -64,6 +64,10 @@ pub struct Args {
     /// without a word and loses the rows not yet written; no time limits.
     #[arg(long, conflicts_with = "timeout")]
     in_process: bool,
+    /// Also write the results as an HTML page (3D replay and plots, `quadfmi view`), after
+    /// the run, also when it failed (the page shows the rows recorded).
+    #[arg(long, value_name = "FILE.html")]
+    view: Option<PathBuf>,
 }
 
 /// A time limit in seconds: a number > 0 and below 1e9 ([`Limits::seconds`]).
@@ -96,8 +100,21 @@ pub fn run(args: &Args) -> CommandResult {
             result
         }
         None if args.in_process => run_here(args, None),
-        None => supervised::supervise(supervised::limits(args.timeout, Some(args.call_timeout))),
+        None => {
+            let limits = supervised::limits(args.timeout, Some(args.call_timeout));
+            let (code, output) = supervised::supervise(limits)?;
+            if let (Some(view), Some(output)) = (&args.view, output) {
+                write_view(args, &output, view)?;
+            }
+            Ok(code)
+        }
     }
+}
+
+/// The page of the run's results, with what the system file says of its vehicles.
+fn write_view(args: &Args, output: &std::path::Path, view: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let toml = args.system.extension().is_some_and(|e| e == "toml");
+    super::view::write_view(output, toml.then_some(args.system.as_path()), view)
 }
 
 /// Runs the system in this process; in a supervised child, rows go to the parent through
@@ -161,7 +178,7 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         execution.run(&mut observers)
     };
     bar.clear();
-    match result {
+    let code: CommandResult = match result {
         Ok(summary) => {
             if !args.quiet {
                 eprint!("{summary}");
@@ -181,7 +198,14 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
             }
             Ok(ExitCode::FAILURE)
         }
+    };
+    if let (Some(view), None) = (&args.view, channel) {
+        drop(results);
+        if count.started {
+            write_view(args, &output, view)?;
+        }
     }
+    code
 }
 
 /// The results observer, noting whether a call to it failed: the rows counted then did not

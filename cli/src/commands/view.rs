@@ -1,0 +1,125 @@
+//! `quadfmi view`: a results CSV as one self-contained HTML page (3D replay and plots, see
+//! `quadfmi-viewer`). What the columns cannot tell of a vehicle (rotor layout, arm length, rotor
+//! limits, which reference is its desired path) comes from the system file when one is given,
+//! else from the plant's defaults.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use quadfmi_quadrotor::vehicle::{Layout, Vehicle};
+use quadfmi_viewer::{flight_page, read_csv, Table, VehicleInfo};
+
+use super::CommandResult;
+
+/// Arguments of `quadfmi view`.
+#[derive(clap::Args)]
+#[command(after_help = "\
+Examples:
+  quadfmi view geometric_sr.csv -o flight.html
+  quadfmi view geometric_sr.csv --system scenarios/geometric_sr.toml -o flight.html")]
+pub struct Args {
+    /// The results file (CSV, as `quadfmi run` writes it).
+    result: PathBuf,
+    /// The system file (TOML) of the run: rotor layout, arm length and rotor limits of each
+    /// plant, and which reference each one follows.
+    #[arg(long, value_name = "SYSTEM.toml")]
+    system: Option<PathBuf>,
+    /// The page to write (default: the results file with the extension .html).
+    #[arg(short, long, value_name = "FILE.html")]
+    output: Option<PathBuf>,
+}
+
+/// Runs the command.
+pub fn run(args: &Args) -> CommandResult {
+    let output = args.output.clone().unwrap_or_else(|| args.result.with_extension("html"));
+    if output == args.result {
+        return Err(
+            format!("{}: the page would replace the results file; name another with -o", output.display()).into()
+        );
+    }
+    write_view(&args.result, args.system.as_deref(), &output)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Writes the page of the results at `result` to `output`, printing what its messages say.
+pub fn write_view(result: &Path, system: Option<&Path>, output: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    let table = read_csv(result)?;
+    let infos = vehicle_infos(&table, system)?;
+    let title = result.file_name().map_or_else(|| result.display().to_string(), |n| n.to_string_lossy().into_owned());
+    let (html, messages) = flight_page(&title, table, infos).html();
+    for message in &messages {
+        eprintln!("warning: {}: {message}", result.display());
+    }
+    std::fs::write(output, &html).map_err(|e| format!("{}: cannot write: {e}", output.display()))?;
+    eprintln!("view: {} ({:.1} MB)", output.display(), html.len() as f64 / 1e6);
+    Ok(())
+}
+
+/// What is known of each vehicle of `table` (each instance with `x[1]`): the system file's
+/// start values over the plant's defaults.
+pub fn vehicle_infos(table: &Table, system: Option<&Path>) -> Result<Vec<VehicleInfo>, String> {
+    let system = match system {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+            let value: toml::Table = text.parse().map_err(|e| format!("{}: {e}", path.display()))?;
+            Some(value)
+        }
+        None => None,
+    };
+    let defaults = Vehicle::default();
+    let instances = table.names.iter().filter_map(|n| n.strip_suffix(".x[1]"));
+    Ok(instances
+        .map(|instance| {
+            let start = system
+                .as_ref()
+                .and_then(|s| s.get("instances")?.get(instance)?.get("start")?.as_table().cloned())
+                .unwrap_or_default();
+            let number = |name: &str, default: f64| {
+                start
+                    .get(name)
+                    .and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
+                    .unwrap_or(default)
+            };
+            let layout = match start.get("layout").and_then(toml::Value::as_integer) {
+                Some(1) => quadfmi_viewer::Layout::X,
+                Some(_) => quadfmi_viewer::Layout::Plus,
+                None if defaults.layout == Layout::X => quadfmi_viewer::Layout::X,
+                None => quadfmi_viewer::Layout::Plus,
+            };
+            let c_t = number("cT", defaults.c_t);
+            let (w_min, w_max) = (number("w_min", defaults.w_min), number("w_max", defaults.w_max));
+            VehicleInfo {
+                instance: instance.to_string(),
+                layout,
+                arm: number("d", defaults.arm),
+                thrust_range: Some((c_t * w_min * w_min, c_t * w_max * w_max)),
+                desired: system.as_ref().and_then(|s| desired_instance(s, instance)),
+            }
+        })
+        .collect())
+}
+
+/// The instance whose `xd` feeds the controller that reads `plant`'s position, from the
+/// system's connections (`[plant.x_meas, ctrl.x]` and `[ref.xd, ctrl.xd]`).
+fn desired_instance(system: &toml::Table, plant: &str) -> Option<String> {
+    let connections: Vec<(String, String)> = system
+        .get("connections")?
+        .as_array()?
+        .iter()
+        .filter_map(|c| {
+            let pair = c.as_array()?;
+            Some((pair.first()?.as_str()?.to_string(), pair.get(1)?.as_str()?.to_string()))
+        })
+        .collect();
+    let instance = |path: &str| path.split_once('.').map(|(i, v)| (i.to_string(), v.to_string()));
+    let controller = connections.iter().find_map(|(from, to)| {
+        let (source, variable) = instance(from)?;
+        let (sink, input) = instance(to)?;
+        (source == plant && (variable == "x" || variable == "x_meas") && input == "x").then_some(sink)
+    })?;
+    connections.iter().find_map(|(from, to)| {
+        let (source, variable) = instance(from)?;
+        let (sink, input) = instance(to)?;
+        (sink == controller && variable == "xd" && input == "xd").then_some(source)
+    })
+}

@@ -1,0 +1,243 @@
+"""The flight viewer (`quadfmi view`, `quadfmi run --view`) in headless Chromium: pages opened
+from file:// with the network off draw their 3D replay and plots, show the recorded values at
+the replay's time, play, show every vehicle of a fleet, and say what is wrong with bad inputs.
+
+The browser is Debian's chromium (tests/setup.sh installs it), driven by playwright, which
+downloads nothing here. Flights are written as `quadfmi run` writes them: a time column, then
+`instance.variable[i]` columns with the shortest text of each double."""
+
+import io
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import pytest
+from PIL import Image
+from playwright.sync_api import sync_playwright
+
+CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+# Offline, no first-run or background traffic, no GPU (WebGL through SwiftShader).
+CHROMIUM_ARGS = [
+    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+    "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+]
+
+
+def write_flight(path: Path, rows: int, dt: float, vehicles=("plant",), nan_from=None, position=True):
+    """A helical flight per vehicle (the fleet on a grid, 3 m apart), with attitude, rotor
+    thrusts, wind and the desired position of `ref<i>`; returns the rows as written."""
+    columns = ["time"]
+    for p in vehicles:
+        r = "ref" + p[len("plant"):]
+        if position:
+            columns += [f"{p}.x[{i}]" for i in (1, 2, 3)]
+        columns += [f"{p}.rpy[{i}]" for i in (1, 2, 3)] + [f"{p}.rotor_thrust[{i}]" for i in (1, 2, 3, 4)]
+        columns += [f"{p}.wind[{i}]" for i in (1, 2, 3)] + [f"{r}.xd[{i}]" for i in (1, 2, 3)]
+    table = []
+    for k in range(rows):
+        t = k * dt
+        row = [t]
+        for j, _ in enumerate(vehicles):
+            ox, oy = (j % 8) * 3.0, (j // 8) * 3.0
+            x = [ox + 2 * math.cos(0.5 * t), oy + 2 * math.sin(0.5 * t), -0.2 * t - 1 / 3]
+            row += (x if position else []) + [0.1 * math.sin(t), 0.05 * math.cos(t), 0.5 * t]
+            row += [3.6 + math.sin(t + i) for i in range(4)] + [1.0, 0.5 * math.sin(t), 0.0] + [x[0] + 0.05, x[1], x[2]]
+        if nan_from is not None and k >= nan_from:
+            row = [t] + [math.nan] * (len(row) - 1)
+        table.append(row)
+    with open(path, "w") as f:
+        f.write(",".join(columns) + "\n")
+        for row in table:
+            f.write(",".join("NaN" if v != v else repr(v) for v in row) + "\n")
+    return columns, table
+
+
+def view(quadfmi_bin, csv: Path, *extra) -> subprocess.CompletedProcess:
+    out = csv.with_suffix(".html")
+    return subprocess.run([str(quadfmi_bin), "view", str(csv), "-o", str(out), *extra],
+                          capture_output=True, text=True, timeout=120)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if not Path(CHROMIUM).is_file():
+        pytest.fail(f"no Chromium at {CHROMIUM}: tests/setup.sh installs Debian's chromium")
+    profile = tempfile.mkdtemp(prefix="viewer-profile-")
+    with sync_playwright() as p:
+        context = p.chromium.launch_persistent_context(
+            profile, executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True, offline=True,
+            viewport={"width": 1400, "height": 900})
+        yield context
+        context.close()
+    shutil.rmtree(profile, ignore_errors=True)
+
+
+class Opened:
+    """A page opened from disk, with its console errors and the requests it tried to make
+    anywhere but the file itself (all refused)."""
+
+    def __init__(self, context, path: Path):
+        self.errors, self.outside = [], []
+        self.page = context.new_page()
+        self.page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
+        self.page.on("pageerror", lambda e: self.errors.append(str(e)))
+        url = path.resolve().as_uri()
+
+        def route(r):
+            if r.request.url == url:
+                r.continue_()
+            else:
+                self.outside.append(r.request.url)
+                r.abort()
+
+        self.page.route("**/*", route)
+        self.page.goto(url)
+        self.page.wait_for_function("document.body.dataset.ready === 'true'", timeout=60000)
+        self.page.wait_for_timeout(300)
+
+    def readout(self):
+        return self.page.evaluate("Object.assign({}, document.getElementById('readout').dataset)")
+
+    def seek_by_slider(self, t: float):
+        self.page.evaluate(
+            "t => { const s = document.getElementById('time-slider'); s.value = String(t);"
+            " s.dispatchEvent(new Event('input', {bubbles: true})); }", t)
+
+    def messages(self):
+        return self.page.inner_text("#messages")
+
+    def close(self):
+        self.page.close()
+
+
+def drawn_fraction(png: bytes) -> float:
+    """The fraction of pixels unlike the commonest colour: 0 for a blank picture."""
+    image = Image.open(io.BytesIO(png)).convert("RGB")
+    colours = image.getcolors(maxcolors=1 << 24)
+    most = max(count for count, _ in colours)
+    return 1 - most / (image.width * image.height)
+
+
+def assert_draws(opened: Opened, expect_scene=True):
+    if expect_scene:
+        scene = opened.page.locator("#scene canvas")
+        assert scene.count() == 1
+        assert drawn_fraction(scene.screenshot()) > 0.01, "the 3D replay is blank"
+    plots = opened.page.locator(".plot .u-wrap")
+    assert plots.count() >= 1
+    for i in range(plots.count()):
+        plots.nth(i).scroll_into_view_if_needed()
+        assert drawn_fraction(plots.nth(i).screenshot()) > 0.005, f"plot {i} is blank"
+
+
+def test_a_flight_opens_offline_and_draws_replay_and_plots(tmp_path, quadfmi_bin, browser):
+    csv = tmp_path / "flight.csv"
+    write_flight(csv, rows=3001, dt=0.01)
+    done = view(quadfmi_bin, csv)
+    assert done.returncode == 0, done.stderr
+    opened = Opened(browser, csv.with_suffix(".html"))
+    try:
+        assert opened.errors == []
+        assert opened.outside == []
+        assert opened.page.evaluate("quadfmiViewer.bodies()") == 1
+        assert_draws(opened)
+        # Position, error, attitude, thrusts and wind each get a plot; a picked variable adds one.
+        titles = opened.page.locator(".plot-title").all_inner_texts()
+        assert len(titles) == 5, titles
+        opened.page.select_option("#variable-picker", "plant.wind[2]")
+        opened.page.click("#add-plot")
+        assert opened.page.locator(".plot").count() == 6
+        assert opened.errors == []
+    finally:
+        opened.close()
+
+
+def test_the_read_out_at_a_slider_time_is_the_recorded_row_and_play_advances(tmp_path, quadfmi_bin, browser):
+    csv = tmp_path / "flight.csv"
+    _, rows = write_flight(csv, rows=3001, dt=0.01)
+    assert view(quadfmi_bin, csv).returncode == 0
+    opened = Opened(browser, csv.with_suffix(".html"))
+    try:
+        for k in (0, 1234, 2999, 3000):
+            opened.seek_by_slider(rows[k][0])
+            shown = opened.readout()
+            assert float(shown["rowTime"]) == rows[k][0]
+            assert [float(shown[a]) for a in "xyz"] == rows[k][1:4]
+        # Between two rows the replay holds the earlier one.
+        opened.seek_by_slider(rows[1500][0] + 0.004)
+        assert [float(opened.readout()[a]) for a in "xyz"] == rows[1500][1:4]
+        # Stepping moves by one recorded row.
+        opened.page.click("#step-forward")
+        assert [float(opened.readout()[a]) for a in "xyz"] == rows[1501][1:4]
+        # A second of page time at 1x moves the replay by about a second.
+        opened.seek_by_slider(1.0)
+        start = opened.page.evaluate("quadfmiViewer.time()")
+        opened.page.click("#play")
+        opened.page.wait_for_timeout(1000)
+        now = opened.page.evaluate("quadfmiViewer.time()")
+        assert 0.5 < now - start < 2.0, (start, now)
+        opened.page.select_option("#speed", "10")
+        opened.page.wait_for_timeout(500)
+        faster = opened.page.evaluate("quadfmiViewer.time()")
+        assert faster - now > 2.5, (now, faster)
+        assert opened.errors == []
+    finally:
+        opened.close()
+
+
+def test_a_fleet_of_64_shows_64_bodies(tmp_path, quadfmi_bin, browser):
+    csv = tmp_path / "fleet.csv"
+    write_flight(csv, rows=301, dt=0.1, vehicles=[f"plant{i}" for i in range(64)])
+    done = view(quadfmi_bin, csv)
+    assert done.returncode == 0, done.stderr
+    opened = Opened(browser, csv.with_suffix(".html"))
+    try:
+        assert opened.errors == [] and opened.outside == []
+        assert opened.page.evaluate("quadfmiViewer.bodies()") == 64
+        assert opened.page.evaluate("quadfmiViewer.bodiesInView()") == 64
+        assert opened.page.locator("#vehicle option").count() == 64
+        assert_draws(opened)
+        # The read-out follows the vehicle picked.
+        opened.page.select_option("#vehicle", "37")
+        shown = opened.readout()
+        assert shown["vehicle"] == "plant37" and float(shown["x"]) == (37 % 8) * 3.0 + 2.0
+    finally:
+        opened.close()
+
+
+def test_nan_rows_a_single_row_and_no_position_give_messages(tmp_path, quadfmi_bin, browser):
+    cases = {
+        "nan": (dict(rows=200, dt=0.01, nan_from=120), "80 of 200 rows hold values that are not finite"),
+        "single": (dict(rows=1, dt=0.01), "one row was recorded (t = 0 s)"),
+        "no_position": (dict(rows=50, dt=0.01, position=False), "no position columns"),
+    }
+    for name, (kwargs, expected) in cases.items():
+        csv = tmp_path / f"{name}.csv"
+        write_flight(csv, **kwargs)
+        done = view(quadfmi_bin, csv)
+        assert done.returncode == 0, done.stderr
+        assert expected in done.stderr, done.stderr
+        opened = Opened(browser, csv.with_suffix(".html"))
+        try:
+            assert expected in opened.messages()
+            assert opened.errors == [], (name, opened.errors)
+            assert_draws(opened, expect_scene=name != "no_position")
+        finally:
+            opened.close()
+    # The NaN message names the first such row's time and line.
+    assert "t = 1.2 s (row 121, line 122" in view(quadfmi_bin, tmp_path / "nan.csv").stderr
+
+
+def test_view_refuses_a_csv_it_cannot_read_naming_file_and_line(tmp_path, quadfmi_bin):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("time,plant.x[1]\n0,1\n0.1,oops\n")
+    done = view(quadfmi_bin, bad)
+    assert done.returncode != 0
+    assert f"{bad}:3: 'oops' in column 'plant.x[1]' is not a number" in done.stderr
+    assert not bad.with_suffix(".html").exists()
+    missing = view(quadfmi_bin, tmp_path / "missing.csv")
+    assert missing.returncode != 0 and "missing.csv: cannot read" in missing.stderr
