@@ -11,6 +11,7 @@
 //! - [`scenario`]: the four runs; [`run`]: running one, divergence;
 //! - [`flight`]: recorded columns to signals and indices; [`thesis`]: the published numbers;
 //! - [`table`]: the side-by-side table; [`figures`]: SVG plots; [`report`]: the report folder;
+//!   [`report_page`]: its `index.html`, Table 5.2 and each run's 3D replay and plots;
 //! - [`reproduction`]: the four runs and their shape checks;
 //! - [`sweep`] and [`stats`]: the robustness sweep; [`questions`]: the open questions;
 //! - [`recovery`]: recovery from large attitude errors (native closed loop).
@@ -22,6 +23,7 @@ pub mod flight;
 pub mod questions;
 pub mod recovery;
 pub mod report;
+pub mod report_page;
 pub mod reproduction;
 pub mod run;
 pub mod scenario;

@@ -1,7 +1,8 @@
 //! The report folder: `README.md` (the template `report-template.md` filled in, with the
 //! analysis notes of `analysis.md`), `table52.md` and `table52.csv`, one CSV of signals and
 //! the SVG figures per run, and optionally the answers to the open questions with the notes of
-//! `questions-notes.md`.
+//! `questions-notes.md`; beside them `index.html`, the table and each run's 3D replay and plots
+//! in one page that opens offline.
 
 use std::path::{Path, PathBuf};
 
@@ -96,8 +97,10 @@ pub fn write_report(
 
     let mut figures = String::new();
     let mut signal_files = Vec::new();
+    let mut viewed = Vec::new();
     for (scenario, flight, _) in &rep.runs {
         let light = flight.decimated(SIGNAL_STRIDE);
+        viewed.push((scenario.label().to_string(), light.clone()));
         let csv = format!("{}_signals.csv", scenario.name);
         write(&dir.join(&csv), &signals_csv(&light))?;
         signal_files.push(format!("[{csv}]({csv})"));
@@ -155,6 +158,16 @@ pub fn write_report(
     );
     let path = dir.join("README.md");
     write(&path, &readme)?;
+    let intro = format!(
+        "<p>Made by <code>{}</code>, FMI {}, {} s runs; the signals every {SIGNAL_STRIDE}th recorded sample, as \
+         recorded. The Markdown report with its figures is README.md beside this page.</p>",
+        context.command.replace('&', "&amp;").replace('<', "&lt;"),
+        context.fmi,
+        context.duration
+    );
+    let runs: Vec<(String, &Flight)> = viewed.iter().map(|(label, f)| (label.clone(), f)).collect();
+    let page = crate::report_page::index_page("Thesis reproduction: Table 5.2", &intro, &rep.comparison, &runs);
+    write(&dir.join("index.html"), &page.html().0)?;
     Ok(path)
 }
 

@@ -45,7 +45,7 @@ window.QuadReplay = (function () {
     const d = v.arm > 0 ? v.arm : 0.2;
     const group = new THREE.Group();
     const grey = new THREE.MeshLambertMaterial({ color: 0x606870 });
-    group.add(new THREE.Mesh(new THREE.SphereGeometry(0.22 * d, 16, 12), grey));
+    group.add(new THREE.Mesh(new THREE.SphereGeometry(0.22 * d, 10, 8), grey));
     const rotors = [], rings = [];
     for (let i = 0; i < 4; i++) {
       const [x, y] = rotorPosition(v.layout, i, d);
@@ -53,12 +53,12 @@ window.QuadReplay = (function () {
       arm.position.set(x / 2, y / 2, 0);
       arm.rotation.z = Math.atan2(y, x);
       group.add(arm);
-      const disc = new THREE.Mesh(new THREE.CylinderGeometry(0.38 * d, 0.38 * d, 0.04 * d, 24), new THREE.MeshLambertMaterial({ color: 0x3050d0 }));
+      const disc = new THREE.Mesh(new THREE.CylinderGeometry(0.38 * d, 0.38 * d, 0.04 * d, 14), new THREE.MeshLambertMaterial({ color: 0x3050d0 }));
       disc.rotation.x = Math.PI / 2; // cylinder axis (its y) along the body z
       disc.position.set(x, y, -0.06 * d);
       group.add(disc);
       rotors.push(disc);
-      const ring = new THREE.Mesh(new THREE.TorusGeometry(0.46 * d, 0.05 * d, 8, 32), new THREE.MeshBasicMaterial({ color: 0xff00ff }));
+      const ring = new THREE.Mesh(new THREE.TorusGeometry(0.46 * d, 0.05 * d, 6, 20), new THREE.MeshBasicMaterial({ color: 0xff00ff }));
       ring.position.set(x, y, -0.06 * d);
       ring.visible = false;
       group.add(ring);
@@ -84,7 +84,8 @@ window.QuadReplay = (function () {
     this.flight = flight;
     let renderer;
     try {
-      renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+      // Antialiasing costs most where it helps least, on a fleet of small bodies.
+      renderer = new THREE.WebGLRenderer({ antialias: flight.vehicles.length <= 8, preserveDrawingBuffer: true });
     } catch (e) {
       throw new Error("this browser cannot draw WebGL, so the 3D replay is not shown (" + e.message + "); the plots still are");
     }
@@ -119,7 +120,7 @@ window.QuadReplay = (function () {
     const extent = Math.max(1, hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     const arm = Math.max(...flight.vehicles.map((v) => v.arm || 0.2), 0.05);
     // Vehicles are drawn larger on flights much larger than themselves, so they can be seen.
-    this.vehicleScale = Math.min(50, Math.max(1, extent / (30 * arm)));
+    this.vehicleScale = Math.min(50, Math.max(1, extent / (12 * arm)));
 
     // Ground grid at altitude 0 under the flight, and the axes with their labels.
     const size = Math.ceil(extent * 1.5);
