@@ -48,6 +48,7 @@ pub mod figure;
 pub mod file;
 pub mod metric;
 pub mod output;
+pub mod page;
 pub mod parquet;
 pub mod plan;
 pub mod random;

@@ -1,6 +1,7 @@
 //! A study's output folder: `results.csv` and `results.parquet` (the table), `summary.md`,
 //! `figures/` (an SVG per metric and factor), `series/` (the kept cases' time series),
-//! `study-info.toml` (the study's hash and columns, so that shards can be checked and merged
+//! `index.html` (the table's scatters, histograms and failures, and the kept series in a 3D
+//! replay; opens offline), `study-info.toml` (the study's hash and columns, so that shards can be checked and merged
 //! without the study), and while a run goes `results.partial.csv`, a journal of the rows
 //! finished so far, appended and flushed one by one, which `--resume` reads after an
 //! interruption of any kind.
@@ -29,6 +30,8 @@ pub const JOURNAL: &str = "results.partial.csv";
 pub const INFO: &str = "study-info.toml";
 /// The Markdown summary.
 pub const SUMMARY: &str = "summary.md";
+/// The page of the results and the kept series.
+pub const INDEX: &str = "index.html";
 
 /// What a run into a folder did.
 pub struct Finished {
@@ -250,6 +253,8 @@ pub fn write_outputs(table: &Table, dir: &Path, title: &str) -> Result<()> {
     std::fs::write(dir.join(SUMMARY), crate::summary::markdown(table, title))
         .map_err(|e| Error::io(&dir.join(SUMMARY), "cannot write", e))?;
     crate::figure::write_all(table, &dir.join("figures"))?;
+    let page = crate::page::results_page(table, title, &dir.join("series"));
+    std::fs::write(dir.join(INDEX), page.html().0).map_err(|e| Error::io(&dir.join(INDEX), "cannot write", e))?;
     Ok(())
 }
 

@@ -241,3 +241,92 @@ def test_view_refuses_a_csv_it_cannot_read_naming_file_and_line(tmp_path, quadfm
     assert not bad.with_suffix(".html").exists()
     missing = view(quadfmi_bin, tmp_path / "missing.csv")
     assert missing.returncode != 0 and "missing.csv: cannot read" in missing.stderr
+
+
+def read_csv(path: Path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        rows = [[float(v) for v in line.split(",")] for line in f if line.strip()]
+    return header, rows
+
+
+@pytest.fixture(scope="module")
+def flown(tmp_path_factory, quadfmi_bin, repo_root, dist):
+    """The thesis' SR flight for 3 s through `quadfmi run --view`: the CSV and the page."""
+    tmp = tmp_path_factory.mktemp("flown")
+    text = (repo_root / "scenarios" / "geometric_sr.toml").read_text().replace('"../dist/', f'"{dist.as_posix()}/')
+    system = tmp / "sr.toml"
+    system.write_text(text)
+    csv, page = tmp / "sr.csv", tmp / "sr.html"
+    done = subprocess.run([str(quadfmi_bin), "run", str(system), "--stop", "3", "-o", str(csv), "--view", str(page), "--quiet"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    return csv, page
+
+
+def test_a_flown_run_shows_its_recorded_position_and_rotors_at_their_limit(flown, browser):
+    csv, page = flown
+    header, rows = read_csv(csv)
+    assert len(rows) == 3001
+    x = [header.index(f"plant.x[{i}]") for i in (1, 2, 3)]
+    thrust = [header.index(f"plant.rotor_thrust[{i}]") for i in (1, 2, 3, 4)]
+    opened = Opened(browser, page)
+    try:
+        assert opened.errors == [] and opened.outside == []
+        vehicle = opened.page.evaluate("JSON.parse(document.getElementById('quadfmi-data').textContent).flights[0].vehicles[0]")
+        # The system's plant: the thesis vehicle (plus layout, 0.1857 m arm, 8000 rpm at most),
+        # following ref (connected through ctrl).
+        assert vehicle["layout"] == "plus" and vehicle["arm"] == 0.1857
+        w_max = 8000 * 2 * math.pi / 60
+        assert vehicle["thrustRange"][1] == pytest.approx(1.3555e-5 * w_max**2, rel=1e-3)
+        assert vehicle["desired"] == [header.index(f"ref.xd[{i}]") for i in (1, 2, 3)]
+        assert_draws(opened)
+        for k in (0, 777, 2500):
+            opened.seek_by_slider(rows[k][0])
+            shown = opened.readout()
+            assert [float(shown[a]) for a in "xyz"] == [rows[k][c] for c in x]
+        # The rotors the page marks at a limit are those recorded at the lowest or highest thrust.
+        top = vehicle["thrustRange"][1]
+        for k in range(0, 3001, 50):
+            at_limit = sum(1 for c in thrust if rows[k][c] >= top * (1 - 1e-6) or rows[k][c] <= 1e-6 * top)
+            if at_limit:
+                opened.seek_by_slider(rows[k][0])
+                assert f"({at_limit} at a limit)" in opened.page.inner_text("#readout")
+                break
+        else:
+            pytest.fail("no recorded row has a rotor at a limit")
+    finally:
+        opened.close()
+
+
+def test_the_thesis_index_shows_table_5_2_and_each_runs_replay(tmp_path, quadfmi_bin, repo_root, dist, browser):
+    out = tmp_path / "report"
+    done = subprocess.run(
+        [str(quadfmi_bin), "thesis", "--duration", "2", "--out", str(out), "--scenarios", str(repo_root / "scenarios"),
+         "--dist", str(dist), "--quiet"], capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    with open(out / "table52.csv") as f:
+        table = [line.strip().split(",") for line in f][1:]
+    opened = Opened(browser, out / "index.html")
+    try:
+        assert opened.errors == [] and opened.outside == []
+        cells = opened.page.locator("#table52 tbody tr")
+        assert cells.count() == 19
+        # The IAES of the first run and its ratio, as table52.csv has them.
+        iaes = next(r for r in table if r[1] == "IAES")
+        row = cells.nth(9).locator("td").all_inner_texts()
+        assert row[0] == "IAES" and float(row[2]) == pytest.approx(float(iaes[3]), abs=1e-4)
+        assert float(row[4]) == pytest.approx(float(iaes[5]), abs=0.005)
+        options = opened.page.locator("#flight-select option").all_inner_texts()
+        assert len(options) == 8 and "geometric, SR" in options
+        assert_draws(opened)
+        # Each run's replay shows that run's signals (the report's CSV of it).
+        opened.page.select_option("#flight-select", label="PID, SR")
+        header, rows = read_csv(out / "pid_sr_signals.csv")
+        opened.seek_by_slider(rows[150][0])
+        shown = opened.readout()
+        assert [float(shown[a]) for a in "xyz"] == [rows[150][header.index(c)] for c in ("x", "y", "z")]
+        assert_draws(opened)
+        assert opened.errors == []
+    finally:
+        opened.close()
