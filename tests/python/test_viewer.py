@@ -6,6 +6,7 @@ The browser is Debian's chromium (tests/setup.sh installs it), driven by playwri
 downloads nothing here. Flights are written as `quadfmi run` writes them: a time column, then
 `instance.variable[i]` columns with the shortest text of each double."""
 
+import csv
 import io
 import math
 import os
@@ -328,5 +329,40 @@ def test_the_thesis_index_shows_table_5_2_and_each_runs_replay(tmp_path, quadfmi
         assert [float(shown[a]) for a in "xyz"] == [rows[150][header.index(c)] for c in ("x", "y", "z")]
         assert_draws(opened)
         assert opened.errors == []
+    finally:
+        opened.close()
+
+
+def test_a_study_folder_shows_scatters_histograms_failures_and_a_kept_case(tmp_path, quadfmi_bin, repo_root, dist, browser):
+    # Two seeds at two altitudes, 2 s each; the plant refuses the altitude 1000 m (its
+    # turbulence model ends at 304.8 m), so half the cases fail, with the plant's message.
+    geometric = (repo_root / "scenarios" / "geometric_sr.toml").read_text().replace('"../dist/', f'"{dist.as_posix()}/')
+    (tmp_path / "sr.toml").write_text(geometric)
+    (tmp_path / "study.toml").write_text(
+        'system = ["sr.toml"]\nstop = 2.0\nkeep_series = [0]\n\n[factors]\nplant.seed = { from = 1, to = 2 }\n'
+        'plant.altitude = { values = [3.048, 1000.0] }\n\n[metrics]\niaes = { thesis = "IAES" }\n')
+    out = tmp_path / "out"
+    done = subprocess.run([str(quadfmi_bin), "study", str(tmp_path / "study.toml"), "--quiet", "--workers", "2", "--out", str(out)],
+                          capture_output=True, text=True, timeout=600)
+    with open(out / "results.csv", newline="") as f:
+        results = list(csv.DictReader(f))
+    assert sorted(r["status"] for r in results) == ["failed", "failed", "ok", "ok"], (done.stderr, results)
+    opened = Opened(browser, out / "index.html")
+    try:
+        assert opened.errors == [] and opened.outside == []
+        assert "4 of 4 cases in this table: 2 ok, 2 failed" in opened.page.inner_text("#counts")
+        failed = opened.page.locator("#failed tbody tr").all_inner_texts()
+        assert len(failed) == 2 and all("altitude" in row for row in failed), failed
+        charts = opened.page.locator(".chart .u-wrap")
+        # iaes against plant.seed and plant.altitude, and its histogram.
+        assert charts.count() == 3
+        for i in range(charts.count()):
+            assert drawn_fraction(charts.nth(i).screenshot()) > 0.005, f"chart {i} is blank"
+        assert_draws(opened)
+        # The kept case is case 0's series, as recorded.
+        series_header, rows = read_csv(out / "series" / "case-0.csv")
+        opened.seek_by_slider(rows[1000][0])
+        shown = opened.readout()
+        assert [float(shown[a]) for a in "xyz"] == [rows[1000][series_header.index(f"plant.x[{i}]")] for i in (1, 2, 3)]
     finally:
         opened.close()

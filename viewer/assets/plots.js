@@ -178,9 +178,11 @@ window.QuadPlots = (function () {
     const xs = Float64Array.from(order, (i) => c.x[i]);
     const ys = Float64Array.from(order, (i) => c.y[i]);
     const scatter = c.kind === "scatter";
+    // A histogram's last bar starts at the last edge: the axis goes one bin further.
+    const bin = xs.length > 1 ? xs[1] - xs[0] : 1;
     const u = new uPlot({
       width: 420, height: 220,
-      scales: { x: { time: false } },
+      scales: { x: scatter ? { time: false } : { time: false, range: (u, min, max) => [min, max + bin] } },
       axes: [{ label: c.xLabel }, { label: c.yLabel, size: 60 }],
       series: [{ label: c.xLabel, value: exact }, {
         label: c.yLabel, stroke: COLORS[1], fill: scatter ? undefined : "rgba(36,113,163,0.35)", value: exact,
