@@ -63,16 +63,27 @@ pub fn flight_table(f: &Flight) -> Table {
     Table { names, columns, lines }
 }
 
-/// The thesis vehicle as the viewer draws it.
-pub fn thesis_vehicle() -> VehicleInfo {
+/// The plant's default vehicle (the thesis') as the viewer draws it, for `instance`: what a
+/// page shows when it knows no other build.
+pub fn plant_vehicle(instance: &str) -> VehicleInfo {
     let v = Vehicle::default();
     VehicleInfo {
-        instance: "plant".into(),
+        instance: instance.into(),
         layout: if v.layout == Layout::X { quadfmi_viewer::Layout::X } else { quadfmi_viewer::Layout::Plus },
         arm: v.arm,
         thrust_range: Some((v.c_t * v.w_min * v.w_min, v.c_t * v.w_max * v.w_max)),
-        desired: Some("ref".into()),
+        desired: None,
     }
+}
+
+/// The default vehicle for each instance of `table` with a position (`NAME.x[1]`).
+pub fn plant_vehicles(table: &Table) -> Vec<VehicleInfo> {
+    table.names.iter().filter_map(|n| n.strip_suffix(".x[1]")).map(plant_vehicle).collect()
+}
+
+/// The thesis vehicle, following `ref`.
+pub fn thesis_vehicle() -> VehicleInfo {
+    VehicleInfo { desired: Some("ref".into()), ..plant_vehicle("plant") }
 }
 
 /// The page: `intro` (HTML) and the table above, then the runs (`(label, flight)`) to pick from.

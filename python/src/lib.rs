@@ -16,6 +16,7 @@ mod system;
 mod thesis;
 mod unit;
 mod values;
+mod view;
 
 use pyo3::prelude::*;
 
@@ -28,5 +29,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(inspect::inspect, m)?)?;
     m.add_function(wrap_pyfunction!(thesis::thesis, m)?)?;
+    m.add_function(wrap_pyfunction!(view::view_html, m)?)?;
     Ok(())
 }

@@ -6,8 +6,8 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use quadfmi_quadrotor::vehicle::{Layout, Vehicle};
-use quadfmi_viewer::{Chart, ChartKind, Flight, Page, VehicleInfo};
+use quadfmi_experiment::report_page::plant_vehicles;
+use quadfmi_viewer::{Chart, ChartKind, Flight, Page};
 
 use crate::table::{Kind, Status, Table};
 
@@ -16,24 +16,6 @@ const BINS: usize = 20;
 
 fn escape(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
-}
-
-/// The plant defaults for each vehicle of a kept series (a study may fly any plant; the
-/// columns give its position, not its build).
-fn vehicles(table: &quadfmi_viewer::Table) -> Vec<VehicleInfo> {
-    let v = Vehicle::default();
-    table
-        .names
-        .iter()
-        .filter_map(|n| n.strip_suffix(".x[1]"))
-        .map(|instance| VehicleInfo {
-            instance: instance.into(),
-            layout: if v.layout == Layout::X { quadfmi_viewer::Layout::X } else { quadfmi_viewer::Layout::Plus },
-            arm: v.arm,
-            thrust_range: Some((v.c_t * v.w_min * v.w_min, v.c_t * v.w_max * v.w_max)),
-            desired: None,
-        })
-        .collect()
 }
 
 /// A histogram of the finite `values`: bin left edges and counts.
@@ -64,7 +46,7 @@ pub fn results_page(table: &Table, title: &str, series_dir: &Path) -> Page {
         match quadfmi_viewer::read_csv(&path) {
             Ok(series) => {
                 flight_of_case.insert(row.case, flights.len());
-                let vehicles = vehicles(&series);
+                let vehicles = plant_vehicles(&series);
                 flights.push(Flight {
                     name: format!("case {} ({})", row.case, row.status.as_str()),
                     table: series,

@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
+import html as html_module
+import os
 import re
+import tempfile
+import warnings
+import webbrowser
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -93,6 +99,37 @@ class Result:
         except ImportError as e:  # pragma: no cover - depends on the environment
             raise ImportError("Result.to_pandas() needs pandas (pip install pandas)") from e
         return pd.DataFrame(self._rows, columns=["time", *self.columns])
+
+    def to_html(self, title: str = "quadfmi result") -> str:
+        """The rows as one self-contained HTML page: a 3D replay of every vehicle (an instance
+        with ``x[1..3]``) beside linked plots; it opens offline (``quadfmi view``)."""
+        from . import _native
+
+        html, messages = _native.view_html(title, self.columns, np.ascontiguousarray(self._rows, dtype=np.float64))
+        for message in messages:
+            warnings.warn(f"{title}: {message}", stacklevel=3)
+        return html
+
+    def view(self, path: str | os.PathLike[str] | None = None, *, open_browser: bool = True,
+             title: str = "quadfmi result") -> Path:
+        """Writes the page of :meth:`to_html` to ``path`` (default: a new file in the temporary
+        folder) and opens it in the default browser; returns its path."""
+        html = self.to_html(title)
+        if path is None:
+            fd, name = tempfile.mkstemp(prefix="quadfmi-view-", suffix=".html")
+            os.close(fd)
+            path = name
+        out = Path(path)
+        out.write_text(html, encoding="utf-8")
+        if open_browser:
+            webbrowser.open(out.resolve().as_uri())
+        return out
+
+    def _repr_html_(self) -> str:
+        # In a notebook the page lives in its own frame, its scripts apart from the notebook's.
+        page = self.to_html()
+        return (f'<iframe srcdoc="{html_module.escape(page, quote=True)}" sandbox="allow-scripts" '
+                'style="width: 100%; height: 900px; border: 0"></iframe>')
 
     def __repr__(self) -> str:
         end = f", t = {self.time[0]:g}..{self.time[-1]:g}" if len(self) else ""
