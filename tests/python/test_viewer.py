@@ -366,3 +366,41 @@ def test_a_study_folder_shows_scatters_histograms_failures_and_a_kept_case(tmp_p
         assert [float(shown[a]) for a in "xyz"] == [rows[1000][series_header.index(f"plant.x[{i}]")] for i in (1, 2, 3)]
     finally:
         opened.close()
+
+
+def test_a_python_result_views_itself_in_a_file_and_inline(tmp_path, browser):
+    import numpy as np
+
+    import quadfmi
+
+    columns, rows = write_flight(tmp_path / "flight.csv", rows=501, dt=0.01)
+    result = quadfmi.Result(columns[1:], np.array(rows))
+    path = result.view(tmp_path / "result.html", open_browser=False)
+    assert path == tmp_path / "result.html"
+    opened = Opened(browser, path)
+    try:
+        assert opened.errors == [] and opened.outside == []
+        opened.seek_by_slider(rows[321][0])
+        assert [float(opened.readout()[a]) for a in "xyz"] == rows[321][1:4]
+        assert_draws(opened)
+    finally:
+        opened.close()
+    # In a notebook: the same page in a sandboxed frame of its own.
+    inline = result._repr_html_()
+    assert inline.startswith('<iframe srcdoc="') and 'sandbox="allow-scripts"' in inline
+    page = browser.new_page()
+    errors = []
+    page.on("console", lambda m: m.type == "error" and errors.append(m.text))
+    try:
+        page.set_content(f"<html><body>{inline}</body></html>")
+        frame = page.frames[1]
+        frame.wait_for_function("document.body.dataset.ready === 'true'", timeout=60000)
+        frame.evaluate("quadfmiViewer.seek(%r)" % rows[123][0])
+        shown = frame.evaluate("Object.assign({}, document.getElementById('readout').dataset)")
+        assert [float(shown[a]) for a in "xyz"] == rows[123][1:4]
+        assert errors == []
+    finally:
+        page.close()
+    # What the page says is wrong is also a warning in Python.
+    with pytest.warns(UserWarning, match="one row was recorded"):
+        quadfmi.Result(columns[1:], np.array(rows[:1])).to_html()
