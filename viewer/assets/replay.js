@@ -120,7 +120,15 @@ window.QuadReplay = (function () {
     const extent = Math.max(1, hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     const arm = Math.max(...flight.vehicles.map((v) => v.arm || 0.2), 0.05);
     // Vehicles are drawn larger on flights much larger than themselves, so they can be seen.
-    this.vehicleScale = Math.min(50, Math.max(1, extent / (12 * arm)));
+    let scale = Math.min(50, Math.max(1, extent / (12 * arm)));
+    // ...but no larger than keeps neighbours of a fleet apart at the start.
+    let nearest = Infinity;
+    for (let a = 0; a < tracks.length; a++) for (let b = a + 1; b < tracks.length; b++) {
+      const d = Math.hypot(...[0, 1, 2].map((k) => tracks[a].p[k][0] - tracks[b].p[k][0]));
+      if (d > 0) nearest = Math.min(nearest, d);
+    }
+    if (Number.isFinite(nearest)) scale = Math.max(1, Math.min(scale, nearest / (3 * arm)));
+    this.vehicleScale = scale;
 
     // Ground grid at altitude 0 under the flight, and the axes with their labels.
     const size = Math.ceil(extent * 1.5);
