@@ -1,5 +1,5 @@
 # The two commands a newcomer needs, and the steps behind them.
-.PHONY: thesis test fmus bench python wheel
+.PHONY: thesis test fmus bench python wheel sdist docs
 
 # The thesis experiment: Table 5.2, the open questions and the report folder (report/).
 thesis: fmus
@@ -22,7 +22,18 @@ python:
 	bash tests/setup.sh
 	bash python/install.sh
 
-# The wheel of the Python package `quadfmi`, for machines without the checkout, into dist/python/.
+# The wheel for machines without the checkout (the package, the command, the FMUs; glibc 2.17),
+# into dist/python/.
 wheel:
 	bash tests/setup.sh
 	bash python/wheel.sh dist/python
+
+# The source distribution (the whole workspace), into dist/python/.
+sdist:
+	bash tests/setup.sh
+	.venv/bin/python -m build --sdist --no-isolation --outdir dist/python .
+
+# The reference documentation: Rust into target/doc/, the Python package into target/doc/python/.
+docs: python
+	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
+	.venv/bin/python -m pdoc --output-directory target/doc/python quadfmi

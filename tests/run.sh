@@ -26,8 +26,14 @@ echo "== Packing the FMUs into dist/ and building quadfmi"
 cargo run --release --quiet -p quadfmi-fmu-package -- --out dist
 cargo build --release --quiet -p quadfmi
 
-echo "== Building the Python package quadfmi into .venv (python/, maturin, release)"
-bash python/install.sh "$python"
+echo "== The wheel: the package, the command and the twelve FMUs, linked for glibc 2.17 (zig), installed into .venv"
+rm -rf dist/python
+bash python/wheel.sh dist/python "$python"
+"$python" -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps dist/python/quadfmi-*.whl
+
+echo "== The reference documentation, warnings as errors: Rust (target/doc) and Python (target/doc/python)"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
+"$python" -m pdoc --output-directory target/doc/python quadfmi
 
 echo "== Importing every packed FMU with rust-fmi (its own workspace; needs libclang)"
 FMU_DIST="$PWD/dist" cargo test --quiet --manifest-path tests/rust-fmi/Cargo.toml

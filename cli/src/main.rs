@@ -23,7 +23,8 @@ Examples:
   quadfmi run system.toml --algorithm jacobi --stop 2.5 --quiet
   quadfmi export system.toml -o system.ssp  write the system as an SSP archive
   quadfmi inspect BouncingBall.fmu          FMI version, capabilities, variables
-  quadfmi study scenarios/sr_study.toml     a parameter study: a table of metrics per case"
+  quadfmi study scenarios/sr_study.toml     a parameter study: a table of metrics per case
+  quadfmi fmus --out my-fmus                copies of the twelve shipped FMUs"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -46,6 +47,8 @@ enum Command {
     Study(commands::study::Args),
     /// Time the thesis flight through the FMUs against the same models called natively.
     Bench(commands::bench::Args),
+    /// Where the shipped FMUs are; copies of them with --out.
+    Fmus(commands::fmus::Args),
 }
 
 fn main() -> ExitCode {
@@ -59,6 +62,7 @@ fn main() -> ExitCode {
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Study(args) => commands::study::run(&args),
         Command::Bench(args) => commands::bench::run(&args),
+        Command::Fmus(args) => commands::fmus::run(&args),
     };
     match result {
         Ok(code) => code,

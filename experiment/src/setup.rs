@@ -8,7 +8,7 @@
 use std::path::{Path, PathBuf};
 
 pub use quadfmi_fmi_import::FmiVersion;
-use quadfmi_system::System;
+use quadfmi_system::{shipped, System};
 
 use crate::error::{ExperimentError, Result};
 use crate::scenario::Scenario;
@@ -33,14 +33,16 @@ fn root_with_scenarios(start: &Path) -> Option<PathBuf> {
 
 impl Setup {
     /// Finds the inputs: the given folders, else `scenarios/` and `dist/` in the current folder
-    /// or its nearest ancestor that has `scenarios/`, else in the workspace this crate was
+    /// or its nearest ancestor that has `scenarios/`, else in the installation's data folder
+    /// (`share/quadfmi`, see [`quadfmi_system::shipped`]), else in the workspace this crate was
     /// built from. Fails naming the folder that is missing.
     pub fn locate(scenarios: Option<PathBuf>, dist: Option<PathBuf>, fmi: FmiVersion) -> Result<Setup> {
-        let built_from = Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf);
+        let has_scenarios = |r: &PathBuf| r.join("scenarios").is_dir();
         let root = std::env::current_dir()
             .ok()
             .and_then(|d| root_with_scenarios(&d))
-            .or_else(|| built_from.filter(|r| r.join("scenarios").is_dir()))
+            .or_else(|| shipped::installed_folder().filter(has_scenarios))
+            .or_else(|| shipped::built_from_workspace().filter(has_scenarios))
             .unwrap_or_else(|| PathBuf::from("."));
         let scenarios = scenarios.unwrap_or_else(|| root.join("scenarios"));
         let dist = dist.unwrap_or_else(|| root.join("dist"));

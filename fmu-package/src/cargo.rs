@@ -42,9 +42,38 @@ impl Layout {
     }
 
     /// The shared library cargo builds for `crate_name` in the release profile.
-    pub fn release_library(&self, crate_name: &str) -> PathBuf {
+    pub fn release_library(&self, crate_name: &str, glibc: Option<&Glibc>) -> PathBuf {
         let file = format!("lib{}.so", crate_name.replace('-', "_"));
-        self.target_directory.join("release").join(file)
+        match glibc {
+            None => self.target_directory.join("release").join(file),
+            Some(_) => self.target_directory.join(Glibc::TRIPLE).join("release").join(file),
+        }
+    }
+}
+
+/// The oldest glibc the libraries are to load on, when it is not this machine's: they are then
+/// linked by `cargo zigbuild` against that version's symbols (`x86_64-unknown-linux-gnu.2.17`).
+/// Only the linking differs; rustc compiles the same code for the same target.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Glibc(String);
+
+impl Glibc {
+    /// The target the libraries are built for.
+    pub const TRIPLE: &'static str = "x86_64-unknown-linux-gnu";
+
+    /// A version such as `2.17`.
+    pub fn parse(version: &str) -> Result<Glibc, String> {
+        let parts: Vec<&str> = version.split('.').collect();
+        let numeric = |p: &&str| !p.is_empty() && p.chars().all(|c| c.is_ascii_digit());
+        if parts.len() == 2 && parts.iter().all(numeric) && parts[0] == "2" {
+            Ok(Glibc(version.to_string()))
+        } else {
+            Err(format!("'{version}' is not a glibc version such as 2.17"))
+        }
+    }
+
+    fn zig_target(&self) -> String {
+        format!("{}.{}", Glibc::TRIPLE, self.0)
     }
 }
 
@@ -73,19 +102,28 @@ fn json_string(json: &str, key: &str) -> Option<String> {
     }
 }
 
-/// `cargo build --release -p <crate> ...`, inheriting the environment.
-pub fn build_release(crates: &[&str]) -> Result<(), PackageError> {
+/// `cargo build --release -p <crate> ...`, or `cargo zigbuild` for an older glibc, inheriting
+/// the environment.
+pub fn build_release(crates: &[&str], glibc: Option<&Glibc>) -> Result<(), PackageError> {
     let mut command = cargo();
-    command.args(["build", "--release"]);
+    let name = match glibc {
+        None => {
+            command.args(["build", "--release"]);
+            "cargo build --release"
+        }
+        Some(glibc) => {
+            command.args(["zigbuild", "--release", "--target", &glibc.zig_target()]);
+            "cargo zigbuild --release (needs cargo-zigbuild and zig, e.g. `pip install cargo-zigbuild ziglang`)"
+        }
+    };
     for name in crates {
         command.args(["-p", name]);
     }
-    let status =
-        command.status().map_err(|e| PackageError::Cargo { command: "cargo build --release", why: e.to_string() })?;
+    let status = command.status().map_err(|e| PackageError::Cargo { command: name, why: e.to_string() })?;
     if status.success() {
         Ok(())
     } else {
-        Err(PackageError::Cargo { command: "cargo build --release", why: format!("failed ({status})") })
+        Err(PackageError::Cargo { command: name, why: format!("failed ({status})") })
     }
 }
 
@@ -100,9 +138,23 @@ mod tests {
         assert_eq!(layout.workspace_root, PathBuf::from("/w/a\"b\\c"));
         assert_eq!(layout.target_directory, PathBuf::from("/w/target dir"));
         assert_eq!(
-            layout.release_library("quadfmi-fmu-plant"),
+            layout.release_library("quadfmi-fmu-plant", None),
             PathBuf::from("/w/target dir/release/libquadfmi_fmu_plant.so")
         );
+        let old = Glibc::parse("2.17").unwrap();
+        assert_eq!(
+            layout.release_library("quadfmi-fmu-plant", Some(&old)),
+            PathBuf::from("/w/target dir/x86_64-unknown-linux-gnu/release/libquadfmi_fmu_plant.so")
+        );
+        assert_eq!(old.zig_target(), "x86_64-unknown-linux-gnu.2.17");
         assert!(Layout::from_json("{}").is_err());
+    }
+
+    #[test]
+    fn glibc_versions() {
+        assert!(Glibc::parse("2.28").is_ok());
+        for bad in ["", "2", "2.", "3.1", "2.17.1", "2.x", "2.17;rm"] {
+            assert!(Glibc::parse(bad).is_err(), "{bad}");
+        }
     }
 }

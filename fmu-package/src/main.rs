@@ -35,12 +35,16 @@ struct Args {
     /// Pack the libraries already in the target directory instead of building them first.
     #[arg(long)]
     no_build: bool,
+    /// Link the libraries against this glibc version's symbols (e.g. 2.17, for manylinux2014)
+    /// with `cargo zigbuild`, so that they load on older Linux distributions too.
+    #[arg(long, value_parser = cargo::Glibc::parse)]
+    glibc: Option<cargo::Glibc>,
 }
 
 fn run(args: Args) -> Result<(), PackageError> {
     let layout = cargo::Layout::from_metadata()?;
     if !args.no_build {
-        cargo::build_release(&FMU_CRATES)?;
+        cargo::build_release(&FMU_CRATES, args.glibc.as_ref())?;
     }
     let out = args.out.unwrap_or_else(|| layout.workspace_root.join("dist"));
     std::fs::create_dir_all(&out).map_err(|source| PackageError::Io {
@@ -49,7 +53,7 @@ fn run(args: Args) -> Result<(), PackageError> {
         source,
     })?;
     for name in FMU_CRATES {
-        let library = layout.release_library(name);
+        let library = layout.release_library(name, args.glibc.as_ref());
         let descriptions = description::from_library(&library)?;
         for fmu in archive::write_all(&library, &descriptions, &out)? {
             println!("wrote {}", fmu.display());

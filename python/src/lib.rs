@@ -21,6 +21,8 @@ use pyo3::prelude::*;
 
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // One version for the crates, the command and the wheel: the workspace's.
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     errors::register(m)?;
     m.add_class::<system::NativeSystem>()?;
     m.add_class::<simulation::NativeSimulation>()?;

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use quadfmi_experiment::report::{write_report, ReportContext};
 use quadfmi_experiment::reproduction::{load_all, reproduce};
 use quadfmi_experiment::setup::Setup;
 use quadfmi_fmi_import::FmiVersion;
@@ -14,15 +15,16 @@ use crate::errors::ConfigError;
 
 /// One dict per run and index: `run`, `controller`, `condition`, `augmentation` (`"none"`,
 /// `"integral"`, `"moment priority"`), `index`, `unit`, `ours`, `thesis` (`None` where the
-/// thesis gives none).
+/// thesis gives none). With `report`, the report folder of `quadfmi thesis` is written there.
 #[pyfunction]
-#[pyo3(signature = (duration=None, fmi=3, scenarios=None, dist=None))]
+#[pyo3(signature = (duration=None, fmi=3, scenarios=None, dist=None, report=None))]
 pub fn thesis(
     py: Python<'_>,
     duration: Option<f64>,
     fmi: u8,
     scenarios: Option<PathBuf>,
     dist: Option<PathBuf>,
+    report: Option<PathBuf>,
 ) -> PyResult<Vec<Py<PyDict>>> {
     let fmi = match fmi {
         2 => FmiVersion::Fmi2,
@@ -30,10 +32,17 @@ pub fn thesis(
         other => return Err(PyValueError::new_err(format!("fmi must be 2 or 3, not {other}"))),
     };
     let reproduction = py
-        .detach(|| {
+        .detach(|| -> quadfmi_experiment::Result<_> {
             let setup = Setup::locate(scenarios, dist, fmi)?;
             let systems = load_all(&setup)?;
-            reproduce(&systems, duration)
+            let reproduction = reproduce(&systems, duration)?;
+            if let Some(folder) = &report {
+                let ran = reproduction.runs.first().and_then(|(_, f, _)| f.t.last().copied()).unwrap_or(0.0);
+                let command = format!("quadfmi.thesis(duration={duration:?}, fmi={})", fmi.major());
+                let context = ReportContext { command, fmi: fmi.to_string(), duration: ran };
+                write_report(folder, &reproduction, &context, None)?;
+            }
+            Ok(reproduction)
         })
         .map_err(|e| ConfigError::new_err(e.to_string()))?;
     let mut rows = Vec::new();

@@ -7,6 +7,7 @@
 #![deny(missing_docs)]
 
 mod model;
+pub mod shipped;
 pub mod ssp;
 pub mod system;
 

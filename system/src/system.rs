@@ -139,7 +139,11 @@ impl System {
                     format!("instance name '{name}' must be non-empty and contain no '.'"),
                 ));
             }
-            let fmu_path = dir.join(inst.get_ref().fmu.get_ref());
+            let named = inst.get_ref().fmu.get_ref();
+            let fmu_path = match crate::shipped::resolve(named) {
+                None => dir.join(named),
+                Some(found) => found.map_err(|why| Error::config(path, at(), format!("instance '{name}': {why}")))?,
+            };
             let fmu = Fmu::load(&fmu_path).map_err(|e| {
                 let element = element(inst.get_ref().fmu.span().start);
                 Error::config(path, at(), format!("{element}instance '{name}': {e}")).with_source(e)

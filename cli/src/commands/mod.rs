@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod export;
+pub mod fmus;
 pub mod inspect;
 pub mod run;
 mod scenario_args;

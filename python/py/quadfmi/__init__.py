@@ -11,15 +11,19 @@ and get the recorded columns as numpy arrays::
 A run releases the GIL for its whole length; runs in several Python threads go in parallel.
 :class:`Simulation` runs a system piece by piece with variables read and written between the
 pieces, and a :class:`Unit` written in Python joins a system beside FMU instances.
+:mod:`quadfmi.fmus` gives the paths of the FMUs installed with the package.
 """
 
-from ._native import ConfigError, FmuError, Interrupted, LimitError, QuadfmiError
+from . import fmus
+from ._native import ConfigError, FmuError, Interrupted, LimitError, QuadfmiError, __version__
 from ._result import Result
 from ._run import Simulation, run
 from ._study import Study, StudyResult
 from ._system import System
 from ._tables import inspect, thesis
 from ._unit import Unit
+
+fmus._tell_native_code()
 
 __all__ = [
     "ConfigError",
@@ -33,6 +37,8 @@ __all__ = [
     "StudyResult",
     "System",
     "Unit",
+    "__version__",
+    "fmus",
     "inspect",
     "run",
     "thesis",

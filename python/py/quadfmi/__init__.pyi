@@ -7,6 +7,10 @@ from typing import Any, Callable
 
 import numpy as np
 
+from . import fmus as fmus
+
+__version__: str
+
 class QuadfmiError(Exception):
     kind: str
     instance: str | None
@@ -137,6 +141,7 @@ def thesis(
     fmi: int = ...,
     scenarios: str | os.PathLike[str] | None = ...,
     dist: str | os.PathLike[str] | None = ...,
+    report: str | os.PathLike[str] | None = ...,
 ) -> list[dict[str, Any]]: ...
 
 class StudyResult:
