@@ -24,7 +24,8 @@ Examples:
   quadfmi export system.toml -o system.ssp  write the system as an SSP archive
   quadfmi inspect BouncingBall.fmu          FMI version, capabilities, variables
   quadfmi study scenarios/sr_study.toml     a parameter study: a table of metrics per case
-  quadfmi view out.csv -o flight.html       watch a flight: 3D replay and plots in a browser"
+  quadfmi view out.csv -o flight.html       watch a flight: 3D replay and plots in a browser
+  quadfmi fmus --out my-fmus                copies of the twelve shipped FMUs"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -49,6 +50,8 @@ enum Command {
     Bench(commands::bench::Args),
     /// A results CSV as one HTML page: 3D replay of every vehicle and linked plots, offline.
     View(commands::view::Args),
+    /// Where the shipped FMUs are; copies of them with --out.
+    Fmus(commands::fmus::Args),
 }
 
 fn main() -> ExitCode {
@@ -63,6 +66,7 @@ fn main() -> ExitCode {
         Command::Study(args) => commands::study::run(&args),
         Command::Bench(args) => commands::bench::run(&args),
         Command::View(args) => commands::view::run(&args),
+        Command::Fmus(args) => commands::fmus::run(&args),
     };
     match result {
         Ok(code) => code,
