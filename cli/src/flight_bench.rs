@@ -76,7 +76,7 @@ pub const CONNECTIONS: [(&str, &str); 14] = [
     ("ctrl.rotor_speed_cmd", "plant.rotor_speed_cmd"),
 ];
 
-/// Recorded rows: time, then position x[3] and velocity v[3].
+/// Recorded rows: time, then position `x[3]` and velocity `v[3]`.
 pub type Row = [f64; 7];
 
 /// Every how many plant steps a row is recorded (50 Hz).

@@ -54,7 +54,7 @@ pub fn reproduce(systems: &[(Scenario, System)], stop: Option<f64>) -> Result<Re
     Ok(Reproduction { comparison: Comparison::new(&rows), runs, wall_time: start.elapsed() })
 }
 
-/// E[T²] − E[T] per rotor: what the thesis' TV numbers match (its TV of a constant hover
+/// E\[T²\] − E\[T\] per rotor: what the thesis' TV numbers match (its TV of a constant hover
 /// thrust T would be T² − T, not 0), from our TPG and TV over `duration` seconds.
 pub fn thesis_style_tv(row: &Table52Row, duration: f64) -> [f64; 4] {
     row.rotors.map(|r| {
@@ -133,7 +133,7 @@ mod tests {
 
     #[test]
     fn thesis_style_tv_of_a_constant_hover_thrust() {
-        // T = 3.68 N for 30 s: TV = 0, E[T²] − E[T] = 3.68² − 3.68.
+        // T = 3.68 N for 30 s: TV = 0, E\[T²\] − E\[T\] = 3.68² − 3.68.
         let r = Table52Row { axes: Default::default(), rotors: [RotorIndices { tpg: 3.68 * 30.0, tv: 0.0 }; 4] };
         let tv = thesis_style_tv(&r, 30.0);
         assert!((tv[0] - (3.68 * 3.68 - 3.68)).abs() < 1e-12);

@@ -42,7 +42,7 @@ pub fn extract(archive: &Path, size_limit: u64) -> Result<TempDir> {
 
 /// Like [`extract`], also handing the contents of the entry `kept` (a relative path, as
 /// `modelDescription.xml`; `None` if the archive has none) to `read`: its file as written,
-/// mapped into memory (see [`MappedFile`]).
+/// mapped into memory (see `MappedFile`).
 pub fn extract_reading<T>(
     archive: &Path,
     size_limit: u64,

@@ -4,7 +4,7 @@
 //! Integration rule: the trapezoidal rule over the recorded sample times, which need not be
 //! uniform. For |e| the rule is applied to |e(t_k)|, for e² to e(t_k)²; both converge at
 //! second order as the record interval shrinks (the recorder's interval is the plant's step in
-//! the thesis runs, 1 ms). The thrust variance TV = E[T²] − E[T]² uses time averages
+//! the thesis runs, 1 ms). The thrust variance TV = E\[T²\] − E\[T\]² uses time averages
 //! (integrals divided by the duration) with the same rule, so a non-uniform record does not
 //! bias it.
 
@@ -34,7 +34,7 @@ pub fn tpg(t: &[f64], thrust: &[f64]) -> f64 {
     trapezoid(t, thrust, |v| v)
 }
 
-/// Thrust variance E[T²] − E[T]² over the run (definition 5.5), N².
+/// Thrust variance E\[T²\] − E\[T\]² over the run (definition 5.5), N².
 pub fn tv(t: &[f64], thrust: &[f64]) -> f64 {
     let duration = match (t.first(), t.last()) {
         (Some(a), Some(b)) if b > a => b - a,
@@ -68,7 +68,7 @@ impl AxisIndices {
 pub struct RotorIndices {
     /// ∫T dt, N s.
     pub tpg: f64,
-    /// E[T²] − E[T]², N².
+    /// E\[T²\] − E\[T\]², N².
     pub tv: f64,
 }
 

@@ -31,7 +31,7 @@
 //!
 //! # Modules
 //!
-//! - [`file`]: the study file, read with spans (errors name file and line);
+//! - [`file`](mod@file): the study file, read with spans (errors name file and line);
 //! - [`factor`], [`distribution`], [`random`], [`plan`]: what varies and case `i`'s values;
 //! - [`study`]: the file, its systems loaded and checked, the plan;
 //! - [`metric`], [`thesis`]: numbers from recorded signals (the thesis' indices by name);

@@ -1,6 +1,6 @@
 //! SSP 1.0 (and 2.0, which keeps its namespaces) system structure files: an `.ssp` archive, a
-//! folder holding `SystemStructure.ssd`, or a bare `.ssd`. The SSD is read ([`read`], over the
-//! element tree of [`tree`]) into the same model as a TOML system file, so that
+//! folder holding `SystemStructure.ssd`, or a bare `.ssd`. The SSD is read (`read`, over the
+//! element tree of `tree`) into the same model as a TOML system file, so that
 //! [`crate::System`] validates and builds both alike, and a system is written back as an
 //! archive ([`export`]); see `system/docs/system-file.md` for what is read and what is
 //! refused. Every error names the file, the element and its line.
