@@ -36,4 +36,4 @@ sdist:
 # The reference documentation: Rust into target/doc/, the Python package into target/doc/python/.
 docs: python
 	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
-	.venv/bin/python -m pdoc --output-directory target/doc/python quadfmi
+	.venv/bin/python -W error -m pdoc --output-directory target/doc/python quadfmi

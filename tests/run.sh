@@ -33,10 +33,13 @@ bash python/wheel.sh dist/python "$python"
 
 echo "== The reference documentation, warnings as errors: Rust (target/doc) and Python (target/doc/python)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
-"$python" -m pdoc --output-directory target/doc/python quadfmi
+"$python" -W error -m pdoc --output-directory target/doc/python quadfmi
+
+# The interop tests below fly the FMUs the wheel ships (linked for glibc 2.17), not dist/'s.
+shipped=$("$python" -c 'import quadfmi; print(quadfmi.fmus.folder())')
 
 echo "== Importing every packed FMU with rust-fmi (its own workspace; needs libclang)"
-FMU_DIST="$PWD/dist" cargo test --quiet --manifest-path tests/rust-fmi/Cargo.toml
+FMU_DIST="$shipped" cargo test --quiet --manifest-path tests/rust-fmi/Cargo.toml
 
 echo "== Fuzzing every fuzz target for a bounded time (fuzz/, cargo-fuzz on stable)"
 bash tests/fuzz.sh
@@ -45,4 +48,4 @@ echo "== A short closed-loop run and FMI call sequences under valgrind"
 bash tests/valgrind.sh
 
 echo "== Python tests"
-"$python" -m pytest tests/python -q
+FMU_DIST="$shipped" "$python" -m pytest tests/python -q

@@ -26,7 +26,7 @@ fn setup() -> (tempfile::TempDir, PathBuf) {
     let fmus = dir.path().join("fmus");
     std::fs::create_dir(&fmus).expect("fmus");
     std::fs::copy(reference_fmu("BouncingBall.fmu"), fmus.join("BouncingBall-fmi3.fmu")).expect("copy");
-    let system = |fmu: &str| format!("[master]\nstop = 1.0\nbase_step = 0.01\n\n[instances.ball]\nfmu = \"{fmu}\"\n");
+    let system = |fmu: &str| format!("[master]\nstop = 1.0\n\n[instances.ball]\nfmu = \"{fmu}\"\nperiod = 0.01\n");
     std::fs::write(dir.path().join("by_path.toml"), system(&reference_fmu("BouncingBall.fmu").display().to_string()))
         .expect("write");
     std::fs::write(dir.path().join("shipped.toml"), system("quadfmi:BouncingBall-fmi3.fmu")).expect("write");
@@ -41,7 +41,7 @@ fn a_shipped_name_runs_the_fmu_of_the_folder() {
         assert!(out.status.success(), "{system}: {}", String::from_utf8_lossy(&out.stderr));
     }
     let by_path = std::fs::read(dir.path().join("by_path.csv")).expect("csv");
-    assert!(by_path.iter().filter(|b| **b == b'\n').count() > 100, "a 1 s run at 10 ms");
+    assert_eq!(by_path.iter().filter(|b| **b == b'\n').count(), 102, "a header and 101 rows: 1 s at 10 ms");
     assert_eq!(by_path, std::fs::read(dir.path().join("shipped.csv")).expect("csv"));
 }
 
@@ -56,7 +56,7 @@ fn a_missing_shipped_fmu_names_the_file_the_line_and_the_folder() {
     let out = quadfmi(&fmus, &["run", "missing.toml"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success());
-    assert!(err.contains("missing.toml") && err.contains("line 5"), "{err}");
+    assert!(err.contains("missing.toml:5: instance 'x'"), "{err}");
     assert!(err.contains("'Nope.fmu' not found") && err.contains(&fmus.display().to_string()), "{err}");
     std::fs::write(dir.path().join("escape.toml"), "[instances.x]\nfmu = \"quadfmi:../by_path.toml\"\n")
         .expect("write");

@@ -180,7 +180,7 @@ def test_a_missing_shipped_fmu_is_named_with_the_folders_searched(installed):
                           capture_output=True, text=True)
     assert done.returncode != 0
     assert "NoSuch-fmi3.fmu" in done.stderr and str(installed.share / "dist") in done.stderr, done.stderr
-    assert "line 4" in done.stderr, done.stderr
+    assert "missing.toml:4: instance 'p'" in done.stderr, done.stderr
 
 
 def _plant_flight(fmu: Path):
@@ -189,14 +189,15 @@ def _plant_flight(fmu: Path):
                                            "wind_enable": True, "W20": 7.7, "wind_gain": 10.0, "seed": 7})
 
 
-def test_fmpy_simulates_a_shipped_fmu_by_the_path_the_package_gives(installed, dist):
+def test_fmpy_simulates_a_shipped_fmu_by_the_path_the_package_gives(installed):
     shown = installed.run(installed.python, "-c",
                           "import quadfmi; print(quadfmi.fmus.path('QuadrotorPlant', fmi=3)); "
                           "print(quadfmi.fmus.names())").stdout.split("\n")
     path = Path(shown[0])
     assert path == installed.share / "dist" / "QuadrotorPlant-fmi3.fmu"
     assert shown[1] == str(MODELS)
-    ours, checkout = _plant_flight(path), _plant_flight(dist / "QuadrotorPlant-fmi3.fmu")
+    # Against the checkout's own build of the plant (dist/, this machine's glibc).
+    ours, checkout = _plant_flight(path), _plant_flight(REPO / "dist" / "QuadrotorPlant-fmi3.fmu")
     assert np.max(np.abs(ours["x"])) > 0.01, "the flight should move"
     for name in ("time", "x", "v", "Omega"):
         assert np.array_equal(ours[name], checkout[name]), name

@@ -1,5 +1,7 @@
 """Type stubs of the Python package `quadfmi` (see the docstrings in the package)."""
 
+from __future__ import annotations
+
 import os
 from pathlib import Path
 from collections.abc import Mapping
