@@ -90,20 +90,57 @@ pub fn setup(rpy0: Vector3<f64>, duration: f64) -> ClosedLoopSetup {
     setup
 }
 
+/// One controller sample of a recovery as the report records it for its signals file and replay.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Recorded {
+    /// Time, s.
+    pub t: f64,
+    /// Ψ.
+    pub psi: f64,
+    /// Position, m (z down).
+    pub x: Vector3<f64>,
+    /// Velocity, m/s.
+    pub v: Vector3<f64>,
+    /// Roll, pitch, yaw, rad.
+    pub rpy: Vector3<f64>,
+    /// Attitude quaternion (w, x, y, z).
+    pub q: Vector4<f64>,
+    /// Rotor speeds, rad/s.
+    pub rotor_speed: Vector4<f64>,
+    /// Rotor thrusts, N.
+    pub rotor_thrust: Vector4<f64>,
+}
+
 /// Flies `setup`, recording every controller sample.
 pub fn fly(name: &str, setup: ClosedLoopSetup) -> Result<(Recovery, Vec<Sample>)> {
+    fly_recorded(name, setup).map(|(r, samples, _)| (r, samples))
+}
+
+/// As [`fly`], with the attitude and thrusts of every controller sample too.
+pub fn fly_recorded(name: &str, setup: ClosedLoopSetup) -> Result<(Recovery, Vec<Sample>, Vec<Recorded>)> {
     let native = |message: String| ExperimentError::Native { run: name.to_string(), message };
     let rpy0 = setup.plant.rpy0;
     let every = setup.schedule.control_factor;
     let z0 = setup.plant.x0.z;
     let closed_loop = ClosedLoop::new(setup).map_err(|e| native(e.to_string()))?;
     let mut samples = Vec::new();
+    let mut recorded = Vec::new();
     let mut saturated = 0usize;
     closed_loop
         .run_observing_controller(Some(every), |t, plant, out| {
             let o = plant.outputs();
             saturated += out.saturated as usize;
             samples.push(Sample { t, psi: out.psi, x: o.x, v: o.v, rotor_speed: o.rotor_speed });
+            recorded.push(Recorded {
+                t,
+                psi: out.psi,
+                x: o.x,
+                v: o.v,
+                rpy: o.rpy,
+                q: o.q,
+                rotor_speed: o.rotor_speed,
+                rotor_thrust: o.rotor_thrust,
+            });
         })
         .map_err(|e| native(e.to_string()))?;
     let peak_rotor_speeds = samples.iter().fold(Vector4::zeros(), |m: Vector4<f64>, s| m.sup(&s.rotor_speed));
@@ -119,7 +156,7 @@ pub fn fly(name: &str, setup: ClosedLoopSetup) -> Result<(Recovery, Vec<Sample>)
         final_error: last,
         time_to_settle: settle_time(&samples),
     };
-    Ok((recovery, samples))
+    Ok((recovery, samples, recorded))
 }
 
 /// The start of the last stretch on which every sample is settled (the hover point is the
@@ -204,17 +241,34 @@ pub fn random_recoveries(n: usize) -> Result<Vec<Recovery>> {
         .collect()
 }
 
+/// The report's recovery section: its Markdown, its table of results (also in the Markdown),
+/// the notes below the table, the recorded flips and the figure file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Section {
+    /// The section as the Markdown report has it.
+    pub markdown: String,
+    /// The table of results as Markdown (part of `markdown`).
+    pub table: String,
+    /// The sentences below the table (part of `markdown`).
+    pub notes: Vec<String>,
+    /// Each flip (its name, e.g. `roll 178 deg`) as recorded at the controller's samples.
+    pub flights: Vec<(String, Vec<Recorded>)>,
+    /// The figure's caption and file name in the report folder.
+    pub figure: Option<(String, String)>,
+}
+
 /// The report's section: the two flips, the summary of `random` random starts and the figure
 /// of the roll flip (written into `dir`).
-pub fn report_section(dir: &std::path::Path, random: usize) -> Result<String> {
+pub fn report_section(dir: &std::path::Path, random: usize) -> Result<Section> {
     let rpm = 60.0 / (2.0 * std::f64::consts::PI);
     let time = |t: Option<f64>| t.map(|t| format!("{t:.2}")).unwrap_or_else(|| "never".into());
     let mut s = format!(
         "| start | time to Psi < 0.01 (s) | time to settle (s) | height lost (m) | peak rotor speed (rpm) | saturated samples | distance from the hover point at {DURATION} s (m) |\n|---|---:|---:|---:|---:|---:|---:|\n"
     );
     let mut figure = None;
+    let mut flights = Vec::new();
     for (name, rpy0) in flips() {
-        let (r, samples) = fly(name, setup(rpy0, DURATION))?;
+        let (r, samples, recorded) = fly_recorded(name, setup(rpy0, DURATION))?;
         let settle = if r.settled(DURATION) { time(r.time_to_settle) } else { "not settled".into() };
         s.push_str(&format!(
             "| {name} | {} | {settle} | {:.1} | {:.0} | {:.0} % | {:.3} |\n",
@@ -225,6 +279,7 @@ pub fn report_section(dir: &std::path::Path, random: usize) -> Result<String> {
             r.final_error
         ));
         figure.get_or_insert(samples);
+        flights.push((name.to_string(), recorded));
     }
     let sum = summarise(&random_recoveries(random)?, DURATION);
     s.push_str(&format!(
@@ -240,25 +295,29 @@ pub fn report_section(dir: &std::path::Path, random: usize) -> Result<String> {
         sum.peak_rotor_speed.1 * rpm,
         sum.final_error
     ));
-    s.push_str(&format!(
-        "\nSettled: within {SETTLE_DISTANCE} m of the hover point, slower than {SETTLE_SPEED} m/s and Psi < {LEVEL_PSI}, from the time given to the end of the {DURATION} s run, and at least for its last {SETTLE_HOLD} s. {} of the {} random starts settled.\n",
+    let table = s.clone();
+    let mut notes = vec![format!(
+        "Settled: within {SETTLE_DISTANCE} m of the hover point, slower than {SETTLE_SPEED} m/s and Psi < {LEVEL_PSI}, from the time given to the end of the {DURATION} s run, and at least for its last {SETTLE_HOLD} s. {} of the {} random starts settled.",
         sum.runs - sum.unsettled.len(),
         sum.runs
-    ));
+    )];
     if !sum.failed.is_empty() {
-        s.push_str(&format!("\nNever levelled within {DURATION} s: {:?}\n", sum.failed));
+        notes.push(format!("Never levelled within {DURATION} s: {:?}", sum.failed));
     }
     if !sum.unsettled.is_empty() {
-        s.push_str(&format!("\nNot settled within {DURATION} s: {:?}\n", sum.unsettled));
+        notes.push(format!("Not settled within {DURATION} s: {:?}", sum.unsettled));
     }
+    for note in &notes {
+        s.push_str(&format!("\n{note}\n"));
+    }
+    let mut figure_file = None;
     if let Some(samples) = figure {
-        let file = "flip_recovery.svg";
+        let (file, caption) = ("flip_recovery.svg", "Recovery from roll 178 deg");
         crate::figures::write_recovery_figure(&dir.join(file), &samples)?;
-        s.push_str(&format!(
-            "\n**Recovery from roll 178 deg** ([{file}]({file}))\n\n![Recovery from roll 178 deg]({file})\n"
-        ));
+        s.push_str(&format!("\n**{caption}** ([{file}]({file}))\n\n![{caption}]({file})\n"));
+        figure_file = Some((caption.to_string(), file.to_string()));
     }
-    Ok(s)
+    Ok(Section { markdown: s, table, notes, flights, figure: figure_file })
 }
 
 /// Seed of the random starts.

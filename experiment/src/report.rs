@@ -1,8 +1,9 @@
 //! The report folder: `README.md` (the template `report-template.md` filled in, with the
 //! analysis notes of `analysis.md`), `table52.md` and `table52.csv`, one CSV of signals and
 //! the SVG figures per run, and optionally the answers to the open questions with the notes of
-//! `questions-notes.md`; beside them `index.html`, the table and each run's 3D replay and plots
-//! in one page that opens offline.
+//! `questions-notes.md`; the recovery runs' table, figure and signals of the two flips; beside
+//! them `index.html`, the table and each run's 3D replay and plots, the recovery runs (table,
+//! figure, each flip as a flight) and the open questions' tables, in one page that opens offline.
 
 use std::path::{Path, PathBuf};
 
@@ -62,6 +63,27 @@ pub fn signals_csv(f: &Flight) -> String {
         row.extend(f.x.iter().chain(&f.xd).chain(&e).chain(&f.rpy).chain(&f.rpy_cmd).map(|v| v[k]));
         row.push(f.psi[k]);
         row.extend(f.thrust.iter().chain(&u).map(|v| v[k]));
+        let line: Vec<String> = row.iter().map(|v| v.to_string()).collect();
+        s.push_str(&line.join(","));
+        s.push('\n');
+    }
+    s
+}
+
+/// The signals file of the recovery run `name` (`roll 178 deg` -> `recovery_roll_178_deg_signals.csv`).
+pub fn recovery_signals_file(name: &str) -> String {
+    let slug: String = name.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect();
+    format!("recovery_{slug}_signals.csv")
+}
+
+/// A recovery run's samples as CSV (quaternion w, x, y, z; rotor speeds w1..w4 in rad/s).
+pub fn recovery_signals_csv(samples: &[crate::recovery::Recorded]) -> String {
+    let mut s = String::from("time,x,y,z,vx,vy,vz,roll,pitch,yaw,qw,qx,qy,qz,Psi,w1,w2,w3,w4,T1,T2,T3,T4\n");
+    for r in samples {
+        let mut row = vec![r.t];
+        row.extend(r.x.iter().chain(r.v.iter()).chain(r.rpy.iter()).chain(r.q.iter()));
+        row.push(r.psi);
+        row.extend(r.rotor_speed.iter().chain(r.rotor_thrust.iter()));
         let line: Vec<String> = row.iter().map(|v| v.to_string()).collect();
         s.push_str(&line.join(","));
         s.push('\n');
@@ -138,6 +160,18 @@ pub fn write_report(
         Some(a) => format!("## The thesis' open questions, measured\n\n{}\n{}\n", questions::to_markdown(a), QUESTION_NOTES.trim()),
         None => "The open questions (reference trajectories, desired rates, noise levels) are measured by `quadfmi thesis --questions`.".to_string(),
     };
+    let recovery = crate::recovery::report_section(dir, 100)?;
+    let mut recovery_files = Vec::new();
+    for (name, samples) in &recovery.flights {
+        let csv = recovery_signals_file(name);
+        write(&dir.join(&csv), &recovery_signals_csv(samples))?;
+        recovery_files.push(format!("[{csv}]({csv})"));
+    }
+    let recovery_markdown = format!(
+        "{}\nSignals of the flips at the controller's samples: {}.\n",
+        recovery.markdown,
+        recovery_files.join(", ")
+    );
     let readme = fill(
         TEMPLATE,
         &[
@@ -152,7 +186,7 @@ pub fn write_report(
             ("outliers", outlier_text),
             ("analysis", ANALYSIS.trim().to_string()),
             ("questions", questions_text),
-            ("recovery", crate::recovery::report_section(dir, 100)?),
+            ("recovery", recovery_markdown),
             ("figures", figures),
         ],
     );
@@ -166,7 +200,16 @@ pub fn write_report(
         context.duration
     );
     let runs: Vec<(String, &Flight)> = viewed.iter().map(|(label, f)| (label.clone(), f)).collect();
-    let page = crate::report_page::index_page("Thesis reproduction: Table 5.2", &intro, &rep.comparison, &runs);
+    let figure_svg = match &recovery.figure {
+        Some((_, file)) => {
+            let path = dir.join(file);
+            Some(std::fs::read_to_string(&path).map_err(|e| ExperimentError::io(&path, e))?)
+        }
+        None => None,
+    };
+    let extras = crate::report_page::Extras { recovery: Some((&recovery, figure_svg)), answers };
+    let page =
+        crate::report_page::index_page("Thesis reproduction: Table 5.2", &intro, &rep.comparison, &runs, &extras);
     write(&dir.join("index.html"), &page.html().0)?;
     Ok(path)
 }
