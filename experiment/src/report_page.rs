@@ -23,8 +23,8 @@ fn cells(line: &str) -> Vec<&str> {
 }
 
 /// Markdown as the report writes it (pipe tables, `###` headings, `-` lists, paragraphs) as
-/// HTML, every text escaped; the first table gets `id`.
-pub fn markdown_html(markdown: &str, id: &str) -> String {
+/// HTML, every text escaped; the k-th table gets the id `ids[k]`.
+pub fn markdown_html(markdown: &str, ids: &[&str]) -> String {
     let mut out = String::new();
     let mut lines = markdown.lines().peekable();
     let mut tables = 0;
@@ -34,7 +34,7 @@ pub fn markdown_html(markdown: &str, id: &str) -> String {
             continue;
         }
         if l.starts_with('|') {
-            let id_attr = if tables == 0 && !id.is_empty() { format!(" id=\"{}\"", escape(id)) } else { String::new() };
+            let id_attr = ids.get(tables).map(|id| format!(" id=\"{}\"", escape(id))).unwrap_or_default();
             tables += 1;
             out.push_str(&format!("<table{id_attr}><thead><tr>"));
             for c in cells(l) {
@@ -46,7 +46,8 @@ pub fn markdown_html(markdown: &str, id: &str) -> String {
                     break;
                 }
                 lines.next();
-                if next.trim_start_matches('|').starts_with("---") || next.starts_with("|---") {
+                // The rule under the header (`|---|---:|`).
+                if cells(next).iter().all(|c| !c.is_empty() && c.chars().all(|ch| ch == '-' || ch == ':')) {
                     continue;
                 }
                 out.push_str("<tr>");
@@ -133,11 +134,14 @@ pub struct Extras<'a> {
     pub answers: Option<&'a [Answer]>,
 }
 
+/// The ids of the questions' tables in the page: reference trajectory, desired rates, noise.
+pub const QUESTION_TABLES: [&str; 3] = ["questions-reference", "questions-desired-rates", "questions-noise"];
+
 fn extras_html(extras: &Extras) -> String {
     let mut s = String::new();
     if let Some((section, svg)) = &extras.recovery {
         s.push_str("<h2>Recovery from large attitude errors</h2>\n");
-        s.push_str(&markdown_html(&section.table, "recovery"));
+        s.push_str(&markdown_html(&section.table, &["recovery"]));
         for note in &section.notes {
             s.push_str(&format!("<p>{}</p>\n", escape(note)));
         }
@@ -149,7 +153,7 @@ fn extras_html(extras: &Extras) -> String {
     }
     if let Some(answers) = extras.answers {
         s.push_str("<h2 id=\"questions\">The thesis' open questions, measured</h2>\n");
-        s.push_str(&markdown_html(&questions::to_markdown(answers), "questions-reference"));
+        s.push_str(&markdown_html(&questions::to_markdown(answers), &QUESTION_TABLES));
     }
     s
 }
@@ -413,6 +417,9 @@ mod tests {
         let s = &page.summary_html;
         assert_eq!(page.flights.len(), 1);
         assert!(s.contains("<h2 id=\"questions\">"));
+        for id in QUESTION_TABLES {
+            assert_eq!(s.matches(&format!("<table id=\"{id}\">")).count(), 1, "{id}");
+        }
         assert_eq!(s.matches("<table").count(), 4, "Table 5.2 and one per question: {s}");
         let run = escape(THESIS_RUNS[2].label());
         assert!(s.contains(&format!("<tr><td>{run}</td><td>filtered</td><td>0.2500</td><td>0.1250</td><td>3.5000</td><td>0.0625</td><td>no</td></tr>")), "{s}");

@@ -300,11 +300,11 @@ def test_a_flown_run_shows_its_recorded_position_and_rotors_at_their_limit(flown
         opened.close()
 
 
-def test_the_thesis_index_shows_table_5_2_and_each_runs_replay(tmp_path, quadfmi_bin, repo_root, dist, browser):
+def test_the_thesis_index_shows_table_5_2_each_runs_replay_the_recovery_runs_and_the_questions(tmp_path, quadfmi_bin, repo_root, dist, browser):
     out = tmp_path / "report"
     done = subprocess.run(
         [str(quadfmi_bin), "thesis", "--duration", "2", "--out", str(out), "--scenarios", str(repo_root / "scenarios"),
-         "--dist", str(dist), "--quiet"], capture_output=True, text=True, timeout=600)
+         "--dist", str(dist), "--questions", "--quiet"], capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     with open(out / "table52.csv") as f:
         table = [line.strip().split(",") for line in f][1:]
@@ -319,7 +319,9 @@ def test_the_thesis_index_shows_table_5_2_and_each_runs_replay(tmp_path, quadfmi
         assert row[0] == "IAES" and float(row[2]) == pytest.approx(float(iaes[3]), abs=1e-4)
         assert float(row[4]) == pytest.approx(float(iaes[5]), abs=0.005)
         options = opened.page.locator("#flight-select option").all_inner_texts()
-        assert len(options) == 8 and "geometric, SR" in options
+        # The 8 runs, then the two recovery flips.
+        assert len(options) == 10 and "geometric, SR" in options
+        assert options[8:] == ["Recovery from roll 178 deg", "Recovery from pitch 178 deg"]
         assert_draws(opened)
         # Each run's replay shows that run's signals (the report's CSV of it).
         opened.page.select_option("#flight-select", label="PID, SR")
@@ -327,6 +329,40 @@ def test_the_thesis_index_shows_table_5_2_and_each_runs_replay(tmp_path, quadfmi
         opened.seek_by_slider(rows[150][0])
         shown = opened.readout()
         assert [float(shown[a]) for a in "xyz"] == [rows[150][header.index(c)] for c in ("x", "y", "z")]
+        assert_draws(opened)
+        # The recovery table: one row per flip and one for the random starts, as the README has it.
+        recovery = opened.page.locator("#recovery tbody tr")
+        assert recovery.count() == 3
+        roll = recovery.nth(0).locator("td").all_inner_texts()
+        readme = [[c.strip() for c in line.strip().strip("|").split("|")]
+                  for line in (out / "README.md").read_text().splitlines() if line.startswith("|")]
+        assert roll in readme and roll[0] == "roll 178 deg", roll
+        # Its figure is inline: the SVG text of flip_recovery.svg, drawn.
+        figure = opened.page.locator("section.figure svg")
+        assert figure.count() == 1
+        assert figure.locator("polyline").count() == (out / "flip_recovery.svg").read_text().count("<polyline")
+        figure.scroll_into_view_if_needed()
+        assert drawn_fraction(figure.screenshot()) > 0.005
+        # The open questions' tables, row by row as the README has them: 4 runs x 3 references,
+        # 2 geometric runs x 3 desired rates, 3 controllers x 9 noise levels.
+        for table_id, count in (("questions-reference", 12), ("questions-desired-rates", 6), ("questions-noise", 27)):
+            rows = opened.page.locator(f"#{table_id} tbody tr")
+            assert rows.count() == count, table_id
+            for i in range(count):
+                cells = rows.nth(i).locator("td").all_inner_texts()
+                assert cells in readme, (table_id, cells)
+        # A flip's replay shows its recorded signals (30 s at the controller's 50 Hz), upside down at
+        # the start and upright at the end.
+        opened.page.select_option("#flight-select", label="Recovery from roll 178 deg")
+        header, rows = read_csv(out / "recovery_roll_178_deg_signals.csv")
+        assert len(rows) == 1501 and rows[-1][0] == 30.0
+        for k in (0, 97, 750, 1500):
+            opened.seek_by_slider(rows[k][0])
+            shown = opened.readout()
+            assert float(shown["rowTime"]) == rows[k][0]
+            assert [float(shown[a]) for a in "xyz"] == [rows[k][header.index(c)] for c in ("x", "y", "z")]
+        assert rows[0][header.index("roll")] == pytest.approx(math.radians(178))
+        assert rows[-1][header.index("Psi")] < 0.01
         assert_draws(opened)
         assert opened.errors == []
     finally:
