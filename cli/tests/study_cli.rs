@@ -26,9 +26,10 @@ fn quadfmi(args: &[&str], dir: &Path) -> Command {
     c
 }
 
-#[test]
-fn a_segfault_is_a_row_ctrl_c_keeps_the_rows_and_resume_and_shards_finish_the_table() {
-    let dir = std::env::temp_dir().join(format!("quadfmi-study-cli-{}", std::process::id()));
+/// A fresh folder `name` with a system of one misbehaving FMU (`bad`, 2 s at 0.1 s) and its
+/// scratch `tmp/`.
+fn folder_with_system(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("tmp")).unwrap();
     let fmu = misbehaving_fmu(&dir);
@@ -40,6 +41,12 @@ fn a_segfault_is_a_row_ctrl_c_keeps_the_rows_and_resume_and_shards_finish_the_ta
         ),
     )
     .unwrap();
+    dir
+}
+
+#[test]
+fn a_segfault_is_a_row_ctrl_c_keeps_the_rows_and_resume_and_shards_finish_the_table() {
+    let dir = folder_with_system("quadfmi-study-cli");
     // Case 1 segfaults at t = 1 s, case 3 hangs there; the others run through.
     std::fs::write(
         dir.join("study.toml"),
@@ -95,18 +102,7 @@ fn a_segfault_is_a_row_ctrl_c_keeps_the_rows_and_resume_and_shards_finish_the_ta
 /// kill: `--resume` drops the torn line with a note and runs its case again.
 #[test]
 fn a_study_edited_during_its_run_stops_it_and_a_torn_journal_resumes() {
-    let dir = std::env::temp_dir().join(format!("quadfmi-study-cli-edit-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(dir.join("tmp")).unwrap();
-    let fmu = misbehaving_fmu(&dir);
-    std::fs::write(
-        dir.join("system.toml"),
-        format!(
-            "record = [\"bad.y\"]\n[master]\nstop = 2.0\n[instances.bad]\nfmu = \"{}\"\nperiod = 0.1\n",
-            fmu.display()
-        ),
-    )
-    .unwrap();
+    let dir = folder_with_system("quadfmi-study-cli-edit");
     // Case 0 hangs until its time limit ends its worker; the next worker loads the edited file.
     let study =
         "system = \"system.toml\"\n[factors]\nbad.mode = [4, 0, 0, 0]\n[metrics]\ny_end = { final = \"bad.y\" }\n";
@@ -148,18 +144,7 @@ fn a_study_edited_during_its_run_stops_it_and_a_torn_journal_resumes() {
 
 #[test]
 fn the_bench_reports_the_flights_alone_beside_the_cases_and_writes_nothing() {
-    let dir = std::env::temp_dir().join(format!("quadfmi-study-bench-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(dir.join("tmp")).unwrap();
-    let fmu = misbehaving_fmu(&dir);
-    std::fs::write(
-        dir.join("system.toml"),
-        format!(
-            "record = [\"bad.y\"]\n[master]\nstop = 2.0\n[instances.bad]\nfmu = \"{}\"\nperiod = 0.1\n",
-            fmu.display()
-        ),
-    )
-    .unwrap();
+    let dir = folder_with_system("quadfmi-study-bench");
     std::fs::write(
         dir.join("study.toml"),
         "system = \"system.toml\"\n[factors]\nbad.seed = [1, 2, 3, 4]\n[metrics]\ny_end = { final = \"bad.y\" }\n",
