@@ -91,16 +91,7 @@ pub fn results_page(table: &Table, title: &str, series_dir: &Path) -> Page {
             y,
         });
     }
-    let count = |s: Status| table.rows.iter().filter(|r| r.status == s).count();
-    let mut summary = format!(
-        "<p id=\"counts\">{} of {} cases in this table: {} ok, {} failed, {} timed out, {} left a limit.</p>\n",
-        table.rows.len(),
-        table.case_count,
-        ok.len(),
-        count(Status::Failed),
-        count(Status::Timeout),
-        count(Status::Limit)
-    );
+    let mut summary = format!("<p id=\"counts\">{}</p>\n", crate::summary::counts(table));
     let bad: Vec<_> = table.rows.iter().filter(|r| r.status != Status::Ok).collect();
     if !bad.is_empty() {
         summary.push_str("<h2>Cases that did not end ok</h2>\n<table id=\"failed\"><thead><tr><th>case</th>");

@@ -13,19 +13,24 @@ use crate::table::{Kind, Row, Status, Table};
 /// Failed cases listed by name; the rest are counted.
 const LISTED: usize = 20;
 
-/// The summary of `table` as Markdown; `title` heads it.
-pub fn markdown(table: &Table, title: &str) -> String {
-    let ok: Vec<_> = table.rows.iter().filter(|r| r.status == Status::Ok).collect();
+/// How many cases the table holds and how they ended, in one sentence.
+pub(crate) fn counts(table: &Table) -> String {
     let count = |s: Status| table.rows.iter().filter(|r| r.status == s).count();
-    let mut s = format!(
-        "# {title}\n\n{} of {} cases in this table: {} ok, {} failed, {} timed out, {} left a limit.\n\n",
+    format!(
+        "{} of {} cases in this table: {} ok, {} failed, {} timed out, {} left a limit.",
         table.rows.len(),
         table.case_count,
-        ok.len(),
+        count(Status::Ok),
         count(Status::Failed),
         count(Status::Timeout),
         count(Status::Limit)
-    );
+    )
+}
+
+/// The summary of `table` as Markdown; `title` heads it.
+pub fn markdown(table: &Table, title: &str) -> String {
+    let ok: Vec<_> = table.rows.iter().filter(|r| r.status == Status::Ok).collect();
+    let mut s = format!("# {title}\n\n{}\n\n", counts(table));
     // One table per combination of text levels (the system, when there are several): metrics
     // of different systems pooled would mean little.
     let text: Vec<usize> =
