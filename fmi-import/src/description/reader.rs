@@ -443,17 +443,7 @@ impl<'x> Parser<'x> {
                 n = n.saturating_mul(size);
             }
         }
-        if n > MAX_ELEMENTS_PER_VARIABLE {
-            return Err(too_many_elements(&var.name, &format!("it has {n} elements")));
-        }
-        self.array_elements += n;
-        if self.array_elements > MAX_ELEMENTS_PER_FMU {
-            return Err(md_error(format!(
-                "variable '{}' brings the arrays to {} elements in total, more than the limit of {MAX_ELEMENTS_PER_FMU}",
-                var.name, self.array_elements
-            )));
-        }
-        Ok(())
+        add_elements(&mut self.array_elements, &var.name, n)
     }
 
     /// Adds the variable of attributes `var` and those of its type element `ty_attrs` (FMI 2.0;
@@ -556,16 +546,7 @@ impl<'x> Parser<'x> {
                 };
                 n = n.saturating_mul(size);
             }
-            if n > MAX_ELEMENTS_PER_VARIABLE {
-                return Err(too_many_elements(&var.name, &format!("it has {n} elements")));
-            }
-            self.array_elements += n;
-            if self.array_elements > MAX_ELEMENTS_PER_FMU {
-                return Err(md_error(format!(
-                    "variable '{}' brings the arrays to {} elements in total, more than the limit of {MAX_ELEMENTS_PER_FMU}",
-                    var.name, self.array_elements
-                )));
-            }
+            add_elements(&mut self.array_elements, &var.name, n)?;
         }
         Ok(())
     }
@@ -675,4 +656,19 @@ fn parse_list(s: Option<&str>) -> Result<Option<Vec<u64>>> {
             .collect::<Result<Vec<_>>>()
             .map(Some),
     }
+}
+
+/// Adds a variable's `n` elements to the FMU's `total`, refusing a variable or a total over the
+/// limits.
+fn add_elements(total: &mut usize, name: &str, n: usize) -> Result<()> {
+    if n > MAX_ELEMENTS_PER_VARIABLE {
+        return Err(too_many_elements(name, &format!("it has {n} elements")));
+    }
+    *total += n;
+    if *total > MAX_ELEMENTS_PER_FMU {
+        return Err(md_error(format!(
+            "variable '{name}' brings the arrays to {total} elements in total, more than the limit of {MAX_ELEMENTS_PER_FMU}"
+        )));
+    }
+    Ok(())
 }
