@@ -244,6 +244,8 @@ pub struct CoSimulation {
     pub fixed_internal_step_size: Option<f64>,
     /// `fmiGetFMUstate` / `fmiSetFMUstate` are supported.
     pub can_get_and_set_state: bool,
+    /// `fmiSerializeFMUstate` / `fmiDeSerializeFMUstate` are supported.
+    pub can_serialize_state: bool,
     /// The FMU might return early from doStep (FMI 3.0).
     pub might_return_early: bool,
     /// Only one instance per process (FMI 2.0).

@@ -8,7 +8,7 @@ use crate::description::ModelDescription;
 use crate::error::{Error, ErrorKind, Result};
 use crate::fmi2_api::{Api, Fmi2Status};
 use crate::fmu::{Fmu, InstanceOptions};
-use crate::library::{c_string, check_status, forward_log, SavedStates, StringExchange};
+use crate::library::{c_string, check_status, forward_log, require, SavedStates, StateCapability, StringExchange};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
@@ -305,6 +305,7 @@ impl Slave for Fmi2Slave {
     }
 
     fn save_state(&mut self) -> Result<StateId> {
+        require(self.fmu.description(), &self.name, StateCapability::GetAndSet)?;
         let mut state: FmuState = std::ptr::null_mut();
         // SAFETY: `self.component` is live (freed only on drop); `state` is a local the call writes the new state into.
         let status = unsafe { (self.api.get_fmu_state)(self.component, &mut state) };
@@ -317,6 +318,37 @@ impl Slave for Fmi2Slave {
         // SAFETY: `self.component` is live (freed only on drop); `state` came from this instance and is still held (a released one leaves SavedStates).
         let status = unsafe { (self.api.set_fmu_state)(self.component, state) };
         self.check("fmi2SetFMUstate", status)
+    }
+
+    fn serialize_state(&mut self, id: StateId) -> Result<Vec<u8>> {
+        require(self.fmu.description(), &self.name, StateCapability::Serialize)?;
+        let state = self.states.get(id, &self.name)?;
+        let mut size = 0usize;
+        // SAFETY: `self.component` is live (freed only on drop); `state` came from this instance and is still held; `size` is a local the call writes.
+        let status = unsafe { (self.api.serialized_fmu_state_size)(self.component, state, &mut size) };
+        self.check("fmi2SerializedFMUstateSize", status)?;
+        let mut bytes = crate::library::state_buffer(size, &self.name)?;
+        // SAFETY: as above; `bytes` holds `size` writable bytes.
+        let status = unsafe { (self.api.serialize_fmu_state)(self.component, state, bytes.as_mut_ptr(), size) };
+        self.check("fmi2SerializeFMUstate", status)?;
+        Ok(bytes)
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<StateId> {
+        require(self.fmu.description(), &self.name, StateCapability::Serialize)?;
+        require(self.fmu.description(), &self.name, StateCapability::GetAndSet)?;
+        let mut state: FmuState = std::ptr::null_mut();
+        // SAFETY: `self.component` is live (freed only on drop); `bytes` is valid for its length; `state` is a local the call writes the new state into.
+        let status =
+            unsafe { (self.api.deserialize_fmu_state)(self.component, bytes.as_ptr(), bytes.len(), &mut state) };
+        self.check("fmi2DeSerializeFMUstate", status)?;
+        if state.is_null() {
+            let call = "fmi2DeSerializeFMUstate";
+            return Err(
+                Error::new(ErrorKind::Fmu, format!("{call} returned OK but no state")).with_instance(&self.name)
+            );
+        }
+        Ok(self.states.add(state))
     }
 
     fn release_state(&mut self, id: StateId) -> Result<()> {

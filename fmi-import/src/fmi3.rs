@@ -9,7 +9,7 @@ use crate::early_return::{finish_step, Attempt};
 use crate::error::{Error, ErrorKind, Result};
 use crate::fmi3_api::{Api, Fmi3Status};
 use crate::fmu::{Fmu, InstanceOptions};
-use crate::library::{c_string, check_status, forward_log, SavedStates, StringExchange};
+use crate::library::{c_string, check_status, forward_log, require, SavedStates, StateCapability, StringExchange};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
@@ -241,6 +241,7 @@ impl Slave for Fmi3Slave {
     }
 
     fn save_state(&mut self) -> Result<StateId> {
+        require(self.fmu.description(), &self.name, StateCapability::GetAndSet)?;
         let mut state: FmuState = std::ptr::null_mut();
         // SAFETY: `self.instance` is live (freed only on drop); `state` is a local the call writes the new state into.
         let status = unsafe { (self.api.get_fmu_state)(self.instance, &mut state) };
@@ -253,6 +254,37 @@ impl Slave for Fmi3Slave {
         // SAFETY: `self.instance` is live (freed only on drop); `state` came from this instance and is still held (a released one leaves SavedStates).
         let status = unsafe { (self.api.set_fmu_state)(self.instance, state) };
         self.check("fmi3SetFMUState", status)
+    }
+
+    fn serialize_state(&mut self, id: StateId) -> Result<Vec<u8>> {
+        require(self.fmu.description(), &self.name, StateCapability::Serialize)?;
+        let state = self.states.get(id, &self.name)?;
+        let mut size = 0usize;
+        // SAFETY: `self.instance` is live (freed only on drop); `state` came from this instance and is still held; `size` is a local the call writes.
+        let status = unsafe { (self.api.serialized_fmu_state_size)(self.instance, state, &mut size) };
+        self.check("fmi3SerializedFMUStateSize", status)?;
+        let mut bytes = crate::library::state_buffer(size, &self.name)?;
+        // SAFETY: as above; `bytes` holds `size` writable bytes.
+        let status = unsafe { (self.api.serialize_fmu_state)(self.instance, state, bytes.as_mut_ptr(), size) };
+        self.check("fmi3SerializeFMUState", status)?;
+        Ok(bytes)
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<StateId> {
+        require(self.fmu.description(), &self.name, StateCapability::Serialize)?;
+        require(self.fmu.description(), &self.name, StateCapability::GetAndSet)?;
+        let mut state: FmuState = std::ptr::null_mut();
+        // SAFETY: `self.instance` is live (freed only on drop); `bytes` is valid for its length; `state` is a local the call writes the new state into.
+        let status =
+            unsafe { (self.api.deserialize_fmu_state)(self.instance, bytes.as_ptr(), bytes.len(), &mut state) };
+        self.check("fmi3DeserializeFMUState", status)?;
+        if state.is_null() {
+            let call = "fmi3DeserializeFMUState";
+            return Err(
+                Error::new(ErrorKind::Fmu, format!("{call} returned OK but no state")).with_instance(&self.name)
+            );
+        }
+        Ok(self.states.add(state))
     }
 
     fn release_state(&mut self, id: StateId) -> Result<()> {

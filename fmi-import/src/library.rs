@@ -4,6 +4,7 @@
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 
+use crate::description::ModelDescription;
 use crate::error::{Error, ErrorKind, Result};
 use crate::log::{InstanceLog, LogStatus};
 use crate::slave::StateId;
@@ -134,6 +135,52 @@ impl SavedStates {
     pub(crate) fn drain(&mut self) -> impl Iterator<Item = *mut c_void> + '_ {
         self.0.iter_mut().filter_map(Option::take)
     }
+}
+
+/// Most bytes a serialized FMU state may have (1 GiB): far above any model state, far below
+/// what exhausts memory when an FMU reports a broken size.
+const MAX_STATE_BYTES: usize = 1 << 30;
+
+/// A zeroed buffer of the `size` bytes an FMU says its serialized state has, refused above
+/// [`MAX_STATE_BYTES`].
+pub(crate) fn state_buffer(size: usize, instance: &str) -> Result<Vec<u8>> {
+    if size > MAX_STATE_BYTES {
+        let message =
+            format!("the FMU reports a serialized state of {size} bytes, more than the {MAX_STATE_BYTES} accepted");
+        return Err(Error::new(ErrorKind::Fmu, message).with_instance(instance));
+    }
+    Ok(vec![0; size])
+}
+
+/// The FMU state calls an FMU may refuse by its capability flags.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum StateCapability {
+    GetAndSet,
+    Serialize,
+}
+
+/// Ok if the FMU of `md` declares `capability`; else an error naming the instance and the flag.
+pub(crate) fn require(md: &ModelDescription, instance: &str, capability: StateCapability) -> Result<()> {
+    let cs = md.co_simulation.as_ref();
+    // FMI 2.0 writes `FMUstate`, FMI 3.0 `FMUState`.
+    let fmi3 = md.fmi_version == quadfmi_fmi_types::FmiVersion::Fmi3;
+    let (declared, what, flag) = match capability {
+        StateCapability::GetAndSet => (
+            cs.is_some_and(|c| c.can_get_and_set_state),
+            "saving its state",
+            if fmi3 { "canGetAndSetFMUState" } else { "canGetAndSetFMUstate" },
+        ),
+        StateCapability::Serialize => (
+            cs.is_some_and(|c| c.can_serialize_state),
+            "serializing its state",
+            if fmi3 { "canSerializeFMUState" } else { "canSerializeFMUstate" },
+        ),
+    };
+    if declared {
+        return Ok(());
+    }
+    let message = format!("does not support {what}: its FMU does not declare {flag}=\"true\"");
+    Err(Error::new(ErrorKind::Usage, message).with_instance(instance))
 }
 
 /// A C copy of `s`, refused if it holds a NUL byte.

@@ -118,6 +118,17 @@ pub trait Slave: Send {
     fn release_state(&mut self, _state: StateId) -> Result<()> {
         Err(lacks(self.name(), "saving its state"))
     }
+    /// The bytes of a saved state, which [`Slave::deserialize_state`] of an instance of the
+    /// same unit (also in another process) turns back into a state (by default an error: the
+    /// unit cannot serialize its state).
+    fn serialize_state(&mut self, _state: StateId) -> Result<Vec<u8>> {
+        Err(lacks(self.name(), "serializing its state"))
+    }
+    /// A saved state made from the bytes of [`Slave::serialize_state`], to be restored with
+    /// [`Slave::restore_state`] (by default an error, as [`Slave::serialize_state`]).
+    fn deserialize_state(&mut self, _bytes: &[u8]) -> Result<StateId> {
+        Err(lacks(self.name(), "serializing its state"))
+    }
 }
 
 /// The error of a call that unit `name` does not support: it has no `what`.

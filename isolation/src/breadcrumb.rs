@@ -27,9 +27,11 @@ pub enum Call {
     FreeState,
     FreeInstance,
     SetupExperiment,
+    SerializeState,
+    DeserializeState,
 }
 
-const CALLS: [Call; 18] = [
+const CALLS: [Call; 20] = [
     Call::SetUp,
     Call::EnterInitialization,
     Call::ExitInitialization,
@@ -48,6 +50,8 @@ const CALLS: [Call; 18] = [
     Call::FreeState,
     Call::FreeInstance,
     Call::SetupExperiment,
+    Call::SerializeState,
+    Call::DeserializeState,
 ];
 
 impl Call {
@@ -77,6 +81,8 @@ impl Call {
             Call::FreeInstance => ("fmi2FreeInstance", "fmi3FreeInstance", "free"),
             // FMI 3.0 declares the experiment on entering initialisation.
             Call::SetupExperiment => ("fmi2SetupExperiment", "fmi3EnterInitializationMode", "setup_experiment"),
+            Call::SerializeState => ("fmi2SerializeFMUstate", "fmi3SerializeFMUState", "serialize_state"),
+            Call::DeserializeState => ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState", "deserialize_state"),
         };
         match version {
             2 => v2,

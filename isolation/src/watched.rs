@@ -133,6 +133,14 @@ impl Slave for Watched {
     fn release_state(&mut self, state: StateId) -> Result<()> {
         self.noted(Call::FreeState, self.now, |s| s.release_state(state))
     }
+
+    fn serialize_state(&mut self, state: StateId) -> Result<Vec<u8>> {
+        self.noted(Call::SerializeState, self.now, |s| s.serialize_state(state))
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<StateId> {
+        self.noted(Call::DeserializeState, self.now, |s| s.deserialize_state(bytes))
+    }
 }
 
 impl Drop for Watched {

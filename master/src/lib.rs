@@ -79,8 +79,8 @@ pub mod sweep;
 pub use algorithm::Algorithm;
 pub use column_names::ColumnNames;
 pub use execution::{
-    Advance, Affine, AlgebraicLoop, Execution, ExecutionBuilder, Limit, OutputSize, RunSummary, Timing, UnitId,
-    VariableRef,
+    Advance, Affine, AlgebraicLoop, Execution, ExecutionBuilder, Limit, OutputSize, RunSummary, StatePoints,
+    SystemState, Timing, UnitId, VariableRef,
 };
 pub use observer::{MemoryObserver, Observer};
 pub use profile::Profile;

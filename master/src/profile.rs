@@ -56,11 +56,15 @@ pub enum Function {
     SetFMUState,
     /// `FreeFMUState`.
     FreeFMUState,
+    /// `SerializeFMUState`.
+    SerializeFMUState,
+    /// `DeserializeFMUState`.
+    DeserializeFMUState,
 }
 
 impl Function {
     /// Every function, in the order a report lists them.
-    pub const ALL: [Function; 16] = [
+    pub const ALL: [Function; 18] = [
         Function::SetupExperiment,
         Function::EnterInitializationMode,
         Function::ExitInitializationMode,
@@ -77,6 +81,8 @@ impl Function {
         Function::GetFMUState,
         Function::SetFMUState,
         Function::FreeFMUState,
+        Function::SerializeFMUState,
+        Function::DeserializeFMUState,
     ];
 
     /// The FMI 3.0 name without its prefix.
@@ -98,6 +104,8 @@ impl Function {
             Function::GetFMUState => "GetFMUState",
             Function::SetFMUState => "SetFMUState",
             Function::FreeFMUState => "FreeFMUState",
+            Function::SerializeFMUState => "SerializeFMUState",
+            Function::DeserializeFMUState => "DeserializeFMUState",
         }
     }
 }
@@ -117,7 +125,7 @@ pub struct UnitProfile {
     /// The instance name.
     pub name: String,
     /// Per function of [`Function::ALL`], in its order.
-    pub calls: [Calls; 16],
+    pub calls: [Calls; Function::ALL.len()],
 }
 
 impl UnitProfile {
@@ -138,7 +146,7 @@ pub struct Profile {
 #[derive(Debug)]
 struct Shared {
     /// By the order the units were wrapped in: name and counts.
-    units: Vec<(usize, String, [Counts; 16])>,
+    units: Vec<(usize, String, [Counts; Function::ALL.len()])>,
     wrapped: usize,
     observers: Counts,
     /// When the profile began, by both clocks.
@@ -191,7 +199,12 @@ impl Profile {
             shared.wrapped += 1;
             shared.wrapped - 1
         };
-        Box::new(Profiled { inner: slave, calls: [Counts::default(); 16], index, profile: self.clone() })
+        Box::new(Profiled {
+            inner: slave,
+            calls: [Counts::default(); Function::ALL.len()],
+            index,
+            profile: self.clone(),
+        })
     }
 
     /// `observer`, its rows' time counted into this profile as the recording's.
@@ -229,7 +242,7 @@ impl Profile {
 /// A unit whose calls are timed into a [`Profile`]; it hands its counts over when dropped.
 pub struct Profiled {
     inner: Box<dyn Slave>,
-    calls: [Counts; 16],
+    calls: [Counts; Function::ALL.len()],
     index: usize,
     profile: Profile,
 }
@@ -337,6 +350,14 @@ impl Slave for Profiled {
 
     fn release_state(&mut self, state: StateId) -> Result<()> {
         self.timed(Function::FreeFMUState, |s| s.release_state(state))
+    }
+
+    fn serialize_state(&mut self, state: StateId) -> Result<Vec<u8>> {
+        self.timed(Function::SerializeFMUState, |s| s.serialize_state(state))
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<StateId> {
+        self.timed(Function::DeserializeFMUState, |s| s.deserialize_state(bytes))
     }
 }
 
@@ -515,7 +536,7 @@ mod tests {
 
     #[test]
     fn the_master_share_is_what_the_units_and_observers_leave() {
-        let mut calls = [Calls::default(); 16];
+        let mut calls = [Calls::default(); Function::ALL.len()];
         calls[Function::DoStep as usize] = Calls { count: 1000, time: Duration::from_millis(6) };
         calls[Function::GetFloat64 as usize] = Calls { count: 10, time: Duration::from_millis(1) };
         let report = Report {

@@ -201,6 +201,7 @@ impl CsvSignal {
             co_simulation: Some(CoSimulation {
                 can_handle_variable_step_size: true,
                 can_get_and_set_state: true,
+                can_serialize_state: true,
                 ..CoSimulation::default()
             }),
             default_experiment: DefaultExperiment::default(),

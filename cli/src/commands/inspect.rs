@@ -52,6 +52,7 @@ pub fn describe(md: &ModelDescription) -> String {
             let _ = writeln!(s, "co-simulation: model identifier {}", cs.model_identifier);
             let _ = writeln!(s, "  variable communication step size: {}", yes_no(cs.can_handle_variable_step_size));
             let _ = writeln!(s, "  get/set FMU state:                {}", yes_no(cs.can_get_and_set_state));
+            let _ = writeln!(s, "  serialize FMU state:              {}", yes_no(cs.can_serialize_state));
             if let Some(h) = cs.fixed_internal_step_size {
                 let _ = writeln!(s, "  fixed internal step size:         {h} s");
             }

@@ -274,6 +274,7 @@ impl<'x> Parser<'x> {
                     can_handle_variable_step_size: flag(&a, "canHandleVariableCommunicationStepSize"),
                     fixed_internal_step_size: number(&a, "fixedInternalStepSize")?,
                     can_get_and_set_state: flag(&a, "canGetAndSetFMUstate") || flag(&a, "canGetAndSetFMUState"),
+                    can_serialize_state: flag(&a, "canSerializeFMUstate") || flag(&a, "canSerializeFMUState"),
                     might_return_early: flag(&a, "mightReturnEarlyFromDoStep"),
                     only_one_instance_per_process: flag(&a, "canBeInstantiatedOnlyOncePerProcess"),
                     has_event_mode: flag(&a, "hasEventMode"),

@@ -479,6 +479,7 @@ impl ExecutionBuilder {
             connected,
             stage: Stage::Built,
             components: None,
+            run_id: super::snapshot::new_run_id(),
         };
         if self.apart {
             execution.components = Components::of(&execution, self.threads);

@@ -219,6 +219,7 @@ fn skeleton(ex: &Execution, members: &[usize], local: &[usize], order: Vec<usize
         connected: Default::default(),
         stage: Default::default(),
         components: None,
+        run_id: ex.run_id,
     }
 }
 

@@ -14,7 +14,8 @@
 //! - `run`: [`Execution`], a run whole or piece by piece; `tick_loop`: its loop, generic over the
 //!   scheme; `access`: reading and writing variables of a paused run; `summary`: what a run
 //!   reports; `output_size`: how large its results will be; `limit`: the ranges variables must
-//!   stay in.
+//!   stay in; `snapshot`: the saved state of a whole paused run, and its bytes;
+//!   `resume`: a run from a saved state, or saving one on the way.
 
 mod access;
 mod apart;
@@ -26,9 +27,11 @@ mod member;
 mod output_size;
 mod plan;
 mod recording;
+mod resume;
 mod run;
 mod scheme;
 mod setup;
+mod snapshot;
 mod summary;
 mod tick_loop;
 mod unit;
@@ -38,6 +41,8 @@ pub use builder::ExecutionBuilder;
 pub use limit::Limit;
 pub use output_size::{OutputSize, BYTES_PER_VALUE, MAX_ROWS};
 pub use plan::AlgebraicLoop;
+pub use resume::StatePoints;
 pub use run::{Advance, Execution};
 pub use setup::{Affine, Timing, UnitId};
+pub use snapshot::SystemState;
 pub use summary::{RunSummary, UnitSummary};

@@ -22,7 +22,7 @@ use quadfmi_fmi_import::error::{Error, ErrorKind, Result};
 use quadfmi_fmi_import::time::Clock;
 
 /// How many progress reports a run makes (besides the one at its end).
-const PROGRESS_REPORTS: u64 = 100;
+pub(super) const PROGRESS_REPORTS: u64 = 100;
 
 /// A validated run, ready to go.
 pub struct Execution {
@@ -53,6 +53,8 @@ pub struct Execution {
     pub(super) stage: Stage,
     /// Its connected components, if it has more than one: each is then stepped apart.
     pub(super) components: Option<Components>,
+    /// Which run this is, so that a saved state goes back only into the run that saved it.
+    pub(super) run_id: u64,
 }
 
 /// The initialisation and the loop of a run's algorithm, each monomorphised for it: picked

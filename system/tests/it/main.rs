@@ -21,6 +21,7 @@ mod ssp;
 mod ssp_export;
 mod ssp_hostile;
 mod stepwise;
+mod system_state;
 mod unique_names;
 
 #[global_allocator]
