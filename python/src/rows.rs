@@ -42,6 +42,12 @@ impl Rows {
         Ok((self.columns.clone(), array).into_pyobject(py)?.into_any().unbind())
     }
 
+    /// Keeps the first `n` rows only (a run gone back to a saved state records the rest again).
+    pub fn truncate(&mut self, n: u64) {
+        let width = self.columns.len() + 1;
+        self.values.truncate(usize::try_from(n).unwrap_or(usize::MAX).saturating_mul(width));
+    }
+
     fn check_signals(&mut self) -> quadfmi_fmi_import::Result<()> {
         if self.last_check.elapsed() < SIGNAL_CHECK {
             return Ok(());

@@ -13,7 +13,7 @@ use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use quadfmi_fmi_import::variables::Value;
-use quadfmi_master::{Advance, ColumnNames, Execution, Observer, RunSummary, VariableRef};
+use quadfmi_master::{Advance, ColumnNames, Execution, Observer, RunSummary, SystemState, VariableRef};
 
 use crate::errors::to_py;
 use crate::rows::Rows;
@@ -31,6 +31,8 @@ struct Inner {
     rows: Rows,
     variables: HashMap<String, VariableRef>,
     summary: Option<RunSummary>,
+    /// The states saved with `save_state`, by index; `None` once released.
+    states: Vec<Option<SystemState>>,
 }
 
 /// Who may use the run: `inner` is taken out by the call using it and put back when it is
@@ -204,6 +206,7 @@ impl NativeSimulation {
                     rows,
                     variables: HashMap::new(),
                     summary: None,
+                    states: Vec::new(),
                 })),
                 holder: None,
             }),
@@ -298,6 +301,76 @@ impl NativeSimulation {
         .map_err(|e| to_py(py, &e, None))
     }
 
+    /// Saves the state of the whole paused run; returns `(index, time)` of the saved state.
+    fn save_state(&self, py: Python<'_>) -> PyResult<(usize, f64)> {
+        let mut held = self.hold(py, "saving its state")?;
+        let inner = &mut *held;
+        let execution = inner.execution()?;
+        let (saved, caught) = catching(|| py.detach(|| execution.save_state()));
+        let state = saved.map_err(|e| unit_failure(py, &e, caught))?;
+        let time = state.time();
+        inner.states.push(Some(state));
+        Ok((inner.states.len() - 1, time))
+    }
+
+    /// Goes back to saved state `index`; the rows recorded since are dropped.
+    fn restore_state(&self, py: Python<'_>, index: usize) -> PyResult<f64> {
+        let mut held = self.hold(py, "restoring a state")?;
+        let inner = &mut *held;
+        let state = inner.states.get(index).and_then(Option::as_ref).ok_or_else(|| released(index))?;
+        let execution =
+            inner.execution.as_mut().ok_or_else(|| PyRuntimeError::new_err("the simulation is finished"))?;
+        let (restored, caught) = catching(|| py.detach(|| execution.restore_state(state)));
+        restored.map_err(|e| unit_failure(py, &e, caught))?;
+        inner.rows.truncate(state.rows());
+        self.set_time(state.time());
+        Ok(state.time())
+    }
+
+    /// The bytes of saved state `index`, for `restore_bytes` of a run of the same system.
+    fn state_bytes(&self, py: Python<'_>, index: usize) -> PyResult<Py<pyo3::types::PyBytes>> {
+        let mut held = self.hold(py, "serializing a state")?;
+        let inner = &mut *held;
+        let state = inner.states.get(index).and_then(Option::as_ref).ok_or_else(|| released(index))?;
+        let execution =
+            inner.execution.as_mut().ok_or_else(|| PyRuntimeError::new_err("the simulation is finished"))?;
+        let (bytes, caught) = catching(|| py.detach(|| execution.state_to_bytes(state)));
+        let bytes = bytes.map_err(|e| unit_failure(py, &e, caught))?;
+        Ok(pyo3::types::PyBytes::new(py, &bytes).unbind())
+    }
+
+    /// Goes to the state in `bytes` (saved from a run of the same system, also in another
+    /// process); the rows recorded after its time are dropped. Returns its time.
+    fn restore_bytes(&self, py: Python<'_>, bytes: Vec<u8>) -> PyResult<f64> {
+        let mut held = self.hold(py, "restoring a state")?;
+        let inner = &mut *held;
+        let execution = inner.execution()?;
+        let (restored, caught) = catching(|| {
+            py.detach(|| {
+                let state = execution.state_from_bytes(&bytes)?;
+                let restored = execution.restore_state(&state);
+                let at = (state.time(), state.rows());
+                execution.release_state(state)?;
+                restored.map(|()| at)
+            })
+        });
+        let (time, rows) = restored.map_err(|e| unit_failure(py, &e, caught))?;
+        inner.rows.truncate(rows);
+        self.set_time(time);
+        Ok(time)
+    }
+
+    /// Frees saved state `index` (its units' copies); it cannot be restored after.
+    fn release_state(&self, py: Python<'_>, index: usize) -> PyResult<()> {
+        let mut held = self.hold(py, "releasing a state")?;
+        let inner = &mut *held;
+        let Some(state) = inner.states.get_mut(index).and_then(Option::take) else {
+            return Ok(());
+        };
+        let execution = inner.execution()?;
+        execution.release_state(state).map_err(|e| to_py(py, &e, None))
+    }
+
     /// The rows recorded so far, as `(columns, rows)`.
     fn rows(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         self.hold(py, "copying its rows")?.rows.snapshot(py)
@@ -326,6 +399,11 @@ impl NativeSimulation {
             Err(e) => Err(failure(py, &e, &mut inner.rows, caught)),
         }
     }
+}
+
+/// The error of using a state that was released (or never saved).
+fn released(index: usize) -> PyErr {
+    PyRuntimeError::new_err(format!("saved state #{index} was released (or belongs to another simulation)"))
 }
 
 /// Values to write: float64 ones, or Python scalars of any type.

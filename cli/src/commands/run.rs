@@ -10,7 +10,7 @@ use std::sync::Arc;
 use quadfmi_fmi_import::log::{stderr_sink, LogStatus};
 use quadfmi_isolation::rows::{announce_units, RingObserver};
 use quadfmi_isolation::{Call, Channel, Limits};
-use quadfmi_master::{Algorithm, CsvRecorder, Limit, Observer, Profile};
+use quadfmi_master::{Algorithm, CsvRecorder, Limit, Observer, Profile, StatePoints};
 use quadfmi_system::{is_ssp, BuildOptions, SspOptions, System};
 
 use super::CommandResult;
@@ -25,7 +25,9 @@ Examples:
   quadfmi run truck.toml --algorithm jacobi --output truck.csv
   quadfmi run system.toml --stop 10 --quiet --timeout 60
   quadfmi run scenarios/geometric_sr.toml --limit plant.x=100 --limit plant.omega=0,1000
-  quadfmi run demo.ssp --ssd SystemStructure2 --parameter-set initialValues")]
+  quadfmi run demo.ssp --ssd SystemStructure2 --parameter-set initialValues
+  quadfmi run scenarios/geometric_sr.toml --save-state-at 5 --state-out at5.state
+  quadfmi run scenarios/geometric_sr.toml --from-state at5.state --output from5.csv")]
 pub struct Args {
     /// The system description: TOML, or SSP (an .ssp archive, an .ssd file or a folder holding one).
     system: PathBuf,
@@ -83,6 +85,17 @@ pub struct Args {
     /// the run, also when it failed (the page shows the rows recorded).
     #[arg(long, value_name = "FILE.html")]
     view: Option<PathBuf>,
+    /// Save the state of the whole system (every unit's FMU state and the master's) at this
+    /// time into `--state-out`, then go on; `--from-state` starts a run there.
+    #[arg(long, value_name = "T", requires = "state_out")]
+    save_state_at: Option<f64>,
+    /// The file `--save-state-at` writes.
+    #[arg(long, value_name = "FILE", requires = "save_state_at")]
+    state_out: Option<PathBuf>,
+    /// Start from a state saved by `--save-state-at` from a run of the same system, recording
+    /// from its time on: the rows equal those of the run that saved it, bit for bit.
+    #[arg(long, value_name = "FILE")]
+    from_state: Option<PathBuf>,
 }
 
 /// A time limit in seconds: a number > 0 and below 1e9 ([`Limits::seconds`]).
@@ -175,6 +188,10 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         profile: (args.profile || args.profile_csv.is_some()).then(Profile::new),
         ..BuildOptions::default()
     };
+    let from_state = match &args.from_state {
+        Some(path) => Some(std::fs::read(path).map_err(|e| format!("{}: cannot read the state: {e}", path.display()))?),
+        None => None,
+    };
     let execution = system.instantiate(&options)?;
     let size = execution.output_size();
     if size.bytes() > LARGE_OUTPUT_BYTES {
@@ -208,7 +225,12 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         if show_progress {
             observers.push(&mut bar);
         }
-        execution.run(&mut observers)
+        let mut save = |bytes: &[u8]| save_state(args, &output, bytes);
+        let points = StatePoints {
+            from: from_state.as_deref(),
+            save_at: args.save_state_at.map(|t| (t, &mut save as &mut dyn FnMut(&[u8]) -> _)),
+        };
+        execution.run_with_states(&mut observers, points)
     };
     let wall = started.elapsed();
     bar.clear();
@@ -248,6 +270,30 @@ fn run_here(args: &Args, channel: Option<&Arc<Channel>>) -> CommandResult {
         }
     }
     code
+}
+
+/// Writes the state `bytes` into `--state-out`, through a partial file renamed at the end, so
+/// that a failed write leaves no half state; refused onto the system or the results file.
+fn save_state(args: &Args, output: &std::path::Path, bytes: &[u8]) -> quadfmi_fmi_import::Result<()> {
+    use quadfmi_fmi_import::{Error, ErrorKind};
+    let path = args.state_out.as_deref().expect("clap requires --state-out");
+    let same = |other: &std::path::Path| {
+        path == other || path.canonicalize().ok().is_some_and(|p| other.canonicalize().is_ok_and(|o| o == p))
+    };
+    if same(&args.system) || same(output) || args.from_state.as_deref().is_some_and(same) {
+        let message = format!("{}: refusing to write the state over an input or the results", path.display());
+        return Err(Error::new(ErrorKind::Usage, message));
+    }
+    let io = |e: std::io::Error| Error::new(ErrorKind::Io, format!("{}: cannot write the state: {e}", path.display()));
+    let mut partial = path.as_os_str().to_owned();
+    partial.push(".partial");
+    let partial = PathBuf::from(partial);
+    let written = std::fs::write(&partial, bytes).and_then(|()| std::fs::rename(&partial, path));
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&partial);
+        return Err(io(e));
+    }
+    Ok(())
 }
 
 /// The results observer, noting whether a call to it failed: the rows counted then did not

@@ -17,7 +17,7 @@ pieces, and a :class:`Unit` written in Python joins a system beside FMU instance
 from . import fmus
 from ._native import ConfigError, FmuError, Interrupted, LimitError, QuadfmiError, __version__
 from ._result import Result
-from ._run import Simulation, run
+from ._run import Simulation, SystemState, run
 from ._study import Study, StudyResult
 from ._system import System
 from ._tables import inspect, thesis
@@ -36,6 +36,7 @@ __all__ = [
     "Study",
     "StudyResult",
     "System",
+    "SystemState",
     "Unit",
     "__version__",
     "fmus",

@@ -15,6 +15,37 @@ from ._result import Result
 from ._system import System, check_start, flatten
 
 
+class SystemState:
+    """The saved state of a whole :class:`Simulation` (see :meth:`Simulation.save_state`):
+    restore it with :meth:`Simulation.restore`, or take its bytes to a run of the same system
+    in another process. It lives as long as its simulation runs; :meth:`release` frees the
+    units' copies sooner."""
+
+    def __init__(self, simulation: "Simulation", index: int, time: float):
+        self._simulation = simulation
+        self._index = index
+        self.time = time
+        """The time the run stood at when it was saved."""
+
+    def to_bytes(self) -> bytes:
+        """The state as bytes (through the FMI serialize FMU state calls), which
+        :meth:`Simulation.restore` of a run of the same system takes."""
+        return self._simulation._sim.state_bytes(self._index)
+
+    def save(self, path: "str | os.PathLike") -> None:
+        """Writes :meth:`to_bytes` into a file (the format of ``quadfmi run --state-out``)."""
+        data = self.to_bytes()
+        with open(path, "wb") as f:
+            f.write(data)
+
+    def release(self) -> None:
+        """Frees the units' saved copies; the state cannot be restored after."""
+        self._simulation._sim.release_state(self._index)
+
+    def __repr__(self) -> str:
+        return f"SystemState(time={self.time})"
+
+
 def _system(system: "System | str | os.PathLike") -> System:
     return system if isinstance(system, System) else System.load(system)
 
@@ -183,6 +214,29 @@ class Simulation:
             self._sim.set(name, np.ascontiguousarray(value).reshape(-1))
         else:
             self._sim.set(name, flatten(value, f"set({name!r})"))
+
+    def save_state(self) -> "SystemState":
+        """Saves the state of the whole paused run: every unit's FMU state (FMI get FMU
+        state) and the master's (time, held values, sample grids, rows recorded). Raises,
+        naming the unit, if a unit cannot save its state."""
+        index, t = self._sim.save_state()
+        return SystemState(self, index, t)
+
+    def restore(self, state: "SystemState | bytes | str | os.PathLike") -> float:
+        """Goes back to ``state`` and returns its time; the rows recorded after it are
+        dropped, and the run goes on from there as it did from the moment it was saved. A
+        state of this simulation, or the bytes of one saved from a run of the same system
+        (:meth:`SystemState.to_bytes`, also in another process), or a file holding them
+        (:meth:`SystemState.save`, ``quadfmi run --state-out``)."""
+        if isinstance(state, SystemState):
+            if state._simulation is not self:
+                raise ValueError("the state was saved from another Simulation: restore its bytes (state.to_bytes()) instead")
+            t = self._sim.restore_state(state._index)
+        else:
+            data = bytes(state) if isinstance(state, (bytes, bytearray, memoryview)) else open(state, "rb").read()
+            t = self._sim.restore_bytes(data)
+        self.ended, self.terminated_by = False, None
+        return t
 
     def result(self) -> Result:
         """The rows recorded so far."""
