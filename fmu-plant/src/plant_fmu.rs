@@ -353,7 +353,7 @@ impl PlantFmu {
         if is_input(var) {
             return self.inputs_changed();
         }
-        let (wind_gain, torque_dist) = (self.params.wind.gain, self.params.torque_dist);
+        let (wind_gain, torque_dist, seed) = (self.params.wind.gain, self.params.torque_dist, self.params.seed);
         let Some(plant) = self.running_plant()? else {
             return self.check_alone(var);
         };
@@ -364,6 +364,7 @@ impl PlantFmu {
             Var::TorqueDist => plant
                 .set_torque_dist(torque_dist)
                 .map_err(|e| ModelError::invalid_parameter(&e.name, &e.value, e.why))?,
+            Var::Seed => plant.reseed(seed),
             other => return Err(ModelError::error(format!("{other:?} cannot change after initialisation"))),
         }
         Ok(())

@@ -273,5 +273,6 @@ pub static VARIABLES: &[Variable<Var>] = &[
         .unit("s")
         .min(0.0),
     Variable::of_type(Var::Seed, "seed", VarType::Int32, Parameter)
-        .describe("Seed of the wind and sensor random streams"),
+        .describe("Seed of the wind and sensor random streams; set between steps, both streams start again from it")
+        .variability(Variability::Tunable),
 ];

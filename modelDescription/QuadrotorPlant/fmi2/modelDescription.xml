@@ -503,7 +503,7 @@
     <ScalarVariable name="sensor_period" valueReference="131" description="Sensor sample-and-hold period; 0 samples after every internal step" causality="parameter" variability="fixed">
       <Real declaredType="Time" unit="s" min="0.0" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="seed" valueReference="132" description="Seed of the wind and sensor random streams" causality="parameter" variability="fixed">
+    <ScalarVariable name="seed" valueReference="132" description="Seed of the wind and sensor random streams; set between steps, both streams start again from it" causality="parameter" variability="tunable">
       <Integer start="1"/>
     </ScalarVariable>
   </ModelVariables>

@@ -207,7 +207,7 @@
     <Float64 name="noise_Omega[2]" valueReference="1000129" description="Body-rate noise amplitude" causality="parameter" variability="fixed" declaredType="AngularVelocity.deg/s" min="0.0" start="0.0"/>
     <Float64 name="noise_Omega[3]" valueReference="1000130" description="Body-rate noise amplitude" causality="parameter" variability="fixed" declaredType="AngularVelocity.deg/s" min="0.0" start="0.0"/>
     <Float64 name="sensor_period" valueReference="1000131" description="Sensor sample-and-hold period; 0 samples after every internal step" causality="parameter" variability="fixed" declaredType="Time" min="0.0" start="0.02"/>
-    <Int32 name="seed" valueReference="1000132" description="Seed of the wind and sensor random streams" causality="parameter" variability="fixed" start="1"/>
+    <Int32 name="seed" valueReference="1000132" description="Seed of the wind and sensor random streams; set between steps, both streams start again from it" causality="parameter" variability="tunable" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1000011" dependencies=""/>

@@ -188,7 +188,7 @@
       <Dimension start="3"/>
     </Float64>
     <Float64 name="sensor_period" valueReference="49" description="Sensor sample-and-hold period; 0 samples after every internal step" causality="parameter" variability="fixed" declaredType="Time" min="0.0" start="0.02"/>
-    <Int32 name="seed" valueReference="50" description="Seed of the wind and sensor random streams" causality="parameter" variability="fixed" start="1"/>
+    <Int32 name="seed" valueReference="50" description="Seed of the wind and sensor random streams; set between steps, both streams start again from it" causality="parameter" variability="tunable" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>

@@ -252,6 +252,14 @@ impl Plant {
         Ok(())
     }
 
+    /// Changes the seed between steps: both random streams (wind and sensors) start again from
+    /// the new seed's streams; the turbulence filter and the held measurement keep their state.
+    pub fn reseed(&mut self, seed: i32) {
+        self.params.seed = seed;
+        self.dynamic.wind_rng = Rng::new(seed, WIND_STREAM);
+        self.dynamic.sensors.reseed(Rng::new(seed, SENSOR_STREAM));
+    }
+
     /// Rotor speeds now: the clamped command for ideal motors, else the motor state.
     fn rotor_speed(&self) -> Vector4<f64> {
         if self.motors.time_constant > 0.0 {

@@ -89,6 +89,11 @@ fn sample(params: &SensorParams, rng: &mut Rng, s: &BodyState) -> Sample {
 }
 
 impl Sensors {
+    /// Draws the noise of the samples from now on from `rng`.
+    pub fn reseed(&mut self, rng: Rng) {
+        self.rng = rng;
+    }
+
     /// Sensors that take their first sample of `state` at `start_time`.
     pub fn new(params: &SensorParams, mut rng: Rng, start_time: f64, state: &BodyState) -> Sensors {
         let held = sample(params, &mut rng, state);

@@ -311,6 +311,38 @@ fn same_seed_is_bit_identical_and_another_seed_differs() {
 }
 
 #[test]
+fn reseeding_restarts_both_streams_from_the_new_seed() {
+    // Two plants that differ in their seed until 0.5 s, both reseeded to 11 there: the position
+    // noise they draw from then on is the same (the flights, and so the truth, differ), and a
+    // third plant reseeded to another seed draws other noise.
+    let cmd = hover_cmd(&Vehicle::default());
+    // Sampled after every internal step, so that a measurement less the state is its noise.
+    let every_step = |seed| {
+        let mut params = noisy_windy(seed, 0.005);
+        params.sensors.period = 0.0;
+        plant(params, cmd)
+    };
+    let (mut a, mut b, mut c) = (every_step(3), every_step(4), every_step(3));
+    let noise = |p: &Plant| p.outputs().measured.x - p.state().x;
+    run(&mut a, 0.01, 50);
+    run(&mut b, 0.01, 50);
+    run(&mut c, 0.01, 50);
+    assert_ne!(noise(&a), noise(&b));
+    a.reseed(11);
+    b.reseed(11);
+    c.reseed(12);
+    assert_eq!(a.params.seed, 11);
+    for _ in 0..20 {
+        run(&mut a, 0.01, 1);
+        run(&mut b, 0.01, 1);
+        run(&mut c, 0.01, 1);
+        assert!((noise(&a) - noise(&b)).amax() < 1e-12, "{} {}", noise(&a), noise(&b));
+        assert!((noise(&a) - noise(&c)).amax() > 1e-6);
+    }
+    assert_ne!(a.state().x, b.state().x);
+}
+
+#[test]
 fn sensor_noise_does_not_change_the_wind_or_the_flight() {
     let cmd = hover_cmd(&Vehicle::default());
     let mut quiet = plant(noisy_windy(9, 0.0), cmd);
