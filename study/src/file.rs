@@ -26,6 +26,8 @@ struct RawStudy {
     samples: Option<Spanned<i64>>,
     latin_hypercube: Option<Spanned<bool>>,
     stop: Option<Spanned<f64>>,
+    warm_up: Option<Spanned<f64>>,
+    from_state: Option<Spanned<String>>,
     keep_series: Option<Vec<Spanned<i64>>>,
     #[serde(default)]
     factors: BTreeMap<String, Spanned<Node>>,
@@ -103,6 +105,15 @@ struct RawMetric {
     thesis: Option<Spanned<String>>,
 }
 
+/// Where the cases start, as the study file says.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StartAt {
+    /// After one run of each system to this time (s).
+    WarmUp(f64),
+    /// From the state saved in this file.
+    FromState(PathBuf),
+}
+
 /// A study file as read: everything but the systems' own contents.
 #[derive(Debug)]
 pub struct Definition {
@@ -118,6 +129,9 @@ pub struct Definition {
     pub stop: Option<f64>,
     /// The line of `stop`.
     pub stop_line: Option<usize>,
+    /// Where every case starts, if not at the start time (`warm_up`, `from_state`), with the
+    /// line that says so.
+    pub start: Option<(StartAt, usize)>,
     /// Cases whose full time series are kept.
     pub keep_series: Vec<u64>,
     /// The factors, in file order, the system first when there are several.
@@ -166,6 +180,18 @@ pub fn parse(path: &Path, text: &str) -> Result<Definition> {
         s => s.as_ref().map(|s| *s.get_ref()),
     };
     let stop_line = raw.stop.as_ref().map(|s| at(s.span()));
+    let start = match (&raw.warm_up, &raw.from_state) {
+        (Some(_), Some(f)) => return Err(err(f.span(), "warm_up and from_state exclude each other".into())),
+        (Some(w), None) if !(*w.get_ref() > 0.0 && w.get_ref().is_finite()) => {
+            return Err(err(w.span(), format!("warm_up {} must be a time > 0 (s)", w.get_ref())))
+        }
+        (Some(w), None) => Some((StartAt::WarmUp(*w.get_ref()), at(w.span()))),
+        (None, Some(f)) if names.len() > 1 => {
+            return Err(err(f.span(), "from_state is the state of one system: the study must have one".into()))
+        }
+        (None, Some(f)) => Some((StartAt::FromState(dir.join(f.get_ref())), at(f.span()))),
+        (None, None) => None,
+    };
     let mut keep_series = Vec::new();
     for k in raw.keep_series.iter().flatten() {
         if *k.get_ref() < 0 {
@@ -207,6 +233,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Definition> {
         latin_hypercube,
         stop,
         stop_line,
+        start,
         keep_series,
         factors,
         metrics: metrics.into_iter().map(|(_, m)| m).collect(),

@@ -60,6 +60,7 @@ pub mod study;
 pub mod summary;
 pub mod table;
 pub mod thesis;
+pub mod warm_start;
 
 pub use output::{merge_into, run_into, Finished};
 pub use run::{serve, CaseOptions, Workers};

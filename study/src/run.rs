@@ -126,14 +126,19 @@ impl Study {
             _ => None,
         };
         let system = &self.systems()[case.system];
-        let result = system.instantiate(&build).and_then(|execution| {
-            let mut series = series;
-            let mut observers: Vec<&mut dyn Observer> = vec![&mut metrics, &mut deadline];
-            if let Some(csv) = series.as_mut() {
-                observers.push(csv);
+        let mut series = series;
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut metrics, &mut deadline];
+        if let Some(csv) = series.as_mut() {
+            observers.push(csv);
+        }
+        let result = match self.warm_starts() {
+            Some(warm) => {
+                let build = BuildOptions { starts: Vec::new(), ..build };
+                warm.run_case(case.system, system, &case.starts, &build, &mut observers)
             }
-            execution.run(&mut observers).map(|_| ())
-        });
+            None => system.instantiate(&build).and_then(|execution| execution.run(&mut observers).map(|_| ())),
+        };
+        drop(observers);
         let wall = Some(started.elapsed().as_secs_f64());
         if let Err(e) = result {
             let status = match (deadline.hit, e.kind()) {

@@ -8,10 +8,11 @@ use quadfmi_system::BuildOptions;
 use quadfmi_system::System;
 
 use crate::factor::{lookup, Factor, Target};
-use crate::file::{parse, Definition};
+use crate::file::{parse, Definition, StartAt};
 use crate::metric::{Metric, MetricKind};
 use crate::plan::Plan;
 use crate::table::{Columns, Kind};
+use crate::warm_start::{Start, WarmStarts};
 
 /// A parameter study: systems, factors, metrics, and which cases to keep series of.
 pub struct Study {
@@ -21,6 +22,7 @@ pub struct Study {
     definition: Definition,
     plan: Plan,
     systems: Vec<System>,
+    warm_starts: Option<WarmStarts>,
 }
 
 /// One case: its number, the system it runs and the values of the factors.
@@ -192,6 +194,16 @@ impl Study {
             }
             systems.push(loaded);
         }
+        let warm_starts = match &definition.start {
+            None => None,
+            Some((StartAt::WarmUp(t), _)) => Some(WarmStarts::new(Start::WarmUp(*t))),
+            Some((StartAt::FromState(file), line)) => {
+                let bytes = std::fs::read(file)
+                    .map_err(|e| Error::config(path, Some(*line), format!("from_state {}: {e}", file.display())))?;
+                inputs.push(Input::of("state file".into(), file, &bytes));
+                Some(WarmStarts::new(Start::FromState(std::sync::Arc::new(bytes))))
+            }
+        };
         let hash = identity(&inputs);
         // The stop time replaces each system's: its errors are the study's, on its line.
         if let Some(stop) = definition.stop {
@@ -259,7 +271,7 @@ impl Study {
                 format!("keep_series names case {k}, but the study has {} cases", plan.count()),
             ));
         }
-        Ok(Study { path: path.to_path_buf(), hash, inputs, definition, plan, systems })
+        Ok(Study { path: path.to_path_buf(), hash, inputs, definition, plan, systems, warm_starts })
     }
 
     /// The study file.
@@ -302,6 +314,11 @@ impl Study {
     /// The stop time that replaces the systems' own, if the study gives one.
     pub fn stop(&self) -> Option<f64> {
         self.definition.stop
+    }
+
+    /// Where the cases start, if not at the start time (`warm_up`, `from_state`).
+    pub fn warm_starts(&self) -> Option<&WarmStarts> {
+        self.warm_starts.as_ref()
     }
 
     /// Whether the full time series of case `index` is kept.

@@ -119,3 +119,81 @@ def test_a_state_saved_from_another_simulation_must_go_through_its_bytes(dist, t
     a.advance(2.0)
     b.advance(2.0)
     assert np.array_equal(a.get("plant.x"), b.get("plant.x"))
+
+
+def study_series(quadfmi_bin, study: Path, out: Path, failing: bool = False):
+    done = subprocess.run([str(quadfmi_bin), "study", str(study), "--out", str(out), "--quiet"],
+                          capture_output=True, text=True)
+    # A study with failed cases ends with status 2.
+    assert done.returncode == (2 if failing else 0), done.stderr
+    table = (out / "results.csv").read_text().splitlines()
+    # A failed case's series may hold no row.
+    return table, {int(p.stem.split("-")[1]): read_csv(p)[1] for p in (out / "series").glob("case-*.csv")
+                   if len(p.read_text().splitlines()) > 1}
+
+
+WARM_STUDY = """system = "{system}"
+stop = {stop}
+{start}
+keep_series = [0, 1, 2, 3]
+
+[factors]
+ctrl.m = [1.8, 2.0]     # a fixed parameter: set from the start, in the warm-up
+plant.seed = [5, 6]     # tunable: set at the warm start
+
+[metrics]
+z_final = {{ final = "plant.x[3]" }}
+wind_x_max = {{ max = "plant.wind[1]" }}
+"""
+
+
+def reference_rows(system: Path, m: float, seed: int, t: float, from_state: Path | None = None):
+    """The flight a warm-started case stands for: ctrl.m from the start, the seed set at t."""
+    sim = quadfmi.Simulation(system, stop=STOP, start={"ctrl.m": m})
+    if from_state is None:
+        sim.advance(t)
+    else:
+        sim.restore(from_state)
+    sim.set("plant.seed", seed)
+    sim.advance(STOP)
+    sim.advance(STOP)
+    return sim.finish().values
+
+
+def test_a_warmed_up_study_case_equals_its_flight_with_the_tunable_factors_set_at_the_warm_up_time(
+        quadfmi_bin, dist, tmp_path):
+    system = system_file(dist, tmp_path, "geometric_sr", 3)
+    study = tmp_path / "warm.toml"
+    study.write_text(WARM_STUDY.format(system=system, stop=STOP, start=f"warm_up = {T_SAVE}"))
+    table, series = study_series(quadfmi_bin, study, tmp_path / "warm")
+    assert len(table) == 5 and all(",ok," in row for row in table[1:]), table
+    cold = quadfmi.run(system, stop=STOP).values
+    for case, (m, seed) in enumerate([(1.8, 5), (1.8, 6), (2.0, 5), (2.0, 6)]):
+        rows = series[case]
+        # The whole flight, the warm-up's rows included, bit for bit.
+        assert np.array_equal(rows, reference_rows(system, m, seed, T_SAVE)), f"case {case}"
+        if m == 1.8:
+            # Before the warm start it is the system's own flight (seed 1).
+            before = rows[:, 0] < T_SAVE
+            assert np.array_equal(rows[before], cold[before])
+            assert not np.array_equal(rows[~before], cold[~before])
+
+
+def test_a_study_from_a_saved_state_starts_every_case_there(quadfmi_bin, dist, tmp_path):
+    system = system_file(dist, tmp_path, "geometric_sr", 3)
+    state = tmp_path / "at3.state"
+    done = quadfmi_run(quadfmi_bin, system, tmp_path / "a.csv", "--save-state-at", str(T_SAVE), "--state-out", str(state))
+    assert done.returncode == 0, done.stderr
+    study = tmp_path / "from.toml"
+    text = WARM_STUDY.format(system=system, stop=STOP, start=f'from_state = "{state}"')
+    text = text.replace("keep_series = [0, 1, 2, 3]", "keep_series = [0, 1]")
+    study.write_text(text.replace("ctrl.m = [1.8, 2.0]", "ctrl.m = [1.8]"))
+    table, series = study_series(quadfmi_bin, study, tmp_path / "from", failing=True)
+    assert len(table) == 3, table
+    # ctrl.m is fixed: with one level it is the system's own value, but it still cannot be set at the state.
+    assert all(",failed," in row and "cannot be set while the system runs" in row for row in table[1:]), table
+    study.write_text(text.replace("ctrl.m = [1.8, 2.0]", ""))
+    table, series = study_series(quadfmi_bin, study, tmp_path / "from2")
+    assert len(table) == 3 and all(",ok," in row for row in table[1:]), table
+    for case, seed in enumerate([5, 6]):
+        assert np.array_equal(series[case], reference_rows(system, 1.8, seed, T_SAVE, from_state=state))
