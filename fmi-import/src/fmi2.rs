@@ -8,7 +8,9 @@ use crate::description::ModelDescription;
 use crate::error::{Error, ErrorKind, Result};
 use crate::fmi2_api::{Api, Fmi2Status};
 use crate::fmu::{Fmu, InstanceOptions};
-use crate::library::{c_string, check_status, forward_log, require, SavedStates, StateCapability, StringExchange};
+use crate::library::{
+    c_string, check_status, exported, forward_log, require, SavedStates, StateCapability, StringExchange,
+};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
@@ -322,14 +324,16 @@ impl Slave for Fmi2Slave {
 
     fn serialize_state(&mut self, id: StateId) -> Result<Vec<u8>> {
         require(self.fmu.description(), &self.name, StateCapability::Serialize)?;
+        let size_of = exported(self.api.serialized_fmu_state_size, "fmi2SerializedFMUstateSize", &self.name)?;
+        let serialize = exported(self.api.serialize_fmu_state, "fmi2SerializeFMUstate", &self.name)?;
         let state = self.states.get(id, &self.name)?;
         let mut size = 0usize;
         // SAFETY: `self.component` is live (freed only on drop); `state` came from this instance and is still held; `size` is a local the call writes.
-        let status = unsafe { (self.api.serialized_fmu_state_size)(self.component, state, &mut size) };
+        let status = unsafe { size_of(self.component, state, &mut size) };
         self.check("fmi2SerializedFMUstateSize", status)?;
         let mut bytes = crate::library::state_buffer(size, &self.name)?;
         // SAFETY: as above; `bytes` holds `size` writable bytes.
-        let status = unsafe { (self.api.serialize_fmu_state)(self.component, state, bytes.as_mut_ptr(), size) };
+        let status = unsafe { serialize(self.component, state, bytes.as_mut_ptr(), size) };
         self.check("fmi2SerializeFMUstate", status)?;
         Ok(bytes)
     }
@@ -337,10 +341,10 @@ impl Slave for Fmi2Slave {
     fn deserialize_state(&mut self, bytes: &[u8]) -> Result<StateId> {
         require(self.fmu.description(), &self.name, StateCapability::Serialize)?;
         require(self.fmu.description(), &self.name, StateCapability::GetAndSet)?;
+        let deserialize = exported(self.api.deserialize_fmu_state, "fmi2DeSerializeFMUstate", &self.name)?;
         let mut state: FmuState = std::ptr::null_mut();
         // SAFETY: `self.component` is live (freed only on drop); `bytes` is valid for its length; `state` is a local the call writes the new state into.
-        let status =
-            unsafe { (self.api.deserialize_fmu_state)(self.component, bytes.as_ptr(), bytes.len(), &mut state) };
+        let status = unsafe { deserialize(self.component, bytes.as_ptr(), bytes.len(), &mut state) };
         self.check("fmi2DeSerializeFMUstate", status)?;
         if state.is_null() {
             let call = "fmi2DeSerializeFMUstate";

@@ -33,6 +33,7 @@ fmi_api! {
     get_fmu_state: "fmi2GetFMUstate" => unsafe extern "C" fn(Component, *mut FmuState) -> Fmi2Status,
     set_fmu_state: "fmi2SetFMUstate" => unsafe extern "C" fn(Component, FmuState) -> Fmi2Status,
     free_fmu_state: "fmi2FreeFMUstate" => unsafe extern "C" fn(Component, *mut FmuState) -> Fmi2Status,
+    [optional]
     serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => unsafe extern "C" fn(Component, FmuState, *mut usize) -> Fmi2Status,
     serialize_fmu_state: "fmi2SerializeFMUstate" => unsafe extern "C" fn(Component, FmuState, *mut u8, usize) -> Fmi2Status,
     deserialize_fmu_state: "fmi2DeSerializeFMUstate" => unsafe extern "C" fn(Component, *const u8, usize, *mut FmuState) -> Fmi2Status,

@@ -9,7 +9,9 @@ use crate::early_return::{finish_step, Attempt};
 use crate::error::{Error, ErrorKind, Result};
 use crate::fmi3_api::{Api, Fmi3Status};
 use crate::fmu::{Fmu, InstanceOptions};
-use crate::library::{c_string, check_status, forward_log, require, SavedStates, StateCapability, StringExchange};
+use crate::library::{
+    c_string, check_status, exported, forward_log, require, SavedStates, StateCapability, StringExchange,
+};
 use crate::log::InstanceLog;
 use crate::slave::{Slave, StateId, StepOutcome};
 
@@ -258,14 +260,16 @@ impl Slave for Fmi3Slave {
 
     fn serialize_state(&mut self, id: StateId) -> Result<Vec<u8>> {
         require(self.fmu.description(), &self.name, StateCapability::Serialize)?;
+        let size_of = exported(self.api.serialized_fmu_state_size, "fmi3SerializedFMUStateSize", &self.name)?;
+        let serialize = exported(self.api.serialize_fmu_state, "fmi3SerializeFMUState", &self.name)?;
         let state = self.states.get(id, &self.name)?;
         let mut size = 0usize;
         // SAFETY: `self.instance` is live (freed only on drop); `state` came from this instance and is still held; `size` is a local the call writes.
-        let status = unsafe { (self.api.serialized_fmu_state_size)(self.instance, state, &mut size) };
+        let status = unsafe { size_of(self.instance, state, &mut size) };
         self.check("fmi3SerializedFMUStateSize", status)?;
         let mut bytes = crate::library::state_buffer(size, &self.name)?;
         // SAFETY: as above; `bytes` holds `size` writable bytes.
-        let status = unsafe { (self.api.serialize_fmu_state)(self.instance, state, bytes.as_mut_ptr(), size) };
+        let status = unsafe { serialize(self.instance, state, bytes.as_mut_ptr(), size) };
         self.check("fmi3SerializeFMUState", status)?;
         Ok(bytes)
     }
@@ -273,10 +277,10 @@ impl Slave for Fmi3Slave {
     fn deserialize_state(&mut self, bytes: &[u8]) -> Result<StateId> {
         require(self.fmu.description(), &self.name, StateCapability::Serialize)?;
         require(self.fmu.description(), &self.name, StateCapability::GetAndSet)?;
+        let deserialize = exported(self.api.deserialize_fmu_state, "fmi3DeserializeFMUState", &self.name)?;
         let mut state: FmuState = std::ptr::null_mut();
         // SAFETY: `self.instance` is live (freed only on drop); `bytes` is valid for its length; `state` is a local the call writes the new state into.
-        let status =
-            unsafe { (self.api.deserialize_fmu_state)(self.instance, bytes.as_ptr(), bytes.len(), &mut state) };
+        let status = unsafe { deserialize(self.instance, bytes.as_ptr(), bytes.len(), &mut state) };
         self.check("fmi3DeserializeFMUState", status)?;
         if state.is_null() {
             let call = "fmi3DeserializeFMUState";

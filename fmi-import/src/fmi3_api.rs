@@ -32,6 +32,7 @@ fmi_api! {
     get_fmu_state: "fmi3GetFMUState" => unsafe extern "C" fn(Instance, *mut FmuState) -> Fmi3Status,
     set_fmu_state: "fmi3SetFMUState" => unsafe extern "C" fn(Instance, FmuState) -> Fmi3Status,
     free_fmu_state: "fmi3FreeFMUState" => unsafe extern "C" fn(Instance, *mut FmuState) -> Fmi3Status,
+    [optional]
     serialized_fmu_state_size: "fmi3SerializedFMUStateSize" => unsafe extern "C" fn(Instance, FmuState, *mut usize) -> Fmi3Status,
     serialize_fmu_state: "fmi3SerializeFMUState" => unsafe extern "C" fn(Instance, FmuState, *mut u8, usize) -> Fmi3Status,
     deserialize_fmu_state: "fmi3DeserializeFMUState" => unsafe extern "C" fn(Instance, *const u8, usize, *mut FmuState) -> Fmi3Status,

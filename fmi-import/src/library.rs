@@ -12,13 +12,17 @@ use crate::slave::StateId;
 /// Declares `Api`, the table of the named functions of one FMU library, with `Api::load`,
 /// which loads the library at `path` inside the FMU unpacked into `root` from archive `source`
 /// (see [`open_library`]) and fails with the
-/// library's place in the FMU and the first missing symbol. The library stays loaded as long
-/// as the table lives.
+/// library's place in the FMU and the first missing symbol. The functions after `[optional]`
+/// are `None` when the library lacks them (an FMU that never serializes its state may not
+/// export the serialize calls, though the standard asks it to); the call then fails, naming
+/// the function. The library stays loaded as long as the table lives.
 macro_rules! fmi_api {
-    ($doc:literal, $($field:ident : $sym:literal => $ty:ty),* $(,)?) => {
+    ($doc:literal, $($field:ident : $sym:literal => $ty:ty,)*
+     [optional] $($opt:ident : $opt_sym:literal => $opt_ty:ty,)*) => {
         #[doc = $doc]
         pub(crate) struct Api {
             $(pub(crate) $field: $ty,)*
+            $(pub(crate) $opt: Option<$opt_ty>,)*
             _library: libloading::Library,
         }
 
@@ -34,7 +38,12 @@ macro_rules! fmi_api {
                         })?
                     };
                 )*
-                Ok(Api { $($field,)* _library: library })
+                $(
+                    // SAFETY: as above.
+                    let $opt: Option<$opt_ty> =
+                        unsafe { library.get::<$opt_ty>(concat!($opt_sym, "\0").as_bytes()).ok().map(|f| *f) };
+                )*
+                Ok(Api { $($field,)* $($opt,)* _library: library })
             }
         }
     };
@@ -150,6 +159,13 @@ pub(crate) fn state_buffer(size: usize, instance: &str) -> Result<Vec<u8>> {
         return Err(Error::new(ErrorKind::Fmu, message).with_instance(instance));
     }
     Ok(vec![0; size])
+}
+
+/// `function` of the library, or the error of an instance whose FMU does not export it.
+pub(crate) fn exported<F>(function: Option<F>, name: &str, instance: &str) -> Result<F> {
+    function.ok_or_else(|| {
+        Error::new(ErrorKind::Library, format!("its FMU does not export {name}")).with_instance(instance)
+    })
 }
 
 /// The FMU state calls an FMU may refuse by its capability flags.

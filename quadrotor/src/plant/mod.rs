@@ -24,7 +24,8 @@
 //! field moving in calm air, where L/V would otherwise grow without bound.
 //!
 //! Random streams: stream 1 of the seed drives the wind, stream 2 the sensors, so turning
-//! noise on does not change the wind and vice versa.
+//! noise on does not change the wind and vice versa. [`Plant::reseed`] starts both again from
+//! another seed between steps.
 //!
 //! Failure: a state that becomes non-finite (e.g. an input force of 1e308) or diverges past a
 //! physical bound (position beyond [`rigid_body::POSITION_BOUND`], speed beyond
