@@ -305,6 +305,24 @@ impl Slave for CsvSignal {
     fn release_state(&mut self, _state: StateId) -> Result<()> {
         Ok(())
     }
+
+    // A signal's state is its time: eight bytes.
+    fn serialize_state(&mut self, state: StateId) -> Result<Vec<u8>> {
+        let time = self
+            .saved
+            .get(state.0)
+            .ok_or_else(|| Error::new(ErrorKind::Usage, format!("no saved state #{}", state.0)))?;
+        Ok(time.to_le_bytes().to_vec())
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<StateId> {
+        let time = <[u8; 8]>::try_from(bytes).map(f64::from_le_bytes).map_err(|_| {
+            let message = format!("signal '{}': a saved state is 8 bytes, not {}", self.name, bytes.len());
+            Error::new(ErrorKind::Usage, message)
+        })?;
+        self.saved.push(time);
+        Ok(StateId(self.saved.len() - 1))
+    }
 }
 
 #[cfg(test)]
@@ -312,6 +330,22 @@ mod tests {
     use super::*;
 
     const CSV: &str = "# wind\ntime,speed,dir\n0,0,1\n1,2,1\n1,4,2\n3,8,2\n";
+
+    #[test]
+    fn a_saved_state_goes_to_bytes_and_back() {
+        let mut a = CsvSignal::parse("w", Path::new("w.csv"), CSV, None, Interpolation::Linear).expect("parse");
+        a.do_step(0.0, 0.5).expect("step");
+        let id = a.save_state().expect("save");
+        let bytes = a.serialize_state(id).expect("serialize");
+        let mut b = CsvSignal::parse("w", Path::new("w.csv"), CSV, None, Interpolation::Linear).expect("parse");
+        let id = b.deserialize_state(&bytes).expect("deserialize");
+        b.restore_state(id).expect("restore");
+        let (mut x, mut y) = ([0.0], [0.0]);
+        a.get_f64(&[0], &mut x).expect("get");
+        b.get_f64(&[0], &mut y).expect("get");
+        assert_eq!((x, y), ([1.0], [1.0]));
+        assert!(b.deserialize_state(&bytes[..7]).is_err());
+    }
 
     #[test]
     fn linear_and_hold_between_rows_with_jumps_and_ends_held() {
