@@ -39,8 +39,8 @@ macro_rules! fmi_api {
                     };
                 )*
                 $(
-                    // SAFETY: as above.
                     let $opt: Option<$opt_ty> =
+                        // SAFETY: as above.
                         unsafe { library.get::<$opt_ty>(concat!($opt_sym, "\0").as_bytes()).ok().map(|f| *f) };
                 )*
                 Ok(Api { $($field,)* $($opt,)* _library: library })

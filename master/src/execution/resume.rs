@@ -6,6 +6,9 @@ use super::summary::RunSummary;
 use crate::observer::Observer;
 use quadfmi_fmi_import::error::{Error, ErrorKind, Result};
 
+/// What takes the bytes of a saved state (writes them to a file, say).
+pub type SaveState<'a> = &'a mut dyn FnMut(&[u8]) -> Result<()>;
+
 /// Where a run starts and when it saves its state.
 #[derive(Default)]
 pub struct StatePoints<'a> {
@@ -13,7 +16,7 @@ pub struct StatePoints<'a> {
     /// initialising its units as usual), recording from that time on.
     pub from: Option<&'a [u8]>,
     /// At this time the run's state is handed, as bytes, to the function; then the run goes on.
-    pub save_at: Option<(f64, &'a mut dyn FnMut(&[u8]) -> Result<()>)>,
+    pub save_at: Option<(f64, SaveState<'a>)>,
 }
 
 impl Execution {
