@@ -62,6 +62,10 @@ pub const UNITS: &[Unit] = &[
     u("N.m.s2/rad2", [1, 2, 0, 0, 0, 0, 0, -2], &[]),
     // Quadratic drag coefficient: force per squared relative airspeed.
     u("N.s2/m2", [1, -1, 0, 0, 0, 0, 0, 0], &[]),
+    // Rotor drag per rotor speed and airspeed (N per rad/s per m/s), and the flapping moment's
+    // (N m per rad/s per m/s).
+    u("kg/rad", [1, 0, 0, 0, 0, 0, 0, -1], &[]),
+    u("kg.m/rad", [1, 1, 0, 0, 0, 0, 0, -1], &[]),
     u("N2", [2, 2, -4, 0, 0, 0, 0, 0], &[]),
 ];
 

@@ -42,7 +42,7 @@ impl<S: ControllerSpec> SampledControllerFmu<S> {
     /// The law the current settings describe, or the first invalid parameter.
     fn law(&self) -> ModelResult<S::Law> {
         let layout = Layout::from_code(self.layout)
-            .ok_or_else(|| ModelError::invalid_parameter("layout", self.layout, "must be 0 or 1"))?;
+            .ok_or_else(|| ModelError::invalid_parameter("layout", self.layout, "must be 0, 1 or 2"))?;
         let allocation = AllocationMode::from_code(self.allocation)
             .ok_or_else(|| ModelError::invalid_parameter("allocation", self.allocation, "must be 0 or 1"))?;
         self.settings.law(layout, allocation)

@@ -115,8 +115,8 @@ fn vehicle_model<S: Copy>() -> [Variable<ControllerVar<S>>; 9] {
         vehicle_parameter(Veh::MinSpeed, "w_min").describe("lowest rotor speed").unit("rad/s").display("rpm").min(0.0),
         vehicle_parameter(Veh::MaxSpeed, "w_max").describe("highest rotor speed").unit("rad/s").display("rpm").min(0.0),
         Variable::of_type(ControllerVar::Layout, "layout", VarType::Int32, Causality::Parameter)
-            .describe("rotor layout: 0 = plus, 1 = X")
-            .range(0.0, 1.0),
+            .describe("rotor layout: 0 = plus, 1 = X (rotor 1 front-right), 2 = X from the front-left rotor (RotorPy's numbering)")
+            .range(0.0, 2.0),
     ]
 }
 

@@ -25,7 +25,9 @@ static INFO: ModelInfo = ModelInfo {
     instantiation_token: "{5b0f3c1e-8a27-4d6b-9e41-c2a7d9f06e13}",
     description: "Quadrotor plant: 6-DOF rigid body (RK4, unit quaternion), rotors with thrust and \
                   reaction torque, first-order motors, Dryden turbulence with quadratic drag, \
-                  sampled noisy sensors. SI units, inertial frame z down.",
+                  optional rotor aerodynamics (RotorPy's rotor drag, translational lift, blade \
+                  flapping, parasitic drag) and ground effect, sampled noisy sensors. SI units, \
+                  inertial frame z down.",
     default_start: 0.0,
     default_stop: 30.0,
     default_step: 1e-3,
@@ -105,7 +107,9 @@ fn each_output<'o>(
     each(VMeas, m.v.as_slice(), false)?;
     each(RMeas, m.r.as_slice(), true)?;
     each(RpyMeas, m.rpy.as_slice(), false)?;
-    each(OmegaMeas, m.omega.as_slice(), false)
+    each(OmegaMeas, m.omega.as_slice(), false)?;
+    each(ForceBody, o.force_body.as_slice(), false)?;
+    each(MomentBody, o.moment_body.as_slice(), false)
 }
 
 /// Where `outputs` keeps output `var` (see [`each_output`]); `None` if `var` is not a Float64
@@ -224,6 +228,13 @@ fn float_slot<'a>(
         VMin => Ok(&mut w.airspeed_floor),
         Chi => element_mut(&mut w.chi, i),
         WindGain => Ok(&mut w.gain),
+        DragBody => element_mut(&mut params.aero.drag_body, i),
+        RotorDragXy => Ok(&mut params.aero.rotor_drag_xy),
+        RotorDragZ => Ok(&mut params.aero.rotor_drag_z),
+        TranslationalLift => Ok(&mut params.aero.translational_lift),
+        FlapMoment => Ok(&mut params.aero.flap_moment),
+        GroundZ => Ok(&mut params.ground.ground_z),
+        RotorRadius => Ok(&mut params.ground.rotor_radius),
         TorqueDist => element_mut(&mut params.torque_dist, i),
         NoiseX => element_mut(&mut s.noise_x, i),
         NoiseV => element_mut(&mut s.noise_v, i),
@@ -318,8 +329,13 @@ impl PlantFmu {
 
     /// The rotor layout and turbulence spec the codes stand for.
     fn codes(&self) -> ModelResult<(Layout, TurbulenceSpec)> {
-        let layout = Layout::from_code(self.layout)
-            .ok_or_else(|| ModelError::invalid_parameter("layout", self.layout, "must be 0 (plus) or 1 (X)"))?;
+        let layout = Layout::from_code(self.layout).ok_or_else(|| {
+            ModelError::invalid_parameter(
+                "layout",
+                self.layout,
+                "must be 0 (plus), 1 (X) or 2 (X from the front-left rotor)",
+            )
+        })?;
         let spec = TurbulenceSpec::from_code(self.wind_spec).ok_or_else(|| {
             ModelError::invalid_parameter("wind_spec", self.wind_spec, "must be 0 (MIL-F-8785C) or 1 (MIL-HDBK-1797)")
         })?;
@@ -401,7 +417,7 @@ impl Model for PlantFmu {
     }
 
     fn get_f64(&mut self, var: Var, index: usize) -> ModelResult<f64> {
-        if matches!(var, Var::Layout | Var::WindSpec | Var::Seed | Var::WindEnable) {
+        if matches!(var, Var::Layout | Var::WindSpec | Var::Seed | Var::WindEnable | Var::GroundEffect) {
             return Err(not_of_type(var, "Float64"));
         }
         if is_output(var) {
@@ -497,6 +513,7 @@ impl Model for PlantFmu {
     fn get_bool(&mut self, var: Var, _index: usize) -> ModelResult<bool> {
         match var {
             Var::WindEnable => Ok(self.params.wind.enable),
+            Var::GroundEffect => Ok(self.params.ground.enable),
             _ => Err(not_of_type(var, "Boolean")),
         }
     }
@@ -504,6 +521,7 @@ impl Model for PlantFmu {
     fn set_bool(&mut self, var: Var, _index: usize, value: bool) -> ModelResult<()> {
         match var {
             Var::WindEnable => self.params.wind.enable = value,
+            Var::GroundEffect => self.params.ground.enable = value,
             _ => return Err(not_of_type(var, "Boolean")),
         }
         self.changed(var)

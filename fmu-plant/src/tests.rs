@@ -158,8 +158,8 @@ fn a_parameter_invalid_on_its_own_is_refused_when_set_by_name_and_value() {
     let mut m = fresh();
     let layout = m.get_i32(Var::Layout, 0).ok();
     assert_eq!(
-        m.set_i32(Var::Layout, 0, 2).map_err(|e| e.message),
-        Err("parameter 'layout' = 2: must be 0 (plus) or 1 (X)".into())
+        m.set_i32(Var::Layout, 0, 3).map_err(|e| e.message),
+        Err("parameter 'layout' = 3: must be 0 (plus), 1 (X) or 2 (X from the front-left rotor)".into())
     );
     assert_eq!(m.get_i32(Var::Layout, 0).ok(), layout);
     assert!(matches!(m.set_i32(Var::WindSpec, 0, -1), Err(e) if e.message.starts_with("parameter 'wind_spec' = -1")));
@@ -346,4 +346,58 @@ fn the_blocks_agree_with_element_access() {
     assert!((get(&mut m, Var::R, 1) - r[(0, 1)]).abs() < 1e-15);
     assert!((r[(0, 1)] - r[(1, 0)]).abs() > 1e-3);
     assert!(m.get_f64(Var::R, 9).is_err());
+}
+
+#[test]
+fn aerodynamic_parameters_reach_the_plant_and_its_force_outputs() {
+    use quadfmi_quadrotor::plant::aero::RotorAero;
+    use quadfmi_quadrotor::plant::{Plant, PlantInputs, PlantParams};
+    let mut m = fresh();
+    let _ = m.enter_initialization(0.0, None);
+    let cmd = [450.0, 470.0, 460.0, 480.0];
+    for (i, w) in cmd.iter().enumerate() {
+        set(&mut m, Var::RotorSpeedCmd, i, *w);
+    }
+    set(&mut m, Var::V0, 0, 3.0);
+    set(&mut m, Var::Omega0, 2, 0.5);
+    set(&mut m, Var::Rpy0, 0, 0.1);
+    set(&mut m, Var::X0, 2, -0.2);
+    for (i, c) in [5e-3, 5e-3, 1e-2].iter().enumerate() {
+        set(&mut m, Var::DragBody, i, *c);
+    }
+    set(&mut m, Var::RotorDragXy, 0, 1.19e-4);
+    set(&mut m, Var::RotorDragZ, 0, 2.32e-4);
+    set(&mut m, Var::TranslationalLift, 0, 3.39e-3);
+    set(&mut m, Var::FlapMoment, 0, 1e-6);
+    assert_eq!(m.set_bool(Var::GroundEffect, 0, true), Ok(()));
+    set(&mut m, Var::GroundZ, 0, 0.1);
+    set(&mut m, Var::RotorRadius, 0, 0.12);
+    assert_eq!(m.set_i32(Var::Layout, 0, 2), Ok(()));
+    // The same plant built natively.
+    let mut params = PlantParams::default();
+    params.v0.x = 3.0;
+    params.omega0.z = 0.5;
+    params.rpy0.x = 0.1;
+    params.x0.z = -0.2;
+    params.vehicle.layout = quadfmi_quadrotor::vehicle::Layout::XFrontLeft;
+    params.aero = RotorAero {
+        drag_body: nalgebra::Vector3::new(5e-3, 5e-3, 1e-2),
+        rotor_drag_xy: 1.19e-4,
+        rotor_drag_z: 2.32e-4,
+        translational_lift: 3.39e-3,
+        flap_moment: 1e-6,
+    };
+    params.ground.enable = true;
+    params.ground.ground_z = 0.1;
+    params.ground.rotor_radius = 0.12;
+    let inputs = PlantInputs { rotor_speed_cmd: nalgebra::Vector4::from(cmd), ..PlantInputs::default() };
+    let native = Plant::new(params, inputs, 0.0).expect("valid").outputs();
+    for i in 0..3 {
+        assert_eq!(get(&mut m, Var::ForceBody, i), native.force_body[i], "force_body[{}]", i + 1);
+        assert_eq!(get(&mut m, Var::MomentBody, i), native.moment_body[i], "moment_body[{}]", i + 1);
+    }
+    // The aerodynamics are there: not the bare thrust.
+    assert!((native.force_body.x).abs() > 1e-2);
+    assert!(refused_when_set(Var::RotorDragXy, 0, -1.0).starts_with("parameter 'rotor_drag_xy' = -1"));
+    assert!(refused_when_set(Var::RotorRadius, 0, 0.0).starts_with("parameter 'rotor_radius' = 0"));
 }

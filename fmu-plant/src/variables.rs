@@ -109,6 +109,27 @@ pub enum Var {
     SensorPeriod,
     /// Random seed.
     Seed,
+    // Outputs and parameters added after the thesis' ones.
+    /// Total force on the body but gravity, body axes.
+    ForceBody,
+    /// Total moment on the body, body axes.
+    MomentBody,
+    /// Parasitic drag per body axis.
+    DragBody,
+    /// In-plane rotor drag.
+    RotorDragXy,
+    /// Axial rotor drag.
+    RotorDragZ,
+    /// Translational lift.
+    TranslationalLift,
+    /// Blade-flapping moment.
+    FlapMoment,
+    /// Ground-effect switch.
+    GroundEffect,
+    /// Height of the ground plane.
+    GroundZ,
+    /// Rotor radius.
+    RotorRadius,
 }
 
 use Causality::{Input, Output, Parameter};
@@ -127,6 +148,10 @@ const fn param(id: Var, name: &'static str) -> Variable<Var> {
 
 /// Outputs that follow the rotor command at once (ideal motors).
 const ROTOR_FEEDTHROUGH: &[Var] = &[Var::RotorSpeedCmd];
+/// The total force: the rotors and the external force.
+const ROTOR_FEEDTHROUGH_AND_FORCE: &[Var] = &[Var::RotorSpeedCmd, Var::ForceExt];
+/// The total moment: the rotors and the external torque.
+const ROTOR_FEEDTHROUGH_AND_TORQUE: &[Var] = &[Var::RotorSpeedCmd, Var::TorqueExt];
 
 /// The table, in modelDescription order.
 pub static VARIABLES: &[Variable<Var>] = &[
@@ -204,8 +229,8 @@ pub static VARIABLES: &[Variable<Var>] = &[
     param(Var::WMin, "w_min").describe("Lowest rotor speed").unit("rad/s").display("rpm").min(0.0),
     param(Var::WMax, "w_max").describe("Highest rotor speed (> w_min)").unit("rad/s").display("rpm"),
     Variable::of_type(Var::Layout, "layout", VarType::Int32, Parameter)
-        .describe("Rotor layout: 0 plus (rotor 1 on +x, 2 on +y), 1 X (rotor 1 front-right)")
-        .range(0.0, 1.0),
+        .describe("Rotor layout: 0 plus (rotor 1 on +x, 2 on +y), 1 X (rotor 1 front-right, 2 back-right), 2 X from the front-left rotor (1 front-left, 2 front-right: RotorPy's numbering)")
+        .range(0.0, 2.0),
     param(Var::TauM, "tau_m")
         .describe("Motor time constant; 0 = ideal motor (QuadSim uses 0.076 s)")
         .unit("s")
@@ -274,4 +299,39 @@ pub static VARIABLES: &[Variable<Var>] = &[
         .min(0.0),
     Variable::of_type(Var::Seed, "seed", VarType::Int32, Parameter)
         .describe("Seed of the wind and sensor random streams"),
+    // Added after the thesis' variables, so that their value references stay as they were.
+    output(Var::ForceBody, "force_body")
+        .describe("Every force on the body but gravity (rotors, aerodynamics, drag, force_ext), body frame")
+        .shape(&[3])
+        .unit("N")
+        .depends_on(ROTOR_FEEDTHROUGH_AND_FORCE),
+    output(Var::MomentBody, "moment_body")
+        .describe("Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic, torque_dist, torque_ext), body frame")
+        .shape(&[3])
+        .unit("N.m")
+        .depends_on(ROTOR_FEEDTHROUGH_AND_TORQUE),
+    param(Var::DragBody, "drag_body")
+        .describe("Parasitic drag per body axis, -|Vrel| diag(drag_body) Vrel at the centre of mass (RotorPy c_Dx, c_Dy, c_Dz); adds to chi's drag when the wind is on; 0 = none")
+        .shape(&[3])
+        .unit("N.s2/m2")
+        .min(0.0),
+    param(Var::RotorDragXy, "rotor_drag_xy")
+        .describe("In-plane rotor drag (H force) -w k_d v_hub at each hub (RotorPy k_d); 0 = none")
+        .unit("kg/rad")
+        .min(0.0),
+    param(Var::RotorDragZ, "rotor_drag_z")
+        .describe("Axial rotor drag (induced inflow) -w k_z v_hub,z at each hub (RotorPy k_z); 0 = none")
+        .unit("kg/rad")
+        .min(0.0),
+    param(Var::TranslationalLift, "translational_lift")
+        .describe("Translational lift, thrust + k_h (v_hub,x^2 + v_hub,y^2) per rotor (RotorPy k_h); 0 = none")
+        .unit("N.s2/m2")
+        .min(0.0),
+    param(Var::FlapMoment, "flap_moment")
+        .describe("Blade-flapping moment k_flap w (v_hub x e3) per rotor, body z down (RotorPy k_flap, whose z is up: -k_flap w (v_hub x e3_up)); 0 = none")
+        .unit("kg.m/rad"),
+    Variable::of_type(Var::GroundEffect, "ground_effect", VarType::Boolean, Parameter)
+        .describe("Ground effect (Cheeseman-Bennett): each rotor's thrust times 1/(1 - (rotor_radius/(4h))^2), h the hub's height above the plane z = ground_z, clamped at h >= rotor_radius/2"),
+    param(Var::GroundZ, "ground_z").describe("Inertial z of the ground plane (z down: the vehicle flies at z < ground_z)").unit("m"),
+    param(Var::RotorRadius, "rotor_radius").describe("Rotor radius, for the ground effect").unit("m").min(0.0),
 ];

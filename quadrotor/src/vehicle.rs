@@ -8,6 +8,10 @@
 //! - `Plus` (the thesis and Lee et al. 2010): rotor 1 on +x, 2 on +y, 3 on −x, 4 on −y.
 //! - `X`: the plus layout turned 45° clockwise seen from above: rotor 1 front-right,
 //!   2 back-right, 3 back-left, 4 front-left.
+//! - `XFrontLeft`: the X layout numbered from the front-left rotor, clockwise seen from
+//!   above: rotor 1 front-left, 2 front-right, 3 back-right, 4 back-left. This is RotorPy's
+//!   numbering (its Hummingbird and Crazyflie), whose rotor 1 spins like ours: an X vehicle
+//!   with every rotor turning the other way round from `X`.
 //!
 //! Rotors 1 and 3 spin about +b3, rotors 2 and 4 about −b3; the reaction torque of rotor i
 //! on the body is −s_i cQ ω_i² b3 with s = (+1, −1, +1, −1), which gives
@@ -34,14 +38,18 @@ pub enum Layout {
     Plus,
     /// Plus turned 45° clockwise seen from above.
     X,
+    /// X numbered from the front-left rotor: 1 front-left, 2 front-right, 3 back-right,
+    /// 4 back-left (plus turned 45° counter-clockwise seen from above).
+    XFrontLeft,
 }
 
 impl Layout {
-    /// Integer code used by the FMUs: 0 = plus, 1 = X.
+    /// Integer code used by the FMUs: 0 = plus, 1 = X, 2 = X from the front-left rotor.
     pub fn from_code(code: i32) -> Option<Layout> {
         match code {
             0 => Some(Layout::Plus),
             1 => Some(Layout::X),
+            2 => Some(Layout::XFrontLeft),
             _ => None,
         }
     }
@@ -51,6 +59,7 @@ impl Layout {
         match self {
             Layout::Plus => 0,
             Layout::X => 1,
+            Layout::XFrontLeft => 2,
         }
     }
 
@@ -59,6 +68,7 @@ impl Layout {
         let offset = match self {
             Layout::Plus => 0.0,
             Layout::X => std::f64::consts::FRAC_PI_4,
+            Layout::XFrontLeft => -std::f64::consts::FRAC_PI_4,
         };
         let angle = i as f64 * std::f64::consts::FRAC_PI_2 + offset;
         Vector3::new(d * angle.cos(), d * angle.sin(), 0.0)
@@ -176,5 +186,25 @@ mod tests {
         assert!(r.x > 0.0 && r.y > 0.0);
         let r = Layout::X.rotor_position(1, 1.0);
         assert!(r.x < 0.0 && r.y > 0.0);
+    }
+
+    #[test]
+    fn x_front_left_is_rotorpys_numbering() {
+        // RotorPy's Hummingbird, x forward, y left: r1 = d (1, 1)/√2, r2 = d (1, −1)/√2,
+        // r3 = d (−1, −1)/√2, r4 = d (−1, 1)/√2; in our y-right frame y changes sign.
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let rotorpy = [(h, h), (h, -h), (-h, -h), (-h, h)];
+        for (i, (x, y_left)) in rotorpy.into_iter().enumerate() {
+            let r = Layout::XFrontLeft.rotor_position(i, 1.0);
+            assert!((r - Vector3::new(x, -y_left, 0.0)).norm() < 1e-15, "rotor {}", i + 1);
+        }
+        // Its rotor_directions (1, −1, 1, −1) put +k_m ω² on its up axis: ours −s_i cQ ω² on
+        // the down axis, the same torque.
+        let v = Vehicle { layout: Layout::XFrontLeft, ..Vehicle::default() };
+        let (_, tau) = v.thrust_and_torque(&Vector4::new(1.0, 0.0, 0.0, 0.0));
+        assert!((tau.z + v.c_q / v.c_t).abs() < 1e-15);
+        assert_eq!(Layout::from_code(2), Some(Layout::XFrontLeft));
+        assert_eq!(Layout::XFrontLeft.code(), 2);
+        assert_eq!(Layout::from_code(3), None);
     }
 }

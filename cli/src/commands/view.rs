@@ -81,7 +81,7 @@ pub fn vehicle_infos(table: &Table, system: Option<&Path>) -> Result<Vec<Vehicle
                     .unwrap_or(default)
             };
             let layout = match start.get("layout").and_then(toml::Value::as_integer) {
-                Some(1) => quadfmi_viewer::Layout::X,
+                Some(1 | 2) => quadfmi_viewer::Layout::X,
                 Some(_) => quadfmi_viewer::Layout::Plus,
                 None if defaults.layout == Layout::X => quadfmi_viewer::Layout::X,
                 None => quadfmi_viewer::Layout::Plus,

@@ -180,8 +180,8 @@
     <ScalarVariable name="w_max" valueReference="16" description="highest rotor speed" causality="parameter" variability="fixed">
       <Real declaredType="AngularVelocity.rpm" unit="rad/s" displayUnit="rpm" min="0.0" start="837.7580409572781"/>
     </ScalarVariable>
-    <ScalarVariable name="layout" valueReference="17" description="rotor layout: 0 = plus, 1 = X" causality="parameter" variability="fixed">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="layout" valueReference="17" description="rotor layout: 0 = plus, 1 = X (rotor 1 front-right), 2 = X from the front-left rotor (RotorPy&apos;s numbering)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="sample_period" valueReference="18" description="controller sample period" causality="parameter" variability="fixed">
       <Real declaredType="Time" unit="s" min="0.0" start="0.02"/>

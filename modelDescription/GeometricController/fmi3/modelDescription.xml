@@ -103,7 +103,7 @@
     <Float64 name="cQ" valueReference="6" description="rotor reaction-torque coefficient, Q = cQ w^2" causality="parameter" variability="fixed" declaredType="N.m.s2/rad2" min="0.0" start="2.667280159384542e-7"/>
     <Float64 name="w_min" valueReference="7" description="lowest rotor speed" causality="parameter" variability="fixed" declaredType="AngularVelocity.rpm" min="0.0" start="0.0"/>
     <Float64 name="w_max" valueReference="8" description="highest rotor speed" causality="parameter" variability="fixed" declaredType="AngularVelocity.rpm" min="0.0" start="837.7580409572781"/>
-    <Int32 name="layout" valueReference="9" description="rotor layout: 0 = plus, 1 = X" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Int32 name="layout" valueReference="9" description="rotor layout: 0 = plus, 1 = X (rotor 1 front-right), 2 = X from the front-left rotor (RotorPy&apos;s numbering)" causality="parameter" variability="fixed" min="0" max="2" start="0"/>
     <Float64 name="sample_period" valueReference="10" description="controller sample period" causality="parameter" variability="fixed" declaredType="Time" min="0.0" start="0.02"/>
     <Boolean name="computation_delay" valueReference="11" description="publish each sample&apos;s output one sample later" causality="parameter" variability="fixed" start="false"/>
     <Int32 name="allocation" valueReference="12" description="when the mixer inverse of (f, M) leaves the rotor limits: 0 = each rotor clipped to its limits (the thesis); 1 = moment priority (the moment kept first with the collective closest to f, yaw gives first, then roll and pitch scaled together)" causality="parameter" variability="fixed" min="0" max="1" start="0"/>

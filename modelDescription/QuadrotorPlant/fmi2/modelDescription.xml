@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{5b0f3c1e-8a27-4d6b-9e41-c2a7d9f06e13}" description="Quadrotor plant: 6-DOF rigid body (RK4, unit quaternion), rotors with thrust and reaction torque, first-order motors, Dryden turbulence with quadratic drag, sampled noisy sensors. SI units, inertial frame z down." author="The quadrotor FMU authors" version="0.1.0" copyright="Copyright (c) The quadrotor FMU authors" license="MIT OR Apache-2.0" generationTool="quadfmi-fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{5b0f3c1e-8a27-4d6b-9e41-c2a7d9f06e13}" description="Quadrotor plant: 6-DOF rigid body (RK4, unit quaternion), rotors with thrust and reaction torque, first-order motors, Dryden turbulence with quadratic drag, optional rotor aerodynamics (RotorPy&apos;s rotor drag, translational lift, blade flapping, parasitic drag) and ground effect, sampled noisy sensors. SI units, inertial frame z down." author="The quadrotor FMU authors" version="0.1.0" copyright="Copyright (c) The quadrotor FMU authors" license="MIT OR Apache-2.0" generationTool="quadfmi-fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +46,12 @@
     </Unit>
     <Unit name="N.s2/m2">
       <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="kg/rad">
+      <BaseUnit kg="1" rad="-1"/>
+    </Unit>
+    <Unit name="kg.m/rad">
+      <BaseUnit kg="1" m="1" rad="-1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -96,6 +102,12 @@
     </SimpleType>
     <SimpleType name="N.s2/m2">
       <Real unit="N.s2/m2"/>
+    </SimpleType>
+    <SimpleType name="kg/rad">
+      <Real unit="kg/rad"/>
+    </SimpleType>
+    <SimpleType name="kg.m/rad">
+      <Real unit="kg.m/rad"/>
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
@@ -371,8 +383,8 @@
     <ScalarVariable name="w_max" valueReference="87" description="Highest rotor speed (&gt; w_min)" causality="parameter" variability="fixed">
       <Real declaredType="AngularVelocity.rpm" unit="rad/s" displayUnit="rpm" start="837.7580409572781"/>
     </ScalarVariable>
-    <ScalarVariable name="layout" valueReference="88" description="Rotor layout: 0 plus (rotor 1 on +x, 2 on +y), 1 X (rotor 1 front-right)" causality="parameter" variability="fixed">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="layout" valueReference="88" description="Rotor layout: 0 plus (rotor 1 on +x, 2 on +y), 1 X (rotor 1 front-right, 2 back-right), 2 X from the front-left rotor (1 front-left, 2 front-right: RotorPy&apos;s numbering)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_m" valueReference="89" description="Motor time constant; 0 = ideal motor (QuadSim uses 0.076 s)" causality="parameter" variability="fixed">
       <Real declaredType="Time" unit="s" min="0.0" start="0.0"/>
@@ -506,6 +518,54 @@
     <ScalarVariable name="seed" valueReference="132" description="Seed of the wind and sensor random streams" causality="parameter" variability="fixed">
       <Integer start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="force_body[1]" valueReference="133" description="Every force on the body but gravity (rotors, aerodynamics, drag, force_ext), body frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_body[2]" valueReference="134" description="Every force on the body but gravity (rotors, aerodynamics, drag, force_ext), body frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_body[3]" valueReference="135" description="Every force on the body but gravity (rotors, aerodynamics, drag, force_ext), body frame" causality="output" variability="continuous">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="moment_body[1]" valueReference="136" description="Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic, torque_dist, torque_ext), body frame" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="moment_body[2]" valueReference="137" description="Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic, torque_dist, torque_ext), body frame" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="moment_body[3]" valueReference="138" description="Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic, torque_dist, torque_ext), body frame" causality="output" variability="continuous">
+      <Real declaredType="Torque" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_body[1]" valueReference="139" description="Parasitic drag per body axis, -|Vrel| diag(drag_body) Vrel at the centre of mass (RotorPy c_Dx, c_Dy, c_Dz); adds to chi&apos;s drag when the wind is on; 0 = none" causality="parameter" variability="fixed">
+      <Real declaredType="N.s2/m2" unit="N.s2/m2" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_body[2]" valueReference="140" description="Parasitic drag per body axis, -|Vrel| diag(drag_body) Vrel at the centre of mass (RotorPy c_Dx, c_Dy, c_Dz); adds to chi&apos;s drag when the wind is on; 0 = none" causality="parameter" variability="fixed">
+      <Real declaredType="N.s2/m2" unit="N.s2/m2" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drag_body[3]" valueReference="141" description="Parasitic drag per body axis, -|Vrel| diag(drag_body) Vrel at the centre of mass (RotorPy c_Dx, c_Dy, c_Dz); adds to chi&apos;s drag when the wind is on; 0 = none" causality="parameter" variability="fixed">
+      <Real declaredType="N.s2/m2" unit="N.s2/m2" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_drag_xy" valueReference="142" description="In-plane rotor drag (H force) -w k_d v_hub at each hub (RotorPy k_d); 0 = none" causality="parameter" variability="fixed">
+      <Real declaredType="kg/rad" unit="kg/rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_drag_z" valueReference="143" description="Axial rotor drag (induced inflow) -w k_z v_hub,z at each hub (RotorPy k_z); 0 = none" causality="parameter" variability="fixed">
+      <Real declaredType="kg/rad" unit="kg/rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="translational_lift" valueReference="144" description="Translational lift, thrust + k_h (v_hub,x^2 + v_hub,y^2) per rotor (RotorPy k_h); 0 = none" causality="parameter" variability="fixed">
+      <Real declaredType="N.s2/m2" unit="N.s2/m2" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="flap_moment" valueReference="145" description="Blade-flapping moment k_flap w (v_hub x e3) per rotor, body z down (RotorPy k_flap, whose z is up: -k_flap w (v_hub x e3_up)); 0 = none" causality="parameter" variability="fixed">
+      <Real declaredType="kg.m/rad" unit="kg.m/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground_effect" valueReference="146" description="Ground effect (Cheeseman-Bennett): each rotor&apos;s thrust times 1/(1 - (rotor_radius/(4h))^2), h the hub&apos;s height above the plane z = ground_z, clamped at h &gt;= rotor_radius/2" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="ground_z" valueReference="147" description="Inertial z of the ground plane (z down: the vehicle flies at z &lt; ground_z)" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_radius" valueReference="148" description="Rotor radius, for the ground effect" causality="parameter" variability="fixed">
+      <Real declaredType="Length" unit="m" min="0.0" start="0.1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -570,6 +630,12 @@
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
+      <Unknown index="134" dependencies="2 3 4 5 6 7 8"/>
+      <Unknown index="135" dependencies="2 3 4 5 6 7 8"/>
+      <Unknown index="136" dependencies="2 3 4 5 6 7 8"/>
+      <Unknown index="137" dependencies="2 3 4 5 9 10 11"/>
+      <Unknown index="138" dependencies="2 3 4 5 9 10 11"/>
+      <Unknown index="139" dependencies="2 3 4 5 9 10 11"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="12"/>
@@ -633,6 +699,12 @@
       <Unknown index="70"/>
       <Unknown index="71"/>
       <Unknown index="72"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

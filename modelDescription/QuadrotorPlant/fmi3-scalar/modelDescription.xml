@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{5b0f3c1e-8a27-4d6b-9e41-c2a7d9f06e13}" description="Quadrotor plant: 6-DOF rigid body (RK4, unit quaternion), rotors with thrust and reaction torque, first-order motors, Dryden turbulence with quadratic drag, sampled noisy sensors. SI units, inertial frame z down." author="The quadrotor FMU authors" version="0.1.0" copyright="Copyright (c) The quadrotor FMU authors" license="MIT OR Apache-2.0" generationTool="quadfmi-fmi-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{5b0f3c1e-8a27-4d6b-9e41-c2a7d9f06e13}" description="Quadrotor plant: 6-DOF rigid body (RK4, unit quaternion), rotors with thrust and reaction torque, first-order motors, Dryden turbulence with quadratic drag, optional rotor aerodynamics (RotorPy&apos;s rotor drag, translational lift, blade flapping, parasitic drag) and ground effect, sampled noisy sensors. SI units, inertial frame z down." author="The quadrotor FMU authors" version="0.1.0" copyright="Copyright (c) The quadrotor FMU authors" license="MIT OR Apache-2.0" generationTool="quadfmi-fmi-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" fixedInternalStepSize="0.001"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -47,6 +47,12 @@
     <Unit name="N.s2/m2">
       <BaseUnit kg="1" m="-1"/>
     </Unit>
+    <Unit name="kg/rad">
+      <BaseUnit kg="1" rad="-1"/>
+    </Unit>
+    <Unit name="kg.m/rad">
+      <BaseUnit kg="1" m="1" rad="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Time" quantity="Time" unit="s"/>
@@ -65,6 +71,8 @@
     <Float64Type name="Velocity.kn" quantity="Velocity" unit="m/s" displayUnit="kn"/>
     <Float64Type name="Length.ft" quantity="Length" unit="m" displayUnit="ft"/>
     <Float64Type name="N.s2/m2" unit="N.s2/m2"/>
+    <Float64Type name="kg/rad" unit="kg/rad"/>
+    <Float64Type name="kg.m/rad" unit="kg.m/rad"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes and steps"/>
@@ -163,7 +171,7 @@
     <Float64 name="cQ" valueReference="1000085" description="Reaction-torque coefficient: Q = cQ w^2" causality="parameter" variability="fixed" declaredType="N.m.s2/rad2" min="0.0" start="2.667280159384542e-7"/>
     <Float64 name="w_min" valueReference="1000086" description="Lowest rotor speed" causality="parameter" variability="fixed" declaredType="AngularVelocity.rpm" min="0.0" start="0.0"/>
     <Float64 name="w_max" valueReference="1000087" description="Highest rotor speed (&gt; w_min)" causality="parameter" variability="fixed" declaredType="AngularVelocity.rpm" start="837.7580409572781"/>
-    <Int32 name="layout" valueReference="1000088" description="Rotor layout: 0 plus (rotor 1 on +x, 2 on +y), 1 X (rotor 1 front-right)" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Int32 name="layout" valueReference="1000088" description="Rotor layout: 0 plus (rotor 1 on +x, 2 on +y), 1 X (rotor 1 front-right, 2 back-right), 2 X from the front-left rotor (1 front-left, 2 front-right: RotorPy&apos;s numbering)" causality="parameter" variability="fixed" min="0" max="2" start="0"/>
     <Float64 name="tau_m" valueReference="1000089" description="Motor time constant; 0 = ideal motor (QuadSim uses 0.076 s)" causality="parameter" variability="fixed" declaredType="Time" min="0.0" start="0.0"/>
     <Float64 name="J_r" valueReference="1000090" description="Rotor moment of inertia about its spin axis (gyroscopic torque); 0 = none" causality="parameter" variability="fixed" declaredType="MomentOfInertia" min="0.0" start="0.0"/>
     <Float64 name="x0[1]" valueReference="1000091" description="Initial position" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
@@ -208,6 +216,22 @@
     <Float64 name="noise_Omega[3]" valueReference="1000130" description="Body-rate noise amplitude" causality="parameter" variability="fixed" declaredType="AngularVelocity.deg/s" min="0.0" start="0.0"/>
     <Float64 name="sensor_period" valueReference="1000131" description="Sensor sample-and-hold period; 0 samples after every internal step" causality="parameter" variability="fixed" declaredType="Time" min="0.0" start="0.02"/>
     <Int32 name="seed" valueReference="1000132" description="Seed of the wind and sensor random streams" causality="parameter" variability="fixed" start="1"/>
+    <Float64 name="force_body[1]" valueReference="1000133" description="Every force on the body but gravity (rotors, aerodynamics, drag, force_ext), body frame" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="force_body[2]" valueReference="1000134" description="Every force on the body but gravity (rotors, aerodynamics, drag, force_ext), body frame" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="force_body[3]" valueReference="1000135" description="Every force on the body but gravity (rotors, aerodynamics, drag, force_ext), body frame" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="moment_body[1]" valueReference="1000136" description="Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic, torque_dist, torque_ext), body frame" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="moment_body[2]" valueReference="1000137" description="Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic, torque_dist, torque_ext), body frame" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="moment_body[3]" valueReference="1000138" description="Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic, torque_dist, torque_ext), body frame" causality="output" variability="continuous" declaredType="Torque"/>
+    <Float64 name="drag_body[1]" valueReference="1000139" description="Parasitic drag per body axis, -|Vrel| diag(drag_body) Vrel at the centre of mass (RotorPy c_Dx, c_Dy, c_Dz); adds to chi&apos;s drag when the wind is on; 0 = none" causality="parameter" variability="fixed" declaredType="N.s2/m2" min="0.0" start="0.0"/>
+    <Float64 name="drag_body[2]" valueReference="1000140" description="Parasitic drag per body axis, -|Vrel| diag(drag_body) Vrel at the centre of mass (RotorPy c_Dx, c_Dy, c_Dz); adds to chi&apos;s drag when the wind is on; 0 = none" causality="parameter" variability="fixed" declaredType="N.s2/m2" min="0.0" start="0.0"/>
+    <Float64 name="drag_body[3]" valueReference="1000141" description="Parasitic drag per body axis, -|Vrel| diag(drag_body) Vrel at the centre of mass (RotorPy c_Dx, c_Dy, c_Dz); adds to chi&apos;s drag when the wind is on; 0 = none" causality="parameter" variability="fixed" declaredType="N.s2/m2" min="0.0" start="0.0"/>
+    <Float64 name="rotor_drag_xy" valueReference="1000142" description="In-plane rotor drag (H force) -w k_d v_hub at each hub (RotorPy k_d); 0 = none" causality="parameter" variability="fixed" declaredType="kg/rad" min="0.0" start="0.0"/>
+    <Float64 name="rotor_drag_z" valueReference="1000143" description="Axial rotor drag (induced inflow) -w k_z v_hub,z at each hub (RotorPy k_z); 0 = none" causality="parameter" variability="fixed" declaredType="kg/rad" min="0.0" start="0.0"/>
+    <Float64 name="translational_lift" valueReference="1000144" description="Translational lift, thrust + k_h (v_hub,x^2 + v_hub,y^2) per rotor (RotorPy k_h); 0 = none" causality="parameter" variability="fixed" declaredType="N.s2/m2" min="0.0" start="0.0"/>
+    <Float64 name="flap_moment" valueReference="1000145" description="Blade-flapping moment k_flap w (v_hub x e3) per rotor, body z down (RotorPy k_flap, whose z is up: -k_flap w (v_hub x e3_up)); 0 = none" causality="parameter" variability="fixed" declaredType="kg.m/rad" start="0.0"/>
+    <Boolean name="ground_effect" valueReference="1000146" description="Ground effect (Cheeseman-Bennett): each rotor&apos;s thrust times 1/(1 - (rotor_radius/(4h))^2), h the hub&apos;s height above the plane z = ground_z, clamped at h &gt;= rotor_radius/2" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="ground_z" valueReference="1000147" description="Inertial z of the ground plane (z down: the vehicle flies at z &lt; ground_z)" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
+    <Float64 name="rotor_radius" valueReference="1000148" description="Rotor radius, for the ground effect" causality="parameter" variability="fixed" declaredType="Length" min="0.0" start="0.1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1000011" dependencies=""/>
@@ -271,6 +295,12 @@
     <Output valueReference="1000069" dependencies=""/>
     <Output valueReference="1000070" dependencies=""/>
     <Output valueReference="1000071" dependencies=""/>
+    <Output valueReference="1000133" dependencies="1000001 1000002 1000003 1000004 1000005 1000006 1000007"/>
+    <Output valueReference="1000134" dependencies="1000001 1000002 1000003 1000004 1000005 1000006 1000007"/>
+    <Output valueReference="1000135" dependencies="1000001 1000002 1000003 1000004 1000005 1000006 1000007"/>
+    <Output valueReference="1000136" dependencies="1000001 1000002 1000003 1000004 1000008 1000009 1000010"/>
+    <Output valueReference="1000137" dependencies="1000001 1000002 1000003 1000004 1000008 1000009 1000010"/>
+    <Output valueReference="1000138" dependencies="1000001 1000002 1000003 1000004 1000008 1000009 1000010"/>
     <InitialUnknown valueReference="1000011"/>
     <InitialUnknown valueReference="1000012"/>
     <InitialUnknown valueReference="1000013"/>
@@ -332,5 +362,11 @@
     <InitialUnknown valueReference="1000069"/>
     <InitialUnknown valueReference="1000070"/>
     <InitialUnknown valueReference="1000071"/>
+    <InitialUnknown valueReference="1000133"/>
+    <InitialUnknown valueReference="1000134"/>
+    <InitialUnknown valueReference="1000135"/>
+    <InitialUnknown valueReference="1000136"/>
+    <InitialUnknown valueReference="1000137"/>
+    <InitialUnknown valueReference="1000138"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{5b0f3c1e-8a27-4d6b-9e41-c2a7d9f06e13}" description="Quadrotor plant: 6-DOF rigid body (RK4, unit quaternion), rotors with thrust and reaction torque, first-order motors, Dryden turbulence with quadratic drag, sampled noisy sensors. SI units, inertial frame z down." author="The quadrotor FMU authors" version="0.1.0" copyright="Copyright (c) The quadrotor FMU authors" license="MIT OR Apache-2.0" generationTool="quadfmi-fmi-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{5b0f3c1e-8a27-4d6b-9e41-c2a7d9f06e13}" description="Quadrotor plant: 6-DOF rigid body (RK4, unit quaternion), rotors with thrust and reaction torque, first-order motors, Dryden turbulence with quadratic drag, optional rotor aerodynamics (RotorPy&apos;s rotor drag, translational lift, blade flapping, parasitic drag) and ground effect, sampled noisy sensors. SI units, inertial frame z down." author="The quadrotor FMU authors" version="0.1.0" copyright="Copyright (c) The quadrotor FMU authors" license="MIT OR Apache-2.0" generationTool="quadfmi-fmi-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" fixedInternalStepSize="0.001"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -47,6 +47,12 @@
     <Unit name="N.s2/m2">
       <BaseUnit kg="1" m="-1"/>
     </Unit>
+    <Unit name="kg/rad">
+      <BaseUnit kg="1" rad="-1"/>
+    </Unit>
+    <Unit name="kg.m/rad">
+      <BaseUnit kg="1" m="1" rad="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Time" quantity="Time" unit="s"/>
@@ -65,6 +71,8 @@
     <Float64Type name="Velocity.kn" quantity="Velocity" unit="m/s" displayUnit="kn"/>
     <Float64Type name="Length.ft" quantity="Length" unit="m" displayUnit="ft"/>
     <Float64Type name="N.s2/m2" unit="N.s2/m2"/>
+    <Float64Type name="kg/rad" unit="kg/rad"/>
+    <Float64Type name="kg.m/rad" unit="kg.m/rad"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Mode changes and steps"/>
@@ -144,7 +152,7 @@
     <Float64 name="cQ" valueReference="25" description="Reaction-torque coefficient: Q = cQ w^2" causality="parameter" variability="fixed" declaredType="N.m.s2/rad2" min="0.0" start="2.667280159384542e-7"/>
     <Float64 name="w_min" valueReference="26" description="Lowest rotor speed" causality="parameter" variability="fixed" declaredType="AngularVelocity.rpm" min="0.0" start="0.0"/>
     <Float64 name="w_max" valueReference="27" description="Highest rotor speed (&gt; w_min)" causality="parameter" variability="fixed" declaredType="AngularVelocity.rpm" start="837.7580409572781"/>
-    <Int32 name="layout" valueReference="28" description="Rotor layout: 0 plus (rotor 1 on +x, 2 on +y), 1 X (rotor 1 front-right)" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Int32 name="layout" valueReference="28" description="Rotor layout: 0 plus (rotor 1 on +x, 2 on +y), 1 X (rotor 1 front-right, 2 back-right), 2 X from the front-left rotor (1 front-left, 2 front-right: RotorPy&apos;s numbering)" causality="parameter" variability="fixed" min="0" max="2" start="0"/>
     <Float64 name="tau_m" valueReference="29" description="Motor time constant; 0 = ideal motor (QuadSim uses 0.076 s)" causality="parameter" variability="fixed" declaredType="Time" min="0.0" start="0.0"/>
     <Float64 name="J_r" valueReference="30" description="Rotor moment of inertia about its spin axis (gyroscopic torque); 0 = none" causality="parameter" variability="fixed" declaredType="MomentOfInertia" min="0.0" start="0.0"/>
     <Float64 name="x0" valueReference="31" description="Initial position" causality="parameter" variability="fixed" declaredType="Length" start="0.0 0.0 0.0">
@@ -189,6 +197,22 @@
     </Float64>
     <Float64 name="sensor_period" valueReference="49" description="Sensor sample-and-hold period; 0 samples after every internal step" causality="parameter" variability="fixed" declaredType="Time" min="0.0" start="0.02"/>
     <Int32 name="seed" valueReference="50" description="Seed of the wind and sensor random streams" causality="parameter" variability="fixed" start="1"/>
+    <Float64 name="force_body" valueReference="51" description="Every force on the body but gravity (rotors, aerodynamics, drag, force_ext), body frame" causality="output" variability="continuous" declaredType="Force">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="moment_body" valueReference="52" description="Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic, torque_dist, torque_ext), body frame" causality="output" variability="continuous" declaredType="Torque">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="drag_body" valueReference="53" description="Parasitic drag per body axis, -|Vrel| diag(drag_body) Vrel at the centre of mass (RotorPy c_Dx, c_Dy, c_Dz); adds to chi&apos;s drag when the wind is on; 0 = none" causality="parameter" variability="fixed" declaredType="N.s2/m2" min="0.0" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="rotor_drag_xy" valueReference="54" description="In-plane rotor drag (H force) -w k_d v_hub at each hub (RotorPy k_d); 0 = none" causality="parameter" variability="fixed" declaredType="kg/rad" min="0.0" start="0.0"/>
+    <Float64 name="rotor_drag_z" valueReference="55" description="Axial rotor drag (induced inflow) -w k_z v_hub,z at each hub (RotorPy k_z); 0 = none" causality="parameter" variability="fixed" declaredType="kg/rad" min="0.0" start="0.0"/>
+    <Float64 name="translational_lift" valueReference="56" description="Translational lift, thrust + k_h (v_hub,x^2 + v_hub,y^2) per rotor (RotorPy k_h); 0 = none" causality="parameter" variability="fixed" declaredType="N.s2/m2" min="0.0" start="0.0"/>
+    <Float64 name="flap_moment" valueReference="57" description="Blade-flapping moment k_flap w (v_hub x e3) per rotor, body z down (RotorPy k_flap, whose z is up: -k_flap w (v_hub x e3_up)); 0 = none" causality="parameter" variability="fixed" declaredType="kg.m/rad" start="0.0"/>
+    <Boolean name="ground_effect" valueReference="58" description="Ground effect (Cheeseman-Bennett): each rotor&apos;s thrust times 1/(1 - (rotor_radius/(4h))^2), h the hub&apos;s height above the plane z = ground_z, clamped at h &gt;= rotor_radius/2" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="ground_z" valueReference="59" description="Inertial z of the ground plane (z down: the vehicle flies at z &lt; ground_z)" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
+    <Float64 name="rotor_radius" valueReference="60" description="Rotor radius, for the ground effect" causality="parameter" variability="fixed" declaredType="Length" min="0.0" start="0.1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>
@@ -207,6 +231,8 @@
     <Output valueReference="17" dependencies=""/>
     <Output valueReference="18" dependencies=""/>
     <Output valueReference="19" dependencies=""/>
+    <Output valueReference="51" dependencies="1 2"/>
+    <Output valueReference="52" dependencies="1 3"/>
     <InitialUnknown valueReference="4"/>
     <InitialUnknown valueReference="5"/>
     <InitialUnknown valueReference="6"/>
@@ -223,5 +249,7 @@
     <InitialUnknown valueReference="17"/>
     <InitialUnknown valueReference="18"/>
     <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -9,6 +9,12 @@
 //!   dω_i/dt, is neglected as in the thesis);
 //! - [`motors`]: speed limits and the exact first-order lag;
 //! - [`dryden`]: turbulence, exactly discretised at the internal step; [`drag`]: eq. (5.6);
+//! - [`aero`]: RotorPy's lumped rotor aerodynamics (rotor drag, translational lift, blade
+//!   flapping, parasitic drag per body axis) and ground effect, both off by default. With
+//!   every coefficient 0 and no ground effect the plant skips them entirely (the step is the
+//!   thesis' bit for bit); on, each RK4 stage works the rotors out one by one from the hub
+//!   airspeeds. Eq. (5.6)'s drag on `chi` (with the wind on) adds to them: both describe the
+//!   airframe's drag, so a vehicle given `drag_body` should have `chi` = 0 or the wind off;
 //! - [`sensors`]: uniform noise, sample and hold; [`rng`]: the deterministic random streams.
 //!
 //! Time: the plant advances by a fixed internal step `dt`; a communication step of any
@@ -32,6 +38,7 @@
 //! step with a [`StepError`], and so does a step that would take more than
 //! [`MAX_INTERNAL_STEPS`] internal steps; the plant is left exactly as before the step.
 
+pub mod aero;
 pub mod drag;
 pub mod dryden;
 pub mod motors;
@@ -47,6 +54,7 @@ use serde::{Deserialize, Serialize};
 pub use params::{PlantParams, SensorParams, WindParams};
 
 use crate::parameter::InvalidParameter;
+use aero::{AeroModel, BodyWrench};
 use dryden::{Dryden, DrydenScales};
 use motors::Motors;
 use rigid_body::{BodyState, RigidBody, Stage, Wrench};
@@ -103,6 +111,12 @@ pub struct PlantOutputs {
     pub wind: Vector3<f64>,
     /// Wind drag force, body axes, N.
     pub wind_force: Vector3<f64>,
+    /// Every force on the body but gravity (rotors, aerodynamics, drag, external), body
+    /// axes, N.
+    pub force_body: Vector3<f64>,
+    /// Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic,
+    /// disturbance, external), body axes, N m.
+    pub moment_body: Vector3<f64>,
     /// The held sensor sample.
     pub measured: Measurement,
 }
@@ -152,6 +166,8 @@ pub struct Plant {
     wind_axes: Matrix3<f64>,
     /// Motor decay over half and over a whole nominal internal step.
     decay: (f64, f64),
+    /// The rotor aerodynamics and ground effect, when any is on.
+    aero: Option<AeroModel>,
     dynamic: Dynamic,
     /// Inputs, held over the next step.
     pub inputs: PlantInputs,
@@ -202,8 +218,16 @@ impl Plant {
             wind_rng,
             sensors,
         };
+        let aero = (!params.aero.is_off() || params.ground.enable).then(|| AeroModel {
+            aero: params.aero,
+            ground: params.ground,
+            rotors: std::array::from_fn(|i| v.layout.rotor_position(i, v.arm)),
+            c_t: v.c_t,
+            c_q: v.c_q,
+        });
         Ok(Plant {
             mixer: v.mixer(),
+            aero,
             wind_axes: turbulence_axes(&w.mean),
             body,
             motors,
@@ -300,18 +324,53 @@ impl Plant {
         Wrench { force, torque: load.torque(&s.omega) }
     }
 
+    /// With the aerodynamics on: the force on a state (body axes, without the external
+    /// force) and every moment, at rotor speeds `w` under their load.
+    fn aero_wrench(
+        &self,
+        model: &AeroModel,
+        s: &BodyState,
+        r: &Matrix3<f64>,
+        load: &RotorLoad,
+        w: &Vector4<f64>,
+        wind: &Vector3<f64>,
+    ) -> BodyWrench {
+        let v_air = r.transpose() * (s.v - wind);
+        let rotors = model.wrench(w, &v_air, &s.omega, r, &s.x);
+        BodyWrench {
+            force: rotors.force + self.drag_body(s, r, wind),
+            moment: rotors.moment + self.params.torque_dist + self.inputs.torque_ext + load.gyroscopic(&s.omega),
+        }
+    }
+
     /// One internal step of length `dt`, with motor decays (`dt`/2, `dt`), ending at `t_end`.
     fn internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
+        // Two copies of the step: the thesis' without a look at the aerodynamics in its stages.
+        match self.aero {
+            None => self.internal_step_with::<false>(dt, decay, t_end),
+            Some(_) => self.internal_step_with::<true>(dt, decay, t_end),
+        }
+    }
+
+    /// [`Plant::internal_step`], with the aerodynamics if `AERO`.
+    #[inline(always)]
+    fn internal_step_with<const AERO: bool>(
+        &mut self,
+        dt: f64,
+        decay: (f64, f64),
+        t_end: f64,
+    ) -> Result<(), StepError> {
         let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
         // Ideal motors turn at the command throughout: one speed set, one rotor load.
-        let (w_end, loads) = if self.motors.time_constant > 0.0 {
+        let (speeds, loads) = if self.motors.time_constant > 0.0 {
             let w0 = self.dynamic.rotor_speed;
             let w_mid = self.motors.advance(&w0, &target, decay.0);
             let w_end = self.motors.advance(&w0, &target, decay.1);
-            (w_end, [self.rotor_load(&w0), self.rotor_load(&w_mid), self.rotor_load(&w_end)])
+            ([w0, w_mid, w_end], [self.rotor_load(&w0), self.rotor_load(&w_mid), self.rotor_load(&w_end)])
         } else {
-            (target, [self.rotor_load(&target); 3])
+            ([target; 3], [self.rotor_load(&target); 3])
         };
+        let w_end = speeds[2];
         let wind = self.wind();
         let start = &self.dynamic.body;
         // Inlined into the stages like the wrench itself.
@@ -320,12 +379,19 @@ impl Plant {
             dt,
             #[inline(always)]
             |s, stage| {
-                let load = match stage {
-                    Stage::Start => &loads[0],
-                    Stage::Middle => &loads[1],
-                    Stage::End => &loads[2],
+                let k = match stage {
+                    Stage::Start => 0,
+                    Stage::Middle => 1,
+                    Stage::End => 2,
                 };
-                self.wrench(s, load, &wind)
+                match (AERO, &self.aero) {
+                    (true, Some(model)) => {
+                        let r = s.rotation();
+                        let b = self.aero_wrench(model, s, &r, &loads[k], &speeds[k], &wind);
+                        Wrench { force: r * b.force + self.inputs.force_ext, torque: b.moment }
+                    }
+                    _ => self.wrench(s, &loads[k], &wind),
+                }
             },
         );
         // Nothing is written before the new state is known to be finite, so a failed internal
@@ -433,6 +499,14 @@ impl Plant {
         let rotor_speed = self.rotor_speed();
         let rotor_thrust = rotor_speed.component_mul(&rotor_speed) * self.params.vehicle.c_t;
         let wind = self.wind();
+        let load = self.rotor_load(&rotor_speed);
+        let wrench = match &self.aero {
+            Some(model) => self.aero_wrench(model, s, &r, &load, &rotor_speed, &wind),
+            None => BodyWrench {
+                force: Vector3::new(0.0, 0.0, -load.thrust) + self.drag_body(s, &r, &wind),
+                moment: load.torque(&s.omega),
+            },
+        };
         PlantOutputs {
             x: s.x,
             v: s.v,
@@ -445,6 +519,8 @@ impl Plant {
             thrust: rotor_thrust.sum(),
             wind,
             wind_force: self.drag_body(s, &r, &wind),
+            force_body: wrench.force + r.transpose() * self.inputs.force_ext,
+            moment_body: wrench.moment,
             measured: self.dynamic.sensors.measurement(),
         }
     }

@@ -8,6 +8,7 @@
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use super::aero::{GroundEffect, RotorAero};
 use super::dryden::TurbulenceSpec;
 use super::rigid_body::{BODY_RATE_BOUND, POSITION_BOUND, SPEED_BOUND};
 use crate::parameter::{InvalidParameter, Number};
@@ -125,6 +126,10 @@ pub struct PlantParams {
     pub dt: f64,
     /// Wind and drag.
     pub wind: WindParams,
+    /// Rotor aerodynamics and parasitic drag on the airspeed (all 0: none).
+    pub aero: RotorAero,
+    /// Ground effect on the rotor thrust.
+    pub ground: GroundEffect,
     /// Constant disturbance torque, body frame, N m.
     pub torque_dist: Vector3<f64>,
     /// Sensor model.
@@ -145,6 +150,8 @@ impl Default for PlantParams {
             omega0: Vector3::zeros(),
             dt: 1e-3,
             wind: WindParams::default(),
+            aero: RotorAero::default(),
+            ground: GroundEffect::default(),
             torque_dist: Vector3::zeros(),
             sensors: SensorParams::default(),
             seed: 1,
@@ -284,6 +291,22 @@ impl PlantParams {
         non_negative_vector("chi", &w.chi)?;
         non_negative("wind_gain", w.gain)?;
 
+        let a = &self.aero;
+        non_negative_vector("drag_body", &a.drag_body)?;
+        non_negative("rotor_drag_xy", a.rotor_drag_xy)?;
+        non_negative("rotor_drag_z", a.rotor_drag_z)?;
+        non_negative("translational_lift", a.translational_lift)?;
+        if !a.flap_moment.is_finite() {
+            return Err(refuse("flap_moment", Number(a.flap_moment), "must be finite"));
+        }
+        within(
+            "ground_z",
+            self.ground.ground_z,
+            (-POSITION_BOUND, POSITION_BOUND),
+            "must be within ±1e6 m (the plant's position bound)",
+        )?;
+        positive("rotor_radius", self.ground.rotor_radius)?;
+
         finite_vector("torque_dist", &self.torque_dist)?;
 
         let s = &self.sensors;
@@ -364,6 +387,13 @@ mod tests {
         assert_eq!(refused_name(|p| p.wind.airspeed_floor = 0.0), "V_min");
         assert_eq!(refused_name(|p| p.wind.chi.z = -0.025), "chi[3]");
         assert_eq!(refused_name(|p| p.wind.gain = -10.0), "wind_gain");
+        assert_eq!(refused_name(|p| p.aero.drag_body.y = -5e-3), "drag_body[2]");
+        assert_eq!(refused_name(|p| p.aero.rotor_drag_xy = -1e-4), "rotor_drag_xy");
+        assert_eq!(refused_name(|p| p.aero.rotor_drag_z = f64::NAN), "rotor_drag_z");
+        assert_eq!(refused_name(|p| p.aero.translational_lift = -1.0), "translational_lift");
+        assert_eq!(refused_name(|p| p.aero.flap_moment = f64::INFINITY), "flap_moment");
+        assert_eq!(refused_name(|p| p.ground.ground_z = f64::NAN), "ground_z");
+        assert_eq!(refused_name(|p| p.ground.rotor_radius = 0.0), "rotor_radius");
         assert_eq!(refused_name(|p| p.sensors.noise_rpy.y = -0.005), "noise_rpy[2]");
         assert_eq!(refused_name(|p| p.sensors.noise_omega.x = -0.005), "noise_Omega[1]");
         assert_eq!(refused_name(|p| p.sensors.period = -0.02), "sensor_period");

@@ -47,4 +47,9 @@ impl RotorLoad {
         // Ω × e3 = (Ω_y, −Ω_x, 0)
         self.torque - self.momentum * Vector3::new(omega.y, -omega.x, 0.0)
     }
+
+    /// The gyroscopic torque alone, −h (Ω × e3).
+    pub fn gyroscopic(&self, omega: &Vector3<f64>) -> Vector3<f64> {
+        -self.momentum * Vector3::new(omega.y, -omega.x, 0.0)
+    }
 }

@@ -438,3 +438,91 @@ fn step_cost() {
         println!("{what}: {ns:.0} ns per internal step (x = {:?})", p.state().x);
     }
 }
+
+#[test]
+fn rotor_drag_slows_a_level_vehicle_exponentially() {
+    // Level at the hover speed, moving forward at 2 m/s in still air: the four H forces
+    // −ω k_d v (in the rotor plane, equal, so without moment) give m dv/dt = −4 ω k_d v, and
+    // the axial drag sees no vertical airspeed: v(t) = 2 exp(−4 ω k_d t / m) at constant height.
+    let mut params = PlantParams::default();
+    params.aero.rotor_drag_xy = 1.19e-4;
+    params.aero.rotor_drag_z = 2.32e-4;
+    params.v0 = Vector3::new(2.0, 0.0, 0.0);
+    let w = params.vehicle.hover_speed();
+    let rate = 4.0 * w * 1.19e-4 / params.vehicle.mass;
+    let mut p = plant(params, hover_cmd(&Vehicle::default()));
+    let out = p.outputs();
+    assert!((out.force_body - Vector3::new(-4.0 * w * 1.19e-4 * 2.0, 0.0, -1.5 * 9.81)).norm() < 1e-12);
+    assert!(out.moment_body.norm() < 1e-15);
+    run(&mut p, 0.01, 200);
+    let expected = 2.0 * (-rate * 2.0f64).exp();
+    assert!((p.state().v.x - expected).abs() < 1e-12, "{} vs {expected}", p.state().v.x);
+    assert!(p.state().x.z.abs() < 1e-12 && p.state().omega.norm() < 1e-12);
+    // The same vehicle without the coefficients keeps its speed: the thesis' plant.
+    let mut params = PlantParams::default();
+    params.v0 = Vector3::new(2.0, 0.0, 0.0);
+    let mut p = plant(params, hover_cmd(&Vehicle::default()));
+    run(&mut p, 0.01, 200);
+    assert_eq!(p.state().v.x, 2.0);
+}
+
+#[test]
+fn force_and_moment_outputs_are_what_the_body_feels() {
+    // Aerodynamics off: the mixer, the gyroscopic, disturbance and external torques, the
+    // drag and the external force turned into body axes.
+    let mut params = PlantParams::default();
+    params.rpy0 = Vector3::new(0.1, -0.2, 0.3);
+    params.omega0 = Vector3::new(0.5, -0.4, 0.3);
+    params.v0 = Vector3::new(1.0, 2.0, -0.5);
+    params.rotor_inertia = 6e-5;
+    params.torque_dist = Vector3::new(0.02, 0.03, 0.04);
+    params.wind.enable = true;
+    let cmd = Vector4::new(500.0, 520.0, 510.0, 530.0);
+    let inputs = PlantInputs {
+        rotor_speed_cmd: cmd,
+        force_ext: Vector3::new(0.3, -0.1, 0.2),
+        torque_ext: Vector3::new(-0.01, 0.0, 0.005),
+    };
+    let p = Plant::new(params.clone(), inputs.clone(), 0.0).expect("valid");
+    let out = p.outputs();
+    let v = &params.vehicle;
+    let (f, tau) = v.thrust_and_torque(&cmd.component_mul(&cmd).map(|s| s * v.c_t));
+    let h = 6e-5 * (cmd[0] - cmd[1] + cmd[2] - cmd[3]);
+    let gyro = -h * params.omega0.cross(&Vector3::z());
+    let drag = drag::wind_drag_body(&params.wind.chi, 1.0, &out.r, &out.v, &Vector3::zeros());
+    let force = Vector3::new(0.0, 0.0, -f) + drag + out.r.transpose() * inputs.force_ext;
+    assert!((out.force_body - force).norm() < 1e-14 * f, "{:?} vs {force:?}", out.force_body);
+    let moment = tau + gyro + params.torque_dist + inputs.torque_ext;
+    assert!((out.moment_body - moment).norm() < 1e-15, "{:?} vs {moment:?}", out.moment_body);
+    // With every aerodynamic coefficient, the same plus the aerodynamics.
+    params.aero = aero::RotorAero {
+        drag_body: Vector3::new(5e-3, 5e-3, 1e-2),
+        rotor_drag_xy: 1.19e-4,
+        rotor_drag_z: 2.32e-4,
+        translational_lift: 3.39e-3,
+        flap_moment: 1e-6,
+    };
+    let p = Plant::new(params.clone(), inputs.clone(), 0.0).expect("valid");
+    let on = p.outputs();
+    let model = p.aero.expect("aerodynamics on");
+    let rotors = model.wrench(&cmd, &(out.r.transpose() * out.v), &out.omega, &out.r, &out.x);
+    let mixer = model.wrench(&cmd, &Vector3::zeros(), &Vector3::zeros(), &out.r, &out.x);
+    assert!((on.force_body - (force + rotors.force - mixer.force)).norm() < 1e-14 * f);
+    assert!((on.moment_body - (moment + rotors.moment - mixer.moment)).norm() < 1e-15);
+    assert!((rotors.moment - mixer.moment).norm() > 1e-3, "the aerodynamics change the moment");
+}
+
+#[test]
+fn ground_effect_lifts_a_hovering_vehicle() {
+    // Hovering 0.3 m above the ground with the thrust that carries the weight out of ground
+    // effect: 1/(1 − (ρ/4h)²) − 1 of the weight is left over, and accelerates the vehicle up.
+    let mut params = PlantParams::default();
+    params.x0 = Vector3::new(0.0, 0.0, -0.3);
+    params.ground = aero::GroundEffect { enable: true, ground_z: 0.0, rotor_radius: 0.12 };
+    let ratio = params.ground.thrust_ratio(0.3);
+    let p = plant(params, hover_cmd(&Vehicle::default()));
+    let out = p.outputs();
+    assert!((out.force_body.z + 1.5 * 9.81 * ratio).abs() < 1e-12);
+    // The thesis' thrust output stays cT ω².
+    assert!((out.thrust - 1.5 * 9.81).abs() < 1e-12);
+}
