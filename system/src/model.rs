@@ -71,6 +71,9 @@ pub(crate) struct RawMaster {
 pub(crate) struct RawInstance {
     pub(crate) fmu: Spanned<String>,
     pub(crate) period: Option<Spanned<f64>>,
+    /// SSV parameter files (a path or a list of them, relative to the system file), applied
+    /// before `start`, which wins.
+    pub(crate) parameters: Option<Spanned<toml::Value>>,
     #[serde(default)]
     pub(crate) start: BTreeMap<String, Spanned<toml::Value>>,
 }

@@ -20,6 +20,7 @@ mod tree;
 mod units;
 mod vocabulary;
 
+pub(crate) use read::parameter_file;
 pub use read::SspOptions;
 pub use vocabulary::{OSP_ANNOTATION, QUADFMI_ANNOTATION, QUADFMI_NAMESPACE};
 

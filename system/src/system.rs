@@ -58,6 +58,44 @@ pub struct BuildOptions {
     pub profile: Option<Profile>,
 }
 
+/// Puts the values of instance `name`'s SSV parameter files (`parameters`, one path or a list,
+/// relative to the system file's folder `dir`) into its start values, in order, a later file's
+/// value replacing an earlier one's and the start table's replacing them all.
+fn apply_parameter_files(
+    path: &Path,
+    text: &str,
+    dir: &Path,
+    fmu: &Path,
+    name: &str,
+    raw: &mut RawSystem,
+) -> Result<()> {
+    let Some(inst) = raw.instances.get_mut(name) else { return Ok(()) };
+    let Some(files) = inst.get_ref().parameters.clone() else { return Ok(()) };
+    let span = files.span();
+    let at = Some(line_of(text, span.start));
+    let names = match files.get_ref() {
+        toml::Value::String(file) => vec![file.clone()],
+        toml::Value::Array(list) => list
+            .iter()
+            .map(|v| v.as_str().map(str::to_string))
+            .collect::<Option<Vec<_>>>()
+            .ok_or_else(|| Error::config(path, at, format!("instance '{name}': parameters must be a file or a list of files")))?,
+        _ => return Err(Error::config(path, at, format!("instance '{name}': parameters must be a file or a list of files"))),
+    };
+    let mut values = BTreeMap::new();
+    for file in names {
+        let shown = dir.join(&file);
+        let read = crate::ssp::parameter_file(&shown, &shown, fmu, name, span.clone())
+            .map_err(|e| Error::config(path, at, format!("instance '{name}': parameters \"{file}\": {e}")).with_source(e))?;
+        values.extend(read);
+    }
+    let start = &mut inst.get_mut().start;
+    for (var, value) in values {
+        start.entry(var).or_insert(value);
+    }
+    Ok(())
+}
+
 /// The most threads a system file may ask for.
 const MAX_THREADS: i64 = 4096;
 
@@ -134,7 +172,7 @@ impl System {
     fn from_raw(
         path: &Path,
         text: String,
-        raw: RawSystem,
+        mut raw: RawSystem,
         elements: BTreeMap<usize, String>,
         unpacked: Option<TempDir>,
         extra: Vec<ExtraUnit>,
@@ -142,6 +180,7 @@ impl System {
         let element = |offset: usize| elements.get(&offset).map(|e| format!("{e}: ")).unwrap_or_default();
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         let mut fmus = BTreeMap::new();
+        let mut parameter_sets = Vec::new();
         for (name, inst) in &raw.instances {
             let at = || Some(line_of(&text, inst.get_ref().fmu.span().start));
             if name.is_empty() || name.contains('.') {
@@ -161,6 +200,10 @@ impl System {
                 Error::config(path, at(), format!("{element}instance '{name}': {e}")).with_source(e)
             })?;
             fmus.insert(name.clone(), fmu);
+            parameter_sets.push((name.clone(), fmu_path));
+        }
+        for (name, fmu_path) in parameter_sets {
+            apply_parameter_files(path, &text, &dir, &fmu_path, &name, &mut raw)?;
         }
         let mut signals = BTreeMap::new();
         for (name, sig) in &raw.signals {

@@ -210,6 +210,7 @@ impl<'a> Reader<'a> {
         let mut inst = RawInstance {
             fmu: Spanned::new(span, fmu.to_string_lossy().into_owned()),
             period: None,
+            parameters: None,
             start: BTreeMap::new(),
         };
         for c in node.grandchildren("Connectors", "Connector") {
@@ -661,6 +662,40 @@ fn number(e: &Element, key: &str) -> std::result::Result<Option<f64>, String> {
             _ => Err(format!("{key}=\"{v}\" is not a number")),
         },
     }
+}
+
+/// The values of the SSV parameter file `file` (shown as `shown`) for instance `instance` of
+/// the FMU at `fmu`: every parameter set in it, in the units of the FMU's variables (converted
+/// as an SSD's are, through the file's own `ssv:Units`), each spanned `span` (the place that
+/// names the file).
+pub(crate) fn parameter_file(
+    file: &Path,
+    shown: &Path,
+    fmu: &Path,
+    instance: &str,
+    span: std::ops::Range<usize>,
+) -> Result<Vec<(String, Spanned<toml::Value>)>> {
+    let text = std::fs::read_to_string(file).map_err(|e| Error::io(shown, "cannot read parameter file", e))?;
+    refuse_nul(shown, &text)?;
+    let tree = Tree::parse(shown, &text, is_ours)?;
+    let set = tree.root();
+    if set.element().name != "ParameterSet" {
+        return Err(Error::config(
+            shown,
+            Some(line_of(&text, set.element().at)),
+            format!("<{}>: the root element of an SSV must be <ssv:ParameterSet>", set.element().name),
+        ));
+    }
+    let units = read_units(set, shown, &text)?;
+    let dir = file.parent().map(Path::to_path_buf).unwrap_or_default();
+    let options = SspOptions::default();
+    let mut reader = Reader::new(shown.to_path_buf(), &text, dir.clone(), dir, false, &options);
+    let mut out = Vec::new();
+    for p in reader.set(set, shown, &text, &units)? {
+        let value = reader.in_variable_unit(fmu, instance, &p, &units)?;
+        out.push((p.name, Spanned::new(span.clone(), value.into_inner())));
+    }
+    Ok(out)
 }
 
 /// Refuses a file holding a NUL byte (XML 1.0 allows none), naming its line.

@@ -15,6 +15,7 @@ mod linear_setup;
 mod multirate;
 mod no_alloc;
 mod output_size;
+mod parameter_files;
 mod profile;
 mod reference_fmus;
 mod ssp;

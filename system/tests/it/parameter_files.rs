@@ -1,0 +1,100 @@
+//! An instance's `parameters`: SSV parameter files read into its start values before its start
+//! table, which wins; a later file's value replaces an earlier one's.
+
+use crate::util::fmu;
+use quadfmi_fmi_import::temp_dir::TempDir;
+use quadfmi_master::{MemoryObserver, Observer};
+use quadfmi_system::{BuildOptions, System};
+
+fn ssv(mass: f64, all: bool) -> String {
+    let rest = if all {
+        r#"<ssv:Parameter name="solverType"><ssv:String value="Euler"/></ssv:Parameter>
+    <ssv:Parameter name="timeStep"><ssv:Real value="1e-5"/></ssv:Parameter>"#
+    } else {
+        ""
+    };
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet version="1.0" name="chassis" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
+  <ssv:Parameters>
+    <ssv:Parameter name="mass"><ssv:Real value="{mass:?}"/></ssv:Parameter>
+    {rest}
+  </ssv:Parameters>
+</ssv:ParameterSet>
+"#
+    )
+}
+
+/// The quarter truck with the chassis' `parameters` line and start table as given.
+fn truck(parameters: &str, start: &str) -> String {
+    format!(
+        r#"connections = [["chassis.velocity", "wheel.in_vel"], ["wheel.out_spring_damper_f", "chassis.force"]]
+[master]
+stop = 0.05
+base_step = 1e-4
+algorithm = "jacobi"
+[instances.chassis]
+fmu = "{chassis}"
+period = 1e-4
+{parameters}
+start = {{ {start} }}
+[instances.wheel]
+fmu = "{wheel}"
+period = 2e-4
+start = {{ mass = 40.0, solverType = "Euler", timeStep = 1e-5 }}
+"#,
+        chassis = fmu("fmi2-quarter-truck/Chassis.fmu").display(),
+        wheel = fmu("fmi2-quarter-truck/Wheel.fmu").display(),
+    )
+}
+
+/// Runs `system` from a folder that also holds the files `files` (name, text).
+fn run(system: &str, files: &[(&str, String)]) -> quadfmi_fmi_import::Result<MemoryObserver> {
+    let dir = TempDir::new("quadfmi-it").expect("temp dir");
+    for (name, text) in files {
+        std::fs::write(dir.path().join(name), text).expect("write ssv");
+    }
+    let path = dir.path().join("system.toml");
+    std::fs::write(&path, system).expect("write system");
+    let system = System::load(&path)?;
+    let exec = system.instantiate(&BuildOptions::default())?;
+    let mut memory = MemoryObserver::default();
+    let mut observers: [&mut dyn Observer; 1] = [&mut memory];
+    exec.run(&mut observers)?;
+    Ok(memory)
+}
+
+fn chassis_position(m: &MemoryObserver) -> Vec<f64> {
+    m.series("chassis.position").expect("recorded").to_vec()
+}
+
+#[test]
+fn parameter_files_set_start_values_and_the_start_table_wins() {
+    let inline = |mass: f64| {
+        let start = format!("mass = {mass:?}, solverType = \"Euler\", timeStep = 1e-5");
+        chassis_position(&run(&truck("", &start), &[]).expect("inline run"))
+    };
+    let (light, heavy) = (inline(300.0), inline(450.0));
+    assert_ne!(light, heavy, "the mass shows in the motion");
+    let files = [("a.ssv", ssv(500.0, true)), ("b.ssv", ssv(450.0, false))];
+    // One file: all its values.
+    let one = run(&truck("parameters = \"a.ssv\"", "mass = 300.0"), &files).expect("run");
+    assert_eq!(chassis_position(&one), light);
+    // Two files: the later one's mass replaces the earlier one's.
+    let two = run(&truck("parameters = [\"a.ssv\", \"b.ssv\"]", ""), &files).expect("run");
+    assert_eq!(chassis_position(&two), heavy);
+    // The start table wins over both.
+    let both = run(&truck("parameters = [\"a.ssv\", \"b.ssv\"]", "mass = 300.0"), &files).expect("run");
+    assert_eq!(chassis_position(&both), light);
+}
+
+#[test]
+fn a_missing_or_bad_parameter_file_is_an_error_naming_it_and_the_line() {
+    let e = run(&truck("parameters = \"missing.ssv\"", "mass = 300.0"), &[]).err().expect("refused").to_string();
+    assert!(e.contains("system.toml:9") && e.contains("instance 'chassis'") && e.contains("missing.ssv"), "{e}");
+    let bad = ssv(500.0, true).replace("value=\"500.0\"", "value=\"heavy\"");
+    let e = run(&truck("parameters = \"a.ssv\"", ""), &[("a.ssv", bad)]).err().expect("refused").to_string();
+    assert!(e.contains("a.ssv:4") && e.contains("\"heavy\" is not a valid Real"), "{e}");
+    let e = run(&truck("parameters = 3", ""), &[]).err().expect("refused").to_string();
+    assert!(e.contains("parameters must be a file or a list of files"), "{e}");
+}
