@@ -75,18 +75,25 @@ fn apply_parameter_files(
     let at = Some(line_of(text, span.start));
     let names = match files.get_ref() {
         toml::Value::String(file) => vec![file.clone()],
-        toml::Value::Array(list) => list
-            .iter()
-            .map(|v| v.as_str().map(str::to_string))
-            .collect::<Option<Vec<_>>>()
-            .ok_or_else(|| Error::config(path, at, format!("instance '{name}': parameters must be a file or a list of files")))?,
-        _ => return Err(Error::config(path, at, format!("instance '{name}': parameters must be a file or a list of files"))),
+        toml::Value::Array(list) => {
+            list.iter().map(|v| v.as_str().map(str::to_string)).collect::<Option<Vec<_>>>().ok_or_else(|| {
+                Error::config(path, at, format!("instance '{name}': parameters must be a file or a list of files"))
+            })?
+        }
+        _ => {
+            return Err(Error::config(
+                path,
+                at,
+                format!("instance '{name}': parameters must be a file or a list of files"),
+            ))
+        }
     };
     let mut values = BTreeMap::new();
     for file in names {
         let shown = dir.join(&file);
-        let read = crate::ssp::parameter_file(&shown, &shown, fmu, name, span.clone())
-            .map_err(|e| Error::config(path, at, format!("instance '{name}': parameters \"{file}\": {e}")).with_source(e))?;
+        let read = crate::ssp::parameter_file(&shown, &shown, fmu, name, span.clone()).map_err(|e| {
+            Error::config(path, at, format!("instance '{name}': parameters \"{file}\": {e}")).with_source(e)
+        })?;
         values.extend(read);
     }
     let start = &mut inst.get_mut().start;

@@ -1,0 +1,183 @@
+"""The plant's rotor aerodynamics and RotorPy's Hummingbird flight, checked against RotorPy 3.0.0
+itself (pinned in requirements.txt).
+
+Frames: RotorPy's inertial frame is z up and its body frame x forward, y left, z up; ours are
+z down and x forward, y right, z down. Both are ours turned by pi about x, P = diag(1, -1, -1), a
+rotation: vectors map by P, rotation matrices by P R P, and every cross product keeps its form.
+Layout 2 numbers the rotors as RotorPy does, so rotor i is RotorPy's rotor i."""
+
+import copy
+import csv
+import subprocess
+from pathlib import Path
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy.fmi2 import FMU2Slave
+from rotorpy.controllers.quadrotor_control import SE3Control
+from rotorpy.trajectories.circular_traj import ThreeDCircularTraj
+from rotorpy.vehicles.hummingbird_params import quad_params
+from rotorpy.vehicles.multirotor import Multirotor
+
+P = np.diag([1.0, -1.0, -1.0])
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
+
+# RotorPy's Hummingbird with a flapping moment (its own k_flap is 0), so that every term counts.
+PARAMS = dict(quad_params, k_flap=2e-6)
+
+
+class Plant:
+    """The QuadrotorPlant FMU (FMI 2.0) held in initialisation mode: its outputs show the state
+    its parameters set, so each sample is one set call and one get call."""
+
+    def __init__(self, dist: Path, tmp: Path):
+        path = dist / "QuadrotorPlant-fmi2.fmu"
+        md = fmpy.read_model_description(str(path))
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        unzipped = fmpy.extract(str(path), unzipdir=str(tmp / "plant"))
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="QuadrotorPlant",
+                             instanceName="plant")
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        fixed = {"m": PARAMS["mass"], "J[1,1]": PARAMS["Ixx"], "J[2,2]": PARAMS["Iyy"], "J[3,3]": PARAMS["Izz"],
+                 "d": 0.17, "cT": PARAMS["k_eta"], "cQ": PARAMS["k_m"], "w_max": PARAMS["rotor_speed_max"],
+                 "drag_body[1]": PARAMS["c_Dx"], "drag_body[2]": PARAMS["c_Dy"], "drag_body[3]": PARAMS["c_Dz"],
+                 "rotor_drag_xy": PARAMS["k_d"], "rotor_drag_z": PARAMS["k_z"],
+                 "translational_lift": PARAMS["k_h"], "flap_moment": PARAMS["k_flap"],
+                 "chi[1]": 0.0, "chi[2]": 0.0, "chi[3]": 0.0}
+        self.set(fixed)
+        self.fmu.setInteger([self.vr["layout"]], [2])
+        self.fmu.setBoolean([self.vr["wind_enable"]], [True])
+
+    def set(self, values: dict):
+        self.fmu.setReal([self.vr[k] for k in values], list(values.values()))
+
+    def get(self, name: str, n: int) -> np.ndarray:
+        return np.array(self.fmu.getReal([self.vr[f"{name}[{i + 1}]"] for i in range(n)]))
+
+    def wrench(self, rpy, v, omega, w, wind):
+        values = {f"rpy0[{i + 1}]": rpy[i] for i in range(3)}
+        values.update({f"v0[{i + 1}]": v[i] for i in range(3)})
+        values.update({f"Omega0[{i + 1}]": omega[i] for i in range(3)})
+        values.update({f"wind_mean[{i + 1}]": wind[i] for i in range(3)})
+        values.update({f"rotor_speed_cmd[{i + 1}]": w[i] for i in range(4)})
+        self.set(values)
+        r = np.array(self.fmu.getReal([self.vr[f"R[{i + 1},{j + 1}]"] for i in range(3) for j in range(3)]))
+        return r.reshape(3, 3), self.get("force_body", 3), self.get("moment_body", 3)
+
+    def close(self):
+        self.fmu.freeInstance()
+
+
+def rotorpy_wrench(vehicle, r, v, omega, w, wind):
+    """RotorPy's body wrench for our state, in our frames."""
+    r_rp = P @ r @ P
+    airspeed = r_rp.T @ (P @ v - P @ wind)
+    force, moment = vehicle.compute_body_wrench(P @ omega, np.asarray(w), airspeed)
+    return P @ force, P @ moment
+
+
+def relative_errors(dist, tmp, vehicle, n=1000, seed=31):
+    rng = np.random.default_rng(seed)
+    plant = Plant(dist, tmp)
+    errors = []
+    try:
+        for _ in range(n):
+            rpy = rng.uniform([-1.0, -1.0, -np.pi], [1.0, 1.0, np.pi])
+            v, omega, wind = rng.uniform(-5, 5, 3), rng.uniform(-3, 3, 3), rng.uniform(-4, 4, 3)
+            w = rng.uniform(200.0, 1500.0, 4)
+            r, force, moment = plant.wrench(rpy, v, omega, w, wind)
+            f_rp, m_rp = rotorpy_wrench(vehicle, r, v, omega, w, wind)
+            errors.append((np.linalg.norm(force - f_rp) / np.linalg.norm(f_rp),
+                           np.linalg.norm(moment - m_rp) / np.linalg.norm(m_rp)))
+    finally:
+        plant.close()
+    return np.array(errors)
+
+
+def test_forces_and_moments_equal_rotorpys_for_1000_random_states(dist, tmp_path):
+    """Attitudes, velocities, body rates, rotor speeds and winds at random: the plant's total
+    body force and moment equal RotorPy's Multirotor.compute_body_wrench (aero=True) to 1e-9
+    relative; the rotor positions differ by RotorPy's rounding of 1/sqrt(2) (0.70710678118), 1e-11."""
+    vehicle = Multirotor(PARAMS, aero=True)
+    errors = relative_errors(dist, tmp_path, vehicle)
+    assert errors[:, 0].max() < 1e-9, errors[:, 0].max()
+    assert errors[:, 1].max() < 1e-9, errors[:, 1].max()
+
+
+def test_a_wrong_flapping_sign_is_caught(dist, tmp_path):
+    """The comparison can fail: against a RotorPy vehicle whose k_flap has the other sign the
+    moments differ by far more than the tolerance, and with RotorPy's aerodynamics off so do the
+    forces."""
+    flipped = Multirotor(dict(PARAMS, k_flap=-PARAMS["k_flap"]), aero=True)
+    errors = relative_errors(dist, tmp_path, flipped, n=50)
+    assert errors[:, 1].max() > 1e-3
+    assert errors[:, 0].max() < 1e-9
+    bare = Multirotor(PARAMS, aero=False)
+    assert relative_errors(dist, tmp_path, bare, n=50)[:, 0].min() > 1e-3
+
+
+def quadfmi_flight(quadfmi_bin, dist, tmp, stop):
+    """scenarios/hummingbird_circle.toml through our master, with the FMUs of `dist`."""
+    text = (SCENARIOS / "hummingbird_circle.toml").read_text()
+    text = text.replace('"../dist/', f'"{dist.resolve()}/').replace('"vehicles/', f'"{SCENARIOS}/vehicles/')
+    text = text.replace("stop = 10.0", f"stop = {stop}")
+    system = tmp / "hummingbird_circle.toml"
+    system.write_text(text)
+    out = tmp / "flight.csv"
+    subprocess.run([str(quadfmi_bin), "run", str(system), "--output", str(out), "--quiet"], check=True,
+                   capture_output=True)
+    with out.open() as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        rows = np.array([[float(v) for v in r] for r in reader])
+    col = {name: i for i, name in enumerate(header)}
+    x = rows[:, [col[f"plant.x[{i}]"] for i in (1, 2, 3)]]
+    w = rows[:, [col[f"plant.rotor_speed[{i}]"] for i in (1, 2, 3, 4)]]
+    return rows[:, col["time"]], x, w
+
+
+def rotorpy_flight(stop, dt=0.002, integrator=None):
+    """RotorPy's simulation loop (rotorpy.simulate without sensors or estimator): SE3Control on
+    the true state every dt, its motor speeds held over Multirotor.step (solve_ivp)."""
+    params = copy.deepcopy(quad_params)
+    traj = ThreeDCircularTraj(center=np.array([0.0, 0.0, 1.0]), radius=np.array([1.0, 1.0, 0.0]),
+                              freq=np.array([0.2, 0.2, 0.0]))
+    controller = SE3Control(params)
+    state = {"x": np.array([1.0, 0.0, 1.0]), "v": np.array([0.0, 2 * np.pi * 0.2, 0.0]),
+             "q": np.array([0.0, 0.0, 0.0, 1.0]), "w": np.zeros(3), "wind": np.zeros(3), "rotor_speeds": np.zeros(4)}
+    first = controller.update(0.0, state, traj.update(0.0))["cmd_motor_speeds"]
+    state["rotor_speeds"] = np.clip(first, params["rotor_speed_min"], params["rotor_speed_max"])
+    vehicle = Multirotor(params, initial_state=state, aero=True, integrator_kwargs=integrator)
+    steps = int(round(stop / dt))
+    t, x, w = [0.0], [P @ state["x"]], [state["rotor_speeds"].copy()]
+    for k in range(steps):
+        control = controller.update(k * dt, state, traj.update(k * dt))
+        state = vehicle.step(state, control, dt)
+        t.append((k + 1) * dt)
+        x.append(P @ state["x"])
+        w.append(state["rotor_speeds"].copy())
+    return np.array(t), np.array(x), np.array(w)
+
+
+def test_the_hummingbird_circle_follows_rotorpys_flight(dist, quadfmi_bin, tmp_path):
+    """One turn of RotorPy's circle (5 s) with RotorPy's Hummingbird, its aerodynamics and
+    SE3Control's gains: our FMUs through our master against RotorPy's simulator, RotorPy
+    integrating with tight tolerances so that its integrator's error does not hide the rest.
+    The difference that remains is the controllers': ours feeds the desired body rate and its
+    derivative forward (Lee et al. from the reference's jerk and snap), SE3Control sets the
+    desired rate to (0, 0, yaw rate) and has no feed-forward; on this circle the commanded
+    attitude turns at 1.26 rad/s."""
+    stop = 5.0
+    t, x, w = quadfmi_flight(quadfmi_bin, dist, tmp_path, stop)
+    t_rp, x_rp, w_rp = rotorpy_flight(stop, integrator={"method": "RK45", "rtol": 1e-9, "atol": 1e-9})
+    assert np.allclose(t, t_rp, atol=1e-12)
+    d = np.linalg.norm(x - x_rp, axis=1)
+    rms, worst = float(np.sqrt(np.mean(d ** 2))), float(d.max())
+    print(f"position difference: max {worst:.3e} m, RMS {rms:.3e} m; rotor speeds max {np.abs(w - w_rp).max():.3f} rad/s")
+    # Both fly the circle: within 5 cm of it.
+    radius = np.hypot(x[:, 0], x[:, 1])
+    assert np.abs(radius - 1.0).max() < 0.05 and np.abs(x[:, 2] + 1.0).max() < 0.05
+    assert worst < BOUND, (worst, rms)
