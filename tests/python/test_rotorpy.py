@@ -19,6 +19,9 @@ from rotorpy.controllers.quadrotor_control import SE3Control
 from rotorpy.trajectories.circular_traj import ThreeDCircularTraj
 from rotorpy.vehicles.hummingbird_params import quad_params
 from rotorpy.vehicles.multirotor import Multirotor
+from scipy.spatial.transform import Rotation
+
+import geometric_law
 
 P = np.diag([1.0, -1.0, -1.0])
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
@@ -139,13 +142,38 @@ def quadfmi_flight(quadfmi_bin, dist, tmp, stop):
     return rows[:, col["time"]], x, w
 
 
-def rotorpy_flight(stop, dt=0.002, integrator=None):
-    """RotorPy's simulation loop (rotorpy.simulate without sensors or estimator): SE3Control on
-    the true state every dt, its motor speeds held over Multirotor.step (solve_ivp)."""
+class LeeControl:
+    """Our controller's law (Lee et al. 2010 with the desired rate and its derivative from the
+    reference's jerk and snap; tests/python/geometric_law.py, written from the paper) in
+    RotorPy's controller interface, frames converted, with SE3Control's gains and the rotor
+    allocation of RotorPy's Hummingbird."""
+
+    def __init__(self, params):
+        self.se3 = SE3Control(params)
+        self.vehicle = geometric_law.Vehicle(m=params["mass"], J=np.diag([params["Ixx"], params["Iyy"], params["Izz"]]),
+                                             cT=params["k_eta"], cQ=params["k_m"])
+        self.gains = {"kx": self.se3.kp_pos, "kv": self.se3.kd_pos, "kR": np.repeat(self.se3.kp_att, 3),
+                      "kOmega": np.repeat(self.se3.kd_att, 3)}
+
+    def update(self, t, state, flat):
+        r = P @ Rotation.from_quat(state["q"]).as_matrix() @ P
+        ours = {"x": P @ state["x"], "v": P @ state["v"], "R": r, "Omega": P @ state["w"]}
+        reference = {k: P @ flat[key] for k, key in
+                     [("xd", "x"), ("vd", "x_dot"), ("ad", "x_ddot"), ("jd", "x_dddot"), ("sd", "x_ddddot")]}
+        reference.update(b1d=np.array([1.0, 0.0, 0.0]), db1d=np.zeros(3), d2b1d=np.zeros(3))
+        sample = geometric_law.law(ours, reference, self.vehicle, self.gains, normalised=True)
+        thrusts = self.se3.TM_to_f @ np.concatenate([[sample.f], P @ sample.M])
+        return {"cmd_motor_speeds": np.sign(thrusts) * np.sqrt(np.abs(thrusts) / self.vehicle.cT)}
+
+
+def rotorpy_flight(stop, dt=0.002, integrator=None, control=SE3Control):
+    """RotorPy's simulation loop (rotorpy.simulate without sensors or estimator): the controller
+    (SE3Control by default) on the true state every dt, its motor speeds held over
+    Multirotor.step (solve_ivp)."""
     params = copy.deepcopy(quad_params)
     traj = ThreeDCircularTraj(center=np.array([0.0, 0.0, 1.0]), radius=np.array([1.0, 1.0, 0.0]),
                               freq=np.array([0.2, 0.2, 0.0]))
-    controller = SE3Control(params)
+    controller = control(params)
     state = {"x": np.array([1.0, 0.0, 1.0]), "v": np.array([0.0, 2 * np.pi * 0.2, 0.0]),
              "q": np.array([0.0, 0.0, 0.0, 1.0]), "w": np.zeros(3), "wind": np.zeros(3), "rotor_speeds": np.zeros(4)}
     first = controller.update(0.0, state, traj.update(0.0))["cmd_motor_speeds"]
@@ -164,20 +192,37 @@ def rotorpy_flight(stop, dt=0.002, integrator=None):
 
 def test_the_hummingbird_circle_follows_rotorpys_flight(dist, quadfmi_bin, tmp_path):
     """One turn of RotorPy's circle (5 s) with RotorPy's Hummingbird, its aerodynamics and
-    SE3Control's gains: our FMUs through our master against RotorPy's simulator, RotorPy
-    integrating with tight tolerances so that its integrator's error does not hide the rest.
-    The difference that remains is the controllers': ours feeds the desired body rate and its
-    derivative forward (Lee et al. from the reference's jerk and snap), SE3Control sets the
-    desired rate to (0, 0, yaw rate) and has no feed-forward; on this circle the commanded
-    attitude turns at 1.26 rad/s."""
+    SE3Control's gains: our FMUs through our master against RotorPy's simulator (Multirotor.step,
+    solve_ivp RK45 at rtol = atol = 1e-9 so that its integration error does not hide the rest).
+
+    - With our controller's law driving RotorPy's Multirotor (LeeControl), the flights agree to
+      1.7e-9 m (measured): plant, aerodynamics, motor lag (exact exponential here, integrated by
+      RK45 there) and sampling are the same; what is left is the integrators' error (RK4 at 1 ms,
+      RK45 to 1e-9). Bound 1e-7 m.
+    - With SE3Control itself they differ by 4.9 cm (measured; RMS 4.4 cm), all of it the law:
+      SE3Control takes the desired body rate as (0, 0, yaw rate) and has no feed-forward, ours
+      has Lee's desired rate and its derivative from the reference's jerk and snap. On this circle
+      the commanded attitude turns at 0.2 rad/s, so SE3Control's attitude lags by about
+      kd_att/kp_att times that (0.017 rad, 0.08 N of misdirected thrust), which is what its
+      position error differs by. Bound 6 cm.
+    Both track within 11 cm: the rotor drag (0.28 N at 1.26 m/s against the vehicle's 4.9 N) is
+    what the gains leave as a steady error (ours 10.2 cm)."""
     stop = 5.0
+    tight = {"method": "RK45", "rtol": 1e-9, "atol": 1e-9}
     t, x, w = quadfmi_flight(quadfmi_bin, dist, tmp_path, stop)
-    t_rp, x_rp, w_rp = rotorpy_flight(stop, integrator={"method": "RK45", "rtol": 1e-9, "atol": 1e-9})
-    assert np.allclose(t, t_rp, atol=1e-12)
+    t_lee, x_lee, w_lee = rotorpy_flight(stop, integrator=tight, control=LeeControl)
+    assert np.allclose(t, t_lee, atol=1e-12)
+    same_law = np.linalg.norm(x - x_lee, axis=1).max()
+    print(f"our law on RotorPy's Multirotor: max position difference {same_law:.3e} m, "
+          f"rotor speeds {np.abs(w - w_lee).max():.3e} rad/s")
+    assert same_law < 1e-7
+    t_rp, x_rp, w_rp = rotorpy_flight(stop, integrator=tight)
     d = np.linalg.norm(x - x_rp, axis=1)
     rms, worst = float(np.sqrt(np.mean(d ** 2))), float(d.max())
-    print(f"position difference: max {worst:.3e} m, RMS {rms:.3e} m; rotor speeds max {np.abs(w - w_rp).max():.3f} rad/s")
-    # Both fly the circle: within 5 cm of it.
-    radius = np.hypot(x[:, 0], x[:, 1])
-    assert np.abs(radius - 1.0).max() < 0.05 and np.abs(x[:, 2] + 1.0).max() < 0.05
-    assert worst < BOUND, (worst, rms)
+    print(f"SE3Control: max position difference {worst:.3e} m, RMS {rms:.3e} m")
+    assert worst < 0.06, (worst, rms)
+    # Not the same flight by accident: the laws differ by centimetres, not by nothing.
+    assert worst > 0.01
+    for track in (x, x_rp):
+        assert np.abs(np.hypot(track[:, 0], track[:, 1]) - 1.0).max() < 0.11
+        assert np.abs(track[:, 2] + 1.0).max() < 0.01

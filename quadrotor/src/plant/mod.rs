@@ -345,32 +345,19 @@ impl Plant {
 
     /// One internal step of length `dt`, with motor decays (`dt`/2, `dt`), ending at `t_end`.
     fn internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
-        // Two copies of the step: the thesis' without a look at the aerodynamics in its stages.
-        match self.aero {
-            None => self.internal_step_with::<false>(dt, decay, t_end),
-            Some(_) => self.internal_step_with::<true>(dt, decay, t_end),
+        if let Some(model) = self.aero {
+            return self.internal_step_aero(&model, dt, decay, t_end);
         }
-    }
-
-    /// [`Plant::internal_step`], with the aerodynamics if `AERO`.
-    #[inline(always)]
-    fn internal_step_with<const AERO: bool>(
-        &mut self,
-        dt: f64,
-        decay: (f64, f64),
-        t_end: f64,
-    ) -> Result<(), StepError> {
         let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
         // Ideal motors turn at the command throughout: one speed set, one rotor load.
-        let (speeds, loads) = if self.motors.time_constant > 0.0 {
+        let (w_end, loads) = if self.motors.time_constant > 0.0 {
             let w0 = self.dynamic.rotor_speed;
             let w_mid = self.motors.advance(&w0, &target, decay.0);
             let w_end = self.motors.advance(&w0, &target, decay.1);
-            ([w0, w_mid, w_end], [self.rotor_load(&w0), self.rotor_load(&w_mid), self.rotor_load(&w_end)])
+            (w_end, [self.rotor_load(&w0), self.rotor_load(&w_mid), self.rotor_load(&w_end)])
         } else {
-            ([target; 3], [self.rotor_load(&target); 3])
+            (target, [self.rotor_load(&target); 3])
         };
-        let w_end = speeds[2];
         let wind = self.wind();
         let start = &self.dynamic.body;
         // Inlined into the stages like the wrench itself.
@@ -379,21 +366,55 @@ impl Plant {
             dt,
             #[inline(always)]
             |s, stage| {
-                let k = match stage {
-                    Stage::Start => 0,
-                    Stage::Middle => 1,
-                    Stage::End => 2,
+                let load = match stage {
+                    Stage::Start => &loads[0],
+                    Stage::Middle => &loads[1],
+                    Stage::End => &loads[2],
                 };
-                match (AERO, &self.aero) {
-                    (true, Some(model)) => {
-                        let r = s.rotation();
-                        let b = self.aero_wrench(model, s, &r, &loads[k], &speeds[k], &wind);
-                        Wrench { force: r * b.force + self.inputs.force_ext, torque: b.moment }
-                    }
-                    _ => self.wrench(s, &loads[k], &wind),
-                }
+                self.wrench(s, load, &wind)
             },
         );
+        self.finish_step(next, w_end, dt, t_end)
+    }
+
+    /// [`Plant::internal_step`] with the aerodynamics: each stage works the rotors out at its
+    /// speeds, state and airspeeds.
+    #[inline(never)]
+    fn internal_step_aero(
+        &mut self,
+        model: &AeroModel,
+        dt: f64,
+        decay: (f64, f64),
+        t_end: f64,
+    ) -> Result<(), StepError> {
+        let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
+        let speeds = if self.motors.time_constant > 0.0 {
+            let w0 = self.dynamic.rotor_speed;
+            [w0, self.motors.advance(&w0, &target, decay.0), self.motors.advance(&w0, &target, decay.1)]
+        } else {
+            [target; 3]
+        };
+        let loads = speeds.map(|w| self.rotor_load(&w));
+        let wind = self.wind();
+        let start = &self.dynamic.body;
+        let next = self.body.rk4_step(start, dt, |s, stage| {
+            let k = match stage {
+                Stage::Start => 0,
+                Stage::Middle => 1,
+                Stage::End => 2,
+            };
+            let r = s.rotation();
+            let b = self.aero_wrench(model, s, &r, &loads[k], &speeds[k], &wind);
+            Wrench { force: r * b.force + self.inputs.force_ext, torque: b.moment }
+        });
+        self.finish_step(next, speeds[2], dt, t_end)
+    }
+
+    /// Ends an internal step from the state `start` to `next` with rotor speeds `w_end`: checks
+    /// the new state, steps the turbulence and takes them, or leaves the plant as it was.
+    #[inline(always)]
+    fn finish_step(&mut self, next: BodyState, w_end: Vector4<f64>, dt: f64, t_end: f64) -> Result<(), StepError> {
+        let start = &self.dynamic.body;
         // Nothing is written before the new state is known to be finite, so a failed internal
         // step leaves the plant as it was.
         let failed = || StepError { time: t_end, message: "the plant state became non-finite".into() };
@@ -499,13 +520,18 @@ impl Plant {
         let rotor_speed = self.rotor_speed();
         let rotor_thrust = rotor_speed.component_mul(&rotor_speed) * self.params.vehicle.c_t;
         let wind = self.wind();
-        let load = self.rotor_load(&rotor_speed);
         let wrench = match &self.aero {
-            Some(model) => self.aero_wrench(model, s, &r, &load, &rotor_speed, &wind),
-            None => BodyWrench {
-                force: Vector3::new(0.0, 0.0, -load.thrust) + self.drag_body(s, &r, &wind),
-                moment: load.torque(&s.omega),
-            },
+            Some(model) => self.aero_wrench(model, s, &r, &self.rotor_load(&rotor_speed), &rotor_speed, &wind),
+            None => {
+                // The mixer on the thrusts at hand; the rotor momentum only when there is one.
+                let ft = self.mixer * rotor_thrust;
+                let p = &self.params;
+                let mut moment = Vector3::new(ft[1], ft[2], ft[3]) + p.torque_dist + self.inputs.torque_ext;
+                if p.rotor_inertia > 0.0 {
+                    moment += self.rotor_load(&rotor_speed).gyroscopic(&s.omega);
+                }
+                BodyWrench { force: Vector3::new(0.0, 0.0, -ft[0]) + self.drag_body(s, &r, &wind), moment }
+            }
         };
         PlantOutputs {
             x: s.x,
