@@ -4,7 +4,7 @@ A wheel carries, besides the Python package and its Rust module (built by maturi
 
 - the ``quadfmi`` command, the same binary as ``cargo install --path cli``, installed beside
   Python as a script (``quadfmi.data/scripts/``);
-- the twelve FMUs and the thesis' scenarios in ``share/quadfmi/{dist,scenarios}`` under the
+- the twelve FMUs and the thesis' scenarios (with their vehicle presets) in ``share/quadfmi/{dist,scenarios}`` under the
   installation prefix (``quadfmi.data/data/``), laid out as in the repository.
 
 Everything native is linked against glibc 2.17 with zig (manylinux2014), so that it loads on
@@ -65,6 +65,10 @@ def stage(root: Path) -> None:
     for f in sorted((root / "scenarios").iterdir()):
         if f.is_file() and f.suffix in {".toml", ".md", ".csv"}:
             shutil.copy2(f, scenarios / f.name)
+    # The vehicle presets the scenarios' `parameters` name.
+    (scenarios / "vehicles").mkdir()
+    for f in sorted((root / "scenarios" / "vehicles").glob("*.ssv")):
+        shutil.copy2(f, scenarios / "vehicles" / f.name)
 
 
 def empty_stage(root: Path) -> None:

@@ -344,10 +344,8 @@ impl Plant {
     }
 
     /// One internal step of length `dt`, with motor decays (`dt`/2, `dt`), ending at `t_end`.
+    /// Without aerodynamics only: [`Plant::any_internal_step`] chooses.
     fn internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
-        if let Some(model) = self.aero {
-            return self.internal_step_aero(&model, dt, decay, t_end);
-        }
         let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
         // Ideal motors turn at the command throughout: one speed set, one rotor load.
         let (w_end, loads) = if self.motors.time_constant > 0.0 {
@@ -375,6 +373,14 @@ impl Plant {
             },
         );
         self.finish_step(next, w_end, dt, t_end)
+    }
+
+    /// An internal step, with the aerodynamics if they are on.
+    fn any_internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
+        match self.aero {
+            Some(model) => self.internal_step_aero(&model, dt, decay, t_end),
+            None => self.internal_step(dt, decay, t_end),
+        }
     }
 
     /// [`Plant::internal_step`] with the aerodynamics: each stage works the rotors out at its
@@ -451,8 +457,8 @@ impl Plant {
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
         let dt = self.params.dt;
         // The usual step, one internal step up to rounding (so h is valid), needs neither the
-        // check of h nor `round` and `floor`.
-        if (h / dt - 1.0).abs() <= 1e-9 {
+        // check of h nor `round` and `floor`; with the aerodynamics on, the general path takes it.
+        if (h / dt - 1.0).abs() <= 1e-9 && self.aero.is_none() {
             return self.internal_step(dt, self.decay, self.dynamic.time + h);
         }
         self.step_in_parts(h)
@@ -489,21 +495,21 @@ impl Plant {
         // A single internal step undoes itself when it fails; several need a copy to go back to.
         if whole + u64::from(rest > 0.0) == 1 {
             return if whole == 1 {
-                self.internal_step(dt, self.decay, t_end)
+                self.any_internal_step(dt, self.decay, t_end)
             } else {
                 let decay = (self.motors.decay(0.5 * rest), self.motors.decay(rest));
-                self.internal_step(rest, decay, t_end)
+                self.any_internal_step(rest, decay, t_end)
             };
         }
         let backup = self.dynamic.clone();
         let result = (|| {
             for k in 1..=whole {
                 let t = if k == whole && rest == 0.0 { t_end } else { t0 + k as f64 * dt };
-                self.internal_step(dt, self.decay, t)?;
+                self.any_internal_step(dt, self.decay, t)?;
             }
             if rest > 0.0 {
                 let decay = (self.motors.decay(0.5 * rest), self.motors.decay(rest));
-                self.internal_step(rest, decay, t_end)?;
+                self.any_internal_step(rest, decay, t_end)?;
             }
             Ok(())
         })();
