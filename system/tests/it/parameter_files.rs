@@ -88,13 +88,20 @@ fn parameter_files_set_start_values_and_the_start_table_wins() {
     assert_eq!(chassis_position(&both), light);
 }
 
+fn refusal(result: quadfmi_fmi_import::Result<MemoryObserver>) -> String {
+    match result {
+        Ok(_) => panic!("the system was expected to be refused"),
+        Err(e) => e.to_string(),
+    }
+}
+
 #[test]
 fn a_missing_or_bad_parameter_file_is_an_error_naming_it_and_the_line() {
-    let e = run(&truck("parameters = \"missing.ssv\"", "mass = 300.0"), &[]).err().expect("refused").to_string();
+    let e = refusal(run(&truck("parameters = \"missing.ssv\"", "mass = 300.0"), &[]));
     assert!(e.contains("system.toml:9") && e.contains("instance 'chassis'") && e.contains("missing.ssv"), "{e}");
     let bad = ssv(500.0, true).replace("value=\"500.0\"", "value=\"heavy\"");
-    let e = run(&truck("parameters = \"a.ssv\"", ""), &[("a.ssv", bad)]).err().expect("refused").to_string();
+    let e = refusal(run(&truck("parameters = \"a.ssv\"", ""), &[("a.ssv", bad)]));
     assert!(e.contains("a.ssv:4") && e.contains("\"heavy\" is not a valid Real"), "{e}");
-    let e = run(&truck("parameters = 3", ""), &[]).err().expect("refused").to_string();
+    let e = refusal(run(&truck("parameters = 3", ""), &[]));
     assert!(e.contains("parameters must be a file or a list of files"), "{e}");
 }
