@@ -54,7 +54,7 @@ use serde::{Deserialize, Serialize};
 pub use params::{PlantParams, SensorParams, WindParams};
 
 use crate::parameter::InvalidParameter;
-use aero::{AeroModel, BodyWrench};
+use aero::{AeroLoad, AeroModel, BodyWrench};
 use dryden::{Dryden, DrydenScales};
 use motors::Motors;
 use rigid_body::{BodyState, RigidBody, Stage, Wrench};
@@ -218,12 +218,13 @@ impl Plant {
             wind_rng,
             sensors,
         };
-        let aero = (!params.aero.is_off() || params.ground.enable).then(|| AeroModel {
-            aero: params.aero,
-            ground: params.ground,
-            rotors: std::array::from_fn(|i| v.layout.rotor_position(i, v.arm)),
-            c_t: v.c_t,
-            c_q: v.c_q,
+        let aero = (!params.aero.is_off() || params.ground.enable).then(|| {
+            AeroModel::new(
+                params.aero,
+                params.ground,
+                std::array::from_fn(|i| v.layout.rotor_position(i, v.arm)),
+                v.c_t,
+            )
         });
         Ok(Plant {
             mixer: v.mixer(),
@@ -325,22 +326,22 @@ impl Plant {
     }
 
     /// With the aerodynamics on: the force on a state (body axes, without the external
-    /// force) and every moment, at rotor speeds `w` under their load.
+    /// force) and every moment, under a rotor load and its aerodynamic load.
+    #[inline(always)]
     fn aero_wrench(
         &self,
         model: &AeroModel,
         s: &BodyState,
         r: &Matrix3<f64>,
         load: &RotorLoad,
-        w: &Vector4<f64>,
+        aero: &AeroLoad,
         wind: &Vector3<f64>,
     ) -> BodyWrench {
         let v_air = r.transpose() * (s.v - wind);
-        let rotors = model.wrench(w, &v_air, &s.omega, r, &s.x);
-        BodyWrench {
-            force: rotors.force + self.drag_body(s, r, wind),
-            moment: rotors.moment + self.params.torque_dist + self.inputs.torque_ext + load.gyroscopic(&s.omega),
-        }
+        let added = model.wrench(aero, &v_air, &s.omega, r, &s.x);
+        let mut force = added.force + self.drag_body(s, r, wind);
+        force.z -= load.thrust;
+        BodyWrench { force, moment: added.moment + load.torque(&s.omega) }
     }
 
     /// One internal step of length `dt`, with motor decays (`dt`/2, `dt`), ending at `t_end`.
@@ -401,6 +402,7 @@ impl Plant {
             [target; 3]
         };
         let loads = speeds.map(|w| self.rotor_load(&w));
+        let aero_loads = speeds.map(|w| model.load(&w));
         let wind = self.wind();
         let start = &self.dynamic.body;
         let next = self.body.rk4_step(start, dt, |s, stage| {
@@ -410,7 +412,7 @@ impl Plant {
                 Stage::End => 2,
             };
             let r = s.rotation();
-            let b = self.aero_wrench(model, s, &r, &loads[k], &speeds[k], &wind);
+            let b = self.aero_wrench(model, s, &r, &loads[k], &aero_loads[k], &wind);
             Wrench { force: r * b.force + self.inputs.force_ext, torque: b.moment }
         });
         self.finish_step(next, speeds[2], dt, t_end)
@@ -527,7 +529,9 @@ impl Plant {
         let rotor_thrust = rotor_speed.component_mul(&rotor_speed) * self.params.vehicle.c_t;
         let wind = self.wind();
         let wrench = match &self.aero {
-            Some(model) => self.aero_wrench(model, s, &r, &self.rotor_load(&rotor_speed), &rotor_speed, &wind),
+            Some(model) => {
+                self.aero_wrench(model, s, &r, &self.rotor_load(&rotor_speed), &model.load(&rotor_speed), &wind)
+            }
             None => {
                 // The mixer on the thrusts at hand; the rotor momentum only when there is one.
                 let ft = self.mixer * rotor_thrust;

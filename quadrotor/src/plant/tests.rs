@@ -505,11 +505,10 @@ fn force_and_moment_outputs_are_what_the_body_feels() {
     let p = Plant::new(params.clone(), inputs.clone(), 0.0).expect("valid");
     let on = p.outputs();
     let model = p.aero.expect("aerodynamics on");
-    let rotors = model.wrench(&cmd, &(out.r.transpose() * out.v), &out.omega, &out.r, &out.x);
-    let mixer = model.wrench(&cmd, &Vector3::zeros(), &Vector3::zeros(), &out.r, &out.x);
-    assert!((on.force_body - (force + rotors.force - mixer.force)).norm() < 1e-14 * f);
-    assert!((on.moment_body - (moment + rotors.moment - mixer.moment)).norm() < 1e-15);
-    assert!((rotors.moment - mixer.moment).norm() > 1e-3, "the aerodynamics change the moment");
+    let added = model.wrench(&model.load(&cmd), &(out.r.transpose() * out.v), &out.omega, &out.r, &out.x);
+    assert!((on.force_body - (force + added.force)).norm() < 1e-14 * f);
+    assert!((on.moment_body - (moment + added.moment)).norm() < 1e-15);
+    assert!(added.moment.norm() > 1e-3, "the aerodynamics change the moment");
 }
 
 #[test]
