@@ -112,7 +112,8 @@ pub struct AeroLoad {
     s0: f64,
     /// Σ ω_i r_i, m rad/s.
     s1: Vector3<f64>,
-    /// Σ ω_i [r_i]× diag(k_d, k_d, k_z) [r_i]×: the H forces' moment per body rate.
+    /// Σ ω_i [r_i]× diag(k_d, k_d, k_z) [r_i]×: the H forces' moment per body rate. With
+    /// r_i = (x, y, 0) each term is [[−k_z y², k_z x y, 0], [k_z x y, −k_z x², 0], [0, 0, −k_d (x² + y²)]].
     g: Matrix3<f64>,
 }
 
@@ -137,14 +138,20 @@ impl AeroModel {
     /// The sums of speeds `w` (rad/s).
     pub fn load(&self, w: &Vector4<f64>) -> AeroLoad {
         let a = &self.aero;
-        let d = Matrix3::from_diagonal(&Vector3::new(a.rotor_drag_xy, a.rotor_drag_xy, a.rotor_drag_z));
-        let mut s1 = Vector3::zeros();
-        let mut g = Matrix3::zeros();
+        let (mut s1, mut xx, mut xy, mut yy) = (Vector3::zeros(), 0.0, 0.0, 0.0);
         for (ri, wi) in self.rotors.iter().zip(w.iter()) {
             s1 += ri * *wi;
-            let hat = ri.cross_matrix();
-            g += hat * d * hat * *wi;
+            xx += wi * ri.x * ri.x;
+            xy += wi * ri.x * ri.y;
+            yy += wi * ri.y * ri.y;
         }
+        let (kd, kz) = (a.rotor_drag_xy, a.rotor_drag_z);
+        #[rustfmt::skip]
+        let g = Matrix3::new(
+            -kz * yy, kz * xy, 0.0,
+            kz * xy, -kz * xx, 0.0,
+            0.0, 0.0, -kd * (xx + yy),
+        );
         AeroLoad { w: *w, s0: w.sum(), s1, g }
     }
 

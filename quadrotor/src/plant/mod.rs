@@ -379,7 +379,7 @@ impl Plant {
     /// An internal step, with the aerodynamics if they are on.
     fn any_internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
         match self.aero {
-            Some(model) => self.internal_step_aero(&model, dt, decay, t_end),
+            Some(_) => self.internal_step_aero(dt, decay, t_end),
             None => self.internal_step(dt, decay, t_end),
         }
     }
@@ -387,25 +387,19 @@ impl Plant {
     /// [`Plant::internal_step`] with the aerodynamics: each stage works the rotors out at its
     /// speeds, state and airspeeds.
     #[inline(never)]
-    fn internal_step_aero(
-        &mut self,
-        model: &AeroModel,
-        dt: f64,
-        decay: (f64, f64),
-        t_end: f64,
-    ) -> Result<(), StepError> {
+    fn internal_step_aero(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
+        let Some(model) = &self.aero else { return self.internal_step(dt, decay, t_end) };
         let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
-        let speeds = if self.motors.time_constant > 0.0 {
+        // Ideal motors turn at the command throughout: one speed set, one load of each kind.
+        let (speeds, loads, aero_loads) = if self.motors.time_constant > 0.0 {
             let w0 = self.dynamic.rotor_speed;
-            [w0, self.motors.advance(&w0, &target, decay.0), self.motors.advance(&w0, &target, decay.1)]
+            let speeds = [w0, self.motors.advance(&w0, &target, decay.0), self.motors.advance(&w0, &target, decay.1)];
+            (speeds, speeds.map(|w| self.rotor_load(&w)), speeds.map(|w| model.load(&w)))
         } else {
-            [target; 3]
+            ([target; 3], [self.rotor_load(&target); 3], [model.load(&target); 3])
         };
-        let loads = speeds.map(|w| self.rotor_load(&w));
-        let aero_loads = speeds.map(|w| model.load(&w));
         let wind = self.wind();
-        let start = &self.dynamic.body;
-        let next = self.body.rk4_step(start, dt, |s, stage| {
+        let next = self.body.rk4_step(&self.dynamic.body, dt, |s, stage| {
             let k = match stage {
                 Stage::Start => 0,
                 Stage::Middle => 1,
