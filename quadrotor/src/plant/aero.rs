@@ -164,7 +164,8 @@ impl AeroModel {
     /// −D c and their moments −S1 × (D v) + G Ω, the flapping moments k_flap (c × e3); with the
     /// hubs in the x-y plane the lift sums Σ q_i and Σ q_i r_i of q_i = v_ix² + v_iy² take Σ r_i,
     /// Σ r_i r_iᵀ and Σ |r_i|² r_i. The ground effect, a ratio per hub, goes rotor by rotor.
-    #[inline]
+    // Inlined into the RK4 stages, like the rest of the wrench.
+    #[inline(always)]
     pub fn wrench(
         &self,
         load: &AeroLoad,

@@ -399,16 +399,21 @@ impl Plant {
             ([target; 3], [self.rotor_load(&target); 3], [model.load(&target); 3])
         };
         let wind = self.wind();
-        let next = self.body.rk4_step(&self.dynamic.body, dt, |s, stage| {
-            let k = match stage {
-                Stage::Start => 0,
-                Stage::Middle => 1,
-                Stage::End => 2,
-            };
-            let r = s.rotation();
-            let b = self.aero_wrench(model, s, &r, &loads[k], &aero_loads[k], &wind);
-            Wrench { force: r * b.force + self.inputs.force_ext, torque: b.moment }
-        });
+        let next = self.body.rk4_step(
+            &self.dynamic.body,
+            dt,
+            #[inline(always)]
+            |s, stage| {
+                let k = match stage {
+                    Stage::Start => 0,
+                    Stage::Middle => 1,
+                    Stage::End => 2,
+                };
+                let r = s.rotation();
+                let b = self.aero_wrench(model, s, &r, &loads[k], &aero_loads[k], &wind);
+                Wrench { force: r * b.force + self.inputs.force_ext, torque: b.moment }
+            },
+        );
         self.finish_step(next, speeds[2], dt, t_end)
     }
 
