@@ -9,6 +9,12 @@
 //!   dω_i/dt, is neglected as in the thesis);
 //! - [`motors`]: speed limits and the exact first-order lag;
 //! - [`dryden`]: turbulence, exactly discretised at the internal step; [`drag`]: eq. (5.6);
+//! - [`aero`]: RotorPy's lumped rotor aerodynamics (rotor drag, translational lift, blade
+//!   flapping, parasitic drag per body axis) and ground effect, both off by default. With
+//!   every coefficient 0 and no ground effect the plant skips them entirely (the step is the
+//!   thesis' bit for bit); on, each RK4 stage works the rotors out one by one from the hub
+//!   airspeeds. Eq. (5.6)'s drag on `chi` (with the wind on) adds to them: both describe the
+//!   airframe's drag, so a vehicle given `drag_body` should have `chi` = 0 or the wind off;
 //! - [`sensors`]: uniform noise, sample and hold; [`rng`]: the deterministic random streams.
 //!
 //! Time: the plant advances by a fixed internal step `dt`; a communication step of any
@@ -33,6 +39,7 @@
 //! step with a [`StepError`], and so does a step that would take more than
 //! [`MAX_INTERNAL_STEPS`] internal steps; the plant is left exactly as before the step.
 
+pub mod aero;
 pub mod drag;
 pub mod dryden;
 pub mod motors;
@@ -48,6 +55,7 @@ use serde::{Deserialize, Serialize};
 pub use params::{PlantParams, SensorParams, WindParams};
 
 use crate::parameter::InvalidParameter;
+use aero::{AeroLoad, AeroModel, BodyWrench};
 use dryden::{Dryden, DrydenScales};
 use motors::Motors;
 use rigid_body::{BodyState, RigidBody, Stage, Wrench};
@@ -104,6 +112,12 @@ pub struct PlantOutputs {
     pub wind: Vector3<f64>,
     /// Wind drag force, body axes, N.
     pub wind_force: Vector3<f64>,
+    /// Every force on the body but gravity (rotors, aerodynamics, drag, external), body
+    /// axes, N.
+    pub force_body: Vector3<f64>,
+    /// Every moment on the body about its centre of mass (rotors, aerodynamics, gyroscopic,
+    /// disturbance, external), body axes, N m.
+    pub moment_body: Vector3<f64>,
     /// The held sensor sample.
     pub measured: Measurement,
 }
@@ -153,6 +167,8 @@ pub struct Plant {
     wind_axes: Matrix3<f64>,
     /// Motor decay over half and over a whole nominal internal step.
     decay: (f64, f64),
+    /// The rotor aerodynamics and ground effect, when any is on.
+    aero: Option<AeroModel>,
     dynamic: Dynamic,
     /// Inputs, held over the next step.
     pub inputs: PlantInputs,
@@ -203,8 +219,17 @@ impl Plant {
             wind_rng,
             sensors,
         };
+        let aero = (!params.aero.is_off() || params.ground.enable).then(|| {
+            AeroModel::new(
+                params.aero,
+                params.ground,
+                std::array::from_fn(|i| v.layout.rotor_position(i, v.arm)),
+                v.c_t,
+            )
+        });
         Ok(Plant {
             mixer: v.mixer(),
+            aero,
             wind_axes: turbulence_axes(&w.mean),
             body,
             motors,
@@ -309,7 +334,27 @@ impl Plant {
         Wrench { force, torque: load.torque(&s.omega) }
     }
 
+    /// With the aerodynamics on: the force on a state (body axes, without the external
+    /// force) and every moment, under a rotor load and its aerodynamic load.
+    #[inline(always)]
+    fn aero_wrench(
+        &self,
+        model: &AeroModel,
+        s: &BodyState,
+        r: &Matrix3<f64>,
+        load: &RotorLoad,
+        aero: &AeroLoad,
+        wind: &Vector3<f64>,
+    ) -> BodyWrench {
+        let v_air = r.transpose() * (s.v - wind);
+        let added = model.wrench(aero, &v_air, &s.omega, r, &s.x);
+        let mut force = added.force + self.drag_body(s, r, wind);
+        force.z -= load.thrust;
+        BodyWrench { force, moment: added.moment + load.torque(&s.omega) }
+    }
+
     /// One internal step of length `dt`, with motor decays (`dt`/2, `dt`), ending at `t_end`.
+    /// Without aerodynamics only: [`Plant::any_internal_step`] chooses.
     fn internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
         let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
         // Ideal motors turn at the command throughout: one speed set, one rotor load.
@@ -337,6 +382,55 @@ impl Plant {
                 self.wrench(s, load, &wind)
             },
         );
+        self.finish_step(next, w_end, dt, t_end)
+    }
+
+    /// An internal step, with the aerodynamics if they are on.
+    fn any_internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
+        match self.aero {
+            Some(_) => self.internal_step_aero(dt, decay, t_end),
+            None => self.internal_step(dt, decay, t_end),
+        }
+    }
+
+    /// [`Plant::internal_step`] with the aerodynamics: each stage works the rotors out at its
+    /// speeds, state and airspeeds.
+    #[inline(never)]
+    fn internal_step_aero(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
+        let Some(model) = &self.aero else { return self.internal_step(dt, decay, t_end) };
+        let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
+        // Ideal motors turn at the command throughout: one speed set, one load of each kind.
+        let (speeds, loads, aero_loads) = if self.motors.time_constant > 0.0 {
+            let w0 = self.dynamic.rotor_speed;
+            let speeds = [w0, self.motors.advance(&w0, &target, decay.0), self.motors.advance(&w0, &target, decay.1)];
+            (speeds, speeds.map(|w| self.rotor_load(&w)), speeds.map(|w| model.load(&w)))
+        } else {
+            ([target; 3], [self.rotor_load(&target); 3], [model.load(&target); 3])
+        };
+        let wind = self.wind();
+        let next = self.body.rk4_step(
+            &self.dynamic.body,
+            dt,
+            #[inline(always)]
+            |s, stage| {
+                let k = match stage {
+                    Stage::Start => 0,
+                    Stage::Middle => 1,
+                    Stage::End => 2,
+                };
+                let r = s.rotation();
+                let b = self.aero_wrench(model, s, &r, &loads[k], &aero_loads[k], &wind);
+                Wrench { force: r * b.force + self.inputs.force_ext, torque: b.moment }
+            },
+        );
+        self.finish_step(next, speeds[2], dt, t_end)
+    }
+
+    /// Ends an internal step from the state `start` to `next` with rotor speeds `w_end`: checks
+    /// the new state, steps the turbulence and takes them, or leaves the plant as it was.
+    #[inline(always)]
+    fn finish_step(&mut self, next: BodyState, w_end: Vector4<f64>, dt: f64, t_end: f64) -> Result<(), StepError> {
+        let start = &self.dynamic.body;
         // Nothing is written before the new state is known to be finite, so a failed internal
         // step leaves the plant as it was.
         let failed = || StepError { time: t_end, message: "the plant state became non-finite".into() };
@@ -373,8 +467,8 @@ impl Plant {
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
         let dt = self.params.dt;
         // The usual step, one internal step up to rounding (so h is valid), needs neither the
-        // check of h nor `round` and `floor`.
-        if (h / dt - 1.0).abs() <= 1e-9 {
+        // check of h nor `round` and `floor`; with the aerodynamics on, the general path takes it.
+        if (h / dt - 1.0).abs() <= 1e-9 && self.aero.is_none() {
             return self.internal_step(dt, self.decay, self.dynamic.time + h);
         }
         self.step_in_parts(h)
@@ -411,21 +505,21 @@ impl Plant {
         // A single internal step undoes itself when it fails; several need a copy to go back to.
         if whole + u64::from(rest > 0.0) == 1 {
             return if whole == 1 {
-                self.internal_step(dt, self.decay, t_end)
+                self.any_internal_step(dt, self.decay, t_end)
             } else {
                 let decay = (self.motors.decay(0.5 * rest), self.motors.decay(rest));
-                self.internal_step(rest, decay, t_end)
+                self.any_internal_step(rest, decay, t_end)
             };
         }
         let backup = self.dynamic.clone();
         let result = (|| {
             for k in 1..=whole {
                 let t = if k == whole && rest == 0.0 { t_end } else { t0 + k as f64 * dt };
-                self.internal_step(dt, self.decay, t)?;
+                self.any_internal_step(dt, self.decay, t)?;
             }
             if rest > 0.0 {
                 let decay = (self.motors.decay(0.5 * rest), self.motors.decay(rest));
-                self.internal_step(rest, decay, t_end)?;
+                self.any_internal_step(rest, decay, t_end)?;
             }
             Ok(())
         })();
@@ -442,6 +536,21 @@ impl Plant {
         let rotor_speed = self.rotor_speed();
         let rotor_thrust = rotor_speed.component_mul(&rotor_speed) * self.params.vehicle.c_t;
         let wind = self.wind();
+        let wrench = match &self.aero {
+            Some(model) => {
+                self.aero_wrench(model, s, &r, &self.rotor_load(&rotor_speed), &model.load(&rotor_speed), &wind)
+            }
+            None => {
+                // The mixer on the thrusts at hand; the rotor momentum only when there is one.
+                let ft = self.mixer * rotor_thrust;
+                let p = &self.params;
+                let mut moment = Vector3::new(ft[1], ft[2], ft[3]) + p.torque_dist + self.inputs.torque_ext;
+                if p.rotor_inertia > 0.0 {
+                    moment += self.rotor_load(&rotor_speed).gyroscopic(&s.omega);
+                }
+                BodyWrench { force: Vector3::new(0.0, 0.0, -ft[0]) + self.drag_body(s, &r, &wind), moment }
+            }
+        };
         PlantOutputs {
             x: s.x,
             v: s.v,
@@ -454,6 +563,8 @@ impl Plant {
             thrust: rotor_thrust.sum(),
             wind,
             wind_force: self.drag_body(s, &r, &wind),
+            force_body: wrench.force + r.transpose() * self.inputs.force_ext,
+            moment_body: wrench.moment,
             measured: self.dynamic.sensors.measurement(),
         }
     }
