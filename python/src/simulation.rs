@@ -134,6 +134,13 @@ impl Inner {
         self.execution.as_mut().ok_or_else(|| PyRuntimeError::new_err("the simulation is finished"))
     }
 
+    /// Saved state `index` and the run it goes back into.
+    fn state(&mut self, index: usize) -> PyResult<(&SystemState, &mut Execution)> {
+        let state = self.states.get(index).and_then(Option::as_ref).ok_or_else(|| released(index))?;
+        let execution = self.execution.as_mut().ok_or_else(|| PyRuntimeError::new_err("the simulation is finished"))?;
+        Ok((state, execution))
+    }
+
     fn variable(&mut self, py: Python<'_>, path: &str) -> PyResult<VariableRef> {
         if let Some(v) = self.variables.get(path) {
             return Ok(v.clone());
@@ -317,23 +324,20 @@ impl NativeSimulation {
     fn restore_state(&self, py: Python<'_>, index: usize) -> PyResult<f64> {
         let mut held = self.hold(py, "restoring a state")?;
         let inner = &mut *held;
-        let state = inner.states.get(index).and_then(Option::as_ref).ok_or_else(|| released(index))?;
-        let execution =
-            inner.execution.as_mut().ok_or_else(|| PyRuntimeError::new_err("the simulation is finished"))?;
+        let (state, execution) = inner.state(index)?;
         let (restored, caught) = catching(|| py.detach(|| execution.restore_state(state)));
         restored.map_err(|e| unit_failure(py, &e, caught))?;
-        inner.rows.truncate(state.rows());
-        self.set_time(state.time());
-        Ok(state.time())
+        let (time, rows) = (state.time(), state.rows());
+        inner.rows.truncate(rows);
+        self.set_time(time);
+        Ok(time)
     }
 
     /// The bytes of saved state `index`, for `restore_bytes` of a run of the same system.
     fn state_bytes(&self, py: Python<'_>, index: usize) -> PyResult<Py<pyo3::types::PyBytes>> {
         let mut held = self.hold(py, "serializing a state")?;
         let inner = &mut *held;
-        let state = inner.states.get(index).and_then(Option::as_ref).ok_or_else(|| released(index))?;
-        let execution =
-            inner.execution.as_mut().ok_or_else(|| PyRuntimeError::new_err("the simulation is finished"))?;
+        let (state, execution) = inner.state(index)?;
         let (bytes, caught) = catching(|| py.detach(|| execution.state_to_bytes(state)));
         let bytes = bytes.map_err(|e| unit_failure(py, &e, caught))?;
         Ok(pyo3::types::PyBytes::new(py, &bytes).unbind())
