@@ -9,6 +9,7 @@
 pub mod analytic;
 pub mod filtered;
 pub mod linear;
+pub mod minsnap;
 pub mod smooth;
 pub mod waypoints;
 
@@ -18,6 +19,7 @@ use serde::{Deserialize, Serialize};
 pub use analytic::{Circle, Helix, Hover, Lissajous};
 pub use filtered::FilteredTrajectory;
 pub use linear::LinearTrajectory;
+pub use minsnap::{MinSnapError, MinSnapTrajectory, SegmentTimes};
 pub use smooth::SmoothTrajectory;
 pub use waypoints::{Waypoint, WaypointError, Waypoints};
 
@@ -110,6 +112,8 @@ pub enum Trajectory {
     Filtered(FilteredTrajectory),
     /// C⁴ piecewise 9th-order polynomials through the waypoints.
     Smooth(SmoothTrajectory),
+    /// Minimum-snap 7th-order polynomials through the waypoints, rest to rest.
+    MinSnap(MinSnapTrajectory),
     /// Standing still.
     Hover(Hover),
     /// A horizontal circle.
@@ -122,7 +126,8 @@ pub enum Trajectory {
 
 impl Trajectory {
     /// The names the `trajectory` parameter accepts.
-    pub const NAMES: [&'static str; 7] = ["linear", "filtered", "smooth", "hover", "circle", "helix", "lissajous"];
+    pub const NAMES: [&'static str; 8] =
+        ["linear", "filtered", "smooth", "minsnap", "hover", "circle", "helix", "lissajous"];
 
     /// Desired flat outputs at time `t`, s.
     pub fn at(&self, t: f64) -> FlatOutput {
@@ -130,6 +135,7 @@ impl Trajectory {
             Trajectory::Linear(tr) => tr.at(t),
             Trajectory::Filtered(tr) => tr.at(t),
             Trajectory::Smooth(tr) => tr.at(t),
+            Trajectory::MinSnap(tr) => tr.at(t),
             Trajectory::Hover(tr) => tr.at(t),
             Trajectory::Circle(tr) => tr.at(t),
             Trajectory::Helix(tr) => tr.at(t),
