@@ -8,8 +8,8 @@ use quadfmi_fmi_export::block::copy_values;
 use quadfmi_fmi_export::{BlockLayout, InstanceContext, Model, ModelError, ModelInfo, ModelResult, Variable};
 use quadfmi_quadrotor::reference::waypoints::TABLE_5_1_ROWS;
 use quadfmi_quadrotor::reference::{
-    Circle, FilteredTrajectory, FlatOutput, Helix, Hover, LinearTrajectory, Lissajous, SmoothTrajectory, Trajectory,
-    Waypoints,
+    Circle, FilteredTrajectory, FlatOutput, Helix, Hover, LinearTrajectory, Lissajous, MinSnapTrajectory, SegmentTimes,
+    SmoothTrajectory, Trajectory, Waypoints,
 };
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -34,6 +34,8 @@ pub struct ReferenceFmu {
     waypoints_file: String,
     accel_max: f64,
     yaw_accel_max: f64,
+    allocate_times: bool,
+    v_max: f64,
     position: Vector3<f64>,
     radius: f64,
     angular_rate: f64,
@@ -115,6 +117,19 @@ impl ReferenceFmu {
             }
             "filtered" => Trajectory::Filtered(FilteredTrajectory::new(&self.waypoint_table()?)),
             "smooth" => Trajectory::Smooth(SmoothTrajectory::new(&self.waypoint_table()?)),
+            "minsnap" => {
+                let times = if self.allocate_times {
+                    positive("v_max", self.v_max)?;
+                    SegmentTimes::MaxSpeed(self.v_max)
+                } else {
+                    SegmentTimes::Table
+                };
+                let table = if self.waypoints_file.is_empty() { "waypoints" } else { "waypoints_file" };
+                Trajectory::MinSnap(MinSnapTrajectory::new(&self.waypoint_table()?, times).map_err(|e| {
+                    let culprit = if e.culprit == "waypoints" { table } else { e.culprit };
+                    ModelError::error(format!("parameter '{culprit}': minsnap: {}", e.message))
+                })?)
+            }
             "hover" => Trajectory::Hover(Hover { position: self.position, yaw: self.yaw }),
             "circle" => {
                 if self.radius.is_nan() || self.radius < 0.0 {
@@ -200,6 +215,8 @@ impl Model for ReferenceFmu {
             waypoints_file: String::new(),
             accel_max: 2.0,
             yaw_accel_max: 2.0,
+            allocate_times: false,
+            v_max: 2.0,
             position: Vector3::zeros(),
             radius: 1.0,
             angular_rate: 0.5,
@@ -224,6 +241,7 @@ impl Model for ReferenceFmu {
         Ok(match var {
             Var::AccelMax => self.accel_max,
             Var::YawAccelMax => self.yaw_accel_max,
+            Var::VMax => self.v_max,
             Var::Position => self.position[k],
             Var::Radius => self.radius,
             Var::AngularRate => self.angular_rate,
@@ -286,6 +304,9 @@ impl Model for ReferenceFmu {
             Var::YawAccelMax if value.is_nan() || value <= 0.0 => {
                 return Err(ModelError::invalid_parameter("yaw_accel_max", value, "must be > 0"))
             }
+            Var::VMax if value.is_nan() || value <= 0.0 => {
+                return Err(ModelError::invalid_parameter("v_max", value, "must be > 0"))
+            }
             Var::Radius if value.is_nan() || value < 0.0 => {
                 return Err(ModelError::invalid_parameter("radius", value, "must be >= 0"))
             }
@@ -294,6 +315,7 @@ impl Model for ReferenceFmu {
         match var {
             Var::AccelMax => self.accel_max = value,
             Var::YawAccelMax => self.yaw_accel_max = value,
+            Var::VMax => self.v_max = value,
             Var::Position => self.position[k] = value,
             Var::Radius => self.radius = value,
             Var::AngularRate => self.angular_rate = value,
@@ -304,6 +326,22 @@ impl Model for ReferenceFmu {
             Var::Yaw => self.yaw = value,
             Var::YawRate => self.yaw_rate = value,
             other => return Err(ModelError::error(format!("{other:?} cannot be set as Float64"))),
+        }
+        self.invalidate();
+        Ok(())
+    }
+
+    fn get_bool(&mut self, var: Var, _i: usize) -> ModelResult<bool> {
+        match var {
+            Var::AllocateTimes => Ok(self.allocate_times),
+            other => Err(ModelError::error(format!("{other:?} is not a Boolean variable"))),
+        }
+    }
+
+    fn set_bool(&mut self, var: Var, _i: usize, value: bool) -> ModelResult<()> {
+        match var {
+            Var::AllocateTimes => self.allocate_times = value,
+            other => return Err(ModelError::error(format!("{other:?} is not a Boolean variable"))),
         }
         self.invalidate();
         Ok(())
@@ -496,6 +534,43 @@ mod tests {
         let mut fmu = ReferenceFmu::new(&InstanceContext::default()).unwrap();
         fmu.set_string(Var::Trajectory, 0, "spiral").unwrap();
         assert!(fmu.get_f64(Var::Xd, 0).is_err());
+    }
+
+    #[test]
+    fn minsnap_takes_the_table_or_allocates_times_from_v_max() {
+        let table = "0,0,0,0,0; 2,1,1,-1,0.5; 4,2,0,-1,0";
+        let waypoints = Waypoints::parse_csv(table).unwrap();
+        let mut fmu = ReferenceFmu::new(&InstanceContext::default()).unwrap();
+        fmu.set_string(Var::Trajectory, 0, "minsnap").unwrap();
+        fmu.set_string(Var::Waypoints, 0, table).unwrap();
+        fmu.exit_initialization().unwrap();
+        fmu.do_step(0.0, 1.3).unwrap();
+        let path = MinSnapTrajectory::new(&waypoints, SegmentTimes::Table).unwrap();
+        assert_eq!(vector(&mut fmu, Var::Sd), path.at(1.3).s);
+        fmu.do_step(1.3, 0.7).unwrap();
+        assert!((vector(&mut fmu, Var::Xd) - Vector3::new(1.0, 1.0, -1.0)).norm() < 1e-12);
+        fmu.set_bool(Var::AllocateTimes, 0, true).unwrap();
+        fmu.set_f64(Var::VMax, 0, 1.5).unwrap();
+        let fast = MinSnapTrajectory::new(&waypoints, SegmentTimes::MaxSpeed(1.5)).unwrap();
+        assert!((fast.peak(1) - 1.5).abs() < 1e-9);
+        assert_eq!(vector(&mut fmu, Var::Vd), fast.at(2.0).v);
+        assert!(fmu.get_bool(Var::AllocateTimes, 0).unwrap());
+    }
+
+    #[test]
+    fn minsnap_refuses_bad_input_by_name() {
+        let mut fmu = ReferenceFmu::new(&InstanceContext::default()).unwrap();
+        assert_eq!(fmu.set_f64(Var::VMax, 0, 0.0).unwrap_err().message, "parameter 'v_max' = 0: must be > 0");
+        assert_eq!(fmu.set_f64(Var::VMax, 0, f64::NAN).unwrap_err().message, "parameter 'v_max' = NaN: must be > 0");
+        fmu.set_string(Var::Trajectory, 0, "minsnap").unwrap();
+        fmu.set_string(Var::Waypoints, 0, "0,1,2,3,0").unwrap();
+        let e = fmu.exit_initialization().unwrap_err().message;
+        assert_eq!(e, "parameter 'waypoints': minsnap: a minimum-snap path needs at least 2 waypoints, found 1");
+        fmu.set_string(Var::Waypoints, 0, "0,1,2,3,0; 1,1,2,3,1").unwrap();
+        fmu.exit_initialization().unwrap();
+        fmu.set_bool(Var::AllocateTimes, 0, true).unwrap();
+        let e = fmu.exit_initialization().unwrap_err().message;
+        assert!(e.starts_with("parameter 'waypoints': minsnap: waypoints 1 and 2 are at the same place"), "{e}");
     }
 
     #[test]

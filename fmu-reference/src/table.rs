@@ -51,6 +51,10 @@ pub enum Var {
     D2b1d,
     /// Desired yaw.
     Yawd,
+    /// Whether `minsnap` allocates its segment times from `v_max`.
+    AllocateTimes,
+    /// Largest speed of `minsnap` when it allocates its times.
+    VMax,
 }
 
 const fn param(id: Var, name: &'static str) -> Variable<Var> {
@@ -68,7 +72,7 @@ const fn output(id: Var, name: &'static str) -> Variable<Var> {
 /// The table, in modelDescription order.
 pub static VARIABLES: &[Variable<Var>] = &[
     text(Var::Trajectory, "trajectory")
-        .describe("linear | filtered | smooth (through the waypoints) | hover | circle | helix | lissajous"),
+        .describe("linear | filtered | smooth | minsnap (through the waypoints) | hover | circle | helix | lissajous"),
     text(Var::Waypoints, "waypoints")
         .describe("waypoint table: rows 't, x, y, z, psi' (s, m, m, m, rad; z down) separated by newlines or ';'"),
     text(Var::WaypointsFile, "waypoints_file")
@@ -104,4 +108,11 @@ pub static VARIABLES: &[Variable<Var>] = &[
     output(Var::Db1d, "db1d").describe("derivative of b1d").unit("1/s").shape(&[3]),
     output(Var::D2b1d, "d2b1d").describe("second derivative of b1d").unit("1/s2").shape(&[3]),
     output(Var::Yawd, "yawd").describe("desired yaw").unit("rad").display("deg"),
+    // Added after the outputs so that the value references of the others stay.
+    Variable::of_type(Var::AllocateTimes, "allocate_times", VarType::Boolean, Causality::Parameter)
+        .describe("minsnap: replace the table's times after the first by durations proportional to the distances between waypoints, scaled so that the largest speed is v_max"),
+    param(Var::VMax, "v_max")
+        .describe("minsnap with allocate_times: largest speed along the path")
+        .unit("m/s")
+        .min(0.0),
 ];

@@ -93,7 +93,7 @@
     <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
       <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="trajectory" valueReference="1" description="linear | filtered | smooth (through the waypoints) | hover | circle | helix | lissajous" causality="parameter" variability="fixed">
+    <ScalarVariable name="trajectory" valueReference="1" description="linear | filtered | smooth | minsnap (through the waypoints) | hover | circle | helix | lissajous" causality="parameter" variability="fixed">
       <String start="linear"/>
     </ScalarVariable>
     <ScalarVariable name="waypoints" valueReference="2" description="waypoint table: rows &apos;t, x, y, z, psi&apos; (s, m, m, m, rad; z down) separated by newlines or &apos;;&apos;" causality="parameter" variability="fixed">
@@ -233,6 +233,12 @@
     </ScalarVariable>
     <ScalarVariable name="yawd" valueReference="47" description="desired yaw" causality="output" variability="continuous">
       <Real declaredType="Angle.deg" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="allocate_times" valueReference="48" description="minsnap: replace the table&apos;s times after the first by durations proportional to the distances between waypoints, scaled so that the largest speed is v_max" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_max" valueReference="49" description="minsnap with allocate_times: largest speed along the path" causality="parameter" variability="fixed">
+      <Real declaredType="Velocity" unit="m/s" min="0.0" start="2.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -67,7 +67,7 @@
   <DefaultExperiment startTime="0.0" stopTime="30.0" stepSize="0.02"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
-    <String name="trajectory" valueReference="1" description="linear | filtered | smooth (through the waypoints) | hover | circle | helix | lissajous" causality="parameter" variability="fixed">
+    <String name="trajectory" valueReference="1" description="linear | filtered | smooth | minsnap (through the waypoints) | hover | circle | helix | lissajous" causality="parameter" variability="fixed">
       <Start value="linear"/>
     </String>
     <String name="waypoints" valueReference="2" description="waypoint table: rows &apos;t, x, y, z, psi&apos; (s, m, m, m, rad; z down) separated by newlines or &apos;;&apos;" causality="parameter" variability="fixed">
@@ -120,6 +120,8 @@
       <Dimension start="3"/>
     </Float64>
     <Float64 name="yawd" valueReference="23" description="desired yaw" causality="output" variability="continuous" declaredType="Angle.deg"/>
+    <Boolean name="allocate_times" valueReference="24" description="minsnap: replace the table&apos;s times after the first by durations proportional to the distances between waypoints, scaled so that the largest speed is v_max" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="v_max" valueReference="25" description="minsnap with allocate_times: largest speed along the path" causality="parameter" variability="fixed" declaredType="Velocity" min="0.0" start="2.0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="15" dependencies=""/>

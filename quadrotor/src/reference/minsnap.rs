@@ -138,7 +138,7 @@ impl MinSnapTrajectory {
                 let mut knots = vec![points[0].t];
                 for (i, pair) in points.windows(2).enumerate() {
                     let distance = (pair[1].x - pair[0].x).norm();
-                    if !(distance > 0.0) {
+                    if distance == 0.0 {
                         return Err(refuse(
                             "waypoints",
                             format!(
@@ -492,7 +492,10 @@ mod tests {
             for c in 0..4 {
                 for m in 1..=3 {
                     assert!(tr.derivative(c, m, t).abs() < 1e-9, "t = {t} channel {c} order {m}");
-                    assert!(on_segment(&tr, c, if t == first { 0 } else { 3 }, m, if t == first { 0.0 } else { 1.0 }).abs() < 1e-9);
+                    assert!(
+                        on_segment(&tr, c, if t == first { 0 } else { 3 }, m, if t == first { 0.0 } else { 1.0 }).abs()
+                            < 1e-9
+                    );
                 }
             }
         }
@@ -543,7 +546,8 @@ mod tests {
         let mut rows: Vec<(Vec<f64>, f64)> = Vec::new();
         let row = |i: usize, m: usize, tau: f64, sign: f64, r: &mut Vec<f64>| {
             for k in 0..N {
-                r[N * i + k] += sign * falling(k, m) * tau.powi((k as i32 - m as i32).max(0)) / duration(i).powi(m as i32);
+                r[N * i + k] +=
+                    sign * falling(k, m) * tau.powi((k as i32 - m as i32).max(0)) / duration(i).powi(m as i32);
             }
         };
         for i in 0..segments {
@@ -633,7 +637,13 @@ mod tests {
             let h = (w[1] - w[0]) / n as f64;
             for k in 0..=n {
                 let t = (w[0] + k as f64 * h).min(w[1] - 1e-15 * w[1].abs().max(1.0));
-                let weight = if k == 0 || k == n { 1.0 } else if k % 2 == 1 { 4.0 } else { 2.0 };
+                let weight = if k == 0 || k == n {
+                    1.0
+                } else if k % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
                 let s = Vector3::from_fn(|c, _| tr.derivative(c, 4, t));
                 integral += weight * h / 3.0 * s.norm_squared();
             }
@@ -669,8 +679,13 @@ mod tests {
     fn uneven_durations_keep_the_joins_continuous() {
         // Short hops between long legs, 20 times as long, far from the origin.
         let times = [0.0, 0.5, 10.0, 10.5, 20.0];
-        let values =
-            [[100.0; 4], [100.2, 100.0, 100.0, 100.0], [105.0, 101.0, 98.0, 101.0], [105.3, 101.0, 98.0, 101.0], [100.0; 4]];
+        let values = [
+            [100.0; 4],
+            [100.2, 100.0, 100.0, 100.0],
+            [105.0, 101.0, 98.0, 101.0],
+            [105.3, 101.0, 98.0, 101.0],
+            [100.0; 4],
+        ];
         let tr = MinSnapTrajectory::through(&times, &values).unwrap();
         for i in 1..4 {
             for c in 0..4 {
