@@ -13,6 +13,7 @@ pub mod attitude_command;
 pub mod attitude_error;
 pub mod cascade;
 pub mod command_filter;
+pub mod flat_thrusts;
 pub mod geometric;
 pub mod pid;
 pub mod position_limits;
@@ -32,6 +33,7 @@ use serde::{Deserialize, Serialize};
 
 pub use allocation::{allocate, Allocation};
 pub use cascade::{CascadeOutput, CascadeParameters, PidCascade};
+pub use flat_thrusts::flat_thrusts;
 pub use geometric::{GeometricController, GeometricOutput, GeometricParameters};
 pub use sampled::{DiscreteController, SampleClock, Sampled};
 pub use signals::{InputSignal, VehicleParameter};
