@@ -225,31 +225,26 @@ impl MinSnapTrajectory {
     }
 
     /// The `order`-th time derivative (0 to 7) of channel `c` (0, 1, 2 = x, y, z; 3 = yaw) at
-    /// `t`; the segment starting at a knot is used at the knot, and the trajectory stands still
-    /// outside the knots.
+    /// `t`. Right-continuous, as [`MinSnapTrajectory::at`]: the segment starting at a knot is
+    /// used at the knot, and from the last knot on the trajectory stands still.
     pub fn derivative(&self, c: usize, order: usize, t: f64) -> f64 {
         let n = self.times.len();
-        let channel = &self.channels[c];
-        let (i, tau) = if t < self.times[0] {
-            (0, 0.0)
-        } else if t >= self.times[n - 1] {
-            (n - 2, 1.0)
-        } else {
-            let i = segment_index(&self.times, t);
-            (i, (t - self.times[i]) / (self.times[i + 1] - self.times[i]))
-        };
-        let outside = t < self.times[0] || t > self.times[n - 1];
-        if outside && order > 0 {
-            return 0.0;
+        if t < self.times[0] || t >= self.times[n - 1] {
+            let end = usize::from(t >= self.times[0]);
+            return if order == 0 { self.ends[end][c] } else { 0.0 };
         }
-        evaluate(&channel[i], order, tau) / (self.times[i + 1] - self.times[i]).powi(order as i32)
+        let i = segment_index(&self.times, t);
+        let duration = self.times[i + 1] - self.times[i];
+        evaluate(&self.channels[c][i], order, (t - self.times[i]) / duration) / duration.powi(order as i32)
     }
 
-    /// Position and first four derivatives of channel `c` at `t`.
+    /// Position and first four derivatives of channel `c` at `t`: standing still before the
+    /// first knot and from the last one on (the snap jumps there: the optimum's snap at the
+    /// ends is not zero).
     fn jet(&self, c: usize, t: f64) -> Jet {
         let n = self.times.len();
-        if t <= self.times[0] || t >= self.times[n - 1] {
-            let end = usize::from(t > self.times[0]);
+        if t < self.times[0] || t >= self.times[n - 1] {
+            let end = usize::from(t >= self.times[0]);
             return [self.ends[end][c], 0.0, 0.0, 0.0, 0.0];
         }
         let i = segment_index(&self.times, t);
@@ -499,6 +494,11 @@ mod tests {
                 }
             }
         }
+        // The snap of the optimum is not zero at the ends: the path starts with it at the first
+        // knot and drops it at the last, from where it stands still.
+        assert!(tr.at(first).s.norm() > 1.0 && on_segment(&tr, 0, 3, 4, 1.0).abs() > 1.0);
+        assert!((tr.at(first).s - Vector3::from_fn(|c, _| on_segment(&tr, c, 0, 4, 0.0))).norm() < 1e-12);
+        assert_eq!(tr.at(last).s, Vector3::zeros());
         // Standing still outside the knots, at the end waypoints.
         assert_eq!(tr.at(-1.0).x, Vector3::zeros());
         assert_eq!(tr.at(9.0).x, Vector3::new(0.0, 0.0, -2.0));
