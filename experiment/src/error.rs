@@ -49,6 +49,13 @@ pub enum ExperimentError {
         /// The model's message.
         message: String,
     },
+    /// The reference path a system file describes cannot be computed.
+    Reference {
+        /// The system file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
     /// Drawing a figure failed.
     Figure {
         /// The figure file.
@@ -78,6 +85,7 @@ impl fmt::Display for ExperimentError {
             ExperimentError::Io { path, source } => write!(f, "{}: {source}", path.display()),
             ExperimentError::Sweep { message } => write!(f, "sweep: {message}"),
             ExperimentError::Native { run, message } => write!(f, "native run '{run}': {message}"),
+            ExperimentError::Reference { path, message } => write!(f, "{}: reference path: {message}", path.display()),
             ExperimentError::Figure { path, message } => write!(f, "figure {}: {message}", path.display()),
         }
     }

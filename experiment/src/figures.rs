@@ -163,6 +163,34 @@ fn path_figure(path: &Path, f: &Flight) -> Result<()> {
     root.present().map_err(err)
 }
 
+/// The tracking figures of a flight along a planned path, `<run>_path.svg` and
+/// `<run>_error.svg` (the three axes' errors and the error's norm): (title, file) pairs.
+pub fn write_tracking_figures(dir: &Path, run: &str, flight: &Flight) -> Result<Vec<(&'static str, PathBuf)>> {
+    let file = dir.join(format!("{run}_path.svg"));
+    path_figure(&file, flight)?;
+    let mut out = vec![("3D path and projections", file)];
+    let file = dir.join(format!("{run}_error.svg"));
+    let e = flight.errors();
+    let norm: Vec<f64> = (0..flight.t.len()).map(|k| (0..3).map(|i| e[i][k].powi(2)).sum::<f64>().sqrt()).collect();
+    let mut curves: Vec<Panel> = ["x", "y", "z"]
+        .iter()
+        .zip(e)
+        .map(|(axis, values)| Panel {
+            title: format!("{axis} - {axis}d"),
+            unit: "m",
+            curves: vec![Curve { label: "error", values, color: FLOWN }],
+        })
+        .collect();
+    curves.push(Panel {
+        title: "position error |x - xd|".into(),
+        unit: "m",
+        curves: vec![Curve { label: "|e|", values: norm, color: FLOWN }],
+    });
+    panels(&file, &flight.t, (2, 2), &curves)?;
+    out.push(("Tracking error", file));
+    Ok(out)
+}
+
 /// Writes the run's figures into `dir` as `<run>_<figure>.svg` and returns (title, file) pairs
 /// in report order.
 pub fn write_figures(dir: &Path, run: &str, flight: &Flight) -> Result<Vec<(&'static str, PathBuf)>> {

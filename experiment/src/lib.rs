@@ -14,12 +14,15 @@
 //!   [`report_page`]: its `index.html`, Table 5.2 and each run's 3D replay and plots;
 //! - [`reproduction`]: the four runs and their shape checks;
 //! - [`sweep`] and [`stats`]: the robustness sweep; [`questions`]: the open questions;
-//! - [`recovery`]: recovery from large attitude errors (native closed loop).
+//! - [`recovery`]: recovery from large attitude errors (native closed loop);
+//! - [`minsnap`]: the minimum-snap flights, what their paths ask of the rotors and how they
+//!   are tracked.
 #![deny(missing_docs)]
 
 pub mod error;
 pub mod figures;
 pub mod flight;
+pub mod minsnap;
 pub mod questions;
 pub mod recovery;
 pub mod report;

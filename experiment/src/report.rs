@@ -1,7 +1,8 @@
 //! The report folder: `README.md` (the template `report-template.md` filled in, with the
 //! analysis notes of `analysis.md`), `table52.md` and `table52.csv`, one CSV of signals and
 //! the SVG figures per run, and optionally the answers to the open questions with the notes of
-//! `questions-notes.md`; the recovery runs' table, figure and signals of the two flips; beside
+//! `questions-notes.md`; the recovery runs' table, figure and signals of the two flips; the
+//! minimum-snap flights' table and tracking figures; beside
 //! them `index.html`, the table and each run's 3D replay and plots, the recovery runs (table,
 //! figure, each flip as a flight) and the open questions' tables, in one page that opens offline.
 
@@ -10,6 +11,7 @@ use std::path::{Path, PathBuf};
 use crate::error::{ExperimentError, Result};
 use crate::figures::write_figures;
 use crate::flight::Flight;
+use crate::minsnap::PathFlight;
 use crate::questions::{self, Answer};
 use crate::reproduction::{shape, thesis_style_tv, Reproduction};
 use crate::thesis::thesis_row;
@@ -106,9 +108,11 @@ fn tv_table(rep: &Reproduction, duration: f64) -> String {
 }
 
 /// Writes the report into `dir` (created if needed) and returns the path of its README.md.
+/// `paths` are the minimum-snap flights ([`crate::minsnap::fly_paths`]).
 pub fn write_report(
     dir: &Path,
     rep: &Reproduction,
+    paths: &[PathFlight],
     context: &ReportContext,
     answers: Option<&[Answer]>,
 ) -> Result<PathBuf> {
@@ -172,6 +176,7 @@ pub fn write_report(
         recovery.markdown,
         recovery_files.join(", ")
     );
+    let minsnap = crate::minsnap::report_section(dir, paths, SIGNAL_STRIDE)?;
     let readme = fill(
         TEMPLATE,
         &[
@@ -187,6 +192,7 @@ pub fn write_report(
             ("analysis", ANALYSIS.trim().to_string()),
             ("questions", questions_text),
             ("recovery", recovery_markdown),
+            ("minsnap", minsnap),
             ("figures", figures),
         ],
     );
@@ -233,6 +239,7 @@ mod tests {
             "analysis",
             "questions",
             "recovery",
+            "minsnap",
             "figures",
         ];
         let values: Vec<(&str, String)> = keys.iter().map(|k| (*k, format!("<{k}>"))).collect();

@@ -67,12 +67,17 @@ impl Setup {
     /// Reads a scenario, points its FMUs at this setup's folder and version, checks that each
     /// FMU exists and loads the system.
     pub fn load(&self, scenario: &Scenario) -> Result<System> {
-        let path = self.scenario_path(scenario);
+        self.load_named(scenario.name)
+    }
+
+    /// [`Setup::load`] for the system file `<name>.toml` of the scenarios folder.
+    pub fn load_named(&self, name: &str) -> Result<System> {
+        let path = self.scenarios.join(format!("{name}.toml"));
         if !path.is_file() {
             return Err(ExperimentError::Missing {
                 what: "scenario",
                 path,
-                hint: "the scenarios folder must hold the four system files of Table 5.2",
+                hint: "the scenarios folder must hold the system files of the report's runs",
             });
         }
         let text = std::fs::read_to_string(&path).map_err(|e| ExperimentError::io(&path, e))?;
@@ -80,8 +85,7 @@ impl Setup {
         if let Some(missing) = fmus.into_iter().find(|f| !f.is_file()) {
             return Err(ExperimentError::Missing { what: "FMU", path: missing, hint: PACK_HINT });
         }
-        System::parse(&path, text)
-            .map_err(|source| ExperimentError::Simulation { run: scenario.name.to_string(), source })
+        System::parse(&path, text).map_err(|source| ExperimentError::Simulation { run: name.to_string(), source })
     }
 }
 

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use quadfmi_experiment::minsnap::fly_paths;
 use quadfmi_experiment::report::{write_report, ReportContext};
 use quadfmi_experiment::reproduction::{load_all, reproduce};
 use quadfmi_experiment::setup::Setup;
@@ -40,7 +41,8 @@ pub fn thesis(
                 let ran = reproduction.runs.first().and_then(|(_, f, _)| f.t.last().copied()).unwrap_or(0.0);
                 let command = format!("quadfmi.thesis(duration={duration:?}, fmi={})", fmi.major());
                 let context = ReportContext { command, fmi: fmi.to_string(), duration: ran };
-                write_report(folder, &reproduction, &context, None)?;
+                let paths = fly_paths(&setup, duration)?;
+                write_report(folder, &reproduction, &paths, &context, None)?;
             }
             Ok(reproduction)
         })

@@ -63,8 +63,8 @@ def test_report_links_resolve(reports):
     links = re.findall(r"\]\(([^)]+)\)", readme)
     svgs = [l for l in links if l.endswith(".svg")]
     # Seven figures for each of the eight runs (the four thesis runs, four with an augmentation),
-    # and the flip recovery.
-    assert len(set(svgs)) == 8 * 7 + 1
+    # the flip recovery, and the path and tracking error of the minimum-snap flight.
+    assert len(set(svgs)) == 8 * 7 + 1 + 2
     for link in set(links):
         assert (out / link).is_file(), link
     for svg in set(svgs):

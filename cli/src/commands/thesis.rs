@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
+use quadfmi_experiment::minsnap::fly_paths;
 use quadfmi_experiment::questions;
 use quadfmi_experiment::report::{write_report, ReportContext};
 use quadfmi_experiment::reproduction::{load_all, reproduce, shape};
@@ -57,7 +58,8 @@ pub fn run(args: &Args) -> CommandResult {
         .map(|a| if a.contains(' ') { format!("'{a}'") } else { a })
         .collect();
     let context = ReportContext { command: words.join(" "), fmi: args.scenario.fmi.to_string(), duration };
-    let readme = write_report(&args.out, &rep, &context, answers.as_deref())?;
+    let paths = fly_paths(&setup, args.scenario.duration)?;
+    let readme = write_report(&args.out, &rep, &paths, &context, answers.as_deref())?;
     if !args.quiet {
         let rows: Vec<_> = rep.runs.iter().map(|(s, _, r)| (*s, *r)).collect();
         println!("\nShape of the results:");
