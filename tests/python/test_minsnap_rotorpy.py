@@ -14,12 +14,16 @@ above the path's speeds, so that no inequality is active, and passes RotorPy's o
 (distance / v_avg) to our FMU as the waypoints' times. RotorPy's frame has z up: positions are
 given to it as (x, -y, -z) and yaw as -yaw, and its outputs converted back.
 
-Tolerances: cvxopt stops at its default gap tolerances (abstol 1e-7, reltol 1e-6 on the
-objective). For a feasible c, J(c) - J(c*) = (c - c*)' H (c - c*), so a cost within a relative
-1e-6 of the optimum leaves snap errors up to about sqrt(1e-6) = 1e-3 of the snap's RMS, and
-smaller ones for the lower derivatives, which are integrals of it with the ends pinned. The
-cost must agree to 1e-5 relative, each derivative to 1e-3 of its largest value along the path;
-the measured agreement (printed) is far better.
+Tolerances: cvxopt stops at its default tolerances (feastol 1e-7 on the residuals, abstol 1e-7
+and reltol 1e-6 on the gap). Read as a bound, the gap alone allows more: for a feasible c,
+J(c) - J(c*) = (c - c*)' H (c - c*), so a cost 1e-6 above the optimum leaves snap errors up to
+about sqrt(1e-6) = 1e-3 of the snap's RMS. But with no inequality near binding (slacks of about
+1e3, so multipliers of gap / slack, about 1e-10) cvxopt's Newton steps solve the equality-
+constrained optimality system itself, and we measure agreement to about 1e-10 of each
+quantity's largest value (printed with -s). The test asserts 1e-6 of each quantity's largest
+value and the cost to 1e-9 relative: four orders above the measured, so that another cvxopt
+build passes, while any difference of formulation (end conditions, continuity order, times,
+frame) gives differences of order one.
 """
 
 from __future__ import annotations
@@ -49,11 +53,11 @@ def scenario_reference(repo_root):
 class Reference:
     """The Reference FMU (FMI 3.0), stepped to increasing instants, its outputs read there."""
 
-    def __init__(self, dist, tmp_path, parameters):
+    def __init__(self, dist, unzipdir, parameters):
         path = dist / "Reference-fmi3.fmu"
         description = read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in description.modelVariables}
-        unzipped = extract(str(path), unzipdir=str(tmp_path / "reference"))
+        unzipped = extract(str(path), unzipdir=str(unzipdir))
         self.fmu = FMU3Slave(guid=description.guid, unzipDirectory=unzipped,
                              modelIdentifier=description.coSimulation.modelIdentifier, instanceName="ref")
         self.fmu.instantiate()
@@ -71,6 +75,7 @@ class Reference:
     def sample(self, times):
         out = {name: np.zeros((len(times), n)) for name, n in OUTPUTS.items()}
         for k, t in enumerate(times):
+            assert t >= self.now, "the FMU steps forward only"
             if t > self.now:
                 self.fmu.doStep(currentCommunicationPoint=self.now, communicationStepSize=t - self.now)
                 self.now = t
@@ -107,12 +112,15 @@ def test_minsnap_equals_rotorpy(dist, tmp_path, repo_root):
     knots = traj.t_keyframes
     assert len(knots) == len(points), "RotorPy dropped a waypoint closer than 0.1 m to the one before"
     table = "; ".join(",".join(repr(float(v)) for v in [t, *p, y]) for t, p, y in zip(knots, points, yaw))
-    ref = Reference(dist, tmp_path, {"trajectory": "minsnap", "waypoints": table})
+    parameters = {"trajectory": "minsnap", "waypoints": table}
+    ref = Reference(dist, tmp_path / "instants", parameters)
     # 1,000 instants from the start to just before the end, where ours stands still from then
     # on and RotorPy holds its last polynomial's value at the end (its snap there is not zero).
     times = np.linspace(0.0, knots[-1], 1000, endpoint=False)
     ours = ref.sample(times)
+    ref.close()
     nodes, weights = gauss_nodes(knots)
+    ref = Reference(dist, tmp_path / "nodes", parameters)
     snap_at_nodes = ref.sample(nodes)["sd"]
     ref.close()
 
@@ -136,14 +144,12 @@ def test_minsnap_equals_rotorpy(dist, tmp_path, repo_root):
         scale = np.max(np.linalg.norm(ours[ours_key], axis=1))
         worst = np.max(np.linalg.norm(ours[ours_key] - theirs[their_key], axis=1))
         print(f"{ours_key}: largest |ours - RotorPy| {worst:.3e} of a largest |{ours_key}| {scale:.3f}")
-        assert worst <= 1e-3 * max(scale, 1.0), ours_key
-    # The positions are pinned at the waypoints: they agree far better than the snap.
-    assert np.max(np.abs(ours["xd"] - theirs["x"])) < 1e-4
+        assert worst <= 1e-6 * scale, ours_key
     for order, name in enumerate(["yaw", "yaw rate", "yaw acceleration"]):
         scale = np.max(np.abs(our_yaw[:, order]))
         worst = np.max(np.abs(our_yaw[:, order] - their_yaw[:, order]))
         print(f"{name}: largest |ours - RotorPy| {worst:.3e} of a largest {scale:.3f}")
-        assert worst <= 1e-3 * max(scale, 1.0), name
+        assert worst <= 1e-6 * scale, name
 
     # The cost, ours by Gauss-Legendre on the FMU's snap (exact for the degree-6 integrand),
     # RotorPy's from its coefficients.
@@ -155,7 +161,7 @@ def test_minsnap_equals_rotorpy(dist, tmp_path, repo_root):
             their_cost += np.polyval(square, dt) - np.polyval(square, 0.0)
     print(f"cost: ours {our_cost:.9g}, RotorPy {their_cost:.9g} m^2/s^7, relative {our_cost / their_cost - 1:.2e}")
     # The optimum: RotorPy's interior point can only come down to it from above.
-    assert abs(our_cost / their_cost - 1) < 1e-5
+    assert abs(our_cost / their_cost - 1) < 1e-9
     assert our_cost <= their_cost * (1 + 1e-9)
 
 
@@ -163,7 +169,7 @@ def test_scenario_path_peaks_and_thrust(dist, tmp_path, repo_root):
     _, start = scenario_reference(repo_root)
     parameters = {"trajectory": start["trajectory"], "waypoints": start["waypoints"],
                   "allocate_times": start["allocate_times"], "v_max": start["v_max"]}
-    ref = Reference(dist, tmp_path, parameters)
+    ref = Reference(dist, tmp_path / "scenario", parameters)
     times = np.arange(0.0, 13.0, 1e-3)
     out = ref.sample(times)
     ref.close()
