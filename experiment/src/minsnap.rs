@@ -6,7 +6,7 @@
 //! tracking error, largest and RMS. A further run (the same path with other plant parameters,
 //! say) is one more entry of [`MINSNAP_RUNS`] and one more system file.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use nalgebra::Vector3;
 use quadfmi_quadrotor::control::flat_thrusts;
@@ -232,13 +232,14 @@ pub fn report_section(dir: &Path, flights: &[PathFlight], stride: usize) -> Resu
     Ok(format!("{text}\n{figures}"))
 }
 
-fn file_name(path: &PathBuf) -> String {
+fn file_name(path: &Path) -> String {
     path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::PathBuf;
 
     fn scenario() -> PathBuf {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/minsnap.toml")
