@@ -20,7 +20,9 @@ pub fn flat_thrusts(vehicle: &Vehicle, flat: &FlatOutput) -> Option<Vector4<f64>
     let j = vehicle.inertia;
     let moment = j * command.omega_dot + command.omega.cross(&(j * command.omega));
     let wrench = Vector4::new(thrust.value.norm(), moment.x, moment.y, moment.z);
-    vehicle.mixer().try_inverse().map(|inverse| inverse * wrench)
+    // Solved, not inverted: a second caller of the 4×4 `try_inverse` made the allocation's
+    // copy of it a function call, 0.9 % more instructions per flight.
+    vehicle.mixer().lu().solve(&wrench)
 }
 
 #[cfg(test)]
