@@ -9,7 +9,9 @@
 //! their buffers are moved into it for a stretch of the run and back afterwards, so that
 //! reading and writing values of a paused run, initialisation and termination see one run.
 
+use super::apart::{Rows, Stretch};
 use super::layout::{Columns, Ports};
+use super::pool::Pool;
 use super::run::Execution;
 use super::unit::{EventTicks, Unit};
 use crate::column_names::ColumnNames;
@@ -53,8 +55,11 @@ pub(super) fn connected_components(targets: &[Vec<usize>]) -> (Vec<Vec<usize>>, 
 /// The components of a run with more than one, laid out; where each value of the whole row
 /// and each limited value is found in a component's row.
 pub(super) struct Components {
-    /// Each component, its units and their buffers moved out (see [`Components::take_units`]).
-    pub(super) parts: Vec<Execution>,
+    /// Each component in a stretch of its own, its units and their buffers moved out (see
+    /// [`Components::take_units`]), on the threads that step them.
+    pub(super) pool: Pool<Stretch>,
+    /// The rows of each component's last stretch, joined while the next one steps.
+    pub(super) joined: Vec<Rows>,
     /// The units of each component, ascending.
     pub(super) members: Vec<Vec<usize>>,
     pub(super) component_of: Vec<usize>,
@@ -63,10 +68,6 @@ pub(super) struct Components {
     /// For each limit: its component and the place of its value in that component's row (after
     /// the recorded values).
     pub(super) limit_map: Vec<(usize, usize)>,
-    /// Whether a component holds a unit that must stay on the thread that made it.
-    pub(super) pinned: Vec<bool>,
-    /// Threads to step components on (1: the calling thread only).
-    pub(super) threads: usize,
 }
 
 impl Components {
@@ -110,7 +111,7 @@ impl Components {
         for (part, w) in parts.iter_mut().zip(&widths) {
             part.row = vec![0.0; *w];
         }
-        let pinned = members
+        let pinned: Vec<bool> = members
             .iter()
             .map(|m| {
                 m.iter().any(|&u| {
@@ -123,7 +124,9 @@ impl Components {
                 })
             })
             .collect();
-        Some(Components { parts, members, component_of, row_map, limit_map, pinned, threads: threads.max(1) })
+        let joined = parts.iter().map(|p| Rows::new(p.row.len())).collect();
+        let pool = Pool::new(parts.into_iter().map(Stretch::new).collect(), &pinned, threads, Stretch::run);
+        Some(Components { pool, joined, members, component_of, row_map, limit_map })
     }
 
     /// Moves the units of `ex` and their buffers into the components.
@@ -132,8 +135,9 @@ impl Components {
         let inputs = std::mem::take(&mut ex.inputs);
         let outputs = std::mem::take(&mut ex.outputs);
         let extras = std::mem::take(&mut ex.extras);
+        let mut stretches: Vec<_> = (0..self.pool.len()).map(|p| self.pool.slot(p)).collect();
         for (u, (((unit, i), o), e)) in units.into_iter().zip(inputs).zip(outputs).zip(extras).enumerate() {
-            let part = &mut self.parts[self.component_of[u]];
+            let part = &mut stretches[self.component_of[u]].part;
             part.units.push(unit);
             part.inputs.push(i);
             part.outputs.push(o);
@@ -145,10 +149,9 @@ impl Components {
     pub(super) fn give_units(&mut self, ex: &mut Execution) {
         type Taken =
             (std::vec::IntoIter<Unit>, std::vec::IntoIter<Ports>, std::vec::IntoIter<Ports>, std::vec::IntoIter<Ports>);
-        let mut taken: Vec<Taken> = self
-            .parts
-            .iter_mut()
+        let mut taken: Vec<Taken> = (0..self.pool.len())
             .map(|p| {
+                let p = &mut self.pool.slot(p).part;
                 (
                     std::mem::take(&mut p.units).into_iter(),
                     std::mem::take(&mut p.inputs).into_iter(),

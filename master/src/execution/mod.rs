@@ -25,6 +25,7 @@ mod limit;
 mod member;
 mod output_size;
 mod plan;
+mod pool;
 mod recording;
 mod run;
 mod scheme;

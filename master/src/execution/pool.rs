@@ -1,0 +1,221 @@
+//! The threads a run of several components steps on (see `apart.rs`): started the first time
+//! a stretch is stepped on more than one thread, parked between stretches, ended and joined
+//! when the run ends, fails or is dropped.
+//!
+//! The components live in slots the threads share. A stretch begins with [`Pool::start`]: the
+//! workers wake and take the free slots one by one until none is left. The calling thread
+//! meanwhile does what only it may do (join the rows of the stretch before), then in
+//! [`Pool::finish`] steps the slots pinned to it and takes free slots like the workers, and
+//! waits for them. Between stretches every worker is parked and the slots are the caller's.
+
+use std::any::Any;
+use std::panic::{self, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard, PoisonError};
+use std::thread::JoinHandle;
+
+/// A pool of threads stepping slots of type `T` to a tick with `work`.
+pub(super) struct Pool<T: Send + 'static> {
+    shared: Arc<Shared<T>>,
+    workers: Vec<JoinHandle<()>>,
+    /// Threads to step on, the calling one among them.
+    threads: usize,
+    /// The slots only the calling thread may step.
+    pinned: Vec<usize>,
+    /// The tick the stretch under way steps to, if one is.
+    to: Option<u64>,
+}
+
+struct Shared<T> {
+    slots: Vec<Mutex<T>>,
+    /// The slots any thread may step, taken in this order.
+    free: Vec<usize>,
+    /// The next of `free` to take in the stretch under way.
+    next: AtomicUsize,
+    work: fn(&mut T, u64),
+    control: Mutex<Control>,
+    /// A stretch began, or the workers are to end.
+    go: Condvar,
+    /// Every worker is done with the stretch.
+    done: Condvar,
+}
+
+#[derive(Default)]
+struct Control {
+    /// Stretches begun so far.
+    stretch: u64,
+    to: u64,
+    /// Workers not yet done with the stretch.
+    busy: usize,
+    quit: bool,
+    /// The first panic of a worker, raised again on the calling thread.
+    panic: Option<Box<dyn Any + Send>>,
+}
+
+fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    // A panic while a slot was stepped is raised again by `finish`; what it left is the
+    // caller's to judge (the run it belongs to cannot go on).
+    m.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+impl<T> Shared<T> {
+    /// Takes free slots one by one and steps each to `to`, until none is left.
+    fn take_all(&self, to: u64) {
+        loop {
+            let i = self.next.fetch_add(1, Ordering::Relaxed);
+            let Some(&s) = self.free.get(i) else { return };
+            (self.work)(&mut lock(&self.slots[s]), to);
+        }
+    }
+}
+
+/// A worker's life: parked until a stretch after stretch `seen` begins, stepping, again.
+fn worker<T>(shared: Arc<Shared<T>>, mut seen: u64) {
+    loop {
+        let to = {
+            let mut c = lock(&shared.control);
+            while c.stretch == seen && !c.quit {
+                c = shared.go.wait(c).unwrap_or_else(PoisonError::into_inner);
+            }
+            if c.quit {
+                return;
+            }
+            seen = c.stretch;
+            c.to
+        };
+        let stepped = panic::catch_unwind(AssertUnwindSafe(|| shared.take_all(to)));
+        let mut c = lock(&shared.control);
+        if let Err(payload) = stepped {
+            c.panic.get_or_insert(payload);
+        }
+        c.busy -= 1;
+        if c.busy == 0 {
+            shared.done.notify_all();
+        }
+    }
+}
+
+impl<T: Send + 'static> Pool<T> {
+    /// A pool over `slots` (`pinned[i]`: slot `i` steps only on the calling thread), stepping
+    /// on `threads` threads; none is started yet.
+    pub(super) fn new(slots: Vec<T>, pinned: &[bool], threads: usize, work: fn(&mut T, u64)) -> Pool<T> {
+        let free = (0..slots.len()).filter(|&i| !pinned[i]).collect();
+        let pinned = (0..slots.len()).filter(|&i| pinned[i]).collect();
+        let shared = Shared {
+            slots: slots.into_iter().map(Mutex::new).collect(),
+            free,
+            next: AtomicUsize::new(0),
+            work,
+            control: Mutex::default(),
+            go: Condvar::new(),
+            done: Condvar::new(),
+        };
+        Pool { shared: Arc::new(shared), workers: Vec::new(), threads: threads.max(1), pinned, to: None }
+    }
+
+    pub(super) fn len(&self) -> usize {
+        self.shared.slots.len()
+    }
+
+    /// Slot `i`, between stretches.
+    pub(super) fn slot(&self, i: usize) -> MutexGuard<'_, T> {
+        debug_assert!(self.to.is_none(), "a slot is the caller's only between stretches");
+        lock(&self.shared.slots[i])
+    }
+
+    /// Begins a stretch to tick `to`: the workers (started now if none is) begin to step the
+    /// free slots. [`Pool::finish`] must follow before anything else is asked of the pool.
+    pub(super) fn start(&mut self, to: u64) {
+        debug_assert!(self.to.is_none(), "a stretch is under way");
+        self.to = Some(to);
+        // The calling thread takes slots too; a free slot more than threads is never idle.
+        let wanted = (self.threads - 1).min(self.shared.free.len().saturating_sub(1));
+        while self.workers.len() < wanted {
+            let shared = Arc::clone(&self.shared);
+            let seen = lock(&self.shared.control).stretch;
+            let spawned = std::thread::Builder::new()
+                .name(format!("quadfmi-step-{}", self.workers.len() + 1))
+                .spawn(move || worker(shared, seen));
+            match spawned {
+                Ok(handle) => self.workers.push(handle),
+                // No thread to be had: step on those there are (the calling one at least).
+                Err(_) => break,
+            }
+        }
+        if self.workers.is_empty() {
+            return;
+        }
+        let mut c = lock(&self.shared.control);
+        self.shared.next.store(0, Ordering::Relaxed);
+        c.stretch += 1;
+        c.to = to;
+        c.busy = self.workers.len();
+        self.shared.go.notify_all();
+    }
+
+    /// Ends the stretch begun: the calling thread steps the pinned slots, then takes free
+    /// slots as the workers do, then waits for them. A panic in a worker is raised again here,
+    /// once every worker is parked.
+    pub(super) fn finish(&mut self) {
+        let Some(to) = self.to else { return };
+        for &s in &self.pinned {
+            (self.shared.work)(&mut lock(&self.shared.slots[s]), to);
+        }
+        if self.workers.is_empty() {
+            // No worker took any: step them all.
+            self.shared.next.store(0, Ordering::Relaxed);
+        }
+        self.shared.take_all(to);
+        self.wait();
+    }
+
+    /// Waits until every worker is done with the stretch begun (they step what is left of
+    /// the free slots; the pinned ones are not stepped), then raises a worker's panic again.
+    pub(super) fn wait(&mut self) {
+        if self.to.take().is_none() {
+            return;
+        }
+        let mut c = lock(&self.shared.control);
+        while c.busy > 0 {
+            c = self.shared.done.wait(c).unwrap_or_else(PoisonError::into_inner);
+        }
+        if let Some(payload) = c.panic.take() {
+            drop(c);
+            panic::resume_unwind(payload);
+        }
+    }
+
+    /// Ends and joins every worker (they are parked: no stretch is under way).
+    pub(super) fn stop(&mut self) {
+        if self.to.is_some() {
+            // Stepping ends first (not raising a worker's panic here: the caller is ending).
+            let mut c = lock(&self.shared.control);
+            while c.busy > 0 {
+                c = self.shared.done.wait(c).unwrap_or_else(PoisonError::into_inner);
+            }
+            self.to = None;
+        }
+        if self.workers.is_empty() {
+            return;
+        }
+        lock(&self.shared.control).quit = true;
+        self.shared.go.notify_all();
+        for w in self.workers.drain(..) {
+            // A worker catches every panic of a slot; one of its own leaves nothing to report.
+            let _ = w.join();
+        }
+        lock(&self.shared.control).quit = false;
+    }
+
+    /// Threads started so far (besides the calling one).
+    #[cfg(test)]
+    pub(super) fn workers(&self) -> usize {
+        self.workers.len()
+    }
+}
+
+impl<T: Send + 'static> Drop for Pool<T> {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
