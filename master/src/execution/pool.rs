@@ -10,9 +10,15 @@
 
 use std::any::Any;
 use std::panic::{self, AssertUnwindSafe};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, PoisonError};
 use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+/// How long a thread waiting for a stretch to begin or end spins before it parks: the gaps
+/// between stretches are short, and waking a parked thread on an idle core takes longer on a
+/// virtual machine than a stretch of a small component.
+const SPIN: Duration = Duration::from_micros(200);
 
 /// A pool of threads stepping slots of type `T` to a tick with `work`.
 pub(super) struct Pool<T: Send + 'static> {
@@ -33,6 +39,12 @@ struct Shared<T> {
     /// The next of `free` to take in the stretch under way.
     next: AtomicUsize,
     work: fn(&mut T, u64),
+    /// Stretches begun so far (changed with `control` held).
+    stretch: AtomicU64,
+    /// The tick the stretch under way steps to.
+    to: AtomicU64,
+    /// Workers not yet done with the stretch under way.
+    busy: AtomicUsize,
     control: Mutex<Control>,
     /// A stretch began, or the workers are to end.
     go: Condvar,
@@ -40,13 +52,9 @@ struct Shared<T> {
     done: Condvar,
 }
 
+/// What changes with the lock held: parking and waking depend on it.
 #[derive(Default)]
 struct Control {
-    /// Stretches begun so far.
-    stretch: u64,
-    to: u64,
-    /// Workers not yet done with the stretch.
-    busy: usize,
     quit: bool,
     /// The first panic of a worker, raised again on the calling thread.
     panic: Option<Box<dyn Any + Send>>,
@@ -69,27 +77,43 @@ impl<T> Shared<T> {
     }
 }
 
-/// A worker's life: parked until a stretch after stretch `seen` begins, stepping, again.
+/// Spins up to [`SPIN`] until `ready`; whether it became so.
+fn spin_until(ready: impl Fn() -> bool) -> bool {
+    let since = Instant::now();
+    loop {
+        for _ in 0..64 {
+            if ready() {
+                return true;
+            }
+            std::hint::spin_loop();
+        }
+        if since.elapsed() > SPIN {
+            return ready();
+        }
+    }
+}
+
+/// A worker's life: waits until a stretch after stretch `seen` begins, steps, again.
 fn worker<T>(shared: Arc<Shared<T>>, mut seen: u64) {
     loop {
-        let to = {
+        if !spin_until(|| shared.stretch.load(Ordering::Acquire) != seen) {
             let mut c = lock(&shared.control);
-            while c.stretch == seen && !c.quit {
+            while shared.stretch.load(Ordering::Acquire) == seen && !c.quit {
                 c = shared.go.wait(c).unwrap_or_else(PoisonError::into_inner);
             }
             if c.quit {
                 return;
             }
-            seen = c.stretch;
-            c.to
-        };
-        let stepped = panic::catch_unwind(AssertUnwindSafe(|| shared.take_all(to)));
-        let mut c = lock(&shared.control);
-        if let Err(payload) = stepped {
-            c.panic.get_or_insert(payload);
         }
-        c.busy -= 1;
-        if c.busy == 0 {
+        seen = shared.stretch.load(Ordering::Acquire);
+        let to = shared.to.load(Ordering::Relaxed);
+        let stepped = panic::catch_unwind(AssertUnwindSafe(|| shared.take_all(to)));
+        if let Err(payload) = stepped {
+            lock(&shared.control).panic.get_or_insert(payload);
+        }
+        if shared.busy.fetch_sub(1, Ordering::AcqRel) == 1 {
+            // The last one: the calling thread may be parked (it checks `busy` with the lock held).
+            let _c = lock(&shared.control);
             shared.done.notify_all();
         }
     }
@@ -106,6 +130,9 @@ impl<T: Send + 'static> Pool<T> {
             free,
             next: AtomicUsize::new(0),
             work,
+            stretch: AtomicU64::new(0),
+            to: AtomicU64::new(0),
+            busy: AtomicUsize::new(0),
             control: Mutex::default(),
             go: Condvar::new(),
             done: Condvar::new(),
@@ -132,7 +159,7 @@ impl<T: Send + 'static> Pool<T> {
         let wanted = (self.threads - 1).min(self.shared.free.len().saturating_sub(1));
         while self.workers.len() < wanted {
             let shared = Arc::clone(&self.shared);
-            let seen = lock(&self.shared.control).stretch;
+            let seen = self.shared.stretch.load(Ordering::Acquire);
             let spawned = std::thread::Builder::new()
                 .name(format!("quadfmi-step-{}", self.workers.len() + 1))
                 .spawn(move || worker(shared, seen));
@@ -145,11 +172,12 @@ impl<T: Send + 'static> Pool<T> {
         if self.workers.is_empty() {
             return;
         }
-        let mut c = lock(&self.shared.control);
+        let _c = lock(&self.shared.control);
         self.shared.next.store(0, Ordering::Relaxed);
-        c.stretch += 1;
-        c.to = to;
-        c.busy = self.workers.len();
+        self.shared.to.store(to, Ordering::Relaxed);
+        self.shared.busy.store(self.workers.len(), Ordering::Relaxed);
+        // Publishes the three above to a worker that sees the new stretch.
+        self.shared.stretch.fetch_add(1, Ordering::Release);
         self.shared.go.notify_all();
     }
 
@@ -175,25 +203,29 @@ impl<T: Send + 'static> Pool<T> {
         if self.to.take().is_none() {
             return;
         }
+        self.wait_for_workers();
         let mut c = lock(&self.shared.control);
-        while c.busy > 0 {
-            c = self.shared.done.wait(c).unwrap_or_else(PoisonError::into_inner);
-        }
         if let Some(payload) = c.panic.take() {
             drop(c);
             panic::resume_unwind(payload);
         }
     }
 
-    /// Ends and joins every worker (they are parked: no stretch is under way).
-    pub(super) fn stop(&mut self) {
-        if self.to.is_some() {
-            // Stepping ends first (not raising a worker's panic here: the caller is ending).
+    fn wait_for_workers(&self) {
+        let idle = || self.shared.busy.load(Ordering::Acquire) == 0;
+        if !spin_until(idle) {
             let mut c = lock(&self.shared.control);
-            while c.busy > 0 {
+            while !idle() {
                 c = self.shared.done.wait(c).unwrap_or_else(PoisonError::into_inner);
             }
-            self.to = None;
+        }
+    }
+
+    /// Ends and joins every worker (they are parked: no stretch is under way).
+    pub(super) fn stop(&mut self) {
+        if self.to.take().is_some() {
+            // Stepping ends first (not raising a worker's panic here: the caller is ending).
+            self.wait_for_workers();
         }
         if self.workers.is_empty() {
             return;

@@ -3,6 +3,7 @@
 mod mock_slave;
 mod util;
 
+mod component_threads;
 mod components;
 mod config_errors;
 mod csv_signals;
