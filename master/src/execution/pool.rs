@@ -182,18 +182,25 @@ impl<T: Send + 'static> Pool<T> {
     }
 
     /// Ends the stretch begun: the calling thread steps the pinned slots, then takes free
-    /// slots as the workers do, then waits for them. A panic in a worker is raised again here,
-    /// once every worker is parked.
+    /// slots as the workers do, then waits for them. A panic in a slot, on this thread or a
+    /// worker, is raised again here once every worker is done with the stretch.
     pub(super) fn finish(&mut self) {
         let Some(to) = self.to else { return };
-        for &s in &self.pinned {
-            (self.shared.work)(&mut lock(&self.shared.slots[s]), to);
+        let own = panic::catch_unwind(AssertUnwindSafe(|| {
+            for &s in &self.pinned {
+                (self.shared.work)(&mut lock(&self.shared.slots[s]), to);
+            }
+            if self.workers.is_empty() {
+                // No worker took any: step them all.
+                self.shared.next.store(0, Ordering::Relaxed);
+            }
+            self.shared.take_all(to);
+        }));
+        if let Err(payload) = own {
+            self.to = None;
+            self.wait_for_workers();
+            panic::resume_unwind(payload);
         }
-        if self.workers.is_empty() {
-            // No worker took any: step them all.
-            self.shared.next.store(0, Ordering::Relaxed);
-        }
-        self.shared.take_all(to);
         self.wait();
     }
 
@@ -249,5 +256,68 @@ impl<T: Send + 'static> Pool<T> {
 impl<T: Send + 'static> Drop for Pool<T> {
     fn drop(&mut self) {
         self.stop();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Pool;
+    use std::panic::{self, AssertUnwindSafe};
+    use std::thread::ThreadId;
+
+    /// A slot: the ticks it was stepped to, on which threads.
+    #[derive(Default)]
+    struct Counter {
+        reached: Vec<u64>,
+        on: Vec<ThreadId>,
+        panics_at: Option<u64>,
+    }
+
+    fn step(c: &mut Counter, to: u64) {
+        if c.panics_at == Some(to) {
+            panic!("slot broke at {to}");
+        }
+        c.reached.push(to);
+        c.on.push(std::thread::current().id());
+    }
+
+    #[test]
+    fn every_slot_steps_once_per_stretch_the_pinned_ones_on_the_calling_thread() {
+        let pinned: Vec<bool> = (0..10).map(|i| i == 3).collect();
+        let mut pool = Pool::new((0..10).map(|_| Counter::default()).collect(), &pinned, 3, step);
+        assert_eq!(pool.workers(), 0);
+        for to in [5, 10, 15] {
+            pool.start(to);
+            pool.finish();
+        }
+        assert_eq!(pool.workers(), 2);
+        let me = std::thread::current().id();
+        for i in 0..10 {
+            let s = pool.slot(i);
+            assert_eq!(s.reached, [5, 10, 15], "slot {i}");
+            assert!(i != 3 || s.on.iter().all(|&t| t == me), "slot {i}");
+        }
+        pool.stop();
+        assert_eq!(pool.workers(), 0);
+        // Started again, it steps as before.
+        pool.start(20);
+        pool.finish();
+        assert!((0..10).all(|i| pool.slot(i).reached.last() == Some(&20)));
+    }
+
+    #[test]
+    fn a_panic_in_a_slot_is_raised_on_the_calling_thread_once_every_worker_is_done() {
+        let mut slots: Vec<Counter> = (0..8).map(|_| Counter::default()).collect();
+        slots[6].panics_at = Some(2);
+        let mut pool = Pool::new(slots, &[false; 8], 4, step);
+        pool.start(1);
+        pool.finish();
+        pool.start(2);
+        let caught = panic::catch_unwind(AssertUnwindSafe(|| pool.finish()));
+        let message = caught.expect_err("raised").downcast_ref::<String>().cloned().unwrap_or_default();
+        assert_eq!(message, "slot broke at 2");
+        // Every other slot was stepped, and the pool is between stretches again.
+        assert!((0..8).filter(|&i| i != 6).all(|i| pool.slot(i).reached == [1, 2]));
+        pool.stop();
     }
 }
