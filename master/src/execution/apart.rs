@@ -221,7 +221,9 @@ impl Execution {
     }
 
     /// After a stretch: if a component failed or a unit asked to end the run, the rows before
-    /// it pushed, and how the run ended (`rows` recorded before the stretch).
+    /// it pushed, and how the run ended (`rows` recorded before the stretch). Once per
+    /// stretch, out of line (as `join_rows`) so that a profile shows the master's own share.
+    #[inline(never)]
     fn failed_or_ended(
         &mut self,
         c: &Maps,
@@ -288,6 +290,7 @@ impl Execution {
 
     /// Pushes rows `range` of every component's rows (`of(component)`), joined, to the
     /// observers, checking the limits at each.
+    #[inline(never)]
     fn join_rows<'r>(
         &mut self,
         c: &Maps,
