@@ -3,7 +3,9 @@
 //! when the run ends, fails or is dropped.
 //!
 //! The components live in slots the threads share. A stretch begins with [`Pool::start`]: the
-//! workers wake and take the free slots one by one until none is left. The calling thread
+//! workers wake and take the free slots one by one until none is left, each from its own
+//! block first (so that a component steps on the same core from stretch to stretch, its
+//! data in that core's cache), then from the others' (so that none idles). The calling thread
 //! meanwhile does what only it may do (join the rows of the stretch before), then in
 //! [`Pool::finish`] steps the slots pinned to it and takes free slots like the workers, and
 //! waits for them. Between stretches every worker is parked and the slots are the caller's.
@@ -15,10 +17,12 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard, PoisonError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-/// How long a thread waiting for a stretch to begin or end spins before it parks: the gaps
-/// between stretches are short, and waking a parked thread on an idle core takes longer on a
-/// virtual machine than a stretch of a small component.
-const SPIN: Duration = Duration::from_micros(200);
+/// How long a thread waiting for a stretch to begin or end spins before it parks: about what
+/// one small component's stretch takes (a vehicle's 200 ticks, 30 µs), the longest a thread
+/// waits for the others at the end of a balanced stretch, and shorter than waking a parked
+/// thread on an idle core of a virtual machine can take. Longer waits park, so that a loaded
+/// machine loses little to spinning.
+const SPIN: Duration = Duration::from_micros(50);
 
 /// A pool of threads stepping slots of type `T` to a tick with `work`.
 pub(super) struct Pool<T: Send + 'static> {
@@ -36,8 +40,10 @@ struct Shared<T> {
     slots: Vec<Mutex<T>>,
     /// The slots any thread may step, taken in this order.
     free: Vec<usize>,
-    /// The next of `free` to take in the stretch under way.
-    next: AtomicUsize,
+    /// `free` cut into one block per thread: each thread takes from the front of its own,
+    /// then from the back of the others', so that a component mostly steps on the same
+    /// thread (its units' data in that core's cache) and no thread idles while one is left.
+    blocks: Vec<Block>,
     work: fn(&mut T, u64),
     /// Stretches begun so far (changed with `control` held).
     stretch: AtomicU64,
@@ -66,14 +72,50 @@ fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
     m.lock().unwrap_or_else(PoisonError::into_inner)
 }
 
-impl<T> Shared<T> {
-    /// Takes free slots one by one and steps each to `to`, until none is left.
-    fn take_all(&self, to: u64) {
+/// The slots `start..end` of `free` of one thread, of which those from `front` to `back`
+/// (packed into one word, `back` high) are still to step in the stretch under way.
+struct Block {
+    start: usize,
+    end: usize,
+    left: AtomicU64,
+}
+
+impl Block {
+    fn reset(&self) {
+        self.left.store(((self.end as u64) << 32) | self.start as u64, Ordering::Relaxed);
+    }
+
+    /// The next slot to step: the front one for the block's own thread, else the back one.
+    fn take(&self, own: bool) -> Option<usize> {
+        let mut left = self.left.load(Ordering::Relaxed);
         loop {
-            let i = self.next.fetch_add(1, Ordering::Relaxed);
-            let Some(&s) = self.free.get(i) else { return };
-            (self.work)(&mut lock(&self.slots[s]), to);
+            let (front, back) = (left & 0xffff_ffff, left >> 32);
+            if front >= back {
+                return None;
+            }
+            let (taken, next) = if own { (front, left + 1) } else { (back - 1, left - (1 << 32)) };
+            match self.left.compare_exchange_weak(left, next, Ordering::Relaxed, Ordering::Relaxed) {
+                Ok(_) => return Some(taken as usize),
+                Err(now) => left = now,
+            }
         }
+    }
+}
+
+impl<T> Shared<T> {
+    /// Thread `me` (0: the calling one) takes free slots one by one and steps each to `to`,
+    /// until none is left: its own block's first, then the others'.
+    fn take_all(&self, me: usize, to: u64) {
+        let n = self.blocks.len();
+        for b in (0..n).map(|j| (me + j) % n) {
+            while let Some(i) = self.blocks[b].take(b == me % n) {
+                (self.work)(&mut lock(&self.slots[self.free[i]]), to);
+            }
+        }
+    }
+
+    fn reset(&self) {
+        self.blocks.iter().for_each(Block::reset);
     }
 }
 
@@ -93,8 +135,9 @@ fn spin_until(ready: impl Fn() -> bool) -> bool {
     }
 }
 
-/// A worker's life: waits until a stretch after stretch `seen` begins, steps, again.
-fn worker<T>(shared: Arc<Shared<T>>, mut seen: u64) {
+/// The life of worker `me` (from 1): waits until a stretch after stretch `seen` begins,
+/// steps, again.
+fn worker<T>(shared: Arc<Shared<T>>, me: usize, mut seen: u64) {
     loop {
         if !spin_until(|| shared.stretch.load(Ordering::Acquire) != seen) {
             let mut c = lock(&shared.control);
@@ -107,7 +150,7 @@ fn worker<T>(shared: Arc<Shared<T>>, mut seen: u64) {
         }
         seen = shared.stretch.load(Ordering::Acquire);
         let to = shared.to.load(Ordering::Relaxed);
-        let stepped = panic::catch_unwind(AssertUnwindSafe(|| shared.take_all(to)));
+        let stepped = panic::catch_unwind(AssertUnwindSafe(|| shared.take_all(me, to)));
         if let Err(payload) = stepped {
             lock(&shared.control).panic.get_or_insert(payload);
         }
@@ -123,12 +166,17 @@ impl<T: Send + 'static> Pool<T> {
     /// A pool over `slots` (`pinned[i]`: slot `i` steps only on the calling thread), stepping
     /// on `threads` threads; none is started yet.
     pub(super) fn new(slots: Vec<T>, pinned: &[bool], threads: usize, work: fn(&mut T, u64)) -> Pool<T> {
-        let free = (0..slots.len()).filter(|&i| !pinned[i]).collect();
+        let free: Vec<usize> = (0..slots.len()).filter(|&i| !pinned[i]).collect();
         let pinned = (0..slots.len()).filter(|&i| pinned[i]).collect();
+        let threads = threads.max(1);
+        let n = threads.min(free.len()).max(1);
+        let blocks = (0..n)
+            .map(|b| Block { start: b * free.len() / n, end: (b + 1) * free.len() / n, left: AtomicU64::new(0) })
+            .collect();
         let shared = Shared {
             slots: slots.into_iter().map(Mutex::new).collect(),
             free,
-            next: AtomicUsize::new(0),
+            blocks,
             work,
             stretch: AtomicU64::new(0),
             to: AtomicU64::new(0),
@@ -137,7 +185,7 @@ impl<T: Send + 'static> Pool<T> {
             go: Condvar::new(),
             done: Condvar::new(),
         };
-        Pool { shared: Arc::new(shared), workers: Vec::new(), threads: threads.max(1), pinned, to: None }
+        Pool { shared: Arc::new(shared), workers: Vec::new(), threads, pinned, to: None }
     }
 
     pub(super) fn len(&self) -> usize {
@@ -160,9 +208,9 @@ impl<T: Send + 'static> Pool<T> {
         while self.workers.len() < wanted {
             let shared = Arc::clone(&self.shared);
             let seen = self.shared.stretch.load(Ordering::Acquire);
-            let spawned = std::thread::Builder::new()
-                .name(format!("quadfmi-step-{}", self.workers.len() + 1))
-                .spawn(move || worker(shared, seen));
+            let me = self.workers.len() + 1;
+            let spawned =
+                std::thread::Builder::new().name(format!("quadfmi-step-{me}")).spawn(move || worker(shared, me, seen));
             match spawned {
                 Ok(handle) => self.workers.push(handle),
                 // No thread to be had: step on those there are (the calling one at least).
@@ -173,7 +221,7 @@ impl<T: Send + 'static> Pool<T> {
             return;
         }
         let _c = lock(&self.shared.control);
-        self.shared.next.store(0, Ordering::Relaxed);
+        self.shared.reset();
         self.shared.to.store(to, Ordering::Relaxed);
         self.shared.busy.store(self.workers.len(), Ordering::Relaxed);
         // Publishes the three above to a worker that sees the new stretch.
@@ -192,9 +240,9 @@ impl<T: Send + 'static> Pool<T> {
             }
             if self.workers.is_empty() {
                 // No worker took any: step them all.
-                self.shared.next.store(0, Ordering::Relaxed);
+                self.shared.reset();
             }
-            self.shared.take_all(to);
+            self.shared.take_all(0, to);
         }));
         if let Err(payload) = own {
             self.to = None;
@@ -303,6 +351,16 @@ mod tests {
         pool.start(20);
         pool.finish();
         assert!((0..10).all(|i| pool.slot(i).reached.last() == Some(&20)));
+    }
+
+    #[test]
+    fn a_block_gives_its_own_thread_the_front_and_the_others_the_back_each_slot_once() {
+        let block = super::Block { start: 2, end: 7, left: Default::default() };
+        block.reset();
+        let taken: Vec<Option<usize>> = [true, false, true, false, true, true, false].map(|own| block.take(own)).into();
+        assert_eq!(taken, [Some(2), Some(6), Some(3), Some(5), Some(4), None, None]);
+        block.reset();
+        assert_eq!(block.take(false), Some(6));
     }
 
     #[test]
