@@ -1,8 +1,10 @@
 //! A run of several components (see `components.rs`), each stepped on its own for a stretch
-//! of ticks at a time, on a pool of threads: every component runs its own loop (the loop of
-//! the whole run, over its units) from the tick reached to the end of the stretch, recording
-//! its rows into a buffer; then the rows are joined in time order, pushed to the observers
-//! and the limits checked, as the whole run would at each row.
+//! of ticks at a time, on a pool of threads (`pool.rs`): every component runs its own loop
+//! (the loop of the whole run, over its units) from the tick reached to the end of the
+//! stretch, recording its rows into a buffer; then the rows are joined in time order, pushed
+//! to the observers and the limits checked, as the whole run would at each row. The join of
+//! one stretch runs on the master's thread while the next stretch steps; a failure found in
+//! it ends the run once that stretch is done (on any number of threads alike).
 //!
 //! Results are those of the whole run stepped tick by tick, bit for bit: no value passes
 //! between components, and each unit gets the same calls with the same values. How a run
