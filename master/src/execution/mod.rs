@@ -26,6 +26,7 @@ mod limit;
 mod member;
 mod output_size;
 mod plan;
+mod pool;
 mod recording;
 mod resume;
 mod run;
