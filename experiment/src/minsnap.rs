@@ -29,7 +29,10 @@ pub struct PathRun {
 }
 
 /// The minimum-snap runs of the report, in its order.
-pub const MINSNAP_RUNS: &[PathRun] = &[PathRun { name: "minsnap", label: "thesis vehicle" }];
+pub const MINSNAP_RUNS: &[PathRun] = &[
+    PathRun { name: "minsnap", label: "thesis vehicle" },
+    PathRun { name: "minsnap_aero", label: "thesis vehicle, rotor aerodynamics on" },
+];
 
 /// What a planned path asks of the vehicle, sampled every millisecond.
 #[derive(Clone, Copy, Debug, PartialEq)]
