@@ -103,9 +103,10 @@ fn stamp(path: &Path) -> Stamp {
 /// Files a system names: (instance or signal, file, its stamp before the system loaded it).
 type Named = Vec<(String, PathBuf, Stamp)>;
 
-/// The FMU archives (by instance) and signal files (by signal) a TOML system names, resolved
+/// The FMU archives (by instance), signal files (by signal) and SSV parameter files (by
+/// instance) a TOML system names, resolved
 /// against its folder, with their stamps before the system loads them.
-fn named_files(system: &Path, text: &str) -> (Named, Named) {
+fn named_files(system: &Path, text: &str) -> (Named, Named, Named) {
     let Ok(table) = text.parse::<toml::Table>() else { return Default::default() };
     let dir = system.parent().unwrap_or(Path::new(""));
     let files = |section: &str, key: &str| -> Named {
@@ -119,7 +120,23 @@ fn named_files(system: &Path, text: &str) -> (Named, Named) {
             })
             .collect()
     };
-    (files("instances", "fmu"), files("signals", "file"))
+    // An instance's `parameters`: one SSV file or a list of them.
+    let mut parameters = Vec::new();
+    if let Some(toml::Value::Table(items)) = table.get("instances") {
+        for (name, item) in items {
+            let listed = match item.get("parameters") {
+                Some(toml::Value::String(f)) => vec![f.as_str()],
+                Some(toml::Value::Array(fs)) => fs.iter().filter_map(toml::Value::as_str).collect(),
+                _ => Vec::new(),
+            };
+            for f in listed {
+                let file = dir.join(f);
+                let s = stamp(&file);
+                parameters.push((name.clone(), file, s));
+            }
+        }
+    }
+    (files("instances", "fmu"), files("signals", "file"), parameters)
 }
 
 /// Reads `path` whole for its hash, refusing a file that changed since `before` (the stamp
@@ -170,7 +187,7 @@ impl Study {
                 let named = named_files(system, &text);
                 (System::parse(system, text).map_err(at)?, named)
             };
-            let (fmus, signals) = named;
+            let (fmus, signals, parameters) = named;
             let mut read: std::collections::BTreeMap<PathBuf, u64> = Default::default();
             for (instance, fmu) in loaded.fmus() {
                 let what = format!("FMU of instance '{instance}' of system {n}");
@@ -189,6 +206,11 @@ impl Study {
             }
             for (signal, file, before) in &signals {
                 let what = format!("signal file of '{signal}' of system {n}");
+                let bytes = read_unchanged(file, Some(before), &what, path)?;
+                inputs.push(Input::of(what, file, &bytes));
+            }
+            for (k, (instance, file, before)) in parameters.iter().enumerate() {
+                let what = format!("parameter file {} of instance '{instance}' of system {n}", k + 1);
                 let bytes = read_unchanged(file, Some(before), &what, path)?;
                 inputs.push(Input::of(what, file, &bytes));
             }

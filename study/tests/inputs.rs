@@ -19,14 +19,20 @@ fn worker_role() {
 const STUDY: &str = "system = \"system.toml\"\nseed = 7\nsamples = 2\n\n[factors]\na.k = [0.5, 1.0, 2.0]\n\"b.k\" = { uniform = [0.1, 3.0] }\n\n[metrics]\nfinal_a = { final = \"a.x\" }\nmean_b = { mean = \"b.x\" }\nfinal_b = { final = \"b.x\" }\n";
 
 /// The Dahlquist study of `identity.rs` over copies of its inputs in `dir`: the FMU
-/// (`dahlquist.fmu`, for instances a and b) and a signal file (`wind.csv`): 6 cases.
+/// (`dahlquist.fmu`, for instances a and b), a signal file (`wind.csv`) and b's parameter
+/// file (`b.ssv`): 6 cases.
 fn study(dir: &Path) -> PathBuf {
     std::fs::create_dir_all(dir).unwrap();
     std::fs::copy(shared_fmu("fmi3-reference/Dahlquist.fmu"), dir.join("dahlquist.fmu")).unwrap();
     std::fs::write(dir.join("wind.csv"), "time,u\n0,0.5\n1,1.5\n").unwrap();
     std::fs::write(
+        dir.join("b.ssv"),
+        "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"b\"><ssv:Parameters><ssv:Parameter name=\"k\"><ssv:Real value=\"1.5\"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet>\n",
+    )
+    .unwrap();
+    std::fs::write(
         dir.join("system.toml"),
-        "record = [\"a.x\", \"b.x\"]\n[master]\nstop = 1.0\n[instances.a]\nfmu = \"dahlquist.fmu\"\nperiod = 0.1\n[instances.b]\nfmu = \"dahlquist.fmu\"\nperiod = 0.1\n[signals.wind]\nfile = \"wind.csv\"\nperiod = 0.1\n",
+        "record = [\"a.x\", \"b.x\"]\n[master]\nstop = 1.0\n[instances.a]\nfmu = \"dahlquist.fmu\"\nperiod = 0.1\n[instances.b]\nfmu = \"dahlquist.fmu\"\nperiod = 0.1\nparameters = \"b.ssv\"\n[signals.wind]\nfile = \"wind.csv\"\nperiod = 0.1\n",
     )
     .unwrap();
     std::fs::write(dir.join("study.toml"), STUDY).unwrap();
@@ -34,10 +40,12 @@ fn study(dir: &Path) -> PathBuf {
 }
 
 /// One byte of the FMU changed (the modification time of its first entry, so that it still
-/// loads and runs the same), a digit of the signal file, or a space added to the system file.
-const CHANGES: [(&str, &str); 3] = [
+/// loads and runs the same), a digit of the signal file or of the parameter file, or a space
+/// added to the system file.
+const CHANGES: [(&str, &str); 4] = [
     ("dahlquist.fmu", "FMU of instance 'a' of system 1"),
     ("wind.csv", "signal file of 'wind'"),
+    ("b.ssv", "parameter file 1 of instance 'b'"),
     ("system.toml", "system file 1"),
 ];
 
@@ -46,7 +54,7 @@ fn change(dir: &Path, file: &str) {
     let mut bytes = std::fs::read(&path).unwrap();
     match file {
         "dahlquist.fmu" => bytes[10] ^= 1,
-        "wind.csv" => *bytes.iter_mut().rev().find(|b| **b == b'5').unwrap() = b'6',
+        "wind.csv" | "b.ssv" => *bytes.iter_mut().rev().find(|b| **b == b'5').unwrap() = b'6',
         _ => bytes.extend_from_slice(b"\n"),
     }
     std::fs::write(&path, bytes).unwrap();
@@ -90,7 +98,8 @@ fn the_identity_covers_every_file_a_case_reads_and_no_path() {
             "system file 1",
             "FMU of instance 'a' of system 1",
             "FMU of instance 'b' of system 1",
-            "signal file of 'wind' of system 1"
+            "signal file of 'wind' of system 1",
+            "parameter file 1 of instance 'b' of system 1"
         ]
     );
     // The same files in another folder are the same study.
