@@ -73,6 +73,12 @@ def test_a_state_of_another_system_is_refused_naming_what_differs(quadfmi_bin, d
     done = quadfmi_run(quadfmi_bin, geometric, tmp_path / "c.csv", "--save-state-at", "1", "--state-out", str(geometric))
     assert done.returncode != 0 and "refusing to write the state over an input" in done.stderr
     assert geometric.read_bytes() == before
+    # A time outside the run, or NaN, is refused and writes no state.
+    for t in ["nan", "inf", str(STOP + 1)]:
+        out = tmp_path / f"never-{t}.state"
+        done = quadfmi_run(quadfmi_bin, geometric, tmp_path / "d.csv", f"--save-state-at={t}", "--state-out", str(out))
+        assert done.returncode != 0 and "cannot save the state at t = " in done.stderr, done.stderr
+        assert not out.exists()
 
 
 def test_simulation_goes_back_to_a_saved_state_and_its_bytes_resume_in_another_process(dist, tmp_path):

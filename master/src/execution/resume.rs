@@ -37,8 +37,12 @@ impl Execution {
                 restored?;
             }
             if let Some((t, save)) = save_at {
-                if t < self.time() {
-                    let message = format!("cannot save the state at t = {t}: the run starts at t = {}", self.time());
+                if !(t >= self.time() && t <= self.stop_time()) {
+                    let message = format!(
+                        "cannot save the state at t = {t}: the run goes from t = {} to t = {}",
+                        self.time(),
+                        self.stop_time()
+                    );
                     return Err(Error::new(ErrorKind::Usage, message));
                 }
                 self.advance_to(t, observers)?;
