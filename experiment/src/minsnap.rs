@@ -2,7 +2,7 @@
 //! scenarios folder whose reference is `trajectory = "minsnap"`. For each, the path itself
 //! (computed by the pure model from the reference's start values, as the FMU computes it): its
 //! largest speed, acceleration and jerk and the rotor thrusts that fly it exactly
-//! ([`flat_thrusts`]) against the vehicle's limits; and the flight through the FMUs: its
+//! ([`flat_thrusts()`]) against the vehicle's limits; and the flight through the FMUs: its
 //! tracking error, largest and RMS. A further run (the same path with other plant parameters,
 //! say) is one more entry of [`MINSNAP_RUNS`] and one more system file.
 
