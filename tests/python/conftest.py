@@ -3,12 +3,18 @@ binary and the third-party FMUs are. `tests/run.sh` builds everything before pyt
 
 import json
 import os
+import signal
 import subprocess
 from pathlib import Path
 
 import pytest
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
+
+# The Ctrl-C tests send SIGINT to this process. A test runner started in the background of a
+# shell without job control, or under nohup, inherits SIGINT ignored, and Python then installs
+# no handler of its own: install it, so that those tests do not depend on how pytest started.
+signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 def _target_dir() -> Path:
