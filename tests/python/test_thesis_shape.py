@@ -63,8 +63,10 @@ def test_report_links_resolve(reports):
     links = re.findall(r"\]\(([^)]+)\)", readme)
     svgs = [l for l in links if l.endswith(".svg")]
     # Seven figures for each of the eight runs (the four thesis runs, four with an augmentation),
-    # the flip recovery, and the path and tracking error of the minimum-snap flight.
-    assert len(set(svgs)) == 8 * 7 + 1 + 2
+    # the flip recovery, and the path and tracking error of each of the two minimum-snap flights
+    # (without and with the rotor aerodynamics).
+    assert len(set(svgs)) == 8 * 7 + 1 + 2 * 2
+    assert {"minsnap_path.svg", "minsnap_error.svg", "minsnap_aero_path.svg", "minsnap_aero_error.svg"} <= set(svgs)
     for link in set(links):
         assert (out / link).is_file(), link
     for svg in set(svgs):
