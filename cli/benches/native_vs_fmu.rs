@@ -15,7 +15,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Duration;
 
-use quadfmi::flight_bench::{self, BenchError, FlightFmus, FmiVersion, Rows, Stats};
+use quadfmi::flight_bench::{self, BenchError, FlightFmus, FmiVersion, Physics, Rows, Stats};
 
 #[global_allocator]
 static ALLOCATOR: quadfmi_counting_allocator::CountingAllocator = quadfmi_counting_allocator::CountingAllocator;
@@ -57,11 +57,11 @@ fn bench() -> Result<(), Box<dyn std::error::Error>> {
     );
     let mut fmi3 = None;
     for version in [FmiVersion::Fmi3, FmiVersion::Fmi2] {
-        let fmus = FlightFmus::load(&dist, version)
+        let fmus = FlightFmus::load(&dist, version, Physics::Thesis)
             .map_err(|e| format!("{e} (build the FMUs with `cargo run --release -p quadfmi-fmu-package`)"))?;
         let (mut via_fmus, mut native) = (Rows::for_flight(), Rows::for_flight());
         fmus.fly(&mut via_fmus)?;
-        flight_bench::fly_native(&mut native)?;
+        flight_bench::fly_native(&mut native, Physics::Thesis)?;
         let difference = flight_bench::max_difference(&via_fmus, &native)?;
         if difference > 1e-9 {
             return Err(format!("FMI {version}: FMU and native trajectories differ by {difference:e}").into());
@@ -97,7 +97,7 @@ fn bench() -> Result<(), Box<dyn std::error::Error>> {
         allocations_of(|| {
             let mut rows = Rows::for_flight();
             if native {
-                flight_bench::fly_native_for(&mut rows, 1_000)
+                flight_bench::fly_native_for(&mut rows, 1_000, Physics::Thesis)
             } else {
                 fmus.fly_for(&mut rows, 1_000).map_err(BenchError::Master)
             }
@@ -107,7 +107,7 @@ fn bench() -> Result<(), Box<dyn std::error::Error>> {
         allocations_of(|| {
             let mut rows = Rows::for_flight();
             if native {
-                flight_bench::fly_native(&mut rows)
+                flight_bench::fly_native(&mut rows, Physics::Thesis)
             } else {
                 fmus.fly(&mut rows).map_err(BenchError::Master)
             }

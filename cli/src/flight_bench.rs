@@ -7,6 +7,7 @@
 //! and reference at 50 Hz, default algorithm.
 //! Both runs record the plant's true position and velocity at 50 Hz into memory reserved
 //! before the run, so neither allocates per row and both have the same work to do.
+//! [`Physics::Aero`] flies the same flight with the rotor aerodynamics on, to price them.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -15,6 +16,7 @@ use std::time::{Duration, Instant};
 use quadfmi_fmi_import::variables::Value;
 use quadfmi_fmi_import::{Fmu, InstanceOptions};
 use quadfmi_master::{Algorithm, ExecutionBuilder, Observer, Timing};
+use quadfmi_quadrotor::plant::aero::RotorAero;
 use quadfmi_quadrotor::plant::StepError;
 use quadfmi_quadrotor::simulation::{ClosedLoop, ClosedLoopSetup, Schedule, SetupError};
 
@@ -55,6 +57,31 @@ impl std::error::Error for BenchError {}
 impl From<quadfmi_fmi_import::Error> for BenchError {
     fn from(e: quadfmi_fmi_import::Error) -> Self {
         BenchError::Master(e)
+    }
+}
+
+/// What the plant models in the flight.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Physics {
+    /// The thesis' plant (the default parameters).
+    #[default]
+    Thesis,
+    /// The thesis' plant with [`bench_aero`]'s rotor aerodynamics on.
+    Aero,
+    /// [`Physics::Aero`] with the aerodynamics held over each internal step (`aero_hold`).
+    AeroHeld,
+}
+
+/// The aerodynamic coefficients of [`Physics::Aero`]: RotorPy's Hummingbird's
+/// (`scenarios/vehicles/hummingbird-plant.ssv`), as `scenarios/minsnap_aero.toml` flies them on
+/// the thesis vehicle, with a flapping moment so that every term is worked out.
+pub fn bench_aero() -> RotorAero {
+    RotorAero {
+        drag_body: nalgebra::Vector3::new(5e-3, 5e-3, 1e-2),
+        rotor_drag_xy: 1.19e-4,
+        rotor_drag_z: 2.32e-4,
+        translational_lift: 3.39e-3,
+        flap_moment: 1e-6,
     }
 }
 
@@ -124,6 +151,7 @@ impl Observer for Rows {
 
 /// The three FMUs of the flight, unpacked once and instantiated afresh for every run.
 pub struct FlightFmus {
+    physics: Physics,
     plant: Arc<Fmu>,
     controller: Arc<Fmu>,
     reference: Arc<Fmu>,
@@ -131,10 +159,11 @@ pub struct FlightFmus {
 
 impl FlightFmus {
     /// Loads `QuadrotorPlant`, `GeometricController` and `Reference` for FMI `version` from
-    /// `dir` (as `quadfmi-fmu-package` names them).
-    pub fn load(dir: &Path, version: FmiVersion) -> quadfmi_fmi_import::Result<Self> {
+    /// `dir` (as `quadfmi-fmu-package` names them), to fly with the plant's `physics`.
+    pub fn load(dir: &Path, version: FmiVersion, physics: Physics) -> quadfmi_fmi_import::Result<Self> {
         let path = |model: &str| -> PathBuf { crate::fmi_version::archive(dir, model, version) };
         Ok(FlightFmus {
+            physics,
             plant: Fmu::load(&path("QuadrotorPlant"))?,
             controller: Fmu::load(&path("GeometricController"))?,
             reference: Fmu::load(&path("Reference"))?,
@@ -168,6 +197,15 @@ impl FlightFmus {
         // The setup of ClosedLoopSetup::thesis_ideal; everything else is the FMUs' defaults.
         b.set_start("ctrl.sample_period", &[Value::Float(control)])?;
         b.set_start("ref.trajectory", &[Value::Str("linear".into())])?;
+        if self.physics != Physics::Thesis {
+            let a = bench_aero();
+            b.set_start("plant.drag_body", &a.drag_body.iter().map(|&c| Value::Float(c)).collect::<Vec<_>>())?;
+            b.set_start("plant.rotor_drag_xy", &[Value::Float(a.rotor_drag_xy)])?;
+            b.set_start("plant.rotor_drag_z", &[Value::Float(a.rotor_drag_z)])?;
+            b.set_start("plant.translational_lift", &[Value::Float(a.translational_lift)])?;
+            b.set_start("plant.flap_moment", &[Value::Float(a.flap_moment)])?;
+            b.set_start("plant.aero_hold", &[Value::Bool(self.physics == Physics::AeroHeld)])?;
+        }
         for (from, to) in CONNECTIONS {
             b.connect(from, to)?;
         }
@@ -177,18 +215,27 @@ impl FlightFmus {
         b.build()?.run(&mut observers)?;
         Ok(())
     }
+
+    /// What the plant models in these flights.
+    pub fn physics(&self) -> Physics {
+        self.physics
+    }
 }
 
 /// Flies once natively, recording into `rows` (out of line, as [`FlightFmus::fly`]).
 #[inline(never)]
-pub fn fly_native(rows: &mut Rows) -> Result<(), BenchError> {
-    fly_native_for(rows, schedule().ticks)
+pub fn fly_native(rows: &mut Rows, physics: Physics) -> Result<(), BenchError> {
+    fly_native_for(rows, schedule().ticks, physics)
 }
 
 /// Flies the first `ticks` plant steps of the flight natively.
-pub fn fly_native_for(rows: &mut Rows, ticks: u64) -> Result<(), BenchError> {
-    let setup = ClosedLoopSetup::thesis_ideal();
-    let setup = ClosedLoopSetup { schedule: Schedule { ticks, ..setup.schedule }, ..setup };
+pub fn fly_native_for(rows: &mut Rows, ticks: u64, physics: Physics) -> Result<(), BenchError> {
+    let mut setup = ClosedLoopSetup::thesis_ideal();
+    setup.schedule.ticks = ticks;
+    if physics != Physics::Thesis {
+        setup.plant.aero = bench_aero();
+        setup.plant.aero_hold = physics == Physics::AeroHeld;
+    }
     let closed_loop = ClosedLoop::new(setup).map_err(BenchError::NativeSetup)?;
     closed_loop
         .run(Some(RECORD_EVERY), |t, plant| {
@@ -252,7 +299,8 @@ impl Stats {
 pub fn time_both(fmus: &FlightFmus, warmup: usize, repeat: usize) -> Result<(Stats, Stats), BenchError> {
     type Flight<'a> = &'a dyn Fn(&mut Rows) -> Result<(), BenchError>;
     let via_fmus = |rows: &mut Rows| fmus.fly(rows).map_err(BenchError::Master);
-    let runs: [Flight; 2] = [&via_fmus, &fly_native];
+    let native = |rows: &mut Rows| fly_native(rows, fmus.physics);
+    let runs: [Flight; 2] = [&via_fmus, &native];
     for _ in 0..warmup {
         for run in runs {
             run(&mut Rows::for_flight())?;

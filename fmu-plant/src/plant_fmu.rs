@@ -418,7 +418,8 @@ impl Model for PlantFmu {
     }
 
     fn get_f64(&mut self, var: Var, index: usize) -> ModelResult<f64> {
-        if matches!(var, Var::Layout | Var::WindSpec | Var::Seed | Var::WindEnable | Var::GroundEffect) {
+        if matches!(var, Var::Layout | Var::WindSpec | Var::Seed | Var::WindEnable | Var::GroundEffect | Var::AeroHold)
+        {
             return Err(not_of_type(var, "Float64"));
         }
         if is_output(var) {
@@ -515,6 +516,7 @@ impl Model for PlantFmu {
         match var {
             Var::WindEnable => Ok(self.params.wind.enable),
             Var::GroundEffect => Ok(self.params.ground.enable),
+            Var::AeroHold => Ok(self.params.aero_hold),
             _ => Err(not_of_type(var, "Boolean")),
         }
     }
@@ -523,6 +525,7 @@ impl Model for PlantFmu {
         match var {
             Var::WindEnable => self.params.wind.enable = value,
             Var::GroundEffect => self.params.ground.enable = value,
+            Var::AeroHold => self.params.aero_hold = value,
             _ => return Err(not_of_type(var, "Boolean")),
         }
         self.changed(var)

@@ -391,13 +391,29 @@ fn aerodynamic_parameters_reach_the_plant_and_its_force_outputs() {
     params.ground.ground_z = 0.1;
     params.ground.rotor_radius = 0.12;
     let inputs = PlantInputs { rotor_speed_cmd: nalgebra::Vector4::from(cmd), ..PlantInputs::default() };
-    let native = Plant::new(params, inputs, 0.0).expect("valid").outputs();
+    let native = Plant::new(params.clone(), inputs.clone(), 0.0).expect("valid").outputs();
     for i in 0..3 {
         assert_eq!(get(&mut m, Var::ForceBody, i), native.force_body[i], "force_body[{}]", i + 1);
         assert_eq!(get(&mut m, Var::MomentBody, i), native.moment_body[i], "moment_body[{}]", i + 1);
     }
     // The aerodynamics are there: not the bare thrust.
     assert!((native.force_body.x).abs() > 1e-2);
+    // Held over the internal step, as the native plant holds them, and not as it does at every stage.
+    assert_eq!(m.get_bool(Var::AeroHold, 0), Ok(false));
+    assert_eq!(m.set_bool(Var::AeroHold, 0, true), Ok(()));
+    assert_eq!(m.get_bool(Var::AeroHold, 0), Ok(true));
+    assert_eq!(m.exit_initialization(), Ok(()));
+    assert_eq!(m.do_step(0.0, 1e-3), Ok(()));
+    let stepped = |aero_hold: bool| {
+        let mut p = Plant::new(PlantParams { aero_hold, ..params.clone() }, inputs.clone(), 0.0).expect("valid");
+        p.step(1e-3).expect("step");
+        p.state().v
+    };
+    let (held, every_stage) = (stepped(true), stepped(false));
+    for i in 0..3 {
+        assert_eq!(get(&mut m, Var::V, i), held[i], "v[{}]", i + 1);
+    }
+    assert!(held != every_stage);
     assert!(refused_when_set(Var::RotorDragXy, 0, -1.0).starts_with("parameter 'rotor_drag_xy' = -1"));
     assert!(refused_when_set(Var::RotorRadius, 0, 0.0).starts_with("parameter 'rotor_radius' = 0"));
 }

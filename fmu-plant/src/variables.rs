@@ -130,6 +130,8 @@ pub enum Var {
     GroundZ,
     /// Rotor radius.
     RotorRadius,
+    /// Aerodynamics held over an internal step.
+    AeroHold,
 }
 
 use Causality::{Input, Output, Parameter};
@@ -335,4 +337,6 @@ pub static VARIABLES: &[Variable<Var>] = &[
         .describe("Ground effect (Cheeseman-Bennett): each rotor's thrust times 1/(1 - (rotor_radius/(4h))^2), h the hub's height above the plane z = ground_z, clamped at h >= rotor_radius/2"),
     param(Var::GroundZ, "ground_z").describe("Inertial z of the ground plane (z down: the vehicle flies at z < ground_z)").unit("m"),
     param(Var::RotorRadius, "rotor_radius").describe("Rotor radius, for the ground effect").unit("m").min(0.0),
+    Variable::of_type(Var::AeroHold, "aero_hold", VarType::Boolean, Parameter)
+        .describe("Work the aerodynamics (rotor drag, translational lift, flapping, drag_body, ground effect) out once per internal step, at its start, and hold them over the RK4 stages as the wind is held: cheaper, first order in that wrench; false = at every stage"),
 ];

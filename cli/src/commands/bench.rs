@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 use quadfmi::fleet_bench::{self, FleetRun, Stepping};
-use quadfmi::flight_bench::{self, FlightFmus, FmiVersion, Rows, Stats};
+use quadfmi::flight_bench::{self, FlightFmus, FmiVersion, Physics, Rows, Stats};
 
 use super::CommandResult;
 
@@ -23,6 +23,8 @@ Examples:
   quadfmi bench                       FMI 3.0 FMUs from dist/, 20 timed runs each way
   quadfmi bench --fmi 2 --repeat 50
   quadfmi bench --check               also require both trajectories to agree to 1e-9
+  quadfmi bench --aero                the same flight with the rotor aerodynamics on
+  quadfmi bench --aero --aero-hold    with them held over each internal step
   quadfmi bench --sweep               also time 8 flights on 1 and on 2 threads
   quadfmi bench --fleet               also 64 closed loops in one system (192 instances):
                                       set-up per instance, cost per vehicle-second
@@ -45,6 +47,13 @@ pub struct Args {
     /// Fail unless the FMU and native trajectories agree to within this (m, m/s).
     #[arg(long, num_args = 0..=1, default_missing_value = "1e-9")]
     check: Option<f64>,
+    /// Fly with the rotor aerodynamics on: RotorPy's Hummingbird's coefficients on the thesis
+    /// vehicle (rotor drag, translational lift, parasitic drag) and a flapping moment.
+    #[arg(long)]
+    aero: bool,
+    /// With `--aero`: the aerodynamics worked out once per internal step (`aero_hold`).
+    #[arg(long, requires = "aero")]
+    aero_hold: bool,
     /// Also time independent flights on 1 and on 2 threads.
     #[arg(long)]
     sweep: bool,
@@ -74,10 +83,20 @@ fn line(label: &str, s: &Stats) {
 
 /// Runs the command.
 pub fn run(args: &Args) -> CommandResult {
-    let fmus = FlightFmus::load(&args.fmus, args.fmi)?;
+    let physics = match (args.aero, args.aero_hold) {
+        (false, _) => Physics::Thesis,
+        (true, false) => Physics::Aero,
+        (true, true) => Physics::AeroHeld,
+    };
+    let fmus = FlightFmus::load(&args.fmus, args.fmi, physics)?;
     let schedule = flight_bench::schedule();
     println!(
-        "thesis flight: {} s, plant {} Hz, controller and reference {} Hz, FMI {}, {} timed runs after {} warm-up runs",
+        "thesis flight{}: {} s, plant {} Hz, controller and reference {} Hz, FMI {}, {} timed runs after {} warm-up runs",
+        match physics {
+            Physics::Thesis => "",
+            Physics::Aero => " with the rotor aerodynamics",
+            Physics::AeroHeld => " with the rotor aerodynamics held over each internal step",
+        },
         schedule.duration(),
         1e9 / schedule.base_ns as f64,
         1e9 / (schedule.base_ns as f64 * schedule.control_factor as f64),
@@ -88,7 +107,7 @@ pub fn run(args: &Args) -> CommandResult {
     if let Some(tolerance) = args.check {
         let (mut via_fmus, mut native) = (Rows::for_flight(), Rows::for_flight());
         fmus.fly(&mut via_fmus)?;
-        flight_bench::fly_native(&mut native)?;
+        flight_bench::fly_native(&mut native, physics)?;
         let difference = flight_bench::max_difference(&via_fmus, &native)?;
         println!(
             "check: {} rows, largest difference FMU - native {difference:e} (tolerance {tolerance:e})",

@@ -566,6 +566,9 @@
     <ScalarVariable name="rotor_radius" valueReference="148" description="Rotor radius, for the ground effect" causality="parameter" variability="fixed">
       <Real declaredType="Length" unit="m" min="0.0" start="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="aero_hold" valueReference="149" description="Work the aerodynamics (rotor drag, translational lift, flapping, drag_body, ground effect) out once per internal step, at its start, and hold them over the RK4 stages as the wind is held: cheaper, first order in that wrench; false = at every stage" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -213,6 +213,7 @@
     <Boolean name="ground_effect" valueReference="58" description="Ground effect (Cheeseman-Bennett): each rotor&apos;s thrust times 1/(1 - (rotor_radius/(4h))^2), h the hub&apos;s height above the plane z = ground_z, clamped at h &gt;= rotor_radius/2" causality="parameter" variability="fixed" start="false"/>
     <Float64 name="ground_z" valueReference="59" description="Inertial z of the ground plane (z down: the vehicle flies at z &lt; ground_z)" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
     <Float64 name="rotor_radius" valueReference="60" description="Rotor radius, for the ground effect" causality="parameter" variability="fixed" declaredType="Length" min="0.0" start="0.1"/>
+    <Boolean name="aero_hold" valueReference="61" description="Work the aerodynamics (rotor drag, translational lift, flapping, drag_body, ground effect) out once per internal step, at its start, and hold them over the RK4 stages as the wind is held: cheaper, first order in that wrench; false = at every stage" causality="parameter" variability="fixed" start="false"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>

@@ -113,8 +113,9 @@ pub struct AeroLoad {
     /// Σ ω_i r_i, m rad/s.
     s1: Vector3<f64>,
     /// Σ ω_i [r_i]× diag(k_d, k_d, k_z) [r_i]×: the H forces' moment per body rate. With
-    /// r_i = (x, y, 0) each term is [[−k_z y², k_z x y, 0], [k_z x y, −k_z x², 0], [0, 0, −k_d (x² + y²)]].
-    g: Matrix3<f64>,
+    /// r_i = (x, y, 0) each term is [[−k_z y², k_z x y, 0], [k_z x y, −k_z x², 0], [0, 0, −k_d (x² + y²)]];
+    /// kept as its entries (g_xx, g_xy, g_yy, g_zz), the others being 0 or repeated.
+    g: [f64; 4],
 }
 
 /// Force and moment in body axes.
@@ -146,12 +147,7 @@ impl AeroModel {
             yy += wi * ri.y * ri.y;
         }
         let (kd, kz) = (a.rotor_drag_xy, a.rotor_drag_z);
-        #[rustfmt::skip]
-        let g = Matrix3::new(
-            -kz * yy, kz * xy, 0.0,
-            kz * xy, -kz * xx, 0.0,
-            0.0, 0.0, -kd * (xx + yy),
-        );
+        let g = [-kz * yy, kz * xy, -kz * xx, -kd * (xx + yy)];
         AeroLoad { w: *w, s0: w.sum(), s1, g }
     }
 
@@ -179,7 +175,9 @@ impl AeroModel {
         let c = v * load.s0 + omega.cross(&load.s1);
         let h = -Vector3::new(a.rotor_drag_xy * c.x, a.rotor_drag_xy * c.y, a.rotor_drag_z * c.z);
         let mut force = h - v.norm() * a.drag_body.component_mul(v);
-        let mut moment = load.g * omega - load.s1.cross(&dv) + a.flap_moment * Vector3::new(c.y, -c.x, 0.0);
+        let [g_xx, g_xy, g_yy, g_zz] = load.g;
+        let g_omega = Vector3::new(g_xx * omega.x + g_xy * omega.y, g_xy * omega.x + g_yy * omega.y, g_zz * omega.z);
+        let mut moment = g_omega - load.s1.cross(&dv) + a.flap_moment * Vector3::new(c.y, -c.x, 0.0);
         if a.translational_lift != 0.0 {
             // a = (v_x, v_y), b_i = Ω_z (−r_iy, r_ix): Σ q_i = 4|a|² + 2 a · Σ b_i + Ω_z² Σ |r_i|²,
             // Σ q_i r_i = |a|² Σ r_i + 2 Ω_z (Σ r_i r_iᵀ) (a_y, −a_x) + Ω_z² Σ |r_i|² r_i.

@@ -353,6 +353,21 @@ impl Plant {
         BodyWrench { force, moment: added.moment + load.torque(&s.omega) }
     }
 
+    /// The rotor speeds at an internal step's start, middle and end (motor decays `decay` to
+    /// the middle and the end), with their rotor loads. Ideal motors turn at the command
+    /// throughout: one speed set, one load.
+    #[inline(always)]
+    fn stage_speeds(&self, decay: (f64, f64)) -> ([Vector4<f64>; 3], [RotorLoad; 3]) {
+        let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
+        if self.motors.time_constant > 0.0 {
+            let w0 = self.dynamic.rotor_speed;
+            let speeds = [w0, self.motors.advance(&w0, &target, decay.0), self.motors.advance(&w0, &target, decay.1)];
+            (speeds, speeds.map(|w| self.rotor_load(&w)))
+        } else {
+            ([target; 3], [self.rotor_load(&target); 3])
+        }
+    }
+
     /// One internal step of length `dt`, with motor decays (`dt`/2, `dt`), ending at `t_end`.
     /// Without aerodynamics only: [`Plant::any_internal_step`] chooses.
     fn internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
@@ -386,10 +401,12 @@ impl Plant {
     }
 
     /// An internal step, with the aerodynamics if they are on.
+    #[inline(always)]
     fn any_internal_step(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
-        match self.aero {
-            Some(_) => self.internal_step_aero(dt, decay, t_end),
-            None => self.internal_step(dt, decay, t_end),
+        match (&self.aero, self.params.aero_hold) {
+            (None, _) => self.internal_step(dt, decay, t_end),
+            (Some(_), false) => self.internal_step_aero(dt, decay, t_end),
+            (Some(_), true) => self.internal_step_aero_held(dt, decay, t_end),
         }
     }
 
@@ -398,29 +415,54 @@ impl Plant {
     #[inline(never)]
     fn internal_step_aero(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
         let Some(model) = &self.aero else { return self.internal_step(dt, decay, t_end) };
-        let target = self.motors.clamp(&self.inputs.rotor_speed_cmd);
-        // Ideal motors turn at the command throughout: one speed set, one load of each kind.
-        let (speeds, loads, aero_loads) = if self.motors.time_constant > 0.0 {
-            let w0 = self.dynamic.rotor_speed;
-            let speeds = [w0, self.motors.advance(&w0, &target, decay.0), self.motors.advance(&w0, &target, decay.1)];
-            (speeds, speeds.map(|w| self.rotor_load(&w)), speeds.map(|w| model.load(&w)))
-        } else {
-            ([target; 3], [self.rotor_load(&target); 3], [model.load(&target); 3])
-        };
+        let (speeds, loads) = self.stage_speeds(decay);
+        let aero_loads =
+            if self.motors.time_constant > 0.0 { speeds.map(|w| model.load(&w)) } else { [model.load(&speeds[0]); 3] };
         let wind = self.wind();
         let next = self.body.rk4_step(
             &self.dynamic.body,
             dt,
             #[inline(always)]
             |s, stage| {
-                let k = match stage {
-                    Stage::Start => 0,
-                    Stage::Middle => 1,
-                    Stage::End => 2,
+                let (load, aero_load) = match stage {
+                    Stage::Start => (&loads[0], &aero_loads[0]),
+                    Stage::Middle => (&loads[1], &aero_loads[1]),
+                    Stage::End => (&loads[2], &aero_loads[2]),
                 };
                 let r = s.rotation();
-                let b = self.aero_wrench(model, s, &r, &loads[k], &aero_loads[k], &wind);
+                let b = self.aero_wrench(model, s, &r, load, aero_load, &wind);
                 Wrench { force: r * b.force + self.inputs.force_ext, torque: b.moment }
+            },
+        );
+        self.finish_step(next, speeds[2], dt, t_end)
+    }
+
+    /// [`Plant::internal_step`] with the aerodynamics of the start state held over the stages
+    /// (`aero_hold`): the thesis' wrench at every stage, the aerodynamics once per step.
+    #[inline(never)]
+    fn internal_step_aero_held(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
+        let Some(model) = &self.aero else { return self.internal_step(dt, decay, t_end) };
+        let (speeds, loads) = self.stage_speeds(decay);
+        let wind = self.wind();
+        let start = &self.dynamic.body;
+        let r = start.rotation();
+        let v_air = r.transpose() * (start.v - wind);
+        let held = model.wrench(&model.load(&speeds[0]), &v_air, &start.omega, &r, &start.x);
+        // In inertial axes, as the stages add it (held in body axes, turned with each stage's
+        // attitude, it costs a rotation per stage and is no more accurate).
+        let held_force = r * held.force;
+        let next = self.body.rk4_step(
+            start,
+            dt,
+            #[inline(always)]
+            |s, stage| {
+                let load = match stage {
+                    Stage::Start => &loads[0],
+                    Stage::Middle => &loads[1],
+                    Stage::End => &loads[2],
+                };
+                let w = self.wrench(s, load, &wind);
+                Wrench { force: w.force + held_force, torque: w.torque + held.moment }
             },
         );
         self.finish_step(next, speeds[2], dt, t_end)
@@ -467,9 +509,9 @@ impl Plant {
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
         let dt = self.params.dt;
         // The usual step, one internal step up to rounding (so h is valid), needs neither the
-        // check of h nor `round` and `floor`; with the aerodynamics on, the general path takes it.
-        if (h / dt - 1.0).abs() <= 1e-9 && self.aero.is_none() {
-            return self.internal_step(dt, self.decay, self.dynamic.time + h);
+        // check of h nor `round` and `floor`.
+        if (h / dt - 1.0).abs() <= 1e-9 {
+            return self.any_internal_step(dt, self.decay, self.dynamic.time + h);
         }
         self.step_in_parts(h)
     }

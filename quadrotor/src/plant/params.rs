@@ -128,6 +128,10 @@ pub struct PlantParams {
     pub wind: WindParams,
     /// Rotor aerodynamics and parasitic drag on the airspeed (all 0: none).
     pub aero: RotorAero,
+    /// Work the aerodynamic wrench (of `aero` and `ground`) out once per internal step, at
+    /// its start, and hold it over the RK4 stages as the wind is held: cheaper, and first
+    /// order in that wrench. False (the default): at every stage, fourth order throughout.
+    pub aero_hold: bool,
     /// Ground effect on the rotor thrust.
     pub ground: GroundEffect,
     /// Constant disturbance torque, body frame, N m.
@@ -151,6 +155,7 @@ impl Default for PlantParams {
             dt: 1e-3,
             wind: WindParams::default(),
             aero: RotorAero::default(),
+            aero_hold: false,
             ground: GroundEffect::default(),
             torque_dist: Vector3::zeros(),
             sensors: SensorParams::default(),

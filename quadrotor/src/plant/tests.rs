@@ -557,3 +557,82 @@ fn ground_effect_lifts_a_hovering_vehicle() {
     // The thesis' thrust output stays cT ω².
     assert!((out.thrust - 1.5 * 9.81).abs() < 1e-12);
 }
+
+/// Every aerodynamic coefficient at RotorPy's Hummingbird's order of magnitude, with a flapping
+/// moment.
+fn every_aero_term() -> aero::RotorAero {
+    aero::RotorAero {
+        drag_body: Vector3::new(5e-3, 5e-3, 1e-2),
+        rotor_drag_xy: 1.19e-4,
+        rotor_drag_z: 2.32e-4,
+        translational_lift: 3.39e-3,
+        flap_moment: 1e-6,
+    }
+}
+
+/// A state that moves on every axis, with motor lag, rotor inertia and every aerodynamic term.
+fn tumbling_aero_params() -> PlantParams {
+    let mut params = PlantParams::default();
+    params.rpy0 = Vector3::new(0.2, -0.3, 0.5);
+    params.omega0 = Vector3::new(0.6, -0.5, 0.4);
+    params.v0 = Vector3::new(3.0, -2.0, 1.0);
+    params.motor_time_constant = 0.03;
+    params.rotor_inertia = 6e-5;
+    params.aero = every_aero_term();
+    params
+}
+
+#[test]
+fn held_aerodynamics_are_the_start_wrench_added_to_every_stage() {
+    // With `aero_hold`, an internal step is the thesis' RK4 step with the aerodynamic wrench of
+    // the start state as a constant external force (inertial axes) and torque (body axes).
+    let mut params = tumbling_aero_params();
+    params.aero_hold = true;
+    params.wind.enable = true;
+    let cmd = Vector4::new(480.0, 530.0, 505.0, 545.0);
+    let mut held = plant(params.clone(), cmd);
+    let out = held.outputs();
+    let model = held.aero.expect("aerodynamics on");
+    // The motors still turn at their initial speeds at the start of the first step.
+    let w0 = held.dynamic.rotor_speed;
+    let a = model.wrench(&model.load(&w0), &(out.r.transpose() * (out.v - out.wind)), &out.omega, &out.r, &out.x);
+    let inputs = PlantInputs { rotor_speed_cmd: cmd, force_ext: out.r * a.force, torque_ext: a.moment };
+    let mut thesis =
+        Plant::new(PlantParams { aero: aero::RotorAero::default(), ..params }, inputs, 0.0).expect("valid");
+    held.step(1e-3).expect("step");
+    thesis.step(1e-3).expect("step");
+    let (h, t) = (held.state(), thesis.state());
+    for (name, x, y) in [("x", h.x, t.x), ("v", h.v, t.v), ("omega", h.omega, t.omega)] {
+        assert!((x - y).norm() <= 1e-15 * y.norm().max(1.0), "{name}: {x:?} vs {y:?}");
+    }
+    assert!((h.q - t.q).norm() <= 1e-15);
+    assert!(a.force.norm() > 0.1 && a.moment.norm() > 1e-3, "the aerodynamics are not negligible");
+}
+
+#[test]
+fn aerodynamics_are_fourth_order_at_every_stage_and_first_order_held() {
+    // Three seconds of a tumbling vehicle (open loop, constant commands) at internal steps of
+    // 8, 4 and 2 ms against 1/8 ms at every stage. Halving the step divides the error of RK4
+    // by 2⁴ = 16; holding the aerodynamics over each step makes them first order: by 2.
+    let cmd = Vector4::new(480.0, 530.0, 505.0, 545.0);
+    let final_state = |dt: f64, hold: bool| {
+        let params = PlantParams { dt, aero_hold: hold, ..tumbling_aero_params() };
+        let mut p = plant(params, cmd);
+        run(&mut p, dt, (3.0 / dt).round() as usize);
+        let s = p.state();
+        (s.x, s.v)
+    };
+    let (x_ref, v_ref) = final_state(1.25e-4, false);
+    let error = |dt: f64, hold: bool| {
+        let (x, v) = final_state(dt, hold);
+        (x - x_ref).norm() + (v - v_ref).norm()
+    };
+    let steps = [8e-3, 4e-3, 2e-3];
+    let exact = steps.map(|dt| error(dt, false));
+    let held = steps.map(|dt| error(dt, true));
+    for k in 0..2 {
+        let (e, h) = (exact[k] / exact[k + 1], held[k] / held[k + 1]);
+        assert!((13.0..19.0).contains(&e), "every stage: error ratio {e} ({exact:?})");
+        assert!((1.8..2.2).contains(&h), "held: error ratio {h} ({held:?})");
+    }
+}
