@@ -122,11 +122,14 @@ def test_a_wrong_flapping_sign_is_caught(dist, tmp_path):
     assert relative_errors(dist, tmp_path, bare, n=50)[:, 0].min() > 1e-3
 
 
-def quadfmi_flight(quadfmi_bin, dist, tmp, stop):
-    """scenarios/hummingbird_circle.toml through our master, with the FMUs of `dist`."""
+def quadfmi_flight(quadfmi_bin, dist, tmp, stop, plant_start=""):
+    """scenarios/hummingbird_circle.toml through our master, with the FMUs of `dist` and the
+    TOML lines `plant_start` added to the plant's start values."""
     text = (SCENARIOS / "hummingbird_circle.toml").read_text()
     text = text.replace('"../dist/', f'"{dist.resolve()}/').replace('"vehicles/', f'"{SCENARIOS}/vehicles/')
     text = text.replace("stop = 10.0", f"stop = {stop}")
+    assert text.count("[instances.plant.start]\n") == 1
+    text = text.replace("[instances.plant.start]\n", f"[instances.plant.start]\n{plant_start}\n")
     system = tmp / "hummingbird_circle.toml"
     system.write_text(text)
     out = tmp / "flight.csv"
@@ -199,6 +202,9 @@ def test_the_hummingbird_circle_follows_rotorpys_flight(dist, quadfmi_bin, tmp_p
       1.7e-9 m (measured): plant, aerodynamics, motor lag (exact exponential here, integrated by
       RK45 there) and sampling are the same; what is left is the integrators' error (RK4 at 1 ms,
       RK45 to 1e-9). Bound 1e-7 m.
+    - With `aero_hold` (the aerodynamics worked out once per 1 ms step and held over its RK4
+      stages, first order in them) the same comparison gives 5.9e-5 m (measured): the price of
+      holding them, small against the 10 cm the vehicle tracks to. Bounds 1e-6 and 2e-4 m.
     - With SE3Control itself they differ by 4.9 cm (measured; RMS 4.4 cm), all of it the law:
       SE3Control takes the desired body rate as (0, 0, yaw rate) and has no feed-forward, ours
       has Lee's desired rate and its derivative from the reference's jerk and snap. On this circle
@@ -216,6 +222,10 @@ def test_the_hummingbird_circle_follows_rotorpys_flight(dist, quadfmi_bin, tmp_p
     print(f"our law on RotorPy's Multirotor: max position difference {same_law:.3e} m, "
           f"rotor speeds {np.abs(w - w_lee).max():.3e} rad/s")
     assert same_law < 1e-7
+    _, x_held, _ = quadfmi_flight(quadfmi_bin, dist, tmp_path, stop, plant_start="aero_hold = true")
+    held = np.linalg.norm(x_held - x_lee, axis=1).max()
+    print(f"the same with aero_hold: max position difference {held:.3e} m")
+    assert 1e-6 < held < 2e-4
     t_rp, x_rp, w_rp = rotorpy_flight(stop, integrator=tight)
     d = np.linalg.norm(x - x_rp, axis=1)
     rms, worst = float(np.sqrt(np.mean(d ** 2))), float(d.max())
