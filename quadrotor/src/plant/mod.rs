@@ -439,6 +439,8 @@ impl Plant {
 
     /// [`Plant::internal_step`] with the aerodynamics of the start state held over the stages
     /// (`aero_hold`): the thesis' wrench at every stage, the aerodynamics once per step.
+    // Written out beside `internal_step`: one generic step for both cost the thesis flight
+    // 0.4 % and this one 3.5 % more instructions (callgrind, `quadfmi bench`).
     #[inline(never)]
     fn internal_step_aero_held(&mut self, dt: f64, decay: (f64, f64), t_end: f64) -> Result<(), StepError> {
         let Some(model) = &self.aero else { return self.internal_step(dt, decay, t_end) };
