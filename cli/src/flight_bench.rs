@@ -215,11 +215,6 @@ impl FlightFmus {
         b.build()?.run(&mut observers)?;
         Ok(())
     }
-
-    /// What the plant models in these flights.
-    pub fn physics(&self) -> Physics {
-        self.physics
-    }
 }
 
 /// Flies once natively, recording into `rows` (out of line, as [`FlightFmus::fly`]).

@@ -12,8 +12,9 @@
 //! - [`aero`]: RotorPy's lumped rotor aerodynamics (rotor drag, translational lift, blade
 //!   flapping, parasitic drag per body axis) and ground effect, both off by default. With
 //!   every coefficient 0 and no ground effect the plant skips them entirely (the step is the
-//!   thesis' bit for bit); on, each RK4 stage works the rotors out one by one from the hub
-//!   airspeeds. Eq. (5.6)'s drag on `chi` (with the wind on) adds to them: both describe the
+//!   thesis' bit for bit); on, each RK4 stage works them out from the hub airspeeds, or, with
+//!   `aero_hold`, the step's start does and the stages add that wrench, held like the wind
+//!   (first order in it, a quarter fewer instructions per flight). Eq. (5.6)'s drag on `chi` (with the wind on) adds to them: both describe the
 //!   airframe's drag, so a vehicle given `drag_body` should have `chi` = 0 or the wind off;
 //! - [`sensors`]: uniform noise, sample and hold; [`rng`]: the deterministic random streams.
 //!
