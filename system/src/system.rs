@@ -288,6 +288,14 @@ impl System {
         &self.fmus
     }
 
+    /// The start values the system gives instance `name`, by variable (as a TOML system's
+    /// `start` table names them): its `start` table over its parameter files, in the units of
+    /// the FMU's variables; `None` when there is no such instance.
+    pub fn start_values(&self, name: &str) -> Option<BTreeMap<String, toml::Value>> {
+        let instance = self.raw.instances.get(name)?;
+        Some(instance.get_ref().start.iter().map(|(var, value)| (var.clone(), value.get_ref().clone())).collect())
+    }
+
     fn err<T>(&self, span: std::ops::Range<usize>, message: impl Into<String>) -> Result<T> {
         let message = format!("{}{}", self.element(span.start), message.into());
         Err(Error::config(&self.path, Some(line_of(&self.text, span.start)), message))

@@ -300,6 +300,54 @@ def test_a_flown_run_shows_its_recorded_position_and_rotors_at_their_limit(flown
         opened.close()
 
 
+def ssv_values(path: Path) -> dict:
+    """The parameters of an SSV file by name (values as written, units left aside)."""
+    import xml.etree.ElementTree as ET
+    ns = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    values = {}
+    for p in ET.parse(path).getroot().iterfind("ssv:Parameters/ssv:Parameter", ns):
+        (value,) = list(p)
+        values[p.get("name")] = float(value.get("value"))
+    return values
+
+
+def test_a_vehicle_given_by_parameter_files_is_drawn_as_they_give_it(tmp_path, quadfmi_bin, repo_root, dist, browser):
+    """scenarios/hummingbird_circle.toml gives its plant in vehicles/hummingbird-plant.ssv: the
+    page draws that vehicle (its X layout, arm and rotor limit), not the plant's defaults. With
+    the FMUs gone (the files' units need them), `quadfmi view` says so and draws the defaults."""
+    scenarios = repo_root / "scenarios"
+    text = (scenarios / "hummingbird_circle.toml").read_text()
+    text = text.replace('"../dist/', f'"{dist.as_posix()}/').replace('"vehicles/', f'"{scenarios.as_posix()}/vehicles/')
+    system = tmp_path / "circle.toml"
+    system.write_text(text)
+    csv, page = tmp_path / "circle.csv", tmp_path / "circle.html"
+    done = subprocess.run([str(quadfmi_bin), "run", str(system), "--stop", "1", "-o", str(csv), "--view", str(page), "--quiet"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    ssv = ssv_values(scenarios / "vehicles" / "hummingbird-plant.ssv")
+    assert ssv["layout"] == 2  # the X numbered from the front-left rotor
+    data = "JSON.parse(document.getElementById('quadfmi-data').textContent).flights[0].vehicles[0]"
+    opened = Opened(browser, page)
+    try:
+        assert opened.errors == [] and opened.outside == []
+        vehicle = opened.page.evaluate(data)
+        assert vehicle["layout"] == "x" and vehicle["arm"] == ssv["d"]
+        assert vehicle["thrustRange"][1] == pytest.approx(ssv["cT"] * ssv["w_max"] ** 2, rel=1e-12)
+        assert_draws(opened)
+    finally:
+        opened.close()
+    # The same system without its FMUs: the start tables alone, and a warning that says why.
+    (tmp_path / "gone.toml").write_text(text.replace(dist.as_posix(), (tmp_path / "no-such-folder").as_posix()))
+    done = view(quadfmi_bin, csv, "--system", str(tmp_path / "gone.toml"))
+    assert done.returncode == 0, done.stderr
+    assert "FMU not found" in done.stderr and "without the parameter files" in done.stderr
+    opened = Opened(browser, csv.with_suffix(".html"))
+    try:
+        assert opened.page.evaluate(data)["layout"] == "plus"
+    finally:
+        opened.close()
+
+
 def test_the_thesis_index_shows_table_5_2_each_runs_replay_the_recovery_runs_and_the_questions(tmp_path, quadfmi_bin, repo_root, dist, browser):
     out = tmp_path / "report"
     done = subprocess.run(

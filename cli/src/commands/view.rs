@@ -3,6 +3,7 @@
 //! limits, which reference is its desired path) comes from the system file when one is given,
 //! else from the plant's defaults.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -21,7 +22,7 @@ pub struct Args {
     /// The results file (CSV, as `quadfmi run` writes it).
     result: PathBuf,
     /// The system file (TOML) of the run: rotor layout, arm length and rotor limits of each
-    /// plant, and which reference each one follows.
+    /// plant (its start values, with its parameter files), and which reference each one follows.
     #[arg(long, value_name = "SYSTEM.toml")]
     system: Option<PathBuf>,
     /// The page to write (default: the results file with the extension .html).
@@ -56,24 +57,22 @@ pub fn write_view(result: &Path, system: Option<&Path>, output: &Path) -> Result
 }
 
 /// What is known of each vehicle of `table` (each instance with `x[1]`): the system file's
-/// start values over the plant's defaults.
+/// start values (with its parameter files) over the plant's defaults.
 pub fn vehicle_infos(table: &Table, system: Option<&Path>) -> Result<Vec<VehicleInfo>, String> {
-    let system = match system {
+    let (system, starts) = match system {
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
             let value: toml::Table = text.parse().map_err(|e| format!("{}: {e}", path.display()))?;
-            Some(value)
+            let starts = start_values(path, &value);
+            (Some(value), starts)
         }
-        None => None,
+        None => (None, BTreeMap::new()),
     };
     let defaults = Vehicle::default();
     let instances = table.names.iter().filter_map(|n| n.strip_suffix(".x[1]"));
     Ok(instances
         .map(|instance| {
-            let start = system
-                .as_ref()
-                .and_then(|s| s.get("instances")?.get(instance)?.get("start")?.as_table().cloned())
-                .unwrap_or_default();
+            let start = starts.get(instance).cloned().unwrap_or_default();
             let number = |name: &str, default: f64| {
                 start
                     .get(name)
@@ -97,6 +96,28 @@ pub fn vehicle_infos(table: &Table, system: Option<&Path>) -> Result<Vec<Vehicle
             }
         })
         .collect())
+}
+
+/// Each instance's start values in the system file `path` (read as `file`): its `start` table,
+/// and, when an instance names parameter files, those files under it, read through the system
+/// (which needs the FMUs, for the units of the files' values). Without the FMUs at hand, the
+/// start tables alone, with a warning.
+fn start_values(path: &Path, file: &toml::Table) -> BTreeMap<String, BTreeMap<String, toml::Value>> {
+    let instances = file.get("instances").and_then(toml::Value::as_table).cloned().unwrap_or_default();
+    let tables = || {
+        let start = |i: &toml::Value| i.get("start").and_then(toml::Value::as_table).cloned().unwrap_or_default();
+        instances.iter().map(|(name, i)| (name.clone(), start(i).into_iter().collect())).collect()
+    };
+    if !instances.values().any(|i| i.get("parameters").is_some()) {
+        return tables();
+    }
+    match quadfmi_system::System::load(path) {
+        Ok(system) => instances.keys().filter_map(|name| Some((name.clone(), system.start_values(name)?))).collect(),
+        Err(e) => {
+            eprintln!("warning: {e}; the vehicles are drawn from the start tables alone, without the parameter files");
+            tables()
+        }
+    }
 }
 
 /// The instance whose `xd` feeds the controller that reads `plant`'s position, from the
