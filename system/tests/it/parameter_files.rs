@@ -88,6 +88,24 @@ fn parameter_files_set_start_values_and_the_start_table_wins() {
     assert_eq!(chassis_position(&both), light);
 }
 
+#[test]
+fn start_values_show_the_files_under_the_start_table() {
+    let dir = TempDir::new("quadfmi-it").expect("temp dir");
+    std::fs::write(dir.path().join("a.ssv"), ssv(500.0, true)).expect("write ssv");
+    let path = dir.path().join("system.toml");
+    std::fs::write(&path, truck("parameters = \"a.ssv\"", "timeStep = 2e-5")).expect("write system");
+    let system = System::load(&path).expect("load");
+    let chassis = system.start_values("chassis").expect("an instance");
+    assert_eq!(chassis.get("mass").and_then(toml::Value::as_float), Some(500.0));
+    assert_eq!(chassis.get("solverType").and_then(toml::Value::as_str), Some("Euler"));
+    assert_eq!(chassis.get("timeStep").and_then(toml::Value::as_float), Some(2e-5));
+    assert_eq!(
+        system.start_values("wheel").expect("an instance").get("mass").and_then(toml::Value::as_float),
+        Some(40.0)
+    );
+    assert!(system.start_values("truck").is_none());
+}
+
 fn refusal(result: quadfmi_fmi_import::Result<MemoryObserver>) -> String {
     match result {
         Ok(_) => panic!("the system was expected to be refused"),
