@@ -46,6 +46,9 @@ impl Setup {
             .unwrap_or_else(|| PathBuf::from("."));
         let scenarios = scenarios.unwrap_or_else(|| root.join("scenarios"));
         let dist = dist.unwrap_or_else(|| root.join("dist"));
+        // The scenarios name their FMUs by this folder, and a system file's relative paths
+        // are its own folder's: a folder given relative to here must reach them as here.
+        let dist = std::path::absolute(&dist).unwrap_or(dist);
         if !scenarios.is_dir() {
             return Err(ExperimentError::Missing {
                 what: "scenario folder",
@@ -127,6 +130,16 @@ fn retarget_line(line: &str, dist: &Path, fmi: FmiVersion) -> Option<(String, Pa
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_relative_fmu_folder_is_taken_from_the_working_folder() {
+        // Tests run in the crate's folder, which holds src/.
+        let setup =
+            Setup::locate(Some(PathBuf::from("src")), Some(PathBuf::from("src")), FmiVersion::Fmi3).expect("folders");
+        assert_eq!(setup.dist, std::env::current_dir().expect("cwd").join("src"));
+        let (text, fmus) = retarget_fmus("fmu = \"../dist/Reference-fmi3.fmu\"\n", &setup.dist, FmiVersion::Fmi3);
+        assert!(fmus[0].is_absolute() && text.contains(&*fmus[0].to_string_lossy()), "{text}");
+    }
 
     #[test]
     fn fmu_lines_are_rewritten_in_place() {
