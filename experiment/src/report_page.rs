@@ -209,13 +209,22 @@ pub fn flight_table(f: &Flight) -> Table {
     Table { names, columns, lines }
 }
 
+/// The viewer's drawing of a rotor layout.
+pub fn viewer_layout(layout: Layout) -> quadfmi_viewer::Layout {
+    match layout {
+        Layout::Plus => quadfmi_viewer::Layout::Plus,
+        Layout::X => quadfmi_viewer::Layout::X,
+        Layout::XFrontLeft => quadfmi_viewer::Layout::XFrontLeft,
+    }
+}
+
 /// The plant's default vehicle (the thesis') as the viewer draws it, for `instance`: what a
 /// page shows when it knows no other build.
 pub fn plant_vehicle(instance: &str) -> VehicleInfo {
     let v = Vehicle::default();
     VehicleInfo {
         instance: instance.into(),
-        layout: if v.layout == Layout::X { quadfmi_viewer::Layout::X } else { quadfmi_viewer::Layout::Plus },
+        layout: viewer_layout(v.layout),
         arm: v.arm,
         thrust_range: Some((v.c_t * v.w_min * v.w_min, v.c_t * v.w_max * v.w_max)),
         desired: None,

@@ -313,7 +313,8 @@ def ssv_values(path: Path) -> dict:
 
 def test_a_vehicle_given_by_parameter_files_is_drawn_as_they_give_it(tmp_path, quadfmi_bin, repo_root, dist, browser):
     """scenarios/hummingbird_circle.toml gives its plant in vehicles/hummingbird-plant.ssv: the
-    page draws that vehicle (its X layout, arm and rotor limit), not the plant's defaults. With
+    page draws that vehicle (its X layout numbered from the front-left rotor, arm and rotor
+    limit), not the plant's defaults. With
     the FMUs gone (the files' units need them), `quadfmi view` says so and draws the defaults."""
     scenarios = repo_root / "scenarios"
     text = (scenarios / "hummingbird_circle.toml").read_text()
@@ -331,7 +332,12 @@ def test_a_vehicle_given_by_parameter_files_is_drawn_as_they_give_it(tmp_path, q
     try:
         assert opened.errors == [] and opened.outside == []
         vehicle = opened.page.evaluate(data)
-        assert vehicle["layout"] == "x" and vehicle["arm"] == ssv["d"]
+        assert vehicle["layout"] == "x-front-left" and vehicle["arm"] == ssv["d"]
+        # Rotor 1 front-left (x forward, y right), each next a quarter turn clockwise from above.
+        drawn = opened.page.evaluate("[0, 1, 2, 3].map(i => QuadReplay.rotorPosition('x-front-left', i, 1))")
+        h = math.sqrt(0.5)
+        for (x, y, z), (ex, ey) in zip(drawn, [(h, -h), (h, h), (-h, h), (-h, -h)]):
+            assert (x, y, z) == (pytest.approx(ex, abs=1e-15), pytest.approx(ey, abs=1e-15), 0)
         assert vehicle["thrustRange"][1] == pytest.approx(ssv["cT"] * ssv["w_max"] ** 2, rel=1e-12)
         assert_draws(opened)
     finally:

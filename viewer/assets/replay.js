@@ -5,9 +5,12 @@
 window.QuadReplay = (function () {
   const TRAIL_POINTS = 4000; // trails and desired paths are drawn through at most this many rows
 
+  // Where rotor 1 sits, from +x towards +y (clockwise seen from above), per layout.
+  const FIRST_ROTOR = { plus: 0, x: Math.PI / 4, "x-front-left": -Math.PI / 4 };
+
   // Rotor i (0-based) of a layout, body frame, at arm length d.
   function rotorPosition(layout, i, d) {
-    const angle = (layout === "x" ? Math.PI / 4 : 0) + (i * Math.PI) / 2; // from +x towards +y (clockwise seen from above)
+    const angle = (FIRST_ROTOR[layout] || 0) + (i * Math.PI) / 2; // each next rotor a quarter turn clockwise
     return [d * Math.cos(angle), d * Math.sin(angle), 0];
   }
 
@@ -288,6 +291,9 @@ window.QuadReplay = (function () {
     });
     return count;
   };
+
+  // Where the replay draws each rotor, for anyone reading the page.
+  Replay.rotorPosition = rotorPosition;
 
   return Replay;
 })();

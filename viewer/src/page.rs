@@ -133,6 +133,7 @@ fn vehicle_json(out: &mut String, v: &VehicleColumns) {
     out.push_str(match v.info.layout {
         Layout::Plus => "\"plus\"",
         Layout::X => "\"x\"",
+        Layout::XFrontLeft => "\"x-front-left\"",
     });
     out.push_str(",\"arm\":");
     encode::number(out, v.info.arm);

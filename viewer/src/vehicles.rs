@@ -15,6 +15,9 @@ pub enum Layout {
     Plus,
     /// The plus layout turned 45 degrees clockwise: 1 front-right, 2 back-right, 3 back-left, 4 front-left.
     X,
+    /// The plus layout turned 45 degrees counter-clockwise: 1 front-left, 2 front-right,
+    /// 3 back-right, 4 back-left (RotorPy's numbering).
+    XFrontLeft,
 }
 
 /// What the columns of a vehicle cannot tell.

@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use quadfmi_experiment::report_page::viewer_layout;
 use quadfmi_quadrotor::vehicle::{Layout, Vehicle};
 use quadfmi_viewer::{flight_page, read_csv, Table, VehicleInfo};
 
@@ -80,10 +81,12 @@ pub fn vehicle_infos(table: &Table, system: Option<&Path>) -> Result<Vec<Vehicle
                     .unwrap_or(default)
             };
             let layout = match start.get("layout").and_then(toml::Value::as_integer) {
-                Some(1 | 2) => quadfmi_viewer::Layout::X,
-                Some(_) => quadfmi_viewer::Layout::Plus,
-                None if defaults.layout == Layout::X => quadfmi_viewer::Layout::X,
-                None => quadfmi_viewer::Layout::Plus,
+                // A code the plant would refuse is drawn as the plus layout.
+                Some(code) => i32::try_from(code)
+                    .ok()
+                    .and_then(Layout::from_code)
+                    .map_or(quadfmi_viewer::Layout::Plus, viewer_layout),
+                None => viewer_layout(defaults.layout),
             };
             let c_t = number("cT", defaults.c_t);
             let (w_min, w_max) = (number("w_min", defaults.w_min), number("w_max", defaults.w_max));
