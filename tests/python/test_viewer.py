@@ -254,12 +254,15 @@ def read_csv(path: Path):
 @pytest.fixture(scope="module")
 def flown(tmp_path_factory, quadfmi_bin, repo_root, dist):
     """The thesis' SR flight for 3 s through `quadfmi run --view`: the CSV and the page."""
-    tmp = tmp_path_factory.mktemp("flown")
     text = (repo_root / "scenarios" / "geometric_sr.toml").read_text().replace('"../dist/', f'"{dist.as_posix()}/')
-    system = tmp / "sr.toml"
+    return run_with_view(quadfmi_bin, tmp_path_factory.mktemp("flown") / "sr.toml", text, stop=3)
+
+
+def run_with_view(quadfmi_bin, system: Path, text: str, stop: float):
+    """Writes `text` to `system` and runs it for `stop` seconds with `--view`: the CSV and the page."""
     system.write_text(text)
-    csv, page = tmp / "sr.csv", tmp / "sr.html"
-    done = subprocess.run([str(quadfmi_bin), "run", str(system), "--stop", "3", "-o", str(csv), "--view", str(page), "--quiet"],
+    csv, page = system.with_suffix(".csv"), system.with_suffix(".html")
+    done = subprocess.run([str(quadfmi_bin), "run", str(system), "--stop", str(stop), "-o", str(csv), "--view", str(page), "--quiet"],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     return csv, page
@@ -314,17 +317,12 @@ def ssv_values(path: Path) -> dict:
 def test_a_vehicle_given_by_parameter_files_is_drawn_as_they_give_it(tmp_path, quadfmi_bin, repo_root, dist, browser):
     """scenarios/hummingbird_circle.toml gives its plant in vehicles/hummingbird-plant.ssv: the
     page draws that vehicle (its X layout numbered from the front-left rotor, arm and rotor
-    limit), not the plant's defaults. With
-    the FMUs gone (the files' units need them), `quadfmi view` says so and draws the defaults."""
+    limit), not the plant's defaults. With the FMUs gone (the files' units need them),
+    `quadfmi view` says so and draws the defaults."""
     scenarios = repo_root / "scenarios"
     text = (scenarios / "hummingbird_circle.toml").read_text()
     text = text.replace('"../dist/', f'"{dist.as_posix()}/').replace('"vehicles/', f'"{scenarios.as_posix()}/vehicles/')
-    system = tmp_path / "circle.toml"
-    system.write_text(text)
-    csv, page = tmp_path / "circle.csv", tmp_path / "circle.html"
-    done = subprocess.run([str(quadfmi_bin), "run", str(system), "--stop", "1", "-o", str(csv), "--view", str(page), "--quiet"],
-                          capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr
+    csv, page = run_with_view(quadfmi_bin, tmp_path / "circle.toml", text, stop=1)
     ssv = ssv_values(scenarios / "vehicles" / "hummingbird-plant.ssv")
     assert ssv["layout"] == 2  # the X numbered from the front-left rotor
     data = "JSON.parse(document.getElementById('quadfmi-data').textContent).flights[0].vehicles[0]"
