@@ -1,7 +1,7 @@
 //! An instance's `parameters`: SSV parameter files read into its start values before its start
 //! table, which wins; a later file's value replaces an earlier one's.
 
-use crate::util::fmu;
+use crate::util::quarter_truck;
 use quadfmi_fmi_import::temp_dir::TempDir;
 use quadfmi_master::{MemoryObserver, Observer};
 use quadfmi_system::{BuildOptions, System};
@@ -22,29 +22,6 @@ fn ssv(mass: f64, all: bool) -> String {
   </ssv:Parameters>
 </ssv:ParameterSet>
 "#
-    )
-}
-
-/// The quarter truck with the chassis' `parameters` line and start table as given.
-fn truck(parameters: &str, start: &str) -> String {
-    format!(
-        r#"connections = [["chassis.velocity", "wheel.in_vel"], ["wheel.out_spring_damper_f", "chassis.force"]]
-[master]
-stop = 0.05
-base_step = 1e-4
-algorithm = "jacobi"
-[instances.chassis]
-fmu = "{chassis}"
-period = 1e-4
-{parameters}
-start = {{ {start} }}
-[instances.wheel]
-fmu = "{wheel}"
-period = 2e-4
-start = {{ mass = 40.0, solverType = "Euler", timeStep = 1e-5 }}
-"#,
-        chassis = fmu("fmi2-quarter-truck/Chassis.fmu").display(),
-        wheel = fmu("fmi2-quarter-truck/Wheel.fmu").display(),
     )
 }
 
@@ -72,19 +49,19 @@ fn chassis_position(m: &MemoryObserver) -> Vec<f64> {
 fn parameter_files_set_start_values_and_the_start_table_wins() {
     let inline = |mass: f64| {
         let start = format!("mass = {mass:?}, solverType = \"Euler\", timeStep = 1e-5");
-        chassis_position(&run(&truck("", &start), &[]).expect("inline run"))
+        chassis_position(&run(&quarter_truck("", &start), &[]).expect("inline run"))
     };
     let (light, heavy) = (inline(300.0), inline(450.0));
     assert_ne!(light, heavy, "the mass shows in the motion");
     let files = [("a.ssv", ssv(500.0, true)), ("b.ssv", ssv(450.0, false))];
     // One file: all its values.
-    let one = run(&truck("parameters = \"a.ssv\"", "mass = 300.0"), &files).expect("run");
+    let one = run(&quarter_truck("parameters = \"a.ssv\"", "mass = 300.0"), &files).expect("run");
     assert_eq!(chassis_position(&one), light);
     // Two files: the later one's mass replaces the earlier one's.
-    let two = run(&truck("parameters = [\"a.ssv\", \"b.ssv\"]", ""), &files).expect("run");
+    let two = run(&quarter_truck("parameters = [\"a.ssv\", \"b.ssv\"]", ""), &files).expect("run");
     assert_eq!(chassis_position(&two), heavy);
     // The start table wins over both.
-    let both = run(&truck("parameters = [\"a.ssv\", \"b.ssv\"]", "mass = 300.0"), &files).expect("run");
+    let both = run(&quarter_truck("parameters = [\"a.ssv\", \"b.ssv\"]", "mass = 300.0"), &files).expect("run");
     assert_eq!(chassis_position(&both), light);
 }
 
@@ -93,7 +70,7 @@ fn start_values_show_the_files_under_the_start_table() {
     let dir = TempDir::new("quadfmi-it").expect("temp dir");
     std::fs::write(dir.path().join("a.ssv"), ssv(500.0, true)).expect("write ssv");
     let path = dir.path().join("system.toml");
-    std::fs::write(&path, truck("parameters = \"a.ssv\"", "timeStep = 2e-5")).expect("write system");
+    std::fs::write(&path, quarter_truck("parameters = \"a.ssv\"", "timeStep = 2e-5")).expect("write system");
     let system = System::load(&path).expect("load");
     let chassis = system.start_values("chassis").expect("an instance");
     assert_eq!(chassis.get("mass").and_then(toml::Value::as_float), Some(500.0));
@@ -115,11 +92,11 @@ fn refusal(result: quadfmi_fmi_import::Result<MemoryObserver>) -> String {
 
 #[test]
 fn a_missing_or_bad_parameter_file_is_an_error_naming_it_and_the_line() {
-    let e = refusal(run(&truck("parameters = \"missing.ssv\"", "mass = 300.0"), &[]));
+    let e = refusal(run(&quarter_truck("parameters = \"missing.ssv\"", "mass = 300.0"), &[]));
     assert!(e.contains("system.toml:9") && e.contains("instance 'chassis'") && e.contains("missing.ssv"), "{e}");
     let bad = ssv(500.0, true).replace("value=\"500.0\"", "value=\"heavy\"");
-    let e = refusal(run(&truck("parameters = \"a.ssv\"", ""), &[("a.ssv", bad)]));
+    let e = refusal(run(&quarter_truck("parameters = \"a.ssv\"", ""), &[("a.ssv", bad)]));
     assert!(e.contains("a.ssv:4") && e.contains("\"heavy\" is not a valid Real"), "{e}");
-    let e = refusal(run(&truck("parameters = 3", ""), &[]));
+    let e = refusal(run(&quarter_truck("parameters = 3", ""), &[]));
     assert!(e.contains("parameters must be a file or a list of files"), "{e}");
 }

@@ -98,24 +98,7 @@ const WHEEL_SSV: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 
 /// The same system in TOML, with the chassis mass given.
 fn truck_toml(chassis_mass: f64) -> String {
-    format!(
-        r#"connections = [["chassis.velocity", "wheel.in_vel"], ["wheel.out_spring_damper_f", "chassis.force"]]
-[master]
-stop = 0.05
-base_step = 1e-4
-algorithm = "jacobi"
-[instances.chassis]
-fmu = "{chassis}"
-period = 1e-4
-start = {{ mass = {chassis_mass:?}, solverType = "Euler", timeStep = 1e-5 }}
-[instances.wheel]
-fmu = "{wheel}"
-period = 2e-4
-start = {{ mass = 40.0, solverType = "Euler", timeStep = 1e-5 }}
-"#,
-        chassis = fmu("fmi2-quarter-truck/Chassis.fmu").display(),
-        wheel = fmu("fmi2-quarter-truck/Wheel.fmu").display(),
-    )
+    crate::util::quarter_truck("", &format!("mass = {chassis_mass:?}, solverType = \"Euler\", timeStep = 1e-5"))
 }
 
 /// A folder with `system.ssd` (from [`TRUCK`] with `version` and `connections`) and `wheel.ssv`.

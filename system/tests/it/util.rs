@@ -20,6 +20,30 @@ pub fn fmu(relative: &str) -> PathBuf {
     p
 }
 
+/// The OSP quarter truck as a TOML system (jacobi, 0.05 s), with `chassis_lines` (a
+/// `parameters` line, say) and the start table `chassis_start` for the chassis.
+pub fn quarter_truck(chassis_lines: &str, chassis_start: &str) -> String {
+    format!(
+        r#"connections = [["chassis.velocity", "wheel.in_vel"], ["wheel.out_spring_damper_f", "chassis.force"]]
+[master]
+stop = 0.05
+base_step = 1e-4
+algorithm = "jacobi"
+[instances.chassis]
+fmu = "{chassis}"
+period = 1e-4
+{chassis_lines}
+start = {{ {chassis_start} }}
+[instances.wheel]
+fmu = "{wheel}"
+period = 2e-4
+start = {{ mass = 40.0, solverType = "Euler", timeStep = 1e-5 }}
+"#,
+        chassis = fmu("fmi2-quarter-truck/Chassis.fmu").display(),
+        wheel = fmu("fmi2-quarter-truck/Wheel.fmu").display(),
+    )
+}
+
 /// A temporary folder holding a system file with `text` (`{fmus}` is replaced by the path of
 /// the shared FMUs).
 pub struct SystemFile {
